@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(autochroma VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(AUTOCHROMA_WERROR "Treat warnings as errors" ON)
+option(AUTOCHROMA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AUTOCHROMA_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(AUTOCHROMA_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+set(AUTOCHROMA_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+
+if(AUTOCHROMA_SANITIZE)
+  add_compile_options(-fsanitize=${AUTOCHROMA_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${AUTOCHROMA_SANITIZE})
+endif()
+
+include(cmake/warnings.cmake)
+
+add_subdirectory(hal)
+add_subdirectory(firmware)
+
+if(AUTOCHROMA_BUILD_TESTS OR AUTOCHROMA_BUILD_FUZZ)
+  enable_testing()
+endif()
+if(AUTOCHROMA_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(AUTOCHROMA_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+if(AUTOCHROMA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,50 @@
+# The two commands: `make run` and `make test` (each installs what it needs).
+# Also: `make bench`, `make experiments`, `make format`, `make clean`.
+
+JOBS ?= $(shell nproc)
+OUT ?= out
+CTEST_JOBS ?= $(JOBS)
+
+.PHONY: all deps build build-asan run test test-release test-asan bench experiments format clean
+
+all: build
+
+deps:
+	scripts/setup-deps
+
+build: deps
+	cmake --preset release
+	cmake --build --preset release -j $(JOBS)
+
+build-asan: deps
+	cmake --preset asan
+	cmake --build --preset asan -j $(JOBS)
+
+# The main job. Until the simulator lands (issue 4) it runs the vision pipeline
+# on a synthetic RoboCup field: learn, build the map, segment, find regions.
+run: build
+	build/release/firmware/app/autochroma vision-demo --out $(OUT)/vision-demo
+
+test: test-release test-asan
+
+test-release: build
+	ctest --preset release -j $(CTEST_JOBS)
+
+# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, then every
+# libFuzzer target for a bounded time.
+test-asan: build-asan
+	ctest --preset asan -j $(CTEST_JOBS) -L unit
+	ctest --preset asan -j $(CTEST_JOBS) -L fuzz
+
+bench: build
+	scripts/run-benchmarks build/release/bench
+
+experiments: build
+	@echo "experiments: none yet (Tables 1-2 arrive with the simulator, issue 4)"
+
+format:
+	find firmware hal tests bench statemachine groundstation proto -name '*.[ch]pp' \
+	  | xargs -r clang-format -i
+
+clean:
+	rm -rf build

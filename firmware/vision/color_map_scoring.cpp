@@ -1,0 +1,123 @@
+#include "vision/color_map_scoring.hpp"
+
+namespace autochroma::vision {
+
+ReferenceClassifier::ReferenceClassifier(std::span<const ColorModel> models, const Quantizer& q,
+                                         const ColorMapParams& params)
+    : models_(models),
+      quantizer_(q),
+      params_(params),
+      k2_(static_cast<double>(params.sigma_gate) * params.sigma_gate),
+      masses_(models.size()) {
+  for (size_t c = 0; c < models.size(); ++c) {
+    if (const auto* h = std::get_if<HistogramModel>(&models[c])) h->probabilities(masses_[c]);
+  }
+}
+
+Label ReferenceClassifier::classify(const std::array<uint32_t, 3>& cell) const {
+  float best = -std::numeric_limits<float>::infinity();
+  Label label = kUnlabeled;
+  for (size_t c = 0; c < models_.size(); ++c) {
+    float score = -std::numeric_limits<float>::infinity();
+    if (const auto* g = std::get_if<GaussianModel>(&models_[c])) {
+      const Vec3 var = g->variance();
+      std::array<double, 3> t{};
+      for (size_t i = 0; i < 3; ++i) {
+        t[i] = gaussianTerm(quantizer_.cellCenter(static_cast<int>(i), cell[i]), g->mean()[i],
+                            var[i]);
+      }
+      const double d = (t[0] + t[1]) + t[2];
+      if (d <= k2_) score = gaussianScore(g->logNormalizer(), d);
+    } else if (const auto* h = std::get_if<HistogramModel>(&models_[c])) {
+      const uint32_t b = h->binIndex(h->binOf(0, representativeValue(quantizer_, 0, cell[0])),
+                                     h->binOf(1, representativeValue(quantizer_, 1, cell[1])),
+                                     h->binOf(2, representativeValue(quantizer_, 2, cell[2])));
+      score = histogramScore(masses_[c][b], std::log(h->binVolume()),
+                             params_.histogram_min_probability);
+    }
+    if (score > best) {
+      best = score;
+      label = static_cast<Label>(c);
+    }
+  }
+  return label;
+}
+
+CellScorer CellScorer::make(const ColorModel& model, Label label, const Quantizer& q,
+                            const ColorMapParams& params) {
+  CellScorer s;
+  s.label_ = label;
+  if (const auto* g = std::get_if<GaussianModel>(&model)) {
+    s.gaussian_ = true;
+    s.k2_ = static_cast<double>(params.sigma_gate) * params.sigma_gate;
+    s.log_normalizer_ = g->logNormalizer();
+    const Vec3 var = g->variance();
+    for (int i = 0; i < 3; ++i) {
+      const auto axis = static_cast<size_t>(i);
+      auto& t = s.terms_[axis];
+      t.resize(q.levels(i));
+      s.lo_[axis] = q.levels(i);
+      s.hi_[axis] = 0;
+      for (uint32_t c = 0; c < q.levels(i); ++c) {
+        t[c] = gaussianTerm(q.cellCenter(i, c), g->mean()[axis], var[axis]);
+        if (t[c] <= s.k2_) {
+          s.lo_[axis] = std::min(s.lo_[axis], c);
+          s.hi_[axis] = std::max(s.hi_[axis], c + 1);
+        }
+      }
+    }
+    return s;
+  }
+  const auto* h = std::get_if<HistogramModel>(&model);
+  if (h == nullptr || h->total() == 0) return s;  // empty: lo >= hi
+
+  for (size_t i = 0; i < 3; ++i) s.bins_[i] = h->bins()[i];
+  // Bin box of the occupied bins, widened by one where smoothing spreads mass.
+  std::array<uint32_t, 3> bmin{s.bins_};
+  std::array<uint32_t, 3> bmax{0, 0, 0};
+  h->forEachBin([&](const HistogramModel::Bin& b) {
+    const std::array<uint32_t, 3> idx{b.index / (s.bins_[1] * s.bins_[2]),
+                                      (b.index / s.bins_[2]) % s.bins_[1], b.index % s.bins_[2]};
+    for (size_t i = 0; i < 3; ++i) {
+      bmin[i] = std::min(bmin[i], idx[i]);
+      bmax[i] = std::max(bmax[i], idx[i]);
+    }
+  });
+  if (h->smoothing() != HistogramSmoothing::kNone) {
+    for (size_t i = 0; i < 3; ++i) {
+      bmin[i] = bmin[i] > 0 ? bmin[i] - 1 : 0;
+      bmax[i] = std::min(bmax[i] + 1, s.bins_[i] - 1);
+    }
+  }
+
+  std::vector<float> mass;
+  h->probabilities(mass);
+  const double log_volume = std::log(h->binVolume());
+  s.log_density_.assign(mass.size(), -std::numeric_limits<float>::infinity());
+  for (uint32_t b0 = bmin[0]; b0 <= bmax[0]; ++b0) {
+    for (uint32_t b1 = bmin[1]; b1 <= bmax[1]; ++b1) {
+      const size_t row = (static_cast<size_t>(b0) * s.bins_[1] + b1) * s.bins_[2];
+      for (uint32_t b2 = bmin[2]; b2 <= bmax[2]; ++b2) {
+        s.log_density_[row + b2] =
+            histogramScore(mass[row + b2], log_volume, params.histogram_min_probability);
+      }
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    const auto axis = static_cast<size_t>(i);
+    auto& bin_of = s.bin_of_cell_[axis];
+    bin_of.resize(q.levels(i));
+    s.lo_[axis] = q.levels(i);
+    s.hi_[axis] = 0;
+    for (uint32_t c = 0; c < q.levels(i); ++c) {
+      bin_of[c] = static_cast<uint16_t>(h->binOf(i, representativeValue(q, i, c)));
+      if (bin_of[c] >= bmin[axis] && bin_of[c] <= bmax[axis]) {
+        s.lo_[axis] = std::min(s.lo_[axis], c);
+        s.hi_[axis] = std::max(s.hi_[axis], c + 1);
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace autochroma::vision

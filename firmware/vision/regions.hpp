@@ -1,0 +1,89 @@
+// Connected regions of one colour, CMVision-style (Bruce, Balch and Veloso 2000):
+// run-length encode each row, merge 4-connected runs of the same colour across
+// adjacent rows with union-find, then gather per-region statistics in one pass
+// over the runs. Unlabelled pixels form no regions.
+//
+// All buffers are members sized on first use, so after the first frame of a
+// given size extract() performs no heap allocation.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "vision/color_map.hpp"
+#include "vision/label_image.hpp"
+
+namespace autochroma::vision {
+
+// A horizontal run of one colour: pixels [x_begin, x_end) of row y.
+struct Run {
+  int16_t x_begin = 0;
+  int16_t x_end = 0;
+  int16_t y = 0;
+  Label color = kUnlabeled;
+  int32_t parent = 0;  // union-find link, an index into the run array
+};
+
+struct Region {
+  Label color = kUnlabeled;
+  int32_t area_px = 0;
+  // Inclusive bounding box.
+  int16_t x_min = 0;
+  int16_t y_min = 0;
+  int16_t x_max = 0;
+  int16_t y_max = 0;
+  float centroid_x = 0.0F;  // mean pixel x, pixel centres at integers
+  float centroid_y = 0.0F;
+  int32_t run_count = 0;
+
+  int width() const { return x_max - x_min + 1; }
+  int height() const { return y_max - y_min + 1; }
+};
+
+struct RegionOptions {
+  int32_t min_area_px = 1;  // regions smaller than this are dropped
+};
+
+class RegionExtractor {
+ public:
+  // Finds the regions of `labels`. Results stay valid until the next call.
+  void extract(const LabelImage& labels, const RegionOptions& options = {});
+
+  // Regions of one colour, largest area first (ties: smaller y_min, then x_min).
+  std::span<const Region> regions(Label color) const;
+  // All regions, grouped by colour in increasing label order.
+  std::span<const Region> all() const { return regions_; }
+  std::span<const Run> runs() const { return runs_; }
+
+ private:
+  // Sums are 64-bit: a 32767^2 frame overflows 32-bit coordinate sums.
+  struct RegionStats {
+    int64_t sum_x = 0;
+    int64_t sum_y = 0;
+    int32_t area_px = 0;
+    int32_t run_count = 0;
+    int16_t x_min = 0;
+    int16_t y_min = 0;
+    int16_t x_max = 0;
+    int16_t y_max = 0;
+    Label color = kUnlabeled;
+  };
+
+  void reserveFor(size_t pixels);
+  void encodeAndConnect(const LabelImage& labels);
+  void gatherStats();
+  void groupAndSort(const RegionOptions& options);
+
+  std::vector<Run> runs_;
+  std::vector<Region> regions_;
+  // Run index -> region slot. Only root entries are written or read, so it is
+  // never cleared between frames.
+  std::vector<int32_t> region_of_root_;
+  std::vector<uint32_t> color_begin_;  // per label: first index in regions_, size 257
+  std::vector<RegionStats> stats_;     // per region slot, slots in raster order of first run
+  std::vector<int32_t> order_;         // surviving slots, grouped by colour and sorted
+  size_t reserved_px_ = 0;
+};
+
+}  // namespace autochroma::vision

@@ -1,0 +1,21 @@
+// Segmentation: a YCbCr frame becomes a label image by one colour-map load per
+// pixel. This is the only per-pixel colour work on the robot.
+#pragma once
+
+#include <span>
+
+#include "hal/frame.hpp"
+#include "vision/color_map.hpp"
+#include "vision/label_image.hpp"
+
+namespace autochroma::vision {
+
+// Resizes `out` to the frame (reusing its buffer) and fills it.
+void segment(const hal::FrameView& frame, const ColorMap& map, LabelImage& out);
+
+// The same result computed without the table: eq. 3 evaluated at every pixel
+// from the models. The test oracle and the benchmark baseline for segment().
+void segmentByModels(const hal::FrameView& frame, std::span<const ColorModel> models,
+                     const Quantizer& quantizer, const ColorMapParams& params, LabelImage& out);
+
+}  // namespace autochroma::vision

@@ -1,0 +1,3 @@
+# Pure device interfaces; backends (sim, linux) link against this.
+add_library(autochroma_hal INTERFACE)
+target_include_directories(autochroma_hal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

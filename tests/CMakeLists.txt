@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per module; every TEST becomes its own ctest entry.
+function(autochroma_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest GTest::gtest_main
+                        autochroma_options)
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
+endfunction()
+
+autochroma_test(util_tests
+  SOURCES util/crc32_test.cpp util/atomic_file_test.cpp util/random_test.cpp
+  LIBS autochroma_util)
+
+autochroma_test(vision_tests
+  SOURCES
+    vision/color_space_test.cpp
+    vision/gaussian_model_test.cpp
+    vision/histogram_model_test.cpp
+    vision/color_map_test.cpp
+    vision/color_map_file_test.cpp
+    vision/segmentation_test.cpp
+    vision/regions_test.cpp
+  LIBS autochroma_vision)
+
+# Replaces global operator new to count allocations, so it is a binary of its own.
+autochroma_test(regions_allocation_tests
+  SOURCES vision/regions_allocation_test.cpp
+  LIBS autochroma_vision)
+
+autochroma_test(learning_tests
+  SOURCES learning/goodness_of_fit_test.cpp
+  LIBS autochroma_learning)

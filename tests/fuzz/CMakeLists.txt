@@ -1,0 +1,20 @@
+# libFuzzer targets, one per parser of outside input. Each also runs as a ctest
+# entry for a bounded time from a fixed seed, so CI fuzzes every build.
+set(AUTOCHROMA_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs under ctest")
+
+function(autochroma_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${name} PRIVATE ${F_LIBS} autochroma_options)
+  # New inputs go to the build tree (first directory); the checked-in seeds are read only.
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${name})
+  file(MAKE_DIRECTORY ${work})
+  add_test(NAME ${name}
+           COMMAND ${name} -seed=1 -max_total_time=${AUTOCHROMA_FUZZ_SECONDS} -rss_limit_mb=2048
+                   -print_final_stats=1 ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300)
+endfunction()
+
+autochroma_fuzzer(fuzz_color_map_file SOURCES fuzz_color_map_file.cpp LIBS autochroma_vision)
