@@ -18,6 +18,7 @@ if(AUTOCHROMA_SANITIZE)
   add_link_options(-fsanitize=${AUTOCHROMA_SANITIZE})
 endif()
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(cmake/warnings.cmake)
 
 add_subdirectory(hal)

@@ -3,7 +3,11 @@ add_library(autochroma_warnings INTERFACE)
 target_compile_options(autochroma_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
   -Woverloaded-virtual -Wimplicit-fallthrough -Wmissing-declarations -Wundef
-  $<$<BOOL:${AUTOCHROMA_WERROR}>:-Werror>)
+  $<$<BOOL:${AUTOCHROMA_WERROR}>:-Werror>
+  # GCC 12 reports false -Wrestrict / -Wstringop-overflow inside inlined
+  # libstdc++ string and vector code at -O2/-O3 (GCC PR 105329, 106199). Real
+  # overflows are caught by the ASan+UBSan build and the fuzzers instead.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-stringop-overflow>)
 
 # Reproducible floating point: the fast and the reference colour-map paths must
 # agree bit for bit, which fused multiply-adds chosen per loop would break.

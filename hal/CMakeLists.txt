@@ -1,3 +1,4 @@
 # Pure device interfaces; backends (sim, linux) link against this.
 add_library(autochroma_hal INTERFACE)
 target_include_directories(autochroma_hal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_subdirectory(sim)

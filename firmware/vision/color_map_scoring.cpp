@@ -71,37 +71,18 @@ CellScorer CellScorer::make(const ColorModel& model, Label label, const Quantize
   const auto* h = std::get_if<HistogramModel>(&model);
   if (h == nullptr || h->total() == 0) return s;  // empty: lo >= hi
 
-  for (size_t i = 0; i < 3; ++i) s.bins_[i] = h->bins()[i];
-  // Bin box of the occupied bins, widened by one where smoothing spreads mass.
-  std::array<uint32_t, 3> bmin{s.bins_};
-  std::array<uint32_t, 3> bmax{0, 0, 0};
-  h->forEachBin([&](const HistogramModel::Bin& b) {
-    const std::array<uint32_t, 3> idx{b.index / (s.bins_[1] * s.bins_[2]),
-                                      (b.index / s.bins_[2]) % s.bins_[1], b.index % s.bins_[2]};
-    for (size_t i = 0; i < 3; ++i) {
-      bmin[i] = std::min(bmin[i], idx[i]);
-      bmax[i] = std::max(bmax[i], idx[i]);
-    }
-  });
-  if (h->smoothing() != HistogramSmoothing::kNone) {
-    for (size_t i = 0; i < 3; ++i) {
-      bmin[i] = bmin[i] > 0 ? bmin[i] - 1 : 0;
-      bmax[i] = std::min(bmax[i] + 1, s.bins_[i] - 1);
-    }
+  // Only the box of bins with mass is scored; the rest of the (mostly empty)
+  // histogram volume is never touched.
+  const HistogramModel::BinBox box = h->support();
+  for (size_t i = 0; i < 3; ++i) {
+    s.bins_[i] = box.extent(i);
   }
-
   std::vector<float> mass;
-  h->probabilities(mass);
+  h->probabilities(box, mass);
   const double log_volume = std::log(h->binVolume());
-  s.log_density_.assign(mass.size(), -std::numeric_limits<float>::infinity());
-  for (uint32_t b0 = bmin[0]; b0 <= bmax[0]; ++b0) {
-    for (uint32_t b1 = bmin[1]; b1 <= bmax[1]; ++b1) {
-      const size_t row = (static_cast<size_t>(b0) * s.bins_[1] + b1) * s.bins_[2];
-      for (uint32_t b2 = bmin[2]; b2 <= bmax[2]; ++b2) {
-        s.log_density_[row + b2] =
-            histogramScore(mass[row + b2], log_volume, params.histogram_min_probability);
-      }
-    }
+  s.log_density_.resize(mass.size());
+  for (size_t k = 0; k < mass.size(); ++k) {
+    s.log_density_[k] = histogramScore(mass[k], log_volume, params.histogram_min_probability);
   }
   for (int i = 0; i < 3; ++i) {
     const auto axis = static_cast<size_t>(i);
@@ -110,8 +91,11 @@ CellScorer CellScorer::make(const ColorModel& model, Label label, const Quantize
     s.lo_[axis] = q.levels(i);
     s.hi_[axis] = 0;
     for (uint32_t c = 0; c < q.levels(i); ++c) {
-      bin_of[c] = static_cast<uint16_t>(h->binOf(i, representativeValue(q, i, c)));
-      if (bin_of[c] >= bmin[axis] && bin_of[c] <= bmax[axis]) {
+      // Cells outside the box map to bin 0 of the box but lie outside [lo, hi).
+      const uint32_t bin = h->binOf(i, representativeValue(q, i, c));
+      const bool inside = bin >= box.lo[axis] && bin <= box.hi[axis];
+      bin_of[c] = static_cast<uint16_t>(inside ? bin - box.lo[axis] : 0);
+      if (inside) {
         s.lo_[axis] = std::min(s.lo_[axis], c);
         s.hi_[axis] = std::max(s.hi_[axis], c + 1);
       }

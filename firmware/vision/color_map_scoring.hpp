@@ -105,10 +105,11 @@ class CellScorer {
   std::array<std::vector<double>, 3> terms_;
   double k2_ = 0.0;
   double log_normalizer_ = 0.0;
-  // Histogram: log density per bin, and the bin of each cell per channel.
+  // Histogram: log density per bin of its support box, and the box-relative
+  // bin of each cell per channel.
   std::vector<float> log_density_;
   std::array<std::vector<uint16_t>, 3> bin_of_cell_;
-  std::array<uint32_t, 3> bins_{};
+  std::array<uint32_t, 3> bins_{};  // extent of the support box
 };
 
 }  // namespace autochroma::vision

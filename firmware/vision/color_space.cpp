@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hal/ycbcr.hpp"
+
 namespace autochroma::vision {
 namespace {
 
@@ -25,23 +27,13 @@ std::string_view toString(ColorSpace space) {
 }
 
 Color3 rgbToYcbcr(Color3 rgb) {
-  const double r = rgb[0];
-  const double g = rgb[1];
-  const double b = rgb[2];
-  const double y = 0.299 * r + 0.587 * g + 0.114 * b;
-  const double cb = 128.0 - 0.168736 * r - 0.331264 * g + 0.5 * b;
-  const double cr = 128.0 + 0.5 * r - 0.418688 * g - 0.081312 * b;
-  return Color3{{clampRound(y), clampRound(cb), clampRound(cr)}};
+  const auto v = hal::rgbToYcbcrExact(rgb[0], rgb[1], rgb[2]);
+  return Color3{{clampRound(v[0]), clampRound(v[1]), clampRound(v[2])}};
 }
 
 Color3 ycbcrToRgb(Color3 ycbcr) {
-  const double y = ycbcr[0];
-  const double cb = ycbcr[1] - 128.0;
-  const double cr = ycbcr[2] - 128.0;
-  const double r = y + 1.402 * cr;
-  const double g = y - 0.344136 * cb - 0.714136 * cr;
-  const double b = y + 1.772 * cb;
-  return Color3{{clampRound(r), clampRound(g), clampRound(b)}};
+  const auto v = hal::ycbcrToRgbExact(ycbcr[0], ycbcr[1], ycbcr[2]);
+  return Color3{{clampRound(v[0]), clampRound(v[1]), clampRound(v[2])}};
 }
 
 Color3 rgbToNormalizedRgb(Color3 rgb) {

@@ -9,10 +9,10 @@ namespace autochroma::vision {
 GaussianModel GaussianModel::fromParameters(const Vec3& mean, const Vec3& variance,
                                             uint64_t count) {
   GaussianModel model;
-  model.count_ = count;
+  model.count_ = std::max<uint64_t>(count, 1);
   model.mean_ = mean;
   for (size_t i = 0; i < 3; ++i) {
-    model.m2_[i] = std::max(variance[i], kMinVariance) * static_cast<double>(count);
+    model.m2_[i] = std::max(variance[i], kMinVariance) * static_cast<double>(model.count_);
   }
   return model;
 }

@@ -26,6 +26,7 @@ class GaussianModel {
 
   GaussianModel() = default;
   // Builds a model from stored parameters (file, telemetry). Variance is floored.
+  // A count of 0 is stored as 1, so that the variance survives.
   static GaussianModel fromParameters(const Vec3& mean, const Vec3& variance, uint64_t count);
 
   void add(Color3 sample);

@@ -46,6 +46,7 @@ util::Expected<HistogramModel> HistogramModel::fromBins(std::array<uint16_t, 3> 
     previous = b.index;
     model.addToBin(b.index, b.count);
   }
+  model.densifyIfSmaller();
   return model;
 }
 
@@ -53,12 +54,14 @@ double HistogramModel::binVolume() const {
   return (256.0 / bins_[0]) * (256.0 / bins_[1]) * (256.0 / bins_[2]);
 }
 
+std::array<uint32_t, 3> HistogramModel::binCoordinates(uint32_t bin_index) const {
+  return {bin_index / (static_cast<uint32_t>(bins_[2]) * bins_[1]),
+          (bin_index / bins_[2]) % bins_[1], bin_index % bins_[2]};
+}
+
 double HistogramModel::keptSmoothedWeight(uint32_t bin_index) const {
   if (smoothing_ == HistogramSmoothing::kNone) return 1.0;
-  const uint32_t b2 = bin_index % bins_[2];
-  const uint32_t b1 = (bin_index / bins_[2]) % bins_[1];
-  const uint32_t b0 = bin_index / (static_cast<uint32_t>(bins_[2]) * bins_[1]);
-  const std::array<uint32_t, 3> b{b0, b1, b2};
+  const std::array<uint32_t, 3> b = binCoordinates(bin_index);
   double kept = 1.0;
   for (size_t axis = 0; axis < 3; ++axis) {
     double w = 1.0;
@@ -177,38 +180,74 @@ double HistogramModel::probability(Color3 c) const {
   return mass / smoothed_total_;
 }
 
-void HistogramModel::probabilities(std::vector<float>& out) const {
-  out.assign(binCount(), 0.0F);
-  if (total_ == 0) return;
+HistogramModel::BinBox HistogramModel::fullBox() const {
+  return BinBox{{0, 0, 0}, {bins_[0] - 1U, bins_[1] - 1U, bins_[2] - 1U}, false};
+}
+
+HistogramModel::BinBox HistogramModel::support() const {
+  BinBox box;
+  box.lo = {bins_[0], bins_[1], bins_[2]};
+  forEachBin([&](const Bin& b) {
+    const auto c = binCoordinates(b.index);
+    for (size_t i = 0; i < 3; ++i) {
+      box.lo[i] = std::min(box.lo[i], c[i]);
+      box.hi[i] = std::max(box.hi[i], c[i]);
+    }
+    box.empty = false;
+  });
+  if (!box.empty && smoothing_ != HistogramSmoothing::kNone) {
+    for (size_t i = 0; i < 3; ++i) {
+      box.lo[i] = box.lo[i] > 0 ? box.lo[i] - 1 : 0;
+      box.hi[i] = std::min<uint32_t>(box.hi[i] + 1, bins_[i] - 1U);
+    }
+  }
+  return box;
+}
+
+void HistogramModel::probabilities(const BinBox& box, std::vector<float>& out) const {
+  out.assign(box.volume(), 0.0F);
+  if (total_ == 0 || box.empty) return;
+  const std::array<int, 3> lo{static_cast<int>(box.lo[0]), static_cast<int>(box.lo[1]),
+                              static_cast<int>(box.lo[2])};
+  const std::array<int, 3> hi{static_cast<int>(box.hi[0]), static_cast<int>(box.hi[1]),
+                              static_cast<int>(box.hi[2])};
+  const size_t n1 = box.extent(1);
+  const size_t n2 = box.extent(2);
+  auto at = [&](int i0, int i1, int i2) -> float& {
+    return out[(static_cast<size_t>(i0 - lo[0]) * n1 + static_cast<size_t>(i1 - lo[1])) * n2 +
+               static_cast<size_t>(i2 - lo[2])];
+  };
   if (smoothing_ == HistogramSmoothing::kNone) {
     const double inv = 1.0 / static_cast<double>(total_);
-    forEachBin([&](const Bin& b) { out[b.index] = static_cast<float>(b.count * inv); });
+    forEachBin([&](const Bin& b) {
+      const auto c = binCoordinates(b.index);
+      bool inside = true;
+      for (size_t i = 0; i < 3; ++i) inside = inside && c[i] >= box.lo[i] && c[i] <= box.hi[i];
+      if (inside) {
+        at(static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])) =
+            static_cast<float>(b.count * inv);
+      }
+    });
     return;
   }
   // Splat each occupied bin into its 3x3x3 neighbourhood: cost is 27 x occupied
   // bins, independent of the (mostly empty) histogram volume.
   const double inv = 1.0 / smoothed_total_;
-  const int n0 = bins_[0];
-  const int n1 = bins_[1];
-  const int n2 = bins_[2];
   forEachBin([&](const Bin& b) {
-    const int b2 = static_cast<int>(b.index % static_cast<uint32_t>(n2));
-    const int b1 = static_cast<int>((b.index / static_cast<uint32_t>(n2)) % static_cast<uint32_t>(n1));
-    const int b0 = static_cast<int>(b.index / static_cast<uint32_t>(n2 * n1));
+    const auto c = binCoordinates(b.index);
     const double mass = b.count * inv;
     for (int d0 = -1; d0 <= 1; ++d0) {
-      const int i0 = b0 + d0;
-      if (i0 < 0 || i0 >= n0) continue;
+      const int i0 = static_cast<int>(c[0]) + d0;
+      if (i0 < lo[0] || i0 > hi[0]) continue;
       const double w0 = mass * kBinomialTaps[static_cast<size_t>(d0 + 1)];
       for (int d1 = -1; d1 <= 1; ++d1) {
-        const int i1 = b1 + d1;
-        if (i1 < 0 || i1 >= n1) continue;
+        const int i1 = static_cast<int>(c[1]) + d1;
+        if (i1 < lo[1] || i1 > hi[1]) continue;
         const double w01 = w0 * kBinomialTaps[static_cast<size_t>(d1 + 1)];
-        float* row = out.data() + (static_cast<size_t>(i0) * n1 + static_cast<size_t>(i1)) * n2;
         for (int d2 = -1; d2 <= 1; ++d2) {
-          const int i2 = b2 + d2;
-          if (i2 < 0 || i2 >= n2) continue;
-          row[i2] += static_cast<float>(w01 * kBinomialTaps[static_cast<size_t>(d2 + 1)]);
+          const int i2 = static_cast<int>(c[2]) + d2;
+          if (i2 < lo[2] || i2 > hi[2]) continue;
+          at(i0, i1, i2) += static_cast<float>(w01 * kBinomialTaps[static_cast<size_t>(d2 + 1)]);
         }
       }
     }

@@ -72,9 +72,23 @@ class HistogramModel {
   // Probability per unit volume of colour space, comparable with eq. 2's density.
   double density(Color3 c) const { return probability(c) / binVolume(); }
 
-  // Fills `out` with the normalised (and smoothed) mass of every bin; it sums to
-  // 1 (or is all zero when empty). `out` is resized, reusing its capacity.
-  void probabilities(std::vector<float>& out) const;
+  // An inclusive box of bins, per channel.
+  struct BinBox {
+    std::array<uint32_t, 3> lo{};
+    std::array<uint32_t, 3> hi{};
+    bool empty = true;
+    uint32_t extent(size_t axis) const { return empty ? 0 : hi[axis] - lo[axis] + 1; }
+    size_t volume() const { return static_cast<size_t>(extent(0)) * extent(1) * extent(2); }
+  };
+  BinBox fullBox() const;
+  // The smallest box holding every bin of non-zero (smoothed) mass.
+  BinBox support() const;
+
+  // Fills `out` with the normalised (and smoothed) mass of every bin in `box`,
+  // row-major within the box (channel 0 slowest). Over fullBox() it sums to 1
+  // (or is all zero when empty). `out` is resized, reusing its capacity.
+  void probabilities(const BinBox& box, std::vector<float>& out) const;
+  void probabilities(std::vector<float>& out) const { probabilities(fullBox(), out); }
 
   // Calls f(Bin) for each occupied bin in increasing index order.
   template <typename F>
@@ -96,6 +110,7 @@ class HistogramModel {
  private:
   void addToBin(uint32_t bin_index, uint32_t n);
   void densifyIfSmaller();
+  std::array<uint32_t, 3> binCoordinates(uint32_t bin_index) const;
   // Smoothed mass a sample in bin (b0, b1, b2) keeps inside the histogram.
   double keptSmoothedWeight(uint32_t bin_index) const;
 

@@ -1,24 +1,42 @@
 #include "vision/segmentation.hpp"
 
+#include <bit>
+#include <cstring>
+
 #include "vision/color_map_scoring.hpp"
 
 namespace autochroma::vision {
 namespace {
 
-// Shifts known at compile time let the compiler fold the index arithmetic; the
-// default 7-7-7 map takes this path.
-template <int kS0, int kS1, int kS2>
-void segmentFixed(const hal::FrameView& frame, const Label* table, LabelImage& out) {
-  constexpr int kB1 = 8 - kS1;
-  constexpr int kB2 = 8 - kS2;
+// Index of the default 7-7-7 map from a packed little-endian pixel p = Y | Cb << 8
+// | Cr << 16: (Y >> 1) << 14 | (Cb >> 1) << 7 | Cr >> 1, without unpacking.
+inline uint32_t index777(uint64_t p) {
+  return static_cast<uint32_t>(((p & 0xFEU) << 13) | ((p >> 2) & 0x3F80U) | ((p >> 17) & 0x7FU));
+}
+
+// The default map's path. Four pixels (12 bytes) come in as one 8-byte and one
+// 4-byte load instead of twelve byte loads, which is what keeps segmentation
+// under a nanosecond a pixel: the table load is the only other memory access.
+void segment777(const hal::FrameView& frame, const Label* table, LabelImage& out) {
   for (int y = 0; y < frame.height_px; ++y) {
     const uint8_t* px = frame.row(y);
     Label* dst = out.row(y);
-    for (int x = 0; x < frame.width_px; ++x, px += 3) {
-      const uint32_t i = (static_cast<uint32_t>(px[0] >> kS0) << (kB1 + kB2)) |
-                         (static_cast<uint32_t>(px[1] >> kS1) << kB2) |
-                         static_cast<uint32_t>(px[2] >> kS2);
-      dst[x] = table[i];
+    int x = 0;
+    if constexpr (std::endian::native == std::endian::little) {
+      for (; x + 4 <= frame.width_px; x += 4, px += 12) {
+        uint64_t lo = 0;
+        uint32_t hi = 0;
+        std::memcpy(&lo, px, 8);
+        std::memcpy(&hi, px + 8, 4);
+        dst[x] = table[index777(lo)];
+        dst[x + 1] = table[index777(lo >> 24)];
+        dst[x + 2] = table[index777((lo >> 48) | (static_cast<uint64_t>(hi) << 16))];
+        dst[x + 3] = table[index777(hi >> 8)];
+      }
+    }
+    for (; x < frame.width_px; ++x, px += 3) {
+      dst[x] = table[index777(px[0] | (static_cast<uint64_t>(px[1]) << 8) |
+                              (static_cast<uint64_t>(px[2]) << 16))];
     }
   }
 }
@@ -40,7 +58,7 @@ void segmentGeneric(const hal::FrameView& frame, const ColorMap& map, LabelImage
 void segment(const hal::FrameView& frame, const ColorMap& map, LabelImage& out) {
   out.resize(frame.width_px, frame.height_px);
   if (map.quantizer() == Quantizer{{7, 7, 7}}) {
-    segmentFixed<1, 1, 1>(frame, map.cells().data(), out);
+    segment777(frame, map.cells().data(), out);
   } else {
     segmentGeneric(frame, map, out);
   }

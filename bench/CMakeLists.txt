@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
+
+add_library(autochroma_bench_support STATIC bench_support.cpp)
+target_link_libraries(autochroma_bench_support PUBLIC benchmark::benchmark PRIVATE autochroma_options)
+
+add_executable(vision_bench vision_bench.cpp)
+target_include_directories(vision_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vision_bench PRIVATE autochroma_bench_support autochroma_learning
+                      autochroma_vision autochroma_sim OpenCV::core OpenCV::imgproc autochroma_options)
