@@ -19,10 +19,17 @@ if(AUTOCHROMA_SANITIZE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+# Coverage feedback for libFuzzer in every library the fuzz targets link, not
+# only in the targets' own sources; the targets add -fsanitize=fuzzer to link.
+if(AUTOCHROMA_BUILD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(cmake/warnings.cmake)
 
 add_subdirectory(hal)
 add_subdirectory(firmware)
+add_subdirectory(firmware/app)
 
 if(AUTOCHROMA_BUILD_TESTS OR AUTOCHROMA_BUILD_FUZZ)
   enable_testing()

@@ -1,3 +1,3 @@
-add_library(autochroma_learning goodness_of_fit.cpp)
+add_library(autochroma_learning goodness_of_fit.cpp color_learner.cpp)
 target_include_directories(autochroma_learning PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_learning PUBLIC autochroma_vision PRIVATE autochroma_options)

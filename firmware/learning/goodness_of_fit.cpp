@@ -30,8 +30,24 @@ BinTable quantileBins(double mean, double sigma, int bins) {
   return table;
 }
 
-uint8_t drawPixelValue(util::Random& rng, double mean, double sigma) {
-  return static_cast<uint8_t>(std::clamp(std::lround(rng.normal(mean, sigma)), 0L, 255L));
+uint8_t toPixel(double v) { return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L)); }
+
+// Lower-triangular L with L L^T = C. A channel with no variance left (a flat
+// channel, or one fully explained by the others) gets a zero column, so draws
+// reproduce the degenerate shape instead of failing.
+std::array<Vec3, 3> cholesky(const std::array<Vec3, 3>& c) {
+  std::array<Vec3, 3> l{};
+  for (size_t j = 0; j < 3; ++j) {
+    double d = c[j][j];
+    for (size_t k = 0; k < j; ++k) d -= l[j][k] * l[j][k];
+    l[j][j] = d > 1e-9 * (1.0 + c[j][j]) ? std::sqrt(d) : 0.0;
+    for (size_t i = j + 1; i < 3; ++i) {
+      double v = c[i][j];
+      for (size_t k = 0; k < j; ++k) v -= l[i][k] * l[j][k];
+      l[i][j] = l[j][j] > 0.0 ? v / l[j][j] : 0.0;
+    }
+  }
+  return l;
 }
 
 }  // namespace
@@ -99,13 +115,23 @@ GoodnessOfFitResult GoodnessOfFit::test(std::span<const Color3> observed, util::
     for (size_t i = 0; i < 3; ++i) mean[i] += s.c[i];
   }
   for (double& m : mean) m /= static_cast<double>(n);
-  Vec3 variance{};
+  std::array<Vec3, 3> cov{};
   for (const Color3& s : observed) {
-    for (size_t i = 0; i < 3; ++i) variance[i] += (s.c[i] - mean[i]) * (s.c[i] - mean[i]);
+    const Vec3 d{s.c[0] - mean[0], s.c[1] - mean[1], s.c[2] - mean[2]};
+    for (size_t i = 0; i < 3; ++i) {
+      for (size_t j = 0; j <= i; ++j) cov[i][j] += d[i] * d[j];
+    }
   }
-  for (double& v : variance) v /= static_cast<double>(n);
+  for (size_t i = 0; i < 3; ++i) {
+    for (size_t j = 0; j <= i; ++j) {
+      cov[i][j] /= static_cast<double>(n);
+      cov[j][i] = cov[i][j];
+    }
+  }
+  const Vec3 variance{cov[0][0], cov[1][1], cov[2][2]};
   result.mean = mean;
   result.variance = variance;
+  result.covariance = cov;
 
   const int bins = binsPerChannel(n);
   result.bins_per_channel = bins;
@@ -123,9 +149,13 @@ GoodnessOfFitResult GoodnessOfFit::test(std::span<const Color3> observed, util::
   // Steps 2 and 4: Data = Observed (first N) then Estimated (next N), as cells.
   data_cells_.resize(2 * n);
   for (size_t k = 0; k < n; ++k) data_cells_[k] = cellOf(observed[k]);
+  const std::array<Vec3, 3> l = cholesky(cov);
   for (size_t k = 0; k < n; ++k) {
+    const Vec3 z{rng.normal(), rng.normal(), rng.normal()};
     Color3 draw;
-    for (size_t i = 0; i < 3; ++i) draw.c[i] = drawPixelValue(rng, mean[i], sigma[i]);
+    for (size_t i = 0; i < 3; ++i) {
+      draw.c[i] = toPixel(mean[i] + l[i][0] * z[0] + l[i][1] * z[1] + l[i][2] * z[2]);
+    }
     data_cells_[n + k] = cellOf(draw);
   }
 

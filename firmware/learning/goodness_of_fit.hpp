@@ -2,7 +2,7 @@
 // Algorithm 2: a bootstrap test of whether the samples of a candidate region are
 // a 3-D Gaussian with independent channels, with KL divergence as the distance.
 //
-//   1. ML Gaussian (mean, variance per channel) of Observed.
+//   1. ML Gaussian of Observed: mean and full 3x3 covariance.
 //   2. Estimated = N draws from it, N = |Observed|, rounded to 8-bit pixel
 //      values as a camera would deliver them.
 //   3. Dist = KL(Observed || Estimated) on 3-D histograms of the two sets.
@@ -14,6 +14,16 @@
 //   9. p = (1 + #{Dist_i >= Dist}) / (1 + NumTrials): where Dist lies in the
 //      bootstrap distribution, with the +1 that keeps a Monte Carlo p-value valid.
 //
+// Why a full covariance in step 1, when the colour model itself keeps channels
+// independent (eq. 2): the question Algorithm 2 answers is whether the colour is
+// one Gaussian blob or not (shadows and highlights make it multi-modal), and
+// the answer picks Gaussian or histogram. Camera noise arises in the sensor's
+// RGB, so YCbCr channels of a perfectly uniform patch are correlated (about
+// -0.45 between Y and Cb for equal RGB noise). Testing against an independent
+// Gaussian would reject every real colour for that correlation alone, and the
+// robot would learn nothing but histograms. The k-sigma gate and the ellipsoid
+// of eq. 2 still cover a correlated blob; they cannot cover two blobs.
+//
 // Binning and smoothing of the KL, and why:
 //   - B bins per channel at the quantiles j/B of the fitted Gaussian, so under
 //     the null every one of the B^3 cells expects the same count. Equal-width
@@ -22,17 +32,20 @@
 //   - B = round(cbrt(N / target_samples_per_cell)), clamped to [2, 8], with
 //     about 18 expected samples a cell: B = 3 at N = 500, B = 5 at N = 2000.
 //     Measured at N = 500 (tests/learning/goodness_of_fit_test.cpp): with 18 a
-//     cell a two-mode colour (modes 4 sigma apart) is rejected in 97-99 % of
-//     draws; with 8 a cell (B = 4) in only ~80 %, the KL then being mostly
-//     sampling noise. The price of fewer cells is a slightly conservative test
-//     (about 3 % of Gaussian samples fall below p = 0.05, not 5 %): the fitted
-//     Gaussian's 6 parameters pull Observed's histogram toward Estimated's, the
-//     Pearson-Fisher loss of degrees of freedom, which weighs more the fewer
-//     cells there are.
+//     cell a two-mode colour (modes 4 sigma apart) is rejected in 97-98 % of
+//     draws; with 8 a cell (B = 4) in only 72-79 %, the KL then being mostly
+//     sampling noise.
+//   - The test is conservative, and that is Algorithm 2's, not the binning's:
+//     Estimated is drawn from the Gaussian fitted to Observed, whose 9
+//     parameters pull the two histograms together (the Pearson-Fisher loss of
+//     degrees of freedom), so about 2.5 % of Gaussian samples fall below
+//     p = 0.05 at N = 500, not 5 %. Drawing Estimated from the true Gaussian
+//     instead gives 5.2 % with the same bins. Fewer cells weigh the loss more,
+//     which is the price of the power above.
+//   - The joint 3-D histogram, not three marginals, so that two modes apart
+//     along a diagonal of colour space show as clearly as along an axis.
 //   - One bin layout for Dist and every Dist_i, fixed by the fit to Observed,
 //     so all distances are measured with the same ruler.
-//   - The joint 3-D histogram, not three marginals: the model assumes the
-//     channels independent, and a correlated colour breaks that too.
 //   - Add-1/2 (Jeffreys / Krichevsky-Trofimov) pseudocounts in every cell of
 //     both histograms, so KL is finite when a cell is empty in one set.
 #pragma once
@@ -61,7 +74,8 @@ struct GoodnessOfFitResult {
   double median_bootstrap_distance = 0.0;  // median of the Dist_i
   int bins_per_channel = 0;
   vision::Vec3 mean{};
-  vision::Vec3 variance{};  // ML, unfloored
+  vision::Vec3 variance{};  // ML, unfloored (the diagonal of `covariance`)
+  std::array<vision::Vec3, 3> covariance{};  // ML
 };
 
 class GoodnessOfFit {

@@ -6,7 +6,15 @@ add_library(autochroma_vision
   color_map_scoring.cpp
   color_map_file.cpp
   segmentation.cpp
-  regions.cpp)
+  regions.cpp
+  visualize.cpp)
 target_include_directories(autochroma_vision PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_vision PUBLIC autochroma_hal autochroma_util
                       PRIVATE autochroma_options)
+
+# Image files in and out, through OpenCV's codecs; kept out of the core so the
+# per-frame path and the ground station do not need OpenCV.
+find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs)
+add_library(autochroma_image_io image_io.cpp)
+target_link_libraries(autochroma_image_io PUBLIC autochroma_vision
+                      PRIVATE OpenCV::core OpenCV::imgcodecs autochroma_options)

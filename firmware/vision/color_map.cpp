@@ -16,6 +16,12 @@ ColorMap::ColorMap(Quantizer quantizer, std::vector<std::string> color_names, Co
   if (color_names_.size() > static_cast<size_t>(kMaxColors)) {
     throw std::invalid_argument("ColorMap: at most 254 colours");
   }
+  for (size_t i = 0; i < color_names_.size(); ++i) {
+    if (std::find(color_names_.begin(), color_names_.begin() + static_cast<std::ptrdiff_t>(i),
+                  color_names_[i]) != color_names_.begin() + static_cast<std::ptrdiff_t>(i)) {
+      throw std::invalid_argument("ColorMap: colour '" + color_names_[i] + "' is named twice");
+    }
+  }
   labels_.assign(quantizer_.cellCount(), kUnlabeled);
   models_.resize(color_names_.size());
 }

@@ -124,13 +124,17 @@ TEST(GoodnessOfFit, PValueCountsBootstrapDistancesAtLeastDist) {
   }
 }
 
-// Under the null the p-values are about uniform. 1000 draws, so the binomial
-// noise on the fraction (about 0.006) is small against the band [0.02, 0.10].
+// Under the null the p-values are about uniform. Algorithm 2 as specified is a
+// little conservative: Estimated is drawn from the Gaussian fitted to Observed,
+// so the two are closer than two fresh samples would be, and about 2.5 % (not
+// 5 %) of Gaussian samples fall below 0.05 at N = 500; the p-values lean
+// toward 1 (top decile ~19 %). 2000 draws keep the binomial noise on the
+// fraction (0.0035) small against the band [0.02, 0.10].
 TEST(GoodnessOfFit, CalibratedOnGaussianSamples) {
   GoodnessOfFit gof;
   util::Random rng(20061);
   const std::array<double, 4> sigmas{2.5, 5.0, 9.0, 15.0};
-  constexpr int kDraws = 1000;
+  constexpr int kDraws = 2000;
   int below_005 = 0;
   std::array<int, 10> deciles{};
   for (int d = 0; d < kDraws; ++d) {
@@ -145,7 +149,7 @@ TEST(GoodnessOfFit, CalibratedOnGaussianSamples) {
   EXPECT_LE(fraction, 0.10);
   for (int count : deciles) {
     EXPECT_GE(count, kDraws * 4 / 100) << "p-values far from uniform";
-    EXPECT_LE(count, kDraws * 18 / 100) << "p-values far from uniform";
+    EXPECT_LE(count, kDraws * 22 / 100) << "p-values far from uniform";
   }
 }
 
@@ -183,13 +187,13 @@ TEST_P(TwoModes, RejectedAtN500) {
 
 INSTANTIATE_TEST_SUITE_P(EachChannel, TwoModes, ::testing::Values(0, 1, 2));
 
-// The model assumes independent channels; the joint histogram sees a strong
-// correlation, which a test on marginals could not.
-TEST(GoodnessOfFit, RejectsStronglyCorrelatedChannels) {
+// Noise born in the sensor's RGB correlates the YCbCr channels. That is still
+// one Gaussian blob, and must not be rejected for it (see the header).
+TEST(GoodnessOfFit, CalibratedOnCorrelatedGaussianSamples) {
   GoodnessOfFit gof;
   util::Random rng(8);
-  constexpr int kDraws = 100;
-  int rejected = 0;
+  constexpr int kDraws = 1000;
+  int below_005 = 0;
   for (int d = 0; d < kDraws; ++d) {
     std::vector<Color3> samples(500);
     for (Color3& s : samples) {
@@ -199,9 +203,22 @@ TEST(GoodnessOfFit, RejectsStronglyCorrelatedChannels) {
       s[1] = pixel(100 + 8.0 * (0.95 * shared + 0.31 * own));
       s[2] = pixel(140 + 6.0 * rng.normal());
     }
-    if (gof.test(samples, rng).p_value < 0.05) ++rejected;
+    if (gof.test(samples, rng).p_value < 0.05) ++below_005;
   }
-  EXPECT_GE(rejected, 90);
+  const double fraction = static_cast<double>(below_005) / kDraws;
+  EXPECT_GE(fraction, 0.02);
+  EXPECT_LE(fraction, 0.10);
+}
+
+TEST(GoodnessOfFit, ReportsTheCovariance) {
+  // Channel 1 = channel 0 + 10: covariance equals the variance (200/3).
+  std::vector<Color3> s{Color3{{10, 20, 7}}, Color3{{20, 30, 7}}, Color3{{30, 40, 7}}};
+  util::Random rng(1);
+  GoodnessOfFit gof;
+  const GoodnessOfFitResult r = gof.test(s, rng);
+  EXPECT_DOUBLE_EQ(r.covariance[0][1], 200.0 / 3.0);
+  EXPECT_DOUBLE_EQ(r.covariance[1][0], 200.0 / 3.0);
+  EXPECT_DOUBLE_EQ(r.covariance[2][2], 0.0);
 }
 
 }  // namespace

@@ -1,0 +1,56 @@
+#include "app/cli_args.hpp"
+
+#include <charconv>
+
+namespace autochroma::app {
+
+std::string Args::get(const std::string& option, const std::string& fallback) const {
+  auto it = options.find(option);
+  return it == options.end() ? fallback : it->second;
+}
+
+util::Expected<long long> Args::getInt(const std::string& option, long long fallback) const {
+  auto it = options.find(option);
+  if (it == options.end()) return fallback;
+  long long value = 0;
+  const std::string& text = it->second;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc{} || end != text.data() + text.size()) {
+    return util::Error{"--" + option + ": '" + text + "' is not an integer"};
+  }
+  return value;
+}
+
+util::Expected<Args> parseArgs(int argc, char** argv, int first, const ArgSpec& spec) {
+  Args args;
+  for (int i = first; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--", 0) != 0 || arg == "--") {
+      args.positional.push_back(arg);
+      continue;
+    }
+    std::string name = arg.substr(2);
+    std::string value;
+    bool has_value = false;
+    if (const auto eq = name.find('='); eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+      has_value = true;
+    }
+    if (name == "help" || spec.flags.count(name)) {
+      if (has_value) return util::Error{"--" + name + " takes no value"};
+      args.flags.insert(name);
+    } else if (spec.options.count(name)) {
+      if (!has_value) {
+        if (i + 1 >= argc) return util::Error{"--" + name + " needs a value"};
+        value = argv[++i];
+      }
+      args.options[name] = value;
+    } else {
+      return util::Error{"unknown option --" + name + " (see --help)"};
+    }
+  }
+  return args;
+}
+
+}  // namespace autochroma::app

@@ -1,0 +1,33 @@
+// autochroma: the robot firmware's command line. One binary, subcommands,
+// --help everywhere (ARCHITECTURE.md, "The command line").
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "app/commands.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: autochroma <command> [options]
+
+commands:
+  vision-demo   learn the nine field colours of a synthetic view with Algorithm 2,
+                build the colour map, segment a second view and report accuracy
+  segment       segment images with a saved colour map
+
+'autochroma <command> --help' describes a command's options.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  if (command == "vision-demo") return autochroma::app::visionDemoCommand(argc, argv);
+  if (command == "segment") return autochroma::app::segmentCommand(argc, argv);
+  std::fprintf(stderr, "autochroma: unknown command '%s'\n%s", command.c_str(), kUsage);
+  return 2;
+}

@@ -1,0 +1,51 @@
+// Learning one colour from the pixels of its candidate region (seed 000,
+// Algorithm 1 lines 9-16): keep the pixels the map does not yet explain, test
+// whether a Gaussian fits them (Algorithm 2), and learn a Gaussian or a
+// histogram accordingly.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "learning/goodness_of_fit.hpp"
+#include "util/random.hpp"
+#include "vision/color_map.hpp"
+#include "vision/color_model.hpp"
+
+namespace autochroma::learning {
+
+// Which representations the learner may choose: the paper's hybrid, or one of
+// the two baselines it compares against (AllGauss, AllHist).
+enum class ModelPolicy : uint8_t { kGaussHist, kAllGauss, kAllHist };
+
+struct ColorLearnerParams {
+  ModelPolicy policy = ModelPolicy::kGaussHist;
+  double p_threshold = 0.05;  // PossibleGaussianFit iff p >= this
+  GoodnessOfFitParams fit;
+  std::array<uint16_t, 3> histogram_bins = vision::HistogramModel::kDefaultBins;
+  vision::HistogramSmoothing smoothing = vision::HistogramSmoothing::kBinomial;
+  // "sufficiently distant from the means of the other known color
+  // distributions": candidate pixels within this many sigmas (Mahalanobis) of a
+  // known Gaussian's mean are left out.
+  double exclusion_sigmas = 2.0;
+};
+
+struct LearnedColor {
+  vision::ColorModel model;
+  GoodnessOfFitResult fit;
+  size_t samples = 0;  // pixels the model was learnt from
+  bool gaussian_fit = false;  // PossibleGaussianFit's answer
+};
+
+// The candidate pixels worth learning from: those the map leaves unlabelled
+// (still "black" in the paper's terms) and not near a known Gaussian's mean.
+std::vector<vision::Color3> selectCandidatePixels(std::span<const vision::Color3> region,
+                                                  const vision::ColorMap& map,
+                                                  std::span<const vision::ColorModel> known,
+                                                  const ColorLearnerParams& params);
+
+// PossibleGaussianFit, then LearnGaussParams or LearnHistVals.
+LearnedColor learnColor(std::span<const vision::Color3> samples, const ColorLearnerParams& params,
+                        util::Random& rng);
+
+}  // namespace autochroma::learning

@@ -1,0 +1,56 @@
+#include "vision/image_io.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "util/atomic_file.hpp"
+#include "vision/color_space.hpp"
+
+namespace autochroma::vision {
+
+util::Expected<hal::Frame> readImageAsFrame(const std::string& path) {
+  const auto bytes = util::readFile(path);
+  if (!bytes) return util::Error{bytes.error()};
+  const cv::Mat raw(1, static_cast<int>(bytes.value().size()), CV_8U,
+                    const_cast<char*>(bytes.value().data()));
+  cv::Mat bgr;
+  try {
+    bgr = cv::imdecode(raw, cv::IMREAD_COLOR);
+  } catch (const cv::Exception& e) {
+    return util::Error{path + ": cannot decode image: " + e.what()};
+  }
+  if (bgr.empty()) return util::Error{path + ": not an image OpenCV can decode (or truncated)"};
+  hal::Frame frame(bgr.cols, bgr.rows);
+  for (int y = 0; y < bgr.rows; ++y) {
+    const uint8_t* src = bgr.ptr<uint8_t>(y);
+    for (int x = 0; x < bgr.cols; ++x, src += 3) {
+      const Color3 ycbcr = rgbToYcbcr(Color3{{src[2], src[1], src[0]}});
+      uint8_t* dst = frame.pixel(x, y);
+      dst[0] = ycbcr[0];
+      dst[1] = ycbcr[1];
+      dst[2] = ycbcr[2];
+    }
+  }
+  return frame;
+}
+
+util::Status writePng(const RgbImage& image, const std::string& path) {
+  cv::Mat bgr(image.height, image.width, CV_8UC3);
+  for (int y = 0; y < image.height; ++y) {
+    uint8_t* dst = bgr.ptr<uint8_t>(y);
+    for (int x = 0; x < image.width; ++x, dst += 3) {
+      const uint8_t* src = image.at(x, y);
+      dst[0] = src[2];
+      dst[1] = src[1];
+      dst[2] = src[0];
+    }
+  }
+  std::vector<uint8_t> png;
+  try {
+    if (!cv::imencode(".png", bgr, png)) return util::Error{path + ": PNG encoding failed"};
+  } catch (const cv::Exception& e) {
+    return util::Error{path + ": PNG encoding failed: " + e.what()};
+  }
+  return util::writeFileAtomically(path, png);
+}
+
+}  // namespace autochroma::vision

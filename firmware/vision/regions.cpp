@@ -1,0 +1,238 @@
+#include "vision/regions.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cassert>
+#include <cstring>
+#include <limits>
+
+namespace autochroma::vision {
+namespace {
+
+constexpr uint64_t kEveryByte = 0x0101010101010101ULL;
+
+// Position in memory order of the first nonzero byte of a nonzero word loaded
+// with memcpy, which depends on the byte order the load used.
+int firstNonzeroByte(uint64_t diff) {
+  if constexpr (std::endian::native == std::endian::little) {
+    return std::countr_zero(diff) >> 3;
+  } else {
+    return std::countl_zero(diff) >> 3;
+  }
+}
+
+// End of the run of `color` continuing from `x`. Regions are large and uniform,
+// so comparing eight labels per step skips most of a row; memcpy keeps the
+// unaligned load defined and compiles to a single move.
+int runEnd(const Label* row, int x, int width, Label color) {
+  const uint64_t pattern = kEveryByte * static_cast<uint64_t>(color);
+  while (x + 8 <= width) {
+    uint64_t word = 0;
+    std::memcpy(&word, row + x, sizeof(word));
+    const uint64_t diff = word ^ pattern;
+    if (diff != 0) return x + firstNonzeroByte(diff);
+    x += 8;
+  }
+  while (x < width && row[x] == color)
+    ++x;
+  return x;
+}
+
+int32_t findRoot(Run* runs, int32_t i) {
+  int32_t root = i;
+  while (runs[root].parent != root)
+    root = runs[root].parent;
+  // Path compression keeps later finds on this component near constant time.
+  while (runs[i].parent != root) {
+    const int32_t next = runs[i].parent;
+    runs[i].parent = root;
+    i = next;
+  }
+  return root;
+}
+
+// Linking to the smaller index keeps every root the component's first run in
+// raster order, which gatherStats() relies on to finish in one forward pass.
+void unite(Run* runs, int32_t a, int32_t b) {
+  const int32_t root_a = findRoot(runs, a);
+  const int32_t root_b = findRoot(runs, b);
+  if (root_a < root_b) {
+    runs[root_b].parent = root_a;
+  } else if (root_b < root_a) {
+    runs[root_a].parent = root_b;
+  }
+}
+
+// CMVision's ConnectComponents: both rows' runs are sorted by x and disjoint, so
+// whichever run ends first can touch nothing further along the other row.
+void connectRows(Run* runs, int32_t prev, int32_t prev_end, int32_t cur, int32_t cur_end) {
+  while (prev < prev_end && cur < cur_end) {
+    const Run& above = runs[prev];
+    const Run& below = runs[cur];
+    // Strict overlap of half-open intervals: runs that only touch at a corner
+    // are diagonal neighbours, which 4-connectivity does not join.
+    if (above.color == below.color && above.x_begin < below.x_end && below.x_begin < above.x_end) {
+      // Until its first overlap a current-row run is a singleton, so it can
+      // join the other root directly instead of paying for a second find.
+      if (runs[cur].parent == cur) {
+        runs[cur].parent = findRoot(runs, prev);
+      } else {
+        unite(runs, prev, cur);
+      }
+    }
+    const int16_t above_end = above.x_end;
+    const int16_t below_end = below.x_end;
+    if (above_end <= below_end) ++prev;
+    if (below_end <= above_end) ++cur;
+  }
+}
+
+}  // namespace
+
+void RegionExtractor::extract(const LabelImage& labels, const RegionOptions& options) {
+  // Run coordinates are int16; larger frames would wrap silently.
+  assert(labels.width() <= std::numeric_limits<int16_t>::max());
+  assert(labels.height() <= std::numeric_limits<int16_t>::max());
+  const bool empty = labels.width() <= 0 || labels.height() <= 0;
+  reserveFor(empty ? 0
+                   : static_cast<size_t>(labels.width()) * static_cast<size_t>(labels.height()));
+  runs_.clear();
+  stats_.clear();
+  if (!empty) encodeAndConnect(labels);
+  gatherStats();
+  groupAndSort(options);
+}
+
+std::span<const Region> RegionExtractor::regions(Label color) const {
+  if (color_begin_.empty()) return {};
+  const uint32_t begin = color_begin_[color];
+  const uint32_t end = color_begin_[static_cast<size_t>(color) + 1];
+  return std::span<const Region>(regions_).subspan(begin, end - begin);
+}
+
+// Sized for the worst case, a frame where every pixel is its own run and its
+// own region, so no later frame of at most this many pixels can outgrow them.
+void RegionExtractor::reserveFor(size_t pixels) {
+  if (color_begin_.empty()) color_begin_.assign(257, 0);
+  if (pixels <= reserved_px_) return;
+  runs_.reserve(pixels);
+  stats_.reserve(pixels);
+  order_.reserve(pixels);
+  regions_.reserve(pixels);
+  region_of_root_.resize(pixels);
+  reserved_px_ = pixels;
+}
+
+void RegionExtractor::encodeAndConnect(const LabelImage& labels) {
+  const int width = labels.width();
+  int32_t prev_begin = 0;
+  for (int y = 0; y < labels.height(); ++y) {
+    const Label* row = labels.row(y);
+    const auto cur_begin = static_cast<int32_t>(runs_.size());
+    int x = 0;
+    while (x < width) {
+      const Label color = row[x];
+      const int end = runEnd(row, x + 1, width, color);
+      if (color != kUnlabeled) {
+        runs_.push_back(Run{.x_begin = static_cast<int16_t>(x),
+                            .x_end = static_cast<int16_t>(end),
+                            .y = static_cast<int16_t>(y),
+                            .color = color,
+                            .parent = static_cast<int32_t>(runs_.size())});
+      }
+      x = end;
+    }
+    const auto cur_end = static_cast<int32_t>(runs_.size());
+    connectRows(runs_.data(), prev_begin, cur_begin, cur_begin, cur_end);
+    prev_begin = cur_begin;
+  }
+}
+
+void RegionExtractor::gatherStats() {
+  Run* runs = runs_.data();
+  const auto count = static_cast<int32_t>(runs_.size());
+  for (int32_t i = 0; i < count; ++i) {
+    Run& run = runs[i];
+    const auto x_last = static_cast<int16_t>(run.x_end - 1);
+    RegionStats* stats = nullptr;
+    if (run.parent == i) {
+      const auto slot = static_cast<int32_t>(stats_.size());
+      region_of_root_[static_cast<size_t>(i)] = slot;
+      // A root is its region's first run, so it fixes y_min and starts the box.
+      stats = &stats_.emplace_back(RegionStats{.x_min = run.x_begin,
+                                               .y_min = run.y,
+                                               .x_max = x_last,
+                                               .y_max = run.y,
+                                               .color = run.color});
+    } else {
+      // Parents precede their children, so this run's parent already points
+      // straight at the root; one hop finishes the compression.
+      run.parent = runs[run.parent].parent;
+      stats = &stats_[static_cast<size_t>(region_of_root_[static_cast<size_t>(run.parent)])];
+      stats->x_min = std::min(stats->x_min, run.x_begin);
+      stats->x_max = std::max(stats->x_max, x_last);
+      stats->y_max = run.y;  // runs arrive in raster order
+    }
+    const int32_t length = run.x_end - run.x_begin;
+    stats->area_px += length;
+    stats->run_count += 1;
+    // Arithmetic series x_begin..x_last; the product is always even.
+    stats->sum_x += static_cast<int64_t>(run.x_begin + x_last) * length / 2;
+    stats->sum_y += static_cast<int64_t>(run.y) * length;
+  }
+}
+
+void RegionExtractor::groupAndSort(const RegionOptions& options) {
+  // Counting sort by colour: linear, stable and allocation-free.
+  std::fill(color_begin_.begin(), color_begin_.end(), 0U);
+  for (const RegionStats& stats : stats_) {
+    if (stats.area_px >= options.min_area_px) ++color_begin_[static_cast<size_t>(stats.color) + 1];
+  }
+  for (size_t c = 1; c < color_begin_.size(); ++c) {
+    color_begin_[c] += color_begin_[c - 1];
+  }
+
+  order_.resize(color_begin_.back());
+  std::array<uint32_t, 256> cursor{};
+  std::copy_n(color_begin_.begin(), cursor.size(), cursor.begin());
+  const auto slots = static_cast<int32_t>(stats_.size());
+  for (int32_t slot = 0; slot < slots; ++slot) {
+    const RegionStats& stats = stats_[static_cast<size_t>(slot)];
+    if (stats.area_px >= options.min_area_px) order_[cursor[stats.color]++] = slot;
+  }
+
+  // Distinct regions can share area, y_min and x_min, so the slot (raster order
+  // of the first pixel) makes the order total and the output reproducible.
+  const auto before = [this](int32_t a, int32_t b) {
+    const RegionStats& sa = stats_[static_cast<size_t>(a)];
+    const RegionStats& sb = stats_[static_cast<size_t>(b)];
+    if (sa.area_px != sb.area_px) return sa.area_px > sb.area_px;
+    if (sa.y_min != sb.y_min) return sa.y_min < sb.y_min;
+    if (sa.x_min != sb.x_min) return sa.x_min < sb.x_min;
+    return a < b;
+  };
+  for (size_t c = 0; c + 1 < color_begin_.size(); ++c) {
+    const auto first = order_.begin() + color_begin_[c];
+    const auto last = order_.begin() + color_begin_[c + 1];
+    if (last - first > 1) std::sort(first, last, before);
+  }
+
+  regions_.clear();
+  for (const int32_t slot : order_) {
+    const RegionStats& stats = stats_[static_cast<size_t>(slot)];
+    const double area = stats.area_px;
+    regions_.push_back(
+        Region{.color = stats.color,
+               .area_px = stats.area_px,
+               .x_min = stats.x_min,
+               .y_min = stats.y_min,
+               .x_max = stats.x_max,
+               .y_max = stats.y_max,
+               .centroid_x = static_cast<float>(static_cast<double>(stats.sum_x) / area),
+               .centroid_y = static_cast<float>(static_cast<double>(stats.sum_y) / area),
+               .run_count = stats.run_count});
+  }
+}
+
+}  // namespace autochroma::vision
