@@ -11,10 +11,10 @@
 namespace autochroma::bench {
 
 struct Comparison {
-  std::string name;      // benchmark name as registered, with its arguments
-  std::string baseline;  // "" for none
-  double target_ns = 0;  // upper bound on the median; 0 for none
-  double per_items = 1;  // divide by this to report per-item time (e.g. pixels)
+  std::string name;       // benchmark name as registered, with its arguments
+  std::string baseline;   // "" for none
+  double target_ns = 0;   // upper bound on the median; 0 for none
+  double per_items = 1;   // divide by this to report per-item time (e.g. pixels)
   std::string item = "";  // unit of per-item time, e.g. "pixel"
 };
 

@@ -61,7 +61,8 @@ hal::Frame testFrame(int w, int h) {
 
 void BM_Segment(benchmark::State& state) {
   const Fixture& f = fixture();
-  const hal::Frame frame = testFrame(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const hal::Frame frame =
+      testFrame(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   vision::LabelImage labels;
   for (auto _ : state) {
     vision::segment(frame.view(), f.map, labels);
@@ -73,7 +74,8 @@ BENCHMARK(BM_Segment)->Args({208, 160})->Args({640, 480})->Unit(benchmark::kMicr
 
 void BM_Segment_Baseline(benchmark::State& state) {
   const Fixture& f = fixture();
-  const hal::Frame frame = testFrame(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const hal::Frame frame =
+      testFrame(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   vision::LabelImage labels;
   for (auto _ : state) {
     vision::segmentByModels(frame.view(), f.models, f.map.quantizer(), ColorMapParams{}, labels);
@@ -89,12 +91,12 @@ void BM_SegmentAndRegions(benchmark::State& state) {
   vision::LabelImage labels;
   vision::RegionExtractor extractor;
   for (auto _ : state) {
-    vision::segment(frame.view(), f.map, labels);
-    extractor.extract(labels);
+    vision::segmentAndExtract(frame.view(), f.map, labels, extractor);
     benchmark::DoNotOptimize(extractor.all().data());
   }
   size_t big = 0;
-  for (const auto& r : extractor.all()) big += r.area_px >= 4;
+  for (const auto& r : extractor.all())
+    big += r.area_px >= 4;
   state.counters["regions"] = static_cast<double>(extractor.all().size());
   state.counters["regions_4px"] = static_cast<double>(big);
   state.counters["runs"] = static_cast<double>(extractor.runs().size());
@@ -132,7 +134,8 @@ std::vector<Color3> gofSamples(size_t n) {
   std::vector<Color3> s(n);
   for (Color3& c : s) {
     for (size_t i = 0; i < 3; ++i) {
-      c.c[i] = static_cast<uint8_t>(std::clamp(std::lround(rng.normal(100.0 + 20 * i, 6.0)), 0L, 255L));
+      c.c[i] =
+          static_cast<uint8_t>(std::clamp(std::lround(rng.normal(100.0 + 20 * i, 6.0)), 0L, 255L));
     }
   }
   return s;
@@ -142,7 +145,8 @@ void BM_GoodnessOfFit(benchmark::State& state) {
   const auto samples = gofSamples(static_cast<size_t>(state.range(0)));
   learning::GoodnessOfFit gof({.num_trials = static_cast<int>(state.range(1))});
   util::Random rng(1);
-  for (auto _ : state) benchmark::DoNotOptimize(gof.test(samples, rng).p_value);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(gof.test(samples, rng).p_value);
 }
 BENCHMARK(BM_GoodnessOfFit)->Args({2000, 100})->Unit(benchmark::kMillisecond);
 
@@ -154,16 +158,19 @@ double naiveGoodnessOfFit(const std::vector<Color3>& observed, int trials, std::
   std::array<double, 3> mean{};
   std::array<double, 3> var{};
   for (const Color3& s : observed) {
-    for (size_t i = 0; i < 3; ++i) mean[i] += s.c[i] / static_cast<double>(n);
+    for (size_t i = 0; i < 3; ++i)
+      mean[i] += s.c[i] / static_cast<double>(n);
   }
   for (const Color3& s : observed) {
-    for (size_t i = 0; i < 3; ++i) var[i] += (s.c[i] - mean[i]) * (s.c[i] - mean[i]) / static_cast<double>(n);
+    for (size_t i = 0; i < 3; ++i)
+      var[i] += (s.c[i] - mean[i]) * (s.c[i] - mean[i]) / static_cast<double>(n);
   }
   const int bins = learning::GoodnessOfFit().binsPerChannel(n);
   std::array<std::vector<double>, 3> edges;
   for (size_t i = 0; i < 3; ++i) {
     for (int j = 1; j < bins; ++j) {
-      edges[i].push_back(mean[i] + std::sqrt(var[i]) * learning::inverseNormalCdf(double(j) / bins));
+      edges[i].push_back(mean[i] +
+                         std::sqrt(var[i]) * learning::inverseNormalCdf(double(j) / bins));
     }
   }
   auto histogram = [&](const std::vector<Color3>& set) {
@@ -171,7 +178,8 @@ double naiveGoodnessOfFit(const std::vector<Color3>& observed, int trials, std::
     for (const Color3& s : set) {
       int cell = 0;
       for (size_t i = 0; i < 3; ++i) {
-        const auto b = std::upper_bound(edges[i].begin(), edges[i].end(), double(s.c[i])) - edges[i].begin();
+        const auto b =
+            std::upper_bound(edges[i].begin(), edges[i].end(), double(s.c[i])) - edges[i].begin();
         cell = cell * bins + static_cast<int>(b);
       }
       ++h[cell];
@@ -194,7 +202,8 @@ double naiveGoodnessOfFit(const std::vector<Color3>& observed, int trials, std::
       std::normal_distribution<double>(mean[1], std::sqrt(var[1])),
       std::normal_distribution<double>(mean[2], std::sqrt(var[2]))};
   for (Color3& e : estimated) {
-    for (size_t i = 0; i < 3; ++i) e.c[i] = static_cast<uint8_t>(std::clamp(std::lround(normal[i](rng)), 0L, 255L));
+    for (size_t i = 0; i < 3; ++i)
+      e.c[i] = static_cast<uint8_t>(std::clamp(std::lround(normal[i](rng)), 0L, 255L));
   }
   const double dist = kl(histogram(observed), histogram(estimated));
   std::vector<Color3> data = observed;
@@ -204,8 +213,10 @@ double naiveGoodnessOfFit(const std::vector<Color3>& observed, int trials, std::
   for (int t = 0; t < trials; ++t) {
     std::vector<Color3> set1;
     std::vector<Color3> set2;
-    for (size_t k = 0; k < n; ++k) set1.push_back(data[pick(rng)]);
-    for (size_t k = 0; k < n; ++k) set2.push_back(data[pick(rng)]);
+    for (size_t k = 0; k < n; ++k)
+      set1.push_back(data[pick(rng)]);
+    for (size_t k = 0; k < n; ++k)
+      set2.push_back(data[pick(rng)]);
     at_least += kl(histogram(set1), histogram(set2)) >= dist;
   }
   return (1.0 + at_least) / (1.0 + trials);

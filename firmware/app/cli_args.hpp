@@ -14,7 +14,7 @@ namespace autochroma::app {
 
 struct ArgSpec {
   std::set<std::string> options;  // take a value: --out DIR
-  std::set<std::string> flags;  // take none: --help
+  std::set<std::string> flags;    // take none: --help
 };
 
 struct Args {

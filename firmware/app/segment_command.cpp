@@ -17,7 +17,8 @@
 namespace autochroma::app {
 namespace {
 
-constexpr const char* kHelp = R"(usage: autochroma segment --map FILE IMAGE... [--out DIR] [--min-area PX]
+constexpr const char* kHelp =
+    R"(usage: autochroma segment --map FILE IMAGE... [--out DIR] [--min-area PX]
 
 Segments each IMAGE (PNG, JPEG, PPM, ...; RGB, converted to YCbCr as the camera
 delivers it) with the colour map FILE. Writes into DIR (default out/segment):
@@ -45,7 +46,8 @@ int segmentCommand(int argc, char** argv) {
     return 2;
   }
   if (args.get("map").empty() || args.positional.empty()) {
-    std::fprintf(stderr, "autochroma segment: needs --map FILE and at least one IMAGE (see --help)\n");
+    std::fprintf(stderr,
+                 "autochroma segment: needs --map FILE and at least one IMAGE (see --help)\n");
     return 2;
   }
   const auto map = vision::loadColorMap(args.get("map"));
@@ -57,7 +59,8 @@ int segmentCommand(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) {
-    std::fprintf(stderr, "autochroma segment: cannot create %s: %s\n", out.c_str(), ec.message().c_str());
+    std::fprintf(stderr, "autochroma segment: cannot create %s: %s\n", out.c_str(),
+                 ec.message().c_str());
     return 1;
   }
 
@@ -86,9 +89,13 @@ int segmentCommand(int argc, char** argv) {
       return 1;
     }
     const double pixels = static_cast<double>(labels.data().size());
-    json.beginObject().field("image", path).field("width", labels.width()).field("height", labels.height());
+    json.beginObject()
+        .field("image", path)
+        .field("width", labels.width())
+        .field("height", labels.height());
     json.key("colors").beginArray();
-    md += "## " + path + "\n\n![" + stem + "](" + stem + "-segmented.png)\n\n| colour | pixels % | regions |\n|---|---|---|\n";
+    md += "## " + path + "\n\n![" + stem + "](" + stem +
+          "-segmented.png)\n\n| colour | pixels % | regions |\n|---|---|---|\n";
     for (int c = 0; c < map.value().colorCount(); ++c) {
       const auto label = static_cast<vision::Label>(c);
       const auto count = std::count(labels.data().begin(), labels.data().end(), label);
@@ -107,7 +114,8 @@ int segmentCommand(int argc, char** argv) {
     }
     json.endArray().endObject();
     md += "\n";
-    std::printf("segment: %s -> %s (%zu regions)\n", path.c_str(), png.c_str(), extractor.all().size());
+    std::printf("segment: %s -> %s (%zu regions)\n", path.c_str(), png.c_str(),
+                extractor.all().size());
   }
   json.endArray().field("failures", failures).endObject();
   for (const auto& [path, text] :

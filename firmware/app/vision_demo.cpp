@@ -5,8 +5,8 @@
 // Algorithm 2, UpdateColorMap, and Valid() on the training view, else
 // RemoveFromMap. Then save the map atomically, reload it, segment an unseen
 // view and measure accuracy against the simulator's ground truth.
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -26,7 +26,8 @@
 namespace autochroma::app {
 namespace {
 
-constexpr const char* kHelp = R"(usage: autochroma vision-demo [--out DIR] [--model gausshist|allgauss|allhist]
+constexpr const char* kHelp =
+    R"(usage: autochroma vision-demo [--out DIR] [--model gausshist|allgauss|allhist]
                               [--seed N] [--sigma-gate K]
 
 Learns the nine colours of a synthetic RoboCup field view, builds the colour map,
@@ -47,7 +48,7 @@ struct ColorRecord {
   size_t region_pixels = 0;
   bool valid = false;
   double recall = 0.0;  // on the test view: truth pixels of the colour labelled as it
-  size_t regions = 0;  // regions of >= 10 px in the test view
+  size_t regions = 0;   // regions of >= 10 px in the test view
 };
 
 // Pixels of `color` in the view, and how many of them the map labels correctly.
@@ -100,26 +101,30 @@ int visionDemoCommand(int argc, char** argv) {
   const auto policy = parsePolicy(args.get("model", "gausshist"));
   const auto seed = args.getInt("seed", 1);
   const auto gate = args.getInt("sigma-gate", 3);
-  for (const std::string* error : {policy ? nullptr : &policy.error(), seed ? nullptr : &seed.error(),
-                                   gate ? nullptr : &gate.error()}) {
+  for (const std::string* error :
+       {policy ? nullptr : &policy.error(), seed ? nullptr : &seed.error(),
+        gate ? nullptr : &gate.error()}) {
     if (error != nullptr) {
       std::fprintf(stderr, "autochroma vision-demo: %s\n", error->c_str());
       return 2;
     }
   }
   if (gate.value() < 1 || gate.value() > 10) {
-    std::fprintf(stderr, "autochroma vision-demo: --sigma-gate: %lld is outside 1..10\n", gate.value());
+    std::fprintf(stderr, "autochroma vision-demo: --sigma-gate: %lld is outside 1..10\n",
+                 gate.value());
     return 2;
   }
   if (!args.positional.empty()) {
-    std::fprintf(stderr, "autochroma vision-demo: unexpected argument '%s'\n", args.positional[0].c_str());
+    std::fprintf(stderr, "autochroma vision-demo: unexpected argument '%s'\n",
+                 args.positional[0].c_str());
     return 2;
   }
   const std::string out = args.get("out", "out/vision-demo");
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) {
-    std::fprintf(stderr, "autochroma vision-demo: cannot create %s: %s\n", out.c_str(), ec.message().c_str());
+    std::fprintf(stderr, "autochroma vision-demo: cannot create %s: %s\n", out.c_str(),
+                 ec.message().c_str());
     return 1;
   }
 
@@ -177,8 +182,8 @@ int visionDemoCommand(int argc, char** argv) {
     std::fprintf(stderr, "autochroma vision-demo: %s\n", loaded.error().c_str());
     return 1;
   }
-  const bool round_trip = std::equal(loaded.value().cells().begin(), loaded.value().cells().end(),
-                                     map.cells().begin());
+  const bool round_trip =
+      std::equal(loaded.value().cells().begin(), loaded.value().cells().end(), map.cells().begin());
 
   // The unseen view, segmented with the map as reloaded from disk.
   const auto t_seg = Clock::now();
@@ -201,7 +206,8 @@ int visionDemoCommand(int argc, char** argv) {
   }
   const double accuracy = static_cast<double>(correct) / static_cast<double>(labelled_truth);
   const double background_fp =
-      background == 0 ? 0.0 : static_cast<double>(background_claimed) / static_cast<double>(background);
+      background == 0 ? 0.0
+                      : static_cast<double>(background_claimed) / static_cast<double>(background);
   size_t total_storage = 0;
   for (size_t c = 0; c < names.size(); ++c) {
     records[c].recall = recallOf(labels, test, static_cast<uint8_t>(c));
@@ -277,11 +283,11 @@ int visionDemoCommand(int argc, char** argv) {
       return 1;
     }
   }
-  std::printf("vision-demo: accuracy %.2f %%, background claimed %.2f %%, models %zu B, "
-              "update <= %.2f ms, segment+regions %.3f ms\nwrote %s/{colormap.bin,report.json,"
-              "report.md,segmented.png,colormap-slices.png}\n",
-              100 * accuracy, 100 * background_fp, total_storage, update_ms_max, segment_ms,
-              out.c_str());
+  std::printf(
+      "vision-demo: accuracy %.2f %%, background claimed %.2f %%, models %zu B, "
+      "update <= %.2f ms, segment+regions %.3f ms\nwrote %s/{colormap.bin,report.json,"
+      "report.md,segmented.png,colormap-slices.png}\n",
+      100 * accuracy, 100 * background_fp, total_storage, update_ms_max, segment_ms, out.c_str());
   return round_trip ? 0 : 1;
 }
 

@@ -33,7 +33,7 @@ struct ColorLearnerParams {
 struct LearnedColor {
   vision::ColorModel model;
   GoodnessOfFitResult fit;
-  size_t samples = 0;  // pixels the model was learnt from
+  size_t samples = 0;         // pixels the model was learnt from
   bool gaussian_fit = false;  // PossibleGaussianFit's answer
 };
 

@@ -24,13 +24,16 @@ BinTable quantileBins(double mean, double sigma, int bins) {
   BinTable table{};
   for (int v = 0; v < 256; ++v) {
     int b = 0;
-    while (b < bins - 1 && static_cast<double>(v) >= edges[static_cast<size_t>(b)]) ++b;
+    while (b < bins - 1 && static_cast<double>(v) >= edges[static_cast<size_t>(b)])
+      ++b;
     table[static_cast<size_t>(v)] = static_cast<uint8_t>(b);
   }
   return table;
 }
 
-uint8_t toPixel(double v) { return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L)); }
+uint8_t toPixel(double v) {
+  return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+}
 
 // Lower-triangular L with L L^T = C. A channel with no variance left (a flat
 // channel, or one fully explained by the others) gets a zero column, so draws
@@ -39,11 +42,13 @@ std::array<Vec3, 3> cholesky(const std::array<Vec3, 3>& c) {
   std::array<Vec3, 3> l{};
   for (size_t j = 0; j < 3; ++j) {
     double d = c[j][j];
-    for (size_t k = 0; k < j; ++k) d -= l[j][k] * l[j][k];
+    for (size_t k = 0; k < j; ++k)
+      d -= l[j][k] * l[j][k];
     l[j][j] = d > 1e-9 * (1.0 + c[j][j]) ? std::sqrt(d) : 0.0;
     for (size_t i = j + 1; i < 3; ++i) {
       double v = c[i][j];
-      for (size_t k = 0; k < j; ++k) v -= l[i][k] * l[j][k];
+      for (size_t k = 0; k < j; ++k)
+        v -= l[i][k] * l[j][k];
       l[i][j] = l[j][j] > 0.0 ? v / l[j][j] : 0.0;
     }
   }
@@ -86,8 +91,8 @@ double smoothedKlDivergence(std::span<const uint32_t> a, std::span<const uint32_
 }
 
 int GoodnessOfFit::binsPerChannel(size_t sample_count) const {
-  const double b = std::round(std::cbrt(static_cast<double>(sample_count) /
-                                        params_.target_samples_per_cell));
+  const double b =
+      std::round(std::cbrt(static_cast<double>(sample_count) / params_.target_samples_per_cell));
   return std::clamp(static_cast<int>(b), params_.min_bins_per_channel,
                     std::min(params_.max_bins_per_channel, 8));
 }
@@ -100,7 +105,8 @@ double GoodnessOfFit::klDivergence(const uint32_t* a, const uint32_t* b, size_t 
   for (size_t k = 0; k < cells; ++k) {
     sum += (a[k] + params_.pseudocount) * (log_count_[a[k]] - log_count_[b[k]]);
   }
-  const double denominator = static_cast<double>(n) + params_.pseudocount * static_cast<double>(cells);
+  const double denominator =
+      static_cast<double>(n) + params_.pseudocount * static_cast<double>(cells);
   return sum / denominator;
 }
 
@@ -112,14 +118,17 @@ GoodnessOfFitResult GoodnessOfFit::test(std::span<const Color3> observed, util::
   // Step 1: maximum-likelihood Gaussian, two-pass for accuracy.
   Vec3 mean{};
   for (const Color3& s : observed) {
-    for (size_t i = 0; i < 3; ++i) mean[i] += s.c[i];
+    for (size_t i = 0; i < 3; ++i)
+      mean[i] += s.c[i];
   }
-  for (double& m : mean) m /= static_cast<double>(n);
+  for (double& m : mean)
+    m /= static_cast<double>(n);
   std::array<Vec3, 3> cov{};
   for (const Color3& s : observed) {
     const Vec3 d{s.c[0] - mean[0], s.c[1] - mean[1], s.c[2] - mean[2]};
     for (size_t i = 0; i < 3; ++i) {
-      for (size_t j = 0; j <= i; ++j) cov[i][j] += d[i] * d[j];
+      for (size_t j = 0; j <= i; ++j)
+        cov[i][j] += d[i] * d[j];
     }
   }
   for (size_t i = 0; i < 3; ++i) {
@@ -148,7 +157,8 @@ GoodnessOfFitResult GoodnessOfFit::test(std::span<const Color3> observed, util::
 
   // Steps 2 and 4: Data = Observed (first N) then Estimated (next N), as cells.
   data_cells_.resize(2 * n);
-  for (size_t k = 0; k < n; ++k) data_cells_[k] = cellOf(observed[k]);
+  for (size_t k = 0; k < n; ++k)
+    data_cells_[k] = cellOf(observed[k]);
   const std::array<Vec3, 3> l = cholesky(cov);
   for (size_t k = 0; k < n; ++k) {
     const Vec3 z{rng.normal(), rng.normal(), rng.normal()};
@@ -163,7 +173,8 @@ GoodnessOfFitResult GoodnessOfFit::test(std::span<const Color3> observed, util::
   counts_a_.assign(cells, 0);
   counts_b_.assign(cells, 0);
   log_count_.resize(n + 1);
-  for (size_t c = 0; c <= n; ++c) log_count_[c] = std::log(static_cast<double>(c) + params_.pseudocount);
+  for (size_t c = 0; c <= n; ++c)
+    log_count_[c] = std::log(static_cast<double>(c) + params_.pseudocount);
 
   // Step 3: Dist = KL(Observed || Estimated).
   for (size_t k = 0; k < n; ++k) {
@@ -179,8 +190,10 @@ GoodnessOfFitResult GoodnessOfFit::test(std::span<const Color3> observed, util::
   for (double& dist_i : bootstrap_) {
     std::fill(counts_a_.begin(), counts_a_.end(), 0);
     std::fill(counts_b_.begin(), counts_b_.end(), 0);
-    for (size_t k = 0; k < n; ++k) ++counts_a_[data_cells_[rng.below(pool)]];
-    for (size_t k = 0; k < n; ++k) ++counts_b_[data_cells_[rng.below(pool)]];
+    for (size_t k = 0; k < n; ++k)
+      ++counts_a_[data_cells_[rng.below(pool)]];
+    for (size_t k = 0; k < n; ++k)
+      ++counts_b_[data_cells_[rng.below(pool)]];
     dist_i = klDivergence(counts_a_.data(), counts_b_.data(), n);
     if (dist_i >= result.distance) ++at_least_as_far;
   }

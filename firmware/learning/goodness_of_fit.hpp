@@ -70,11 +70,11 @@ struct GoodnessOfFitParams {
 
 struct GoodnessOfFitResult {
   double p_value = 1.0;
-  double distance = 0.0;  // Dist = KL(Observed || Estimated), nats
+  double distance = 0.0;                   // Dist = KL(Observed || Estimated), nats
   double median_bootstrap_distance = 0.0;  // median of the Dist_i
   int bins_per_channel = 0;
   vision::Vec3 mean{};
-  vision::Vec3 variance{};  // ML, unfloored (the diagonal of `covariance`)
+  vision::Vec3 variance{};                   // ML, unfloored (the diagonal of `covariance`)
   std::array<vision::Vec3, 3> covariance{};  // ML
 };
 

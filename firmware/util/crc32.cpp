@@ -13,11 +13,13 @@ constexpr Tables makeTables() {
   Tables t{};
   for (uint32_t i = 0; i < 256; ++i) {
     uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1U) ? (0xEDB88320U ^ (c >> 1)) : (c >> 1);
+    for (int k = 0; k < 8; ++k)
+      c = (c & 1U) ? (0xEDB88320U ^ (c >> 1)) : (c >> 1);
     t[0][i] = c;
   }
   for (uint32_t i = 0; i < 256; ++i) {
-    for (size_t s = 1; s < 4; ++s) t[s][i] = (t[s - 1][i] >> 8) ^ t[0][t[s - 1][i] & 0xFFU];
+    for (size_t s = 1; s < 4; ++s)
+      t[s][i] = (t[s - 1][i] >> 8) ^ t[0][t[s - 1][i] & 0xFFU];
   }
   return t;
 }
@@ -36,7 +38,8 @@ uint32_t crc32(std::span<const uint8_t> data, uint32_t crc) {
     c = kTables[3][c & 0xFFU] ^ kTables[2][(c >> 8) & 0xFFU] ^ kTables[1][(c >> 16) & 0xFFU] ^
         kTables[0][c >> 24];
   }
-  for (; i < n; ++i) c = kTables[0][(c ^ data[i]) & 0xFFU] ^ (c >> 8);
+  for (; i < n; ++i)
+    c = kTables[0][(c ^ data[i]) & 0xFFU] ^ (c >> 8);
   return ~c;
 }
 

@@ -16,7 +16,8 @@ class Random {
   explicit Random(uint64_t seed) { reseed(seed); }
 
   void reseed(uint64_t seed) {
-    for (uint64_t& word : state_) word = splitMix64(seed);
+    for (uint64_t& word : state_)
+      word = splitMix64(seed);
     has_spare_normal_ = false;
   }
 

@@ -39,7 +39,8 @@ void ColorMap::update(std::span<const ColorModel> models, const ColorMapParams& 
   if (models.size() != color_names_.size()) {
     throw std::invalid_argument("ColorMap::update: one model per colour is required");
   }
-  if (params.sigma_gate < 1) throw std::invalid_argument("ColorMap::update: sigma_gate must be >= 1");
+  if (params.sigma_gate < 1)
+    throw std::invalid_argument("ColorMap::update: sigma_gate must be >= 1");
   models_.assign(models.begin(), models.end());
   params_ = params;
 

@@ -23,8 +23,8 @@ Label ReferenceClassifier::classify(const std::array<uint32_t, 3>& cell) const {
       const Vec3 var = g->variance();
       std::array<double, 3> t{};
       for (size_t i = 0; i < 3; ++i) {
-        t[i] = gaussianTerm(quantizer_.cellCenter(static_cast<int>(i), cell[i]), g->mean()[i],
-                            var[i]);
+        t[i] =
+            gaussianTerm(quantizer_.cellCenter(static_cast<int>(i), cell[i]), g->mean()[i], var[i]);
       }
       const double d = (t[0] + t[1]) + t[2];
       if (d <= k2_) score = gaussianScore(g->logNormalizer(), d);

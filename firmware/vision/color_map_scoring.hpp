@@ -83,9 +83,9 @@ class CellScorer {
       }
       return;
     }
-    const float* row = log_density_.data() +
-                       (static_cast<size_t>(bin_of_cell_[0][q0]) * bins_[1] + bin_of_cell_[1][q1]) *
-                           bins_[2];
+    const float* row =
+        log_density_.data() +
+        (static_cast<size_t>(bin_of_cell_[0][q0]) * bins_[1] + bin_of_cell_[1][q1]) * bins_[2];
     const uint16_t* bin2 = bin_of_cell_[2].data();
     for (uint32_t q2 = lo_[2]; q2 < hi_[2]; ++q2) {
       const float score = row[bin2[q2]];

@@ -12,7 +12,9 @@ namespace autochroma::vision {
 
 using ColorModel = std::variant<std::monostate, GaussianModel, HistogramModel>;
 
-inline bool isLearnt(const ColorModel& m) { return !std::holds_alternative<std::monostate>(m); }
+inline bool isLearnt(const ColorModel& m) {
+  return !std::holds_alternative<std::monostate>(m);
+}
 
 inline std::string_view kindName(const ColorModel& m) {
   if (std::holds_alternative<GaussianModel>(m)) return "gaussian";

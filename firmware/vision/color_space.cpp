@@ -40,8 +40,8 @@ Color3 rgbToNormalizedRgb(Color3 rgb) {
   const int sum = rgb[0] + rgb[1] + rgb[2];
   if (sum == 0) return Color3{{85, 85, 85}};
   const double scale = 255.0 / sum;
-  return Color3{{clampRound(rgb[0] * scale), clampRound(rgb[1] * scale),
-                 clampRound(rgb[2] * scale)}};
+  return Color3{
+      {clampRound(rgb[0] * scale), clampRound(rgb[1] * scale), clampRound(rgb[2] * scale)}};
 }
 
 Color3 convert(Color3 color, ColorSpace from, ColorSpace to) {

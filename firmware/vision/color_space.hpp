@@ -50,9 +50,7 @@ Color3 convert(Color3 color, ColorSpace from, ColorSpace to);
 struct Quantizer {
   std::array<uint8_t, 3> bits{7, 7, 7};  // 1..8 bits per channel
 
-  constexpr uint32_t levels(int channel) const {
-    return 1U << bits[static_cast<size_t>(channel)];
-  }
+  constexpr uint32_t levels(int channel) const { return 1U << bits[static_cast<size_t>(channel)]; }
   constexpr uint32_t cellCount() const { return levels(0) * levels(1) * levels(2); }
   constexpr uint8_t shift(int channel) const {
     return static_cast<uint8_t>(8 - bits[static_cast<size_t>(channel)]);

@@ -29,19 +29,22 @@ void GaussianModel::add(Color3 sample) {
 }
 
 void GaussianModel::add(std::span<const Color3> samples) {
-  for (const Color3& s : samples) add(s);
+  for (const Color3& s : samples)
+    add(s);
 }
 
 Vec3 GaussianModel::variance() const {
   Vec3 v{kMinVariance, kMinVariance, kMinVariance};
   if (count_ == 0) return v;
-  for (size_t i = 0; i < 3; ++i) v[i] = std::max(m2_[i] / static_cast<double>(count_), kMinVariance);
+  for (size_t i = 0; i < 3; ++i)
+    v[i] = std::max(m2_[i] / static_cast<double>(count_), kMinVariance);
   return v;
 }
 
 Vec3 GaussianModel::sigma() const {
   Vec3 s = variance();
-  for (double& x : s) x = std::sqrt(x);
+  for (double& x : s)
+    x = std::sqrt(x);
   return s;
 }
 
@@ -57,12 +60,15 @@ double GaussianModel::logDensity(const Vec3& c) const {
   return logNormalizer() - 0.5 * d * d;
 }
 
-double GaussianModel::density(const Vec3& c) const { return std::exp(logDensity(c)); }
+double GaussianModel::density(const Vec3& c) const {
+  return std::exp(logDensity(c));
+}
 
 Vec3 GaussianModel::sigmaDistance(const Vec3& c) const {
   const Vec3 s = sigma();
   Vec3 d{};
-  for (size_t i = 0; i < 3; ++i) d[i] = std::abs(c[i] - mean_[i]) / s[i];
+  for (size_t i = 0; i < 3; ++i)
+    d[i] = std::abs(c[i] - mean_[i]) / s[i];
   return d;
 }
 

@@ -13,7 +13,8 @@ constexpr std::array<double, 3> kBinomialTaps{0.25, 0.5, 0.25};
 
 HistogramModel::HistogramModel(std::array<uint16_t, 3> bins, HistogramSmoothing smoothing)
     : bins_(bins), smoothing_(smoothing) {
-  for (uint16_t& b : bins_) b = std::clamp<uint16_t>(b, 1, 256);
+  for (uint16_t& b : bins_)
+    b = std::clamp<uint16_t>(b, 1, 256);
 }
 
 util::Expected<HistogramModel> HistogramModel::fromBins(std::array<uint16_t, 3> bins,
@@ -94,7 +95,8 @@ void HistogramModel::densifyIfSmaller() {
     return;
   }
   dense_counts_.assign(binCount(), 0);
-  for (const Bin& b : sparse_bins_) dense_counts_[b.index] = b.count;
+  for (const Bin& b : sparse_bins_)
+    dense_counts_[b.index] = b.count;
   sparse_bins_.clear();
   sparse_bins_.shrink_to_fit();
   sparse_ = false;
@@ -109,7 +111,8 @@ void HistogramModel::add(std::span<const Color3> samples) {
   if (samples.empty()) return;
   std::vector<uint32_t> indices;
   indices.reserve(samples.size());
-  for (const Color3& s : samples) indices.push_back(binIndex(s));
+  for (const Color3& s : samples)
+    indices.push_back(binIndex(s));
   std::sort(indices.begin(), indices.end());
 
   // Run-length the sorted batch, then merge it with the existing sorted bins.
@@ -121,11 +124,13 @@ void HistogramModel::add(std::span<const Color3> samples) {
       batch.push_back(Bin{index, 1});
     }
   }
-  for (const Bin& b : batch) smoothed_total_ += keptSmoothedWeight(b.index) * b.count;
+  for (const Bin& b : batch)
+    smoothed_total_ += keptSmoothedWeight(b.index) * b.count;
   total_ += samples.size();
 
   if (!sparse_) {
-    for (const Bin& b : batch) dense_counts_[b.index] += b.count;
+    for (const Bin& b : batch)
+      dense_counts_[b.index] += b.count;
     return;
   }
   std::vector<Bin> merged;
@@ -167,7 +172,8 @@ double HistogramModel::probability(Color3 c) const {
         const std::array<int, 3> n{static_cast<int>(b[0]) + d0, static_cast<int>(b[1]) + d1,
                                    static_cast<int>(b[2]) + d2};
         bool inside = true;
-        for (size_t a = 0; a < 3; ++a) inside = inside && n[a] >= 0 && n[a] < bins_[a];
+        for (size_t a = 0; a < 3; ++a)
+          inside = inside && n[a] >= 0 && n[a] < bins_[a];
         if (!inside) continue;
         const double w = kBinomialTaps[static_cast<size_t>(d0 + 1)] *
                          kBinomialTaps[static_cast<size_t>(d1 + 1)] *
@@ -222,7 +228,8 @@ void HistogramModel::probabilities(const BinBox& box, std::vector<float>& out) c
     forEachBin([&](const Bin& b) {
       const auto c = binCoordinates(b.index);
       bool inside = true;
-      for (size_t i = 0; i < 3; ++i) inside = inside && c[i] >= box.lo[i] && c[i] <= box.hi[i];
+      for (size_t i = 0; i < 3; ++i)
+        inside = inside && c[i] >= box.lo[i] && c[i] <= box.hi[i];
       if (inside) {
         at(static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])) =
             static_cast<float>(b.count * inv);
@@ -262,7 +269,8 @@ size_t HistogramModel::occupiedBins() const {
 
 size_t HistogramModel::storageBytes() const {
   const size_t header = sizeof(bins_) + sizeof(smoothing_) + sizeof(total_);
-  return header + (sparse_ ? sparse_bins_.size() * sizeof(Bin) : dense_counts_.size() * sizeof(uint32_t));
+  return header +
+         (sparse_ ? sparse_bins_.size() * sizeof(Bin) : dense_counts_.size() * sizeof(uint32_t));
 }
 
 }  // namespace autochroma::vision

@@ -62,7 +62,9 @@ class HistogramModel {
   uint32_t binIndex(uint32_t b0, uint32_t b1, uint32_t b2) const {
     return (b0 * bins_[1] + b1) * bins_[2] + b2;
   }
-  uint32_t binIndex(Color3 c) const { return binIndex(binOf(0, c[0]), binOf(1, c[1]), binOf(2, c[2])); }
+  uint32_t binIndex(Color3 c) const {
+    return binIndex(binOf(0, c[0]), binOf(1, c[1]), binOf(2, c[2]));
+  }
   // Volume of one bin in channel units cubed, to turn mass into density.
   double binVolume() const;
 
@@ -94,7 +96,8 @@ class HistogramModel {
   template <typename F>
   void forEachBin(F&& f) const {
     if (sparse_) {
-      for (const Bin& b : sparse_bins_) f(b);
+      for (const Bin& b : sparse_bins_)
+        f(b);
     } else {
       for (uint32_t i = 0; i < dense_counts_.size(); ++i) {
         if (dense_counts_[i] != 0) f(Bin{i, dense_counts_[i]});

@@ -91,15 +91,47 @@ void connectRows(Run* runs, int32_t prev, int32_t prev_end, int32_t cur, int32_t
 }  // namespace
 
 void RegionExtractor::extract(const LabelImage& labels, const RegionOptions& options) {
+  begin(labels.width(), labels.height());
+  for (int y = 0; y < labels.height() && labels.width() > 0; ++y)
+    addRow(labels.row(y));
+  finish(options);
+}
+
+void RegionExtractor::begin(int width, int height) {
   // Run coordinates are int16; larger frames would wrap silently.
-  assert(labels.width() <= std::numeric_limits<int16_t>::max());
-  assert(labels.height() <= std::numeric_limits<int16_t>::max());
-  const bool empty = labels.width() <= 0 || labels.height() <= 0;
-  reserveFor(empty ? 0
-                   : static_cast<size_t>(labels.width()) * static_cast<size_t>(labels.height()));
+  assert(width <= std::numeric_limits<int16_t>::max());
+  assert(height <= std::numeric_limits<int16_t>::max());
+  const bool empty = width <= 0 || height <= 0;
+  reserveFor(empty ? 0 : static_cast<size_t>(width) * static_cast<size_t>(height));
   runs_.clear();
   stats_.clear();
-  if (!empty) encodeAndConnect(labels);
+  width_ = empty ? 0 : width;
+  next_row_ = 0;
+  prev_row_begin_ = 0;
+}
+
+void RegionExtractor::addRow(const Label* row) {
+  const int y = next_row_++;
+  const auto cur_begin = static_cast<int32_t>(runs_.size());
+  int x = 0;
+  while (x < width_) {
+    const Label color = row[x];
+    const int end = runEnd(row, x + 1, width_, color);
+    if (color != kUnlabeled) {
+      runs_.push_back(Run{.x_begin = static_cast<int16_t>(x),
+                          .x_end = static_cast<int16_t>(end),
+                          .y = static_cast<int16_t>(y),
+                          .color = color,
+                          .parent = static_cast<int32_t>(runs_.size())});
+    }
+    x = end;
+  }
+  const auto cur_end = static_cast<int32_t>(runs_.size());
+  connectRows(runs_.data(), prev_row_begin_, cur_begin, cur_begin, cur_end);
+  prev_row_begin_ = cur_begin;
+}
+
+void RegionExtractor::finish(const RegionOptions& options) {
   gatherStats();
   groupAndSort(options);
 }
@@ -122,31 +154,6 @@ void RegionExtractor::reserveFor(size_t pixels) {
   regions_.reserve(pixels);
   region_of_root_.resize(pixels);
   reserved_px_ = pixels;
-}
-
-void RegionExtractor::encodeAndConnect(const LabelImage& labels) {
-  const int width = labels.width();
-  int32_t prev_begin = 0;
-  for (int y = 0; y < labels.height(); ++y) {
-    const Label* row = labels.row(y);
-    const auto cur_begin = static_cast<int32_t>(runs_.size());
-    int x = 0;
-    while (x < width) {
-      const Label color = row[x];
-      const int end = runEnd(row, x + 1, width, color);
-      if (color != kUnlabeled) {
-        runs_.push_back(Run{.x_begin = static_cast<int16_t>(x),
-                            .x_end = static_cast<int16_t>(end),
-                            .y = static_cast<int16_t>(y),
-                            .color = color,
-                            .parent = static_cast<int32_t>(runs_.size())});
-      }
-      x = end;
-    }
-    const auto cur_end = static_cast<int32_t>(runs_.size());
-    connectRows(runs_.data(), prev_begin, cur_begin, cur_begin, cur_end);
-    prev_begin = cur_begin;
-  }
 }
 
 void RegionExtractor::gatherStats() {

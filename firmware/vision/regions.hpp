@@ -50,6 +50,13 @@ class RegionExtractor {
   // Finds the regions of `labels`. Results stay valid until the next call.
   void extract(const LabelImage& labels, const RegionOptions& options = {});
 
+  // The same, one row at a time, so that a caller can feed each row while it is
+  // still in L1 (segmentAndExtract does): begin(), addRow() for y = 0, 1, ...,
+  // height - 1, then finish(). extract() is exactly this sequence.
+  void begin(int width, int height);
+  void addRow(const Label* row);
+  void finish(const RegionOptions& options = {});
+
   // Regions of one colour, largest area first (ties: smaller y_min, then x_min).
   std::span<const Region> regions(Label color) const;
   // All regions, grouped by colour in increasing label order.
@@ -71,7 +78,9 @@ class RegionExtractor {
   };
 
   void reserveFor(size_t pixels);
-  void encodeAndConnect(const LabelImage& labels);
+  int width_ = 0;
+  int next_row_ = 0;
+  int32_t prev_row_begin_ = 0;
   void gatherStats();
   void groupAndSort(const RegionOptions& options);
 

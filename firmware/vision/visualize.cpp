@@ -71,7 +71,8 @@ RgbImage labelsToRgb(const LabelImage& labels, const ColorMap& map) {
   }
   RgbImage out(labels.width(), labels.height());
   for (int y = 0; y < labels.height(); ++y) {
-    for (int x = 0; x < labels.width(); ++x) put(out.at(x, y), lut[labels.at(x, y)]);
+    for (int x = 0; x < labels.width(); ++x)
+      put(out.at(x, y), lut[labels.at(x, y)]);
   }
   return out;
 }
@@ -131,7 +132,8 @@ RgbImage colorMapSlices(const ColorMap& map, int slices, int columns, int scale)
   for (int c2 = 0; c2 < n2; ++c2) {
     for (int c1 = 0; c1 < n1; ++c1) {
       votes.fill(0);
-      for (int c0 = 0; c0 < n0; ++c0) ++votes[cell(c0, c1, c2)];
+      for (int c0 = 0; c0 < n0; ++c0)
+        ++votes[cell(c0, c1, c2)];
       votes[kUnlabeled] = 0;
       const auto best = std::max_element(votes.begin(), votes.end());
       paint(0, c1, c2, *best > 0 ? static_cast<Label>(best - votes.begin()) : kUnlabeled);

@@ -25,13 +25,13 @@ inline constexpr uint8_t kBackground = 0xFF;  // ground truth for "no colour"
 struct SyntheticFieldOptions {
   int width_px = 208;  // Aibo ERS-7 camera
   int height_px = 160;
-  double noise_sigma = 3.0;  // per channel, in 8-bit units
+  double noise_sigma = 3.0;         // per channel, in 8-bit units
   double lighting_gradient = 0.25;  // relative brightness change across the carpet
   uint64_t seed = 1;
 };
 
 struct SyntheticField {
-  hal::Frame frame;  // YCbCr
+  hal::Frame frame;            // YCbCr
   std::vector<uint8_t> truth;  // colour index per pixel (kFieldColorNames), or kBackground
 };
 

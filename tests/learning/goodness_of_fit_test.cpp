@@ -14,14 +14,17 @@ namespace {
 
 using vision::Color3;
 
-uint8_t pixel(double v) { return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L)); }
+uint8_t pixel(double v) {
+  return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+}
 
 // N pixels of an independent-channel Gaussian, rounded as a camera rounds.
 std::vector<Color3> gaussianPixels(util::Random& rng, size_t n, std::array<double, 3> mean,
                                    std::array<double, 3> sigma) {
   std::vector<Color3> out(n);
   for (Color3& s : out) {
-    for (size_t i = 0; i < 3; ++i) s.c[i] = pixel(rng.normal(mean[i], sigma[i]));
+    for (size_t i = 0; i < 3; ++i)
+      s.c[i] = pixel(rng.normal(mean[i], sigma[i]));
   }
   return out;
 }
@@ -62,9 +65,9 @@ TEST(GoodnessOfFit, SmoothedKlHandComputed) {
 
 TEST(GoodnessOfFit, BinsPerChannelFollowTheSampleCount) {
   const GoodnessOfFit gof;
-  EXPECT_EQ(gof.binsPerChannel(500), 3);  // cbrt(500 / 18) = 3.03
-  EXPECT_EQ(gof.binsPerChannel(2000), 5);  // cbrt(111) = 4.8
-  EXPECT_EQ(gof.binsPerChannel(10), 2);  // clamped below
+  EXPECT_EQ(gof.binsPerChannel(500), 3);         // cbrt(500 / 18) = 3.03
+  EXPECT_EQ(gof.binsPerChannel(2000), 5);        // cbrt(111) = 4.8
+  EXPECT_EQ(gof.binsPerChannel(10), 2);          // clamped below
   EXPECT_EQ(gof.binsPerChannel(10'000'000), 8);  // clamped above
 }
 
@@ -139,7 +142,8 @@ TEST(GoodnessOfFit, CalibratedOnGaussianSamples) {
   std::array<int, 10> deciles{};
   for (int d = 0; d < kDraws; ++d) {
     const double s = sigmas[static_cast<size_t>(d) % sigmas.size()];
-    const auto samples = gaussianPixels(rng, 500, {120.0, 90.0 + d % 7, 150.0}, {s, 0.7 * s, 1.2 * s});
+    const auto samples =
+        gaussianPixels(rng, 500, {120.0, 90.0 + d % 7, 150.0}, {s, 0.7 * s, 1.2 * s});
     const double p = gof.test(samples, rng).p_value;
     if (p < 0.05) ++below_005;
     ++deciles[static_cast<size_t>(std::min(9, static_cast<int>(p * 10)))];

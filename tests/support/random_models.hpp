@@ -38,9 +38,9 @@ inline vision::HistogramModel randomHistogram(util::Random& rng, std::array<uint
                             30 + 190 * rng.uniform()};
     const double sigma = 2.0 + 8.0 * rng.uniform();
     for (int k = 0; k < 1500; ++k) {
-      samples.push_back(vision::Color3{{randomPixel(rng, mean[0], sigma),
-                                        randomPixel(rng, mean[1], sigma),
-                                        randomPixel(rng, mean[2], sigma)}});
+      samples.push_back(
+          vision::Color3{{randomPixel(rng, mean[0], sigma), randomPixel(rng, mean[1], sigma),
+                          randomPixel(rng, mean[2], sigma)}});
     }
   }
   h.add(samples);
@@ -56,8 +56,8 @@ inline std::vector<vision::ColorModel> randomModels(util::Random& rng, int color
     if (kind <= 5) {
       m = randomGaussian(rng);
     } else {
-      const auto smoothing = (kind == 6) ? vision::HistogramSmoothing::kBinomial
-                                         : vision::HistogramSmoothing::kNone;
+      const auto smoothing =
+          (kind == 6) ? vision::HistogramSmoothing::kBinomial : vision::HistogramSmoothing::kNone;
       const uint16_t b = static_cast<uint16_t>(16 + 16 * rng.below(4));
       m = randomHistogram(rng, {b, b, static_cast<uint16_t>(b / 2 + 8)}, smoothing);
     }
@@ -67,7 +67,8 @@ inline std::vector<vision::ColorModel> randomModels(util::Random& rng, int color
 
 inline hal::Frame randomFrame(util::Random& rng, int width, int height) {
   hal::Frame f(width, height);
-  for (uint8_t& v : f.pixels) v = static_cast<uint8_t>(rng.below(256));
+  for (uint8_t& v : f.pixels)
+    v = static_cast<uint8_t>(rng.below(256));
   return f;
 }
 

@@ -15,7 +15,9 @@ namespace {
 // 8 bits a channel: cell q is exactly value q, so hand computations are direct.
 constexpr Quantizer kFull{{8, 8, 8}};
 
-GaussianModel gaussian(Vec3 mean, Vec3 var) { return GaussianModel::fromParameters(mean, var, 100); }
+GaussianModel gaussian(Vec3 mean, Vec3 var) {
+  return GaussianModel::fromParameters(mean, var, 100);
+}
 
 Label at(const ColorMap& map, uint8_t c0, uint8_t c1, uint8_t c2) {
   return map.lookup(Color3{{c0, c1, c2}});
@@ -52,7 +54,7 @@ TEST(ColorMap, LargestPosteriorWinsHandComputed) {
 TEST(ColorMap, GaussianClaimsOnlyWithinKSigmas) {
   ColorMap map(kFull, {"only"});
   std::vector<ColorModel> models{gaussian({128, 128, 128}, {4, 4, 4})};  // sigma 2
-  map.update(models, ColorMapParams{.sigma_gate = 3});  // 6 values
+  map.update(models, ColorMapParams{.sigma_gate = 3});                   // 6 values
   EXPECT_EQ(at(map, 134, 128, 128), 0);
   EXPECT_EQ(at(map, 122, 128, 128), 0);
   EXPECT_EQ(at(map, 135, 128, 128), kUnlabeled);
@@ -84,7 +86,8 @@ TEST(ColorMap, HistogramIsNormalisedToADensity) {
   // log density -1.5 ln(2 pi) - 1.5 ln 4 = -4.836, so the histogram wins its
   // bin even at the Gaussian's mean, and the Gaussian keeps the rest.
   HistogramModel h(HistogramModel::kDefaultBins, HistogramSmoothing::kNone);
-  for (int i = 0; i < 1000; ++i) h.add(Color3{{101, 101, 101}});  // bin 25: values 100..103
+  for (int i = 0; i < 1000; ++i)
+    h.add(Color3{{101, 101, 101}});  // bin 25: values 100..103
   ColorMap map(kFull, {"hist", "gauss"});
   std::vector<ColorModel> models{h, gaussian({101, 101, 101}, {4, 4, 4})};
   map.update(models, ColorMapParams{});
@@ -98,7 +101,8 @@ TEST(ColorMap, HistogramIsNormalisedToADensity) {
   for (uint8_t a : {100, 104}) {
     for (uint8_t b : {100, 104}) {
       for (uint8_t c : {100, 104}) {
-        for (int i = 0; i < 10; ++i) wide.add(Color3{{a, b, c}});
+        for (int i = 0; i < 10; ++i)
+          wide.add(Color3{{a, b, c}});
       }
     }
   }
@@ -110,7 +114,8 @@ TEST(ColorMap, HistogramIsNormalisedToADensity) {
 
 TEST(ColorMap, SmoothedHistogramClaimsNeighbouringBins) {
   HistogramModel h;  // smoothed by default
-  for (int i = 0; i < 50; ++i) h.add(Color3{{101, 101, 101}});
+  for (int i = 0; i < 50; ++i)
+    h.add(Color3{{101, 101, 101}});
   ColorMap map(kFull, {"floor"});
   std::vector<ColorModel> models{h};
   map.update(models, ColorMapParams{});
@@ -162,14 +167,16 @@ TEST_P(MatchesReference, CellForCell) {
   util::Random rng(rc.seed);
   const auto models = autochroma::testing::randomModels(rng, 9);
   std::vector<std::string> names;
-  for (int i = 0; i < 9; ++i) names.push_back("c" + std::to_string(i));
+  for (int i = 0; i < 9; ++i)
+    names.push_back("c" + std::to_string(i));
   ColorMap fast(rc.quantizer, names);
   ColorMap reference(rc.quantizer, names);
   const ColorMapParams params{.sigma_gate = rc.sigma_gate};
   fast.update(models, params);
   updateColorMapReference(reference, models, params);
   size_t mismatches = 0;
-  for (size_t i = 0; i < fast.cells().size(); ++i) mismatches += fast.cells()[i] != reference.cells()[i];
+  for (size_t i = 0; i < fast.cells().size(); ++i)
+    mismatches += fast.cells()[i] != reference.cells()[i];
   EXPECT_EQ(mismatches, 0U);
   EXPECT_LT(fast.cellCount(kUnlabeled), fast.cells().size()) << "degenerate case: nothing claimed";
 }
@@ -182,10 +189,10 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(ColorMap, RemoveRebuildsWithoutTheColour) {
   util::Random rng(17);
-  std::vector<ColorModel> models{gaussian({100, 100, 100}, {16, 16, 16}),
-                                 gaussian({106, 100, 100}, {25, 25, 25}),
-                                 autochroma::testing::randomHistogram(
-                                     rng, HistogramModel::kDefaultBins, HistogramSmoothing::kBinomial)};
+  std::vector<ColorModel> models{
+      gaussian({100, 100, 100}, {16, 16, 16}), gaussian({106, 100, 100}, {25, 25, 25}),
+      autochroma::testing::randomHistogram(rng, HistogramModel::kDefaultBins,
+                                           HistogramSmoothing::kBinomial)};
   ColorMap map(Quantizer{}, {"a", "b", "c"});
   map.update(models, ColorMapParams{});
   const size_t b_before = map.cellCount(1);
@@ -205,7 +212,8 @@ TEST(ColorMap, RemoveRebuildsWithoutTheColour) {
 TEST(ColorMap, RemoveOnAMapWithoutModelsClearsTheCells) {
   ColorMap map(Quantizer{{2, 2, 2}}, {"a", "b"});
   auto cells = map.mutableCells();
-  for (size_t i = 0; i < cells.size(); ++i) cells[i] = static_cast<Label>(i % 2);
+  for (size_t i = 0; i < cells.size(); ++i)
+    cells[i] = static_cast<Label>(i % 2);
   map.remove(1);
   EXPECT_EQ(map.cellCount(1), 0U);
   EXPECT_EQ(map.cellCount(0), 32U);

@@ -10,7 +10,8 @@ namespace {
 
 std::vector<std::string> names(int n) {
   std::vector<std::string> out;
-  for (int i = 0; i < n; ++i) out.push_back("c" + std::to_string(i));
+  for (int i = 0; i < n; ++i)
+    out.push_back("c" + std::to_string(i));
   return out;
 }
 
@@ -27,7 +28,8 @@ hal::Frame framePlausibleFor(util::Random& rng, std::span<const ColorModel> mode
           px[i] = autochroma::testing::randomPixel(rng, g->mean()[i], 1.5 * s[i]);
         }
       } else {
-        for (size_t i = 0; i < 3; ++i) px[i] = static_cast<uint8_t>(rng.below(256));
+        for (size_t i = 0; i < 3; ++i)
+          px[i] = static_cast<uint8_t>(rng.below(256));
       }
     }
   }
@@ -56,7 +58,8 @@ TEST_P(SegmentMatchesModels, OnRandomFrames) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Quantizers, SegmentMatchesModels,
-                         ::testing::Values(Quantizer{}, Quantizer{{6, 7, 5}}, Quantizer{{8, 8, 8}}));
+                         ::testing::Values(Quantizer{}, Quantizer{{6, 7, 5}},
+                                           Quantizer{{8, 8, 8}}));
 
 TEST(Segmentation, HonoursTheRowStride) {
   // A 3x2 frame inside rows of 5 pixels: the padding must not be read as pixels.
@@ -98,6 +101,42 @@ TEST(Segmentation, ReusesTheLabelBuffer) {
   const Label* buffer = out.data().data();
   segment(autochroma::testing::randomFrame(rng, 208, 160).view(), map, out);
   EXPECT_EQ(out.data().data(), buffer);
+}
+
+}  // namespace
+}  // namespace autochroma::vision
+
+namespace autochroma::vision {
+namespace {
+
+TEST(Segmentation, FusedSegmentAndExtractEqualsTheTwoSteps) {
+  util::Random rng(77);
+  for (const Quantizer q : {Quantizer{}, Quantizer{{6, 6, 6}}}) {
+    const auto models = autochroma::testing::randomModels(rng, 6);
+    ColorMap map(q, names(6));
+    map.update(models, ColorMapParams{.sigma_gate = 4});
+    const hal::Frame frame = framePlausibleFor(rng, models, 61, 47);
+    LabelImage separate;
+    RegionExtractor separate_regions;
+    segment(frame.view(), map, separate);
+    separate_regions.extract(separate, {.min_area_px = 2});
+    LabelImage fused;
+    RegionExtractor fused_regions;
+    segmentAndExtract(frame.view(), map, fused, fused_regions, {.min_area_px = 2});
+    EXPECT_EQ(fused.data(), separate.data());
+    ASSERT_EQ(fused_regions.all().size(), separate_regions.all().size());
+    ASSERT_GT(fused_regions.all().size(), 0U);
+    for (size_t i = 0; i < fused_regions.all().size(); ++i) {
+      const Region& a = fused_regions.all()[i];
+      const Region& b = separate_regions.all()[i];
+      EXPECT_EQ(a.color, b.color);
+      EXPECT_EQ(a.area_px, b.area_px);
+      EXPECT_EQ(a.x_min, b.x_min);
+      EXPECT_EQ(a.y_max, b.y_max);
+      EXPECT_EQ(a.centroid_x, b.centroid_x);
+      EXPECT_EQ(a.run_count, b.run_count);
+    }
+  }
 }
 
 }  // namespace

@@ -15,9 +15,9 @@ struct FrameView {
   const uint8_t* data = nullptr;  // first byte of row 0, pixel 0 (Y, Cb, Cr)
   int width_px = 0;
   int height_px = 0;
-  size_t stride_bytes = 0;  // bytes from one row to the next, >= 3 * width_px
+  size_t stride_bytes = 0;   // bytes from one row to the next, >= 3 * width_px
   int64_t timestamp_us = 0;  // monotonic capture time, hal::Clock's epoch
-  uint32_t sequence = 0;  // increments by one per captured frame
+  uint32_t sequence = 0;     // increments by one per captured frame
 
   const uint8_t* row(int y) const { return data + static_cast<size_t>(y) * stride_bytes; }
 };

@@ -14,8 +14,7 @@ constexpr std::array<double, 3> rgbToYcbcrExact(double r, double g, double b) {
 
 constexpr std::array<double, 3> ycbcrToRgbExact(double y, double cb, double cr) {
   return {y + 1.402 * (cr - 128.0),  //
-          y - 0.344136 * (cb - 128.0) - 0.714136 * (cr - 128.0),
-          y + 1.772 * (cb - 128.0)};
+          y - 0.344136 * (cb - 128.0) - 0.714136 * (cr - 128.0), y + 1.772 * (cb - 128.0)};
 }
 
 }  // namespace autochroma::hal
