@@ -29,6 +29,8 @@ include(cmake/warnings.cmake)
 
 add_subdirectory(hal)
 add_subdirectory(firmware)
+add_subdirectory(statemachine)
+add_subdirectory(statemachine/color_learning)
 add_subdirectory(firmware/app)
 
 if(AUTOCHROMA_BUILD_TESTS OR AUTOCHROMA_BUILD_FUZZ)

@@ -1,3 +1,4 @@
 add_subdirectory(util)
 add_subdirectory(vision)
 add_subdirectory(learning)
+add_subdirectory(planning)

@@ -24,7 +24,9 @@ autochroma_test(vision_tests
     vision/color_map_file_test.cpp
     vision/segmentation_test.cpp
     vision/regions_test.cpp
-  LIBS autochroma_vision)
+    vision/visualize_test.cpp
+    vision/image_io_test.cpp
+  LIBS autochroma_vision autochroma_image_io)
 
 # Replaces global operator new to count allocations, so it is a binary of its own.
 autochroma_test(regions_allocation_tests
@@ -32,5 +34,21 @@ autochroma_test(regions_allocation_tests
   LIBS autochroma_vision)
 
 autochroma_test(learning_tests
-  SOURCES learning/goodness_of_fit_test.cpp
+  SOURCES learning/goodness_of_fit_test.cpp learning/color_learner_test.cpp
   LIBS autochroma_learning)
+
+autochroma_test(app_tests
+  SOURCES app/cli_args_test.cpp app/json_writer_test.cpp
+  LIBS autochroma_app_support)
+
+# Runs the real `autochroma` executable; autochroma_vision writes the small
+# colour maps the error cases start from.
+autochroma_test(autochroma_cli_tests
+  SOURCES app/autochroma_cli_test.cpp
+  LIBS autochroma_vision)
+target_compile_definitions(autochroma_cli_tests
+  PRIVATE AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>")
+add_dependencies(autochroma_cli_tests autochroma)
+
+add_subdirectory(statemachine)
+add_subdirectory(planning)

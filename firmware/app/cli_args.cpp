@@ -23,10 +23,15 @@ util::Expected<long long> Args::getInt(const std::string& option, long long fall
 
 util::Expected<Args> parseArgs(int argc, char** argv, int first, const ArgSpec& spec) {
   Args args;
+  bool options_done = false;  // after "--", everything is positional (POSIX)
   for (int i = first; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg.rfind("--", 0) != 0 || arg == "--") {
+    if (options_done || arg.rfind("--", 0) != 0) {
       args.positional.push_back(arg);
+      continue;
+    }
+    if (arg == "--") {
+      options_done = true;
       continue;
     }
     std::string name = arg.substr(2);

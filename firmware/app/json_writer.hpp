@@ -52,7 +52,11 @@ class JsonWriter {
     return *this;
   }
   JsonWriter& value(int v) { return value(static_cast<long long>(v)); }
-  JsonWriter& value(size_t v) { return value(static_cast<long long>(v)); }
+  JsonWriter& value(size_t v) {
+    separate();
+    out_ += std::to_string(v);
+    return *this;
+  }
 
   template <typename T>
   JsonWriter& field(std::string_view k, const T& v) {

@@ -28,6 +28,7 @@ LearnedColor learnColor(std::span<const vision::Color3> samples, const ColorLear
                         util::Random& rng) {
   LearnedColor learned;
   learned.samples = samples.size();
+  if (samples.empty()) return learned;
   if (params.policy == ModelPolicy::kGaussHist) {
     GoodnessOfFit gof(params.fit);
     learned.fit = gof.test(samples, rng);

@@ -44,7 +44,8 @@ std::vector<vision::Color3> selectCandidatePixels(std::span<const vision::Color3
                                                   std::span<const vision::ColorModel> known,
                                                   const ColorLearnerParams& params);
 
-// PossibleGaussianFit, then LearnGaussParams or LearnHistVals.
+// PossibleGaussianFit, then LearnGaussParams or LearnHistVals. With no samples
+// nothing is learnt: the model stays std::monostate.
 LearnedColor learnColor(std::span<const vision::Color3> samples, const ColorLearnerParams& params,
                         util::Random& rng);
 

@@ -60,26 +60,34 @@ void segmentRowGeneric(const uint8_t* px, int width, const ColorMap& map, Label*
     dst[x] = table[q.index(Color3{{px[0], px[1], px[2]}})];
 }
 
-void segmentRow(const uint8_t* px, int width, const ColorMap& map, Label* dst) {
-  if (map.quantizer() == Quantizer{{7, 7, 7}}) {
-    segmentRow777(px, width, map.cells().data(), dst);
-  } else {
-    segmentRowGeneric(px, width, map, dst);
-  }
+// Chosen once a frame: comparing quantisers per row showed up in profiles.
+using RowSegmenter = void (*)(const uint8_t* px, int width, const ColorMap& map, Label* dst);
+
+void segmentRowDefault(const uint8_t* px, int width, const ColorMap& map, Label* dst) {
+  segmentRow777(px, width, map.cells().data(), dst);
+}
+
+RowSegmenter rowSegmenterFor(const ColorMap& map) {
+  const auto& bits = map.quantizer().bits;
+  const bool is777 = bits[0] == 7 && bits[1] == 7 && bits[2] == 7;
+  return is777 ? segmentRowDefault : segmentRowGeneric;
 }
 
 }  // namespace
 
 void segment(const hal::FrameView& frame, const ColorMap& map, LabelImage& out) {
   out.resize(frame.width_px, frame.height_px);
-  for (int y = 0; y < frame.height_px; ++y)
+  const RowSegmenter segmentRow = rowSegmenterFor(map);
+  for (int y = 0; y < frame.height_px; ++y) {
     segmentRow(frame.row(y), frame.width_px, map, out.row(y));
+  }
 }
 
 void segmentAndExtract(const hal::FrameView& frame, const ColorMap& map, LabelImage& labels,
                        RegionExtractor& regions, const RegionOptions& options) {
   labels.resize(frame.width_px, frame.height_px);
   regions.begin(frame.width_px, frame.height_px);
+  const RowSegmenter segmentRow = rowSegmenterFor(map);
   for (int y = 0; y < frame.height_px && frame.width_px > 0; ++y) {
     segmentRow(frame.row(y), frame.width_px, map, labels.row(y));
     regions.addRow(labels.row(y));

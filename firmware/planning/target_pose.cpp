@@ -1,0 +1,64 @@
+#include "planning/target_pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace autochroma::planning {
+
+double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsics& camera,
+                       const ViewParams& params) {
+  // An object of size s at distance d spans 2 atan(s / 2d); it fits `fill` of
+  // the FOV when d >= s / (2 tan(fill * fov / 2)).
+  const double d_width = region.width_m / (2.0 * std::tan(params.fill * camera.fov_horizontal_rad / 2));
+  const double d_height = region.height_m / (2.0 * std::tan(params.fill * camera.fov_vertical_rad / 2));
+  return std::clamp(std::max(d_width, d_height), params.min_distance_m, params.max_distance_m);
+}
+
+hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& robot,
+                           const hal::CameraIntrinsics& camera, const FieldBounds& bounds,
+                           const ViewParams& params) {
+  const double d = viewingDistance(region, camera, params);
+  double dx = robot.x_m - region.x_m;
+  double dy = robot.y_m - region.y_m;
+  double len = std::hypot(dx, dy);
+  if (len < 1e-6) {  // standing on it: back off along the robot's heading
+    dx = -std::cos(robot.theta_rad);
+    dy = -std::sin(robot.theta_rad);
+    len = 1.0;
+  }
+  hal::Pose2D target{region.x_m + dx / len * d, region.y_m + dy / len * d, 0.0};
+  target.x_m = std::clamp(target.x_m, bounds.x_min_m, bounds.x_max_m);
+  target.y_m = std::clamp(target.y_m, bounds.y_min_m, bounds.y_max_m);
+  target.theta_rad = std::atan2(region.y_m - target.y_m, region.x_m - target.x_m);
+  return target;
+}
+
+ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robot,
+                          const hal::CameraIntrinsics& camera) {
+  ExpectedView v;
+  const double dx = region.x_m - robot.x_m;
+  const double dy = region.y_m - robot.y_m;
+  v.distance_m = std::hypot(dx, dy);
+  v.bearing_rad = hal::wrapAngle(std::atan2(dy, dx) - robot.theta_rad);
+  const double half_fov = camera.fov_horizontal_rad / 2;
+  if (v.distance_m < 1e-6 || std::abs(v.bearing_rad) >= half_fov) return v;
+  // Pinhole: focal length in pixels from the horizontal FOV.
+  const double focal_px = (camera.width_px / 2.0) / std::tan(half_fov);
+  v.visible = true;
+  v.center_x_px = camera.width_px / 2.0 - focal_px * std::tan(v.bearing_rad);
+  v.width_px = focal_px * region.width_m / v.distance_m;
+  v.height_px = focal_px * region.height_m / v.distance_m;
+  return v;
+}
+
+bool plausibleRegion(const ExpectedView& expected, double center_x_px, double width_px,
+                     double height_px, const RegionCheckParams& params) {
+  if (!expected.visible || width_px <= 0 || height_px <= 0) return false;
+  const auto within = [&](double seen, double want) {
+    return seen <= want * params.size_tolerance && seen * params.size_tolerance >= want;
+  };
+  return within(width_px, expected.width_px) && within(height_px, expected.height_px) &&
+         std::abs(center_x_px - expected.center_x_px) <= params.bearing_tolerance_px;
+}
+
+}  // namespace autochroma::planning

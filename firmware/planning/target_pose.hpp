@@ -1,0 +1,56 @@
+// BestTargetPose (Algorithm 1 line 5) and the geometric checks on what the
+// camera should see from there.
+//
+// The robot should stand where "the entire candidate object would be in its
+// field of view": far enough that the object's width fits the horizontal FOV
+// and its height the vertical FOV (each with a margin), on the line from the
+// robot to the object, facing it, and inside the field.
+#pragma once
+
+#include "hal/camera.hpp"
+#include "hal/pose.hpp"
+#include "planning/world_model.hpp"
+
+namespace autochroma::planning {
+
+struct ViewParams {
+  double fill = 0.6;  // the object may fill at most this fraction of either FOV
+  double min_distance_m = 0.3;  // closer, legged robots bump into things
+  double max_distance_m = 2.5;  // farther, regions are too few pixels to learn from
+};
+
+// The distance from which `region` fills `fill` of the camera's view.
+double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsics& camera,
+                       const ViewParams& params);
+
+hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& robot,
+                           const hal::CameraIntrinsics& camera, const FieldBounds& bounds,
+                           const ViewParams& params = {});
+
+// Where and how large `region` should appear in the image from `robot`:
+// centre column and expected width and height in pixels. Nothing if it is
+// behind the camera or outside the horizontal FOV.
+struct ExpectedView {
+  bool visible = false;
+  double center_x_px = 0.0;
+  double width_px = 0.0;
+  double height_px = 0.0;
+  double distance_m = 0.0;
+  double bearing_rad = 0.0;  // robot frame, positive left
+};
+ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robot,
+                          const hal::CameraIntrinsics& camera);
+
+// The geometric sanity check: does an image region of this size and centre
+// column plausibly show `region` from `robot`? Width and height within a factor
+// `size_tolerance` of the expected ones, and the centre within
+// `bearing_tolerance_px` of the expected column (localisation and slippage
+// make the pose uncertain, so these are generous).
+struct RegionCheckParams {
+  double size_tolerance = 2.0;
+  double bearing_tolerance_px = 40.0;
+};
+bool plausibleRegion(const ExpectedView& expected, double center_x_px, double width_px,
+                     double height_px, const RegionCheckParams& params = {});
+
+}  // namespace autochroma::planning

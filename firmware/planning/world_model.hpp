@@ -1,0 +1,42 @@
+// What the robot is told about its world (seed 000, Algorithm 1's Require
+// lines): the colours to learn, Colors[], and for each colour its candidate
+// regions, Regions[][]: known objects with a size and a 3-D position. The
+// simulator's appearance data is not here; the robot never sees it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace autochroma::planning {
+
+using ColorIndex = int;
+
+struct CandidateRegion {
+  std::string object;  // "beacon_pink_yellow", "ball", ...
+  ColorIndex color = 0;
+  double x_m = 0.0;  // centre, field frame
+  double y_m = 0.0;
+  double z_m = 0.0;  // height of the centre above the floor
+  double width_m = 0.0;  // seen face, horizontal
+  double height_m = 0.0;  // vertical
+  // Colours that must be known before this region can be told apart: a pink
+  // band on a beacon is found as "the band next to the yellow one".
+  std::vector<ColorIndex> needs;
+
+  double area() const { return width_m * height_m; }
+};
+
+struct FieldBounds {
+  double x_min_m = -3.0;
+  double x_max_m = 3.0;
+  double y_min_m = -2.0;
+  double y_max_m = 2.0;
+};
+
+struct WorldModel {
+  std::vector<std::string> colors;  // Colors[]
+  std::vector<CandidateRegion> regions;  // Regions[][], flattened
+  FieldBounds bounds;
+};
+
+}  // namespace autochroma::planning

@@ -1,0 +1,40 @@
+// The camera: frames in YCbCr with timestamp and sequence number, its format and
+// intrinsics, and where it looks given the head joints.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "hal/frame.hpp"
+#include "hal/pose.hpp"
+
+namespace autochroma::hal {
+
+struct CameraIntrinsics {
+  int width_px = 208;  // Aibo ERS-7 defaults
+  int height_px = 160;
+  double fov_horizontal_rad = 0.99309;  // 56.9 degrees
+  double fov_vertical_rad = 0.78889;  // 45.2 degrees
+  double frame_rate_hz = 30.0;
+};
+
+// Camera pose in the robot frame (x forward, y left, z up), from the head joints.
+struct CameraPose {
+  double height_m = 0.0;  // above the floor
+  double pan_rad = 0.0;  // about z, positive left
+  double tilt_rad = 0.0;  // about y, positive up
+};
+
+enum class CameraStatus : uint8_t { kOk, kNoFrame, kLost };
+
+class Camera {
+ public:
+  virtual ~Camera() = default;
+  virtual CameraIntrinsics intrinsics() const = 0;
+  // The next frame, or nothing with a status saying why. A frame's sequence
+  // number increases by one per frame; a gap means frames were lost.
+  virtual std::optional<Frame> grab(CameraStatus* status = nullptr) = 0;
+  virtual CameraPose pose() const = 0;
+};
+
+}  // namespace autochroma::hal

@@ -1,0 +1,4 @@
+# Algorithm 1 of seed 000 as a machine on the HSM engine.
+add_library(autochroma_color_learning color_learning_machine.cpp)
+target_include_directories(autochroma_color_learning PUBLIC ${PROJECT_SOURCE_DIR}/statemachine)
+target_link_libraries(autochroma_color_learning PUBLIC autochroma_hsm PRIVATE autochroma_options)

@@ -1,0 +1,55 @@
+// What the Algorithm 1 machine asks of the robot: one abstract interface, so
+// that tests mock it, force a state, send one event and assert the next state
+// and the calls (STYLE.md). The robot's implementation (over the HAL, the
+// planner, the learner and the colour map) lives beside the application.
+#pragma once
+
+namespace autochroma::color_learning {
+
+class ColorLearningContext {
+ public:
+  virtual ~ColorLearningContext() = default;
+
+  // Algorithm 1 line 4, BestColorToLearn (eq. 6): picks the next colour to
+  // learn among those left. colorChosen() is false when none is left, and
+  // line 3's loop ends.
+  virtual void chooseNextColor() = 0;
+  virtual bool colorChosen() const = 0;
+  // Line 2 and 26: Time_st = CurrTime, and the rotation count starts at 0.
+  virtual void beginColor() = 0;
+  // Line 24, first half: CurrTime - Time_st >= Time[Color].
+  virtual bool colorTimeExceeded() const = 0;
+
+  // Lines 5-7: the best candidate region (eq. 7), BestTargetPose, and
+  // RequiredMotion, which starts walking there.
+  virtual void planTarget() = 0;
+  // Line 8, TargetRegionFound: an image region satisfying the shape, size and
+  // geometric constraints of the candidate, in the latest frame.
+  virtual bool targetRegionFound() const = 0;
+  // The pose estimate has reached the target pose.
+  virtual bool atTargetPose() const = 0;
+  // Line 22: rotate in place, summing the rotation.
+  virtual void startRotation() = 0;
+  // Line 24, second half: RotationAngle >= Ang_th.
+  virtual bool rotationExceeded() const = 0;
+  virtual void stopMotion() = 0;
+
+  // Line 9: adds the candidate region's pixels of the latest frame to
+  // Observed, leaving out pixels near the known colours' means.
+  virtual void collectSamples() = 0;
+  // Enough frames at this pose to suppress image noise.
+  virtual bool enoughSamples() const = 0;
+  // Line 10, PossibleGaussianFit: Algorithm 2 on Observed.
+  virtual void runFitTest() = 0;
+  virtual bool gaussianFits() const = 0;
+  virtual void learnGaussian() = 0;  // lines 11-12
+  virtual void learnHistogram() = 0;  // lines 14-15
+  virtual void updateColorMap() = 0;  // line 17
+  // Line 18, Valid(): a suitable object is found with the updated map.
+  virtual bool colorValid() const = 0;
+  virtual void removeColorFromMap() = 0;  // line 19
+  virtual void nextColor() = 0;  // line 25: i = i + 1
+  virtual void writeResults() = 0;  // line 29
+};
+
+}  // namespace autochroma::color_learning

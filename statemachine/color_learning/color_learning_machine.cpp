@@ -1,0 +1,124 @@
+#include "color_learning/color_learning_machine.hpp"
+
+#include <array>
+
+namespace autochroma::color_learning {
+namespace {
+
+using Ctx = ColorLearningContext;
+using hsm::Event;
+using hsm::History;
+using hsm::kNoState;
+using StateDef = hsm::StateDef<Ctx>;
+using TransitionDef = hsm::TransitionDef<Ctx>;
+
+// Guards: side-effect-free questions to the context.
+bool colorChosen(const Ctx& c, const Event&) { return c.colorChosen(); }
+bool colorTimeExceeded(const Ctx& c, const Event&) { return c.colorTimeExceeded(); }
+bool targetRegionFound(const Ctx& c, const Event&) { return c.targetRegionFound(); }
+bool atTargetPose(const Ctx& c, const Event&) { return c.atTargetPose(); }
+bool rotationExceeded(const Ctx& c, const Event&) { return c.rotationExceeded(); }
+bool enoughSamples(const Ctx& c, const Event&) { return c.enoughSamples(); }
+bool gaussianFits(const Ctx& c, const Event&) { return c.gaussianFits(); }
+bool colorValid(const Ctx& c, const Event&) { return c.colorValid(); }
+
+// Transition actions.
+void stopMotion(Ctx& c, const Event&) { c.stopMotion(); }
+void startRotation(Ctx& c, const Event&) { c.startRotation(); }
+void collectSamples(Ctx& c, const Event&) { c.collectSamples(); }
+void removeColorFromMap(Ctx& c, const Event&) { c.removeColorFromMap(); }
+
+// Entry and exit actions: each step of Algorithm 1 runs once, on entry.
+void enterSelectColor(Ctx& c) { c.chooseNextColor(); }
+void enterLearningColor(Ctx& c) { c.beginColor(); }
+void enterSelectTarget(Ctx& c) { c.planTarget(); }
+void enterFitTest(Ctx& c) { c.runFitTest(); }
+void enterLearnGaussian(Ctx& c) { c.learnGaussian(); }
+void enterLearnHistogram(Ctx& c) { c.learnHistogram(); }
+void enterUpdatingMap(Ctx& c) { c.updateColorMap(); }
+void enterNextColor(Ctx& c) { c.nextColor(); }
+void enterDone(Ctx& c) { c.writeResults(); }
+// Whatever ends a colour's attempt (timeout, pause, fault, abort), the legs stop.
+void exitLearningColor(Ctx& c) { c.stopMotion(); }
+
+constexpr uint64_t bit(EventKind e) { return uint64_t{1} << e; }
+
+// Indexed by State; order and parents follow the enum.
+const std::array<StateDef, kStateCount> kStates{{
+    {"Idle", kNoState, kNoState, History::kNone, nullptr, nullptr, 0},
+    {"Learning", kNoState, kSelectColor, History::kShallow, nullptr, nullptr, 0},
+    {"SelectColor", kLearning, kNoState, History::kNone, enterSelectColor, nullptr, 0},
+    {"LearningColor", kLearning, kSelectTarget, History::kNone, enterLearningColor,
+     exitLearningColor, 0},
+    {"SelectTarget", kLearningColor, kNoState, History::kNone, enterSelectTarget, nullptr, 0},
+    {"Moving", kLearningColor, kNoState, History::kNone, nullptr, nullptr, 0},
+    {"Searching", kLearningColor, kNoState, History::kNone, nullptr, nullptr, 0},
+    {"Modelling", kLearningColor, kCollecting, History::kNone, nullptr, nullptr, 0},
+    {"Collecting", kModelling, kNoState, History::kNone, nullptr, nullptr, 0},
+    {"FitTest", kModelling, kNoState, History::kNone, enterFitTest, nullptr, 0},
+    {"LearnGaussian", kModelling, kNoState, History::kNone, enterLearnGaussian, nullptr, 0},
+    {"LearnHistogram", kModelling, kNoState, History::kNone, enterLearnHistogram, nullptr, 0},
+    {"UpdatingMap", kLearningColor, kNoState, History::kNone, enterUpdatingMap, nullptr, 0},
+    {"Validating", kLearningColor, kNoState, History::kNone, nullptr, nullptr, 0},
+    {"NextColor", kLearning, kNoState, History::kNone, enterNextColor, nullptr, 0},
+    // A Start while paused is kept for after Resume rather than lost.
+    {"Paused", kNoState, kNoState, History::kNone, nullptr, nullptr, bit(kStart)},
+    {"Fault", kNoState, kNoState, History::kNone, nullptr, nullptr, 0},
+    {"Done", kNoState, kNoState, History::kNone, enterDone, nullptr, 0},
+    {"Aborted", kNoState, kNoState, History::kNone, nullptr, nullptr, 0},
+}};
+
+// In table order within a source: the first transition whose guard holds wins,
+// and an event a state does not handle bubbles to its parent.
+const std::array<TransitionDef, 30> kTransitions{{
+    {kIdle, kStart, kLearning},
+    {kIdle, kAbort, kAborted},
+    // Operator commands and faults, for every state inside Learning.
+    // (Leaving LearningColor stops the legs, so these need no action.)
+    {kLearning, kPause, kPaused},
+    {kLearning, kAbort, kAborted},
+    {kLearning, kHalFault, kFault},
+    {kLearning, kCameraLost, kFault},
+    {kPaused, kResume, kLearning, nullptr, nullptr, nullptr, true},
+    {kPaused, kAbort, kAborted},
+    {kFault, kRecovered, kLearning, nullptr, nullptr, nullptr, true},
+    {kFault, kAbort, kAborted},
+    // Line 3-4: the next colour, or the end.
+    {kSelectColor, kFrame, kLearningColor, colorChosen, "colorChosen"},
+    {kSelectColor, kFrame, kDone},
+    // Line 24: Time[Color] is up, whatever the colour's attempt is doing.
+    {kLearningColor, kTick, kNextColor, colorTimeExceeded, "colorTimeExceeded"},
+    // Lines 5-8 and 22.
+    {kSelectTarget, kFrame, kMoving},
+    {kMoving, kFrame, kModelling, targetRegionFound, "targetRegionFound", stopMotion},
+    {kMoving, kFrame, kSearching, atTargetPose, "atTargetPose", startRotation},
+    {kMoving, kFrame, kNoState},  // keep walking, monitored frame by frame
+    {kSearching, kFrame, kModelling, targetRegionFound, "targetRegionFound", stopMotion},
+    {kSearching, kFrame, kNextColor, rotationExceeded, "rotationExceeded"},
+    {kSearching, kFrame, kNoState},  // keep turning
+    // Lines 9-16.
+    {kCollecting, kFrame, kFitTest, enoughSamples, "enoughSamples"},
+    {kCollecting, kFrame, kNoState, nullptr, nullptr, collectSamples},
+    {kFitTest, kFrame, kLearnGaussian, gaussianFits, "gaussianFits"},
+    {kFitTest, kFrame, kLearnHistogram},
+    {kLearnGaussian, kFrame, kUpdatingMap},
+    {kLearnHistogram, kFrame, kUpdatingMap},
+    // Lines 17-20: an invalid colour is removed and the attempt starts over
+    // until Time[Color] runs out.
+    {kUpdatingMap, kFrame, kValidating},
+    {kValidating, kFrame, kNextColor, colorValid, "colorValid"},
+    {kValidating, kFrame, kSelectTarget, nullptr, "else", removeColorFromMap},
+    // Lines 25-26 ran on entry; back to line 4.
+    {kNextColor, kFrame, kSelectColor},
+}};
+
+const std::array<const char*, kEventCount> kEventNames{
+    "Start", "Pause", "Resume", "Abort", "Frame", "Tick", "HalFault", "CameraLost", "Recovered"};
+
+}  // namespace
+
+std::span<const hsm::StateDef<ColorLearningContext>> states() { return kStates; }
+std::span<const hsm::TransitionDef<ColorLearningContext>> transitions() { return kTransitions; }
+std::span<const char* const> eventNames() { return kEventNames; }
+
+}  // namespace autochroma::color_learning

@@ -1,0 +1,78 @@
+// Algorithm 1 of seed 000 (planned autonomous colour learning) as a
+// hierarchical state machine, one state for each of its steps:
+//
+//   Idle --Start--> Learning
+//   Learning (history)
+//     SelectColor      line 4   BestColorToLearn; none left -> Done
+//     LearningColor    lines 5-23 for one colour; Time[Color] runs here (Tick)
+//       SelectTarget   lines 5-6  BestTargetPose, RequiredMotion
+//       Moving         line 7     until TargetRegionFound or the pose is reached
+//       Searching      line 22    rotate in place until found or Ang_th
+//       Modelling      lines 9-16
+//         Collecting     line 9   samples over several frames at one pose
+//         FitTest        line 10  Algorithm 2
+//         LearnGaussian  lines 11-12
+//         LearnHistogram lines 14-15
+//       UpdatingMap    line 17
+//       Validating     lines 18-19  Valid(), else RemoveFromMap and retry
+//     NextColor        lines 24-26
+//   Paused, Fault      operator pause; HAL fault or lost camera; both resume
+//                      Learning through its history
+//   Done               line 29  write out the statistics and the map
+//   Aborted            operator abort
+//
+// The driver posts Frame after each processed camera frame and Tick on every
+// control cycle; Start, Pause, Resume and Abort come from the operator, and
+// HalFault, CameraLost and Recovered from the HAL front-ends.
+#pragma once
+
+#include <span>
+
+#include "color_learning/color_learning_context.hpp"
+#include "hsm/machine.hpp"
+
+namespace autochroma::color_learning {
+
+enum State : hsm::StateId {
+  kIdle,
+  kLearning,
+  kSelectColor,
+  kLearningColor,
+  kSelectTarget,
+  kMoving,
+  kSearching,
+  kModelling,
+  kCollecting,
+  kFitTest,
+  kLearnGaussian,
+  kLearnHistogram,
+  kUpdatingMap,
+  kValidating,
+  kNextColor,
+  kPaused,
+  kFault,
+  kDone,
+  kAborted,
+  kStateCount
+};
+
+enum EventKind : hsm::EventId {
+  kStart,
+  kPause,
+  kResume,
+  kAbort,
+  kFrame,
+  kTick,
+  kHalFault,
+  kCameraLost,
+  kRecovered,
+  kEventCount
+};
+
+using Machine = hsm::Machine<ColorLearningContext, 16>;
+
+std::span<const hsm::StateDef<ColorLearningContext>> states();
+std::span<const hsm::TransitionDef<ColorLearningContext>> transitions();
+std::span<const char* const> eventNames();
+
+}  // namespace autochroma::color_learning

@@ -1,0 +1,224 @@
+// learnColor (Algorithm 1 lines 10-16: PossibleGaussianFit, then a Gaussian or
+// a histogram) and selectCandidatePixels (which region pixels are worth
+// learning from).
+#include "learning/color_learner.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <variant>
+#include <vector>
+
+namespace autochroma::learning {
+namespace {
+
+using ::testing::ElementsAre;
+using vision::Color3;
+
+constexpr size_t kN = 500;
+
+uint8_t pixel(double v) {
+  return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+}
+
+std::vector<Color3> gaussianPixels(util::Random& rng, size_t n, std::array<double, 3> mean,
+                                   double sigma) {
+  std::vector<Color3> out(n);
+  for (Color3& s : out) {
+    for (int i = 0; i < 3; ++i)
+      s[i] = pixel(rng.normal(mean[static_cast<size_t>(i)], sigma));
+  }
+  return out;
+}
+
+// Two equal modes 6 sigma apart along channel 0: a lit and a shadowed surface.
+std::vector<Color3> twoModePixels(util::Random& rng, size_t n, double sigma) {
+  std::vector<Color3> out(n);
+  for (Color3& s : out) {
+    const double y = rng.uniform() < 0.5 ? 90.0 : 90.0 + 6.0 * sigma;
+    s = Color3{{pixel(rng.normal(y, sigma)), pixel(rng.normal(120, sigma)),
+                pixel(rng.normal(140, sigma))}};
+  }
+  return out;
+}
+
+// The generator's next output, without disturbing `rng`.
+uint64_t peek(const util::Random& rng) {
+  util::Random copy = rng;
+  return copy.next();
+}
+
+TEST(LearnColor, GaussianSamplesGiveAGaussian) {
+  util::Random data(11);
+  const auto samples = gaussianPixels(data, kN, {120, 100, 150}, 4.0);
+  util::Random rng(12);
+  const LearnedColor learned = learnColor(samples, ColorLearnerParams{}, rng);
+  EXPECT_TRUE(learned.gaussian_fit);
+  EXPECT_GE(learned.fit.p_value, 0.05);
+  EXPECT_EQ(learned.fit.bins_per_channel, 3);  // the test ran, at N = 500
+  EXPECT_EQ(learned.samples, kN);
+  const auto* g = std::get_if<vision::GaussianModel>(&learned.model);
+  ASSERT_NE(g, nullptr) << vision::kindName(learned.model);
+  EXPECT_EQ(g->count(), kN);
+  EXPECT_NEAR(g->mean()[0], 120.0, 1.0);
+  EXPECT_NEAR(g->mean()[1], 100.0, 1.0);
+  EXPECT_NEAR(g->mean()[2], 150.0, 1.0);
+  EXPECT_NEAR(g->sigma()[0], 4.0, 0.5);
+  // The model's parameters are those Algorithm 2 fitted.
+  EXPECT_NEAR(g->mean()[0], learned.fit.mean[0], 1e-9);
+}
+
+TEST(LearnColor, TwoModeSamplesGiveAHistogram) {
+  util::Random data(21);
+  const auto samples = twoModePixels(data, kN, 4.0);
+  util::Random rng(22);
+  ColorLearnerParams params;
+  params.histogram_bins = {32, 32, 16};
+  params.smoothing = vision::HistogramSmoothing::kNone;
+  const LearnedColor learned = learnColor(samples, params, rng);
+  EXPECT_FALSE(learned.gaussian_fit);
+  EXPECT_LT(learned.fit.p_value, 0.05);
+  EXPECT_EQ(learned.samples, kN);
+  const auto* h = std::get_if<vision::HistogramModel>(&learned.model);
+  ASSERT_NE(h, nullptr) << vision::kindName(learned.model);
+  EXPECT_EQ(h->total(), kN);
+  EXPECT_EQ(h->bins(), (std::array<uint16_t, 3>{32, 32, 16}));
+  EXPECT_EQ(h->smoothing(), vision::HistogramSmoothing::kNone);
+}
+
+TEST(LearnColor, PThresholdDecides) {
+  util::Random data(21);
+  const auto samples = twoModePixels(data, kN, 4.0);
+  ColorLearnerParams params;
+  params.p_threshold = 0.0;  // every p passes: always a Gaussian
+  util::Random rng(22);
+  const LearnedColor learned = learnColor(samples, params, rng);
+  EXPECT_TRUE(learned.gaussian_fit);
+  EXPECT_TRUE(std::holds_alternative<vision::GaussianModel>(learned.model));
+}
+
+TEST(LearnColor, AllGaussSkipsTheTestAndLearnsAGaussian) {
+  util::Random data(21);
+  const auto samples = twoModePixels(data, kN, 4.0);  // the hybrid would pick a histogram
+  ColorLearnerParams params;
+  params.policy = ModelPolicy::kAllGauss;
+  util::Random rng(22);
+  const uint64_t before = peek(rng);
+  const LearnedColor learned = learnColor(samples, params, rng);
+  EXPECT_EQ(peek(rng), before) << "the bootstrap drew random numbers";
+  EXPECT_EQ(learned.fit.bins_per_channel, 0);  // untouched GoodnessOfFitResult
+  EXPECT_EQ(learned.fit.p_value, 1.0);
+  EXPECT_TRUE(learned.gaussian_fit);
+  EXPECT_EQ(learned.samples, kN);
+  const auto* g = std::get_if<vision::GaussianModel>(&learned.model);
+  ASSERT_NE(g, nullptr) << vision::kindName(learned.model);
+  EXPECT_EQ(g->count(), kN);
+}
+
+TEST(LearnColor, AllHistSkipsTheTestAndLearnsAHistogram) {
+  util::Random data(11);
+  const auto samples = gaussianPixels(data, kN, {120, 100, 150}, 4.0);  // a Gaussian fits
+  ColorLearnerParams params;
+  params.policy = ModelPolicy::kAllHist;
+  util::Random rng(12);
+  const uint64_t before = peek(rng);
+  const LearnedColor learned = learnColor(samples, params, rng);
+  EXPECT_EQ(peek(rng), before) << "the bootstrap drew random numbers";
+  EXPECT_EQ(learned.fit.bins_per_channel, 0);
+  EXPECT_FALSE(learned.gaussian_fit);
+  EXPECT_EQ(learned.samples, kN);
+  const auto* h = std::get_if<vision::HistogramModel>(&learned.model);
+  ASSERT_NE(h, nullptr) << vision::kindName(learned.model);
+  EXPECT_EQ(h->total(), kN);
+  EXPECT_EQ(h->bins(), vision::HistogramModel::kDefaultBins);
+  EXPECT_EQ(h->smoothing(), vision::HistogramSmoothing::kBinomial);
+}
+
+TEST(LearnColor, IsReproducibleForASeed) {
+  util::Random data(31);
+  const auto samples = gaussianPixels(data, kN, {60, 140, 90}, 3.0);
+  util::Random a(5);
+  util::Random b(5);
+  const LearnedColor x = learnColor(samples, ColorLearnerParams{}, a);
+  const LearnedColor y = learnColor(samples, ColorLearnerParams{}, b);
+  EXPECT_EQ(x.fit.p_value, y.fit.p_value);
+  EXPECT_EQ(x.fit.distance, y.fit.distance);
+  EXPECT_EQ(x.model.index(), y.model.index());
+}
+
+// A map of the default 7-bit quantiser with two colours, and one known Gaussian
+// (mean 100, sigma 2 on every channel) as colour 0; colour 1 is unlearnt.
+class SelectCandidatePixels : public ::testing::Test {
+ protected:
+  SelectCandidatePixels() : map_(vision::Quantizer{}, {"pink", "green"}) {
+    known_.push_back(vision::GaussianModel::fromParameters({100, 100, 100}, {4, 4, 4}, 100));
+    known_.emplace_back(std::monostate{});
+    // The map already labels the cell of (200, 60, 60) as colour 1, whatever made it.
+    map_.mutableCells()[map_.quantizer().index(kLabelled)] = 1;
+  }
+
+  std::vector<Color3> select(const std::vector<Color3>& region,
+                             const ColorLearnerParams& params = {}) const {
+    return selectCandidatePixels(region, map_, known_, params);
+  }
+
+  static constexpr Color3 kLabelled{{200, 60, 60}};
+  // Same 7-bit cell as kLabelled (values differ only in the dropped low bit).
+  static constexpr Color3 kSameCell{{201, 61, 61}};
+  static constexpr Color3 kAtMean{{100, 100, 100}};
+  static constexpr Color3 kNear{{103, 100, 100}};      // 1.5 sigma from the mean
+  static constexpr Color3 kFarther{{105, 100, 100}};   // 2.5 sigma
+  static constexpr Color3 kDiagonal{{102, 102, 102}};  // sqrt(3) = 1.73 sigma
+  static constexpr Color3 kElsewhere{{30, 200, 40}};
+
+  vision::ColorMap map_;
+  std::vector<vision::ColorModel> known_;
+};
+
+TEST_F(SelectCandidatePixels, DropsPixelsTheMapAlreadyLabels) {
+  EXPECT_THAT(select({kLabelled, kElsewhere, kSameCell, kElsewhere}),
+              ElementsAre(kElsewhere, kElsewhere));
+}
+
+TEST_F(SelectCandidatePixels, DropsPixelsNearAKnownGaussiansMean) {
+  // Default exclusion: within 2 sigmas (Mahalanobis, not per channel).
+  EXPECT_THAT(select({kAtMean, kNear, kFarther, kDiagonal, kElsewhere}),
+              ElementsAre(kFarther, kElsewhere));
+}
+
+TEST_F(SelectCandidatePixels, ExclusionRadiusIsAParameter) {
+  ColorLearnerParams wide;
+  wide.exclusion_sigmas = 3.0;
+  EXPECT_THAT(select({kAtMean, kNear, kFarther, kElsewhere}, wide), ElementsAre(kElsewhere));
+  ColorLearnerParams none;
+  none.exclusion_sigmas = 0.0;
+  EXPECT_THAT(select({kAtMean, kNear, kFarther, kElsewhere}, none),
+              ElementsAre(kAtMean, kNear, kFarther, kElsewhere));
+}
+
+TEST_F(SelectCandidatePixels, OnlyGaussiansExclude) {
+  // A histogram holding exactly these pixels does not make them known: only a
+  // Gaussian has a mean to keep away from.
+  vision::HistogramModel h;
+  h.add(std::vector<Color3>{kElsewhere, kFarther});
+  known_[1] = std::move(h);
+  EXPECT_THAT(select({kFarther, kElsewhere}), ElementsAre(kFarther, kElsewhere));
+}
+
+TEST_F(SelectCandidatePixels, EveryKnownGaussianExcludes) {
+  known_[1] = vision::GaussianModel::fromParameters({30, 200, 40}, {9, 9, 9}, 100);
+  constexpr Color3 kOutside{{37, 200, 40}};  // 2.33 sigma from the second mean
+  EXPECT_THAT(select({kAtMean, kFarther, kElsewhere, kOutside}), ElementsAre(kFarther, kOutside));
+}
+
+TEST_F(SelectCandidatePixels, KeepsEverythingWhenNothingIsKnown) {
+  const vision::ColorMap empty(vision::Quantizer{}, {"pink"});
+  const std::vector<Color3> region{kLabelled, kAtMean, kNear, kAtMean};
+  EXPECT_EQ(selectCandidatePixels(region, empty, {}, ColorLearnerParams{}), region);
+}
+
+}  // namespace
+}  // namespace autochroma::learning

@@ -1,0 +1,169 @@
+// Eqs. 5-7 and BestTargetPose on the default field.
+#include "planning/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "planning/target_pose.hpp"
+#include "support/default_field.hpp"
+
+namespace autochroma::planning {
+namespace {
+
+using autochroma::testing::FieldColor;
+
+TEST(PlannerFunctions, ShapesOfEquation5) {
+  const PlannerWeights w;
+  // f_d = w_d exp(-d / d0): 1 at 0, 1/e at d0, decreasing.
+  EXPECT_DOUBLE_EQ(fDistance(0.0, w), 1.0);
+  EXPECT_NEAR(fDistance(2.0, w), std::exp(-1.0), 1e-12);
+  EXPECT_GT(fDistance(1.0, w), fDistance(3.0, w));
+  // f_s = w_s (1 - exp(-s / s0)): 0 at 0, increasing, saturating at w_s.
+  EXPECT_DOUBLE_EQ(fSize(0.0, w), 0.0);
+  EXPECT_NEAR(fSize(0.05, w), 0.5 * (1 - std::exp(-1.0)), 1e-12);
+  EXPECT_LT(fSize(0.01, w), fSize(0.1, w));
+  EXPECT_LT(fSize(100.0, w), 0.5 + 1e-12);
+  // f_u: w_u iff every needed colour is known.
+  CandidateRegion pink{"b", 0, 0, 0, 0, 0.1, 0.1, {1}};
+  bool none[9] = {};
+  bool yellow[9] = {false, true};
+  EXPECT_DOUBLE_EQ(fUnique(pink, none, w), 0.0);
+  EXPECT_DOUBLE_EQ(fUnique(pink, yellow, w), 2.0);
+  CandidateRegion alone{"g", 1, 0, 0, 0, 0.8, 0.3, {}};
+  EXPECT_DOUBLE_EQ(fUnique(alone, none, w), 2.0);
+}
+
+TEST(Planner, ScoreIsTheSumOfTheThreeWeights) {
+  const WorldModel world = autochroma::testing::defaultField();
+  const Planner planner(world);
+  const hal::Pose2D robot{-1.0, 0.0, 0.0};
+  bool known[9] = {};
+  const CandidateRegion& goal = world.regions[0];  // yellow goal at (-3, 0), 0.8 x 0.3
+  const double expected = fDistance(2.0, planner.weights()) + fSize(0.24, planner.weights()) +
+                          fUnique(goal, known, planner.weights());
+  EXPECT_NEAR(planner.score(0, robot, known), expected, 1e-12);
+}
+
+TEST(Planner, BestRegionIsEquation7) {
+  const WorldModel world = autochroma::testing::defaultField();
+  const Planner planner(world);
+  bool known[9] = {};
+  // Near the yellow goal, the goal (big, independent) beats the beacon bands.
+  EXPECT_EQ(world.regions[static_cast<size_t>(planner.bestRegion(FieldColor::kYellow, {-2.5, 0, 0}, known))].object,
+            "goal_yellow");
+  // Of the pink bands, the nearest one.
+  known[FieldColor::kBlue] = true;
+  EXPECT_EQ(world.regions[static_cast<size_t>(planner.bestRegion(FieldColor::kPink, {1.2, -1.5, 0}, known))].object,
+            "beacon_bp_pink");
+  EXPECT_EQ(planner.bestRegion(42, {0, 0, 0}, known), -1);
+}
+
+// The paper's example: pink has regions "of the same size associated with
+// either blue or yellow", so the robot learns one of those before pink.
+TEST(Planner, PinkWaitsForYellowOrBlue) {
+  const WorldModel world = autochroma::testing::defaultField();
+  const Planner planner(world);
+  for (const hal::Pose2D start : {hal::Pose2D{0, 0, 0}, hal::Pose2D{-1.35, 1.6, 1.57},
+                                  hal::Pose2D{1.3, -1.8, 0}, hal::Pose2D{2.5, 1.5, 3.1}}) {
+    bool known[9] = {};
+    bool pending[9];
+    std::fill(std::begin(pending), std::end(pending), true);
+    std::vector<int> order;
+    hal::Pose2D robot = start;
+    while (const auto choice = planner.bestColorToLearn(robot, known, pending)) {
+      order.push_back(choice->color);
+      known[choice->color] = true;
+      pending[choice->color] = false;
+      const auto& r = world.regions[static_cast<size_t>(choice->region)];
+      robot = {r.x_m, r.y_m, 0};  // the robot walks to each object in turn
+    }
+    ASSERT_EQ(order.size(), 9U);
+    const auto at = [&](int c) { return std::find(order.begin(), order.end(), c) - order.begin(); };
+    EXPECT_GT(at(FieldColor::kPink), std::min(at(FieldColor::kYellow), at(FieldColor::kBlue)))
+        << "from (" << start.x_m << ", " << start.y_m << ")";
+    // Colours found against the carpet wait for green; the shadow for red too.
+    EXPECT_GT(at(FieldColor::kWhite), at(FieldColor::kGreen));
+    EXPECT_GT(at(FieldColor::kBlack), at(FieldColor::kRed));
+  }
+}
+
+TEST(Planner, NearerIndependentColourGoesFirst) {
+  const WorldModel world = autochroma::testing::defaultField();
+  const Planner planner(world);
+  bool known[9] = {};
+  bool pending[9];
+  std::fill(std::begin(pending), std::end(pending), true);
+  pending[FieldColor::kGreen] = false;  // take the carpet out: it is everywhere
+  const auto near_yellow = planner.bestColorToLearn({-2.6, 0, 3.14}, known, pending);
+  ASSERT_TRUE(near_yellow);
+  EXPECT_EQ(near_yellow->color, FieldColor::kYellow);
+  const auto near_blue = planner.bestColorToLearn({2.6, 0, 0}, known, pending);
+  ASSERT_TRUE(near_blue);
+  EXPECT_EQ(near_blue->color, FieldColor::kBlue);
+  EXPECT_FALSE(near_blue->waits_for_others);
+}
+
+TEST(Planner, OnlyDependentColoursLeftAreStillChosen) {
+  const WorldModel world = autochroma::testing::defaultField();
+  const Planner planner(world);
+  bool known[9] = {};
+  bool pending[9] = {true};  // only pink, nothing known
+  const auto choice = planner.bestColorToLearn({0, 0, 0}, known, pending);
+  ASSERT_TRUE(choice);
+  EXPECT_EQ(choice->color, FieldColor::kPink);
+  EXPECT_TRUE(choice->waits_for_others);
+  bool nothing[9] = {};
+  EXPECT_FALSE(planner.bestColorToLearn({0, 0, 0}, known, nothing));
+}
+
+TEST(TargetPose, WholeObjectInView) {
+  const WorldModel world = autochroma::testing::defaultField();
+  const hal::CameraIntrinsics camera;
+  const ViewParams params;
+  for (const CandidateRegion& region : world.regions) {
+    if (region.object == "carpet" || region.object == "centre_line") continue;
+    const hal::Pose2D robot{0.2, 0.1, 0.0};
+    const hal::Pose2D target = bestTargetPose(region, robot, camera, world.bounds, params);
+    EXPECT_GE(target.x_m, world.bounds.x_min_m);
+    EXPECT_LE(target.y_m, world.bounds.y_max_m);
+    const ExpectedView view = expectedView(region, target, camera);
+    ASSERT_TRUE(view.visible) << region.object;
+    EXPECT_NEAR(view.center_x_px, camera.width_px / 2.0, 1e-6) << "faces the object";
+    // Not clamped by the field edge: the object fills at most `fill` of the width.
+    if (std::abs(view.distance_m - viewingDistance(region, camera, params)) < 1e-9) {
+      EXPECT_LE(view.width_px, camera.width_px * params.fill + 1e-9) << region.object;
+    }
+  }
+}
+
+TEST(TargetPose, ViewingDistanceFromTheFov) {
+  // A 0.8 m goal at fill 0.6 of 56.9 degrees: d = 0.4 / tan(17.07 deg) = 1.303 m.
+  const CandidateRegion goal{"goal", 1, -3, 0, 0.15, 0.8, 0.3, {}};
+  EXPECT_NEAR(viewingDistance(goal, hal::CameraIntrinsics{}, ViewParams{}), 1.303, 1e-3);
+  // A ball is closer than the minimum distance would allow: clamped.
+  const CandidateRegion ball{"ball", 3, 0, 0, 0.04, 0.08, 0.08, {}};
+  EXPECT_DOUBLE_EQ(viewingDistance(ball, hal::CameraIntrinsics{}, ViewParams{}), 0.3);
+}
+
+TEST(TargetPose, PlausibleRegionChecksSizeAndBearing) {
+  const CandidateRegion goal{"goal", 1, -3, 0, 0.15, 0.8, 0.3, {}};
+  const hal::CameraIntrinsics camera;
+  const ExpectedView v = expectedView(goal, {-1.7, 0, std::numbers::pi}, camera);
+  ASSERT_TRUE(v.visible);
+  // f = 104 / tan(28.45 deg) = 191.9 px; 0.8 m at 1.3 m: 191.9 * 0.8 / 1.3 = 118.1 px.
+  EXPECT_NEAR(v.width_px, 118.1, 0.5);
+  EXPECT_TRUE(plausibleRegion(v, v.center_x_px + 10, v.width_px * 0.8, v.height_px * 1.2));
+  EXPECT_FALSE(plausibleRegion(v, v.center_x_px, v.width_px * 3, v.height_px));
+  EXPECT_FALSE(plausibleRegion(v, v.center_x_px + 80, v.width_px, v.height_px));
+  // Behind the robot: not visible, never plausible.
+  const ExpectedView behind = expectedView(goal, {-1.7, 0, 0}, camera);
+  EXPECT_FALSE(behind.visible);
+  EXPECT_FALSE(plausibleRegion(behind, 104, 100, 40));
+}
+
+}  // namespace
+}  // namespace autochroma::planning
