@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 OUT ?= out
 CTEST_JOBS ?= $(JOBS)
 
-.PHONY: all deps build build-asan run test test-release test-asan bench experiments format clean
+.PHONY: all deps build build-asan run test test-release test-asan bench experiments diagrams format clean
 
 all: build
 
@@ -41,6 +41,11 @@ bench: build
 
 experiments: build
 	@echo "experiments: none yet (Tables 1-2 arrive with the simulator, issue 4)"
+
+# Regenerates the state diagrams in docs/ from the machines themselves.
+diagrams: build
+	AUTOCHROMA_WRITE_DIAGRAMS=1 build/release/tests/statemachine/color_learning_tests \
+	  --gtest_filter='*Diagram*'
 
 format:
 	find firmware hal tests bench statemachine groundstation proto -name '*.[ch]pp' \

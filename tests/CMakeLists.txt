@@ -52,3 +52,4 @@ add_dependencies(autochroma_cli_tests autochroma)
 
 add_subdirectory(statemachine)
 add_subdirectory(planning)
+add_subdirectory(hal)

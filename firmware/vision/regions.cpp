@@ -91,13 +91,13 @@ void connectRows(Run* runs, int32_t prev, int32_t prev_end, int32_t cur, int32_t
 }  // namespace
 
 void RegionExtractor::extract(const LabelImage& labels, const RegionOptions& options) {
-  begin(labels.width(), labels.height());
+  begin(labels.width(), labels.height(), options.include_unlabeled);
   for (int y = 0; y < labels.height() && labels.width() > 0; ++y)
     addRow(labels.row(y));
   finish(options);
 }
 
-void RegionExtractor::begin(int width, int height) {
+void RegionExtractor::begin(int width, int height, bool include_unlabeled) {
   // Run coordinates are int16; larger frames would wrap silently.
   assert(width <= std::numeric_limits<int16_t>::max());
   assert(height <= std::numeric_limits<int16_t>::max());
@@ -108,6 +108,7 @@ void RegionExtractor::begin(int width, int height) {
   width_ = empty ? 0 : width;
   next_row_ = 0;
   prev_row_begin_ = 0;
+  include_unlabeled_ = include_unlabeled;
 }
 
 void RegionExtractor::addRow(const Label* row) {
@@ -117,7 +118,7 @@ void RegionExtractor::addRow(const Label* row) {
   while (x < width_) {
     const Label color = row[x];
     const int end = runEnd(row, x + 1, width_, color);
-    if (color != kUnlabeled) {
+    if (color != kUnlabeled || include_unlabeled_) {
       runs_.push_back(Run{.x_begin = static_cast<int16_t>(x),
                           .x_end = static_cast<int16_t>(end),
                           .y = static_cast<int16_t>(y),

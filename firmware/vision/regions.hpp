@@ -1,7 +1,8 @@
 // Connected regions of one colour, CMVision-style (Bruce, Balch and Veloso 2000):
 // run-length encode each row, merge 4-connected runs of the same colour across
 // adjacent rows with union-find, then gather per-region statistics in one pass
-// over the runs. Unlabelled pixels form no regions.
+// over the runs. Unlabelled pixels form no regions unless asked
+// (RegionOptions::include_unlabeled).
 //
 // All buffers are members sized on first use, so after the first frame of a
 // given size extract() performs no heap allocation.
@@ -43,6 +44,9 @@ struct Region {
 
 struct RegionOptions {
   int32_t min_area_px = 1;  // regions smaller than this are dropped
+  // Also find regions of unlabelled pixels (as colour kUnlabeled): the
+  // candidate region of a colour not yet learnt is one of these.
+  bool include_unlabeled = false;
 };
 
 class RegionExtractor {
@@ -53,7 +57,7 @@ class RegionExtractor {
   // The same, one row at a time, so that a caller can feed each row while it is
   // still in L1 (segmentAndExtract does): begin(), addRow() for y = 0, 1, ...,
   // height - 1, then finish(). extract() is exactly this sequence.
-  void begin(int width, int height);
+  void begin(int width, int height, bool include_unlabeled = false);
   void addRow(const Label* row);
   void finish(const RegionOptions& options = {});
 
@@ -80,6 +84,7 @@ class RegionExtractor {
   void reserveFor(size_t pixels);
   int width_ = 0;
   int next_row_ = 0;
+  bool include_unlabeled_ = false;
   int32_t prev_row_begin_ = 0;
   void gatherStats();
   void groupAndSort(const RegionOptions& options);

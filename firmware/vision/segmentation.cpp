@@ -86,7 +86,7 @@ void segment(const hal::FrameView& frame, const ColorMap& map, LabelImage& out) 
 void segmentAndExtract(const hal::FrameView& frame, const ColorMap& map, LabelImage& labels,
                        RegionExtractor& regions, const RegionOptions& options) {
   labels.resize(frame.width_px, frame.height_px);
-  regions.begin(frame.width_px, frame.height_px);
+  regions.begin(frame.width_px, frame.height_px, options.include_unlabeled);
   const RowSegmenter segmentRow = rowSegmenterFor(map);
   for (int y = 0; y < frame.height_px && frame.width_px > 0; ++y) {
     segmentRow(frame.row(y), frame.width_px, map, labels.row(y));

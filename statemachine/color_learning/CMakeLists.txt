@@ -2,3 +2,9 @@
 add_library(autochroma_color_learning color_learning_machine.cpp)
 target_include_directories(autochroma_color_learning PUBLIC ${PROJECT_SOURCE_DIR}/statemachine)
 target_link_libraries(autochroma_color_learning PUBLIC autochroma_hsm PRIVATE autochroma_options)
+
+# Its context on the robot: HAL, planner, learner and colour map.
+add_library(autochroma_color_learning_robot robot_context.cpp runner.cpp)
+target_link_libraries(autochroma_color_learning_robot
+  PUBLIC autochroma_color_learning autochroma_planning autochroma_learning autochroma_vision
+  PRIVATE autochroma_options)

@@ -165,7 +165,7 @@ TEST_P(ColorLearningEdge, TakesTheEdge) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, ColorLearningEdge, ::testing::ValuesIn(cases()),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& test) { return std::string(test.param.name); });
 
 // Every row of the transition table (every edge of the generated diagram) is
 // exercised by a case above, and every case names a row that exists.

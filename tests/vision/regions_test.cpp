@@ -612,3 +612,31 @@ TEST(RegionExtractorRandom, OracleSeesWhatItShould) {
 
 }  // namespace
 }  // namespace autochroma::vision
+
+namespace autochroma::vision {
+namespace {
+
+TEST(RegionExtractor, UnlabelledRegionsOnRequest) {
+  // An unlabelled 3x2 block inside colour 0: invisible by default, a region of
+  // its own (colour kUnlabeled) when asked, and colour 0 is unaffected.
+  LabelImage img(6, 4);
+  std::fill(img.data().begin(), img.data().end(), Label{0});
+  for (int y = 1; y < 3; ++y) {
+    for (int x = 2; x < 5; ++x) img.at(x, y) = kUnlabeled;
+  }
+  RegionExtractor ex;
+  ex.extract(img);
+  EXPECT_TRUE(ex.regions(kUnlabeled).empty());
+  ASSERT_EQ(ex.regions(0).size(), 1U);
+  EXPECT_EQ(ex.regions(0)[0].area_px, 24 - 6);
+  ex.extract(img, {.min_area_px = 1, .include_unlabeled = true});
+  ASSERT_EQ(ex.regions(kUnlabeled).size(), 1U);
+  const Region& hole = ex.regions(kUnlabeled)[0];
+  EXPECT_EQ(hole.area_px, 6);
+  EXPECT_EQ(hole.x_min, 2);
+  EXPECT_EQ(hole.y_max, 2);
+  EXPECT_EQ(ex.regions(0)[0].area_px, 18);
+}
+
+}  // namespace
+}  // namespace autochroma::vision

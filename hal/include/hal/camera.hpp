@@ -14,14 +14,14 @@ struct CameraIntrinsics {
   int width_px = 208;  // Aibo ERS-7 defaults
   int height_px = 160;
   double fov_horizontal_rad = 0.99309;  // 56.9 degrees
-  double fov_vertical_rad = 0.78889;  // 45.2 degrees
+  double fov_vertical_rad = 0.78889;    // 45.2 degrees
   double frame_rate_hz = 30.0;
 };
 
 // Camera pose in the robot frame (x forward, y left, z up), from the head joints.
 struct CameraPose {
   double height_m = 0.0;  // above the floor
-  double pan_rad = 0.0;  // about z, positive left
+  double pan_rad = 0.0;   // about z, positive left
   double tilt_rad = 0.0;  // about y, positive up
 };
 

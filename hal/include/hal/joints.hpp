@@ -21,8 +21,8 @@ struct HeadAngles {
 
 // A body velocity command in the robot frame.
 struct WalkCommand {
-  double vx_mps = 0.0;  // forward
-  double vy_mps = 0.0;  // left
+  double vx_mps = 0.0;       // forward
+  double vy_mps = 0.0;       // left
   double omega_radps = 0.0;  // counter-clockwise
 };
 

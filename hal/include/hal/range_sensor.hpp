@@ -8,8 +8,8 @@ namespace autochroma::hal {
 
 struct RangeScan {
   double start_angle_rad = 0.0;  // of the first beam, robot frame
-  double increment_rad = 0.0;  // between beams
-  double max_range_m = 0.0;  // a beam returning this saw nothing
+  double increment_rad = 0.0;    // between beams
+  double max_range_m = 0.0;      // a beam returning this saw nothing
   std::vector<float> ranges_m;
   int64_t timestamp_us = 0;
   bool valid = false;

@@ -1,0 +1,136 @@
+// The Algorithm 1 machine's context on a robot: the HAL (camera, legs, clock),
+// the planner (eqs. 5-7), the learner (Algorithm 2) and the colour map.
+//
+// The driver calls onFrame() with each camera frame before posting Frame, so
+// that the machine's guards are plain questions about the latest frame.
+// Localisation is dead reckoning from odometry here; the particle filter of
+// issue 4 replaces pose() without touching the machine.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "color_learning/color_learning_context.hpp"
+#include "hal/camera.hpp"
+#include "hal/clock.hpp"
+#include "hal/joints.hpp"
+#include "learning/color_learner.hpp"
+#include "planning/planner.hpp"
+#include "planning/target_pose.hpp"
+#include "util/random.hpp"
+#include "vision/color_map.hpp"
+#include "vision/label_image.hpp"
+#include "vision/regions.hpp"
+
+namespace autochroma::color_learning {
+
+struct ColorLearningParams {
+  double time_per_color_s = 20.0;  // Time[Color], "approximately 20 sec"
+  double rotation_limit_rad = 6.283185307179586;  // Ang_th = 360 degrees
+  int frames_per_pose = 5;  // "repeatedly extracts information from several images"
+  size_t min_samples = 100;  // below this, Algorithm 2 has nothing to test
+  double walk_speed_mps = 0.2;
+  double turn_speed_radps = 0.6;
+  double search_speed_radps = 0.5;  // rotating in place while searching
+  double pose_tolerance_m = 0.1;
+  double heading_tolerance_rad = 0.2;
+  int min_region_px = 30;  // smaller regions are not candidates
+  double valid_min_fraction = 0.5;  // Valid(): this share of the region is labelled the colour
+  vision::ColorMapParams map;
+  learning::ColorLearnerParams learner;
+  planning::ViewParams view;
+  planning::RegionCheckParams region_check;
+};
+
+class RobotContext final : public ColorLearningContext {
+ public:
+  RobotContext(const planning::WorldModel& world, const planning::PlannerWeights& weights,
+               const ColorLearningParams& params, hal::Camera& camera, hal::Locomotion& legs,
+               const hal::Clock& clock, vision::ColorMap& map, const hal::Pose2D& start,
+               uint64_t seed);
+
+  // Integrates odometry, segments the frame with the current map and finds the
+  // candidate region of the colour being learnt.
+  void onFrame(const hal::Frame& frame);
+
+  // ColorLearningContext.
+  void chooseNextColor() override;
+  bool colorChosen() const override { return color_ >= 0; }
+  void beginColor() override;
+  bool colorTimeExceeded() const override;
+  void planTarget() override;
+  bool targetRegionFound() const override { return found_.has_value(); }
+  bool atTargetPose() const override;
+  void startRotation() override;
+  bool rotationExceeded() const override { return rotation_rad_ >= params_.rotation_limit_rad; }
+  void stopMotion() override;
+  void collectSamples() override;
+  bool enoughSamples() const override;
+  void runFitTest() override;
+  bool gaussianFits() const override { return fit_.p_value >= params_.learner.p_threshold; }
+  void learnGaussian() override;
+  void learnHistogram() override;
+  void updateColorMap() override;
+  bool colorValid() const override { return valid_; }
+  void removeColorFromMap() override;
+  void nextColor() override;
+  void writeResults() override;
+
+  const hal::Pose2D& pose() const { return pose_; }
+  int currentColor() const { return color_; }
+  int currentRegion() const { return region_; }
+  const std::vector<vision::ColorModel>& models() const { return models_; }
+  const learning::GoodnessOfFitResult& lastFit() const { return fit_; }
+  bool learnt(int color) const { return known_[static_cast<size_t>(color)]; }
+  // Where writeResults() saves the map; empty: it saves nothing.
+  void setOutputPath(std::string path) { output_path_ = std::move(path); }
+  const std::string& lastError() const { return last_error_; }
+
+ private:
+  // The candidate region's pixels in the last frame: an image region of
+  // `label` whose size and place fit what the world model predicts.
+  std::optional<vision::Region> findCandidate(vision::Label label) const;
+  void walkTowardTarget();
+
+  const planning::WorldModel& world_;
+  planning::Planner planner_;
+  ColorLearningParams params_;
+  hal::Camera& camera_;
+  hal::Locomotion& legs_;
+  const hal::Clock& clock_;
+  vision::ColorMap& map_;
+  util::Random rng_;
+
+  hal::Pose2D pose_;
+  std::vector<vision::ColorModel> models_;
+  // Flags per colour, as arrays because the planner takes spans of bool and
+  // std::vector<bool> has no bools to point at.
+  std::array<bool, vision::kMaxColors> known_{};  // learnt and valid
+  std::array<bool, vision::kMaxColors> pending_{};  // not yet attempted to the end
+  std::span<const bool> known() const { return {known_.data(), world_.colors.size()}; }
+  std::span<const bool> pending() const { return {pending_.data(), world_.colors.size()}; }
+
+  int color_ = -1;
+  int region_ = -1;
+  hal::Pose2D target_;
+  int64_t color_start_us_ = 0;
+  bool rotating_ = false;
+  double rotation_rad_ = 0.0;
+
+  hal::Frame frame_;  // a copy: the driver may reuse its buffer
+  vision::LabelImage labels_;
+  vision::RegionExtractor regions_;
+  std::optional<vision::Region> found_;
+  bool valid_ = false;
+
+  std::vector<vision::Color3> observed_;
+  int frames_collected_ = 0;
+  learning::GoodnessOfFitResult fit_;
+  std::string output_path_;
+  std::string last_error_;
+};
+
+}  // namespace autochroma::color_learning

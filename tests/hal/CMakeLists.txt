@@ -1,0 +1,1 @@
+autochroma_test(hal_tests SOURCES frontends_test.cpp LIBS autochroma_hal)

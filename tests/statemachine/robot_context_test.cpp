@@ -1,0 +1,171 @@
+// The Algorithm 1 context and runner over mocked HAL devices: what each step
+// asks of the legs and the camera, and how faults reach the machine.
+#include "color_learning/robot_context.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "color_learning/runner.hpp"
+#include "mocks/hal_mocks.hpp"
+#include "support/default_field.hpp"
+
+namespace autochroma::color_learning {
+namespace {
+
+using ::testing::_;
+using ::testing::AllOf;
+using ::testing::Field;
+using ::testing::Gt;
+using ::testing::NiceMock;
+using ::testing::Return;
+using autochroma::testing::FakeClock;
+using autochroma::testing::MockCamera;
+using autochroma::testing::MockLocomotion;
+
+class RobotContextTest : public ::testing::Test {
+ protected:
+  RobotContextTest() {
+    ON_CALL(camera, intrinsics()).WillByDefault(Return(hal::CameraIntrinsics{}));
+    ON_CALL(legs, status()).WillByDefault(Return(hal::JointStatus::kOk));
+    ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{}));
+  }
+
+  hal::Frame blankFrame() const { return hal::Frame(208, 160); }
+
+  planning::WorldModel world = autochroma::testing::defaultField();
+  NiceMock<MockCamera> camera;
+  NiceMock<MockLocomotion> legs;
+  FakeClock clock;
+  vision::ColorMap map{vision::Quantizer{}, world.colors};
+  ColorLearningParams params;
+  RobotContext ctx{world, {}, params, camera, legs, clock, map, {0.0, 0.0, 0.0}, 1};
+};
+
+TEST_F(RobotContextTest, StopMotionStopsTheLegs) {
+  EXPECT_CALL(legs, stop()).Times(1);
+  ctx.stopMotion();
+}
+
+TEST_F(RobotContextTest, SearchingTurnsInPlace) {
+  EXPECT_CALL(legs, walk(AllOf(Field(&hal::WalkCommand::vx_mps, 0.0),
+                               Field(&hal::WalkCommand::vy_mps, 0.0),
+                               Field(&hal::WalkCommand::omega_radps, Gt(0.0)))));
+  ctx.startRotation();
+}
+
+TEST_F(RobotContextTest, RotationLimitIsSummedFromOdometry) {
+  ctx.chooseNextColor();
+  ctx.beginColor();
+  ctx.startRotation();
+  ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{0.0, 0.0, 0.5}));
+  // Ang_th = 2 pi = 12.57 half-radian steps.
+  for (int i = 0; i < 12; ++i) {
+    ctx.onFrame(blankFrame());
+    EXPECT_FALSE(ctx.rotationExceeded()) << i;
+  }
+  ctx.onFrame(blankFrame());
+  EXPECT_TRUE(ctx.rotationExceeded());
+  // Turning while not searching does not count.
+  ctx.beginColor();
+  ctx.onFrame(blankFrame());
+  EXPECT_FALSE(ctx.rotationExceeded());
+}
+
+TEST_F(RobotContextTest, TimePerColorComesFromTheClock) {
+  ctx.beginColor();
+  clock.advanceSeconds(19.9);
+  EXPECT_FALSE(ctx.colorTimeExceeded());
+  clock.advanceSeconds(0.1);
+  EXPECT_TRUE(ctx.colorTimeExceeded());
+}
+
+TEST_F(RobotContextTest, PlansWithEquation6AndWalksToTheTarget) {
+  ctx.chooseNextColor();
+  ASSERT_TRUE(ctx.colorChosen());
+  EXPECT_NE(ctx.currentColor(), autochroma::testing::kPink) << "pink waits for yellow or blue";
+  EXPECT_CALL(legs, walk(_)).Times(1);
+  ctx.beginColor();
+  ctx.planTarget();
+  EXPECT_GE(ctx.currentRegion(), 0);
+  EXPECT_FALSE(ctx.atTargetPose());
+}
+
+TEST_F(RobotContextTest, NextColorMarksTheColourDone) {
+  ctx.chooseNextColor();
+  const int first = ctx.currentColor();
+  ctx.nextColor();
+  EXPECT_FALSE(ctx.learnt(first)) << "nothing was learnt";
+  ctx.chooseNextColor();
+  EXPECT_NE(ctx.currentColor(), first) << "an attempted colour is not chosen again";
+}
+
+TEST_F(RobotContextTest, OdometryMovesThePose) {
+  ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{0.1, 0.0, 0.0}));
+  ctx.onFrame(blankFrame());
+  ctx.onFrame(blankFrame());
+  EXPECT_NEAR(ctx.pose().x_m, 0.2, 1e-12);
+}
+
+class RunnerTest : public RobotContextTest {
+ protected:
+  Machine machine{states(), transitions(), eventNames(), kIdle, ctx, clock};
+  Runner runner{machine, ctx, camera, legs};
+};
+
+TEST_F(RunnerTest, LostCameraFaultsAndRecoversThroughHistory) {
+  machine.start();
+  machine.dispatch(hsm::Event::of(kStart));
+  ON_CALL(camera, grab(_)).WillByDefault(Return(blankFrame()));
+  runner.step();  // SelectColor -> LearningColor / SelectTarget
+  runner.step();  // -> Moving
+  ASSERT_TRUE(machine.isIn(kMoving)) << machine.activePath();
+
+  EXPECT_CALL(legs, stop()).Times(::testing::AtLeast(1));
+  ON_CALL(camera, grab(_)).WillByDefault([](hal::CameraStatus* s) {
+    if (s != nullptr) *s = hal::CameraStatus::kLost;
+    return std::optional<hal::Frame>{};
+  });
+  runner.step();
+  EXPECT_TRUE(machine.isIn(kFault));
+  runner.step();
+  EXPECT_TRUE(machine.isIn(kFault)) << "no frames: stays in Fault";
+
+  ON_CALL(camera, grab(_)).WillByDefault(Return(blankFrame()));
+  runner.step();
+  // Back in the colour it was learning, which re-plans from its start.
+  EXPECT_TRUE(machine.isIn(kLearningColor)) << machine.activePath();
+}
+
+TEST_F(RunnerTest, JointFaultStopsLearning) {
+  machine.start();
+  machine.dispatch(hsm::Event::of(kStart));
+  ON_CALL(camera, grab(_)).WillByDefault(Return(blankFrame()));
+  runner.step();
+  ON_CALL(legs, status()).WillByDefault(Return(hal::JointStatus::kFault));
+  runner.step();
+  EXPECT_TRUE(machine.isIn(kFault));
+  ON_CALL(legs, status()).WillByDefault(Return(hal::JointStatus::kOk));
+  runner.step();
+  EXPECT_TRUE(machine.isIn(kLearning));
+}
+
+// With nothing in view the robot searches, turns a full circle, gives up on
+// each colour in turn and ends in Done, writing its results.
+TEST_F(RunnerTest, NothingInViewEndsDoneAfterEveryColour) {
+  machine.start();
+  machine.dispatch(hsm::Event::of(kStart));
+  ON_CALL(camera, grab(_)).WillByDefault(Return(blankFrame()));
+  // Every odometry read reports a turn, so searching completes quickly; the
+  // clock moves 1/30 s a frame.
+  ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{0.0, 0.0, 0.3}));
+  int cycles = 0;
+  while (runner.step() && cycles < 20000) {
+    clock.advanceUs(33333);
+    ++cycles;
+  }
+  EXPECT_TRUE(machine.isIn(kDone)) << machine.activePath();
+  EXPECT_LT(cycles, 20000);
+}
+
+}  // namespace
+}  // namespace autochroma::color_learning
