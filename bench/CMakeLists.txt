@@ -8,3 +8,8 @@ add_executable(vision_bench vision_bench.cpp)
 target_include_directories(vision_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vision_bench PRIVATE autochroma_bench_support autochroma_learning
                       autochroma_vision autochroma_sim OpenCV::core OpenCV::imgproc autochroma_options)
+
+add_executable(statemachine_bench statemachine_bench.cpp)
+target_include_directories(statemachine_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(statemachine_bench PRIVATE autochroma_bench_support autochroma_hsm
+                      benchmark::benchmark autochroma_options)

@@ -5,7 +5,7 @@ include(GoogleTest)
 function(autochroma_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest GTest::gtest_main
                         autochroma_options)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
@@ -30,7 +30,7 @@ autochroma_test(vision_tests
 
 # Replaces global operator new to count allocations, so it is a binary of its own.
 autochroma_test(regions_allocation_tests
-  SOURCES vision/regions_allocation_test.cpp
+  SOURCES vision/regions_allocation_test.cpp support/counting_new.cpp
   LIBS autochroma_vision)
 
 autochroma_test(learning_tests

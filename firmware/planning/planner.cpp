@@ -12,9 +12,11 @@ double fSize(double area_m2, const PlannerWeights& w) {
   return w.size * (1.0 - std::exp(-area_m2 / w.size_scale_m2));
 }
 
-double fUnique(const CandidateRegion& region, std::span<const bool> known, const PlannerWeights& w) {
+double fUnique(const CandidateRegion& region, std::span<const bool> known,
+               const PlannerWeights& w) {
   for (ColorIndex need : region.needs) {
-    if (need < 0 || static_cast<size_t>(need) >= known.size() || !known[static_cast<size_t>(need)]) {
+    if (need < 0 || static_cast<size_t>(need) >= known.size() ||
+        !known[static_cast<size_t>(need)]) {
       return 0.0;
     }
   }
@@ -27,7 +29,8 @@ double Planner::score(int region, const hal::Pose2D& robot, std::span<const bool
   return fDistance(d, weights_) + fSize(r.area(), weights_) + fUnique(r, known, weights_);
 }
 
-int Planner::bestRegion(ColorIndex color, const hal::Pose2D& robot, std::span<const bool> known) const {
+int Planner::bestRegion(ColorIndex color, const hal::Pose2D& robot,
+                        std::span<const bool> known) const {
   int best = -1;
   double best_score = 0.0;
   for (size_t i = 0; i < world_.regions.size(); ++i) {
@@ -51,7 +54,8 @@ std::optional<Choice> Planner::bestColorToLearn(const hal::Pose2D& robot,
     if (region < 0) continue;
     const double s = score(region, robot, known);
     if (!best || s > best->score) {
-      const bool waits = fUnique(world_.regions[static_cast<size_t>(region)], known, weights_) == 0.0;
+      const bool waits =
+          fUnique(world_.regions[static_cast<size_t>(region)], known, weights_) == 0.0;
       best = Choice{static_cast<ColorIndex>(c), region, s, waits};
     }
   }

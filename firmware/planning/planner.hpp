@@ -26,11 +26,11 @@
 namespace autochroma::planning {
 
 struct PlannerWeights {
-  double distance = 1.0;  // w_d
-  double size = 0.5;  // w_s
-  double unique = 2.0;  // w_u
+  double distance = 1.0;          // w_d
+  double size = 0.5;              // w_s
+  double unique = 2.0;            // w_u
   double distance_scale_m = 2.0;  // d0
-  double size_scale_m2 = 0.05;  // s0
+  double size_scale_m2 = 0.05;    // s0
 };
 
 double fDistance(double distance_m, const PlannerWeights& w);
@@ -46,7 +46,8 @@ struct Choice {
 
 class Planner {
  public:
-  Planner(const WorldModel& world, PlannerWeights weights = {}) : world_(world), weights_(weights) {}
+  Planner(const WorldModel& world, PlannerWeights weights = {})
+      : world_(world), weights_(weights) {}
 
   // w1 + w2 + w3 of eq. 5 for one region, seen from `robot`.
   double score(int region, const hal::Pose2D& robot, std::span<const bool> known) const;

@@ -9,8 +9,10 @@ double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsic
                        const ViewParams& params) {
   // An object of size s at distance d spans 2 atan(s / 2d); it fits `fill` of
   // the FOV when d >= s / (2 tan(fill * fov / 2)).
-  const double d_width = region.width_m / (2.0 * std::tan(params.fill * camera.fov_horizontal_rad / 2));
-  const double d_height = region.height_m / (2.0 * std::tan(params.fill * camera.fov_vertical_rad / 2));
+  const double d_width =
+      region.width_m / (2.0 * std::tan(params.fill * camera.fov_horizontal_rad / 2));
+  const double d_height =
+      region.height_m / (2.0 * std::tan(params.fill * camera.fov_vertical_rad / 2));
   return std::clamp(std::max(d_width, d_height), params.min_distance_m, params.max_distance_m);
 }
 

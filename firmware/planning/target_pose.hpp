@@ -14,7 +14,7 @@
 namespace autochroma::planning {
 
 struct ViewParams {
-  double fill = 0.6;  // the object may fill at most this fraction of either FOV
+  double fill = 0.6;            // the object may fill at most this fraction of either FOV
   double min_distance_m = 0.3;  // closer, legged robots bump into things
   double max_distance_m = 2.5;  // farther, regions are too few pixels to learn from
 };

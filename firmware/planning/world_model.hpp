@@ -16,8 +16,8 @@ struct CandidateRegion {
   ColorIndex color = 0;
   double x_m = 0.0;  // centre, field frame
   double y_m = 0.0;
-  double z_m = 0.0;  // height of the centre above the floor
-  double width_m = 0.0;  // seen face, horizontal
+  double z_m = 0.0;       // height of the centre above the floor
+  double width_m = 0.0;   // seen face, horizontal
   double height_m = 0.0;  // vertical
   // Colours that must be known before this region can be told apart: a pink
   // band on a beacon is found as "the band next to the yellow one".
@@ -34,7 +34,7 @@ struct FieldBounds {
 };
 
 struct WorldModel {
-  std::vector<std::string> colors;  // Colors[]
+  std::vector<std::string> colors;       // Colors[]
   std::vector<CandidateRegion> regions;  // Regions[][], flattened
   FieldBounds bounds;
 };

@@ -42,14 +42,14 @@ class ColorLearningContext {
   // Line 10, PossibleGaussianFit: Algorithm 2 on Observed.
   virtual void runFitTest() = 0;
   virtual bool gaussianFits() const = 0;
-  virtual void learnGaussian() = 0;  // lines 11-12
+  virtual void learnGaussian() = 0;   // lines 11-12
   virtual void learnHistogram() = 0;  // lines 14-15
   virtual void updateColorMap() = 0;  // line 17
   // Line 18, Valid(): a suitable object is found with the updated map.
   virtual bool colorValid() const = 0;
   virtual void removeColorFromMap() = 0;  // line 19
-  virtual void nextColor() = 0;  // line 25: i = i + 1
-  virtual void writeResults() = 0;  // line 29
+  virtual void nextColor() = 0;           // line 25: i = i + 1
+  virtual void writeResults() = 0;        // line 29
 };
 
 }  // namespace autochroma::color_learning

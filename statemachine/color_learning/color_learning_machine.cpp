@@ -13,35 +13,81 @@ using StateDef = hsm::StateDef<Ctx>;
 using TransitionDef = hsm::TransitionDef<Ctx>;
 
 // Guards: side-effect-free questions to the context.
-bool colorChosen(const Ctx& c, const Event&) { return c.colorChosen(); }
-bool colorTimeExceeded(const Ctx& c, const Event&) { return c.colorTimeExceeded(); }
-bool targetRegionFound(const Ctx& c, const Event&) { return c.targetRegionFound(); }
-bool atTargetPose(const Ctx& c, const Event&) { return c.atTargetPose(); }
-bool rotationExceeded(const Ctx& c, const Event&) { return c.rotationExceeded(); }
-bool enoughSamples(const Ctx& c, const Event&) { return c.enoughSamples(); }
-bool gaussianFits(const Ctx& c, const Event&) { return c.gaussianFits(); }
-bool colorValid(const Ctx& c, const Event&) { return c.colorValid(); }
+bool colorChosen(const Ctx& c, const Event&) {
+  return c.colorChosen();
+}
+bool colorTimeExceeded(const Ctx& c, const Event&) {
+  return c.colorTimeExceeded();
+}
+bool targetRegionFound(const Ctx& c, const Event&) {
+  return c.targetRegionFound();
+}
+bool atTargetPose(const Ctx& c, const Event&) {
+  return c.atTargetPose();
+}
+bool rotationExceeded(const Ctx& c, const Event&) {
+  return c.rotationExceeded();
+}
+bool enoughSamples(const Ctx& c, const Event&) {
+  return c.enoughSamples();
+}
+bool gaussianFits(const Ctx& c, const Event&) {
+  return c.gaussianFits();
+}
+bool colorValid(const Ctx& c, const Event&) {
+  return c.colorValid();
+}
 
 // Transition actions.
-void stopMotion(Ctx& c, const Event&) { c.stopMotion(); }
-void startRotation(Ctx& c, const Event&) { c.startRotation(); }
-void collectSamples(Ctx& c, const Event&) { c.collectSamples(); }
-void removeColorFromMap(Ctx& c, const Event&) { c.removeColorFromMap(); }
+void stopMotion(Ctx& c, const Event&) {
+  c.stopMotion();
+}
+void startRotation(Ctx& c, const Event&) {
+  c.startRotation();
+}
+void collectSamples(Ctx& c, const Event&) {
+  c.collectSamples();
+}
+void removeColorFromMap(Ctx& c, const Event&) {
+  c.removeColorFromMap();
+}
 
 // Entry and exit actions: each step of Algorithm 1 runs once, on entry.
-void enterSelectColor(Ctx& c) { c.chooseNextColor(); }
-void enterLearningColor(Ctx& c) { c.beginColor(); }
-void enterSelectTarget(Ctx& c) { c.planTarget(); }
-void enterFitTest(Ctx& c) { c.runFitTest(); }
-void enterLearnGaussian(Ctx& c) { c.learnGaussian(); }
-void enterLearnHistogram(Ctx& c) { c.learnHistogram(); }
-void enterUpdatingMap(Ctx& c) { c.updateColorMap(); }
-void enterNextColor(Ctx& c) { c.nextColor(); }
-void enterDone(Ctx& c) { c.writeResults(); }
+void enterSelectColor(Ctx& c) {
+  c.chooseNextColor();
+}
+void enterLearningColor(Ctx& c) {
+  c.beginColor();
+}
+void enterSelectTarget(Ctx& c) {
+  c.planTarget();
+}
+void enterFitTest(Ctx& c) {
+  c.runFitTest();
+}
+void enterLearnGaussian(Ctx& c) {
+  c.learnGaussian();
+}
+void enterLearnHistogram(Ctx& c) {
+  c.learnHistogram();
+}
+void enterUpdatingMap(Ctx& c) {
+  c.updateColorMap();
+}
+void enterNextColor(Ctx& c) {
+  c.nextColor();
+}
+void enterDone(Ctx& c) {
+  c.writeResults();
+}
 // Whatever ends a colour's attempt (timeout, pause, fault, abort), the legs stop.
-void exitLearningColor(Ctx& c) { c.stopMotion(); }
+void exitLearningColor(Ctx& c) {
+  c.stopMotion();
+}
 
-constexpr uint64_t bit(EventKind e) { return uint64_t{1} << e; }
+constexpr uint64_t bit(EventKind e) {
+  return uint64_t{1} << e;
+}
 
 // Indexed by State; order and parents follow the enum.
 const std::array<StateDef, kStateCount> kStates{{
@@ -117,8 +163,14 @@ const std::array<const char*, kEventCount> kEventNames{
 
 }  // namespace
 
-std::span<const hsm::StateDef<ColorLearningContext>> states() { return kStates; }
-std::span<const hsm::TransitionDef<ColorLearningContext>> transitions() { return kTransitions; }
-std::span<const char* const> eventNames() { return kEventNames; }
+std::span<const hsm::StateDef<ColorLearningContext>> states() {
+  return kStates;
+}
+std::span<const hsm::TransitionDef<ColorLearningContext>> transitions() {
+  return kTransitions;
+}
+std::span<const char* const> eventNames() {
+  return kEventNames;
+}
 
 }  // namespace autochroma::color_learning

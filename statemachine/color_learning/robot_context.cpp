@@ -107,17 +107,20 @@ void RobotContext::walkTowardTarget() {
   const double dx = target_.x_m - pose_.x_m;
   const double dy = target_.y_m - pose_.y_m;
   const double distance = std::hypot(dx, dy);
-  const double heading = distance > params_.pose_tolerance_m ? std::atan2(dy, dx) : target_.theta_rad;
+  const double heading =
+      distance > params_.pose_tolerance_m ? std::atan2(dy, dx) : target_.theta_rad;
   const double turn = hal::wrapAngle(heading - pose_.theta_rad);
   hal::WalkCommand cmd;
   cmd.omega_radps = std::clamp(2.0 * turn, -params_.turn_speed_radps, params_.turn_speed_radps);
-  if (distance > params_.pose_tolerance_m && std::abs(turn) < 0.5) cmd.vx_mps = params_.walk_speed_mps;
+  if (distance > params_.pose_tolerance_m && std::abs(turn) < 0.5)
+    cmd.vx_mps = params_.walk_speed_mps;
   legs_.walk(cmd);
 }
 
 bool RobotContext::atTargetPose() const {
   return std::hypot(target_.x_m - pose_.x_m, target_.y_m - pose_.y_m) <= params_.pose_tolerance_m &&
-         std::abs(hal::wrapAngle(target_.theta_rad - pose_.theta_rad)) <= params_.heading_tolerance_rad;
+         std::abs(hal::wrapAngle(target_.theta_rad - pose_.theta_rad)) <=
+             params_.heading_tolerance_rad;
 }
 
 void RobotContext::startRotation() {
@@ -172,7 +175,9 @@ void RobotContext::learnHistogram() {
   models_[static_cast<size_t>(color_)] = std::move(h);
 }
 
-void RobotContext::updateColorMap() { map_.update(models_, params_.map); }
+void RobotContext::updateColorMap() {
+  map_.update(models_, params_.map);
+}
 
 void RobotContext::removeColorFromMap() {
   models_[static_cast<size_t>(color_)] = std::monostate{};
@@ -190,7 +195,8 @@ void RobotContext::nextColor() {
 
 void RobotContext::writeResults() {
   if (output_path_.empty()) return;
-  if (const auto saved = vision::saveColorMap(map_, output_path_); !saved) last_error_ = saved.error();
+  if (const auto saved = vision::saveColorMap(map_, output_path_); !saved)
+    last_error_ = saved.error();
 }
 
 }  // namespace autochroma::color_learning

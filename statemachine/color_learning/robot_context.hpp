@@ -28,16 +28,16 @@
 namespace autochroma::color_learning {
 
 struct ColorLearningParams {
-  double time_per_color_s = 20.0;  // Time[Color], "approximately 20 sec"
+  double time_per_color_s = 20.0;                 // Time[Color], "approximately 20 sec"
   double rotation_limit_rad = 6.283185307179586;  // Ang_th = 360 degrees
-  int frames_per_pose = 5;  // "repeatedly extracts information from several images"
+  int frames_per_pose = 5;   // "repeatedly extracts information from several images"
   size_t min_samples = 100;  // below this, Algorithm 2 has nothing to test
   double walk_speed_mps = 0.2;
   double turn_speed_radps = 0.6;
   double search_speed_radps = 0.5;  // rotating in place while searching
   double pose_tolerance_m = 0.1;
   double heading_tolerance_rad = 0.2;
-  int min_region_px = 30;  // smaller regions are not candidates
+  int min_region_px = 30;           // smaller regions are not candidates
   double valid_min_fraction = 0.5;  // Valid(): this share of the region is labelled the colour
   vision::ColorMapParams map;
   learning::ColorLearnerParams learner;
@@ -108,7 +108,7 @@ class RobotContext final : public ColorLearningContext {
   std::vector<vision::ColorModel> models_;
   // Flags per colour, as arrays because the planner takes spans of bool and
   // std::vector<bool> has no bools to point at.
-  std::array<bool, vision::kMaxColors> known_{};  // learnt and valid
+  std::array<bool, vision::kMaxColors> known_{};    // learnt and valid
   std::array<bool, vision::kMaxColors> pending_{};  // not yet attempted to the end
   std::span<const bool> known() const { return {known_.data(), world_.colors.size()}; }
   std::span<const bool> pending() const { return {pending_.data(), world_.colors.size()}; }

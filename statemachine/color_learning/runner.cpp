@@ -2,7 +2,9 @@
 
 namespace autochroma::color_learning {
 
-bool Runner::finished() const { return machine_.isIn(kDone) || machine_.isIn(kAborted); }
+bool Runner::finished() const {
+  return machine_.isIn(kDone) || machine_.isIn(kAborted);
+}
 
 bool Runner::step() {
   if (finished()) return false;

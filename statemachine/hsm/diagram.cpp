@@ -46,8 +46,10 @@ class Layout {
   StateId home(StateId a, StateId b) const {
     StateId x = t_.parent(a);
     StateId y = t_.parent(b);
-    while (depthOf(x) > depthOf(y)) x = t_.parent(x);
-    while (depthOf(y) > depthOf(x)) y = t_.parent(y);
+    while (depthOf(x) > depthOf(y))
+      x = t_.parent(x);
+    while (depthOf(y) > depthOf(x))
+      y = t_.parent(y);
     while (x != y) {
       x = t_.parent(x);
       y = t_.parent(y);
@@ -80,12 +82,21 @@ std::string mermaidText(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case ':': out += "#58;"; break;
-      case ';': out += "#59;"; break;
-      case '#': out += "#35;"; break;
+      case ':':
+        out += "#58;";
+        break;
+      case ';':
+        out += "#59;";
+        break;
+      case '#':
+        out += "#35;";
+        break;
       case '\n':
-      case '\r': out += ' '; break;
-      default: out += c;
+      case '\r':
+        out += ' ';
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -145,10 +156,12 @@ void graphvizBlock(const Topology& t, const Layout& layout, StateId block, int l
     const StateId target = e.target == kNoState ? e.source : e.target;
     std::string attributes = "label=" + quoted(label(t, e));
     if (t.hasChildren(e.source) && !layout.within(target, e.source)) {
-      attributes += std::string(", ltail=") + quoted(std::string("cluster_") + t.shape(e.source).name);
+      attributes +=
+          std::string(", ltail=") + quoted(std::string("cluster_") + t.shape(e.source).name);
     }
     if (t.hasChildren(target) && !layout.within(e.source, target)) {
-      attributes += std::string(", lhead=") + quoted(std::string("cluster_") + t.shape(target).name);
+      attributes +=
+          std::string(", lhead=") + quoted(std::string("cluster_") + t.shape(target).name);
     }
     out += indent(level) + quoted(t.shape(e.source).name) + " -> " + quoted(t.shape(target).name) +
            " [" + attributes + "];\n";

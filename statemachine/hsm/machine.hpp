@@ -35,8 +35,8 @@ namespace autochroma::hsm {
 template <typename Ctx>
 struct StateDef {
   const char* name = "";
-  StateId parent = kNoState;  // kNoState: a top-level state
-  StateId initial = kNoState;  // initial child of a composite state; kNoState for a leaf
+  StateId parent = kNoState;         // kNoState: a top-level state
+  StateId initial = kNoState;        // initial child of a composite state; kNoState for a leaf
   History history = History::kNone;  // shallow: re-entry through history resumes the last child
   void (*entry)(Ctx&) = nullptr;
   void (*exit)(Ctx&) = nullptr;
@@ -51,7 +51,7 @@ struct TransitionDef {
   EventId event = 0;
   StateId target = kNoState;  // kNoState: internal (action only, no exit or entry)
   bool (*guard)(const Ctx&, const Event&) = nullptr;  // nullptr: always taken
-  const char* guard_name = nullptr;  // how diagrams print the guard
+  const char* guard_name = nullptr;                   // how diagrams print the guard
   void (*action)(Ctx&, const Event&) = nullptr;
   bool to_history = false;  // enter `target` through its shallow history
 };
@@ -66,7 +66,8 @@ class Observer {
   // After the transition completes; `to` is the new active leaf.
   virtual void onTransition(StateId /*from*/, StateId /*to*/, EventId /*event*/) {}
   virtual void onUnhandled(StateId /*active*/, EventId /*event*/) {}
-  virtual void onDropped(EventId /*event*/) {}  // queue overflow
+  // Overflow of the queue or of the deferred list; `event` is the one lost.
+  virtual void onDropped(EventId /*event*/) {}
 };
 
 enum class OverflowPolicy : uint8_t {
@@ -101,6 +102,10 @@ enum class OverflowPolicy : uint8_t {
 //     cancels it. tick() posts due timers in due-time order (ties by slot).
 //   - Tables are copied at construction; names (state, event, guard) must be
 //     string literals or otherwise outlive the machine.
+//   - One thread: post() from an interrupt or another thread needs a lock
+//     around every call, as nothing here is atomic.
+//   - Actions and guards must not throw: an exception leaves the machine in
+//     the middle of a step, and it must not be used afterwards.
 template <typename Ctx, size_t kQueueCapacity = 16>
 class Machine {
  public:
@@ -110,7 +115,8 @@ class Machine {
           std::span<const char* const> event_names, StateId initial, Ctx& context,
           const hal::Clock& clock, OverflowPolicy policy = OverflowPolicy::kDropNewest);
 
-  // Enters `initial` (and its initial children), then processes queued events.
+  // Enters `initial` (from its top-level ancestor down, and then its initial
+  // children), then processes queued events.
   // Events posted or dispatched before start() wait in the queue. Throws
   // std::logic_error if called twice.
   void start();
@@ -129,7 +135,7 @@ class Machine {
   void startTimer(int slot, int64_t delay_us, const Event& event);
   void cancelTimer(int slot);
 
-  StateId active() const;  // the active leaf
+  StateId active() const;          // the active leaf
   bool isIn(StateId state) const;  // active leaf or one of its ancestors
   // Microseconds since `state` was last entered (0 if it is not active).
   int64_t timeInStateUs(StateId state) const;
@@ -137,7 +143,7 @@ class Machine {
   std::string activePath() const;
 
   const StateDef<Ctx>& state(StateId id) const;  // throws std::out_of_range
-  const char* eventName(EventId id) const;  // "?" for an event without a name
+  const char* eventName(EventId id) const;       // "?" for an event without a name
   size_t stateCount() const;
   uint32_t droppedEvents() const;
   size_t queued() const;
@@ -202,7 +208,7 @@ class Machine {
   bool busy_ = false;
   uint32_t dropped_ = 0;
   std::vector<int64_t> entered_us_;  // per state, when it was last entered
-  std::vector<StateId> history_;  // per shallow-history state: its child at its last exit
+  std::vector<StateId> history_;     // per shallow-history state: its child at its last exit
   Ring queue_;
   Ring deferred_;
   std::array<Timer, kMaxTimers> timers_{};

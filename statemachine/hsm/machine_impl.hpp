@@ -15,8 +15,7 @@ template <typename Ctx, size_t kQueueCapacity>
 Machine<Ctx, kQueueCapacity>::Machine(std::span<const StateDef<Ctx>> states,
                                       std::span<const TransitionDef<Ctx>> transitions,
                                       std::span<const char* const> event_names, StateId initial,
-                                      Ctx& context, const hal::Clock& clock,
-                                      OverflowPolicy policy)
+                                      Ctx& context, const hal::Clock& clock, OverflowPolicy policy)
     : states_(states.begin(), states.end()),
       transitions_(transitions.begin(), transitions.end()),
       topology_(shapesOf(states), edgesOf(transitions), event_names, initial),
@@ -55,7 +54,8 @@ void Machine<Ctx, kQueueCapacity>::start() {
   {
     const BusyScope busy(busy_);
     const int64_t now_us = clock_.nowUs();
-    for (StateId s : topology_.startPath()) enter(s, now_us);
+    for (StateId s : topology_.startPath())
+      enter(s, now_us);
     descend(topology_.initial(), false, now_us);
   }
   run();
@@ -157,12 +157,15 @@ void Machine<Ctx, kQueueCapacity>::take(uint32_t index, const TransitionDef<Ctx>
   }
   const StateId from = path_[static_cast<size_t>(depth_)];
   const int lca_depth = topology_.lcaDepth(index);
-  while (depth_ > lca_depth) exitLeaf();
+  while (depth_ > lca_depth)
+    exitLeaf();
   if (transition.action != nullptr) transition.action(context_, event);
   const int64_t now_us = clock_.nowUs();
-  for (StateId s : topology_.entryPath(index)) enter(s, now_us);
+  for (StateId s : topology_.entryPath(index))
+    enter(s, now_us);
   descend(transition.target, transition.to_history, now_us);
-  if (observer_ != nullptr) observer_->onTransition(from, path_[static_cast<size_t>(depth_)], event.id);
+  if (observer_ != nullptr)
+    observer_->onTransition(from, path_[static_cast<size_t>(depth_)], event.id);
   recallDeferred();
 }
 
@@ -202,7 +205,8 @@ void Machine<Ctx, kQueueCapacity>::recallDeferred() {
   if (deferred_.empty()) return;
   const size_t count = std::min(deferred_.size(), Ring::capacity() - queue_.size());
   // Pushed to the front newest first, so that they run oldest first.
-  for (size_t k = count; k-- > 0;) queue_.pushFront(deferred_.at(k));
+  for (size_t k = count; k-- > 0;)
+    queue_.pushFront(deferred_.at(k));
   deferred_.dropFront(count);
 }
 

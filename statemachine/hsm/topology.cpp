@@ -13,7 +13,9 @@ namespace {
 // activePath(), so they are kept to identifier characters.
 bool isIdentifier(const char* name) {
   if (name == nullptr || name[0] == '\0') return false;
-  const auto alpha = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+  const auto alpha = [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+  };
   if (!alpha(name[0])) return false;
   for (const char* p = name + 1; *p != '\0'; ++p) {
     if (!alpha(*p) && !(*p >= '0' && *p <= '9')) return false;
@@ -100,8 +102,7 @@ void Topology::validate(std::span<const char* const> event_names) const {
   for (StateId s = 0; s < count; ++s) {
     const StateId p = states_[s].parent;
     if (p != kNoState && p >= count) {
-      fail("hsm: state " + describe.state(s) + ": parent " + std::to_string(p) +
-           " does not exist");
+      fail("hsm: state " + describe.state(s) + ": parent " + std::to_string(p) + " does not exist");
     }
     // A chain longer than the number of states must revisit one: a cycle.
     int levels = 1;
@@ -142,8 +143,7 @@ void Topology::validate(std::span<const char* const> event_names) const {
     const EdgeShape& e = edges_[i];
     if (e.source >= count) fail(describe.transition(i, e) + "the source does not exist");
     if (e.target != kNoState && e.target >= count) {
-      fail(describe.transition(i, e) + "target " + std::to_string(e.target) +
-           " does not exist");
+      fail(describe.transition(i, e) + "target " + std::to_string(e.target) + " does not exist");
     }
     if (e.to_history && e.target == kNoState) {
       fail(describe.transition(i, e) + "an internal transition cannot enter through history");
@@ -175,7 +175,8 @@ void Topology::computeDepths() {
 
 std::vector<StateId> Topology::pathFromTop(StateId s) const {
   std::vector<StateId> path;
-  for (StateId a = s; a != kNoState; a = states_[a].parent) path.push_back(a);
+  for (StateId a = s; a != kNoState; a = states_[a].parent)
+    path.push_back(a);
   std::reverse(path.begin(), path.end());
   return path;
 }
@@ -185,8 +186,10 @@ void Topology::computeRoutes() {
   // Group transition indices by source, keeping table order within a source:
   // the order in which guards are tried.
   source_begin_.assign(count + 1, 0);
-  for (const EdgeShape& e : edges_) ++source_begin_[e.source + 1];
-  for (size_t s = 0; s < count; ++s) source_begin_[s + 1] += source_begin_[s];
+  for (const EdgeShape& e : edges_)
+    ++source_begin_[e.source + 1];
+  for (size_t s = 0; s < count; ++s)
+    source_begin_[s + 1] += source_begin_[s];
   by_source_.assign(edges_.size(), 0);
   std::vector<uint32_t> next(source_begin_.begin(), source_begin_.end() - 1);
   for (size_t i = 0; i < edges_.size(); ++i) {
@@ -200,7 +203,8 @@ void Topology::computeRoutes() {
     const std::vector<StateId> from = pathFromTop(e.source);
     const std::vector<StateId> to = pathFromTop(e.target);
     size_t common = 0;
-    while (common < from.size() && common < to.size() && from[common] == to[common]) ++common;
+    while (common < from.size() && common < to.size() && from[common] == to[common])
+      ++common;
     // A self-transition leaves and re-enters its source.
     if (e.source == e.target) common = from.size() - 1;
     Route& r = routes_[i];

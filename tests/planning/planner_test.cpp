@@ -53,11 +53,17 @@ TEST(Planner, BestRegionIsEquation7) {
   const Planner planner(world);
   bool known[9] = {};
   // Near the yellow goal, the goal (big, independent) beats the beacon bands.
-  EXPECT_EQ(world.regions[static_cast<size_t>(planner.bestRegion(FieldColor::kYellow, {-2.5, 0, 0}, known))].object,
+  EXPECT_EQ(world
+                .regions[static_cast<size_t>(
+                    planner.bestRegion(FieldColor::kYellow, {-2.5, 0, 0}, known))]
+                .object,
             "goal_yellow");
   // Of the pink bands, the nearest one.
   known[FieldColor::kBlue] = true;
-  EXPECT_EQ(world.regions[static_cast<size_t>(planner.bestRegion(FieldColor::kPink, {1.2, -1.5, 0}, known))].object,
+  EXPECT_EQ(world
+                .regions[static_cast<size_t>(
+                    planner.bestRegion(FieldColor::kPink, {1.2, -1.5, 0}, known))]
+                .object,
             "beacon_bp_pink");
   EXPECT_EQ(planner.bestRegion(42, {0, 0, 0}, known), -1);
 }

@@ -10,7 +10,7 @@ autochroma_test(hsm_tests
 
 # Replaces global operator new to count allocations, so it is a binary of its own.
 autochroma_test(hsm_allocation_tests
-  SOURCES hsm_allocation_test.cpp
+  SOURCES hsm_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp
   LIBS autochroma_hsm)
 
 # Algorithm 1: the transition table on a mocked context, and the robot context
@@ -18,5 +18,4 @@ autochroma_test(hsm_allocation_tests
 autochroma_test(color_learning_tests
   SOURCES color_learning_test.cpp robot_context_test.cpp color_learning_diagram_test.cpp
   LIBS autochroma_color_learning_robot)
-target_include_directories(color_learning_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(color_learning_tests PRIVATE AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,8 +1,6 @@
 // Algorithm 1 as a state machine: every edge of the transition table driven
 // from a forced state by one event, with the guards the case sets, asserting
 // the next state and the calls made on the context, in order.
-#include "color_learning/color_learning_machine.hpp"
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -11,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "color_learning/color_learning_machine.hpp"
 #include "mocks/color_learning_context_mock.hpp"
 #include "mocks/hal_mocks.hpp"
 
@@ -45,7 +44,7 @@ struct Case {
   EventKind event;
   Guards guards;
   Edge edge;
-  State to;  // the active leaf afterwards
+  State to;                        // the active leaf afterwards
   std::vector<std::string> calls;  // context actions after the event, in order
 };
 
@@ -72,7 +71,9 @@ class Spy {
     ON_CALL(ctx, learnGaussian()).WillByDefault([this] { calls.push_back("learnGaussian"); });
     ON_CALL(ctx, learnHistogram()).WillByDefault([this] { calls.push_back("learnHistogram"); });
     ON_CALL(ctx, updateColorMap()).WillByDefault([this] { calls.push_back("updateColorMap"); });
-    ON_CALL(ctx, removeColorFromMap()).WillByDefault([this] { calls.push_back("removeColorFromMap"); });
+    ON_CALL(ctx, removeColorFromMap()).WillByDefault([this] {
+      calls.push_back("removeColorFromMap");
+    });
     ON_CALL(ctx, nextColor()).WillByDefault([this] { calls.push_back("nextColor"); });
     ON_CALL(ctx, writeResults()).WillByDefault([this] { calls.push_back("writeResults"); });
   }
@@ -83,71 +84,199 @@ class Spy {
 
 const std::vector<Case>& cases() {
   static const std::vector<Case> kCases = {
-      {"StartBeginsWithBestColorToLearn", kIdle, kStart, {}, {kIdle, kStart, kLearning, nullptr},
-       kSelectColor, {"chooseNextColor"}},
+      {"StartBeginsWithBestColorToLearn",
+       kIdle,
+       kStart,
+       {},
+       {kIdle, kStart, kLearning, nullptr},
+       kSelectColor,
+       {"chooseNextColor"}},
       {"AbortBeforeStart", kIdle, kAbort, {}, {kIdle, kAbort, kAborted, nullptr}, kAborted, {}},
-      {"PauseStopsTheLegs", kMoving, kPause, {}, {kLearning, kPause, kPaused, nullptr}, kPaused,
+      {"PauseStopsTheLegs",
+       kMoving,
+       kPause,
+       {},
+       {kLearning, kPause, kPaused, nullptr},
+       kPaused,
        {"stopMotion"}},
-      {"AbortWhileLearning", kCollecting, kAbort, {}, {kLearning, kAbort, kAborted, nullptr},
-       kAborted, {"stopMotion"}},
-      {"HalFault", kSearching, kHalFault, {}, {kLearning, kHalFault, kFault, nullptr}, kFault,
+      {"AbortWhileLearning",
+       kCollecting,
+       kAbort,
+       {},
+       {kLearning, kAbort, kAborted, nullptr},
+       kAborted,
        {"stopMotion"}},
-      {"CameraLost", kSelectColor, kCameraLost, {}, {kLearning, kCameraLost, kFault, nullptr},
-       kFault, {}},
-      {"ResumeWithoutHistoryStartsOver", kPaused, kResume, {},
-       {kPaused, kResume, kLearning, nullptr}, kSelectColor, {"chooseNextColor"}},
+      {"HalFault",
+       kSearching,
+       kHalFault,
+       {},
+       {kLearning, kHalFault, kFault, nullptr},
+       kFault,
+       {"stopMotion"}},
+      {"CameraLost",
+       kSelectColor,
+       kCameraLost,
+       {},
+       {kLearning, kCameraLost, kFault, nullptr},
+       kFault,
+       {}},
+      {"ResumeWithoutHistoryStartsOver",
+       kPaused,
+       kResume,
+       {},
+       {kPaused, kResume, kLearning, nullptr},
+       kSelectColor,
+       {"chooseNextColor"}},
       {"AbortWhilePaused", kPaused, kAbort, {}, {kPaused, kAbort, kAborted, nullptr}, kAborted, {}},
-      {"RecoverWithoutHistoryStartsOver", kFault, kRecovered, {},
-       {kFault, kRecovered, kLearning, nullptr}, kSelectColor, {"chooseNextColor"}},
+      {"RecoverWithoutHistoryStartsOver",
+       kFault,
+       kRecovered,
+       {},
+       {kFault, kRecovered, kLearning, nullptr},
+       kSelectColor,
+       {"chooseNextColor"}},
       {"AbortInFault", kFault, kAbort, {}, {kFault, kAbort, kAborted, nullptr}, kAborted, {}},
-      {"ColorChosen", kSelectColor, kFrame, {.chosen = true},
-       {kSelectColor, kFrame, kLearningColor, "colorChosen"}, kSelectTarget,
+      {"ColorChosen",
+       kSelectColor,
+       kFrame,
+       {.chosen = true},
+       {kSelectColor, kFrame, kLearningColor, "colorChosen"},
+       kSelectTarget,
        {"beginColor", "planTarget"}},
-      {"NoColorLeftIsDone", kSelectColor, kFrame, {.chosen = false},
-       {kSelectColor, kFrame, kDone, nullptr}, kDone, {"writeResults"}},
-      {"TimeForColorRunsOut", kMoving, kTick, {.time_up = true},
-       {kLearningColor, kTick, kNextColor, "colorTimeExceeded"}, kNextColor,
+      {"NoColorLeftIsDone",
+       kSelectColor,
+       kFrame,
+       {.chosen = false},
+       {kSelectColor, kFrame, kDone, nullptr},
+       kDone,
+       {"writeResults"}},
+      {"TimeForColorRunsOut",
+       kMoving,
+       kTick,
+       {.time_up = true},
+       {kLearningColor, kTick, kNextColor, "colorTimeExceeded"},
+       kNextColor,
        {"stopMotion", "nextColor"}},
-      {"TargetPlannedThenMove", kSelectTarget, kFrame, {}, {kSelectTarget, kFrame, kMoving, nullptr},
-       kMoving, {}},
-      {"FoundWhileMoving", kMoving, kFrame, {.found = true},
-       {kMoving, kFrame, kModelling, "targetRegionFound"}, kCollecting, {"stopMotion"}},
-      {"ReachedPoseWithoutTargetRotates", kMoving, kFrame, {.at_pose = true},
-       {kMoving, kFrame, kSearching, "atTargetPose"}, kSearching, {"startRotation"}},
+      {"TargetPlannedThenMove",
+       kSelectTarget,
+       kFrame,
+       {},
+       {kSelectTarget, kFrame, kMoving, nullptr},
+       kMoving,
+       {}},
+      {"FoundWhileMoving",
+       kMoving,
+       kFrame,
+       {.found = true},
+       {kMoving, kFrame, kModelling, "targetRegionFound"},
+       kCollecting,
+       {"stopMotion"}},
+      {"ReachedPoseWithoutTargetRotates",
+       kMoving,
+       kFrame,
+       {.at_pose = true},
+       {kMoving, kFrame, kSearching, "atTargetPose"},
+       kSearching,
+       {"startRotation"}},
       {"KeepsMoving", kMoving, kFrame, {}, {kMoving, kFrame, hsm::kNoState, nullptr}, kMoving, {}},
-      {"FoundWhileSearching", kSearching, kFrame, {.found = true},
-       {kSearching, kFrame, kModelling, "targetRegionFound"}, kCollecting, {"stopMotion"}},
-      {"RotationLimitReached", kSearching, kFrame, {.rotated = true},
-       {kSearching, kFrame, kNextColor, "rotationExceeded"}, kNextColor,
+      {"FoundWhileSearching",
+       kSearching,
+       kFrame,
+       {.found = true},
+       {kSearching, kFrame, kModelling, "targetRegionFound"},
+       kCollecting,
+       {"stopMotion"}},
+      {"RotationLimitReached",
+       kSearching,
+       kFrame,
+       {.rotated = true},
+       {kSearching, kFrame, kNextColor, "rotationExceeded"},
+       kNextColor,
        {"stopMotion", "nextColor"}},
-      {"KeepsSearching", kSearching, kFrame, {}, {kSearching, kFrame, hsm::kNoState, nullptr},
-       kSearching, {}},
-      {"EnoughSamplesRunsAlgorithm2", kCollecting, kFrame, {.enough = true},
-       {kCollecting, kFrame, kFitTest, "enoughSamples"}, kFitTest, {"runFitTest"}},
-      {"CollectsAnotherFrame", kCollecting, kFrame, {},
-       {kCollecting, kFrame, hsm::kNoState, nullptr}, kCollecting, {"collectSamples"}},
-      {"GaussianFits", kFitTest, kFrame, {.fits = true},
-       {kFitTest, kFrame, kLearnGaussian, "gaussianFits"}, kLearnGaussian, {"learnGaussian"}},
-      {"GaussianDoesNotFit", kFitTest, kFrame, {.fits = false},
-       {kFitTest, kFrame, kLearnHistogram, nullptr}, kLearnHistogram, {"learnHistogram"}},
-      {"GaussianLearntUpdatesMap", kLearnGaussian, kFrame, {},
-       {kLearnGaussian, kFrame, kUpdatingMap, nullptr}, kUpdatingMap, {"updateColorMap"}},
-      {"HistogramLearntUpdatesMap", kLearnHistogram, kFrame, {},
-       {kLearnHistogram, kFrame, kUpdatingMap, nullptr}, kUpdatingMap, {"updateColorMap"}},
-      {"MapUpdatedThenValidate", kUpdatingMap, kFrame, {},
-       {kUpdatingMap, kFrame, kValidating, nullptr}, kValidating, {}},
-      {"ValidColorMovesOn", kValidating, kFrame, {.valid = true},
-       {kValidating, kFrame, kNextColor, "colorValid"}, kNextColor, {"stopMotion", "nextColor"}},
-      {"InvalidColorIsRemovedAndRetried", kValidating, kFrame, {.valid = false},
-       {kValidating, kFrame, kSelectTarget, "else"}, kSelectTarget,
+      {"KeepsSearching",
+       kSearching,
+       kFrame,
+       {},
+       {kSearching, kFrame, hsm::kNoState, nullptr},
+       kSearching,
+       {}},
+      {"EnoughSamplesRunsAlgorithm2",
+       kCollecting,
+       kFrame,
+       {.enough = true},
+       {kCollecting, kFrame, kFitTest, "enoughSamples"},
+       kFitTest,
+       {"runFitTest"}},
+      {"CollectsAnotherFrame",
+       kCollecting,
+       kFrame,
+       {},
+       {kCollecting, kFrame, hsm::kNoState, nullptr},
+       kCollecting,
+       {"collectSamples"}},
+      {"GaussianFits",
+       kFitTest,
+       kFrame,
+       {.fits = true},
+       {kFitTest, kFrame, kLearnGaussian, "gaussianFits"},
+       kLearnGaussian,
+       {"learnGaussian"}},
+      {"GaussianDoesNotFit",
+       kFitTest,
+       kFrame,
+       {.fits = false},
+       {kFitTest, kFrame, kLearnHistogram, nullptr},
+       kLearnHistogram,
+       {"learnHistogram"}},
+      {"GaussianLearntUpdatesMap",
+       kLearnGaussian,
+       kFrame,
+       {},
+       {kLearnGaussian, kFrame, kUpdatingMap, nullptr},
+       kUpdatingMap,
+       {"updateColorMap"}},
+      {"HistogramLearntUpdatesMap",
+       kLearnHistogram,
+       kFrame,
+       {},
+       {kLearnHistogram, kFrame, kUpdatingMap, nullptr},
+       kUpdatingMap,
+       {"updateColorMap"}},
+      {"MapUpdatedThenValidate",
+       kUpdatingMap,
+       kFrame,
+       {},
+       {kUpdatingMap, kFrame, kValidating, nullptr},
+       kValidating,
+       {}},
+      {"ValidColorMovesOn",
+       kValidating,
+       kFrame,
+       {.valid = true},
+       {kValidating, kFrame, kNextColor, "colorValid"},
+       kNextColor,
+       {"stopMotion", "nextColor"}},
+      {"InvalidColorIsRemovedAndRetried",
+       kValidating,
+       kFrame,
+       {.valid = false},
+       {kValidating, kFrame, kSelectTarget, "else"},
+       kSelectTarget,
        {"removeColorFromMap", "planTarget"}},
-      {"NextColorSelectsAgain", kNextColor, kFrame, {}, {kNextColor, kFrame, kSelectColor, nullptr},
-       kSelectColor, {"chooseNextColor"}},
+      {"NextColorSelectsAgain",
+       kNextColor,
+       kFrame,
+       {},
+       {kNextColor, kFrame, kSelectColor, nullptr},
+       kSelectColor,
+       {"chooseNextColor"}},
   };
   return kCases;
 }
 
-std::string guardName(const char* g) { return g == nullptr ? "" : g; }
+std::string guardName(const char* g) {
+  return g == nullptr ? "" : g;
+}
 
 class ColorLearningEdge : public ::testing::TestWithParam<Case> {};
 
@@ -172,7 +301,8 @@ INSTANTIATE_TEST_SUITE_P(Table, ColorLearningEdge, ::testing::ValuesIn(cases()),
 TEST(ColorLearningTable, EveryEdgeHasATest) {
   using Key = std::tuple<hsm::StateId, hsm::EventId, hsm::StateId, std::string>;
   std::set<Key> tested;
-  for (const Case& c : cases()) tested.insert({c.edge.source, c.edge.event, c.edge.target, guardName(c.edge.guard)});
+  for (const Case& c : cases())
+    tested.insert({c.edge.source, c.edge.event, c.edge.target, guardName(c.edge.guard)});
   std::set<Key> table;
   for (const auto& t : transitions()) {
     table.insert({t.source, t.event, t.target, guardName(t.guard_name)});

@@ -14,99 +14,13 @@
 
 #include "hal/clock.hpp"
 #include "hsm/machine.hpp"
-
-namespace {
-
-std::atomic<int64_t> g_allocations{0};
-
-void* countedAlloc(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  // malloc(0) may return null, which operator new must not.
-  return std::malloc(size == 0 ? 1 : size);
-}
-
-void* countedAlignedAlloc(std::size_t size, std::align_val_t align) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto alignment = static_cast<std::size_t>(align);
-  // aligned_alloc wants a size that is a nonzero multiple of the alignment.
-  const std::size_t rounded = (size + alignment - 1) / alignment * alignment;
-  return std::aligned_alloc(alignment, rounded == 0 ? alignment : rounded);
-}
-
-void* orThrow(void* p) {
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-
-}  // namespace
-
-void* operator new(std::size_t size) {
-  return orThrow(countedAlloc(size));
-}
-void* operator new[](std::size_t size) {
-  return orThrow(countedAlloc(size));
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  return countedAlloc(size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  return countedAlloc(size);
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  return orThrow(countedAlignedAlloc(size, align));
-}
-void* operator new[](std::size_t size, std::align_val_t align) {
-  return orThrow(countedAlignedAlloc(size, align));
-}
-void* operator new(std::size_t size, std::align_val_t align, const std::nothrow_t&) noexcept {
-  return countedAlignedAlloc(size, align);
-}
-void* operator new[](std::size_t size, std::align_val_t align, const std::nothrow_t&) noexcept {
-  return countedAlignedAlloc(size, align);
-}
-
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
+#include "support/counting_new.hpp"
 
 namespace autochroma::hsm {
 namespace {
 
 int64_t allocations() {
-  return g_allocations.load(std::memory_order_relaxed);
+  return autochroma::testing::allocationCount();
 }
 
 // Counts what it sees without allocating, so that the observer path is
@@ -140,8 +54,8 @@ struct Ctx {
 enum : StateId { kA, kA1, kA1a, kA2, kB, kB1, kB2, kStateCount };
 enum : EventId { kGo, kBack, kNext, kPoke, kJob, kNothing, kTimeout, kEcho, kEventCount };
 
-const std::array<const char*, kEventCount> kEventNames = {"Go",      "Back",    "Next", "Poke",
-                                                          "Job",     "Nothing", "Timeout", "Echo"};
+const std::array<const char*, kEventCount> kEventNames = {"Go",  "Back",    "Next",    "Poke",
+                                                          "Job", "Nothing", "Timeout", "Echo"};
 
 void armTimer(Ctx& c) {
   c.machine->startTimer(1, 100, Event::of(kTimeout));
@@ -199,10 +113,11 @@ void exercise(TestMachine& m, hal::ManualClock& clock, int round) {
   m.dispatch(Event::of(kNext));
   m.dispatch(Event::of(kJob, int64_t{round}));  // deferred by B
   m.dispatch(Event::of(kJob, int64_t{round + 1}));
-  m.dispatch(Event::of(kNothing));  // unhandled
-  m.dispatch(Event::of(kBack));  // B -> A1a: recalls the jobs, A's entry arms the timer
+  m.dispatch(Event::of(kNothing));           // unhandled
+  m.dispatch(Event::of(kBack));              // B -> A1a: recalls the jobs, A's entry arms the timer
   m.dispatch(Event::of(kPoke, int64_t{1}));  // internal or to A2, by the guard
-  for (int i = 0; i < 6; ++i) m.post(Event::of(kNothing));  // overflows the queue of 4
+  for (int i = 0; i < 6; ++i)
+    m.post(Event::of(kNothing));  // overflows the queue of 4
   m.run();
   clock.advanceUs(150);
   m.tick();  // Timeout: from A2 back to A1a, or unhandled in A1a
@@ -218,7 +133,8 @@ void checkNoAllocation(OverflowPolicy policy) {
 
   const int64_t before = allocations();
   machine.start();
-  for (int round = 0; round < 50; ++round) exercise(machine, clock, round);
+  for (int round = 0; round < 50; ++round)
+    exercise(machine, clock, round);
   const int64_t made = allocations() - before;
   EXPECT_EQ(made, 0);
 

@@ -22,8 +22,8 @@ struct Ctx {};
 enum : StateId { kIdle, kActive, kRunning, kFast, kSlow, kPaused, kError, kStateCount };
 enum : EventId { kStart, kPause, kResume, kStop, kTick, kFail, kReset, kSlower, kEventCount };
 
-const std::array<const char*, kEventCount> kEventNames = {
-    "Start", "Pause", "Resume", "Stop", "Tick", "Fail", "Reset", "Slower"};
+const std::array<const char*, kEventCount> kEventNames = {"Start", "Pause", "Resume", "Stop",
+                                                          "Tick",  "Fail",  "Reset",  "Slower"};
 
 bool always(const Ctx&, const Event&) {
   return true;

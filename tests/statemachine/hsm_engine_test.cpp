@@ -39,21 +39,49 @@ struct Ctx {
 //     H2a (initial)
 //     H2b
 enum : StateId {
-  kA, kA1, kA1a, kA1a1, kA1a2, kA1b, kA2,
-  kB, kB1, kB1a, kB1b, kB1b1, kB2,
-  kH, kH1, kH2, kH2a, kH2b,
+  kA,
+  kA1,
+  kA1a,
+  kA1a1,
+  kA1a2,
+  kA1b,
+  kA2,
+  kB,
+  kB1,
+  kB1a,
+  kB1b,
+  kB1b1,
+  kB2,
+  kH,
+  kH1,
+  kH2,
+  kH2a,
+  kH2b,
   kStateCount
 };
 
 enum : EventId {
-  kSib, kAcross, kUp, kReset, kSelf, kPoke, kChoose, kGoB, kNothing, kDeep,
-  kEnterH, kPlainH, kNext, kLeave, kBack,
+  kSib,
+  kAcross,
+  kUp,
+  kReset,
+  kSelf,
+  kPoke,
+  kChoose,
+  kGoB,
+  kNothing,
+  kDeep,
+  kEnterH,
+  kPlainH,
+  kNext,
+  kLeave,
+  kBack,
   kEventCount
 };
 
 const std::array<const char*, kEventCount> kEventNames = {
-    "Sib", "Across", "Up", "Reset", "Self", "Poke", "Choose", "GoB",
-    "Nothing", "Deep", "EnterH", "PlainH", "Next", "Leave", "Back"};
+    "Sib",     "Across", "Up",     "Reset",  "Self", "Poke",  "Choose", "GoB",
+    "Nothing", "Deep",   "EnterH", "PlainH", "Next", "Leave", "Back"};
 
 const std::array<StateDef<Ctx>, kStateCount> kStates = {{
     {.name = "A", .initial = kA1},
@@ -158,8 +186,8 @@ TEST_F(HsmEngine, TransitionAcrossThreeLevelsGoesThroughTheTop) {
   EXPECT_EQ(send(kAcross),
             (Lines{"exit A1a1", "exit A1a", "exit A1", "exit A", "action Across", "enter B",
                    "enter B1", "enter B1b", "enter B1b1", "A1a1 -> B1b1 on Across"}));
-  EXPECT_EQ(send(kBack), (Lines{"exit B1b1", "exit B1b", "exit B1", "exit B", "enter A",
-                                "enter A1", "enter A1a", "enter A1a1", "B1b1 -> A1a1 on Back"}));
+  EXPECT_EQ(send(kBack), (Lines{"exit B1b1", "exit B1b", "exit B1", "exit B", "enter A", "enter A1",
+                                "enter A1a", "enter A1a1", "B1b1 -> A1a1 on Back"}));
 }
 
 TEST_F(HsmEngine, TransitionToAnAncestorReentersItsInitialPath) {
@@ -188,8 +216,8 @@ TEST_F(HsmEngine, CompositeSourceExitsTheDeepLeafFirst) {
 TEST_F(HsmEngine, SelfTransitionExitsAndReentersTheSource) {
   started();
   send(kSib);
-  EXPECT_EQ(send(kSelf), (Lines{"exit A1a2", "exit A1a", "enter A1a", "enter A1a1",
-                                "A1a2 -> A1a1 on Self"}));
+  EXPECT_EQ(send(kSelf),
+            (Lines{"exit A1a2", "exit A1a", "enter A1a", "enter A1a1", "A1a2 -> A1a1 on Self"}));
 }
 
 TEST_F(HsmEngine, InternalTransitionRunsTheActionOnly) {
@@ -228,23 +256,23 @@ TEST_F(HsmEngine, AllGuardsFailingFallsThroughToTheParent) {
 TEST_F(HsmEngine, EventBubblesToTheAncestorThatHandlesIt) {
   started();
   send(kSib);  // from A1a2 too, which has no transition on GoB
-  EXPECT_EQ(send(kGoB), (Lines{"exit A1a2", "exit A1a", "exit A1", "exit A", "enter B",
-                               "enter B1", "enter B1a", "A1a2 -> B1a on GoB"}));
+  EXPECT_EQ(send(kGoB), (Lines{"exit A1a2", "exit A1a", "exit A1", "exit A", "enter B", "enter B1",
+                               "enter B1a", "A1a2 -> B1a on GoB"}));
 }
 
 TEST_F(HsmEngine, UnhandledEventsAreReported) {
   started();
   EXPECT_EQ(send(kNothing), (Lines{"unhandled Nothing in A1a1"}));
   EXPECT_EQ(send(kLeave), (Lines{"unhandled Leave in A1a1"}));  // handled only in H
-  EXPECT_EQ(send(200), (Lines{"unhandled ? in A1a1"}));  // an id without a name
+  EXPECT_EQ(send(200), (Lines{"unhandled ? in A1a1"}));         // an id without a name
   EXPECT_EQ(machine_.active(), kA1a1);
 }
 
 TEST_F(HsmEngine, ShallowHistoryDefaultsToTheInitialChild) {
   started();
   send(kGoB);
-  EXPECT_EQ(send(kEnterH), (Lines{"exit B1a", "exit B1", "exit B", "enter H", "enter H1",
-                                  "B1a -> H1 on EnterH"}));
+  EXPECT_EQ(send(kEnterH),
+            (Lines{"exit B1a", "exit B1", "exit B", "enter H", "enter H1", "B1a -> H1 on EnterH"}));
 }
 
 TEST_F(HsmEngine, ShallowHistoryResumesTheLastChild) {

@@ -40,9 +40,7 @@ struct Tables {
   using Ctx = QueueCtx<kCapacity>;
 
   static int32_t job(const Event& e) { return e.as<int32_t>(); }
-  static void noteJob(Ctx& c, const Event& e) {
-    c.trace->note("job " + std::to_string(job(e)));
-  }
+  static void noteJob(Ctx& c, const Event& e) { c.trace->note("job " + std::to_string(job(e))); }
   static void noteEcho(Ctx& c, const Event&) { c.trace->note("action Echo"); }
   static bool isFirstJob(const Ctx&, const Event& e) { return job(e) == 1; }
   static void echoFromEntry(Ctx& c) {
@@ -66,7 +64,11 @@ struct Tables {
   static constexpr std::array<TransitionDef<Ctx>, 7> kTransitions = {{
       {.source = kIdle, .event = kStart, .target = kBusy},
       {.source = kBusy, .event = kDone, .target = kIdle},
-      {.source = kIdle, .event = kJob, .target = kBusy, .guard = isFirstJob, .guard_name = "first",
+      {.source = kIdle,
+       .event = kJob,
+       .target = kBusy,
+       .guard = isFirstJob,
+       .guard_name = "first",
        .action = noteJob},
       {.source = kIdle, .event = kJob, .target = kNoState, .action = noteJob},
       {.source = kIdle, .event = kPing, .target = kPinged},
@@ -106,11 +108,11 @@ TEST(HsmRunToCompletion, EventsPostedFromEntryRunAfterTheStepCompletes) {
   h.machine().start();
   h.trace().take();
   h.machine().dispatch(Event::of(kPing));
-  EXPECT_EQ(h.trace().take(),
-            (Lines{"exit Idle", "entry Pinged posts Echo, Echo2", "entry Pinged returns",
-                   "enter Pinged", "Idle -> Pinged on Ping", "action Echo", "exit Pinged",
-                   "action Echo2 posts Echo3", "enter Idle", "Pinged -> Idle on Echo2",
-                   "unhandled Echo3 in Idle"}));
+  EXPECT_EQ(
+      h.trace().take(),
+      (Lines{"exit Idle", "entry Pinged posts Echo, Echo2", "entry Pinged returns", "enter Pinged",
+             "Idle -> Pinged on Ping", "action Echo", "exit Pinged", "action Echo2 posts Echo3",
+             "enter Idle", "Pinged -> Idle on Echo2", "unhandled Echo3 in Idle"}));
   EXPECT_EQ(h.machine().queued(), 0U);
 }
 
@@ -136,7 +138,8 @@ TEST(HsmRunToCompletion, PostDoesNotRunUntilRun) {
 
 TEST(HsmQueue, DropNewestRefusesWhenFull) {
   Harness<4> h(kIdle, OverflowPolicy::kDropNewest);
-  for (int32_t n = 1; n <= 4; ++n) EXPECT_TRUE(h.machine().post(job(n + 10)));
+  for (int32_t n = 1; n <= 4; ++n)
+    EXPECT_TRUE(h.machine().post(job(n + 10)));
   EXPECT_FALSE(h.machine().post(job(15)));
   EXPECT_FALSE(h.machine().post(job(16)));
   EXPECT_EQ(h.machine().droppedEvents(), 2U);
@@ -148,7 +151,8 @@ TEST(HsmQueue, DropNewestRefusesWhenFull) {
 
 TEST(HsmQueue, DropOldestMakesRoom) {
   Harness<4> h(kIdle, OverflowPolicy::kDropOldest);
-  for (int32_t n = 1; n <= 6; ++n) EXPECT_TRUE(h.machine().post(job(n + 10)));
+  for (int32_t n = 1; n <= 6; ++n)
+    EXPECT_TRUE(h.machine().post(job(n + 10)));
   EXPECT_EQ(h.machine().droppedEvents(), 2U);
   EXPECT_EQ(h.machine().queued(), 4U);
   EXPECT_EQ(h.trace().take(), (Lines{"dropped Job", "dropped Job"}));
@@ -169,7 +173,8 @@ TEST(HsmQueue, QueueIsReusedAfterWrapping) {
   h.machine().start();
   h.trace().take();
   for (int32_t round = 0; round < 5; ++round) {
-    for (int32_t n = 0; n < 3; ++n) ASSERT_TRUE(h.machine().post(job(10 * round + n + 2)));
+    for (int32_t n = 0; n < 3; ++n)
+      ASSERT_TRUE(h.machine().post(job(10 * round + n + 2)));
     h.machine().run();
   }
   const Lines lines = h.trace().take();
@@ -221,7 +226,8 @@ TEST(HsmDeferred, DeferredListOverflowFollowsThePolicy) {
   Harness<2> h(kBusy, OverflowPolicy::kDropNewest);
   h.machine().start();
   h.trace().take();
-  for (int32_t n = 2; n <= 4; ++n) h.machine().dispatch(job(n));
+  for (int32_t n = 2; n <= 4; ++n)
+    h.machine().dispatch(job(n));
   EXPECT_EQ(h.machine().deferredEvents(), 2U);
   EXPECT_EQ(h.machine().droppedEvents(), 1U);
   h.machine().dispatch(Event::of(kDone));

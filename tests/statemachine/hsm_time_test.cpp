@@ -83,7 +83,7 @@ TEST_F(HsmTime, TimeInStateCountsFromEachStatesEntry) {
   machine_.dispatch(Event::of(kStep));
   clock_.advanceUs(200);
   EXPECT_EQ(machine_.timeInStateUs(kOther), 200);
-  EXPECT_EQ(machine_.timeInStateUs(kTop), 500);  // Top stayed active
+  EXPECT_EQ(machine_.timeInStateUs(kTop), 500);    // Top stayed active
   EXPECT_EQ(machine_.timeInStateUs(kWaiting), 0);  // no longer active
   EXPECT_EQ(machine_.timeInStateUs(kDone), 0);
   EXPECT_EQ(machine_.timeInStateUs(kNoState), 0);
@@ -161,7 +161,7 @@ TEST_F(HsmTime, DueTimersPostInDueOrder) {
 TEST_F(HsmTime, TimerArmedOnReentryStartsFromTheReentry) {
   machine_.start();
   machine_.dispatch(Event::of(kStep));  // leaves Waiting; its timer stays armed
-  machine_.cancelTimer(0);  // what Waiting's exit would do in a real machine
+  machine_.cancelTimer(0);              // what Waiting's exit would do in a real machine
   clock_.advanceUs(5000);
   machine_.dispatch(Event::of(kRestart));  // re-enters Waiting: armed for 1 ms from now
   clock_.advanceUs(kWaitUs - 1);

@@ -106,14 +106,17 @@ TEST(HsmValidation, RejectsHistoryOnALeaf) {
 TEST(HsmValidation, RejectsBadNames) {
   States s = valid();
   s[1].name = "Two words";
-  EXPECT_EQ(rejection(s), "hsm: state 'Two words' (id 1): the name must be an identifier "
-                          "([A-Za-z_][A-Za-z0-9_]*)");
+  EXPECT_EQ(rejection(s),
+            "hsm: state 'Two words' (id 1): the name must be an identifier "
+            "([A-Za-z_][A-Za-z0-9_]*)");
   s[1].name = "";
-  EXPECT_EQ(rejection(s), "hsm: state '' (id 1): the name must be an identifier "
-                          "([A-Za-z_][A-Za-z0-9_]*)");
+  EXPECT_EQ(rejection(s),
+            "hsm: state '' (id 1): the name must be an identifier "
+            "([A-Za-z_][A-Za-z0-9_]*)");
   s[1].name = nullptr;
-  EXPECT_EQ(rejection(s), "hsm: state '' (id 1): the name must be an identifier "
-                          "([A-Za-z_][A-Za-z0-9_]*)");
+  EXPECT_EQ(rejection(s),
+            "hsm: state '' (id 1): the name must be an identifier "
+            "([A-Za-z_][A-Za-z0-9_]*)");
   s[1].name = "Other";
   EXPECT_EQ(rejection(s), "hsm: state 'Other' (id 2): the name is used by another state");
 }
@@ -134,10 +137,9 @@ TEST(HsmValidation, RejectsHistoryEntriesIntoStatesWithoutHistory) {
   EXPECT_EQ(rejection(valid(), {{.source = 2, .event = 1, .target = 0, .to_history = true}}),
             "hsm: transition 0 (from state 'Other' (id 2) on event 'Stop'): enters 'Top' (id 0) "
             "through history, but that state keeps none");
-  EXPECT_EQ(
-      rejection(valid(), {{.source = 2, .event = 1, .target = kNoState, .to_history = true}}),
-      "hsm: transition 0 (from state 'Other' (id 2) on event 'Stop'): an internal transition "
-      "cannot enter through history");
+  EXPECT_EQ(rejection(valid(), {{.source = 2, .event = 1, .target = kNoState, .to_history = true}}),
+            "hsm: transition 0 (from state 'Other' (id 2) on event 'Stop'): an internal transition "
+            "cannot enter through history");
   States s = valid();
   s[0].history = History::kShallow;
   EXPECT_EQ(rejection(s, {{.source = 2, .event = 1, .target = 0, .to_history = true}}), "");

@@ -12,15 +12,15 @@
 namespace autochroma::color_learning {
 namespace {
 
+using autochroma::testing::FakeClock;
+using autochroma::testing::MockCamera;
+using autochroma::testing::MockLocomotion;
 using ::testing::_;
 using ::testing::AllOf;
 using ::testing::Field;
 using ::testing::Gt;
 using ::testing::NiceMock;
 using ::testing::Return;
-using autochroma::testing::FakeClock;
-using autochroma::testing::MockCamera;
-using autochroma::testing::MockLocomotion;
 
 class RobotContextTest : public ::testing::Test {
  protected:
@@ -47,9 +47,9 @@ TEST_F(RobotContextTest, StopMotionStopsTheLegs) {
 }
 
 TEST_F(RobotContextTest, SearchingTurnsInPlace) {
-  EXPECT_CALL(legs, walk(AllOf(Field(&hal::WalkCommand::vx_mps, 0.0),
-                               Field(&hal::WalkCommand::vy_mps, 0.0),
-                               Field(&hal::WalkCommand::omega_radps, Gt(0.0)))));
+  EXPECT_CALL(
+      legs, walk(AllOf(Field(&hal::WalkCommand::vx_mps, 0.0), Field(&hal::WalkCommand::vy_mps, 0.0),
+                       Field(&hal::WalkCommand::omega_radps, Gt(0.0)))));
   ctx.startRotation();
 }
 
