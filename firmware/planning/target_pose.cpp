@@ -7,13 +7,25 @@ namespace autochroma::planning {
 
 double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsics& camera,
                        const ViewParams& params) {
-  // An object of size s at distance d spans 2 atan(s / 2d); it fits `fill` of
-  // the FOV when d >= s / (2 tan(fill * fov / 2)).
+  // An object of width w at distance d spans 2 atan(w / 2d); it fits `fill` of
+  // the FOV when d >= w / (2 tan(fill * fov / 2)).
   const double d_width =
       region.width_m / (2.0 * std::tan(params.fill * camera.fov_horizontal_rad / 2));
-  const double d_height =
-      region.height_m / (2.0 * std::tan(params.fill * camera.fov_vertical_rad / 2));
-  return std::clamp(std::max(d_width, d_height), params.min_distance_m, params.max_distance_m);
+  // The vertical angle from the object's foot to its top, seen from the lens,
+  // falls as the robot backs off; find where it drops to the allowed share.
+  const double top = region.z_m + region.height_m / 2 - params.camera_height_m;
+  const double bottom = region.z_m - region.height_m / 2 - params.camera_height_m;
+  const auto span = [&](double d) { return std::atan2(top, d) - std::atan2(bottom, d); };
+  const double allowed = params.fill * camera.fov_vertical_rad;
+  double near = 1e-3;
+  double far = params.max_distance_m;
+  if (span(far) <= allowed) {
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (near + far);
+      (span(mid) > allowed ? near : far) = mid;
+    }
+  }
+  return std::clamp(std::max(d_width, far), params.min_distance_m, params.max_distance_m);
 }
 
 hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& robot,

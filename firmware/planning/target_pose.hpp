@@ -14,12 +14,15 @@
 namespace autochroma::planning {
 
 struct ViewParams {
-  double fill = 0.6;            // the object may fill at most this fraction of either FOV
-  double min_distance_m = 0.3;  // closer, legged robots bump into things
-  double max_distance_m = 2.5;  // farther, regions are too few pixels to learn from
+  double fill = 0.6;              // the object may fill at most this fraction of either FOV
+  double camera_height_m = 0.18;  // lens above the floor (ERS-7 standing: about 18 cm)
+  double min_distance_m = 0.3;    // closer, legged robots bump into things
+  double max_distance_m = 2.5;    // farther, regions are too few pixels to learn from
 };
 
-// The distance from which `region` fills `fill` of the camera's view.
+// The distance from which `region` fills `fill` of the camera's view: its width
+// of the horizontal FOV, and the angle from its foot to its top, seen from the
+// camera's height (the head tilts to centre it), of the vertical FOV.
 double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsics& camera,
                        const ViewParams& params);
 

@@ -155,6 +155,19 @@ TEST(TargetPose, ViewingDistanceFromTheFov) {
   EXPECT_DOUBLE_EQ(viewingDistance(ball, hal::CameraIntrinsics{}, ViewParams{}), 0.3);
 }
 
+TEST(TargetPose, TallObjectsNeedDistanceForTheVerticalFov) {
+  // A 1 m pole standing on the floor, seen from 0.18 m: its top is 0.82 m
+  // above the lens and its foot 0.18 m below, and the angle between them must
+  // fall to 0.6 * 45.2 = 27.1 degrees, which needs about 2.0 m (the width
+  // alone would allow 0.3 m).
+  const CandidateRegion pole{"pole", 6, 0, 0, 0.5, 0.05, 1.0, {}};
+  const ViewParams params;
+  const double d = viewingDistance(pole, hal::CameraIntrinsics{}, params);
+  const double span = std::atan2(0.82, d) - std::atan2(-0.18, d);
+  EXPECT_NEAR(span, 0.6 * 0.78889, 1e-6);
+  EXPECT_NEAR(d, 2.025, 0.001);
+}
+
 TEST(TargetPose, PlausibleRegionChecksSizeAndBearing) {
   const CandidateRegion goal{"goal", 1, -3, 0, 0.15, 0.8, 0.3, {}};
   const hal::CameraIntrinsics camera;

@@ -10,7 +10,12 @@
 
 namespace autochroma::hal {
 
+enum class PixelFormat : uint8_t {
+  kYCbCr444 = 0,  // interleaved Y, Cb, Cr bytes, BT.601 full range (hal::Frame)
+};
+
 struct CameraIntrinsics {
+  PixelFormat format = PixelFormat::kYCbCr444;
   int width_px = 208;  // Aibo ERS-7 defaults
   int height_px = 160;
   double fov_horizontal_rad = 0.99309;  // 56.9 degrees
