@@ -103,6 +103,20 @@ void BM_SegmentAndRegions(benchmark::State& state) {
 }
 BENCHMARK(BM_SegmentAndRegions)->Unit(benchmark::kMicrosecond);
 
+// The same two steps one after the other, whole frame at a time.
+void BM_SegmentThenRegions(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const hal::Frame frame = testFrame(208, 160);
+  vision::LabelImage labels;
+  vision::RegionExtractor extractor;
+  for (auto _ : state) {
+    vision::segment(frame.view(), f.map, labels);
+    extractor.extract(labels);
+    benchmark::DoNotOptimize(extractor.all().data());
+  }
+}
+BENCHMARK(BM_SegmentThenRegions)->Unit(benchmark::kMicrosecond);
+
 // The usual first attempt: a binary mask per colour and OpenCV's connected
 // components with statistics (Wu's algorithm, 4-connectivity).
 void BM_SegmentAndRegions_Baseline(benchmark::State& state) {

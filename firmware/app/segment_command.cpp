@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <string>
 
 #include "app/cli_args.hpp"
@@ -40,9 +41,9 @@ int segmentCommand(int argc, char** argv) {
     return 0;
   }
   const auto min_area = args.getInt("min-area", 10);
-  if (!min_area || min_area.value() < 1) {
+  if (!min_area || min_area.value() < 1 || min_area.value() > 1'000'000'000) {
     std::fprintf(stderr, "autochroma segment: %s\n",
-                 min_area ? "--min-area must be at least 1" : min_area.error().c_str());
+                 min_area ? "--min-area must be 1..1000000000" : min_area.error().c_str());
     return 2;
   }
   if (args.get("map").empty() || args.positional.empty()) {
@@ -53,6 +54,14 @@ int segmentCommand(int argc, char** argv) {
   const auto map = vision::loadColorMap(args.get("map"));
   if (!map) {
     std::fprintf(stderr, "autochroma segment: %s\n", map.error().c_str());
+    return 1;
+  }
+  // Images are converted to YCbCr, as the camera delivers them; a map indexed
+  // by another space would silently mislabel every pixel.
+  if (map.value().space() != vision::ColorSpace::kYCbCr) {
+    std::fprintf(stderr, "autochroma segment: %s: the map is indexed by %s, not ycbcr\n",
+                 args.get("map").c_str(),
+                 std::string(vision::toString(map.value().space())).c_str());
     return 1;
   }
   const std::string out = args.get("out", "out/segment");
@@ -71,6 +80,7 @@ int segmentCommand(int argc, char** argv) {
   vision::LabelImage labels;
   vision::RegionExtractor extractor;
   int failures = 0;
+  std::set<std::string> used_stems;
   for (const std::string& path : args.positional) {
     const auto frame = vision::readImageAsFrame(path);
     if (!frame) {
@@ -80,7 +90,10 @@ int segmentCommand(int argc, char** argv) {
     }
     vision::segment(frame.value().view(), map.value(), labels);
     extractor.extract(labels, {.min_area_px = static_cast<int32_t>(min_area.value())});
-    const std::string stem = std::filesystem::path(path).stem().string();
+    // Two inputs with one name (a/x.png, b/x.png) must not overwrite each other.
+    std::string stem = std::filesystem::path(path).stem().string();
+    if (!used_stems.insert(stem).second) stem += "-" + std::to_string(used_stems.size());
+    used_stems.insert(stem);
     const vision::RgbImage original = vision::frameToRgb(frame.value().view());
     const vision::RgbImage segmented = vision::labelsToRgb(labels, map.value());
     const std::string png = out + "/" + stem + "-segmented.png";

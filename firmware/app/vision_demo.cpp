@@ -265,6 +265,11 @@ int visionDemoCommand(int argc, char** argv) {
                 100 * accuracy, 100 * background_fp, total_storage, map.cells().size(),
                 round_trip ? "exact" : "MISMATCH");
   md += line;
+  md +=
+      "The candidate region of each colour is its ground-truth pixels in the training view, and "
+      "Valid() is the recall there: this measures the models, the map and segmentation, not "
+      "finding candidates, which is the Algorithm 1 machine's job "
+      "(statemachine/color_learning).\n\n";
   md += "| colour | model | p-value | samples | bytes | valid | test recall | regions |\n";
   md += "|---|---|---|---|---|---|---|---|\n";
   for (const ColorRecord& rec : records) {

@@ -26,8 +26,11 @@ struct ColorLearnerParams {
   vision::HistogramSmoothing smoothing = vision::HistogramSmoothing::kBinomial;
   // "sufficiently distant from the means of the other known color
   // distributions": candidate pixels within this many sigmas (Mahalanobis) of a
-  // known Gaussian's mean are left out.
-  double exclusion_sigmas = 2.0;
+  // known Gaussian's mean are left out. Pixels a Gaussian already claims (its
+  // k-sigma gate, 3 by default) are unlabelled no longer and dropped anyway, so
+  // this must exceed the gate to matter: 4 also drops the tail shell between 3
+  // and 4 sigmas, where a known colour's stray pixels would otherwise leak in.
+  double exclusion_sigmas = 4.0;
 };
 
 struct LearnedColor {

@@ -91,10 +91,12 @@ double smoothedKlDivergence(std::span<const uint32_t> a, std::span<const uint32_
 }
 
 int GoodnessOfFit::binsPerChannel(size_t sample_count) const {
-  const double b =
-      std::round(std::cbrt(static_cast<double>(sample_count) / params_.target_samples_per_cell));
-  return std::clamp(static_cast<int>(b), params_.min_bins_per_channel,
-                    std::min(params_.max_bins_per_channel, 8));
+  // Bad parameters cannot make the tables overflow: 2..8 bins, whatever is set.
+  const int lo = std::clamp(params_.min_bins_per_channel, 2, 8);
+  const int hi = std::clamp(params_.max_bins_per_channel, lo, 8);
+  const double per_cell = std::max(params_.target_samples_per_cell, 1e-9);
+  const double b = std::round(std::cbrt(static_cast<double>(sample_count) / per_cell));
+  return static_cast<int>(std::clamp(b, static_cast<double>(lo), static_cast<double>(hi)));
 }
 
 double GoodnessOfFit::klDivergence(const uint32_t* a, const uint32_t* b, size_t n) const {

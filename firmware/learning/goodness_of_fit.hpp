@@ -25,8 +25,10 @@
 // of eq. 2 still cover a correlated blob; they cannot cover two blobs.
 //
 // Binning and smoothing of the KL, and why:
-//   - B bins per channel at the quantiles j/B of the fitted Gaussian, so under
-//     the null every one of the B^3 cells expects the same count. Equal-width
+//   - B bins per channel at the quantiles j/B of the fitted Gaussian's
+//     marginals, so under the null every bin of each channel expects the same
+//     count (and every one of the B^3 cells does when the channels are
+//     uncorrelated). Equal-width
 //     bins would leave the tails nearly empty, where the smoothing then
 //     dominates, and the centre coarse, where a second mode shows.
 //   - B = round(cbrt(N / target_samples_per_cell)), clamped to [2, 8], with

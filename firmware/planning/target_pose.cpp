@@ -17,7 +17,9 @@ double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsic
   const double bottom = region.z_m - region.height_m / 2 - params.camera_height_m;
   const auto span = [&](double d) { return std::atan2(top, d) - std::atan2(bottom, d); };
   const double allowed = params.fill * camera.fov_vertical_rad;
-  double near = 1e-3;
+  // For an object wholly above or below the lens the angle first grows with
+  // distance, peaking at sqrt(top * bottom); beyond that it only falls.
+  double near = top * bottom > 0 ? std::sqrt(top * bottom) : 1e-3;
   double far = params.max_distance_m;
   if (span(far) <= allowed) {
     for (int i = 0; i < 60; ++i) {
@@ -48,7 +50,7 @@ hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& rob
 }
 
 ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robot,
-                          const hal::CameraIntrinsics& camera) {
+                          const hal::CameraIntrinsics& camera, const hal::CameraPose& lens) {
   ExpectedView v;
   const double dx = region.x_m - robot.x_m;
   const double dy = region.y_m - robot.y_m;
@@ -62,7 +64,23 @@ ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robo
   v.center_x_px = camera.width_px / 2.0 - focal_px * std::tan(v.bearing_rad);
   v.width_px = focal_px * region.width_m / v.distance_m;
   v.height_px = focal_px * region.height_m / v.distance_m;
+  const double focal_v_px = (camera.height_px / 2.0) / std::tan(camera.fov_vertical_rad / 2);
+  const double elevation = std::atan2(region.z_m - lens.height_m, v.distance_m);
+  v.center_y_px = camera.height_px / 2.0 - focal_v_px * std::tan(elevation - lens.tilt_rad);
   return v;
+}
+
+ImageBox clippedBox(const ExpectedView& view, const hal::CameraIntrinsics& camera, double grow) {
+  if (!view.visible) return {};
+  const auto clampTo = [](double v, int hi) {
+    return static_cast<int>(std::clamp(std::lround(v), 0L, static_cast<long>(hi)));
+  };
+  const double hw = view.width_px * grow / 2;
+  const double hh = view.height_px * grow / 2;
+  return ImageBox{clampTo(view.center_x_px - hw, camera.width_px),
+                  clampTo(view.center_y_px - hh, camera.height_px),
+                  clampTo(view.center_x_px + hw, camera.width_px),
+                  clampTo(view.center_y_px + hh, camera.height_px)};
 }
 
 bool plausibleRegion(const ExpectedView& expected, double center_x_px, double width_px,

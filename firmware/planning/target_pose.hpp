@@ -36,13 +36,27 @@ hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& rob
 struct ExpectedView {
   bool visible = false;
   double center_x_px = 0.0;
+  double center_y_px = 0.0;  // from the lens height and tilt
   double width_px = 0.0;
   double height_px = 0.0;
   double distance_m = 0.0;
   double bearing_rad = 0.0;  // robot frame, positive left
 };
 ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robot,
-                          const hal::CameraIntrinsics& camera);
+                          const hal::CameraIntrinsics& camera, const hal::CameraPose& lens = {});
+
+// The expected view as a pixel box [x0, x1) x [y0, y1), clipped to the image:
+// where the candidate's pixels should be. Empty if it is not visible.
+struct ImageBox {
+  int x0 = 0;
+  int y0 = 0;
+  int x1 = 0;
+  int y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  int area() const { return empty() ? 0 : (x1 - x0) * (y1 - y0); }
+};
+ImageBox clippedBox(const ExpectedView& view, const hal::CameraIntrinsics& camera,
+                    double grow = 1.0);
 
 // The geometric sanity check: does an image region of this size and centre
 // column plausibly show `region` from `robot`? Width and height within a factor

@@ -26,6 +26,9 @@ class ColorLearningContext {
   // Line 8, TargetRegionFound: an image region satisfying the shape, size and
   // geometric constraints of the candidate, in the latest frame.
   virtual bool targetRegionFound() const = 0;
+  // RequiredMotion in closed loop: re-aims at the target pose from the latest
+  // pose estimate, each frame while moving.
+  virtual void steer() = 0;
   // The pose estimate has reached the target pose.
   virtual bool atTargetPose() const = 0;
   // Line 22: rotate in place, summing the rotation.

@@ -42,6 +42,9 @@ bool colorValid(const Ctx& c, const Event&) {
 void stopMotion(Ctx& c, const Event&) {
   c.stopMotion();
 }
+void steer(Ctx& c, const Event&) {
+  c.steer();
+}
 void startRotation(Ctx& c, const Event&) {
   c.startRotation();
 }
@@ -138,7 +141,7 @@ const std::array<TransitionDef, 30> kTransitions{{
     {kSelectTarget, kFrame, kMoving},
     {kMoving, kFrame, kModelling, targetRegionFound, "targetRegionFound", stopMotion},
     {kMoving, kFrame, kSearching, atTargetPose, "atTargetPose", startRotation},
-    {kMoving, kFrame, kNoState},  // keep walking, monitored frame by frame
+    {kMoving, kFrame, kNoState, nullptr, nullptr, steer},  // monitored frame by frame
     {kSearching, kFrame, kModelling, targetRegionFound, "targetRegionFound", stopMotion},
     {kSearching, kFrame, kNextColor, rotationExceeded, "rotationExceeded"},
     {kSearching, kFrame, kNoState},  // keep turning

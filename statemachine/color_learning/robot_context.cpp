@@ -32,46 +32,41 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   if (rotating_) rotation_rad_ += std::abs(odo.dtheta_rad);
 
   frame_ = frame;
-  vision::segmentAndExtract(frame_.view(), map_, labels_, regions_,
-                            {.min_area_px = params_.min_region_px, .include_unlabeled = true});
-  found_.reset();
+  vision::segment(frame_.view(), map_, labels_);
+  found_ = false;
   valid_ = false;
-  if (color_ < 0) return;
-  // A colour not yet learnt shows as unlabelled pixels; once learnt (Valid()),
-  // as its own label.
-  found_ = findCandidate(vision::kUnlabeled);
-  const auto as_color = findCandidate(static_cast<vision::Label>(color_));
-  valid_ = as_color.has_value();
+  box_ = {};
+  if (color_ < 0 || region_ < 0) return;
+  // Where the candidate object should be in this frame. Before its colour is
+  // learnt it shows as unlabelled pixels there; once learnt (Valid()), as its
+  // label. With an empty map the whole frame is one unlabelled region, so the
+  // prediction, not connectivity, is what picks the candidate's pixels out.
+  const planning::CandidateRegion& candidate = world_.regions[static_cast<size_t>(region_)];
+  const hal::CameraIntrinsics camera = camera_.intrinsics();
+  const planning::ExpectedView view =
+      planning::expectedView(candidate, pose_, camera, camera_.pose());
+  box_ = planning::clippedBox(view, camera);
+  const int area = box_.area();
+  if (area < params_.min_region_px) return;
+  valid_ =
+      countInBox(box_, static_cast<vision::Label>(color_)) >= params_.valid_min_fraction * area;
+  if (countInBox(box_, vision::kUnlabeled) < params_.min_unlabeled_fraction * area) return;
+  // A region that needs another colour is told apart by it: that colour must
+  // show around the box (a pink band next to the yellow one).
+  const planning::ImageBox around = planning::clippedBox(view, camera, 3.0);
+  for (planning::ColorIndex need : candidate.needs) {
+    if (countInBox(around, static_cast<vision::Label>(need)) < params_.min_neighbour_px) return;
+  }
+  found_ = true;
 }
 
-std::optional<vision::Region> RobotContext::findCandidate(vision::Label label) const {
-  if (region_ < 0) return std::nullopt;
-  const planning::CandidateRegion& candidate = world_.regions[static_cast<size_t>(region_)];
-  const planning::ExpectedView expected =
-      planning::expectedView(candidate, pose_, camera_.intrinsics());
-  for (const vision::Region& r : regions_.regions(label)) {  // largest first
-    const double cx = r.x_min + r.width() / 2.0;
-    if (!planning::plausibleRegion(expected, cx, r.width(), r.height(), params_.region_check)) {
-      continue;
-    }
-    // A region that needs another colour must touch a region of it.
-    bool neighbours_ok = true;
-    for (planning::ColorIndex need : candidate.needs) {
-      bool touches = false;
-      for (const vision::Region& n : regions_.regions(static_cast<vision::Label>(need))) {
-        touches = touches || (n.x_min <= r.x_max + 1 && r.x_min <= n.x_max + 1 &&
-                              n.y_min <= r.y_max + 1 && r.y_min <= n.y_max + 1);
-      }
-      neighbours_ok = neighbours_ok && touches;
-    }
-    if (!neighbours_ok) continue;
-    if (label != vision::kUnlabeled) {
-      // Valid(): the learnt colour must cover most of the region.
-      if (r.area_px < params_.valid_min_fraction * expected.width_px * expected.height_px) continue;
-    }
-    return r;
+int RobotContext::countInBox(const planning::ImageBox& box, vision::Label label) const {
+  int n = 0;
+  for (int y = box.y0; y < box.y1; ++y) {
+    const vision::Label* row = labels_.row(y);
+    n += static_cast<int>(std::count(row + box.x0, row + box.x1, label));
   }
-  return std::nullopt;
+  return n;
 }
 
 void RobotContext::chooseNextColor() {
@@ -81,8 +76,13 @@ void RobotContext::chooseNextColor() {
 }
 
 void RobotContext::beginColor() {
-  color_start_us_ = clock_.nowUs();
-  rotation_rad_ = 0.0;
+  // Time[Color] and the rotation count start once per colour (lines 2, 26):
+  // re-entering the colour after a pause or a fault resumes them.
+  if (timed_color_ != color_) {
+    timed_color_ = color_;
+    color_start_us_ = clock_.nowUs();
+    rotation_rad_ = 0.0;
+  }
   rotating_ = false;
   observed_.clear();
   frames_collected_ = 0;
@@ -135,12 +135,12 @@ void RobotContext::stopMotion() {
 
 void RobotContext::collectSamples() {
   if (!found_) return;
-  // The candidate's unlabelled pixels within its box, less those near the
+  // The still-unlabelled pixels of the predicted box, less those near the
   // means of colours already known.
   std::vector<vision::Color3> region;
-  for (int y = found_->y_min; y <= found_->y_max; ++y) {
-    const uint8_t* px = frame_.pixel(found_->x_min, y);
-    for (int x = found_->x_min; x <= found_->x_max; ++x, px += 3) {
+  for (int y = box_.y0; y < box_.y1; ++y) {
+    const uint8_t* px = frame_.pixel(box_.x0, y);
+    for (int x = box_.x0; x < box_.x1; ++x, px += 3) {
       if (labels_.at(x, y) == vision::kUnlabeled) region.push_back({{px[0], px[1], px[2]}});
     }
   }
@@ -154,13 +154,21 @@ bool RobotContext::enoughSamples() const {
 }
 
 void RobotContext::runFitTest() {
-  learning::ColorLearnerParams p = params_.learner;
-  const learning::LearnedColor tested = learning::learnColor(observed_, p, rng_);
-  fit_ = tested.fit;
-  // The policies without the test (AllGauss, AllHist) answer through p-values
-  // that force their choice.
-  if (p.policy == learning::ModelPolicy::kAllGauss) fit_.p_value = 1.0;
-  if (p.policy == learning::ModelPolicy::kAllHist) fit_.p_value = 0.0;
+  switch (params_.learner.policy) {
+    case learning::ModelPolicy::kGaussHist:
+      fit_ = learning::GoodnessOfFit(params_.learner.fit).test(observed_, rng_);
+      break;
+    // The baselines without the test answer through a p-value that forces
+    // their choice.
+    case learning::ModelPolicy::kAllGauss:
+      fit_ = {};
+      fit_.p_value = 1.0;
+      break;
+    case learning::ModelPolicy::kAllHist:
+      fit_ = {};
+      fit_.p_value = 0.0;
+      break;
+  }
 }
 
 void RobotContext::learnGaussian() {
@@ -186,8 +194,15 @@ void RobotContext::removeColorFromMap() {
 
 void RobotContext::nextColor() {
   if (color_ >= 0) {
-    pending_[static_cast<size_t>(color_)] = false;
-    known_[static_cast<size_t>(color_)] = vision::isLearnt(models_[static_cast<size_t>(color_)]);
+    const auto c = static_cast<size_t>(color_);
+    pending_[c] = false;
+    // Only a validated colour counts as known. One whose time ran out between
+    // learning and validation is taken out again rather than trusted.
+    known_[c] = valid_ && vision::isLearnt(models_[c]);
+    if (!known_[c] && vision::isLearnt(models_[c])) {
+      models_[c] = std::monostate{};
+      map_.remove(static_cast<vision::Label>(color_));
+    }
   }
   color_ = -1;
   region_ = -1;

@@ -23,7 +23,6 @@
 #include "util/random.hpp"
 #include "vision/color_map.hpp"
 #include "vision/label_image.hpp"
-#include "vision/regions.hpp"
 
 namespace autochroma::color_learning {
 
@@ -37,8 +36,13 @@ struct ColorLearningParams {
   double search_speed_radps = 0.5;  // rotating in place while searching
   double pose_tolerance_m = 0.1;
   double heading_tolerance_rad = 0.2;
-  int min_region_px = 30;           // smaller regions are not candidates
-  double valid_min_fraction = 0.5;  // Valid(): this share of the region is labelled the colour
+  int min_region_px = 30;  // a predicted box smaller than this is no candidate
+  // TargetRegionFound: this share of the predicted box is still unlabelled.
+  double min_unlabeled_fraction = 0.5;
+  // Valid(): this share of the predicted box is labelled the colour.
+  double valid_min_fraction = 0.5;
+  // A needed neighbour colour must cover this many pixels around the box.
+  int min_neighbour_px = 10;
   vision::ColorMapParams map;
   learning::ColorLearnerParams learner;
   planning::ViewParams view;
@@ -62,7 +66,8 @@ class RobotContext final : public ColorLearningContext {
   void beginColor() override;
   bool colorTimeExceeded() const override;
   void planTarget() override;
-  bool targetRegionFound() const override { return found_.has_value(); }
+  bool targetRegionFound() const override { return found_; }
+  void steer() override { walkTowardTarget(); }
   bool atTargetPose() const override;
   void startRotation() override;
   bool rotationExceeded() const override { return rotation_rad_ >= params_.rotation_limit_rad; }
@@ -90,9 +95,8 @@ class RobotContext final : public ColorLearningContext {
   const std::string& lastError() const { return last_error_; }
 
  private:
-  // The candidate region's pixels in the last frame: an image region of
-  // `label` whose size and place fit what the world model predicts.
-  std::optional<vision::Region> findCandidate(vision::Label label) const;
+  // Pixels of `label` inside `box` of the last segmented frame.
+  int countInBox(const planning::ImageBox& box, vision::Label label) const;
   void walkTowardTarget();
 
   const planning::WorldModel& world_;
@@ -117,13 +121,17 @@ class RobotContext final : public ColorLearningContext {
   int region_ = -1;
   hal::Pose2D target_;
   int64_t color_start_us_ = 0;
+  int timed_color_ = -1;  // the colour color_start_us_ belongs to
   bool rotating_ = false;
   double rotation_rad_ = 0.0;
 
   hal::Frame frame_;  // a copy: the driver may reuse its buffer
   vision::LabelImage labels_;
-  vision::RegionExtractor regions_;
-  std::optional<vision::Region> found_;
+  // Where the candidate should be in the last frame, from the world model, the
+  // pose and the lens: the paper's Regions[Color][i] "dynamically modified by
+  // the robot, based on its pose and geometric principles".
+  planning::ImageBox box_;
+  bool found_ = false;
   bool valid_ = false;
 
   std::vector<vision::Color3> observed_;

@@ -11,21 +11,26 @@ bool Runner::step() {
   const bool joints_ok = legs_.status() != hal::JointStatus::kFault;
   hal::CameraStatus status = hal::CameraStatus::kOk;
   const std::optional<hal::Frame> frame = camera_.grab(&status);
+  missing_frames_ = frame ? 0 : missing_frames_ + 1;
+  const bool camera_lost =
+      !frame && (status == hal::CameraStatus::kLost || missing_frames_ >= max_missing_frames_);
 
   if (machine_.isIn(kFault)) {
     if (joints_ok && frame) machine_.post(hsm::Event::of(kRecovered));
   } else if (machine_.isIn(kLearning)) {
     if (!joints_ok) {
       machine_.post(hsm::Event::of(kHalFault));
-    } else if (!frame && status == hal::CameraStatus::kLost) {
+    } else if (camera_lost) {
       machine_.post(hsm::Event::of(kCameraLost));
     }
   }
   machine_.run();
-  if (frame && machine_.isIn(kLearning)) {
-    context_.onFrame(*frame);
+  if (machine_.isIn(kLearning)) {
     machine_.post(hsm::Event::of(kTick));
-    machine_.post(hsm::Event::of(kFrame));
+    if (frame) {
+      context_.onFrame(*frame);
+      machine_.post(hsm::Event::of(kFrame));
+    }
     machine_.run();
   }
   return !finished();

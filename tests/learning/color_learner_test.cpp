@@ -160,8 +160,14 @@ class SelectCandidatePixels : public ::testing::Test {
     map_.mutableCells()[map_.quantizer().index(kLabelled)] = 1;
   }
 
+  // The cases are built around a 2-sigma exclusion (the default is 4).
+  static ColorLearnerParams twoSigmas() {
+    ColorLearnerParams p;
+    p.exclusion_sigmas = 2.0;
+    return p;
+  }
   std::vector<Color3> select(const std::vector<Color3>& region,
-                             const ColorLearnerParams& params = {}) const {
+                             const ColorLearnerParams& params = twoSigmas()) const {
     return selectCandidatePixels(region, map_, known_, params);
   }
 
@@ -184,7 +190,7 @@ TEST_F(SelectCandidatePixels, DropsPixelsTheMapAlreadyLabels) {
 }
 
 TEST_F(SelectCandidatePixels, DropsPixelsNearAKnownGaussiansMean) {
-  // Default exclusion: within 2 sigmas (Mahalanobis, not per channel).
+  // Within 2 sigmas (Mahalanobis, not per channel).
   EXPECT_THAT(select({kAtMean, kNear, kFarther, kDiagonal, kElsewhere}),
               ElementsAre(kFarther, kElsewhere));
 }

@@ -71,6 +71,21 @@ TEST(GoodnessOfFit, BinsPerChannelFollowTheSampleCount) {
   EXPECT_EQ(gof.binsPerChannel(10'000'000), 8);  // clamped above
 }
 
+TEST(GoodnessOfFit, BadBinParametersStayInRange) {
+  GoodnessOfFitParams p;
+  p.min_bins_per_channel = 0;
+  p.max_bins_per_channel = 100;
+  p.target_samples_per_cell = 0.0;
+  EXPECT_EQ(GoodnessOfFit(p).binsPerChannel(500), 8);
+  p.min_bins_per_channel = 9;
+  p.max_bins_per_channel = 3;
+  p.target_samples_per_cell = 18.0;
+  EXPECT_EQ(GoodnessOfFit(p).binsPerChannel(500), 8);
+  p.min_bins_per_channel = -5;
+  p.max_bins_per_channel = -5;
+  EXPECT_EQ(GoodnessOfFit(p).binsPerChannel(500), 2);
+}
+
 TEST(GoodnessOfFit, ReportsTheMaximumLikelihoodGaussian) {
   // Samples {10, 20, 30} on channel 0: mean 20, ML variance 200/3.
   std::vector<Color3> s{Color3{{10, 5, 7}}, Color3{{20, 5, 7}}, Color3{{30, 5, 7}}};

@@ -15,6 +15,7 @@ class MockColorLearningContext : public color_learning::ColorLearningContext {
   MOCK_METHOD(bool, colorTimeExceeded, (), (const, override));
   MOCK_METHOD(void, planTarget, (), (override));
   MOCK_METHOD(bool, targetRegionFound, (), (const, override));
+  MOCK_METHOD(void, steer, (), (override));
   MOCK_METHOD(bool, atTargetPose, (), (const, override));
   MOCK_METHOD(void, startRotation, (), (override));
   MOCK_METHOD(bool, rotationExceeded, (), (const, override));

@@ -65,6 +65,7 @@ class Spy {
     ON_CALL(ctx, beginColor()).WillByDefault([this] { calls.push_back("beginColor"); });
     ON_CALL(ctx, planTarget()).WillByDefault([this] { calls.push_back("planTarget"); });
     ON_CALL(ctx, startRotation()).WillByDefault([this] { calls.push_back("startRotation"); });
+    ON_CALL(ctx, steer()).WillByDefault([this] { calls.push_back("steer"); });
     ON_CALL(ctx, stopMotion()).WillByDefault([this] { calls.push_back("stopMotion"); });
     ON_CALL(ctx, collectSamples()).WillByDefault([this] { calls.push_back("collectSamples"); });
     ON_CALL(ctx, runFitTest()).WillByDefault([this] { calls.push_back("runFitTest"); });
@@ -178,7 +179,13 @@ const std::vector<Case>& cases() {
        {kMoving, kFrame, kSearching, "atTargetPose"},
        kSearching,
        {"startRotation"}},
-      {"KeepsMoving", kMoving, kFrame, {}, {kMoving, kFrame, hsm::kNoState, nullptr}, kMoving, {}},
+      {"KeepsMovingSteeringFromThePose",
+       kMoving,
+       kFrame,
+       {},
+       {kMoving, kFrame, hsm::kNoState, nullptr},
+       kMoving,
+       {"steer"}},
       {"FoundWhileSearching",
        kSearching,
        kFrame,

@@ -65,13 +65,19 @@ TEST_F(RobotContextTest, RotationLimitIsSummedFromOdometry) {
   }
   ctx.onFrame(blankFrame());
   EXPECT_TRUE(ctx.rotationExceeded());
-  // Turning while not searching does not count.
+  // Re-entering the same colour (after a pause or a fault) keeps the count.
+  ctx.beginColor();
+  EXPECT_TRUE(ctx.rotationExceeded());
+  // A new colour starts from zero, and turning while not searching does not count.
+  ctx.nextColor();
+  ctx.chooseNextColor();
   ctx.beginColor();
   ctx.onFrame(blankFrame());
   EXPECT_FALSE(ctx.rotationExceeded());
 }
 
 TEST_F(RobotContextTest, TimePerColorComesFromTheClock) {
+  ctx.chooseNextColor();
   ctx.beginColor();
   clock.advanceSeconds(19.9);
   EXPECT_FALSE(ctx.colorTimeExceeded());
@@ -106,6 +112,52 @@ TEST_F(RobotContextTest, OdometryMovesThePose) {
   EXPECT_NEAR(ctx.pose().x_m, 0.2, 1e-12);
 }
 
+// TargetRegionFound looks where the world model, the pose and the lens say the
+// object should be: with an empty map that box is unlabelled, so the candidate
+// is found; once the map labels it with the colour, the colour is Valid().
+TEST_F(RobotContextTest, CandidateIsFoundWherePredictedThenValid) {
+  ON_CALL(camera, pose()).WillByDefault(Return(hal::CameraPose{0.18, 0.0, -0.3}));
+  // Move to 1.7 m left of the centre spot, facing it.
+  EXPECT_CALL(legs, readOdometry())
+      .WillOnce(Return(hal::Odometry{0.0, 1.7, -1.5707963267948966}))
+      .WillRepeatedly(Return(hal::Odometry{}));
+  ctx.onFrame(blankFrame());
+  ctx.chooseNextColor();  // the carpet: big, near and needing nothing
+  ASSERT_EQ(ctx.currentColor(), autochroma::testing::kGreen);
+  ctx.beginColor();
+  ctx.onFrame(blankFrame());
+  EXPECT_TRUE(ctx.targetRegionFound());
+  EXPECT_FALSE(ctx.colorValid());
+
+  // Teach the map the frame's colour (black pixels) as green.
+  std::vector<vision::ColorModel> models(world.colors.size());
+  models[autochroma::testing::kGreen] =
+      vision::GaussianModel::fromParameters({0.0, 0.0, 0.0}, {4.0, 4.0, 4.0}, 100);
+  map.update(models, {});
+  ctx.onFrame(blankFrame());
+  EXPECT_FALSE(ctx.targetRegionFound()) << "nothing unlabelled left";
+  EXPECT_TRUE(ctx.colorValid());
+}
+
+TEST_F(RobotContextTest, SteeringReaimsEachFrame) {
+  ctx.chooseNextColor();
+  ctx.beginColor();
+  EXPECT_CALL(legs, walk(_)).Times(3);
+  ctx.planTarget();
+  ctx.steer();
+  ctx.steer();
+}
+
+TEST_F(RobotContextTest, UnvalidatedColourIsTakenOutAtNextColor) {
+  ctx.chooseNextColor();
+  const int c = ctx.currentColor();
+  ctx.beginColor();
+  ctx.learnGaussian();  // no samples: a model, but never validated
+  ctx.nextColor();
+  EXPECT_FALSE(ctx.learnt(c));
+  EXPECT_FALSE(vision::isLearnt(ctx.models()[static_cast<size_t>(c)]));
+}
+
 class RunnerTest : public RobotContextTest {
  protected:
   Machine machine{states(), transitions(), eventNames(), kIdle, ctx, clock};
@@ -134,6 +186,20 @@ TEST_F(RunnerTest, LostCameraFaultsAndRecoversThroughHistory) {
   runner.step();
   // Back in the colour it was learning, which re-plans from its start.
   EXPECT_TRUE(machine.isIn(kLearningColor)) << machine.activePath();
+}
+
+TEST_F(RunnerTest, ACameraThatGoesQuietCountsAsLost) {
+  machine.start();
+  machine.dispatch(hsm::Event::of(kStart));
+  ON_CALL(camera, grab(_)).WillByDefault([](hal::CameraStatus* st) {
+    if (st != nullptr) *st = hal::CameraStatus::kNoFrame;
+    return std::optional<hal::Frame>{};
+  });
+  for (int i = 0; i < 29; ++i)
+    runner.step();
+  EXPECT_FALSE(machine.isIn(kFault));
+  runner.step();
+  EXPECT_TRUE(machine.isIn(kFault)) << "30 cycles without a frame";
 }
 
 TEST_F(RunnerTest, JointFaultStopsLearning) {
