@@ -12,32 +12,35 @@ namespace {
 
 constexpr uint64_t kEveryByte = 0x0101010101010101ULL;
 
-// Position in memory order of the first nonzero byte of a nonzero word loaded
-// with memcpy, which depends on the byte order the load used.
-int firstNonzeroByte(uint64_t diff) {
-  if constexpr (std::endian::native == std::endian::little) {
-    return std::countr_zero(diff) >> 3;
-  } else {
-    return std::countl_zero(diff) >> 3;
-  }
+// Bit k set iff byte k (in memory order) of `word` is nonzero.
+unsigned nonzeroByteMask(uint64_t word) {
+  uint64_t t = word | (word >> 4);
+  t |= t >> 2;
+  t |= t >> 1;
+  t &= kEveryByte;  // bit 0 of each byte: was the byte nonzero
+  return static_cast<unsigned>((t * 0x0102040810204080ULL) >> 56);
 }
 
-// End of the run of `color` continuing from `x`. Regions are large and uniform,
-// so comparing eight labels per step skips most of a row; memcpy keeps the
-// unaligned load defined and compiles to a single move.
-int runEnd(const Label* row, int x, int width, Label color) {
-  const uint64_t pattern = kEveryByte * static_cast<uint64_t>(color);
-  while (x + 8 <= width) {
-    uint64_t word = 0;
-    std::memcpy(&word, row + x, sizeof(word));
-    const uint64_t diff = word ^ pattern;
-    if (diff != 0) return x + firstNonzeroByte(diff);
-    x += 8;
+constexpr uint64_t kEveryLane16 = 0x0001000100010001ULL;
+
+// For each 8-bit mask, the positions of its set bits in ascending order, as
+// eight 16-bit lanes (two words); lanes past the popcount are don't-care.
+using OffsetTable = std::array<std::array<uint64_t, 2>, 256>;
+constexpr OffsetTable makeChangeOffsets() {
+  OffsetTable table{};
+  for (unsigned mask = 0; mask < 256; ++mask) {
+    int lane = 0;
+    for (unsigned bit = 0; bit < 8; ++bit) {
+      if ((mask >> bit) & 1U) {
+        table[mask][static_cast<size_t>(lane / 4)] |= static_cast<uint64_t>(bit)
+                                                      << (16 * (lane % 4));
+        ++lane;
+      }
+    }
   }
-  while (x < width && row[x] == color)
-    ++x;
-  return x;
+  return table;
 }
+constexpr OffsetTable kChangeOffsets = makeChangeOffsets();
 
 int32_t findRoot(Run* runs, int32_t i) {
   int32_t root = i;
@@ -103,7 +106,8 @@ void RegionExtractor::begin(int width, int height, bool include_unlabeled) {
   assert(height <= std::numeric_limits<int16_t>::max());
   const bool empty = width <= 0 || height <= 0;
   reserveFor(empty ? 0 : static_cast<size_t>(width) * static_cast<size_t>(height));
-  runs_.clear();
+  run_count_ = 0;
+  starts_.resize(static_cast<size_t>(std::max(width, 0)) + 9);
   stats_.clear();
   width_ = empty ? 0 : width;
   next_row_ = 0;
@@ -113,21 +117,52 @@ void RegionExtractor::begin(int width, int height, bool include_unlabeled) {
 
 void RegionExtractor::addRow(const Label* row) {
   const int y = next_row_++;
-  const auto cur_begin = static_cast<int32_t>(runs_.size());
-  int x = 0;
-  while (x < width_) {
-    const Label color = row[x];
-    const int end = runEnd(row, x + 1, width_, color);
-    if (color != kUnlabeled || include_unlabeled_) {
-      runs_.push_back(Run{.x_begin = static_cast<int16_t>(x),
-                          .x_end = static_cast<int16_t>(end),
-                          .y = static_cast<int16_t>(y),
-                          .color = color,
-                          .parent = static_cast<int32_t>(runs_.size())});
+  const auto cur_begin = static_cast<int32_t>(run_count_);
+  // Where the label changes, eight positions at a time: a word that differs
+  // from itself shifted by one byte marks each change with a nonzero byte, and
+  // a table turns the mask of those bytes into their positions. No branch per
+  // run boundary, which is what a byte-by-byte scan mispredicts on.
+  uint16_t* starts = starts_.data();
+  int n = 0;
+  if (width_ > 0) starts[n++] = 0;
+  int x = 1;
+  if constexpr (std::endian::native == std::endian::little) {
+    for (; x + 8 <= width_; x += 8) {
+      uint64_t here = 0;
+      uint64_t before = 0;
+      std::memcpy(&here, row + x, 8);
+      std::memcpy(&before, row + x - 1, 8);
+      const uint64_t changed = here ^ before;
+      if (changed == 0) continue;  // inside a long run: well predicted
+      const unsigned mask = nonzeroByteMask(changed);
+      const uint64_t base = kEveryLane16 * static_cast<uint64_t>(x);
+      const uint64_t lo = kChangeOffsets[mask][0] + base;
+      const uint64_t hi = kChangeOffsets[mask][1] + base;
+      std::memcpy(starts + n, &lo, 8);
+      std::memcpy(starts + n + 4, &hi, 8);
+      n += std::popcount(mask);
     }
-    x = end;
   }
-  const auto cur_end = static_cast<int32_t>(runs_.size());
+  for (; x < width_; ++x) {
+    starts[n] = static_cast<uint16_t>(x);
+    n += row[x] != row[x - 1];
+  }
+  starts[n] = static_cast<uint16_t>(width_);
+
+  Run* runs = runs_.data();
+  size_t count = run_count_;
+  for (int i = 0; i < n; ++i) {
+    const Label color = row[starts[i]];
+    runs[count] = Run{.x_begin = static_cast<int16_t>(starts[i]),
+                      .x_end = static_cast<int16_t>(starts[i + 1]),
+                      .y = static_cast<int16_t>(y),
+                      .color = color,
+                      .parent = static_cast<int32_t>(count)};
+    // Unlabelled runs are written and then overwritten: a branch-free skip.
+    count += static_cast<size_t>(color != kUnlabeled || include_unlabeled_);
+  }
+  run_count_ = count;
+  const auto cur_end = static_cast<int32_t>(run_count_);
   connectRows(runs_.data(), prev_row_begin_, cur_begin, cur_begin, cur_end);
   prev_row_begin_ = cur_begin;
 }
@@ -149,7 +184,7 @@ std::span<const Region> RegionExtractor::regions(Label color) const {
 void RegionExtractor::reserveFor(size_t pixels) {
   if (color_begin_.empty()) color_begin_.assign(257, 0);
   if (pixels <= reserved_px_) return;
-  runs_.reserve(pixels);
+  runs_.resize(pixels);
   stats_.reserve(pixels);
   order_.reserve(pixels);
   regions_.reserve(pixels);
@@ -159,7 +194,7 @@ void RegionExtractor::reserveFor(size_t pixels) {
 
 void RegionExtractor::gatherStats() {
   Run* runs = runs_.data();
-  const auto count = static_cast<int32_t>(runs_.size());
+  const auto count = static_cast<int32_t>(run_count_);
   for (int32_t i = 0; i < count; ++i) {
     Run& run = runs[i];
     const auto x_last = static_cast<int16_t>(run.x_end - 1);

@@ -65,7 +65,7 @@ class RegionExtractor {
   std::span<const Region> regions(Label color) const;
   // All regions, grouped by colour in increasing label order.
   std::span<const Region> all() const { return regions_; }
-  std::span<const Run> runs() const { return runs_; }
+  std::span<const Run> runs() const { return {runs_.data(), run_count_}; }
 
  private:
   // Sums are 64-bit: a 32767^2 frame overflows 32-bit coordinate sums.
@@ -89,7 +89,11 @@ class RegionExtractor {
   void gatherStats();
   void groupAndSort(const RegionOptions& options);
 
+  // Sized for the worst case once; the first run_count_ are this frame's, so
+  // runs are written without a capacity check or a branch on each.
   std::vector<Run> runs_;
+  size_t run_count_ = 0;
+  std::vector<uint16_t> starts_;  // one row's run starts, then the row width
   std::vector<Region> regions_;
   // Run index -> region slot. Only root entries are written or read, so it is
   // never cleared between frames.
