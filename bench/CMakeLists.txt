@@ -13,3 +13,8 @@ add_executable(statemachine_bench statemachine_bench.cpp)
 target_include_directories(statemachine_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(statemachine_bench PRIVATE autochroma_bench_support autochroma_hsm
                       benchmark::benchmark autochroma_options)
+
+add_executable(localization_bench localization_bench.cpp)
+target_include_directories(localization_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(localization_bench PRIVATE autochroma_bench_support autochroma_localization
+                      benchmark::benchmark autochroma_options)
