@@ -18,3 +18,4 @@ function(autochroma_fuzzer name)
 endfunction()
 
 autochroma_fuzzer(fuzz_color_map_file SOURCES fuzz_color_map_file.cpp LIBS autochroma_vision)
+autochroma_fuzzer(fuzz_world_file SOURCES fuzz_world_file.cpp LIBS autochroma_world_file)
