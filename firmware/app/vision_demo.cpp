@@ -51,7 +51,7 @@ struct ColorRecord {
   size_t regions = 0;   // regions of >= 10 px in the test view
 };
 
-// Pixels of `color` in the view, and how many of them the map labels correctly.
+// Pixels of `color` in the view, from the simulator's ground truth.
 std::vector<vision::Color3> truthPixels(const sim::SyntheticField& view, uint8_t color) {
   std::vector<vision::Color3> out;
   for (size_t i = 0; i < view.truth.size(); ++i) {

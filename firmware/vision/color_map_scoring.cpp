@@ -8,9 +8,17 @@ ReferenceClassifier::ReferenceClassifier(std::span<const ColorModel> models, con
       quantizer_(q),
       params_(params),
       k2_(static_cast<double>(params.sigma_gate) * params.sigma_gate),
-      masses_(models.size()) {
+      masses_(models.size()),
+      variances_(models.size()),
+      log_constants_(models.size(), 0.0) {
   for (size_t c = 0; c < models.size(); ++c) {
-    if (const auto* h = std::get_if<HistogramModel>(&models[c])) h->probabilities(masses_[c]);
+    if (const auto* g = std::get_if<GaussianModel>(&models[c])) {
+      variances_[c] = g->variance();
+      log_constants_[c] = g->logNormalizer();
+    } else if (const auto* h = std::get_if<HistogramModel>(&models[c])) {
+      h->probabilities(masses_[c]);
+      log_constants_[c] = std::log(h->binVolume());
+    }
   }
 }
 
@@ -20,20 +28,19 @@ Label ReferenceClassifier::classify(const std::array<uint32_t, 3>& cell) const {
   for (size_t c = 0; c < models_.size(); ++c) {
     float score = -std::numeric_limits<float>::infinity();
     if (const auto* g = std::get_if<GaussianModel>(&models_[c])) {
-      const Vec3 var = g->variance();
+      const Vec3& var = variances_[c];
       std::array<double, 3> t{};
       for (size_t i = 0; i < 3; ++i) {
         t[i] =
             gaussianTerm(quantizer_.cellCenter(static_cast<int>(i), cell[i]), g->mean()[i], var[i]);
       }
       const double d = (t[0] + t[1]) + t[2];
-      if (d <= k2_) score = gaussianScore(g->logNormalizer(), d);
+      if (d <= k2_) score = gaussianScore(log_constants_[c], d);
     } else if (const auto* h = std::get_if<HistogramModel>(&models_[c])) {
       const uint32_t b = h->binIndex(h->binOf(0, representativeValue(quantizer_, 0, cell[0])),
                                      h->binOf(1, representativeValue(quantizer_, 1, cell[1])),
                                      h->binOf(2, representativeValue(quantizer_, 2, cell[2])));
-      score = histogramScore(masses_[c][b], std::log(h->binVolume()),
-                             params_.histogram_min_probability);
+      score = histogramScore(masses_[c][b], log_constants_[c], params_.histogram_min_probability);
     }
     if (score > best) {
       best = score;

@@ -52,7 +52,11 @@ class ReferenceClassifier {
   Quantizer quantizer_;
   ColorMapParams params_;
   double k2_;
-  std::vector<std::vector<float>> masses_;  // dense histogram masses, per colour
+  // Per colour, computed once so the per-cell loop costs only the evaluation
+  // itself: a fair baseline for the fast path, not one slowed by repeated logs.
+  std::vector<std::vector<float>> masses_;  // dense histogram masses
+  std::vector<Vec3> variances_;             // Gaussians: floored variances
+  std::vector<double> log_constants_;       // eq. 2's log normaliser, or log bin volume
 };
 
 class CellScorer {
