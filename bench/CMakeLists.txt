@@ -18,3 +18,9 @@ add_executable(localization_bench localization_bench.cpp)
 target_include_directories(localization_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(localization_bench PRIVATE autochroma_bench_support autochroma_localization
                       benchmark::benchmark autochroma_options)
+
+add_executable(sim_bench sim_bench.cpp)
+target_include_directories(sim_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sim_bench PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+target_link_libraries(sim_bench PRIVATE autochroma_bench_support autochroma_sim
+                      autochroma_world_file benchmark::benchmark autochroma_options)

@@ -2,6 +2,17 @@ add_library(autochroma_app_support STATIC cli_args.cpp)
 target_include_directories(autochroma_app_support PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_app_support PUBLIC autochroma_util PRIVATE autochroma_options)
 
-add_executable(autochroma main.cpp vision_demo.cpp segment_command.cpp)
-target_link_libraries(autochroma PRIVATE autochroma_app_support autochroma_learning
-                      autochroma_image_io autochroma_sim autochroma_options)
+# A learning run in the simulator and its evaluation: what `run` and
+# `experiment` share, and what the integration tests drive.
+add_library(autochroma_run STATIC learning_run.cpp evaluation.cpp localization_test.cpp
+                                  run_report.cpp)
+target_link_libraries(autochroma_run
+  PUBLIC autochroma_app_support autochroma_color_learning_robot autochroma_sim
+         autochroma_world_file autochroma_proto
+  PRIVATE autochroma_options)
+
+add_executable(autochroma main.cpp vision_demo.cpp segment_command.cpp render_command.cpp
+                          run_command.cpp)
+target_link_libraries(autochroma PRIVATE autochroma_app_support autochroma_run autochroma_learning
+                      autochroma_image_io autochroma_sim autochroma_world_file
+                      autochroma_options)

@@ -6,5 +6,7 @@ namespace autochroma::app {
 
 int visionDemoCommand(int argc, char** argv);
 int segmentCommand(int argc, char** argv);
+int renderCommand(int argc, char** argv);
+int runCommand(int argc, char** argv);
 
 }  // namespace autochroma::app

@@ -11,9 +11,12 @@ namespace {
 constexpr const char* kUsage = R"(usage: autochroma <command> [options]
 
 commands:
+  run           learn the colours of a world autonomously (Algorithm 1) in the
+                simulator, and judge the map against ground truth
   vision-demo   learn the nine field colours of a synthetic view with Algorithm 2,
                 build the colour map, segment a second view and report accuracy
   segment       segment images with a saved colour map
+  render        render the simulator's camera view of a world, with ground truth
 
 'autochroma <command> --help' describes a command's options.
 )";
@@ -28,6 +31,8 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   if (command == "vision-demo") return autochroma::app::visionDemoCommand(argc, argv);
   if (command == "segment") return autochroma::app::segmentCommand(argc, argv);
+  if (command == "render") return autochroma::app::renderCommand(argc, argv);
+  if (command == "run") return autochroma::app::runCommand(argc, argv);
   std::fprintf(stderr, "autochroma: unknown command '%s'\n%s", command.c_str(), kUsage);
   return 2;
 }

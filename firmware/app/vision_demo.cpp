@@ -73,13 +73,6 @@ double recallOf(const vision::LabelImage& labels, const sim::SyntheticField& vie
   return total == 0 ? 0.0 : static_cast<double>(right) / static_cast<double>(total);
 }
 
-util::Expected<learning::ModelPolicy> parsePolicy(const std::string& text) {
-  if (text == "gausshist") return learning::ModelPolicy::kGaussHist;
-  if (text == "allgauss") return learning::ModelPolicy::kAllGauss;
-  if (text == "allhist") return learning::ModelPolicy::kAllHist;
-  return util::Error{"--model: '" + text + "' is not one of gausshist, allgauss, allhist"};
-}
-
 util::Status writeText(const std::string& path, const std::string& text) {
   return util::writeFileAtomically(
       path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
@@ -98,7 +91,8 @@ int visionDemoCommand(int argc, char** argv) {
     std::fputs(kHelp, stdout);
     return 0;
   }
-  const auto policy = parsePolicy(args.get("model", "gausshist"));
+  auto policy = learning::parseModelPolicy(args.get("model", "gausshist"));
+  if (!policy) policy = util::Error{"--model: " + policy.error()};
   const auto seed = args.getInt("seed", 1);
   const auto gate = args.getInt("sigma-gate", 3);
   for (const std::string* error :

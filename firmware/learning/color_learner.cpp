@@ -1,6 +1,27 @@
 #include "learning/color_learner.hpp"
 
+#include <string>
+
 namespace autochroma::learning {
+
+util::Expected<ModelPolicy> parseModelPolicy(std::string_view name) {
+  if (name == "gausshist") return ModelPolicy::kGaussHist;
+  if (name == "allgauss") return ModelPolicy::kAllGauss;
+  if (name == "allhist") return ModelPolicy::kAllHist;
+  return util::Error{"'" + std::string(name) + "' is not one of gausshist, allgauss, allhist"};
+}
+
+std::string_view modelPolicyName(ModelPolicy policy) {
+  switch (policy) {
+    case ModelPolicy::kGaussHist:
+      return "gausshist";
+    case ModelPolicy::kAllGauss:
+      return "allgauss";
+    case ModelPolicy::kAllHist:
+      return "allhist";
+  }
+  return "?";
+}
 
 std::vector<vision::Color3> selectCandidatePixels(std::span<const vision::Color3> region,
                                                   const vision::ColorMap& map,

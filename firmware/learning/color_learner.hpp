@@ -5,9 +5,11 @@
 #pragma once
 
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "learning/goodness_of_fit.hpp"
+#include "util/expected.hpp"
 #include "util/random.hpp"
 #include "vision/color_map.hpp"
 #include "vision/color_model.hpp"
@@ -17,6 +19,11 @@ namespace autochroma::learning {
 // Which representations the learner may choose: the paper's hybrid, or one of
 // the two baselines it compares against (AllGauss, AllHist).
 enum class ModelPolicy : uint8_t { kGaussHist, kAllGauss, kAllHist };
+
+// "gausshist", "allgauss", "allhist": the names the command line and the
+// reports use.
+util::Expected<ModelPolicy> parseModelPolicy(std::string_view name);
+std::string_view modelPolicyName(ModelPolicy policy);
 
 struct ColorLearnerParams {
   ModelPolicy policy = ModelPolicy::kGaussHist;

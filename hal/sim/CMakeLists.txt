@@ -1,4 +1,6 @@
-# The simulator backend. For now: a synthetic field view with ground truth.
-add_library(autochroma_sim synthetic_field.cpp)
+# The simulator backend: the world's scene, the ray-cast renderer, and (for the
+# vision benchmarks) a synthetic field view.
+add_library(autochroma_sim synthetic_field.cpp scene.cpp lighting.cpp renderer.cpp sim_robot.cpp)
 target_include_directories(autochroma_sim PUBLIC ${PROJECT_SOURCE_DIR}/hal)
-target_link_libraries(autochroma_sim PUBLIC autochroma_hal autochroma_util PRIVATE autochroma_options)
+target_link_libraries(autochroma_sim PUBLIC autochroma_hal autochroma_util autochroma_proto
+                      PRIVATE autochroma_options)

@@ -48,16 +48,40 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   box_ = planning::clippedBox(view, camera);
   const int area = box_.area();
   if (area < params_.min_region_px) return;
-  valid_ =
-      countInBox(box_, static_cast<vision::Label>(color_)) >= params_.valid_min_fraction * area;
-  if (countInBox(box_, vision::kUnlabeled) < params_.min_unlabeled_fraction * area) return;
+  const planning::ImageBox around = planning::clippedBox(view, camera, 3.0);
+  valid_ = colorShowsOnlyAt(box_, planning::clippedBox(view, camera, 2.0));
+  // Visual feedback: the most uniform mostly-unlabelled placement of the box
+  // near the prediction (candidate_search.hpp).
+  search_.prepare(frame_.view(), labels_);
+  CandidateSearchParams search = params_.search;
+  search.min_unlabeled_fraction = params_.min_unlabeled_fraction;
+  const CandidateMatch match = search_.refine(box_, search);
+  if (!match.found || match.sigma > params_.max_region_sigma) return;
+  const int shrink_x =
+      static_cast<int>((1.0 - params_.sample_shrink) / 2 * (match.box.x1 - match.box.x0));
+  const int shrink_y =
+      static_cast<int>((1.0 - params_.sample_shrink) / 2 * (match.box.y1 - match.box.y0));
+  box_ = {match.box.x0 + shrink_x, match.box.y0 + shrink_y, match.box.x1 - shrink_x,
+          match.box.y1 - shrink_y};
+  if (box_.area() < params_.min_region_px) return;
   // A region that needs another colour is told apart by it: that colour must
   // show around the box (a pink band next to the yellow one).
-  const planning::ImageBox around = planning::clippedBox(view, camera, 3.0);
   for (planning::ColorIndex need : candidate.needs) {
     if (countInBox(around, static_cast<vision::Label>(need)) < params_.min_neighbour_px) return;
   }
   found_ = true;
+}
+
+bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box,
+                                    const planning::ImageBox& grown) const {
+  const auto label = static_cast<vision::Label>(color_);
+  const int inside = countInBox(grown, label);
+  // The grown box, because slippage puts the object off the prediction.
+  if (inside < params_.valid_min_fraction * box.area()) return false;
+  const int total = countInBox({0, 0, labels_.width(), labels_.height()}, label);
+  const int outside_px = labels_.width() * labels_.height() - grown.area();
+  return total - inside <=
+         params_.valid_max_spill_ratio * inside + params_.valid_max_spill_fraction * outside_px;
 }
 
 int RobotContext::countInBox(const planning::ImageBox& box, vision::Label label) const {
@@ -175,12 +199,22 @@ void RobotContext::learnGaussian() {
   vision::GaussianModel g;
   g.add(observed_);
   models_[static_cast<size_t>(color_)] = g;
+  noteLearnt();
 }
 
 void RobotContext::learnHistogram() {
   vision::HistogramModel h(params_.learner.histogram_bins, params_.learner.smoothing);
   h.add(observed_);
   models_[static_cast<size_t>(color_)] = std::move(h);
+  noteLearnt();
+}
+
+void RobotContext::noteLearnt() {
+  ColorRecord& r = records_[static_cast<size_t>(color_)];
+  // The baselines without a test report no p-value.
+  r.p_value = params_.learner.policy == learning::ModelPolicy::kGaussHist ? fit_.p_value : -1.0;
+  r.samples = observed_.size();
+  ++r.attempts;
 }
 
 void RobotContext::updateColorMap() {
@@ -199,6 +233,7 @@ void RobotContext::nextColor() {
     // Only a validated colour counts as known. One whose time ran out between
     // learning and validation is taken out again rather than trusted.
     known_[c] = valid_ && vision::isLearnt(models_[c]);
+    if (known_[c]) records_[c].learnt_at_s = static_cast<double>(clock_.nowUs()) * 1e-6;
     if (!known_[c] && vision::isLearnt(models_[c])) {
       models_[c] = std::monostate{};
       map_.remove(static_cast<vision::Label>(color_));

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "color_learning/candidate_search.hpp"
 #include "color_learning/color_learning_context.hpp"
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
@@ -43,10 +44,30 @@ struct ColorLearningParams {
   double valid_min_fraction = 0.5;
   // A needed neighbour colour must cover this many pixels around the box.
   int min_neighbour_px = 10;
+  // TargetRegionFound: the best placement near the prediction must be this
+  // uniform (RMS colour deviation, 8-bit units): a box straddling the object
+  // and what is behind it is not a candidate.
+  double max_region_sigma = 16.0;
+  // Samples come from this central share of the found box's width and height.
+  double sample_shrink = 0.7;
+  // Valid(): pixels of the colour outside the grown box may number at most
+  // this many times those inside, plus this share of the pixels outside: a
+  // model that labels the wall too is no model of the object.
+  double valid_max_spill_ratio = 2.0;
+  double valid_max_spill_fraction = 0.02;
+  CandidateSearchParams search;
   vision::ColorMapParams map;
   learning::ColorLearnerParams learner;
   planning::ViewParams view;
   planning::RegionCheckParams region_check;
+};
+
+// What happened to one colour: what the report and telemetry show of it.
+struct ColorRecord {
+  double p_value = -1.0;      // of the last Algorithm 2 test; -1: never tested
+  size_t samples = 0;         // pixels the last model was learnt from
+  int attempts = 0;           // models learnt (a failed Valid() retries)
+  double learnt_at_s = -1.0;  // clock time when it was validated; -1: never
 };
 
 class RobotContext final : public ColorLearningContext {
@@ -89,6 +110,7 @@ class RobotContext final : public ColorLearningContext {
   int currentRegion() const { return region_; }
   const std::vector<vision::ColorModel>& models() const { return models_; }
   const learning::GoodnessOfFitResult& lastFit() const { return fit_; }
+  const ColorRecord& record(int color) const { return records_[static_cast<size_t>(color)]; }
   bool learnt(int color) const { return known_[static_cast<size_t>(color)]; }
   // Where writeResults() saves the map; empty: it saves nothing.
   void setOutputPath(std::string path) { output_path_ = std::move(path); }
@@ -97,7 +119,10 @@ class RobotContext final : public ColorLearningContext {
  private:
   // Pixels of `label` inside `box` of the last segmented frame.
   int countInBox(const planning::ImageBox& box, vision::Label label) const;
+  // Valid(): the colour shows where the object should be, and not all over.
+  bool colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown) const;
   void walkTowardTarget();
+  void noteLearnt();
 
   const planning::WorldModel& world_;
   planning::Planner planner_;
@@ -114,6 +139,7 @@ class RobotContext final : public ColorLearningContext {
   // std::vector<bool> has no bools to point at.
   std::array<bool, vision::kMaxColors> known_{};    // learnt and valid
   std::array<bool, vision::kMaxColors> pending_{};  // not yet attempted to the end
+  std::array<ColorRecord, vision::kMaxColors> records_{};
   std::span<const bool> known() const { return {known_.data(), world_.colors.size()}; }
   std::span<const bool> pending() const { return {pending_.data(), world_.colors.size()}; }
 
@@ -131,6 +157,7 @@ class RobotContext final : public ColorLearningContext {
   // pose and the lens: the paper's Regions[Color][i] "dynamically modified by
   // the robot, based on its pose and geometric principles".
   planning::ImageBox box_;
+  CandidateSearch search_;
   bool found_ = false;
   bool valid_ = false;
 

@@ -1,0 +1,141 @@
+#include "app/evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "planning/world_file.hpp"
+#include "vision/histogram_model.hpp"
+#include "vision/label_image.hpp"
+#include "vision/segmentation.hpp"
+
+namespace autochroma::app {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+hal::Pose2D toPose(const world::Pose2& p) {
+  return {p.x_m(), p.y_m(), p.theta_deg() * kDeg};
+}
+
+}  // namespace
+
+std::vector<hal::Pose2D> testViews(const world::World& world) {
+  std::vector<hal::Pose2D> views;
+  for (const world::Pose2& p : world.test_views())
+    views.push_back(toPose(p));
+  if (!views.empty()) return views;
+  const world::Field& f = world.field();
+  const double cx = 0.5 * (f.x_min_m() + f.x_max_m());
+  const double cy = 0.5 * (f.y_min_m() + f.y_max_m());
+  for (const world::Object& o : world.objects()) {
+    if (o.not_a_candidate() || o.geometry() == world::PLANE) continue;
+    double dx = cx - o.position().x_m();
+    double dy = cy - o.position().y_m();
+    const double len = std::max(std::hypot(dx, dy), 1e-6);
+    const double x = std::clamp(o.position().x_m() + dx / len * 1.2, f.x_min_m(), f.x_max_m());
+    const double y = std::clamp(o.position().y_m() + dy / len * 1.2, f.y_min_m(), f.y_max_m());
+    views.push_back({x, y, std::atan2(o.position().y_m() - y, o.position().x_m() - x)});
+  }
+  // Fill up to 16 with views from a ring around the centre, looking outward.
+  for (int k = 0; views.size() < 16; ++k) {
+    const double a = k * 2 * std::numbers::pi / 8 + 0.3;
+    views.push_back({cx + 0.3 * (f.x_max_m() - cx) * std::cos(a),
+                     cy + 0.3 * (f.y_max_m() - cy) * std::sin(a), a});
+  }
+  return views;
+}
+
+std::vector<hal::Pose2D> testPoints(const world::World& world) {
+  std::vector<hal::Pose2D> points;
+  for (const world::Pose2& p : world.test_points())
+    points.push_back(toPose(p));
+  if (!points.empty()) return points;
+  const world::Field& f = world.field();
+  const double w = f.x_max_m() - f.x_min_m();
+  const double h = f.y_max_m() - f.y_min_m();
+  const double fx[5] = {0.5, 0.25, 0.75, 0.25, 0.75};
+  const double fy[5] = {0.5, 0.25, 0.25, 0.75, 0.75};
+  for (int i = 0; i < 5; ++i)
+    points.push_back({f.x_min_m() + fx[i] * w, f.y_min_m() + fy[i] * h, i * std::numbers::pi / 2});
+  return points;
+}
+
+AccuracyResult segmentationAccuracy(const vision::ColorMap& map, sim::Renderer& renderer,
+                                    const std::vector<hal::Pose2D>& views, double lens_height_m,
+                                    uint64_t seed) {
+  AccuracyResult r;
+  util::Random rng(seed);
+  sim::RenderedView view;
+  vision::LabelImage labels;
+  for (const hal::Pose2D& p : views) {
+    renderer.render({p.x_m, p.y_m, lens_height_m, p.theta_rad, 0.0}, rng, view);
+    vision::segment(view.frame.view(), map, labels);
+    int64_t scored = 0;
+    int64_t correct = 0;
+    for (int y = 0; y < labels.height(); ++y) {
+      for (int x = 0; x < labels.width(); ++x) {
+        const size_t i =
+            static_cast<size_t>(y) * static_cast<size_t>(labels.width()) + static_cast<size_t>(x);
+        if (view.scored[i] == 0) continue;
+        ++scored;
+        if (labels.at(x, y) == view.truth[i]) ++correct;
+      }
+    }
+    r.scored += scored;
+    r.correct += correct;
+    if (scored > 0)
+      r.per_view.push_back(static_cast<double>(correct) / static_cast<double>(scored));
+  }
+  if (r.scored > 0) r.accuracy = static_cast<double>(r.correct) / static_cast<double>(r.scored);
+  if (!r.per_view.empty()) {
+    for (double a : r.per_view)
+      r.mean += a;
+    r.mean /= static_cast<double>(r.per_view.size());
+    for (double a : r.per_view)
+      r.sd += (a - r.mean) * (a - r.mean);
+    r.sd = r.per_view.size() > 1 ? std::sqrt(r.sd / static_cast<double>(r.per_view.size() - 1)) : 0;
+  }
+  return r;
+}
+
+std::unique_ptr<vision::ColorMap> groundTruthMap(const world::World& world, sim::Renderer& renderer,
+                                                 uint64_t seed) {
+  const planning::WorldModel model = planning::toWorldModel(world);
+  std::vector<vision::HistogramModel> hist(model.colors.size());
+  const world::Field& f = world.field();
+  util::Random rng(seed);
+  sim::RenderedView view;
+  // Training views: a 4 x 2 grid of places, four headings each, with the head
+  // tilted a little down and up, so every object is seen from several sides.
+  const double lens = planning::cameraHeight(world);
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      for (int k = 0; k < 4; ++k) {
+        const double x = f.x_min_m() + (0.125 + 0.25 * i) * (f.x_max_m() - f.x_min_m());
+        const double y = f.y_min_m() + (0.25 + 0.5 * j) * (f.y_max_m() - f.y_min_m());
+        const double heading = k * std::numbers::pi / 2 + 0.4 * j;
+        renderer.render({x, y, lens, heading, (k % 2 == 0 ? -0.1 : 0.05)}, rng, view);
+        for (int py = 0; py < view.frame.height_px; ++py) {
+          for (int px = 0; px < view.frame.width_px; ++px) {
+            const size_t n = static_cast<size_t>(py) * static_cast<size_t>(view.frame.width_px) +
+                             static_cast<size_t>(px);
+            const uint8_t t = view.truth[n];
+            if (t >= hist.size()) continue;
+            const uint8_t* c = view.frame.pixel(px, py);
+            hist[t].add(vision::Color3{{c[0], c[1], c[2]}});
+          }
+        }
+      }
+    }
+  }
+  std::vector<vision::ColorModel> models(model.colors.size());
+  for (size_t c = 0; c < hist.size(); ++c) {
+    if (hist[c].total() > 0) models[c] = std::move(hist[c]);
+  }
+  auto map = std::make_unique<vision::ColorMap>(vision::Quantizer{}, model.colors);
+  map->update(models, vision::ColorMapParams{});
+  return map;
+}
+
+}  // namespace autochroma::app

@@ -1,0 +1,45 @@
+// How well a learnt colour map does, judged against the simulator's ground
+// truth: segmentation accuracy over fixed test views (seed 000: ~15 images,
+// objects of interest below the horizon), and the "hand-labelled" baseline
+// map built from ground-truth labels.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hal/pose.hpp"
+#include "sim/renderer.hpp"
+#include "vision/color_map.hpp"
+#include "world.pb.h"
+
+namespace autochroma::app {
+
+// The world's test_views, or, when it lists none, one view of each candidate
+// object from 1.2 m on the side of the field centre: at least 15 in all.
+std::vector<hal::Pose2D> testViews(const world::World& world);
+// The world's test_points, or five spread over the field.
+std::vector<hal::Pose2D> testPoints(const world::World& world);
+
+struct AccuracyResult {
+  double accuracy = 0.0;  // correct / scored, over all views together
+  double mean = 0.0;      // of the per-view accuracies
+  double sd = 0.0;
+  int64_t scored = 0;
+  int64_t correct = 0;
+  std::vector<double> per_view;
+};
+
+// Renders each view (with sensor noise from `seed`), segments it with `map`
+// and counts the scored pixels (labelled, below the horizon) it labels right.
+AccuracyResult segmentationAccuracy(const vision::ColorMap& map, sim::Renderer& renderer,
+                                    const std::vector<hal::Pose2D>& views, double lens_height_m,
+                                    uint64_t seed);
+
+// The baseline the paper compares with, a map from hand-labelled images: a
+// smoothed histogram of each colour's ground-truth pixels over 32 training
+// views (not the test views), turned into a map by eq. 3.
+std::unique_ptr<vision::ColorMap> groundTruthMap(const world::World& world, sim::Renderer& renderer,
+                                                 uint64_t seed);
+
+}  // namespace autochroma::app

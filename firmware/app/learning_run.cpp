@@ -1,0 +1,114 @@
+#include "app/learning_run.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "color_learning/color_learning_machine.hpp"
+#include "color_learning/runner.hpp"
+#include "hal/clock.hpp"
+#include "planning/world_file.hpp"
+
+namespace autochroma::app {
+namespace {
+
+// Reports leaf changes of the machine with the colour and the progress.
+class StatePrinter final : public hsm::Observer {
+ public:
+  StatePrinter(const color_learning::Machine& machine, const color_learning::RobotContext& ctx,
+               const planning::WorldModel& world, const hal::Clock& clock,
+               const std::function<void(const StateChange&)>& sink)
+      : machine_(machine), ctx_(ctx), world_(world), clock_(clock), sink_(sink) {}
+
+  void onTransition(hsm::StateId from, hsm::StateId to, hsm::EventId /*event*/) override {
+    if (from == to || !sink_) return;
+    StateChange change;
+    change.sim_time_s = static_cast<double>(clock_.nowUs()) * 1e-6;
+    change.path = machine_.activePath();
+    const int c = ctx_.currentColor();
+    if (c >= 0) change.color = world_.colors[static_cast<size_t>(c)];
+    change.total = static_cast<int>(world_.colors.size());
+    for (int i = 0; i < change.total; ++i)
+      change.learnt += ctx_.learnt(i) ? 1 : 0;
+    sink_(change);
+  }
+
+ private:
+  const color_learning::Machine& machine_;
+  const color_learning::RobotContext& ctx_;
+  const planning::WorldModel& world_;
+  const hal::Clock& clock_;
+  const std::function<void(const StateChange&)>& sink_;
+};
+
+}  // namespace
+
+color_learning::ColorLearningParams learningParams(const world::World& world,
+                                                   learning::ModelPolicy policy) {
+  color_learning::ColorLearningParams params;
+  params.learner.policy = policy;
+  params.view.camera_height_m = planning::cameraHeight(world);
+  return params;
+}
+
+RunResult runLearning(const world::World& world, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto scene = sim::buildScene(world);
+  if (!scene) throw std::invalid_argument(scene.error());
+  const hal::CameraIntrinsics intrinsics = planning::cameraIntrinsics(world);
+  sim::Renderer renderer(scene.value(), intrinsics);
+  const planning::WorldModel model = planning::toWorldModel(world);
+  const hal::Pose2D start = planning::startPose(world);
+
+  hal::ManualClock clock;
+  sim::SimRobot robot(scene.value(), sim::simRobotParams(world), start,
+                      planning::cameraHeight(world), options.seed * 3 + 1);
+  sim::SimCamera camera(renderer, robot, clock, options.seed * 3 + 2);
+
+  RunResult result;
+  result.map = std::make_unique<vision::ColorMap>(vision::Quantizer{}, model.colors);
+  const color_learning::ColorLearningParams params = learningParams(world, options.policy);
+  color_learning::RobotContext ctx(model, planning::PlannerWeights{}, params, camera, robot, clock,
+                                   *result.map, start, options.seed * 3 + 3);
+  color_learning::Machine machine(color_learning::states(), color_learning::transitions(),
+                                  color_learning::eventNames(), color_learning::kIdle, ctx, clock);
+  StatePrinter printer(machine, ctx, model, clock, options.on_state_change);
+  machine.setObserver(&printer);
+  machine.start();
+  machine.dispatch(hsm::Event::of(color_learning::kStart));
+  color_learning::Runner runner(machine, ctx, camera, robot);
+
+  const double dt = 1.0 / intrinsics.frame_rate_hz;
+  const auto dt_us = static_cast<int64_t>(dt * 1e6);
+  while (runner.step()) {
+    ++result.frames;
+    if (static_cast<double>(clock.nowUs()) * 1e-6 >= options.max_sim_time_s) break;
+    clock.advanceUs(dt_us);
+    robot.advance(dt);
+  }
+  machine.setObserver(nullptr);
+
+  result.finished = runner.finished() && machine.isIn(color_learning::kDone);
+  result.sim_time_s = static_cast<double>(clock.nowUs()) * 1e-6;
+  result.models = ctx.models();
+  for (size_t c = 0; c < model.colors.size(); ++c) {
+    const int i = static_cast<int>(c);
+    const color_learning::ColorRecord& r = ctx.record(i);
+    ColorOutcome o;
+    o.name = model.colors[c];
+    o.valid = ctx.learnt(i);
+    o.model = o.valid ? std::string(vision::kindName(result.models[c])) : "none";
+    o.p_value = r.p_value;
+    o.samples = r.samples;
+    o.attempts = r.attempts;
+    o.storage_bytes = o.valid ? vision::storageBytes(result.models[c]) : 0;
+    o.learnt_at_s = r.learnt_at_s;
+    result.colors.push_back(o);
+  }
+  result.true_pose = robot.truePose();
+  result.believed_pose = ctx.pose();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace autochroma::app

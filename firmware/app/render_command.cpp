@@ -1,0 +1,130 @@
+// `autochroma render --world W --out DIR`: what the simulator's camera sees, and
+// the ground truth behind it, for looking at a world before learning in it.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "app/cli_args.hpp"
+#include "app/commands.hpp"
+#include "planning/world_file.hpp"
+#include "sim/renderer.hpp"
+#include "vision/image_io.hpp"
+#include "vision/visualize.hpp"
+
+namespace autochroma::app {
+namespace {
+
+constexpr const char* kHelp =
+    R"(usage: autochroma render --world FILE [--pose X,Y,THETA_DEG] [--tilt DEG] [--seed N]
+                         [--out DIR]
+
+Renders the simulator's camera view from each of the world's test views (or
+from --pose, metres and degrees) at the lens height of the world's camera.
+Writes into DIR (default out/render) view-N.png: the camera frame beside its
+ground truth (colour of each labelled pixel; grey: no colour; dimmed: above
+the horizon, not scored).
+)";
+
+vision::RgbImage truthImage(const sim::RenderedView& view, const std::vector<std::string>& colors) {
+  vision::RgbImage img(view.frame.width_px, view.frame.height_px);
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const size_t i =
+          static_cast<size_t>(y) * static_cast<size_t>(img.width) + static_cast<size_t>(x);
+      const uint8_t t = view.truth[i];
+      vision::Color3 c = vision::kUnlabeledDisplay;
+      if (t != sim::kNoLabel && t < colors.size())
+        c = vision::displayColor(colors[t], static_cast<vision::Label>(t));
+      const int dim = view.scored[i] != 0 || t == sim::kNoLabel ? 1 : 2;
+      uint8_t* p = img.at(x, y);
+      for (int k = 0; k < 3; ++k)
+        p[k] = static_cast<uint8_t>(c[static_cast<size_t>(k)] / dim);
+    }
+  }
+  return img;
+}
+
+}  // namespace
+
+int renderCommand(int argc, char** argv) {
+  const auto parsed = parseArgs(argc, argv, 2, {{"world", "pose", "tilt", "seed", "out"}, {}});
+  if (!parsed) {
+    std::fprintf(stderr, "autochroma render: %s\n", parsed.error().c_str());
+    return 2;
+  }
+  const Args& args = parsed.value();
+  if (args.has("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (args.get("world").empty()) {
+    std::fprintf(stderr, "autochroma render: needs --world FILE (see --help)\n");
+    return 2;
+  }
+  const auto seed = args.getInt("seed", 1);
+  if (!seed) {
+    std::fprintf(stderr, "autochroma render: %s\n", seed.error().c_str());
+    return 2;
+  }
+  const auto world = planning::loadWorld(args.get("world"));
+  if (!world) {
+    std::fprintf(stderr, "autochroma render: %s\n", world.error().c_str());
+    return 1;
+  }
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  double tilt_deg = 0.0;
+  if (!args.get("tilt").empty() && std::sscanf(args.get("tilt").c_str(), "%lf", &tilt_deg) != 1) {
+    std::fprintf(stderr, "autochroma render: --tilt: not a number: %s\n", args.get("tilt").c_str());
+    return 2;
+  }
+  std::vector<hal::Pose2D> poses;
+  if (!args.get("pose").empty()) {
+    double x = 0, y = 0, th = 0;
+    if (std::sscanf(args.get("pose").c_str(), "%lf,%lf,%lf", &x, &y, &th) != 3) {
+      std::fprintf(stderr, "autochroma render: --pose: want X,Y,THETA_DEG, got %s\n",
+                   args.get("pose").c_str());
+      return 2;
+    }
+    poses.push_back({x, y, th * kDeg});
+  } else {
+    for (const auto& p : world.value().test_views())
+      poses.push_back({p.x_m(), p.y_m(), p.theta_deg() * kDeg});
+    if (poses.empty()) poses.push_back(planning::startPose(world.value()));
+  }
+  const auto scene = sim::buildScene(world.value());
+  if (!scene) {
+    std::fprintf(stderr, "autochroma render: %s\n", scene.error().c_str());
+    return 1;
+  }
+  const std::string out = args.get("out", "out/render");
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) {
+    std::fprintf(stderr, "autochroma render: %s: %s\n", out.c_str(), ec.message().c_str());
+    return 1;
+  }
+  sim::Renderer renderer(scene.value(), planning::cameraIntrinsics(world.value()));
+  util::Random rng(static_cast<uint64_t>(seed.value()));
+  sim::RenderedView view;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    renderer.render({poses[i].x_m, poses[i].y_m, planning::cameraHeight(world.value()),
+                     poses[i].theta_rad, tilt_deg * kDeg},
+                    rng, view);
+    const vision::RgbImage frame = vision::frameToRgb(view.frame.view());
+    const vision::RgbImage truth = truthImage(view, scene.value().colors);
+    const std::string path = out + "/view-" + std::to_string(i) + ".png";
+    if (const auto written = vision::writePng(vision::sideBySide({&frame, &truth}), path);
+        !written) {
+      std::fprintf(stderr, "autochroma render: %s\n", written.error().c_str());
+      return 1;
+    }
+    std::printf("%s  pose (%.2f, %.2f, %.0f deg)\n", path.c_str(), poses[i].x_m, poses[i].y_m,
+                poses[i].theta_rad / kDeg);
+  }
+  return 0;
+}
+
+}  // namespace autochroma::app

@@ -1,0 +1,191 @@
+#include "app/run_report.hpp"
+
+#include <google/protobuf/text_format.h>
+
+#include <cstdio>
+#include <span>
+
+#include "app/json_writer.hpp"
+#include "util/atomic_file.hpp"
+
+namespace autochroma::app {
+namespace {
+
+void fillModel(const vision::ColorModel& m, models::ColorModel& out) {
+  if (const auto* g = std::get_if<vision::GaussianModel>(&m)) {
+    out.set_type(models::GAUSSIAN);
+    const vision::Vec3 var = g->variance();
+    for (int c = 0; c < 3; ++c) {
+      out.mutable_gaussian()->add_mean(g->mean()[c]);
+      out.mutable_gaussian()->add_variance(var[c]);
+    }
+  } else if (const auto* h = std::get_if<vision::HistogramModel>(&m)) {
+    out.set_type(models::HISTOGRAM);
+    models::Histogram& hist = *out.mutable_histogram();
+    for (uint16_t b : h->bins())
+      hist.add_bins(b);
+    hist.set_total(h->total());
+    hist.set_smoothed(h->smoothing() != vision::HistogramSmoothing::kNone);
+    h->forEachBin([&](const vision::HistogramModel::Bin& bin) {
+      hist.add_bin_index(bin.index);
+      hist.add_bin_count(bin.count);
+    });
+  } else {
+    out.set_type(models::NONE);
+  }
+}
+
+void localizationJson(JsonWriter& json, const LocalizationSummary& s) {
+  json.beginObject()
+      .field("ran", s.ran)
+      .field("x_cm", s.x_cm)
+      .field("y_cm", s.y_cm)
+      .field("theta_deg", s.theta_deg);
+  json.key("points").beginArray();
+  for (const PointError& p : s.points) {
+    json.beginObject()
+        .field("target_x_m", p.target.x_m)
+        .field("target_y_m", p.target.y_m)
+        .field("x_cm", p.x_cm)
+        .field("y_cm", p.y_cm)
+        .field("theta_deg", p.theta_deg)
+        .field("arrived", p.arrived)
+        .endObject();
+  }
+  json.endArray().endObject();
+}
+
+std::string fmt(const char* format, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, a, b, c, d);
+  return buf;
+}
+
+}  // namespace
+
+size_t totalStorage(const RunResult& run) {
+  size_t total = 0;
+  for (const ColorOutcome& c : run.colors)
+    total += c.storage_bytes;
+  return total;
+}
+
+models::ColorModels modelsMessage(const RunReport& r) {
+  models::ColorModels msg;
+  msg.set_world(r.world);
+  msg.set_policy(r.model);
+  msg.set_seed(r.seed);
+  for (size_t c = 0; c < r.run->colors.size(); ++c) {
+    const ColorOutcome& o = r.run->colors[c];
+    models::ColorModel& m = *msg.add_colors();
+    m.set_name(o.name);
+    fillModel(r.run->models[c], m);
+    m.set_samples(o.samples);
+    m.set_p_value(o.p_value);
+    m.set_storage_bytes(o.storage_bytes);
+    m.set_valid(o.valid);
+    m.set_attempts(o.attempts);
+    m.set_learnt_at_s(o.learnt_at_s);
+  }
+  return msg;
+}
+
+std::string reportJson(const RunReport& r) {
+  JsonWriter json;
+  json.beginObject()
+      .field("world", r.world)
+      .field("model", r.model)
+      .field("seed", static_cast<long long>(r.seed))
+      .field("finished", r.run->finished)
+      .field("sim_time_s", r.run->sim_time_s)
+      .field("wall_time_s", r.wall_time_s)
+      .field("learning_wall_time_s", r.run->wall_time_s)
+      .field("frames", static_cast<long long>(r.run->frames))
+      .field("accuracy", r.accuracy.accuracy)
+      .field("accuracy_view_mean", r.accuracy.mean)
+      .field("accuracy_view_sd", r.accuracy.sd)
+      .field("test_views", r.accuracy.per_view.size())
+      .field("scored_pixels", static_cast<long long>(r.accuracy.scored))
+      .field("storage_bytes", totalStorage(*r.run))
+      .field("planning_success", r.planning_success);
+  json.key("localization_colors").beginArray();
+  for (const std::string& c : r.localization_colors)
+    json.value(c);
+  json.endArray();
+  json.key("colors").beginArray();
+  for (const ColorOutcome& c : r.run->colors) {
+    json.beginObject()
+        .field("name", c.name)
+        .field("model", c.model)
+        .field("p_value", c.p_value)
+        .field("valid", c.valid)
+        .field("samples", c.samples)
+        .field("attempts", c.attempts)
+        .field("storage_bytes", c.storage_bytes)
+        .field("learnt_at_s", c.learnt_at_s)
+        .endObject();
+  }
+  json.endArray();
+  json.key("localization_error");
+  localizationJson(json, r.localization);
+  json.key("ground_truth_map").beginObject();
+  json.field("accuracy", r.baseline_accuracy.accuracy)
+      .field("accuracy_view_mean", r.baseline_accuracy.mean)
+      .field("accuracy_view_sd", r.baseline_accuracy.sd)
+      .field("storage_bytes", r.baseline_storage_bytes);
+  json.key("localization_error");
+  localizationJson(json, r.baseline_localization);
+  json.endObject();
+  json.endObject();
+  return json.str() + "\n";
+}
+
+std::string reportMarkdown(const RunReport& r) {
+  std::string md = "# autochroma run: " + r.world + "\n\n";
+  md += "Model `" + r.model + "`, seed " + std::to_string(r.seed) + ". ";
+  md += r.run->finished ? "Algorithm 1 finished" : "Algorithm 1 did **not** finish";
+  md += fmt(" after %.1f s of robot time (%.1f s of wall time for learning, %.1f s in all).\n\n",
+            r.run->sim_time_s, r.run->wall_time_s, r.wall_time_s);
+  md += "| | learnt map | ground-truth map |\n|---|---|---|\n";
+  md += fmt("| accuracy (pixels below the horizon) | %.2f %% | %.2f %% |\n",
+            100 * r.accuracy.accuracy, 100 * r.baseline_accuracy.accuracy);
+  md += fmt("| per view, mean ± sd | %.2f ± %.2f %% | %.2f ± %.2f %% |\n", 100 * r.accuracy.mean,
+            100 * r.accuracy.sd, 100 * r.baseline_accuracy.mean, 100 * r.baseline_accuracy.sd);
+  md += fmt("| storage | %.0f B | %.0f B |\n", static_cast<double>(totalStorage(*r.run)),
+            static_cast<double>(r.baseline_storage_bytes));
+  if (r.localization.ran) {
+    md += fmt("| localisation error x, y | %.1f, %.1f cm |", r.localization.x_cm,
+              r.localization.y_cm);
+    md += fmt(" %.1f, %.1f cm |\n", r.baseline_localization.x_cm, r.baseline_localization.y_cm);
+    md += fmt("| localisation error θ | %.1f ° | %.1f ° |\n", r.localization.theta_deg,
+              r.baseline_localization.theta_deg);
+  }
+  md += "\nPlanning: " + std::string(r.planning_success ? "**success**" : "**failure**") +
+        " (every colour localisation needs learnt:";
+  for (const std::string& c : r.localization_colors)
+    md += " " + c;
+  md += ").\n\n";
+  md += "| colour | model | p-value | samples | attempts | bytes | valid | learnt at |\n";
+  md += "|---|---|---|---|---|---|---|---|\n";
+  for (const ColorOutcome& c : r.run->colors) {
+    md += "| " + c.name + " | " + c.model + " | " +
+          (c.p_value < 0 ? std::string("–") : fmt("%.3f", c.p_value)) + " | " +
+          std::to_string(c.samples) + " | " + std::to_string(c.attempts) + " | " +
+          std::to_string(c.storage_bytes) + " | " + (c.valid ? "yes" : "no") + " | " +
+          (c.learnt_at_s < 0 ? std::string("–") : fmt("%.1f s", c.learnt_at_s)) + " |\n";
+  }
+  md +=
+      "\nAccuracy counts the test views' pixels that show a labelled object below the "
+      "horizon height, as in seed 000; the ground-truth map is built from the simulator's "
+      "labels over other views (the paper's hand-labelled map).\n\n";
+  md += "![test views: original and segmented](segmented.png)\n\n";
+  md += "![colour map slices](colormap-slices.png)\n";
+  return md;
+}
+
+util::Status writeText(const std::string& path, const std::string& text) {
+  return util::writeFileAtomically(
+      path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+}
+
+}  // namespace autochroma::app

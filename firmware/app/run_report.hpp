@@ -1,0 +1,39 @@
+// What `autochroma run` writes: report.json (machines), report.md (people) and
+// models.textproto (each colour's model), from one learning run and its
+// evaluation.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/evaluation.hpp"
+#include "app/learning_run.hpp"
+#include "app/localization_test.hpp"
+#include "models.pb.h"
+#include "util/expected.hpp"
+
+namespace autochroma::app {
+
+struct RunReport {
+  std::string world;
+  std::string model;  // gausshist, allgauss, allhist
+  uint64_t seed = 0;
+  const RunResult* run = nullptr;
+  AccuracyResult accuracy;           // learnt map
+  AccuracyResult baseline_accuracy;  // ground-truth ("hand-labelled") map
+  size_t baseline_storage_bytes = 0;
+  bool planning_success = false;  // every localisation colour learnt
+  std::vector<std::string> localization_colors;
+  LocalizationSummary localization;
+  LocalizationSummary baseline_localization;
+  double wall_time_s = 0.0;  // the whole command, evaluation included
+};
+
+size_t totalStorage(const RunResult& run);
+models::ColorModels modelsMessage(const RunReport& report);
+std::string reportJson(const RunReport& report);
+std::string reportMarkdown(const RunReport& report);
+util::Status writeText(const std::string& path, const std::string& text);
+
+}  // namespace autochroma::app

@@ -1,0 +1,117 @@
+#include "sim/sim_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace autochroma::sim {
+
+SimRobotParams simRobotParams(const world::World& world) {
+  SimRobotParams p;
+  const world::Sim& sim = world.sim();
+  p.slippage = std::clamp(sim.slippage(), 0.0, 1.0);
+  p.odometry_noise = std::max(0.0, sim.odometry_noise());
+  p.head_jitter_rad = std::max(0.0, sim.head_jitter_deg()) * std::numbers::pi / 180.0;
+  return p;
+}
+
+SimRobot::SimRobot(const Scene& scene, const SimRobotParams& params, const hal::Pose2D& start,
+                   double lens_height_m, uint64_t seed)
+    : scene_(scene), params_(params), lens_height_m_(lens_height_m), rng_(seed), pose_(start) {}
+
+hal::Odometry SimRobot::readOdometry() {
+  const hal::Odometry out = odometry_;
+  odometry_ = {};
+  return out;
+}
+
+bool SimRobot::blocked(double x, double y) const {
+  const double r = params_.body_radius_m;
+  if (x < scene_.room_x_min + r || x > scene_.room_x_max - r || y < scene_.room_y_min + r ||
+      y > scene_.room_y_max - r) {
+    return true;
+  }
+  // Solids the body cannot pass: anything reaching below the body's top.
+  for (const Solid& s : scene_.solids) {
+    if (s.aabb_min[2] > 0.25F) continue;
+    if (x > s.aabb_min[0] - r && x < s.aabb_max[0] + r && y > s.aabb_min[1] - r &&
+        y < s.aabb_max[1] + r) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void SimRobot::advance(double dt_s) {
+  // The head moves toward its target at the joints' rate.
+  const double step = params_.head_rate_radps * dt_s;
+  head_.pan_rad += std::clamp(head_target_.pan_rad - head_.pan_rad, -step, step);
+  head_.tilt_rad += std::clamp(head_target_.tilt_rad - head_.tilt_rad, -step, step);
+
+  if (status_ == hal::JointStatus::kFault) return;
+  const double vx = std::clamp(command_.vx_mps, -params_.max_speed_mps, params_.max_speed_mps);
+  const double vy = std::clamp(command_.vy_mps, -params_.max_speed_mps, params_.max_speed_mps);
+  const double w =
+      std::clamp(command_.omega_radps, -params_.max_turn_radps, params_.max_turn_radps);
+  const bool walking = vx != 0 || vy != 0 || w != 0;
+  if (!walking) {
+    jerk_pan_ = jerk_tilt_ = 0.0;
+    return;
+  }
+  // What the legs believe they did, and what the odometry reports of it.
+  const double dx = vx * dt_s;
+  const double dy = vy * dt_s;
+  const double dth = w * dt_s;
+  const double moved = std::hypot(dx, dy) + 0.1 * std::abs(dth);
+  const double sigma = params_.odometry_noise * moved;
+  odometry_.dx_m += dx + rng_.normal(0.0, sigma);
+  odometry_.dy_m += dy + rng_.normal(0.0, sigma);
+  odometry_.dtheta_rad += dth + rng_.normal(0.0, sigma);
+
+  // What the body did: a random share lost to slippage, and a heading drift.
+  const double slip = std::clamp(params_.slippage * (1.0 + 0.5 * rng_.normal()), 0.0, 1.0);
+  const double keep = 1.0 - slip;
+  const hal::Pose2D next = hal::compose(
+      pose_, {dx * keep, dy * keep,
+              dth * keep + rng_.normal(0.0, params_.slippage * 0.2 * std::hypot(dx, dy))});
+  stalled_ = blocked(next.x_m, next.y_m);
+  if (stalled_) {
+    pose_.theta_rad = next.theta_rad;  // it can still turn on the spot
+  } else {
+    pose_ = next;
+  }
+  gait_phase_ =
+      std::fmod(gait_phase_ + 2 * std::numbers::pi * params_.gait_hz * dt_s, 2 * std::numbers::pi);
+  jerk_pan_ = rng_.normal(0.0, params_.head_jitter_rad);
+  jerk_tilt_ = rng_.normal(0.0, params_.head_jitter_rad);
+}
+
+void SimRobot::teleport(const hal::Pose2D& pose) {
+  pose_ = pose;
+  odometry_ = {};
+}
+
+ViewPose SimRobot::lens() const {
+  const bool walking = command_.vx_mps != 0 || command_.vy_mps != 0 || command_.omega_radps != 0;
+  const double bob = walking ? params_.bob_rad * std::sin(gait_phase_) : 0.0;
+  return {pose_.x_m, pose_.y_m, lens_height_m_ + (walking ? 0.005 * std::sin(2 * gait_phase_) : 0),
+          pose_.theta_rad + head_.pan_rad + jerk_pan_, head_.tilt_rad + bob + jerk_tilt_};
+}
+
+SimCamera::SimCamera(Renderer& renderer, const SimRobot& robot, const hal::Clock& clock,
+                     uint64_t seed)
+    : renderer_(renderer), robot_(robot), clock_(clock), noise_(seed) {}
+
+std::optional<hal::Frame> SimCamera::grab(hal::CameraStatus* status) {
+  if (failure_ != hal::CameraStatus::kOk) {
+    if (status != nullptr) *status = failure_;
+    return std::nullopt;
+  }
+  renderer_.render(robot_.lens(), noise_, view_);
+  view_.frame.timestamp_us = clock_.nowUs();
+  view_.frame.sequence = sequence_++;
+  if (status != nullptr) *status = hal::CameraStatus::kOk;
+  return view_.frame;
+}
+
+}  // namespace autochroma::sim

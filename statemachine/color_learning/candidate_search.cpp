@@ -1,0 +1,109 @@
+#include "color_learning/candidate_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace autochroma::color_learning {
+
+void CandidateSearch::prepare(const hal::FrameView& frame, const vision::LabelImage& labels) {
+  w_ = frame.width_px;
+  h_ = frame.height_px;
+  const size_t stride = static_cast<size_t>(w_) + 1;
+  const size_t n = stride * (static_cast<size_t>(h_) + 1);
+  for (auto& s : sum_)
+    s.assign(n, 0.0);
+  sq_.assign(n, 0.0);
+  unl_.assign(n, 0.0);
+  for (int y = 0; y < h_; ++y) {
+    const uint8_t* px = frame.row(y);
+    double row[3] = {0, 0, 0};
+    double row_sq = 0;
+    double row_unl = 0;
+    for (int x = 0; x < w_; ++x, px += 3) {
+      for (int c = 0; c < 3; ++c) {
+        row[c] += px[c];
+        row_sq += static_cast<double>(px[c]) * px[c];
+      }
+      row_unl += labels.at(x, y) == vision::kUnlabeled ? 1.0 : 0.0;
+      const size_t i = (static_cast<size_t>(y) + 1) * stride + static_cast<size_t>(x) + 1;
+      const size_t up = i - stride;
+      for (int c = 0; c < 3; ++c)
+        sum_[c][i] = sum_[c][up] + row[c];
+      sq_[i] = sq_[up] + row_sq;
+      unl_[i] = unl_[up] + row_unl;
+    }
+  }
+}
+
+CandidateSearch::Sums CandidateSearch::sums(const planning::ImageBox& b) const {
+  const size_t stride = static_cast<size_t>(w_) + 1;
+  const auto at = [&](const std::vector<double>& v) {
+    const auto i = [&](int x, int y) {
+      return static_cast<size_t>(y) * stride + static_cast<size_t>(x);
+    };
+    return v[i(b.x1, b.y1)] - v[i(b.x0, b.y1)] - v[i(b.x1, b.y0)] + v[i(b.x0, b.y0)];
+  };
+  Sums s;
+  s.n = static_cast<double>(b.area());
+  for (int c = 0; c < 3; ++c)
+    s.s[c] = at(sum_[c]);
+  s.sq = at(sq_);
+  s.unlabeled = at(unl_);
+  return s;
+}
+
+CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
+                                       const CandidateSearchParams& params) const {
+  CandidateMatch best;
+  if (predicted.empty() || w_ == 0) return best;
+  const int bw = predicted.x1 - predicted.x0;
+  const int bh = predicted.y1 - predicted.y0;
+  const int step_x = std::max(1, static_cast<int>(bw * params.search_x) / params.steps);
+  const int step_y = std::max(1, static_cast<int>(bh * params.search_y) / params.steps);
+  double best_score = 0;
+  for (int j = -params.steps; j <= params.steps; ++j) {
+    for (int i = -params.steps; i <= params.steps; ++i) {
+      planning::ImageBox b{predicted.x0 + i * step_x, predicted.y0 + j * step_y,
+                           predicted.x1 + i * step_x, predicted.y1 + j * step_y};
+      b.x0 = std::clamp(b.x0, 0, w_);
+      b.x1 = std::clamp(b.x1, 0, w_);
+      b.y0 = std::clamp(b.y0, 0, h_);
+      b.y1 = std::clamp(b.y1, 0, h_);
+      // Mostly inside the image, so the statistics are of the object.
+      if (b.area() * 2 < bw * bh) continue;
+      const Sums s = sums(b);
+      if (s.unlabeled < params.min_unlabeled_fraction * s.n) continue;
+      double var = s.sq / s.n;
+      for (int c = 0; c < 3; ++c)
+        var -= (s.s[c] / s.n) * (s.s[c] / s.n);
+      var = std::max(var, 0.0);
+      // Contrast with a ring around the box: an object stands out from what
+      // surrounds it, a patch of uniform wall does not.
+      const int gx = (b.x1 - b.x0) / 4 + 1;
+      const int gy = (b.y1 - b.y0) / 4 + 1;
+      const planning::ImageBox g{std::max(0, b.x0 - gx), std::max(0, b.y0 - gy),
+                                 std::min(w_, b.x1 + gx), std::min(h_, b.y1 + gy)};
+      const Sums outer = sums(g);
+      const double ring_n = outer.n - s.n;
+      double contrast2 = params.open_contrast * params.open_contrast;
+      if (ring_n >= 0.1 * s.n) {
+        contrast2 = 0;
+        for (int c = 0; c < 3; ++c) {
+          const double d = s.s[c] / s.n - (outer.s[c] - s.s[c]) / ring_n;
+          contrast2 += d * d;
+        }
+      }
+      const double dx = static_cast<double>(i * step_x) / bw;
+      const double dy = static_cast<double>(j * step_y) / bh;
+      const double score = (var + params.noise_var) / (contrast2 + params.noise_var) *
+                           (1.0 + params.drift_penalty * (dx * dx + dy * dy));
+      if (!best.found || score < best_score) {
+        best_score = score;
+        best = {b, std::sqrt(var / 3.0), true};
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace autochroma::color_learning

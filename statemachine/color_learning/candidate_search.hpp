@@ -1,0 +1,62 @@
+// TargetRegionFound's visual feedback: where the candidate object really is,
+// near where the world model and the pose estimate predict it.
+//
+// Legs slip, so after a walk and a turn the predicted box can be off by half
+// its width; sampling it blindly mixes the object with the wall behind it. The
+// objects of a colour-coded world are uniformly painted, so the search slides
+// a box of the predicted size over a window around the prediction and keeps
+// the placement whose pixels vary least in colour (summed channel variance)
+// relative to how much they differ from a ring around the box, among
+// placements that are still mostly unlabelled, with a mild penalty for
+// straying from the prediction. Integral images make each placement O(1).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "hal/frame.hpp"
+#include "planning/target_pose.hpp"
+#include "vision/label_image.hpp"
+
+namespace autochroma::color_learning {
+
+struct CandidateSearchParams {
+  double search_x = 1.0;  // the window reaches this many box widths either side
+  double search_y = 0.5;  // and this many box heights
+  int steps = 8;          // placements per box size along each axis, each side
+  double drift_penalty = 0.5;
+  double min_unlabeled_fraction = 0.5;
+  // Score = (variance + noise_var) / (contrast^2 + noise_var): uniform inside,
+  // different from the ring around. A box with no ring (it fills the image)
+  // counts as contrasting by open_contrast.
+  double noise_var = 25.0;
+  double open_contrast = 30.0;
+};
+
+struct CandidateMatch {
+  planning::ImageBox box;
+  double sigma = 0.0;  // RMS colour deviation in the box, 8-bit units
+  bool found = false;
+};
+
+class CandidateSearch {
+ public:
+  // Builds the integral images of one frame and its labels.
+  void prepare(const hal::FrameView& frame, const vision::LabelImage& labels);
+  CandidateMatch refine(const planning::ImageBox& predicted,
+                        const CandidateSearchParams& params) const;
+
+ private:
+  struct Sums {
+    double n = 0, unlabeled = 0, s[3] = {0, 0, 0}, sq = 0;
+  };
+  Sums sums(const planning::ImageBox& b) const;
+
+  int w_ = 0, h_ = 0;
+  // (w + 1) x (h + 1) each: channel sums, sum of squares, unlabelled count.
+  std::vector<double> sum_[3];
+  std::vector<double> sq_;
+  std::vector<double> unl_;
+};
+
+}  // namespace autochroma::color_learning
