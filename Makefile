@@ -20,10 +20,10 @@ build-asan: deps
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS)
 
-# The main job. Until the simulator lands (issue 4) it runs the vision pipeline
-# on a synthetic RoboCup field: learn, build the map, segment, find regions.
+# The main job: Algorithm 1 on the simulator HAL in the lab, then the learnt
+# map judged against ground truth; writes out/run/report.{json,md} and PNGs.
 run: build
-	build/release/firmware/app/autochroma vision-demo --out $(OUT)/vision-demo
+	build/release/firmware/app/autochroma run --world worlds/lab.textproto --out $(OUT)/run
 
 test: test-release test-asan
 
@@ -40,7 +40,8 @@ bench: build
 	scripts/run-benchmarks build/release/bench
 
 experiments: build
-	@echo "experiments: none yet (Tables 1-2 arrive with the simulator, issue 4)"
+	build/release/firmware/app/autochroma experiment table1 --trials 5 --jobs $(JOBS) --out $(OUT)/experiments
+	build/release/firmware/app/autochroma experiment table2 --trials 10 --jobs $(JOBS) --out $(OUT)/experiments
 
 # Regenerates the state diagrams in docs/ from the machines themselves.
 diagrams: build

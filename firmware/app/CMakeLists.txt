@@ -8,11 +8,12 @@ add_library(autochroma_run STATIC learning_run.cpp evaluation.cpp localization_t
                                   run_report.cpp)
 target_link_libraries(autochroma_run
   PUBLIC autochroma_app_support autochroma_color_learning_robot autochroma_sim
-         autochroma_world_file autochroma_proto
+         autochroma_world_file autochroma_proto autochroma_perception
   PRIVATE autochroma_options)
 
+find_package(Threads REQUIRED)  # experiment --jobs
 add_executable(autochroma main.cpp vision_demo.cpp segment_command.cpp render_command.cpp
-                          run_command.cpp)
+                          run_command.cpp experiment_command.cpp)
 target_link_libraries(autochroma PRIVATE autochroma_app_support autochroma_run autochroma_learning
                       autochroma_image_io autochroma_sim autochroma_world_file
-                      autochroma_options)
+                      Threads::Threads autochroma_options)

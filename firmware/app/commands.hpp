@@ -8,5 +8,6 @@ int visionDemoCommand(int argc, char** argv);
 int segmentCommand(int argc, char** argv);
 int renderCommand(int argc, char** argv);
 int runCommand(int argc, char** argv);
+int experimentCommand(int argc, char** argv);
 
 }  // namespace autochroma::app

@@ -49,8 +49,61 @@ hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& rob
   return target;
 }
 
+namespace {
+
+// A floor rectangle's image: the bounding box of a grid of its points that lie
+// in front of the lens, within the FOV and nearer than max_range_m.
+ExpectedView floorView(const CandidateRegion& region, const hal::Pose2D& robot,
+                       const hal::CameraIntrinsics& camera, const hal::CameraPose& lens) {
+  constexpr int kGrid = 24;
+  constexpr double kMaxRange = 3.0;
+  ExpectedView v;
+  const double fx = (camera.width_px / 2.0) / std::tan(camera.fov_horizontal_rad / 2);
+  const double fy = (camera.height_px / 2.0) / std::tan(camera.fov_vertical_rad / 2);
+  const double c = std::cos(region.yaw_rad);
+  const double s = std::sin(region.yaw_rad);
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  int seen = 0;
+  for (int i = 0; i <= kGrid; ++i) {
+    for (int j = 0; j <= kGrid; ++j) {
+      const double u = (static_cast<double>(i) / kGrid - 0.5) * region.width_m;
+      const double w = (static_cast<double>(j) / kGrid - 0.5) * region.height_m;
+      const double px = region.x_m + c * u - s * w;
+      const double py = region.y_m + s * u + c * w;
+      const double dx = px - robot.x_m;
+      const double dy = py - robot.y_m;
+      const double dist = std::hypot(dx, dy);
+      if (dist > kMaxRange || dist < 0.05) continue;
+      const double bearing = hal::wrapAngle(std::atan2(dy, dx) - robot.theta_rad - lens.pan_rad);
+      if (std::abs(bearing) >= camera.fov_horizontal_rad / 2) continue;
+      const double ix = camera.width_px / 2.0 - fx * std::tan(bearing);
+      const double elevation = std::atan2(-lens.height_m, dist * std::cos(bearing));
+      const double iy = camera.height_px / 2.0 - fy * std::tan(elevation - lens.tilt_rad);
+      if (iy < 0 || iy > camera.height_px) continue;
+      x0 = std::min(x0, ix);
+      x1 = std::max(x1, ix);
+      y0 = std::min(y0, iy);
+      y1 = std::max(y1, iy);
+      ++seen;
+    }
+  }
+  if (seen < 2) return v;
+  v.visible = true;
+  v.center_x_px = 0.5 * (x0 + x1);
+  v.center_y_px = 0.5 * (y0 + y1);
+  v.width_px = std::max(1.0, x1 - x0);
+  v.height_px = std::max(1.0, y1 - y0);
+  v.distance_m = std::hypot(region.x_m - robot.x_m, region.y_m - robot.y_m);
+  v.bearing_rad =
+      hal::wrapAngle(std::atan2(region.y_m - robot.y_m, region.x_m - robot.x_m) - robot.theta_rad);
+  return v;
+}
+
+}  // namespace
+
 ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robot,
                           const hal::CameraIntrinsics& camera, const hal::CameraPose& lens) {
+  if (region.on_floor) return floorView(region, robot, camera, lens);
   ExpectedView v;
   const double dx = region.x_m - robot.x_m;
   const double dy = region.y_m - robot.y_m;

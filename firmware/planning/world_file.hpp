@@ -1,7 +1,11 @@
-// World files: protobuf text format (worlds/*.textproto, proto/world.proto).
-// A syntax error names file:line:column; a semantic error names the file, the
-// field and the object, e.g. "worlds/lab.textproto: objects[3] "ball": color
-// "orang" is not one of colors".
+// World files: protobuf text format (worlds/*.textproto, proto/world.proto),
+// and planning configurations (worlds/configs/*.textproto): a base world with
+// some objects moved and another start pose. See docs/worlds.md.
+//
+// Errors are one line naming the file. A syntax error names file:line:column;
+// a semantic error names the field and the object, e.g.
+//   worlds/lab.textproto: objects[3] "ball": color "orang" is not one of colors
+//   worlds/lab.textproto: sim.lights[2].intensity: must be >= 0
 #pragma once
 
 #include <string>
@@ -19,6 +23,18 @@ namespace autochroma::planning {
 util::Expected<world::World> parseWorld(std::string_view text, const std::string& source);
 util::Expected<world::World> loadWorld(const std::string& path);
 
+// A Config's own checks (name, base, placement labels present); `source`
+// names the text in errors.
+util::Expected<world::Config> parseConfig(std::string_view text, const std::string& source);
+// `base` with the config's start and placements applied, re-validated and
+// named after the config. A placement moves an object and its parts
+// (Object.part_of) rigidly. Errors name `source` and the placement index.
+util::Expected<world::World> applyConfig(world::World base, const world::Config& config,
+                                         const std::string& source);
+// Parses the config at `path`, loads its base relative to the config's
+// directory and applies it.
+util::Expected<world::World> loadConfig(const std::string& path);
+
 // What the robot is told: Colors[] and Regions[][] (objects that are
 // candidates), the field, as the planner takes them.
 WorldModel toWorldModel(const world::World& w);
@@ -26,5 +42,7 @@ hal::Pose2D startPose(const world::World& w);
 // The camera, with the Aibo ERS-7 defaults where the file leaves a value 0.
 hal::CameraIntrinsics cameraIntrinsics(const world::World& w);
 double cameraHeight(const world::World& w);
+// Pixels of surfaces higher than this are not scored (0 in the file: 0.6 m).
+double horizonHeight(const world::World& w);
 
 }  // namespace autochroma::planning

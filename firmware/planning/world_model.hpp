@@ -22,6 +22,11 @@ struct CandidateRegion {
   // Colours that must be known before this region can be told apart: a pink
   // band on a beacon is found as "the band next to the yellow one".
   std::vector<ColorIndex> needs;
+  // A rectangle painted on the floor (carpet, lines): width_m along its local
+  // x, height_m along its local y, turned by yaw_rad. Seen from a robot it is
+  // foreshortened, not a face.
+  bool on_floor = false;
+  double yaw_rad = 0.0;
 
   double area() const { return width_m * height_m; }
 };

@@ -76,8 +76,18 @@ bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box,
                                     const planning::ImageBox& grown) const {
   const auto label = static_cast<vision::Label>(color_);
   const int inside = countInBox(grown, label);
-  // The grown box, because slippage puts the object off the prediction.
-  if (inside < params_.valid_min_fraction * box.area()) return false;
+  // "A suitable object is found": a connected region of the colour centred in
+  // the grown box (slippage puts the object off the prediction), about as
+  // large as the object should look.
+  regions_.extract(labels_);
+  int largest = 0;
+  for (const vision::Region& r : regions_.regions(label)) {
+    if (r.centroid_x >= grown.x0 && r.centroid_x < grown.x1 && r.centroid_y >= grown.y0 &&
+        r.centroid_y < grown.y1) {
+      largest = std::max(largest, static_cast<int>(r.area_px));
+    }
+  }
+  if (largest < params_.valid_min_fraction * box.area()) return false;
   const int total = countInBox({0, 0, labels_.width(), labels_.height()}, label);
   const int outside_px = labels_.width() * labels_.height() - grown.area();
   return total - inside <=

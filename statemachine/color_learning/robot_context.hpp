@@ -24,6 +24,7 @@
 #include "util/random.hpp"
 #include "vision/color_map.hpp"
 #include "vision/label_image.hpp"
+#include "vision/regions.hpp"
 
 namespace autochroma::color_learning {
 
@@ -40,8 +41,10 @@ struct ColorLearningParams {
   int min_region_px = 30;  // a predicted box smaller than this is no candidate
   // TargetRegionFound: this share of the predicted box is still unlabelled.
   double min_unlabeled_fraction = 0.5;
-  // Valid(): this share of the predicted box is labelled the colour.
-  double valid_min_fraction = 0.5;
+  // Valid(): a region of the colour near the prediction covers at least this
+  // share of the predicted box (a ball fills 79 % of its box; shading and
+  // the 3-sigma gate take some more).
+  double valid_min_fraction = 0.3;
   // A needed neighbour colour must cover this many pixels around the box.
   int min_neighbour_px = 10;
   // TargetRegionFound: the best placement near the prediction must be this
@@ -158,6 +161,7 @@ class RobotContext final : public ColorLearningContext {
   // the robot, based on its pose and geometric principles".
   planning::ImageBox box_;
   CandidateSearch search_;
+  mutable vision::RegionExtractor regions_;  // scratch for Valid()
   bool found_ = false;
   bool valid_ = false;
 

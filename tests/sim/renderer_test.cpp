@@ -60,7 +60,9 @@ struct Fixture {
   Renderer renderer;
 };
 
-size_t at(int x, int y) { return static_cast<size_t>(y) * 208 + static_cast<size_t>(x); }
+size_t at(int x, int y) {
+  return static_cast<size_t>(y) * 208 + static_cast<size_t>(x);
+}
 
 TEST(Renderer, CentrePixelShowsTheBoxLitByAmbientAndLamp) {
   Fixture f(testWorld());

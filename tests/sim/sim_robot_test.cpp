@@ -18,7 +18,9 @@ objects { label: "box" color: "yellow" geometry: BOX width_m: 2 depth_m: 0.2 hei
 sim { ambient: 1 room { albedo { r: 100 g: 100 b: 100 } } }
 )";
 
-Scene scene() { return buildScene(planning::parseWorld(kWorld, "robot").value()).value(); }
+Scene scene() {
+  return buildScene(planning::parseWorld(kWorld, "robot").value()).value();
+}
 
 void walkFor(SimRobot& robot, const hal::WalkCommand& cmd, double seconds) {
   robot.walk(cmd);

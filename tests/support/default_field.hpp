@@ -1,6 +1,8 @@
 // The paper's default configuration of the RoboCup legged field as a world
 // model: two goals, four two-colour beacons, the ball, the carpet, lines and
-// robots. (The world files of issue 4 will carry this as data.)
+// robots. worlds/lab.textproto carries these regions as data, with more (side
+// and goal lines, beacon bases, a second shadow); tests/planning/worlds_test.cpp
+// checks that the two agree.
 #pragma once
 
 #include "planning/world_model.hpp"
@@ -29,9 +31,9 @@ inline planning::WorldModel defaultField() {
       {"ball", kOrange, 0.5, 0.3, 0.04, 0.08, 0.08, {}},
       {"robot_red", kRed, -0.8, -0.6, 0.15, 0.3, 0.15, {kGreen}},
       {"robot_dark_blue", kDarkBlue, 0.9, -0.7, 0.15, 0.3, 0.15, {kGreen}},
-      {"centre_line", kWhite, 0.0, 0.0, 0.0, 4.0, 0.05, {kGreen}},
+      {"centre_line", kWhite, 0.0, 0.0, 0.0, 3.6, 0.05, {kGreen}},
       {"carpet", kGreen, 0.0, 0.0, 0.0, 6.0, 4.0, {}},
-      {"robot_shadow", kBlack, -0.8, -0.6, 0.0, 0.3, 0.05, {kGreen, kRed}},
+      {"robot_shadow", kBlack, -0.8, -0.6, 0.0, 0.3, 0.3, {kGreen, kRed}},
   };
   return w;
 }

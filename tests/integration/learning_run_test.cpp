@@ -1,0 +1,104 @@
+// Algorithm 1 end to end on the simulator HAL, in a small world: a green mat,
+// a yellow box and a blue box under two lamps. Short enough for CI, and
+// judged against the renderer's ground truth, not against itself.
+#include "app/learning_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "app/evaluation.hpp"
+#include "planning/world_file.hpp"
+
+namespace autochroma::app {
+namespace {
+
+constexpr const char* kWorld = R"(
+name: "small"
+colors: "yellow" colors: "blue" colors: "green"
+field { x_min_m: -2 x_max_m: 2 y_min_m: -1.5 y_max_m: 1.5 }
+start { x_m: 0 y_m: 0 theta_deg: 0 }
+objects { label: "box_yellow" color: "yellow" geometry: BOX width_m: 0.8 depth_m: 0.3 height_m: 0.3
+          position { x_m: 1.8 y_m: 0 z_m: 0.15 } }
+objects { label: "box_blue" color: "blue" geometry: BOX width_m: 0.8 depth_m: 0.3 height_m: 0.3
+          position { x_m: -1.8 y_m: 0 z_m: 0.15 } }
+objects { label: "mat" color: "green" geometry: PLANE width_m: 4.0 height_m: 3.0
+          position { x_m: 0 y_m: 0 z_m: 0 } }
+localization_colors: "yellow" localization_colors: "blue" localization_colors: "green"
+test_views { x_m: 0.5 y_m: 0 theta_deg: 0 }
+test_views { x_m: -0.5 y_m: 0 theta_deg: 180 }
+test_views { x_m: 0 y_m: 0.5 theta_deg: 20 }
+sim {
+  ambient: 0.5 noise_sigma: 3 slippage: 0.05 odometry_noise: 0.05 head_jitter_deg: 1
+  lights { position { x_m: -1 y_m: 0 z_m: 2.5 } intensity: 0.5 casts_shadows: true }
+  lights { position { x_m: 1 y_m: 0 z_m: 2.5 } intensity: 0.5 casts_shadows: true }
+  floor { albedo { r: 90 g: 90 b: 90 } }
+  room { albedo { r: 170 g: 160 b: 140 } }
+  appearance { object: "box_yellow" albedo { r: 235 g: 205 b: 40 } }
+  appearance { object: "box_blue" albedo { r: 45 g: 110 b: 220 } }
+  appearance { object: "mat" albedo { r: 45 g: 135 b: 60 } }
+}
+)";
+
+world::World smallWorld() {
+  auto w = planning::parseWorld(kWorld, "small");
+  EXPECT_TRUE(w.ok()) << w.error();
+  return w.value();
+}
+
+TEST(LearningRun, LearnsEveryColourOfASmallWorldAndSegmentsItWell) {
+  const world::World w = smallWorld();
+  RunOptions options;
+  options.seed = 1;
+  options.max_sim_time_s = 120;
+  int changes = 0;
+  options.on_state_change = [&](const StateChange&) { ++changes; };
+  const RunResult r = runLearning(w, options);
+  EXPECT_TRUE(r.finished);
+  EXPECT_GT(changes, 10);
+  ASSERT_EQ(r.colors.size(), 3U);
+  for (const ColorOutcome& c : r.colors) {
+    EXPECT_TRUE(c.valid) << c.name;
+    EXPECT_GT(c.samples, 100U) << c.name;
+  }
+  const auto scene = sim::buildScene(w).value();
+  sim::Renderer renderer(scene, planning::cameraIntrinsics(w));
+  const AccuracyResult acc =
+      segmentationAccuracy(*r.map, renderer, testViews(w), planning::cameraHeight(w), 5);
+  // Measured 0.805 at seed 1 (the mat's lamp gradient is learnt from one
+  // pose, so its far, darker end stays unlabelled); the ground-truth map
+  // reaches 1.0 here.
+  EXPECT_GT(acc.accuracy, 0.75);
+  // An empty map labels nothing right: the measure can fail.
+  const vision::ColorMap empty(vision::Quantizer{}, planning::toWorldModel(w).colors);
+  EXPECT_EQ(
+      segmentationAccuracy(empty, renderer, testViews(w), planning::cameraHeight(w), 5).correct, 0);
+}
+
+TEST(LearningRun, IsDeterministicUnderASeed) {
+  const world::World w = smallWorld();
+  RunOptions options;
+  options.max_sim_time_s = 60;
+  options.seed = 3;
+  const RunResult a = runLearning(w, options);
+  const RunResult b = runLearning(w, options);
+  EXPECT_EQ(a.frames, b.frames);
+  EXPECT_EQ(a.true_pose.x_m, b.true_pose.x_m);
+  const auto ca = a.map->cells();
+  const auto cb = b.map->cells();
+  EXPECT_TRUE(std::equal(ca.begin(), ca.end(), cb.begin(), cb.end()));
+}
+
+TEST(LearningRun, GroundTruthMapIsAStrongBaseline) {
+  const world::World w = smallWorld();
+  const auto scene = sim::buildScene(w).value();
+  sim::Renderer renderer(scene, planning::cameraIntrinsics(w));
+  const auto map = groundTruthMap(w, renderer, 7);
+  const AccuracyResult acc =
+      segmentationAccuracy(*map, renderer, testViews(w), planning::cameraHeight(w), 5);
+  EXPECT_GT(acc.accuracy, 0.95);
+  EXPECT_EQ(acc.per_view.size(), 3U);
+}
+
+}  // namespace
+}  // namespace autochroma::app
