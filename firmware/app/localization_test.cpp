@@ -52,6 +52,8 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
   const double dt = 1.0 / intrinsics.frame_rate_hz;
   const auto dt_us = static_cast<int64_t>(dt * 1e6);
   double t = 0.0;
+  double seen = 0.0;
+  double frames = 0.0;
 
   const auto cycle = [&](const hal::Pose2D& target, bool walk) {
     // The head sweeps from side to side to see more landmarks.
@@ -63,6 +65,8 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
       detector.detect(regions, camera.pose(), detections);
       observations.clear();
       perception::appendObservations(detections, observations);
+      seen += static_cast<double>(observations.size());
+      ++frames;
       filter.update(observations, detector.landmarks());
       filter.resample();
     }
@@ -99,6 +103,7 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
     summary.points.push_back(e);
   }
   summary.ran = !summary.points.empty();
+  summary.observations_per_frame = frames > 0 ? seen / frames : 0.0;
   for (const PointError& e : summary.points) {
     summary.x_cm += e.x_cm / static_cast<double>(summary.points.size());
     summary.y_cm += e.y_cm / static_cast<double>(summary.points.size());

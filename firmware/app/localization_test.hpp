@@ -27,6 +27,7 @@ struct LocalizationSummary {
   double x_cm = 0.0;  // means over the points
   double y_cm = 0.0;
   double theta_deg = 0.0;
+  double observations_per_frame = 0.0;  // landmarks the detector reported
 };
 
 // Starts at `start` (true pose) with the belief `believed`, and visits the

@@ -40,7 +40,8 @@ void localizationJson(JsonWriter& json, const LocalizationSummary& s) {
       .field("ran", s.ran)
       .field("x_cm", s.x_cm)
       .field("y_cm", s.y_cm)
-      .field("theta_deg", s.theta_deg);
+      .field("theta_deg", s.theta_deg)
+      .field("observations_per_frame", s.observations_per_frame);
   json.key("points").beginArray();
   for (const PointError& p : s.points) {
     json.beginObject()
