@@ -59,12 +59,6 @@ Stat stat(const std::vector<double>& v) {
   return s;
 }
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, f, a, b, c, d);
-  return buf;
-}
-
 struct Job {
   std::string world_path;
   std::string label;  // world or config name
@@ -110,12 +104,7 @@ Row runJob(const Job& job) {
                      .accuracy;
   row.storage = totalStorage(run);
   row.finished = run.finished;
-  row.planning_success = run.finished;
-  for (const std::string& c : world.value().localization_colors()) {
-    for (const ColorOutcome& o : run.colors) {
-      if (o.name == c && !o.valid) row.planning_success = false;
-    }
-  }
+  row.planning_success = planningSuccess(world.value(), run);
   if (job.localize) {
     row.loc = localizationTest(world.value(), *run.map, run.true_pose, run.believed_pose,
                                job.seed + 3000);

@@ -111,4 +111,14 @@ RunResult runLearning(const world::World& world, const RunOptions& options) {
   return result;
 }
 
+bool planningSuccess(const world::World& world, const RunResult& run) {
+  if (!run.finished) return false;
+  for (const std::string& c : world.localization_colors()) {
+    for (const ColorOutcome& o : run.colors) {
+      if (o.name == c && !o.valid) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace autochroma::app

@@ -64,4 +64,8 @@ color_learning::ColorLearningParams learningParams(const world::World& world,
 
 RunResult runLearning(const world::World& world, const RunOptions& options);
 
+// Seed 000's planning success: the run finished and every colour the world
+// says localisation needs was learnt and validated.
+bool planningSuccess(const world::World& world, const RunResult& run);
+
 }  // namespace autochroma::app

@@ -142,12 +142,7 @@ int runCommand(int argc, char** argv) {
       segmentationAccuracy(*baseline, renderer, views, lens, options.seed + 1000);
   report.localization_colors.assign(world.value().localization_colors().begin(),
                                     world.value().localization_colors().end());
-  report.planning_success = run.finished;
-  for (const std::string& c : report.localization_colors) {
-    for (const ColorOutcome& o : run.colors) {
-      if (o.name == c && !o.valid) report.planning_success = false;
-    }
-  }
+  report.planning_success = planningSuccess(world.value(), run);
   if (!args.has("skip-localization")) {
     report.localization = localizationTest(world.value(), *run.map, run.true_pose,
                                            run.believed_pose, options.seed + 3000);

@@ -56,13 +56,13 @@ void localizationJson(JsonWriter& json, const LocalizationSummary& s) {
   json.endArray().endObject();
 }
 
-std::string fmt(const char* format, double a, double b = 0, double c = 0, double d = 0) {
+}  // namespace
+
+std::string fmt(const char* format, double a, double b, double c, double d) {
   char buf[256];
   std::snprintf(buf, sizeof buf, format, a, b, c, d);
   return buf;
 }
-
-}  // namespace
 
 size_t totalStorage(const RunResult& run) {
   size_t total = 0;

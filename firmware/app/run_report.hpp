@@ -35,5 +35,7 @@ models::ColorModels modelsMessage(const RunReport& report);
 std::string reportJson(const RunReport& report);
 std::string reportMarkdown(const RunReport& report);
 util::Status writeText(const std::string& path, const std::string& text);
+// printf of up to four numbers into a string, for the tables and reports.
+std::string fmt(const char* format, double a, double b = 0, double c = 0, double d = 0);
 
 }  // namespace autochroma::app
