@@ -2,3 +2,4 @@
 add_library(autochroma_hal INTERFACE)
 target_include_directories(autochroma_hal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 add_subdirectory(sim)
+add_subdirectory(linux)

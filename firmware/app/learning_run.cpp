@@ -81,6 +81,11 @@ RunResult runLearning(const world::World& world, const RunOptions& options) {
   const auto dt_us = static_cast<int64_t>(dt * 1e6);
   while (runner.step()) {
     ++result.frames;
+    if (options.on_frame) {
+      const std::string path = machine.activePath();
+      options.on_frame(FrameTrace{static_cast<double>(clock.nowUs()) * 1e-6, path, ctx, robot,
+                                  camera.lastView()});
+    }
     if (static_cast<double>(clock.nowUs()) * 1e-6 >= options.max_sim_time_s) break;
     clock.advanceUs(dt_us);
     robot.advance(dt);

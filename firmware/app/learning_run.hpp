@@ -28,11 +28,21 @@ struct StateChange {
   int total = 0;
 };
 
+// One camera frame of a run, as the machine saw it: what `run --trace` logs.
+struct FrameTrace {
+  double sim_time_s = 0.0;
+  const std::string& path;  // the machine's active state path
+  const color_learning::RobotContext& context;
+  const sim::SimRobot& robot;
+  const sim::RenderedView& view;  // the frame and its ground truth
+};
+
 struct RunOptions {
   learning::ModelPolicy policy = learning::ModelPolicy::kGaussHist;
   uint64_t seed = 1;
   double max_sim_time_s = 900.0;  // a run that has not finished by then is stopped
   std::function<void(const StateChange&)> on_state_change;
+  std::function<void(const FrameTrace&)> on_frame;  // after each frame's events
 };
 
 struct ColorOutcome {

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 
 #include "app/evaluation.hpp"
 #include "localization/particle_filter.hpp"
 #include "perception/landmarks.hpp"
 #include "perception/object_detector.hpp"
+#include "planning/navigation.hpp"
 #include "planning/world_file.hpp"
 #include "sim/renderer.hpp"
 #include "sim/sim_robot.hpp"
@@ -17,8 +20,6 @@
 namespace autochroma::app {
 namespace {
 
-constexpr double kArriveM = 0.08;  // the walk ends within this of the point
-constexpr double kArriveRad = 0.15;
 constexpr double kPointTimeS = 45.0;  // per point
 constexpr double kSettleS = 2.0;      // standing, looking around, before it is measured
 
@@ -45,6 +46,12 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
   localization::ParticleFilter filter(params);
   filter.initialize(believed, {0.3, 0.3, 0.3});
 
+  const std::vector<planning::Obstacle> obstacles = planning::obstaclesOf(model);
+  planning::WalkParams walk_params;
+  walk_params.pose_tolerance_m = 0.08;  // the walk ends within this of the point
+  walk_params.heading_tolerance_rad = 0.15;
+  walk_params.turn_gain = 1.5;
+  walk_params.walk_max_turn_rad = 0.4;
   vision::LabelImage labels;
   vision::RegionExtractor regions;
   std::vector<perception::Detection> detections;
@@ -69,23 +76,28 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
       ++frames;
       filter.update(observations, detector.landmarks());
       filter.resample();
+      if (std::getenv("AUTOCHROMA_DEBUG_LOC") && static_cast<int>(frames) % 15 == 0) {
+        const hal::Pose2D tp = robot.truePose();
+        const auto e = filter.estimate();
+        std::fprintf(stderr, "t=%.1f true %.2f %.2f %.2f est %.2f %.2f %.2f spread %.2f\n", t,
+                     tp.x_m, tp.y_m, tp.theta_rad, e.pose.x_m, e.pose.y_m, e.pose.theta_rad,
+                     e.spread_m);
+        for (const auto& o : observations) {
+          const auto& l = detector.landmarks()[static_cast<size_t>(o.landmark)];
+          const double tb =
+              hal::wrapAngle(std::atan2(l.y_m - tp.y_m, l.x_m - tp.x_m) - tp.theta_rad);
+          const double td = std::hypot(l.y_m - tp.y_m, l.x_m - tp.x_m);
+          std::fprintf(stderr, "   %-22s b %.2f (true %.2f) d %.2f%s (true %.2f)\n", l.name.c_str(),
+                       o.bearing_rad, tb, o.distance_m, o.has_distance ? "" : "?", td);
+        }
+      }
     }
     const hal::Pose2D est = filter.estimate().pose;
-    const double dx = target.x_m - est.x_m;
-    const double dy = target.y_m - est.y_m;
-    const double dist = std::hypot(dx, dy);
-    const double heading = dist > kArriveM ? std::atan2(dy, dx) : target.theta_rad;
-    const double turn = hal::wrapAngle(heading - est.theta_rad);
-    hal::WalkCommand cmd;
-    if (walk) {
-      cmd.omega_radps = std::clamp(1.5 * turn, -0.6, 0.6);
-      if (dist > kArriveM && std::abs(turn) < 0.4) cmd.vx_mps = std::min(0.2, 0.5 * dist + 0.03);
-    }
-    robot.walk(cmd);
+    robot.walk(walk ? planning::steer(est, target, obstacles, walk_params) : hal::WalkCommand{});
     clock.advanceUs(dt_us);
     robot.advance(dt);
     t += dt;
-    return dist <= kArriveM && std::abs(turn) <= kArriveRad;
+    return planning::arrived(est, target, walk_params);
   };
 
   for (const hal::Pose2D& target : testPoints(world)) {

@@ -16,6 +16,7 @@
 #include "app/learning_run.hpp"
 #include "app/localization_test.hpp"
 #include "app/run_report.hpp"
+#include "app/run_trace.hpp"
 #include "planning/world_file.hpp"
 #include "vision/color_map_file.hpp"
 #include "vision/image_io.hpp"
@@ -28,6 +29,7 @@ namespace {
 constexpr const char* kHelp =
     R"(usage: autochroma run --world FILE [--hal sim] [--model gausshist|allgauss|allhist]
                       [--seed N] [--out DIR] [--max-time S] [--skip-localization]
+                      [--trace DIR]
 
 Runs Algorithm 1 (planned colour learning) on the simulator HAL in the world
 FILE until every colour is learnt or given up, at simulated time (a manual
@@ -43,6 +45,8 @@ colormap-slices.png.
                 allgauss / allhist: the paper's baselines
   --max-time S  stop learning after S simulated seconds (default 900)
   --skip-localization  leave out the localisation test (faster)
+  --trace DIR   write DIR/trace.csv (state, poses and boxes every frame) and
+                a PNG at every Valid() check and every colour given up
 )";
 
 std::string progressBar(int done, int total) {
@@ -87,7 +91,8 @@ int fail(const std::string& message, int code = 1) {
 int runCommand(int argc, char** argv) {
   const auto wall0 = std::chrono::steady_clock::now();
   const auto parsed = parseArgs(
-      argc, argv, 2, {{"world", "hal", "model", "seed", "out", "max-time"}, {"skip-localization"}});
+      argc, argv, 2,
+      {{"world", "hal", "model", "seed", "out", "max-time", "trace"}, {"skip-localization"}});
   if (!parsed) return fail(parsed.error(), 2);
   const Args& args = parsed.value();
   if (args.has("help")) {
@@ -121,6 +126,14 @@ int runCommand(int argc, char** argv) {
                 progressBar(s.learnt, s.total).c_str());
     std::fflush(stdout);
   };
+  std::unique_ptr<RunTrace> trace;
+  const planning::WorldModel world_model = planning::toWorldModel(world.value());
+  if (!args.get("trace").empty()) {
+    auto opened = RunTrace::open(args.get("trace"), world_model);
+    if (!opened) return fail(opened.error());
+    trace = std::move(opened).value();
+    options.on_frame = [&trace](const FrameTrace& f) { trace->onFrame(f); };
+  }
   std::printf("autochroma run: world %s, model %s, seed %lld\n", world.value().name().c_str(),
               model_name.c_str(), seed.value());
   const RunResult run = runLearning(world.value(), options);

@@ -244,7 +244,10 @@ bool ObjectDetector::detectBeacon(const BandPair& pair, const vision::RegionExtr
     out.confidence *= 0.5;
     return true;
   }
-  out.occluded = edgeCovered(regions, t, true, false) || edgeCovered(regions, b, false, false);
+  // Below the bottom band stands the pole, and behind its foot the field
+  // lines, which the pole's colour joins into one region wider than the band:
+  // floor colours there hide nothing.
+  out.occluded = edgeCovered(regions, t, true, false) || edgeCovered(regions, b, false, true);
   if (out.occluded) {
     out.confidence *= 0.7;
     return true;
@@ -331,6 +334,13 @@ bool ObjectDetector::detectGoal(const Region& r, int goal, const vision::RegionE
   }
   if (!within(r.width(), expected_width, tol)) return false;
   setDistance(d, r.height(), out);
+  // The side walls reach toward the field, so the edges the distance comes
+  // from are nearer than the back wall the landmark is: a goal's distance is
+  // short by up to its depth (26 % seen from the side, close up), and its
+  // middle column leans toward the nearer side wall. A bias the filter would
+  // average into the pose, so by default a goal gives a looser bearing only.
+  out.bearing_sigma_rad = std::max(out.bearing_sigma_rad, params_.goal_bearing_sigma_rad);
+  out.has_distance = params_.goal_distances;
   return true;
 }
 

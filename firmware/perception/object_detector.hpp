@@ -85,6 +85,8 @@ struct DetectorParams {
   double distance_sigma_fraction = 0.12;
   double distance_rounding_px = 0.5;
   double distance_sigma_floor_m = 0.02;
+  bool goal_distances = false;  // see detectGoal(): biased short by the goal's depth
+  double goal_bearing_sigma_rad = 5.0 * std::numbers::pi / 180;
   int max_candidates_per_color = 8;  // regions tried, largest first
 };
 

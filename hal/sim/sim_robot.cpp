@@ -34,6 +34,9 @@ bool SimRobot::blocked(double x, double y) const {
   // Solids the body cannot pass: anything reaching below the body's top.
   for (const Solid& s : scene_.solids) {
     if (s.aabb_min[2] > 0.25F) continue;
+    // A ball is pushed aside, not walked into: the sim does not move it, so
+    // the robot passes through it.
+    if (s.aabb_max[2] < 0.1F) continue;
     if (x > s.aabb_min[0] - r && x < s.aabb_max[0] + r && y > s.aabb_min[1] - r &&
         y < s.aabb_max[1] + r) {
       return true;

@@ -7,4 +7,5 @@ target_link_libraries(autochroma_color_learning PUBLIC autochroma_hsm PRIVATE au
 add_library(autochroma_color_learning_robot robot_context.cpp runner.cpp candidate_search.cpp)
 target_link_libraries(autochroma_color_learning_robot
   PUBLIC autochroma_color_learning autochroma_planning autochroma_learning autochroma_vision
+         autochroma_perception autochroma_localization
   PRIVATE autochroma_options)

@@ -22,20 +22,37 @@ RobotContext::RobotContext(const planning::WorldModel& world,
       map_(map),
       rng_(seed),
       pose_(start),
-      models_(world.colors.size()) {
+      models_(world.colors.size()),
+      obstacles_(planning::obstaclesOf(world)),
+      detector_(perception::buildLandmarkTable(world), camera.intrinsics()),
+      filter_(params.filter) {
   std::fill_n(pending_.begin(), std::min(world.colors.size(), pending_.size()), true);
+  filter_.initialize(start, params_.start_sigma);
 }
 
 void RobotContext::onFrame(const hal::Frame& frame) {
   const hal::Odometry odo = legs_.readOdometry();
-  pose_ = hal::compose(pose_, odo);
   if (rotating_) rotation_rad_ += std::abs(odo.dtheta_rad);
 
   frame_ = frame;
-  vision::segment(frame_.view(), map_, labels_);
+  vision::segmentAndExtract(frame_.view(), map_, labels_, regions_,
+                            {params_.min_landmark_region_px, false});
+  if (params_.localize) {
+    // The landmarks the colours learnt so far show correct the odometry.
+    filter_.predict(odo);
+    detector_.detect(regions_, camera_.pose(), detections_);
+    observations_.clear();
+    perception::appendObservations(detections_, observations_);
+    filter_.update(observations_, detector_.landmarks());
+    filter_.resample();
+    pose_ = filter_.estimate().pose;
+  } else {
+    pose_ = hal::compose(pose_, odo);
+  }
   found_ = false;
   valid_ = false;
   box_ = {};
+  predicted_ = {};
   if (color_ < 0 || region_ < 0) return;
   // Where the candidate object should be in this frame. Before its colour is
   // learnt it shows as unlabelled pixels there; once learnt (Valid()), as its
@@ -46,6 +63,7 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   const planning::ExpectedView view =
       planning::expectedView(candidate, pose_, camera, camera_.pose());
   box_ = planning::clippedBox(view, camera);
+  predicted_ = box_;
   const int area = box_.area();
   if (area < params_.min_region_px) return;
   const planning::ImageBox around = planning::clippedBox(view, camera, 3.0);
@@ -79,7 +97,6 @@ bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box,
   // "A suitable object is found": a connected region of the colour centred in
   // the grown box (slippage puts the object off the prediction), about as
   // large as the object should look.
-  regions_.extract(labels_);
   int largest = 0;
   for (const vision::Region& r : regions_.regions(label)) {
     if (r.centroid_x >= grown.x0 && r.centroid_x < grown.x1 && r.centroid_y >= grown.y0 &&
@@ -137,24 +154,12 @@ void RobotContext::planTarget() {
 }
 
 void RobotContext::walkTowardTarget() {
-  // RequiredMotion: turn toward the target, walk, then turn to face the object.
-  const double dx = target_.x_m - pose_.x_m;
-  const double dy = target_.y_m - pose_.y_m;
-  const double distance = std::hypot(dx, dy);
-  const double heading =
-      distance > params_.pose_tolerance_m ? std::atan2(dy, dx) : target_.theta_rad;
-  const double turn = hal::wrapAngle(heading - pose_.theta_rad);
-  hal::WalkCommand cmd;
-  cmd.omega_radps = std::clamp(2.0 * turn, -params_.turn_speed_radps, params_.turn_speed_radps);
-  if (distance > params_.pose_tolerance_m && std::abs(turn) < 0.5)
-    cmd.vx_mps = params_.walk_speed_mps;
-  legs_.walk(cmd);
+  // RequiredMotion: around the objects in the way, then turn to face the target.
+  legs_.walk(planning::steer(pose_, target_, obstacles_, params_.walk));
 }
 
 bool RobotContext::atTargetPose() const {
-  return std::hypot(target_.x_m - pose_.x_m, target_.y_m - pose_.y_m) <= params_.pose_tolerance_m &&
-         std::abs(hal::wrapAngle(target_.theta_rad - pose_.theta_rad)) <=
-             params_.heading_tolerance_rad;
+  return planning::arrived(pose_, target_, params_.walk);
 }
 
 void RobotContext::startRotation() {

@@ -3,8 +3,10 @@
 //
 // The driver calls onFrame() with each camera frame before posting Frame, so
 // that the machine's guards are plain questions about the latest frame.
-// Localisation is dead reckoning from odometry here; the particle filter of
-// issue 4 replaces pose() without touching the machine.
+// The pose comes from Monte Carlo localisation: odometry moves the particles,
+// and the objects the map learnt so far lets it see (beacons, goals) correct
+// them. This is the paper's bootstrap: each colour learnt helps localise, so
+// the next target is reached more surely.
 #pragma once
 
 #include <array>
@@ -19,6 +21,9 @@
 #include "hal/clock.hpp"
 #include "hal/joints.hpp"
 #include "learning/color_learner.hpp"
+#include "localization/particle_filter.hpp"
+#include "perception/object_detector.hpp"
+#include "planning/navigation.hpp"
 #include "planning/planner.hpp"
 #include "planning/target_pose.hpp"
 #include "util/random.hpp"
@@ -31,13 +36,15 @@ namespace autochroma::color_learning {
 struct ColorLearningParams {
   double time_per_color_s = 20.0;                 // Time[Color], "approximately 20 sec"
   double rotation_limit_rad = 6.283185307179586;  // Ang_th = 360 degrees
-  int frames_per_pose = 5;   // "repeatedly extracts information from several images"
-  size_t min_samples = 100;  // below this, Algorithm 2 has nothing to test
-  double walk_speed_mps = 0.2;
-  double turn_speed_radps = 0.6;
+  int frames_per_pose = 5;          // "repeatedly extracts information from several images"
+  size_t min_samples = 100;         // below this, Algorithm 2 has nothing to test
   double search_speed_radps = 0.5;  // rotating in place while searching
-  double pose_tolerance_m = 0.1;
-  double heading_tolerance_rad = 0.2;
+  planning::WalkParams walk;        // RequiredMotion()
+  // Localisation during learning; off, the pose is dead reckoning alone.
+  bool localize = true;
+  localization::ParticleFilterParams filter;
+  localization::PoseSigma start_sigma{0.05, 0.05, 0.05};  // the known start pose
+  int min_landmark_region_px = 12;
   int min_region_px = 30;  // a predicted box smaller than this is no candidate
   // TargetRegionFound: this share of the predicted box is still unlabelled.
   double min_unlabeled_fraction = 0.5;
@@ -109,6 +116,14 @@ class RobotContext final : public ColorLearningContext {
   void writeResults() override;
 
   const hal::Pose2D& pose() const { return pose_; }
+  // For traces: where the walk is heading, where the candidate should be in
+  // the last frame, where it was found (and sampled), and that frame's labels.
+  const hal::Pose2D& targetPose() const { return target_; }
+  const planning::ImageBox& predictedBox() const { return predicted_; }
+  const planning::ImageBox& sampleBox() const { return box_; }
+  const vision::LabelImage& labels() const { return labels_; }
+  // Landmarks seen in the last frame.
+  std::span<const perception::Detection> detections() const { return detections_; }
   int currentColor() const { return color_; }
   int currentRegion() const { return region_; }
   const std::vector<vision::ColorModel>& models() const { return models_; }
@@ -159,9 +174,15 @@ class RobotContext final : public ColorLearningContext {
   // Where the candidate should be in the last frame, from the world model, the
   // pose and the lens: the paper's Regions[Color][i] "dynamically modified by
   // the robot, based on its pose and geometric principles".
+  planning::ImageBox predicted_;
   planning::ImageBox box_;
   CandidateSearch search_;
-  mutable vision::RegionExtractor regions_;  // scratch for Valid()
+  vision::RegionExtractor regions_;  // of the last frame, for Valid() and localisation
+  std::vector<planning::Obstacle> obstacles_;
+  perception::ObjectDetector detector_;
+  localization::ParticleFilter filter_;
+  std::vector<perception::Detection> detections_;
+  std::vector<localization::LandmarkObservation> observations_;
   bool found_ = false;
   bool valid_ = false;
 

@@ -74,7 +74,14 @@ class DetectorTest : public ::testing::Test {
   planning::WorldModel world_ = defaultField();
   LandmarkTable table_ = buildLandmarkTable(world_);
   hal::CameraIntrinsics camera_;
-  ObjectDetector detector_{table_, camera_};
+  // The synthetic goals here are flat boxes with no side walls, so their
+  // distances are unbiased: these tests check the distance arithmetic.
+  static DetectorParams withGoalDistances() {
+    DetectorParams p;
+    p.goal_distances = true;
+    return p;
+  }
+  ObjectDetector detector_{table_, camera_, withGoalDistances()};
   std::vector<Detection> found_;
 };
 
@@ -422,7 +429,9 @@ TEST(WholeField, DetectionsNameWhatIsThere) {
   for (const bool poles : {false, true}) {
     SCOPED_TRACE(poles ? "with poles" : "without poles");
     const planning::WorldModel world = poles ? withPoles(defaultField()) : defaultField();
-    ObjectDetector detector(buildLandmarkTable(world), hal::CameraIntrinsics{});
+    DetectorParams params;
+    params.goal_distances = true;  // flat synthetic goals, as in the fixture
+    ObjectDetector detector(buildLandmarkTable(world), hal::CameraIntrinsics{}, params);
     ASSERT_EQ(detector.landmarks().size(), 6U);
     std::vector<Detection> found;
     int beacons = 0;

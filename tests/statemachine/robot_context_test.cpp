@@ -105,11 +105,14 @@ TEST_F(RobotContextTest, NextColorMarksTheColourDone) {
   EXPECT_NE(ctx.currentColor(), first) << "an attempted colour is not chosen again";
 }
 
+// With no landmark in sight the particle filter follows the odometry: its
+// mean moves as the robot did, give or take the motion noise.
 TEST_F(RobotContextTest, OdometryMovesThePose) {
   ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{0.1, 0.0, 0.0}));
   ctx.onFrame(blankFrame());
   ctx.onFrame(blankFrame());
-  EXPECT_NEAR(ctx.pose().x_m, 0.2, 1e-12);
+  EXPECT_NEAR(ctx.pose().x_m, 0.2, 0.02);
+  EXPECT_NEAR(ctx.pose().y_m, 0.0, 0.02);
 }
 
 // TargetRegionFound looks where the world model, the pose and the lens say the

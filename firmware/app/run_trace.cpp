@@ -1,0 +1,100 @@
+#include "app/run_trace.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "vision/image_io.hpp"
+#include "vision/visualize.hpp"
+
+namespace autochroma::app {
+namespace {
+
+void drawBox(vision::RgbImage& image, const planning::ImageBox& box, vision::Color3 colour) {
+  if (box.empty()) return;
+  const auto put = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
+    std::copy(colour.c.begin(), colour.c.end(), image.at(x, y));
+  };
+  for (int x = box.x0; x < box.x1; ++x) {
+    put(x, box.y0);
+    put(x, box.y1 - 1);
+  }
+  for (int y = box.y0; y < box.y1; ++y) {
+    put(box.x0, y);
+    put(box.x1 - 1, y);
+  }
+}
+
+}  // namespace
+
+util::Expected<std::unique_ptr<RunTrace>> RunTrace::open(const std::string& dir,
+                                                         const planning::WorldModel& world) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return util::Error{dir + ": " + ec.message()};
+  const std::string path = dir + "/trace.csv";
+  std::FILE* csv = std::fopen(path.c_str(), "w");
+  if (!csv) return util::Error{path + ": cannot create"};
+  std::fputs(
+      "t_s,state,color,believed_x_m,believed_y_m,believed_theta_rad,true_x_m,true_y_m,"
+      "true_theta_rad,target_x_m,target_y_m,target_theta_rad,predicted_x0,predicted_y0,"
+      "predicted_x1,predicted_y1,sample_x0,sample_y0,sample_x1,sample_y1,found,valid\n",
+      csv);
+  return std::unique_ptr<RunTrace>(new RunTrace(dir, csv, world));
+}
+
+RunTrace::RunTrace(std::string dir, std::FILE* csv, const planning::WorldModel& world)
+    : dir_(std::move(dir)), csv_(csv), world_(world) {}
+
+RunTrace::~RunTrace() {
+  std::fclose(csv_);
+}
+
+void RunTrace::onFrame(const FrameTrace& f) {
+  const color_learning::RobotContext& c = f.context;
+  const int color = c.currentColor();
+  const std::string name = color >= 0 ? world_.colors[static_cast<size_t>(color)] : "";
+  const hal::Pose2D& b = c.pose();
+  const hal::Pose2D& t = f.robot.truePose();
+  const hal::Pose2D& g = c.targetPose();
+  const planning::ImageBox& p = c.predictedBox();
+  const planning::ImageBox& s = c.sampleBox();
+  std::fprintf(csv_,
+               "%.3f,%s,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%d,%d,%d,%d,%d,%d,%d,%d,"
+               "%d,%d\n",
+               f.sim_time_s, f.path.c_str(), name.c_str(), b.x_m, b.y_m, b.theta_rad, t.x_m, t.y_m,
+               t.theta_rad, g.x_m, g.y_m, g.theta_rad, p.x0, p.y0, p.x1, p.y1, s.x0, s.y0, s.x1,
+               s.y1, c.targetRegionFound() ? 1 : 0, c.colorValid() ? 1 : 0);
+  const bool validating = f.path.find("Validating") != std::string::npos &&
+                          last_path_.find("Validating") == std::string::npos;
+  if (validating) snapshot(f, "valid-check");
+  // The colour changed without this one being learnt: it was given up.
+  if (last_color_ >= 0 && color != last_color_ && !c.learnt(last_color_))
+    snapshot(f, "gave-up-" + world_.colors[static_cast<size_t>(last_color_)]);
+  last_path_ = f.path;
+  last_color_ = color;
+}
+
+void RunTrace::snapshot(const FrameTrace& f, const std::string& why) {
+  const color_learning::RobotContext& c = f.context;
+  vision::RgbImage frame = vision::frameToRgb(f.view.frame.view());
+  drawBox(frame, c.predictedBox(), {{255, 255, 0}});
+  drawBox(frame, c.sampleBox(), {{0, 255, 255}});
+  // Labels are drawn without a map's names: the palette by label is enough to
+  // tell the colours apart in a trace.
+  vision::RgbImage labels(c.labels().width(), c.labels().height());
+  for (int y = 0; y < labels.height; ++y) {
+    for (int x = 0; x < labels.width; ++x) {
+      const vision::Label l = c.labels().at(x, y);
+      const vision::Color3 d = l == vision::kUnlabeled
+                                   ? vision::kUnlabeledDisplay
+                                   : vision::displayColor(world_.colors[static_cast<size_t>(l)], l);
+      std::copy(d.c.begin(), d.c.end(), labels.at(x, y));
+    }
+  }
+  char name[128];
+  std::snprintf(name, sizeof name, "/%04d-%07.1fs-%s.png", snapshots_++, f.sim_time_s, why.c_str());
+  (void)vision::writePng(vision::sideBySide({&frame, &labels}), dir_ + name);
+}
+
+}  // namespace autochroma::app

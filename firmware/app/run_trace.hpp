@@ -1,0 +1,41 @@
+// `autochroma run --trace DIR`: why a colour was or was not learnt, for the
+// people tuning the learner. One CSV row a frame (state, believed and true
+// pose, the predicted and the sampled box) and a picture at every Valid()
+// check and every colour given up: the frame with both boxes drawn, beside its
+// segmentation.
+#pragma once
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/learning_run.hpp"
+#include "planning/world_model.hpp"
+#include "util/expected.hpp"
+
+namespace autochroma::app {
+
+class RunTrace {
+ public:
+  // Creates DIR and DIR/trace.csv.
+  static util::Expected<std::unique_ptr<RunTrace>> open(const std::string& dir,
+                                                        const planning::WorldModel& world);
+  ~RunTrace();
+  RunTrace(const RunTrace&) = delete;
+  RunTrace& operator=(const RunTrace&) = delete;
+
+  void onFrame(const FrameTrace& frame);
+
+ private:
+  RunTrace(std::string dir, std::FILE* csv, const planning::WorldModel& world);
+  void snapshot(const FrameTrace& frame, const std::string& why);
+
+  std::string dir_;
+  std::FILE* csv_;
+  const planning::WorldModel& world_;
+  std::string last_path_;
+  int last_color_ = -1;
+  int snapshots_ = 0;
+};
+
+}  // namespace autochroma::app

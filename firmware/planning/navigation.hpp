@@ -1,0 +1,56 @@
+// RequiredMotion() (Algorithm 1, line 6): the walk that takes the robot to a
+// target pose, around the known objects in its way.
+//
+// Obstacles are the world model's solid objects, each a disc on the floor.
+// When the straight line to the goal passes through a disc (grown by the
+// body's radius and a margin), the robot heads for a waypoint beside that
+// disc instead, on the side nearer its line, and so walks around it. This is
+// a reactive rule, not a path search: the field's few, well-separated objects
+// need no more, and it costs nothing per frame.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "hal/joints.hpp"
+#include "hal/pose.hpp"
+#include "planning/world_model.hpp"
+
+namespace autochroma::planning {
+
+struct Obstacle {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double radius_m = 0.0;
+};
+
+// The solid objects of `world` that stand in a walking robot's way: not floor
+// markings, and not the ball, which a robot pushes aside.
+std::vector<Obstacle> obstaclesOf(const WorldModel& world);
+
+struct WalkParams {
+  double walk_speed_mps = 0.2;
+  double turn_speed_radps = 0.6;
+  double turn_gain = 2.0;          // rad/s of turn per rad of heading error
+  double walk_max_turn_rad = 0.5;  // walks forward only when facing within this
+  double slow_down_m = 0.3;        // speed falls linearly inside this distance
+  double pose_tolerance_m = 0.1;
+  double approach_m = 0.3;  // within this of the goal, side-steps instead of turning to it
+  double heading_tolerance_rad = 0.2;
+  double body_radius_m = 0.15;
+  double clearance_m = 0.15;  // kept between body and obstacle, pose errors included
+};
+
+// The next point to walk to on the way from `from` to `goal`: the goal, or a
+// waypoint beside the first obstacle the straight line would hit.
+hal::Pose2D nextWaypoint(const hal::Pose2D& from, const hal::Pose2D& goal,
+                         std::span<const Obstacle> obstacles, const WalkParams& params);
+
+// The walk command for this control step: turn toward the next waypoint, walk
+// when facing it, and turn to the goal's heading once there.
+hal::WalkCommand steer(const hal::Pose2D& from, const hal::Pose2D& goal,
+                       std::span<const Obstacle> obstacles, const WalkParams& params);
+
+bool arrived(const hal::Pose2D& at, const hal::Pose2D& goal, const WalkParams& params);
+
+}  // namespace autochroma::planning
