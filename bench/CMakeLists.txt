@@ -24,3 +24,8 @@ target_include_directories(sim_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sim_bench PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 target_link_libraries(sim_bench PRIVATE autochroma_bench_support autochroma_sim
                       autochroma_world_file benchmark::benchmark autochroma_options)
+
+add_executable(link_bench link_bench.cpp)
+target_include_directories(link_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(link_bench PRIVATE autochroma_bench_support autochroma_link
+                      autochroma_util benchmark::benchmark autochroma_options)

@@ -6,3 +6,4 @@ add_library(autochroma_proto ${PROTO_SRCS} ${PROTO_HDRS})
 # Generated code is not ours to warn about.
 target_include_directories(autochroma_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(autochroma_proto PUBLIC protobuf::libprotobuf)
+add_subdirectory(link)

@@ -19,3 +19,5 @@ endfunction()
 
 autochroma_fuzzer(fuzz_color_map_file SOURCES fuzz_color_map_file.cpp LIBS autochroma_vision)
 autochroma_fuzzer(fuzz_world_file SOURCES fuzz_world_file.cpp LIBS autochroma_world_file)
+autochroma_fuzzer(fuzz_mavlink_parser SOURCES fuzz_mavlink_parser.cpp LIBS autochroma_link)
+autochroma_fuzzer(fuzz_tunnel_reassembly SOURCES fuzz_tunnel_reassembly.cpp LIBS autochroma_link)
