@@ -68,7 +68,7 @@ struct ParticleFilterParams {
   double alpha_fast = 0.2;
   // Upper bound on the fraction injected in one resampling, so one frame of
   // misread landmarks cannot wipe out a good belief.
-  double max_injection_fraction = 0.25;
+  double max_injection_fraction = 0.05;
   // Per observation, see observationLogLikelihood(): about a 4-sigma miss.
   double observation_floor_log = -8.0;
   // Added to the log weight of a particle off the field at each update: the

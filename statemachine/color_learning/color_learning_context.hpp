@@ -42,6 +42,10 @@ class ColorLearningContext {
   virtual void collectSamples() = 0;
   // Enough frames at this pose to suppress image noise.
   virtual bool enoughSamples() const = 0;
+  // The candidate has not been seen for several frames while collecting
+  // (the robot slipped, or a pose correction moved the prediction off it):
+  // plan the target again rather than wait for Time[Color] to run out.
+  virtual bool candidateLost() const = 0;
   // Line 10, PossibleGaussianFit: Algorithm 2 on Observed.
   virtual void runFitTest() = 0;
   virtual bool gaussianFits() const = 0;

@@ -31,6 +31,9 @@ bool rotationExceeded(const Ctx& c, const Event&) {
 bool enoughSamples(const Ctx& c, const Event&) {
   return c.enoughSamples();
 }
+bool candidateLost(const Ctx& c, const Event&) {
+  return c.candidateLost();
+}
 bool gaussianFits(const Ctx& c, const Event&) {
   return c.gaussianFits();
 }
@@ -119,7 +122,7 @@ const std::array<StateDef, kStateCount> kStates{{
 
 // In table order within a source: the first transition whose guard holds wins,
 // and an event a state does not handle bubbles to its parent.
-const std::array<TransitionDef, 30> kTransitions{{
+const std::array<TransitionDef, 31> kTransitions{{
     {kIdle, kStart, kLearning},
     {kIdle, kAbort, kAborted},
     // Operator commands and faults, for every state inside Learning.
@@ -147,6 +150,7 @@ const std::array<TransitionDef, 30> kTransitions{{
     {kSearching, kFrame, kNoState},  // keep turning
     // Lines 9-16.
     {kCollecting, kFrame, kFitTest, enoughSamples, "enoughSamples"},
+    {kCollecting, kFrame, kSelectTarget, candidateLost, "candidateLost"},
     {kCollecting, kFrame, kNoState, nullptr, nullptr, collectSamples},
     {kFitTest, kFrame, kLearnGaussian, gaussianFits, "gaussianFits"},
     {kFitTest, kFrame, kLearnHistogram},

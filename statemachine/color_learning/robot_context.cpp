@@ -66,6 +66,8 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   predicted_ = box_;
   const int area = box_.area();
   if (area < params_.min_region_px) return;
+  const double full_area = view.width_px * view.height_px;
+  if (!candidate.on_floor && area < params_.min_in_view_fraction * full_area) return;
   const planning::ImageBox around = planning::clippedBox(view, camera, 3.0);
   valid_ = colorShowsOnlyAt(box_, planning::clippedBox(view, camera, 2.0));
   // Visual feedback: the most uniform mostly-unlabelled placement of the box
@@ -137,6 +139,7 @@ void RobotContext::beginColor() {
   rotating_ = false;
   observed_.clear();
   frames_collected_ = 0;
+  frames_without_candidate_ = 0;
 }
 
 bool RobotContext::colorTimeExceeded() const {
@@ -150,6 +153,7 @@ void RobotContext::planTarget() {
                                      camera_.intrinsics(), world_.bounds, params_.view);
   observed_.clear();
   frames_collected_ = 0;
+  frames_without_candidate_ = 0;
   walkTowardTarget();
 }
 
@@ -173,7 +177,11 @@ void RobotContext::stopMotion() {
 }
 
 void RobotContext::collectSamples() {
-  if (!found_) return;
+  if (!found_) {
+    ++frames_without_candidate_;
+    return;
+  }
+  frames_without_candidate_ = 0;
   // The still-unlabelled pixels of the predicted box, less those near the
   // means of colours already known.
   std::vector<vision::Color3> region;

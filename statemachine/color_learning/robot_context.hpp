@@ -65,6 +65,13 @@ struct ColorLearningParams {
   // model that labels the wall too is no model of the object.
   double valid_max_spill_ratio = 2.0;
   double valid_max_spill_fraction = 0.02;
+  // Collecting gives up and plans again after this many frames in a row
+  // without the candidate.
+  int max_frames_without_candidate = 10;
+  // TargetRegionFound: at least this share of the object's predicted box is
+  // inside the image. A sliver at the border, glimpsed while walking, is too
+  // little to learn from and too easily the wrong thing.
+  double min_in_view_fraction = 0.8;
   CandidateSearchParams search;
   vision::ColorMapParams map;
   learning::ColorLearnerParams learner;
@@ -105,6 +112,9 @@ class RobotContext final : public ColorLearningContext {
   void stopMotion() override;
   void collectSamples() override;
   bool enoughSamples() const override;
+  bool candidateLost() const override {
+    return frames_without_candidate_ >= params_.max_frames_without_candidate;
+  }
   void runFitTest() override;
   bool gaussianFits() const override { return fit_.p_value >= params_.learner.p_threshold; }
   void learnGaussian() override;
@@ -188,6 +198,7 @@ class RobotContext final : public ColorLearningContext {
 
   std::vector<vision::Color3> observed_;
   int frames_collected_ = 0;
+  int frames_without_candidate_ = 0;  // in a row, while collecting
   learning::GoodnessOfFitResult fit_;
   std::string output_path_;
   std::string last_error_;

@@ -22,6 +22,7 @@ class MockColorLearningContext : public color_learning::ColorLearningContext {
   MOCK_METHOD(void, stopMotion, (), (override));
   MOCK_METHOD(void, collectSamples, (), (override));
   MOCK_METHOD(bool, enoughSamples, (), (const, override));
+  MOCK_METHOD(bool, candidateLost, (), (const, override));
   MOCK_METHOD(void, runFitTest, (), (override));
   MOCK_METHOD(bool, gaussianFits, (), (const, override));
   MOCK_METHOD(void, learnGaussian, (), (override));

@@ -131,7 +131,7 @@ TEST(TargetPose, WholeObjectInView) {
   const hal::CameraIntrinsics camera;
   const ViewParams params;
   for (const CandidateRegion& region : world.regions) {
-    if (region.object == "carpet" || region.object == "centre_line") continue;
+    if (region.on_floor) continue;  // foreshortened footprints: see floor tests
     const hal::Pose2D robot{0.2, 0.1, 0.0};
     const hal::Pose2D target = bestTargetPose(region, robot, camera, world.bounds, params);
     EXPECT_GE(target.x_m, world.bounds.x_min_m);

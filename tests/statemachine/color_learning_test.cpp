@@ -26,6 +26,7 @@ struct Guards {
   bool at_pose = false;
   bool rotated = false;
   bool enough = false;
+  bool lost = false;
   bool fits = true;
   bool valid = true;
 };
@@ -59,6 +60,7 @@ class Spy {
     ON_CALL(ctx, atTargetPose()).WillByDefault(Return(g.at_pose));
     ON_CALL(ctx, rotationExceeded()).WillByDefault(Return(g.rotated));
     ON_CALL(ctx, enoughSamples()).WillByDefault(Return(g.enough));
+    ON_CALL(ctx, candidateLost()).WillByDefault(Return(g.lost));
     ON_CALL(ctx, gaussianFits()).WillByDefault(Return(g.fits));
     ON_CALL(ctx, colorValid()).WillByDefault(Return(g.valid));
     ON_CALL(ctx, chooseNextColor()).WillByDefault([this] { calls.push_back("chooseNextColor"); });
@@ -214,6 +216,13 @@ const std::vector<Case>& cases() {
        {kCollecting, kFrame, kFitTest, "enoughSamples"},
        kFitTest,
        {"runFitTest"}},
+      {"LostCandidatePlansAgain",
+       kCollecting,
+       kFrame,
+       {.lost = true},
+       {kCollecting, kFrame, kSelectTarget, "candidateLost"},
+       kSelectTarget,
+       {"planTarget"}},
       {"CollectsAnotherFrame",
        kCollecting,
        kFrame,

@@ -31,9 +31,9 @@ inline planning::WorldModel defaultField() {
       {"ball", kOrange, 0.5, 0.3, 0.04, 0.08, 0.08, {}},
       {"robot_red", kRed, -0.8, -0.6, 0.15, 0.3, 0.15, {kGreen}},
       {"robot_dark_blue", kDarkBlue, 0.9, -0.7, 0.15, 0.3, 0.15, {kGreen}},
-      {"centre_line", kWhite, 0.0, 0.0, 0.0, 3.6, 0.05, {kGreen}},
-      {"carpet", kGreen, 0.0, 0.0, 0.0, 6.0, 4.0, {}},
-      {"robot_shadow", kBlack, -0.8, -0.6, 0.0, 0.3, 0.3, {kGreen, kRed}},
+      {"centre_line", kWhite, 0.0, 0.0, 0.0, 3.6, 0.05, {kGreen}, true},
+      {"carpet", kGreen, 0.0, 0.0, 0.0, 6.0, 4.0, {}, true},
+      {"robot_shadow", kBlack, -0.8, -0.6, 0.0, 0.3, 0.3, {kGreen, kRed}, true},
   };
   return w;
 }
