@@ -40,6 +40,30 @@ class StatePrinter final : public hsm::Observer {
   const std::function<void(const StateChange&)>& sink_;
 };
 
+// The machine has one observer slot: this passes every call on to two.
+class ObserverFanOut final : public hsm::Observer {
+ public:
+  ObserverFanOut(hsm::Observer* first, hsm::Observer* second) : first_(first), second_(second) {}
+  void onEntry(hsm::StateId s) override { each([&](hsm::Observer& o) { o.onEntry(s); }); }
+  void onExit(hsm::StateId s) override { each([&](hsm::Observer& o) { o.onExit(s); }); }
+  void onTransition(hsm::StateId from, hsm::StateId to, hsm::EventId e) override {
+    each([&](hsm::Observer& o) { o.onTransition(from, to, e); });
+  }
+  void onUnhandled(hsm::StateId s, hsm::EventId e) override {
+    each([&](hsm::Observer& o) { o.onUnhandled(s, e); });
+  }
+  void onDropped(hsm::EventId e) override { each([&](hsm::Observer& o) { o.onDropped(e); }); }
+
+ private:
+  template <typename F>
+  void each(F&& f) {
+    if (first_ != nullptr) f(*first_);
+    if (second_ != nullptr) f(*second_);
+  }
+  hsm::Observer* first_;
+  hsm::Observer* second_;
+};
+
 }  // namespace
 
 color_learning::ColorLearningParams learningParams(const world::World& world,
@@ -47,6 +71,10 @@ color_learning::ColorLearningParams learningParams(const world::World& world,
   color_learning::ColorLearningParams params;
   params.learner.policy = policy;
   params.view.camera_height_m = planning::cameraHeight(world);
+  // Localisation during learning tracks a known start pose: half the default
+  // particles keep it (the localisation test measures the same filter at 500)
+  // and the run at more than 10x real time.
+  params.filter.count = 500;
   return params;
 }
 
@@ -66,13 +94,18 @@ RunResult runLearning(const world::World& world, const RunOptions& options) {
 
   RunResult result;
   result.map = std::make_unique<vision::ColorMap>(vision::Quantizer{}, model.colors);
-  const color_learning::ColorLearningParams params = learningParams(world, options.policy);
-  color_learning::RobotContext ctx(model, planning::PlannerWeights{}, params, camera, robot, clock,
-                                   *result.map, start, options.seed * 3 + 3);
+  color_learning::ColorLearningParams params = learningParams(world, options.policy);
+  planning::PlannerWeights weights;
+  if (options.hook != nullptr) options.hook->configure(params, weights);
+  color_learning::RobotContext ctx(model, weights, params, camera, robot, clock, *result.map, start,
+                                   options.seed * 3 + 3);
   color_learning::Machine machine(color_learning::states(), color_learning::transitions(),
                                   color_learning::eventNames(), color_learning::kIdle, ctx, clock);
   StatePrinter printer(machine, ctx, model, clock, options.on_state_change);
-  machine.setObserver(&printer);
+  ObserverFanOut observers(&printer, options.hook ? options.hook->observer() : nullptr);
+  machine.setObserver(&observers);
+  if (options.hook != nullptr)
+    options.hook->onRunStart(RunScope{machine, ctx, clock, *result.map, model});
   machine.start();
   machine.dispatch(hsm::Event::of(color_learning::kStart));
   color_learning::Runner runner(machine, ctx, camera, robot);
@@ -86,6 +119,7 @@ RunResult runLearning(const world::World& world, const RunOptions& options) {
       options.on_frame(FrameTrace{static_cast<double>(clock.nowUs()) * 1e-6, path, ctx, robot,
                                   camera.lastView()});
     }
+    if (options.hook != nullptr) options.hook->onStep();
     if (static_cast<double>(clock.nowUs()) * 1e-6 >= options.max_sim_time_s) break;
     clock.advanceUs(dt_us);
     robot.advance(dt);
@@ -113,6 +147,7 @@ RunResult runLearning(const world::World& world, const RunOptions& options) {
   result.believed_pose = ctx.pose();
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (options.hook != nullptr) options.hook->onRunEnd(result);
   return result;
 }
 

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numbers>
 
 #include "app/evaluation.hpp"
@@ -76,21 +74,6 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
       ++frames;
       filter.update(observations, detector.landmarks());
       filter.resample();
-      if (std::getenv("AUTOCHROMA_DEBUG_LOC") && static_cast<int>(frames) % 15 == 0) {
-        const hal::Pose2D tp = robot.truePose();
-        const auto e = filter.estimate();
-        std::fprintf(stderr, "t=%.1f true %.2f %.2f %.2f est %.2f %.2f %.2f spread %.2f\n", t,
-                     tp.x_m, tp.y_m, tp.theta_rad, e.pose.x_m, e.pose.y_m, e.pose.theta_rad,
-                     e.spread_m);
-        for (const auto& o : observations) {
-          const auto& l = detector.landmarks()[static_cast<size_t>(o.landmark)];
-          const double tb =
-              hal::wrapAngle(std::atan2(l.y_m - tp.y_m, l.x_m - tp.x_m) - tp.theta_rad);
-          const double td = std::hypot(l.y_m - tp.y_m, l.x_m - tp.x_m);
-          std::fprintf(stderr, "   %-22s b %.2f (true %.2f) d %.2f%s (true %.2f)\n", l.name.c_str(),
-                       o.bearing_rad, tb, o.distance_m, o.has_distance ? "" : "?", td);
-        }
-      }
     }
     const hal::Pose2D est = filter.estimate().pose;
     robot.walk(walk ? planning::steer(est, target, obstacles, walk_params) : hal::WalkCommand{});
