@@ -61,10 +61,27 @@ std::vector<hal::Pose2D> testPoints(const world::World& world) {
   return points;
 }
 
+int64_t AccuracyResult::truthPixels(int color) const {
+  int64_t n = 0;
+  for (int64_t v : confusion[static_cast<size_t>(color)])
+    n += v;
+  return n;
+}
+
+double AccuracyResult::recall(int color) const {
+  const int64_t n = truthPixels(color);
+  return n > 0 ? static_cast<double>(
+                     confusion[static_cast<size_t>(color)][static_cast<size_t>(color)]) /
+                     static_cast<double>(n)
+               : 0.0;
+}
+
 AccuracyResult segmentationAccuracy(const vision::ColorMap& map, sim::Renderer& renderer,
                                     const std::vector<hal::Pose2D>& views, double lens_height_m,
                                     uint64_t seed) {
   AccuracyResult r;
+  const auto colors = static_cast<size_t>(map.colorCount());
+  r.confusion.assign(colors, std::vector<int64_t>(colors + 1, 0));
   util::Random rng(seed);
   sim::RenderedView view;
   vision::LabelImage labels;
@@ -79,7 +96,9 @@ AccuracyResult segmentationAccuracy(const vision::ColorMap& map, sim::Renderer& 
             static_cast<size_t>(y) * static_cast<size_t>(labels.width()) + static_cast<size_t>(x);
         if (view.scored[i] == 0) continue;
         ++scored;
-        if (labels.at(x, y) == view.truth[i]) ++correct;
+        const vision::Label got = labels.at(x, y);
+        if (got == view.truth[i]) ++correct;
+        if (view.truth[i] < colors) ++r.confusion[view.truth[i]][got < colors ? got : colors];
       }
     }
     r.scored += scored;

@@ -28,6 +28,12 @@ struct AccuracyResult {
   int64_t scored = 0;
   int64_t correct = 0;
   std::vector<double> per_view;
+  // confusion[truth][label]: scored pixels of each true colour by the label
+  // the map gave them; the last column is "unlabelled".
+  std::vector<std::vector<int64_t>> confusion;
+  // Of the pixels whose truth is `color`, the share labelled right (recall).
+  double recall(int color) const;
+  int64_t truthPixels(int color) const;
 };
 
 // Renders each view (with sensor noise from `seed`), segments it with `map`

@@ -44,15 +44,21 @@ class StatePrinter final : public hsm::Observer {
 class ObserverFanOut final : public hsm::Observer {
  public:
   ObserverFanOut(hsm::Observer* first, hsm::Observer* second) : first_(first), second_(second) {}
-  void onEntry(hsm::StateId s) override { each([&](hsm::Observer& o) { o.onEntry(s); }); }
-  void onExit(hsm::StateId s) override { each([&](hsm::Observer& o) { o.onExit(s); }); }
+  void onEntry(hsm::StateId s) override {
+    each([&](hsm::Observer& o) { o.onEntry(s); });
+  }
+  void onExit(hsm::StateId s) override {
+    each([&](hsm::Observer& o) { o.onExit(s); });
+  }
   void onTransition(hsm::StateId from, hsm::StateId to, hsm::EventId e) override {
     each([&](hsm::Observer& o) { o.onTransition(from, to, e); });
   }
   void onUnhandled(hsm::StateId s, hsm::EventId e) override {
     each([&](hsm::Observer& o) { o.onUnhandled(s, e); });
   }
-  void onDropped(hsm::EventId e) override { each([&](hsm::Observer& o) { o.onDropped(e); }); }
+  void onDropped(hsm::EventId e) override {
+    each([&](hsm::Observer& o) { o.onDropped(e); });
+  }
 
  private:
   template <typename F>
@@ -75,6 +81,10 @@ color_learning::ColorLearningParams learningParams(const world::World& world,
   // particles keep it (the localisation test measures the same filter at 500)
   // and the run at more than 10x real time.
   params.filter.count = 500;
+  // 32 bins a channel (8 levels each, 16 with the [1 2 1] smoothing), not the
+  // vision default of 64: a colour learnt at one pose must cover the shades
+  // other poses show. The lab carpet's recall rose from 95.3 % to 98.8 %.
+  params.learner.histogram_bins = {32, 32, 32};
   return params;
 }
 

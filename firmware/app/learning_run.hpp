@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "color_learning/color_learning_machine.hpp"
 #include "color_learning/robot_context.hpp"
 #include "learning/color_learner.hpp"
 #include "sim/renderer.hpp"
@@ -37,12 +38,40 @@ struct FrameTrace {
   const sim::RenderedView& view;  // the frame and its ground truth
 };
 
+struct RunResult;
+
+// What a RunHook may look at (and, for the machine, post events to) while a
+// run lives: from onRunStart until onRunEnd returns.
+struct RunScope {
+  color_learning::Machine& machine;
+  const color_learning::RobotContext& context;
+  const hal::Clock& clock;
+  const vision::ColorMap& map;
+  const planning::WorldModel& world;
+};
+
+// A participant inside the run's loop, such as telemetry: it may adjust the
+// parameters before the run is built, observes the machine, is called once
+// per control step, and sees the result.
+class RunHook {
+ public:
+  virtual ~RunHook() = default;
+  virtual void configure(color_learning::ColorLearningParams& /*params*/,
+                         planning::PlannerWeights& /*weights*/) {}
+  virtual void onRunStart(const RunScope& scope) = 0;
+  // Gets every machine event besides the run's own state printer.
+  virtual hsm::Observer* observer() { return nullptr; }
+  virtual void onStep() = 0;
+  virtual void onRunEnd(const RunResult& result) = 0;
+};
+
 struct RunOptions {
   learning::ModelPolicy policy = learning::ModelPolicy::kGaussHist;
   uint64_t seed = 1;
   double max_sim_time_s = 900.0;  // a run that has not finished by then is stopped
   std::function<void(const StateChange&)> on_state_change;
   std::function<void(const FrameTrace&)> on_frame;  // after each frame's events
+  RunHook* hook = nullptr;                          // not owned
 };
 
 struct ColorOutcome {

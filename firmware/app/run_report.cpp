@@ -123,8 +123,22 @@ std::string reportJson(const RunReport& r) {
         .field("samples", c.samples)
         .field("attempts", c.attempts)
         .field("storage_bytes", c.storage_bytes)
-        .field("learnt_at_s", c.learnt_at_s)
-        .endObject();
+        .field("learnt_at_s", c.learnt_at_s);
+    // How the test views' pixels of this colour were labelled.
+    const auto ci = static_cast<int>(&c - r.run->colors.data());
+    if (static_cast<size_t>(ci) < r.accuracy.confusion.size()) {
+      json.field("test_pixels", static_cast<long long>(r.accuracy.truthPixels(ci)))
+          .field("recall", r.accuracy.recall(ci));
+      json.key("labelled_as").beginObject();
+      const std::vector<int64_t>& row = r.accuracy.confusion[static_cast<size_t>(ci)];
+      for (size_t l = 0; l < row.size(); ++l) {
+        if (row[l] == 0) continue;
+        json.field(l < r.run->colors.size() ? r.run->colors[l].name : "unlabelled",
+                   static_cast<long long>(row[l]));
+      }
+      json.endObject();
+    }
+    json.endObject();
   }
   json.endArray();
   json.key("localization_error");
@@ -140,6 +154,30 @@ std::string reportJson(const RunReport& r) {
   json.endObject();
   return json.str() + "\n";
 }
+
+namespace {
+
+std::string recallCell(const AccuracyResult& a, size_t color) {
+  if (color >= a.confusion.size() || a.truthPixels(static_cast<int>(color)) == 0) return "–";
+  return fmt("%.1f %%", 100 * a.recall(static_cast<int>(color)));
+}
+
+// The wrong label (or "unlabelled") most of the colour's test pixels got.
+std::string mistakenFor(const AccuracyResult& a, size_t color,
+                        const std::vector<ColorOutcome>& colors) {
+  if (color >= a.confusion.size()) return "–";
+  const std::vector<int64_t>& row = a.confusion[color];
+  size_t worst = color;
+  for (size_t l = 0; l < row.size(); ++l) {
+    if (l != color && (worst == color || row[l] > row[worst])) worst = l;
+  }
+  const int64_t n = a.truthPixels(static_cast<int>(color));
+  if (worst == color || n == 0 || row[worst] == 0) return "–";
+  const std::string name = worst < colors.size() ? colors[worst].name : "unlabelled";
+  return name + fmt(" (%.1f %%)", 100.0 * static_cast<double>(row[worst]) / static_cast<double>(n));
+}
+
+}  // namespace
 
 std::string reportMarkdown(const RunReport& r) {
   std::string md = "# autochroma run: " + r.world + "\n\n";
@@ -166,14 +204,18 @@ std::string reportMarkdown(const RunReport& r) {
   for (const std::string& c : r.localization_colors)
     md += " " + c;
   md += ").\n\n";
-  md += "| colour | model | p-value | samples | attempts | bytes | valid | learnt at |\n";
-  md += "|---|---|---|---|---|---|---|---|\n";
-  for (const ColorOutcome& c : r.run->colors) {
+  md +=
+      "| colour | model | p-value | samples | attempts | bytes | valid | learnt at | recall | "
+      "mostly mistaken for |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (size_t i = 0; i < r.run->colors.size(); ++i) {
+    const ColorOutcome& c = r.run->colors[i];
     md += "| " + c.name + " | " + c.model + " | " +
           (c.p_value < 0 ? std::string("–") : fmt("%.3f", c.p_value)) + " | " +
           std::to_string(c.samples) + " | " + std::to_string(c.attempts) + " | " +
           std::to_string(c.storage_bytes) + " | " + (c.valid ? "yes" : "no") + " | " +
-          (c.learnt_at_s < 0 ? std::string("–") : fmt("%.1f s", c.learnt_at_s)) + " |\n";
+          (c.learnt_at_s < 0 ? std::string("–") : fmt("%.1f s", c.learnt_at_s)) + " | " +
+          recallCell(r.accuracy, i) + " | " + mistakenFor(r.accuracy, i, r.run->colors) + " |\n";
   }
   md +=
       "\nAccuracy counts the test views' pixels that show a labelled object below the "

@@ -9,18 +9,37 @@ namespace {
 
 constexpr double kMinObstacleHeightM = 0.1;  // lower than this, the robot pushes it aside
 constexpr double kMaxObstacleBaseM = 0.25;   // starting higher, the body passes under
+constexpr double kPartGapM = 0.05;           // regions this close are parts of one object
 
 }  // namespace
 
 std::vector<Obstacle> obstaclesOf(const WorldModel& world) {
   std::vector<Obstacle> out;
   for (const CandidateRegion& r : world.regions) {
-    if (r.on_floor || r.height_m < kMinObstacleHeightM) continue;
+    if (r.on_floor) continue;
     if (r.z_m - r.height_m / 2 > kMaxObstacleBaseM) continue;
+    // Its top: a ball is pushed aside; a robot's legs or a beacon's bands
+    // belong to a taller whole, whose other regions count.
+    if (r.z_m + r.height_m / 2 < kMinObstacleHeightM) continue;
     // The seen face's width is the footprint's size the model knows.
     out.push_back({r.x_m, r.y_m, r.width_m / 2});
   }
-  return out;
+  // Parts of one object (a robot's body and legs, a beacon's bands and pole)
+  // become one disc around them all: overlapping discs would make the walk
+  // dither between their sides.
+  std::vector<Obstacle> merged;
+  for (const Obstacle& o : out) {
+    bool joined = false;
+    for (Obstacle& m : merged) {
+      const double d = std::hypot(o.x_m - m.x_m, o.y_m - m.y_m);
+      if (d > m.radius_m + o.radius_m + kPartGapM) continue;
+      m.radius_m = std::max(m.radius_m, d + o.radius_m);
+      joined = true;
+      break;
+    }
+    if (!joined) merged.push_back(o);
+  }
+  return merged;
 }
 
 hal::Pose2D nextWaypoint(const hal::Pose2D& from, const hal::Pose2D& goal,
@@ -85,8 +104,8 @@ hal::WalkCommand steer(const hal::Pose2D& from, const hal::Pose2D& goal,
     if (distance > params.pose_tolerance_m / 2) {
       const double c = std::cos(from.theta_rad);
       const double s = std::sin(from.theta_rad);
-      const double speed = std::clamp(distance / params.slow_down_m, 0.25, 1.0) *
-                           params.walk_speed_mps / distance;
+      const double speed =
+          std::clamp(distance / params.slow_down_m, 0.25, 1.0) * params.walk_speed_mps / distance;
       cmd.vx_mps = (c * dx + s * dy) * speed;
       cmd.vy_mps = (-s * dx + c * dy) * speed;
     }

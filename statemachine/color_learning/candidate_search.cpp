@@ -93,6 +93,7 @@ CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
           contrast2 += d * d;
         }
       }
+      if (contrast2 < params.min_contrast * params.min_contrast) continue;
       const double dx = static_cast<double>(i * step_x) / bw;
       const double dy = static_cast<double>(j * step_y) / bh;
       const double score = (var + params.noise_var) / (contrast2 + params.noise_var) *

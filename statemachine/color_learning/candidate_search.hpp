@@ -31,6 +31,10 @@ struct CandidateSearchParams {
   // counts as contrasting by open_contrast.
   double noise_var = 25.0;
   double open_contrast = 30.0;
+  // A placement whose mean colour differs from its ring's by less than this
+  // (Euclidean, 8-bit units) is a patch of something uniform, such as the
+  // wall beside a mispredicted object, not the object: it is no candidate.
+  double min_contrast = 18.0;
 };
 
 struct CandidateMatch {

@@ -66,10 +66,17 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   predicted_ = box_;
   const int area = box_.area();
   if (area < params_.min_region_px) return;
+  // Near enough that the object looks about as large as from the target pose.
+  const bool near_target =
+      view.distance_m <=
+      params_.search_distance_factor * planning::viewingDistance(candidate, camera, params_.view) +
+          params_.search_distance_margin_m;
   const double full_area = view.width_px * view.height_px;
   if (!candidate.on_floor && area < params_.min_in_view_fraction * full_area) return;
   const planning::ImageBox around = planning::clippedBox(view, camera, 3.0);
-  valid_ = colorShowsOnlyAt(box_, planning::clippedBox(view, camera, 2.0));
+  valid_ =
+      colorShowsOnlyAt(box_, planning::clippedBox(view, camera, 2.0), view, candidate.on_floor);
+  if (!near_target) return;
   // Visual feedback: the most uniform mostly-unlabelled placement of the box
   // near the prediction (candidate_search.hpp).
   search_.prepare(frame_.view(), labels_);
@@ -92,8 +99,8 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   found_ = true;
 }
 
-bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box,
-                                    const planning::ImageBox& grown) const {
+bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown,
+                                    const planning::ExpectedView& view, bool on_floor) const {
   const auto label = static_cast<vision::Label>(color_);
   const int inside = countInBox(grown, label);
   // "A suitable object is found": a connected region of the colour centred in
@@ -103,6 +110,21 @@ bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box,
   for (const vision::Region& r : regions_.regions(label)) {
     if (r.centroid_x >= grown.x0 && r.centroid_x < grown.x1 && r.centroid_y >= grown.y0 &&
         r.centroid_y < grown.y1) {
+      // And shaped like the object (Regions[][]'s size from this pose): a
+      // model of the wall, or of a neighbour, makes a region of another size.
+      // A side cut by the image border, and floor footprints, are not checked.
+      if (!on_floor) {
+        const bool cut_x = r.x_min <= 0 || r.x_max >= labels_.width() - 1;
+        const bool cut_y = r.y_min <= 0 || r.y_max >= labels_.height() - 1;
+        const double tol = params_.region_check.size_tolerance;
+        const auto fits = [tol](double seen, double want) {
+          return seen <= want * tol && seen * tol >= want;
+        };
+        if (!cut_x && !fits(r.width(), view.width_px)) continue;
+        if (!cut_y && !fits(r.height(), view.height_px)) continue;
+        // However it is cut, it is no larger than the whole object could be.
+        if (r.area_px > tol * tol * view.width_px * view.height_px) continue;
+      }
       largest = std::max(largest, static_cast<int>(r.area_px));
     }
   }

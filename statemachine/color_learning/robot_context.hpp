@@ -72,6 +72,13 @@ struct ColorLearningParams {
   // inside the image. A sliver at the border, glimpsed while walking, is too
   // little to learn from and too easily the wrong thing.
   double min_in_view_fraction = 0.8;
+  // "Once it gets close to the target location, the robot searches for image
+  // regions": candidates count only where the object is at most this factor
+  // (plus margin) farther than from the target pose. From farther away it is
+  // small, the prediction's error is large beside it, and the search slides
+  // onto whatever unlabelled thing is next to it.
+  double search_distance_factor = 1.5;
+  double search_distance_margin_m = 0.3;
   CandidateSearchParams search;
   vision::ColorMapParams map;
   learning::ColorLearnerParams learner;
@@ -148,7 +155,8 @@ class RobotContext final : public ColorLearningContext {
   // Pixels of `label` inside `box` of the last segmented frame.
   int countInBox(const planning::ImageBox& box, vision::Label label) const;
   // Valid(): the colour shows where the object should be, and not all over.
-  bool colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown) const;
+  bool colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown,
+                        const planning::ExpectedView& view, bool on_floor) const;
   void walkTowardTarget();
   void noteLearnt();
 

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "color_learning/runner.hpp"
 #include "mocks/hal_mocks.hpp"
 #include "support/default_field.hpp"
@@ -31,6 +33,15 @@ class RobotContextTest : public ::testing::Test {
   }
 
   hal::Frame blankFrame() const { return hal::Frame(208, 160); }
+  // Black floor under a grey wall: the floor stands out from what is above it,
+  // as an object must for TargetRegionFound.
+  hal::Frame floorUnderWall() const {
+    hal::Frame f(208, 160);
+    for (int y = 0; y < 50; ++y)
+      for (int x = 0; x < 208; ++x)
+        std::fill_n(f.pixel(x, y), 3, uint8_t{128});
+    return f;
+  }
 
   planning::WorldModel world = autochroma::testing::defaultField();
   NiceMock<MockCamera> camera;
@@ -124,11 +135,11 @@ TEST_F(RobotContextTest, CandidateIsFoundWherePredictedThenValid) {
   EXPECT_CALL(legs, readOdometry())
       .WillOnce(Return(hal::Odometry{0.0, 1.7, -1.5707963267948966}))
       .WillRepeatedly(Return(hal::Odometry{}));
-  ctx.onFrame(blankFrame());
+  ctx.onFrame(floorUnderWall());
   ctx.chooseNextColor();  // the carpet: big, near and needing nothing
   ASSERT_EQ(ctx.currentColor(), autochroma::testing::kGreen);
   ctx.beginColor();
-  ctx.onFrame(blankFrame());
+  ctx.onFrame(floorUnderWall());
   EXPECT_TRUE(ctx.targetRegionFound());
   EXPECT_FALSE(ctx.colorValid());
 
@@ -137,7 +148,7 @@ TEST_F(RobotContextTest, CandidateIsFoundWherePredictedThenValid) {
   models[autochroma::testing::kGreen] =
       vision::GaussianModel::fromParameters({0.0, 0.0, 0.0}, {4.0, 4.0, 4.0}, 100);
   map.update(models, {});
-  ctx.onFrame(blankFrame());
+  ctx.onFrame(floorUnderWall());
   EXPECT_FALSE(ctx.targetRegionFound()) << "nothing unlabelled left";
   EXPECT_TRUE(ctx.colorValid());
 }
