@@ -12,9 +12,16 @@ target_link_libraries(autochroma_run
          autochroma_image_io
   PRIVATE autochroma_options)
 
+# `run --telemetry URL`: the run streamed over a byte link (issue 5).
+add_library(autochroma_run_telemetry STATIC run_telemetry.cpp)
+target_link_libraries(autochroma_run_telemetry
+  PUBLIC autochroma_run autochroma_telemetry autochroma_robot_params autochroma_hal_linux
+  PRIVATE autochroma_options)
+
 find_package(Threads REQUIRED)  # experiment --jobs
 add_executable(autochroma main.cpp vision_demo.cpp segment_command.cpp render_command.cpp
                           run_command.cpp experiment_command.cpp)
-target_link_libraries(autochroma PRIVATE autochroma_app_support autochroma_run autochroma_learning
+target_link_libraries(autochroma PRIVATE autochroma_app_support autochroma_run
+                      autochroma_run_telemetry autochroma_learning
                       autochroma_image_io autochroma_sim autochroma_world_file
                       Threads::Threads autochroma_options)

@@ -16,6 +16,7 @@
 #include "app/learning_run.hpp"
 #include "app/localization_test.hpp"
 #include "app/run_report.hpp"
+#include "app/run_telemetry.hpp"
 #include "app/run_trace.hpp"
 #include "planning/world_file.hpp"
 #include "vision/color_map_file.hpp"
@@ -29,7 +30,7 @@ namespace {
 constexpr const char* kHelp =
     R"(usage: autochroma run --world FILE [--hal sim] [--model gausshist|allgauss|allhist]
                       [--seed N] [--out DIR] [--max-time S] [--skip-localization]
-                      [--trace DIR]
+                      [--trace DIR] [--telemetry URL [--telemetry-baud N] [--key-file F]]
 
 Runs Algorithm 1 (planned colour learning) on the simulator HAL in the world
 FILE until every colour is learnt or given up, at simulated time (a manual
@@ -47,6 +48,12 @@ colormap-slices.png.
   --skip-localization  leave out the localisation test (faster)
   --trace DIR   write DIR/trace.csv (state, poses and boxes every frame) and
                 a PNG at every Valid() check and every colour given up
+  --telemetry URL  stream the run as MAVLink v2 (docs/telemetry.md): udp://HOST:PORT,
+                serial:PATH?baud=N, pty, pty:PATH, file:PATH (raw, or .tlog);
+                parameters persist in DIR/params.txt
+  --telemetry-baud N  fit the stream to N baud (default 921600 for serial and pty,
+                unthrottled for UDP and files); prints the link utilisation at the end
+  --key-file F  32-byte MAVLink signing key: commands and PARAM_SET must be signed
 )";
 
 std::string progressBar(int done, int total) {
@@ -90,9 +97,10 @@ int fail(const std::string& message, int code = 1) {
 
 int runCommand(int argc, char** argv) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const auto parsed = parseArgs(
-      argc, argv, 2,
-      {{"world", "hal", "model", "seed", "out", "max-time", "trace"}, {"skip-localization"}});
+  const auto parsed = parseArgs(argc, argv, 2,
+                                {{"world", "hal", "model", "seed", "out", "max-time", "trace",
+                                  "telemetry", "telemetry-baud", "key-file"},
+                                 {"skip-localization"}});
   if (!parsed) return fail(parsed.error(), 2);
   const Args& args = parsed.value();
   if (args.has("help")) {
@@ -134,9 +142,19 @@ int runCommand(int argc, char** argv) {
     trace = std::move(opened).value();
     options.on_frame = [&trace](const FrameTrace& f) { trace->onFrame(f); };
   }
+  std::unique_ptr<RunTelemetry> telemetry;
+  if (!args.get("telemetry").empty()) {
+    auto opened = RunTelemetry::open(args.get("telemetry"), args.get("telemetry-baud"),
+                                     args.get("key-file"), out);
+    if (!opened) return fail(opened.error(), 2);
+    telemetry = std::move(opened).value();
+    options.hook = telemetry.get();
+    std::printf("%s\n", telemetry->banner().c_str());
+  }
   std::printf("autochroma run: world %s, model %s, seed %lld\n", world.value().name().c_str(),
               model_name.c_str(), seed.value());
   const RunResult run = runLearning(world.value(), options);
+  if (telemetry) std::printf("%s\n", telemetry->summary().c_str());
 
   // Evaluation.
   const auto scene = sim::buildScene(world.value());

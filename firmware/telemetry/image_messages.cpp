@@ -1,0 +1,105 @@
+#include "telemetry/image_messages.hpp"
+
+#include <algorithm>
+#include <span>
+#include <string>
+
+#include "telemetry/rle_codec.hpp"
+
+namespace autochroma::telemetry {
+namespace {
+
+std::span<const uint8_t> bytesOf(const std::string& s) {
+  return {reinterpret_cast<const uint8_t*>(s.data()), s.size()};
+}
+
+std::string encodeLayer(const std::vector<float>& layer) {
+  std::vector<uint8_t> q(layer.size());
+  std::transform(layer.begin(), layer.end(), q.begin(), quantizeProbability);
+  return encodeRle8(q);
+}
+
+util::Expected<std::vector<float>> decodeLayer(const std::string& coded, size_t cells,
+                                               const char* field) {
+  if (coded.empty()) return std::vector<float>{};
+  auto q = decodeRle8(bytesOf(coded), cells);
+  if (!q) return util::Error{std::string("FreeSpaceMap.") + field + ": " + q.error()};
+  std::vector<float> out(cells);
+  std::transform(q.value().begin(), q.value().end(), out.begin(), dequantizeProbability);
+  return out;
+}
+
+}  // namespace
+
+ImageThumbnail segmentedThumbnail(const vision::LabelImage& labels, int max_width) {
+  ImageThumbnail t;
+  t.set_kind(ImageThumbnail::SEGMENTED);
+  t.set_encoding(ImageThumbnail::LABEL_RLE8);
+  t.set_source_width(static_cast<uint32_t>(labels.width()));
+  t.set_source_height(static_cast<uint32_t>(labels.height()));
+  if (labels.width() <= 0 || labels.height() <= 0 || max_width <= 0) return t;
+  const int step = (labels.width() + max_width - 1) / max_width;
+  const int w = (labels.width() + step - 1) / step;
+  const int h = (labels.height() + step - 1) / step;
+  std::vector<uint8_t> raster;
+  raster.reserve(static_cast<size_t>(w) * static_cast<size_t>(h));
+  for (int y = 0; y < labels.height(); y += step) {
+    for (int x = 0; x < labels.width(); x += step)
+      raster.push_back(labels.at(x, y));
+  }
+  t.set_width(static_cast<uint32_t>(w));
+  t.set_height(static_cast<uint32_t>(h));
+  t.set_data(encodeRle8(raster));
+  return t;
+}
+
+util::Expected<vision::LabelImage> labelsFromThumbnail(const ImageThumbnail& thumbnail) {
+  if (thumbnail.encoding() != ImageThumbnail::LABEL_RLE8)
+    return util::Error{"ImageThumbnail.encoding: not LABEL_RLE8"};
+  constexpr uint32_t kMaxSide = 4096;
+  if (thumbnail.width() > kMaxSide || thumbnail.height() > kMaxSide)
+    return util::Error{"ImageThumbnail.width/height: larger than 4096"};
+  const size_t cells = static_cast<size_t>(thumbnail.width()) * thumbnail.height();
+  auto raster = decodeRle8(bytesOf(thumbnail.data()), cells);
+  if (!raster) return util::Error{"ImageThumbnail.data: " + raster.error()};
+  vision::LabelImage out(static_cast<int>(thumbnail.width()), static_cast<int>(thumbnail.height()));
+  std::copy(raster.value().begin(), raster.value().end(), out.data().begin());
+  return out;
+}
+
+FreeSpaceMap freeSpaceMapMessage(const ProbabilityGrid& grid) {
+  FreeSpaceMap m;
+  m.set_width(grid.width);
+  m.set_height(grid.height);
+  m.set_resolution_m(grid.resolution_m);
+  m.set_origin_x_m(grid.origin_x_m);
+  m.set_origin_y_m(grid.origin_y_m);
+  m.set_encoding(FreeSpaceMap::QUANT8_RLE);
+  m.set_free_probability(encodeLayer(grid.free_probability));
+  m.set_occupancy_probability(encodeLayer(grid.occupancy_probability));
+  return m;
+}
+
+util::Expected<ProbabilityGrid> gridFromMessage(const FreeSpaceMap& message) {
+  if (message.encoding() != FreeSpaceMap::QUANT8_RLE)
+    return util::Error{"FreeSpaceMap.encoding: not QUANT8_RLE"};
+  constexpr uint32_t kMaxSide = 4096;
+  if (message.width() > kMaxSide || message.height() > kMaxSide)
+    return util::Error{"FreeSpaceMap.width/height: larger than 4096"};
+  ProbabilityGrid g;
+  g.width = message.width();
+  g.height = message.height();
+  g.resolution_m = message.resolution_m();
+  g.origin_x_m = message.origin_x_m();
+  g.origin_y_m = message.origin_y_m();
+  const size_t cells = static_cast<size_t>(g.width) * g.height;
+  auto free_layer = decodeLayer(message.free_probability(), cells, "free_probability");
+  if (!free_layer) return util::Error{free_layer.error()};
+  auto occupied = decodeLayer(message.occupancy_probability(), cells, "occupancy_probability");
+  if (!occupied) return util::Error{occupied.error()};
+  g.free_probability = std::move(free_layer).value();
+  g.occupancy_probability = std::move(occupied).value();
+  return g;
+}
+
+}  // namespace autochroma::telemetry

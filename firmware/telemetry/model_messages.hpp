@@ -1,0 +1,33 @@
+// The learnt colours as telemetry: a vision::ColorModel as models.ColorModel
+// (the message models.textproto holds), and a colour map as a digest: enough
+// for the ground station to tell whether the map it rebuilt from the streamed
+// models is the robot's, without sending 2^21 cells over a radio.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "models.pb.h"
+#include "telemetry.pb.h"
+#include "util/expected.hpp"
+#include "vision/color_map.hpp"
+#include "vision/color_model.hpp"
+
+namespace autochroma::telemetry {
+
+struct ColorModelFacts {
+  std::string name;
+  double p_value = -1.0;
+  uint64_t samples = 0;
+  bool valid = false;
+  int attempts = 0;
+  double learnt_at_s = -1.0;
+};
+
+models::ColorModel colorModelMessage(const vision::ColorModel& model, const ColorModelFacts& facts);
+// The inverse, for receivers: fails naming the field that does not fit.
+util::Expected<vision::ColorModel> colorModelFromMessage(const models::ColorModel& message);
+
+ColorMapDigest colorMapDigest(const vision::ColorMap& map, uint32_t version);
+
+}  // namespace autochroma::telemetry
