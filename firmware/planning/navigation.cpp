@@ -10,6 +10,9 @@ namespace {
 constexpr double kMinObstacleHeightM = 0.1;  // lower than this, the robot pushes it aside
 constexpr double kMaxObstacleBaseM = 0.25;   // starting higher, the body passes under
 constexpr double kPartGapM = 0.05;           // regions this close are parts of one object
+// Wider than this, an object (a corridor's wall) is no disc: one around it
+// would cover the field. The walk keeps to the field instead.
+constexpr double kMaxDiscWidthM = 1.0;
 
 }  // namespace
 
@@ -21,6 +24,7 @@ std::vector<Obstacle> obstaclesOf(const WorldModel& world) {
     // Its top: a ball is pushed aside; a robot's legs or a beacon's bands
     // belong to a taller whole, whose other regions count.
     if (r.z_m + r.height_m / 2 < kMinObstacleHeightM) continue;
+    if (r.width_m > kMaxDiscWidthM) continue;
     // The seen face's width is the footprint's size the model knows.
     out.push_back({r.x_m, r.y_m, r.width_m / 2});
   }

@@ -115,6 +115,9 @@ TEST(Navigation, ObstaclesAreTheStandingObjectsMergedByObject) {
   EXPECT_EQ(near(-1.35, 1.95), 1) << "a beacon's two bands are one disc";
   EXPECT_EQ(near(0.5, 0.3), 0) << "the ball is pushed aside";
   EXPECT_EQ(near(0.0, 0.0), 0) << "the carpet and the centre line are floor";
+  WorldModel corridor;
+  corridor.regions.push_back({"wall_left", 0, 0.0, 1.05, 1.25, 11.0, 2.5, {}});
+  EXPECT_TRUE(obstaclesOf(corridor).empty()) << "a wall is no disc over the whole field";
 }
 
 }  // namespace
