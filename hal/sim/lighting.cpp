@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/light_cache.hpp"
+
 namespace autochroma::sim {
 namespace {
 
@@ -54,6 +56,28 @@ float specularHighlight(const Scene& scene, const Material& m, Vec3 p, Vec3 n, V
     const float c = dot(r, normalized(l - p));
     // Below 0.5 the lobe of any useful shininess is already under 1e-4.
     if (c > 0.5F) s += lamp.intensity * std::pow(c, m.shininess);
+  }
+  return m.specular * 255.0F * s;
+}
+
+float specularHighlight(const Scene& scene, const Material& m, const SpecularLobe& lobe, Vec3 p,
+                        Vec3 n, Vec3 to_eye) {
+  if (m.specular <= 0) return 0;
+  const Vec3 r = 2.0F * dot(n, to_eye) * n - to_eye;
+  float s = 0;
+  for (const Lamp& lamp : scene.lamps) {
+    Vec3 l{lamp.position[0], lamp.position[1], lamp.position[2]};
+    if (lamp.half_length > 0 && r.z > 1e-6F) {
+      const float t = (l.z - p.z) / r.z;
+      l.x = std::clamp(p.x + t * r.x, l.x - lamp.half_length, l.x + lamp.half_length);
+    }
+    // The lobe is 0 below a cosine of 0.5: most lamps are rejected without a
+    // square root, by comparing squares.
+    const Vec3 v = l - p;
+    const float rv = dot(r, v);
+    const float v2 = dot(v, v);
+    if (rv <= 0 || rv * rv <= 0.25F * v2) continue;
+    s += lamp.intensity * lobe(rv / std::sqrt(v2));
   }
   return m.specular * 255.0F * s;
 }

@@ -29,6 +29,10 @@ float irradiance(const Scene& scene, Vec3 p, Vec3 n, int samples);
 // Phong highlights of every lamp at p seen from `to_eye` (unit), in 8-bit
 // units before the material's albedo: specular * 255 * I * max(0, r.l)^shininess.
 float specularHighlight(const Scene& scene, const Material& m, Vec3 p, Vec3 n, Vec3 to_eye);
+// The same with the material's lobe from a table (light_cache.hpp).
+class SpecularLobe;
+float specularHighlight(const Scene& scene, const Material& m, const SpecularLobe& lobe, Vec3 p,
+                        Vec3 n, Vec3 to_eye);
 
 class FloorLightMap {
  public:

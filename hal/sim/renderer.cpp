@@ -67,7 +67,10 @@ uint8_t toByte(float v) {
 }  // namespace
 
 Renderer::Renderer(const Scene& scene, const hal::CameraIntrinsics& camera, float light_map_cell_m)
-    : scene_(scene), camera_(camera), floor_light_(scene_, light_map_cell_m) {
+    : scene_(scene), camera_(camera), floor_light_(scene_, light_map_cell_m), solid_light_(scene_) {
+  lobes_.reserve(scene_.materials.size());
+  for (const Material& m : scene_.materials)
+    lobes_.emplace_back(m.specular > 0 ? SpecularLobe(m.shininess) : SpecularLobe());
   const int w = camera.width_px;
   const int h = camera.height_px;
   fx_ = static_cast<float>((w / 2.0) / std::tan(camera.fov_horizontal_rad / 2));
@@ -243,7 +246,7 @@ void Renderer::render(const ViewPose& view, util::Random& noise_rng, RenderedVie
           m = &scene_.materials[s.material];
           label = s.label;
           object = s.object;
-          e = irradiance(scene_, p, normal, 2);
+          e = solid_light_.at(scene_, solid, p, normal, 2);
           albedo = albedoAt(*m, p.x + p.y, p.z);
           break;
         }
@@ -255,7 +258,9 @@ void Renderer::render(const ViewPose& view, util::Random& noise_rng, RenderedVie
       float spec = 0;
       if (m->specular > 0) {
         const Vec3 to_eye = normalized(o - p);
-        spec = specularHighlight(scene_, *m, p, normal, to_eye);
+        spec =
+            specularHighlight(scene_, *m, lobes_[static_cast<size_t>(m - scene_.materials.data())],
+                              p, normal, to_eye);
       }
       const float vig = vignette_[i];
       const float k = e * gain * vig;

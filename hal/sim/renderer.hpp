@@ -16,6 +16,7 @@
 
 #include "hal/camera.hpp"
 #include "hal/frame.hpp"
+#include "sim/light_cache.hpp"
 #include "sim/lighting.hpp"
 #include "sim/scene.hpp"
 #include "util/random.hpp"
@@ -41,7 +42,7 @@ struct RenderedView {
 class Renderer {
  public:
   Renderer(const Scene& scene, const hal::CameraIntrinsics& camera,
-           float light_map_cell_m = 0.025F);
+           float light_map_cell_m = 0.04F);
 
   // Renders `view`; `noise` supplies the sensor noise (pass a generator with
   // noise_sigma 0 in the scene for a clean image).
@@ -60,6 +61,8 @@ class Renderer {
   Scene scene_;  // a copy: small, and the renderer outlives whatever built it
   hal::CameraIntrinsics camera_;
   FloorLightMap floor_light_;
+  SolidLightCache solid_light_;
+  std::vector<SpecularLobe> lobes_;  // per material
   float fx_ = 1, fy_ = 1, cx_ = 0, cy_ = 0;
   std::vector<Vec3> rays_;       // camera-frame ray per pixel (forward, left, up)
   std::vector<float> vignette_;  // brightness factor per pixel
