@@ -32,7 +32,7 @@ struct StateChange {
 // One camera frame of a run, as the machine saw it: what `run --trace` logs.
 struct FrameTrace {
   double sim_time_s = 0.0;
-  const std::string& path;  // the machine's active state path
+  const std::string& path;                // the machine's active state path
   const color_learning::RobotContext& context;
   const sim::SimRobot& robot;
   const sim::RenderedView& view;  // the frame and its ground truth
@@ -44,7 +44,7 @@ struct RunResult;
 // run lives: from onRunStart until onRunEnd returns.
 struct RunScope {
   color_learning::Machine& machine;
-  const color_learning::RobotContext& context;
+  color_learning::RobotContext& context;  // mutable only for operator commands
   const hal::Clock& clock;
   const vision::ColorMap& map;
   const planning::WorldModel& world;

@@ -277,7 +277,10 @@ void RunTelemetry::onStep() {
     p.set_x_m(ctx.pose().x_m);
     p.set_y_m(ctx.pose().y_m);
     p.set_theta_rad(ctx.pose().theta_rad);
-    p.set_particle_spread_m(-1.0f);  // the context does not expose its filter
+    const localization::PoseEstimate e = ctx.poseEstimate();
+    p.set_particle_spread_m(static_cast<float>(e.spread_m));
+    for (double v : e.covariance)
+      p.add_covariance(static_cast<float>(v));
     telemetry_->publishPose(p);
   }
   if (!ctx.detections().empty() && telemetry_->due(TrafficKind::kDetections)) {
@@ -361,8 +364,8 @@ CommandResult RunTelemetry::abort() {
 CommandResult RunTelemetry::relearnColor(int color) {
   if (!scope_ || color < 0 || static_cast<size_t>(color) >= scope_->world.colors.size())
     return CommandResult::kDenied;
-  // The context has no way yet to forget one colour and queue it again.
-  return CommandResult::kUnsupported;
+  // Forgotten and queued again; the colour being learnt now cannot be.
+  return scope_->context.requestRelearn(color) ? CommandResult::kAccepted : CommandResult::kDenied;
 }
 
 CommandResult RunTelemetry::saveMap() {

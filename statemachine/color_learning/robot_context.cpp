@@ -288,6 +288,19 @@ void RobotContext::nextColor() {
   region_ = -1;
 }
 
+bool RobotContext::requestRelearn(int color) {
+  if (color < 0 || static_cast<size_t>(color) >= world_.colors.size() || color == color_)
+    return false;
+  const auto c = static_cast<size_t>(color);
+  models_[c] = std::monostate{};
+  map_.remove(static_cast<vision::Label>(color));
+  known_[c] = false;
+  pending_[c] = true;
+  records_[c].learnt_at_s = -1.0;
+  if (timed_color_ == color) timed_color_ = -1;  // Time[Color] starts afresh
+  return true;
+}
+
 void RobotContext::writeResults() {
   if (output_path_.empty()) return;
   if (const auto saved = vision::saveColorMap(map_, output_path_); !saved)

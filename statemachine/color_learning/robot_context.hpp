@@ -139,6 +139,12 @@ class RobotContext final : public ColorLearningContext {
   const planning::ImageBox& predictedBox() const { return predicted_; }
   const planning::ImageBox& sampleBox() const { return box_; }
   const vision::LabelImage& labels() const { return labels_; }
+  // The particle filter's estimate behind pose(): covariance and spread.
+  localization::PoseEstimate poseEstimate() const { return filter_.estimate(); }
+  // An operator's "relearn colour N": the colour's model is forgotten and it
+  // is queued again, to be chosen at the next SelectColor. False for the
+  // colour being learnt now (it is already being relearnt) or a bad index.
+  bool requestRelearn(int color);
   // Landmarks seen in the last frame.
   std::span<const perception::Detection> detections() const { return detections_; }
   int currentColor() const { return color_; }

@@ -268,13 +268,21 @@ TEST(EndToEnd, CommandsFromTheLinkActOnTheMachine) {
   options.max_sim_time_s = 20;
   options.hook = telemetry.value().get();
   int frame = 0;
-  options.on_frame = [&](const FrameTrace&) {
+  int relearnt = -1;
+  options.on_frame = [&](const FrameTrace& f) {
     station.drain(pair.station());
     ++frame;
     if (frame == 30) station.send(pair.station(), command(telemetry::kCmdStart));
     if (frame == 60) station.send(pair.station(), command(telemetry::kCmdPauseResume, 0));
     if (frame == 90) station.send(pair.station(), command(telemetry::kCmdPauseResume, 1));
-    if (frame == 100) station.send(pair.station(), command(telemetry::kCmdRelearnColor, 1));
+    if (frame == 100) {
+      // A colour other than the one being learnt, which can be relearnt.
+      relearnt = (std::max(f.context.currentColor(), 0) + 1) % 3;
+      station.send(pair.station(), command(telemetry::kCmdRelearnColor, relearnt));
+    }
+    if (frame == 101) {
+      EXPECT_FALSE(f.context.learnt(relearnt)) << "forgotten, queued again";
+    }
     if (frame == 110) station.send(pair.station(), command(telemetry::kCmdSaveMap));
     if (frame == 120) station.send(pair.station(), command(telemetry::kCmdAbort));
   };
@@ -287,7 +295,7 @@ TEST(EndToEnd, CommandsFromTheLinkActOnTheMachine) {
   EXPECT_EQ(acks[0].result, static_cast<uint8_t>(CommandResult::kDenied));  // already running
   EXPECT_EQ(acks[1].result, static_cast<uint8_t>(CommandResult::kAccepted));
   EXPECT_EQ(acks[2].result, static_cast<uint8_t>(CommandResult::kAccepted));
-  EXPECT_EQ(acks[3].result, static_cast<uint8_t>(CommandResult::kUnsupported));
+  EXPECT_EQ(acks[3].result, static_cast<uint8_t>(CommandResult::kAccepted));
   EXPECT_EQ(acks[4].result, static_cast<uint8_t>(CommandResult::kAccepted));
   EXPECT_EQ(acks[5].result, static_cast<uint8_t>(CommandResult::kAccepted));
   EXPECT_TRUE(std::filesystem::exists(settings.out_dir + "/colormap.bin"));
