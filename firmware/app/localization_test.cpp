@@ -42,7 +42,10 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
   params.count = 500;
   params.seed = seed + 2;
   localization::ParticleFilter filter(params);
-  filter.initialize(believed, {0.3, 0.3, 0.3});
+  // Where learning left it believing it is, about as sure as its own filter
+  // was: a wider prior lets the first bearing alone (which fixes a family of
+  // poses, not one) pull the estimate metres away.
+  filter.initialize(believed, {0.15, 0.15, 0.1});
 
   const std::vector<planning::Obstacle> obstacles = planning::obstaclesOf(model);
   planning::WalkParams walk_params;
