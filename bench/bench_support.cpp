@@ -17,6 +17,12 @@ class MedianCollector : public benchmark::ConsoleReporter {
       const double ns =
           run.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(run.time_unit) * 1e9;
       const std::string name = run.run_name.str();
+      // A benchmark that failed (SkipWithError: a missing world file, a bad
+      // fixture) times nothing; its 0 ns must not read as a target met.
+      if (run.error_occurred) {
+        errors_[name] = run.error_message;
+        continue;
+      }
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") {
         medians_[name] = ns;
       } else if (run.run_type == Run::RT_Iteration && !medians_.count(name)) {
@@ -24,6 +30,11 @@ class MedianCollector : public benchmark::ConsoleReporter {
       }
     }
     ConsoleReporter::ReportRuns(runs);
+  }
+
+  const std::string* error(const std::string& name) const {
+    const auto it = errors_.find(name);
+    return it == errors_.end() ? nullptr : &it->second;
   }
 
   bool find(const std::string& name, double& ns) const {
@@ -41,6 +52,7 @@ class MedianCollector : public benchmark::ConsoleReporter {
  private:
   std::map<std::string, double> medians_;
   std::map<std::string, double> single_;
+  std::map<std::string, std::string> errors_;
 };
 
 std::string formatNs(double ns) {
@@ -70,6 +82,11 @@ int runWithSummary(int argc, char** argv, std::span<const Comparison> comparison
               "ratio", "met");
   for (const Comparison& c : comparisons) {
     double ns = 0;
+    if (const std::string* error = reporter.error(c.name)) {
+      std::printf("%-34s %12s %14s %12s %9s %8s  (%s)\n", c.name.c_str(), "failed", "-", "-", "-",
+                  "NO", error->c_str());
+      continue;
+    }
     if (!reporter.find(c.name, ns)) {
       std::printf("%-34s %12s\n", c.name.c_str(), "not run");
       continue;
