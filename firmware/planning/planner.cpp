@@ -12,6 +12,15 @@ double fSize(double area_m2, const PlannerWeights& w) {
   return w.size * (1.0 - std::exp(-area_m2 / w.size_scale_m2));
 }
 
+double seenArea(const CandidateRegion& region) {
+  if (!region.on_floor) return region.area();
+  // A floor marking is seen foreshortened, and a long thin one (a field
+  // line) shows a few pixels of its width wherever the robot stands: it
+  // counts as a square of its narrow side. The carpet stays large.
+  const double narrow = std::min(region.width_m, region.height_m);
+  return narrow * narrow;
+}
+
 double fUnique(const CandidateRegion& region, std::span<const bool> known,
                const PlannerWeights& w) {
   for (ColorIndex need : region.needs) {
@@ -26,7 +35,7 @@ double fUnique(const CandidateRegion& region, std::span<const bool> known,
 double Planner::score(int region, const hal::Pose2D& robot, std::span<const bool> known) const {
   const CandidateRegion& r = world_.regions[static_cast<size_t>(region)];
   const double d = std::hypot(r.x_m - robot.x_m, r.y_m - robot.y_m);
-  return fDistance(d, weights_) + fSize(r.area(), weights_) + fUnique(r, known, weights_);
+  return fDistance(d, weights_) + fSize(seenArea(r), weights_) + fUnique(r, known, weights_);
 }
 
 int Planner::bestRegion(ColorIndex color, const hal::Pose2D& robot,

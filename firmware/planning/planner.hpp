@@ -35,6 +35,9 @@ struct PlannerWeights {
 
 double fDistance(double distance_m, const PlannerWeights& w);
 double fSize(double area_m2, const PlannerWeights& w);
+// The area eq. 5's size factor weighs: a face's area, or for a floor marking
+// the square of its narrow side (see planner.cpp).
+double seenArea(const CandidateRegion& region);
 double fUnique(const CandidateRegion& region, std::span<const bool> known, const PlannerWeights& w);
 
 struct Choice {
