@@ -52,6 +52,20 @@ CandidateSearch::Sums CandidateSearch::sums(const planning::ImageBox& b) const {
   return s;
 }
 
+CandidateMatch CandidateSearch::inPlace(const planning::ImageBox& predicted,
+                                        double min_unlabeled_fraction) const {
+  CandidateMatch m;
+  if (predicted.empty() || w_ == 0) return m;
+  const Sums s = sums(predicted);
+  double var = s.sq / s.n;
+  for (int c = 0; c < 3; ++c)
+    var -= (s.s[c] / s.n) * (s.s[c] / s.n);
+  m.box = predicted;
+  m.sigma = std::sqrt(std::max(var, 0.0) / 3.0);
+  m.found = s.unlabeled >= min_unlabeled_fraction * s.n;
+  return m;
+}
+
 CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
                                        const CandidateSearchParams& params) const {
   CandidateMatch best;
@@ -93,7 +107,10 @@ CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
           contrast2 += d * d;
         }
       }
-      if (contrast2 < params.min_contrast * params.min_contrast) continue;
+      // An object that fills most of the view (a corridor's wall, the floor)
+      // has little around it to stand out from, and may match it by design.
+      const bool fills_view = bw * bh >= params.fills_view_fraction * w_ * h_;
+      if (!fills_view && contrast2 < params.min_contrast * params.min_contrast) continue;
       const double dx = static_cast<double>(i * step_x) / bw;
       const double dy = static_cast<double>(j * step_y) / bh;
       const double score = (var + params.noise_var) / (contrast2 + params.noise_var) *

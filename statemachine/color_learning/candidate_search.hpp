@@ -35,6 +35,7 @@ struct CandidateSearchParams {
   // (Euclidean, 8-bit units) is a patch of something uniform, such as the
   // wall beside a mispredicted object, not the object: it is no candidate.
   double min_contrast = 18.0;
+  double fills_view_fraction = 0.4;  // boxes this large need no contrast
 };
 
 struct CandidateMatch {
@@ -49,6 +50,9 @@ class CandidateSearch {
   void prepare(const hal::FrameView& frame, const vision::LabelImage& labels);
   CandidateMatch refine(const planning::ImageBox& predicted,
                         const CandidateSearchParams& params) const;
+  // The predicted box as it is, found if at least this share is unlabelled:
+  // for what does not move when the legs slip (the floor).
+  CandidateMatch inPlace(const planning::ImageBox& predicted, double min_unlabeled_fraction) const;
 
  private:
   struct Sums {

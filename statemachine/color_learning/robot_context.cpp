@@ -82,8 +82,17 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   search_.prepare(frame_.view(), labels_);
   CandidateSearchParams search = params_.search;
   search.min_unlabeled_fraction = params_.min_unlabeled_fraction;
-  const CandidateMatch match = search_.refine(box_, search);
-  if (!match.found || match.sigma > params_.max_region_sigma) return;
+  CandidateMatch match;
+  if (candidate.on_floor) {
+    // The floor does not move when the legs slip, and sliding toward the most
+    // uniform placement would climb from a patterned carpet onto the plainer
+    // wall: the prediction is sampled as it is, if still mostly unlabelled.
+    match = search_.inPlace(box_, params_.min_unlabeled_fraction);
+  } else {
+    match = search_.refine(box_, search);
+  }
+  // A carpet's pattern is its colour, not a sign of straddling two things.
+  if (!match.found || (!candidate.on_floor && match.sigma > params_.max_region_sigma)) return;
   const int shrink_x =
       static_cast<int>((1.0 - params_.sample_shrink) / 2 * (match.box.x1 - match.box.x0));
   const int shrink_y =
