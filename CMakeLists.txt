@@ -33,6 +33,7 @@ add_subdirectory(firmware)
 add_subdirectory(statemachine)
 add_subdirectory(statemachine/color_learning)
 add_subdirectory(firmware/app)
+add_subdirectory(groundstation)
 
 if(AUTOCHROMA_BUILD_TESTS OR AUTOCHROMA_BUILD_FUZZ)
   enable_testing()

@@ -1,0 +1,32 @@
+# The ground station (issue 6): a decoding core without UI (autochroma_gs_core:
+# frames -> messages and envelopes -> VehicleState; commands, parameters,
+# tlog recording and replay, exports), and the autochroma-gs console on top.
+# It depends on proto/ (the wire), hal/linux (links), firmware/vision (to
+# rebuild colour maps from streamed models) and the firmware's parameter table
+# (robot_params), so that ranges are never copied here.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NCURSESW REQUIRED IMPORTED_TARGET ncursesw)
+
+add_library(autochroma_gs_core STATIC
+  vehicle_state.cpp
+  link_monitor.cpp
+  decoder.cpp
+  command_sender.cpp
+  param_client.cpp
+  source.cpp
+  replay_source.cpp
+  recorder.cpp
+  json_output.cpp
+  pictures.cpp
+  options.cpp
+  session.cpp
+  half_block.cpp
+  text_layout.cpp)
+target_include_directories(autochroma_gs_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(autochroma_gs_core
+  PUBLIC autochroma_link autochroma_proto autochroma_telemetry autochroma_robot_params
+         autochroma_hal_linux autochroma_vision autochroma_image_io autochroma_util
+  PRIVATE autochroma_options)
+
+add_executable(autochroma-gs main.cpp dashboard.cpp dashboard_panes.cpp canvas.cpp param_screen.cpp)
+target_link_libraries(autochroma-gs PRIVATE autochroma_gs_core PkgConfig::NCURSESW autochroma_options)

@@ -1,0 +1,142 @@
+#include "groundstation/command_sender.hpp"
+
+#include "telemetry/command_handler.hpp"
+
+namespace autochroma::groundstation {
+
+namespace tel = telemetry;
+
+const char* commandName(Command command) {
+  switch (command) {
+    case Command::kStart:
+      return "start";
+    case Command::kPause:
+      return "pause";
+    case Command::kResume:
+      return "resume";
+    case Command::kAbort:
+      return "abort";
+    case Command::kRelearnColor:
+      return "relearn";
+    case Command::kSaveMap:
+      return "save map";
+  }
+  return "?";
+}
+
+const char* commandNameById(uint16_t id) {
+  switch (id) {
+    case tel::kCmdStart:
+      return "start";
+    case tel::kCmdPauseResume:
+      return "pause/resume";
+    case tel::kCmdAbort:
+      return "abort";
+    case tel::kCmdRelearnColor:
+      return "relearn";
+    case tel::kCmdSaveMap:
+      return "save map";
+    case tel::kCmdDoPauseContinue:
+      return "pause/continue";
+    default:
+      return "command";
+  }
+}
+
+const char* mavResultName(uint8_t result) {
+  switch (static_cast<tel::CommandResult>(result)) {
+    case tel::CommandResult::kAccepted:
+      return "ACCEPTED";
+    case tel::CommandResult::kTemporarilyRejected:
+      return "TEMPORARILY_REJECTED";
+    case tel::CommandResult::kDenied:
+      return "DENIED";
+    case tel::CommandResult::kUnsupported:
+      return "UNSUPPORTED";
+    case tel::CommandResult::kFailed:
+      return "FAILED";
+  }
+  return "UNKNOWN";
+}
+
+void CommandSender::send(Command command, int64_t now_us, int color) {
+  CommandRecord record;
+  record.label = commandName(command);
+  switch (command) {
+    case Command::kStart:
+      record.id = tel::kCmdStart;
+      break;
+    case Command::kPause:
+      record.id = tel::kCmdPauseResume;
+      record.params[0] = 0.0f;
+      break;
+    case Command::kResume:
+      record.id = tel::kCmdPauseResume;
+      record.params[0] = 1.0f;
+      break;
+    case Command::kAbort:
+      record.id = tel::kCmdAbort;
+      break;
+    case Command::kRelearnColor:
+      record.id = tel::kCmdRelearnColor;
+      record.params[0] = static_cast<float>(color);
+      record.label += " " + std::to_string(color);
+      break;
+    case Command::kSaveMap:
+      record.id = tel::kCmdSaveMap;
+      break;
+  }
+  for (CommandRecord& old : history_) {
+    if (old.id == record.id && old.phase == CommandRecord::Phase::kPending) {
+      old.phase = CommandRecord::Phase::kTimedOut;  // superseded: no longer waited for
+      old.done_us = now_us;
+    }
+  }
+  record.first_sent_us = now_us;
+  history_.push_back(record);
+  while (history_.size() > kHistory)
+    history_.pop_front();
+  transmit(history_.back(), now_us);
+}
+
+void CommandSender::transmit(CommandRecord& record, int64_t now_us) {
+  link::CommandLong message;
+  message.target_system = config_.target_system;
+  message.target_component = config_.target_component;
+  message.command = record.id;
+  // MAVLink: 0 for the first transmission, +1 for each retransmission.
+  message.confirmation = static_cast<uint8_t>(record.attempts);
+  message.param = record.params;
+  out_.send(sender_.encode(message));
+  ++record.attempts;
+  record.last_sent_us = now_us;
+}
+
+void CommandSender::tick(int64_t now_us) {
+  for (CommandRecord& r : history_) {
+    if (r.phase != CommandRecord::Phase::kPending) continue;
+    if (now_us - r.last_sent_us < config_.retry_interval_us) continue;
+    if (r.attempts >= config_.max_attempts) {
+      r.phase = CommandRecord::Phase::kTimedOut;
+      r.done_us = now_us;
+    } else {
+      transmit(r, now_us);
+    }
+  }
+}
+
+void CommandSender::onDecoded(const Decoded& decoded) {
+  const auto* ack = std::get_if<link::CommandAck>(&decoded.message);
+  if (ack == nullptr) return;
+  // Oldest pending of that id first: acks come back in order.
+  for (CommandRecord& r : history_) {
+    if (r.id == ack->command && r.phase == CommandRecord::Phase::kPending) {
+      r.phase = CommandRecord::Phase::kAcked;
+      r.result = ack->result;
+      r.done_us = decoded.received_us;
+      return;
+    }
+  }
+}
+
+}  // namespace autochroma::groundstation

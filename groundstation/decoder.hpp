@@ -1,0 +1,81 @@
+// The decoding core: bytes from any link -> FrameParser -> MAVLink messages
+// (HEARTBEAT, STATUSTEXT, PARAM_VALUE, COMMAND_ACK) and TUNNEL chunks ->
+// Reassembler -> protobuf Envelopes, all folded into one VehicleState. No UI
+// and no I/O: bytes and the time they arrived are passed in.
+//
+// Listeners see every decoded message (headless JSON) and every accepted
+// frame (the tlog recorder), in arrival order.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <variant>
+#include <vector>
+
+#include "groundstation/link_monitor.hpp"
+#include "groundstation/vehicle_state.hpp"
+#include "link/frame.hpp"
+#include "link/messages.hpp"
+#include "link/parser.hpp"
+#include "link/signing.hpp"
+#include "link/tunnel_chunks.hpp"
+#include "telemetry.pb.h"
+
+namespace autochroma::groundstation {
+
+struct Decoded {
+  uint8_t sysid = 0;
+  uint8_t compid = 0;
+  int64_t received_us = 0;
+  std::variant<link::Heartbeat, link::StatusText, link::ParamValue, link::CommandAck,
+               telemetry::Envelope>
+      message;
+};
+
+class DecodeListener {
+ public:
+  virtual ~DecodeListener() = default;
+  virtual void onFrame(const link::FrameView& /*frame*/, int64_t /*received_us*/) {}
+  virtual void onDecoded(const Decoded& /*decoded*/) {}
+};
+
+struct DecoderOptions {
+  std::optional<link::SecretKey> key;  // verify signed frames with it
+  int64_t lost_after_us = LinkMonitor::kDefaultLostAfterUs;
+};
+
+class TelemetryDecoder {
+ public:
+  // `state` must outlive the decoder.
+  explicit TelemetryDecoder(VehicleState& state, DecoderOptions options = {});
+
+  void addListener(DecodeListener* listener) { listeners_.push_back(listener); }
+
+  // Bytes received at now_us, cut anywhere.
+  void feed(std::span<const uint8_t> bytes, int64_t now_us);
+  // Time passes without bytes: link health, lost link, reassembly timeouts.
+  void tick(int64_t now_us);
+
+  const link::FrameParser& parser() const { return parser_; }
+  const link::Reassembler& reassembler() const { return reassembler_; }
+
+ private:
+  void onFrame(const link::FrameView& frame, int64_t now_us);
+  void onEnvelope(const telemetry::Envelope& envelope, int64_t now_us);
+  void emit(const link::FrameView& frame, int64_t now_us, decltype(Decoded::message) message);
+  void addLog(int64_t now_us, uint8_t severity, std::string text);
+
+  VehicleState& state_;
+  std::unique_ptr<link::Verifier> verifier_;
+  link::FrameParser parser_;
+  link::Reassembler reassembler_;
+  LinkMonitor monitor_;
+  std::vector<DecodeListener*> listeners_;
+};
+
+// MAV_SEVERITY for an EventLog severity, so both logs share one pane.
+uint8_t mavSeverity(telemetry::EventLog::Severity severity);
+
+}  // namespace autochroma::groundstation
