@@ -81,10 +81,6 @@ color_learning::ColorLearningParams learningParams(const world::World& world,
   // particles keep it (the localisation test measures the same filter at 500)
   // and the run at more than 10x real time.
   params.filter.count = 500;
-  // 32 bins a channel (8 levels each, 16 with the [1 2 1] smoothing), not the
-  // vision default of 64: a colour learnt at one pose must cover the shades
-  // other poses show. The lab carpet's recall rose from 95.3 % to 98.8 %.
-  params.learner.histogram_bins = {32, 32, 32};
   return params;
 }
 

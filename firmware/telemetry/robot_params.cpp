@@ -55,7 +55,7 @@ ParamTable robotParamTable(RobotTunables& t) {
   add(table, {"FIT_P_THRESH", "", kReal32, 0, 1, 0.05, "Gaussian iff p >= this"},
       bindField(l.learner.p_threshold));
   add(table,
-      {"HIST_BINS", "bins", kInt32, 1, 256, vision::HistogramModel::kDefaultBins[0],
+      {"HIST_BINS", "bins", kInt32, 1, 256, learning::ColorLearnerParams{}.histogram_bins[0],
        "histogram bins per channel"},
       {[&l] { return static_cast<double>(l.learner.histogram_bins[0]); },
        [&l](double v) { l.learner.histogram_bins.fill(static_cast<uint16_t>(v)); }});

@@ -133,7 +133,7 @@ TEST(LearnColor, AllHistSkipsTheTestAndLearnsAHistogram) {
   const auto* h = std::get_if<vision::HistogramModel>(&learned.model);
   ASSERT_NE(h, nullptr) << vision::kindName(learned.model);
   EXPECT_EQ(h->total(), kN);
-  EXPECT_EQ(h->bins(), vision::HistogramModel::kDefaultBins);
+  EXPECT_EQ(h->bins(), params.histogram_bins) << "the learner's bins, not the vision default";
   EXPECT_EQ(h->smoothing(), vision::HistogramSmoothing::kBinomial);
 }
 
