@@ -123,7 +123,7 @@ RunResult runLearning(const world::World& world, const RunOptions& options) {
     if (options.on_frame) {
       const std::string path = machine.activePath();
       options.on_frame(FrameTrace{static_cast<double>(clock.nowUs()) * 1e-6, path, ctx, robot,
-                                  camera.lastView()});
+                                  camera.lastView(), *result.map});
     }
     if (options.hook != nullptr) options.hook->onStep();
     if (static_cast<double>(clock.nowUs()) * 1e-6 >= options.max_sim_time_s) break;

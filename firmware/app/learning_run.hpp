@@ -32,10 +32,11 @@ struct StateChange {
 // One camera frame of a run, as the machine saw it: what `run --trace` logs.
 struct FrameTrace {
   double sim_time_s = 0.0;
-  const std::string& path;                // the machine's active state path
+  const std::string& path;  // the machine's active state path
   const color_learning::RobotContext& context;
   const sim::SimRobot& robot;
   const sim::RenderedView& view;  // the frame and its ground truth
+  const vision::ColorMap& map;    // as the frame was segmented with it
 };
 
 struct RunResult;

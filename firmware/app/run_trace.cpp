@@ -80,18 +80,7 @@ void RunTrace::snapshot(const FrameTrace& f, const std::string& why) {
   vision::RgbImage frame = vision::frameToRgb(f.view.frame.view());
   drawBox(frame, c.predictedBox(), {{255, 255, 0}});
   drawBox(frame, c.sampleBox(), {{0, 255, 255}});
-  // Labels are drawn without a map's names: the palette by label is enough to
-  // tell the colours apart in a trace.
-  vision::RgbImage labels(c.labels().width(), c.labels().height());
-  for (int y = 0; y < labels.height; ++y) {
-    for (int x = 0; x < labels.width; ++x) {
-      const vision::Label l = c.labels().at(x, y);
-      const vision::Color3 d = l == vision::kUnlabeled
-                                   ? vision::kUnlabeledDisplay
-                                   : vision::displayColor(world_.colors[static_cast<size_t>(l)], l);
-      std::copy(d.c.begin(), d.c.end(), labels.at(x, y));
-    }
-  }
+  const vision::RgbImage labels = vision::labelsToRgb(c.labels(), f.map);
   char name[128];
   std::snprintf(name, sizeof name, "/%04d-%07.1fs-%s.png", snapshots_++, f.sim_time_s, why.c_str());
   (void)vision::writePng(vision::sideBySide({&frame, &labels}), dir_ + name);

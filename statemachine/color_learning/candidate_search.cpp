@@ -52,16 +52,20 @@ CandidateSearch::Sums CandidateSearch::sums(const planning::ImageBox& b) const {
   return s;
 }
 
+double CandidateSearch::variance(const Sums& s) {
+  double var = s.sq / s.n;
+  for (int c = 0; c < 3; ++c)
+    var -= (s.s[c] / s.n) * (s.s[c] / s.n);
+  return std::max(var, 0.0);  // rounding can take it just below 0
+}
+
 CandidateMatch CandidateSearch::inPlace(const planning::ImageBox& predicted,
                                         double min_unlabeled_fraction) const {
   CandidateMatch m;
   if (predicted.empty() || w_ == 0) return m;
   const Sums s = sums(predicted);
-  double var = s.sq / s.n;
-  for (int c = 0; c < 3; ++c)
-    var -= (s.s[c] / s.n) * (s.s[c] / s.n);
   m.box = predicted;
-  m.sigma = std::sqrt(std::max(var, 0.0) / 3.0);
+  m.sigma = std::sqrt(variance(s) / 3.0);
   m.found = s.unlabeled >= min_unlabeled_fraction * s.n;
   return m;
 }
@@ -87,10 +91,7 @@ CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
       if (b.area() * 2 < bw * bh) continue;
       const Sums s = sums(b);
       if (s.unlabeled < params.min_unlabeled_fraction * s.n) continue;
-      double var = s.sq / s.n;
-      for (int c = 0; c < 3; ++c)
-        var -= (s.s[c] / s.n) * (s.s[c] / s.n);
-      var = std::max(var, 0.0);
+      const double var = variance(s);
       // Contrast with a ring around the box: an object stands out from what
       // surrounds it, a patch of uniform wall does not.
       const int gx = (b.x1 - b.x0) / 4 + 1;

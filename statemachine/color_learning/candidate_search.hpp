@@ -59,6 +59,8 @@ class CandidateSearch {
     double n = 0, unlabeled = 0, s[3] = {0, 0, 0}, sq = 0;
   };
   Sums sums(const planning::ImageBox& b) const;
+  // Summed over the three channels.
+  static double variance(const Sums& s);
 
   int w_ = 0, h_ = 0;
   // (w + 1) x (h + 1) each: channel sums, sum of squares, unlabelled count.
