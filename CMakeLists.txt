@@ -32,6 +32,7 @@ add_subdirectory(hal)
 add_subdirectory(firmware)
 add_subdirectory(statemachine)
 add_subdirectory(statemachine/color_learning)
+add_subdirectory(statemachine/free_space)
 add_subdirectory(firmware/app)
 add_subdirectory(groundstation)
 

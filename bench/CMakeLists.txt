@@ -29,3 +29,12 @@ add_executable(link_bench link_bench.cpp)
 target_include_directories(link_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(link_bench PRIVATE autochroma_bench_support autochroma_link
                       autochroma_util benchmark::benchmark autochroma_options)
+
+# Seed 001's free-space classifiers: our EM beside cv::ml::EM, and the
+# lookup-table classification of a bird-eye image.
+find_package(OpenCVModules REQUIRED COMPONENTS core ml)
+add_executable(freespace_bench freespace_bench.cpp)
+target_include_directories(freespace_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(freespace_bench PRIVATE autochroma_bench_support
+                      autochroma_freespace_classifier OpenCV::core OpenCV::ml
+                      benchmark::benchmark autochroma_options)

@@ -182,6 +182,9 @@ void TelemetryDecoder::onEnvelope(const telemetry::Envelope& e, int64_t now_us) 
     case telemetry::Envelope::kFreeSpaceMap:
       state_.free_space = e.free_space_map();
       break;
+    case telemetry::Envelope::kFreeSpaceModel:
+      state_.free_space_model = e.free_space_model();
+      break;
     case telemetry::Envelope::kEventLog:
       for (const auto& entry : e.event_log().entries())
         addLog(now_us, mavSeverity(entry.severity()), entry.text());

@@ -41,6 +41,8 @@ const char* bodyName(const telemetry::Envelope& e) {
       return "DETECTIONS";
     case telemetry::Envelope::kFreeSpaceMap:
       return "FREE_SPACE_MAP";
+    case telemetry::Envelope::kFreeSpaceModel:
+      return "FREE_SPACE_MODEL";
     case telemetry::Envelope::kThumbnail:
       return "THUMBNAIL";
     case telemetry::Envelope::kEventLog:

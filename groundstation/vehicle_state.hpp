@@ -88,6 +88,7 @@ struct VehicleState {
   std::optional<telemetry::ColorMapDigest> digest;
   std::optional<vision::LabelImage> thumbnail;
   std::optional<telemetry::FreeSpaceMap> free_space;
+  std::optional<models::FreeSpaceModel> free_space_model;
   std::deque<LogLine> log;  // newest last
   std::map<std::string, ParamRow> params;
   std::optional<AckRow> last_ack;

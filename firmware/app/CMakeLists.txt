@@ -18,10 +18,21 @@ target_link_libraries(autochroma_run_telemetry
   PUBLIC autochroma_run autochroma_telemetry autochroma_robot_params autochroma_hal_linux
   PRIVATE autochroma_options)
 
+# `freespace` and `experiment freespace`: seed 001 in the simulator (issue 7).
+find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
+add_library(autochroma_freespace_run STATIC freespace_run.cpp freespace_report.cpp
+                                            freespace_pictures.cpp freespace_sweep.cpp
+                                            freespace_plots.cpp freespace_experiment.cpp)
+target_link_libraries(autochroma_freespace_run
+  PUBLIC autochroma_app_support autochroma_free_space_robot autochroma_sim
+         autochroma_world_file autochroma_image_io
+  PRIVATE OpenCV::imgproc autochroma_options)
+
 find_package(Threads REQUIRED)  # experiment --jobs
 add_executable(autochroma main.cpp vision_demo.cpp segment_command.cpp render_command.cpp
-                          run_command.cpp experiment_command.cpp)
+                          run_command.cpp experiment_command.cpp freespace_command.cpp)
 target_link_libraries(autochroma PRIVATE autochroma_app_support autochroma_run
+                      autochroma_freespace_run
                       autochroma_run_telemetry autochroma_learning
                       autochroma_image_io autochroma_sim autochroma_world_file
                       Threads::Threads autochroma_options)

@@ -9,5 +9,6 @@ int segmentCommand(int argc, char** argv);
 int renderCommand(int argc, char** argv);
 int runCommand(int argc, char** argv);
 int experimentCommand(int argc, char** argv);
+int freespaceCommand(int argc, char** argv);
 
 }  // namespace autochroma::app

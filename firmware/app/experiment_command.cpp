@@ -20,6 +20,7 @@
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
 #include "app/evaluation.hpp"
+#include "app/freespace_experiment.hpp"
 #include "app/learning_run.hpp"
 #include "app/localization_test.hpp"
 #include "app/run_report.hpp"
@@ -29,16 +30,20 @@ namespace autochroma::app {
 namespace {
 
 constexpr const char* kHelp =
-    R"(usage: autochroma experiment table1|table2 [--out DIR] [--trials N] [--jobs N]
-                             [--worlds DIR]
+    R"(usage: autochroma experiment table1|table2|freespace [--out DIR] [--trials N]
+                             [--jobs N] [--worlds DIR]
 
 table1  AllGauss, AllHist and GaussHist in lab, corridor1 and corridor2:
         accuracy as mean ± sd over N seeds (default 5), and storage.
 table2  GaussHist over every planning configuration in DIR/configs (default
         worlds/configs) x N trials (default 10): planning success and
         localisation error with the learnt map; worst, best and average.
-Writes DIR (default out/experiments)/table1.{md,csv} or table2.{md,csv}, and
-runs.csv with one row per run.
+freespace  seed 001 in maze-normal and maze-colored x N runs (default 20),
+        each with 14 training and 14 test views: both classifiers in RGB,
+        normalised RGB and hue-saturation, swept over bins or components and
+        log Θ; the paper's Tables 1 and 2 and heat maps of F.
+Writes DIR (default out/experiments)/table1.{md,csv}, table2.{md,csv} or
+freespace.{md,csv} and freespace-*.png, and runs.csv with one row per run.
 )";
 
 struct Stat {
@@ -336,11 +341,13 @@ int experimentCommand(int argc, char** argv) {
     return args.has("help") ? 0 : 2;
   }
   const std::string table = args.positional[0];
-  if (table != "table1" && table != "table2") {
-    std::fprintf(stderr, "autochroma experiment: '%s' is not table1 or table2\n", table.c_str());
+  if (table != "table1" && table != "table2" && table != "freespace") {
+    std::fprintf(stderr, "autochroma experiment: '%s' is not table1, table2 or freespace\n",
+                 table.c_str());
     return 2;
   }
-  const auto trials = args.getInt("trials", table == "table1" ? 5 : 10);
+  const auto trials =
+      args.getInt("trials", table == "table1" ? 5 : (table == "freespace" ? 20 : 10));
   const auto jobs = args.getInt("jobs", 1);
   if (!trials || !jobs || trials.value() < 1 || trials.value() > 1000 || jobs.value() < 1 ||
       jobs.value() > 64) {
@@ -357,6 +364,7 @@ int experimentCommand(int argc, char** argv) {
   const std::string worlds = args.get("worlds", "worlds");
   const int n = static_cast<int>(trials.value());
   const int j = static_cast<int>(jobs.value());
+  if (table == "freespace") return freeSpaceExperiment(worlds, out, n, j);
   return table == "table1" ? table1(worlds, out, n, j) : table2(worlds, out, n, j);
 }
 

@@ -13,8 +13,10 @@ constexpr const char* kUsage = R"(usage: autochroma <command> [options]
 commands:
   run           learn the colours of a world autonomously (Algorithm 1) in the
                 simulator, and judge the map against ground truth
-  experiment    reproduce the paper's tables: table1 (representations x worlds),
-                table2 (planning configurations)
+  freespace     learn free space in a bird-eye view from the laser (seed 001) in a
+                maze, and score it
+  experiment    reproduce the papers' tables: table1 (representations x worlds),
+                table2 (planning configurations), freespace (seed 001)
   vision-demo   learn the nine field colours of a synthetic view with Algorithm 2,
                 build the colour map, segment a second view and report accuracy
   segment       segment images with a saved colour map
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
   if (command == "render") return autochroma::app::renderCommand(argc, argv);
   if (command == "run") return autochroma::app::runCommand(argc, argv);
   if (command == "experiment") return autochroma::app::experimentCommand(argc, argv);
+  if (command == "freespace") return autochroma::app::freespaceCommand(argc, argv);
   std::fprintf(stderr, "autochroma: unknown command '%s'\n%s", command.c_str(), kUsage);
   return 2;
 }

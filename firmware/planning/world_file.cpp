@@ -24,6 +24,10 @@ constexpr double kEps = 1e-9;
 constexpr double kRobotHeight_m = 0.3;
 constexpr double kDefaultRoomHeight_m = 2.5;
 constexpr double kDefaultHorizon_m = 0.6;
+constexpr int kMaxPaletteColours = 16;  // sim::kMaxPalette
+// The wheeled robot's defaults (proto/world.proto, WheeledRobot).
+constexpr double kDefaultBodyRadius_m = 0.25;
+constexpr double kDefaultBodyHeight_m = 0.25;
 
 // Keeps the first error protobuf's parser reports, with 1-based positions.
 class FirstError : public google::protobuf::io::ErrorCollector {
@@ -315,6 +319,16 @@ void checkAppearance(const std::string& field, const world::Appearance& a, Check
   checkRgb(field + ".texture_albedo", a.texture_albedo(), check);
   check.inRange(field + ".shades", a.shades(), 0, 64);
   check.inRange(field + ".contrast", a.contrast(), 0, 1);
+  check.inRange(field + ".brightness", a.brightness(), 0, 10);
+  if (check.failed()) return;
+  if (a.texture() == world::PALETTE &&
+      (a.palette_size() < 1 || a.palette_size() > kMaxPaletteColours)) {
+    return check.fail(field + ".palette: a PALETTE texture needs 1 to " +
+                      std::to_string(kMaxPaletteColours) + " colours, not " +
+                      std::to_string(a.palette_size()));
+  }
+  for (int i = 0; i < a.palette_size(); ++i)
+    checkRgb(at(field + ".palette", i), a.palette(i), check);
 }
 
 void checkSim(const world::World& w, const std::set<std::string>& labels, Check& check) {
@@ -366,6 +380,121 @@ void checkSim(const world::World& w, const std::set<std::string>& labels, Check&
   }
 }
 
+// Distance from (x, y) to an object's footprint (0 inside).
+double footprintDistance(const world::Object& o, double x, double y) {
+  const Footprint f = footprint(o);
+  const double dx = x - o.position().x_m();
+  const double dy = y - o.position().y_m();
+  if (f.round) return std::max(0.0, std::hypot(dx, dy) - f.half_x);
+  const double c = std::cos(o.yaw_deg() * kDegToRad);
+  const double s = std::sin(o.yaw_deg() * kDegToRad);
+  const double qx = std::max(0.0, std::abs(c * dx + s * dy) - f.half_x);
+  const double qy = std::max(0.0, std::abs(-s * dx + c * dy) - f.half_y);
+  return std::hypot(qx, qy);
+}
+
+// The first object (not a PLANE, reaching below `height`) within `radius` of
+// any point of the segment a-b, or -1.
+int obstacleNear(const world::World& w, double ax, double ay, double bx, double by, double radius,
+                 double height) {
+  const double length = std::hypot(bx - ax, by - ay);
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / 0.02)));
+  for (int i = 0; i < w.objects_size(); ++i) {
+    const world::Object& o = w.objects(i);
+    if (o.geometry() == world::PLANE || bottom(o) >= height || top(o) <= 0.02) continue;
+    for (int k = 0; k <= steps; ++k) {
+      const double t = static_cast<double>(k) / steps;
+      if (footprintDistance(o, ax + t * (bx - ax), ay + t * (by - ay)) < radius - kEps) return i;
+    }
+  }
+  return -1;
+}
+
+void checkOmniRig(const world::World& w, double body_radius, double body_height, Check& check) {
+  const world::OmniRig& o = w.wheeled().omni();
+  const std::string f = "wheeled.omni.";
+  check.inRange(f + "width_px", o.width_px(), 0, 4096);
+  check.inRange(f + "height_px", o.height_px(), 0, 4096);
+  if (check.failed()) return;
+  const hal::OmniIntrinsics in = omniIntrinsics(w);
+  check.inRange(f + "center_x_px", o.center_x_px(), 0, in.width_px);
+  check.inRange(f + "center_y_px", o.center_y_px(), 0, in.height_px);
+  check.atLeast(f + "horizon_radius_px", o.horizon_radius_px(), 0);
+  check.atLeast(f + "rim_radius_px", o.rim_radius_px(), 0);
+  check.atLeast(f + "body_mask_radius_px", o.body_mask_radius_px(), 0);
+  check.inRange(f + "viewpoint_height_m", o.viewpoint_height_m(), 0, roomHeight(w));
+  check.inRange(f + "frame_rate_hz", o.frame_rate_hz(), 0, 1000);
+  if (check.failed()) return;
+  if (!(in.body_mask_radius_px < in.rim_radius_px)) {
+    return check.fail(f + "body_mask_radius_px: must be less than rim_radius_px (" +
+                      fmt(in.rim_radius_px) + ")");
+  }
+  if (!(body_height < in.viewpoint_height_m)) {
+    return check.fail("wheeled.body_height_m: " + fmt(body_height) +
+                      " m must be below the camera's viewpoint (wheeled.omni.viewpoint_height_m, " +
+                      fmt(in.viewpoint_height_m) + " m)");
+  }
+  // The robot's top must lie inside the mask, or free-space learning would
+  // take the robot for floor (seed 001: "the top of the robot is always visible").
+  const double theta = std::atan2(body_radius, in.viewpoint_height_m - body_height);
+  const double edge_px = in.horizon_radius_px * std::tan(theta / 2);
+  if (in.body_mask_radius_px < edge_px) {
+    check.fail(f + "body_mask_radius_px: " + fmt(in.body_mask_radius_px) +
+               " px does not cover the robot's top, which reaches " + fmt(std::ceil(edge_px)) +
+               " px");
+  }
+}
+
+void checkWheeled(const world::World& w, Check& check) {
+  if (!w.has_wheeled() || check.failed()) return;
+  const world::WheeledRobot& r = w.wheeled();
+  check.inRange("wheeled.body_radius_m", r.body_radius_m(), 0, 2);
+  check.inRange("wheeled.body_height_m", r.body_height_m(), 0, 2);
+  check.atLeast("wheeled.route_speed_mps", r.route_speed_mps(), 0);
+  if (check.failed()) return;
+  const double radius = r.body_radius_m() > 0 ? r.body_radius_m() : kDefaultBodyRadius_m;
+  const double height = r.body_height_m() > 0 ? r.body_height_m() : kDefaultBodyHeight_m;
+  checkOmniRig(w, radius, height, check);
+
+  const world::Laser& l = r.laser();
+  check.inRange("wheeled.laser.mount_x_m", l.mount_x_m(), -radius, radius);
+  check.inRange("wheeled.laser.mount_height_m", l.mount_height_m(), 0, roomHeight(w));
+  check.inRange("wheeled.laser.fov_deg", l.fov_deg(), 0, 360);
+  check.inRange("wheeled.laser.step_deg", l.step_deg(), 0, 10);
+  check.atLeast("wheeled.laser.max_range_m", l.max_range_m(), 0);
+  check.atLeast("wheeled.laser.range_sigma_m", l.range_sigma_m(), 0);
+  check.inRange("wheeled.laser.scan_rate_hz", l.scan_rate_hz(), 0, 1000);
+  if (!check.failed() && l.step_deg() > 0 && l.step_deg() > (l.fov_deg() > 0 ? l.fov_deg() : 180)) {
+    check.fail("wheeled.laser.step_deg: must not exceed fov_deg");
+  }
+  const world::WheeledMotion& m = r.motion();
+  check.atLeast("wheeled.motion.max_speed_mps", m.max_speed_mps(), 0);
+  check.atLeast("wheeled.motion.max_turn_degps", m.max_turn_degps(), 0);
+  check.atLeast("wheeled.motion.odometry_noise", m.odometry_noise(), 0);
+  check.inRange("wheeled.motion.slippage", m.slippage(), 0, 1);
+  if (check.failed()) return;
+
+  // The operator drives straight from the start through every waypoint: each
+  // leg must leave room for the body.
+  double x = w.start().x_m();
+  double y = w.start().y_m();
+  std::string from = "start";
+  for (int i = 0; i < r.route_size() && !check.failed(); ++i) {
+    const world::Pose2& p = r.route(i);
+    const std::string field = at("wheeled.route", i);
+    checkPose(w, field, p, check);
+    if (check.failed()) return;
+    const int hit = obstacleNear(w, x, y, p.x_m(), p.y_m(), radius, height);
+    if (hit >= 0) {
+      return check.fail(field + ": the way from " + from + " passes within " + fmt(radius) +
+                        " m (wheeled.body_radius_m) of " + objectName(hit, w.objects(hit)));
+    }
+    x = p.x_m();
+    y = p.y_m();
+    from = field;
+  }
+}
+
 // The first semantic problem, or "".
 std::string validate(const world::World& w) {
   if (w.colors().empty()) return "colors: at least one colour is needed";
@@ -411,6 +540,7 @@ std::string validate(const world::World& w) {
   for (const world::Object& o : w.objects())
     labels.insert(o.label());
   checkSim(w, labels, check);
+  checkWheeled(w, check);
   return check.message();
 }
 
@@ -569,6 +699,25 @@ double cameraHeight(const world::World& w) {
 
 double horizonHeight(const world::World& w) {
   return w.horizon_m() > 0 ? w.horizon_m() : kDefaultHorizon_m;
+}
+
+hal::OmniIntrinsics omniIntrinsics(const world::World& w) {
+  hal::OmniIntrinsics c;
+  const world::OmniRig& f = w.wheeled().omni();
+  if (f.width_px() > 0) c.width_px = f.width_px();
+  if (f.height_px() > 0) c.height_px = f.height_px();
+  c.center_x_px = f.center_x_px() > 0 ? f.center_x_px() : c.width_px / 2.0;
+  c.center_y_px = f.center_y_px() > 0 ? f.center_y_px() : c.height_px / 2.0;
+  if (f.horizon_radius_px() > 0) c.horizon_radius_px = f.horizon_radius_px();
+  if (f.rim_radius_px() > 0) c.rim_radius_px = f.rim_radius_px();
+  if (f.body_mask_radius_px() > 0) c.body_mask_radius_px = f.body_mask_radius_px();
+  if (f.viewpoint_height_m() > 0) c.viewpoint_height_m = f.viewpoint_height_m();
+  if (f.frame_rate_hz() > 0) c.frame_rate_hz = f.frame_rate_hz();
+  return c;
+}
+
+hal::Pose2D laserMount(const world::World& w) {
+  return {w.wheeled().laser().mount_x_m(), 0.0, 0.0};
 }
 
 }  // namespace autochroma::planning

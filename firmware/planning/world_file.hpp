@@ -6,12 +6,14 @@
 // a semantic error names the field and the object, e.g.
 //   worlds/lab.textproto: objects[3] "ball": color "orang" is not one of colors
 //   worlds/lab.textproto: sim.lights[2].intensity: must be >= 0
+//   worlds/maze-normal.textproto: wheeled.laser.max_range_m: must be >= 0
 #pragma once
 
 #include <string>
 #include <string_view>
 
 #include "hal/camera.hpp"
+#include "hal/omni_camera.hpp"
 #include "hal/pose.hpp"
 #include "planning/world_model.hpp"
 #include "util/expected.hpp"
@@ -44,5 +46,12 @@ hal::CameraIntrinsics cameraIntrinsics(const world::World& w);
 double cameraHeight(const world::World& w);
 // Pixels of surfaces higher than this are not scored (0 in the file: 0.6 m).
 double horizonHeight(const world::World& w);
+// The wheeled robot's omnidirectional camera (`wheeled.omni`), with
+// hal::OmniIntrinsics' defaults where the file leaves a value 0 (the centre:
+// the image's middle).
+hal::OmniIntrinsics omniIntrinsics(const world::World& w);
+// Where the laser sits on the wheeled robot, in the robot's frame
+// (`wheeled.laser.mount_x_m` forward, facing forward).
+hal::Pose2D laserMount(const world::World& w);
 
 }  // namespace autochroma::planning

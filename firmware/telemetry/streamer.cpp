@@ -146,6 +146,12 @@ void Telemetry::publishFreeSpaceMap(const FreeSpaceMap& map) {
   publish(TrafficKind::kFreeSpaceMap, e, 0);
 }
 
+void Telemetry::publishFreeSpaceModel(const models::FreeSpaceModel& model) {
+  Envelope e;
+  *e.mutable_free_space_model() = model;
+  publish(TrafficKind::kFreeSpaceModel, e, 0);
+}
+
 void Telemetry::publishThumbnail(const ImageThumbnail& thumbnail) {
   Envelope e;
   *e.mutable_thumbnail() = thumbnail;

@@ -81,6 +81,7 @@ class Telemetry {
   void publishPose(const Pose& pose);
   void publishDetections(const Detections& detections);
   void publishFreeSpaceMap(const FreeSpaceMap& map);
+  void publishFreeSpaceModel(const models::FreeSpaceModel& model);
   void publishThumbnail(const ImageThumbnail& thumbnail);
   void publishEvent(EventLog::Severity severity, const std::string& text);
   void publishStatusText(uint8_t severity, const std::string& text);

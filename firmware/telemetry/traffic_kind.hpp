@@ -25,6 +25,7 @@ enum class TrafficKind : uint8_t {
   kColorMapDigest,
   kFreeSpaceMap,
   kThumbnail,
+  kFreeSpaceModel,
   kCount
 };
 inline constexpr size_t kTrafficKinds = static_cast<size_t>(TrafficKind::kCount);
@@ -49,6 +50,7 @@ constexpr Priority priorityOf(TrafficKind kind) {
       return Priority::kPeriodic;
     case TrafficKind::kColorModel:
     case TrafficKind::kColorMapDigest:
+    case TrafficKind::kFreeSpaceModel:
       return Priority::kModel;
     case TrafficKind::kFreeSpaceMap:
     case TrafficKind::kThumbnail:
@@ -60,9 +62,9 @@ constexpr Priority priorityOf(TrafficKind kind) {
 
 constexpr const char* kindName(TrafficKind kind) {
   constexpr const char* kNames[] = {
-      "heartbeat",        "command_ack",    "param_value", "statustext", "transition",
-      "event_log",        "status",         "pose",        "detections", "color_model",
-      "color_map_digest", "free_space_map", "thumbnail"};
+      "heartbeat",        "command_ack",    "param_value", "statustext",      "transition",
+      "event_log",        "status",         "pose",        "detections",      "color_model",
+      "color_map_digest", "free_space_map", "thumbnail",   "free_space_model"};
   const auto i = static_cast<size_t>(kind);
   return i < kTrafficKinds ? kNames[i] : "?";
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hal/ycbcr.hpp"
+#include "sim/texture.hpp"
 
 namespace autochroma::sim {
 namespace {
@@ -28,37 +29,6 @@ struct NoiseSource {
     return static_cast<float>(sum - 510) * kInvSigma;
   }
 };
-
-uint32_t hashCell(int32_t i, int32_t j) {
-  uint32_t h = static_cast<uint32_t>(i) * 0x8DA6B343U ^ static_cast<uint32_t>(j) * 0xD8163841U;
-  h ^= h >> 15;
-  h *= 0x2C1B3C6DU;
-  h ^= h >> 12;
-  return h;
-}
-
-// Albedo at a surface point: the texture in the surface's (a, b) coordinates.
-std::array<float, 3> albedoAt(const Material& m, float a, float b) {
-  switch (m.texture) {
-    case TextureKind::kSolid:
-      return m.albedo;
-    case TextureKind::kChecker: {
-      const auto i = static_cast<int32_t>(std::floor(a / m.scale_m));
-      const auto j = static_cast<int32_t>(std::floor(b / m.scale_m));
-      return ((i + j) & 1) != 0 ? m.albedo2 : m.albedo;
-    }
-    case TextureKind::kCarpet: {
-      const auto i = static_cast<int32_t>(std::floor(a / m.scale_m));
-      const auto j = static_cast<int32_t>(std::floor(b / m.scale_m));
-      const int shade = static_cast<int>(hashCell(i, j) % static_cast<uint32_t>(m.shades));
-      const float k =
-          m.shades > 1 ? static_cast<float>(shade) / static_cast<float>(m.shades - 1) : 0.0F;
-      const float f = 1.0F - m.contrast * k;
-      return {m.albedo[0] * f, m.albedo[1] * f, m.albedo[2] * f};
-    }
-  }
-  return m.albedo;
-}
 
 uint8_t toByte(float v) {
   return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));

@@ -27,6 +27,9 @@ Material material(const world::Appearance& a) {
     case world::CARPET:
       m.texture = TextureKind::kCarpet;
       break;
+    case world::PALETTE:
+      m.texture = TextureKind::kPalette;
+      break;
     default:
       m.texture = TextureKind::kSolid;
       break;
@@ -34,6 +37,11 @@ Material material(const world::Appearance& a) {
   m.scale_m = a.texture_scale_m() > 0 ? static_cast<float>(a.texture_scale_m()) : 0.1F;
   m.shades = a.shades() > 0 ? a.shades() : 4;
   m.contrast = static_cast<float>(std::clamp(a.contrast(), 0.0, 1.0));
+  for (const world::Rgb& c : a.palette()) {
+    if (m.palette_size == kMaxPalette) break;  // the loader refuses more
+    m.palette[m.palette_size++] = rgb(c);
+  }
+  m.brightness = a.brightness() > 0 ? static_cast<float>(a.brightness()) : 1.0F;
   return m;
 }
 

@@ -23,7 +23,9 @@ namespace autochroma::sim {
 inline constexpr uint8_t kNoLabel = 0xFF;   // floor, room: no colour of Colors[]
 inline constexpr uint8_t kNoObject = 0xFF;  // floor, room: no object
 
-enum class TextureKind : uint8_t { kSolid, kChecker, kCarpet };
+enum class TextureKind : uint8_t { kSolid, kChecker, kCarpet, kPalette };
+
+inline constexpr int kMaxPalette = 16;  // colours of a PALETTE texture
 
 struct Material {
   std::array<float, 3> albedo{128, 128, 128};   // RGB 0..255 under unit irradiance
@@ -34,6 +36,9 @@ struct Material {
   float scale_m = 0.1F;
   int shades = 4;
   float contrast = 0.0F;
+  std::array<std::array<float, 3>, kMaxPalette> palette{};  // PALETTE's colours
+  uint32_t palette_size = 0;
+  float brightness = 1.0F;  // a factor on every texture's albedo
 };
 
 enum class Shape : uint8_t { kBox, kCylinder, kSphere };

@@ -114,11 +114,14 @@ TEST(Worlds, EveryWorldIsCompleteForTheSimulator) {
     for (const world::Object& o : w.objects()) {
       EXPECT_EQ(appearances[o.label()], 1) << o.label() << " needs one appearance";
     }
+    EXPECT_GE(w.sim().lights_size(), 2);
+    EXPECT_GT(w.sim().noise_sigma(), 0);
+    // Seed 001's mazes drive a wheeled robot along a route; they learn free
+    // space, not colours (WheeledWorldsTourTheirMazeFromTheMiddle).
+    if (w.has_wheeled()) continue;
     EXPECT_EQ(w.localization_colors_size(), 5);
     EXPECT_GE(w.test_views_size(), 15);
     EXPECT_GE(w.test_points_size(), 5);
-    EXPECT_GE(w.sim().lights_size(), 2);
-    EXPECT_GT(w.sim().noise_sigma(), 0);
     for (const std::string& color : w.colors()) {
       const auto candidate = [&](const world::Object& o) {
         return o.color() == color && !o.not_a_candidate();
@@ -134,6 +137,41 @@ TEST(Worlds, EveryWorldIsCompleteForTheSimulator) {
       EXPECT_GE(views, 2) << color << " is in front of too few test views";
     }
   }
+}
+
+// The route stands in for seed 001's operator: "the robot was spawned in the
+// middle of the maze. Tele-operation was then used to drive around".
+TEST(Worlds, WheeledWorldsTourTheirMazeFromTheMiddle) {
+  int mazes = 0;
+  for (const fs::path& file : textprotosIn(kWorlds)) {
+    const world::World w = loadOrFail(file);
+    if (!w.has_wheeled()) continue;
+    SCOPED_TRACE(file.string());
+    ++mazes;
+    const world::Field& f = w.field();
+    EXPECT_NEAR(w.start().x_m(), (f.x_min_m() + f.x_max_m()) / 2, 0.5);
+    EXPECT_NEAR(w.start().y_m(), (f.y_min_m() + f.y_max_m()) / 2, 0.5);
+    ASSERT_GE(w.wheeled().route_size(), 10);
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (const world::Pose2& p : w.wheeled().route()) {
+      x0 = std::min(x0, p.x_m());
+      x1 = std::max(x1, p.x_m());
+      y0 = std::min(y0, p.y_m());
+      y1 = std::max(y1, p.y_m());
+    }
+    EXPECT_GT(x1 - x0, 0.7 * (f.x_max_m() - f.x_min_m()));
+    EXPECT_GT(y1 - y0, 0.7 * (f.y_max_m() - f.y_min_m()));
+    // Walls taller than the camera's viewpoint hide the floor behind them.
+    const double viewpoint = omniIntrinsics(w).viewpoint_height_m;
+    int walls = 0;
+    for (const world::Object& o : w.objects()) {
+      if (o.color() != "wall") continue;
+      ++walls;
+      EXPECT_GT(o.position().z_m() + o.height_m() / 2, viewpoint) << o.label();
+    }
+    EXPECT_GE(walls, 8);
+  }
+  EXPECT_GE(mazes, 2);
 }
 
 TEST(Worlds, EveryConfigLoadsAndSaysWhyItIsHard) {

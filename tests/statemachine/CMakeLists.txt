@@ -20,3 +20,9 @@ autochroma_test(color_learning_tests
           candidate_search_test.cpp
   LIBS autochroma_color_learning_robot)
 target_compile_definitions(color_learning_tests PRIVATE AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Seed 001's free-space learning: the transition table on a mocked context.
+autochroma_test(free_space_machine_tests
+  SOURCES free_space_machine_test.cpp
+  LIBS autochroma_free_space)
+target_compile_definitions(free_space_machine_tests PRIVATE AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

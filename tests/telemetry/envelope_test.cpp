@@ -20,7 +20,7 @@ namespace {
 using google::protobuf::util::MessageDifferencer;
 
 std::vector<Envelope> sampleBodies() {
-  std::vector<Envelope> out(9);
+  std::vector<Envelope> out(10);
   Status* s = out[0].mutable_status();
   s->set_state_path("Learning > LearningColor > Moving");
   s->set_state_id(5);
@@ -92,6 +92,17 @@ std::vector<Envelope> sampleBodies() {
   e->set_time_s(3.0);
   e->set_severity(EventLog::WARNING);
   e->set_text("command Pause refused in this state");
+  models::FreeSpaceModel* fs = out[9].mutable_free_space_model();
+  fs->mutable_free()->set_kind(models::FreeSpaceModel::GMM);
+  fs->mutable_free()->set_space(models::FreeSpaceModel::NORMALIZED_RGB);
+  fs->mutable_free()->mutable_mixture()->set_dims(2);
+  fs->mutable_free()->mutable_mixture()->add_weights(1.0);
+  for (double v : {0.3, 0.4})
+    fs->mutable_free()->mutable_mixture()->add_means(v);
+  for (double v : {1e-3, 0.0, 0.0, 2e-3})
+    fs->mutable_free()->mutable_mixture()->add_covariances(v);
+  fs->set_theta(0.004);
+  fs->set_f_measure(0.89);
   return out;
 }
 
@@ -113,6 +124,8 @@ void publish(Telemetry& t, const Envelope& e) {
       return t.publishFreeSpaceMap(e.free_space_map());
     case Envelope::kThumbnail:
       return t.publishThumbnail(e.thumbnail());
+    case Envelope::kFreeSpaceModel:
+      return t.publishFreeSpaceModel(e.free_space_model());
     case Envelope::kEventLog:
       return t.publishEvent(e.event_log().entries(0).severity(), e.event_log().entries(0).text());
     case Envelope::BODY_NOT_SET:

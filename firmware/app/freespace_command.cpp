@@ -1,0 +1,159 @@
+// `autochroma freespace --world W`: seed 001 on the simulator HAL. The
+// wheeled robot drives the maze's route, labels bird-eye views from its laser,
+// trains the histogram or GMM classifier on the free pixels, validates it on
+// views from elsewhere, and publishes it; `--load-model` instead runs a
+// camera-only robot on a model learnt before.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "app/cli_args.hpp"
+#include "app/commands.hpp"
+#include "app/freespace_pictures.hpp"
+#include "app/freespace_report.hpp"
+#include "app/freespace_run.hpp"
+#include "freespace/model_file.hpp"
+#include "planning/world_file.hpp"
+#include "vision/image_io.hpp"
+
+namespace autochroma::app {
+namespace {
+
+constexpr const char* kHelp =
+    R"(usage: autochroma freespace --world FILE [--classifier hist|gmm] [--space rgb|nrgb|hs]
+                            [--bins N] [--components K] [--theta T] [--obstacle-model]
+                            [--seed N] [--out DIR] [--load-model FILE]
+
+Seed 001 (free space in a bird-eye view) on the simulator HAL. The wheeled
+robot drives the world's route with its omnidirectional camera and laser,
+keeps bird-eye views along the way, labels them from the laser's occupancy
+grid, trains a colour classifier on the free pixels of the first half of the
+drive and scores it on views from the second half (precision, recall, F).
+
+  --classifier  gmm (default; eqs. 6-7) or hist (eqs. 4-5)
+  --space       nrgb (default; eq. 8), rgb, or hs (HSV hue-saturation)
+  --bins N      histogram bins per channel (default 12)
+  --components K  GMM components (default 1); 0 chooses K by BIC (up to 8)
+  --theta T     the threshold of eqs. 5 and 7; 0 (default) chooses it by
+                maximising F on held-out training views
+  --obstacle-model  also learn the obstacles' colours: (free, obstacle, unknown)
+  --load-model FILE  a camera-only robot: no training, score FILE's model
+  --seed N      (default 1)
+
+Writes into DIR (default out/freespace): report.json, report.md,
+freespace_model.bin (what a camera-only robot loads), omni.png (the last
+omni frame), and views.png (test views: bird-eye | laser labels | classified
+| ground truth).
+)";
+
+int fail(const std::string& message, int code = 1) {
+  std::fprintf(stderr, "autochroma freespace: %s\n", message.c_str());
+  return code;
+}
+
+util::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
+  freespace::TrainerSettings s;
+  auto kind = freespace::parseClassifierKind(args.get("classifier", "gmm"));
+  if (!kind) return util::Error{"--" + kind.error()};
+  s.kind = kind.value();
+  auto space = freespace::parseColorSpace(args.get("space", "nrgb"));
+  if (!space) return util::Error{"--space: " + space.error()};
+  s.space = space.value();
+  auto bins = args.getInt("bins", 12);
+  if (!bins) return util::Error{bins.error()};
+  if (bins.value() < 1 || bins.value() > 256) return util::Error{"--bins must be in 1..256"};
+  s.bins = static_cast<int>(bins.value());
+  auto k = args.getInt("components", 1);
+  if (!k) return util::Error{k.error()};
+  if (k.value() < 0 || k.value() > 16) return util::Error{"--components must be in 0..16"};
+  s.components = static_cast<int>(k.value());
+  const std::string theta = args.get("theta", "0");
+  char* end = nullptr;
+  s.theta = std::strtod(theta.c_str(), &end);
+  if (end == theta.c_str() || *end != '\0' || !(s.theta >= 0.0 && s.theta <= 1.0))
+    return util::Error{"--theta: '" + theta + "' is not a number in [0, 1]"};
+  s.obstacle_model = args.has("obstacle-model");
+  return s;
+}
+
+}  // namespace
+
+int freespaceCommand(int argc, char** argv) {
+  const auto parsed = parseArgs(argc, argv, 2,
+                                {{"world", "classifier", "space", "bins", "components", "theta",
+                                  "seed", "out", "load-model", "max-time"},
+                                 {"obstacle-model"}});
+  if (!parsed) return fail(parsed.error(), 2);
+  const Args& args = parsed.value();
+  if (args.has("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (args.get("world").empty()) return fail("needs --world FILE (see --help)", 2);
+  const auto settings = trainerSettings(args);
+  if (!settings) return fail(settings.error(), 2);
+  const auto seed = args.getInt("seed", 1);
+  if (!seed || seed.value() < 0) return fail(seed ? "--seed must be >= 0" : seed.error(), 2);
+  const auto max_time = args.getInt("max-time", 900);
+  if (!max_time || max_time.value() < 1)
+    return fail(max_time ? "--max-time must be >= 1" : max_time.error(), 2);
+  const auto world = planning::loadWorld(args.get("world"));
+  if (!world) return fail(world.error());
+  std::optional<freespace::FreeSpaceClassifier> loaded;
+  if (!args.get("load-model").empty()) {
+    auto model = freespace::loadModel(args.get("load-model"));
+    if (!model) return fail(model.error());
+    loaded = std::move(model).value();
+  }
+  const std::string out = args.get("out", "out/freespace");
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) return fail(out + ": " + ec.message());
+
+  FreeSpaceRunOptions options;
+  options.trainer = settings.value();
+  options.seed = static_cast<uint64_t>(seed.value());
+  options.max_time_s = static_cast<double>(max_time.value());
+  options.log = [](const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  };
+  auto run = runFreeSpace(world.value(), options);
+  if (!run) return fail(run.error());
+  FreeSpaceRun& r = run.value();
+  if (loaded) {
+    // The camera-only robot: its views still carry the laser's labels here,
+    // but only to score the loaded model; nothing is trained on them.
+    r.classifier = std::move(*loaded);
+    r.test_scores = r.classifier.score(r.test, r.valid);
+  }
+  if (r.classifier.trained() && !loaded) {
+    models::FreeSpaceModel message = r.classifier.toMessage();
+    message.set_world(r.world);
+    message.set_seed(options.seed);
+    message.set_precision(r.test_scores.laser.precision());
+    message.set_recall(r.test_scores.laser.recall());
+    message.set_f_measure(r.test_scores.laser.f());
+    auto saved = freespace::saveModel(message, out + "/freespace_model.bin");
+    if (!saved) return fail(saved.error());
+  }
+  if (auto s = vision::writePng(vision::frameToRgb(r.last_omni.view()), out + "/omni.png"); !s)
+    return fail(s.error());
+  if (auto s =
+          vision::writePng(testViewsPicture(r.test, r.classifier, r.valid, 3), out + "/views.png");
+      !s)
+    return fail(s.error());
+  if (auto s = writeFreeSpaceReport(r, options, loaded.has_value(), out); !s)
+    return fail(s.error());
+  std::printf("%s: %s after %.1f s simulated (%.1f s wall), %.1f m driven, %.1f s stalled\n",
+              r.world.c_str(), r.final_state.c_str(), r.sim_time_s, r.wall_time_s, r.travelled_m,
+              r.stalled_s);
+  std::printf("test views vs laser: precision %.3f recall %.3f F %.3f   vs truth: F %.3f\n",
+              r.test_scores.laser.precision(), r.test_scores.laser.recall(),
+              r.test_scores.laser.f(), r.test_scores.truth.f());
+  std::printf("wrote %s/report.json, report.md, views.png, omni.png\n", out.c_str());
+  return r.ok || loaded ? 0 : 1;
+}
+
+}  // namespace autochroma::app

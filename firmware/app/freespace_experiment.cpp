@@ -1,0 +1,354 @@
+#include "app/freespace_experiment.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "app/freespace_plots.hpp"
+#include "app/freespace_run.hpp"
+#include "app/freespace_sweep.hpp"
+#include "freespace/laser_labeler.hpp"
+#include "planning/world_file.hpp"
+#include "util/atomic_file.hpp"
+#include "vision/image_io.hpp"
+
+namespace autochroma::app {
+namespace {
+
+// The two mazes in the paper's order: Map 1, Map 2.
+constexpr const char* kMazes[] = {"maze-normal", "maze-colored"};
+
+struct Auto {  // the automatic choices on one run
+  std::string what;
+  double f = 0.0;  // vs laser labels on the test views
+  double f_truth = 0.0;
+  double theta = 0.0;
+  int n = 0;
+};
+
+struct TrialResult {
+  int maze = 0;
+  uint64_t seed = 0;
+  bool ok = false;
+  std::string error;
+  double wall_s = 0.0;
+  std::vector<SweepGrid> grids;  // one per sweepSettings()
+  std::vector<Auto> autos;
+  double label_f = 0.0;  // the laser's labels against ground truth
+};
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char s[128];
+  std::snprintf(s, sizeof s, f, a, b, c);
+  return s;
+}
+
+// The pipeline a robot runs without a person choosing: Θ on held-out
+// training views, K by BIC for the GMM, and the obstacle model.
+std::vector<Auto> automatic(const FreeSpaceRun& run, uint64_t seed) {
+  using freespace::ClassifierKind;
+  using freespace::ColorSpace;
+  struct Choice {
+    const char* what;
+    ClassifierKind kind;
+    ColorSpace space;
+    int n;
+    bool obstacle;
+  };
+  const Choice choices[] = {
+      {"gmm-nrgb-bic", ClassifierKind::kGmm, ColorSpace::kNormalizedRgb, 0, false},
+      {"gmm-rgb-bic", ClassifierKind::kGmm, ColorSpace::kRgb, 0, false},
+      {"hist-nrgb-12", ClassifierKind::kHistogram, ColorSpace::kNormalizedRgb, 12, false},
+      {"hist-rgb-16", ClassifierKind::kHistogram, ColorSpace::kRgb, 16, false},
+      {"hist-rgb-16-obstacle", ClassifierKind::kHistogram, ColorSpace::kRgb, 16, true},
+      {"gmm-rgb-3-obstacle", ClassifierKind::kGmm, ColorSpace::kRgb, 3, true},
+  };
+  std::vector<Auto> out;
+  for (const Choice& c : choices) {
+    freespace::TrainerSettings s;
+    s.kind = c.kind;
+    s.space = c.space;
+    s.bins = c.n;
+    s.components = c.n;
+    s.obstacle_model = c.obstacle;
+    s.seed = seed;
+    freespace::FreeSpaceClassifier classifier;
+    Auto a;
+    a.what = c.what;
+    if (classifier.train(run.train, run.held_out, run.valid, s)) {
+      const freespace::Scores scores = classifier.score(run.test, run.valid);
+      a.f = scores.laser.f();
+      a.f_truth = scores.truth.f();
+      a.theta = classifier.theta();
+      a.n = c.kind == ClassifierKind::kGmm ? classifier.components() : c.n;
+    }
+    out.push_back(a);
+  }
+  return out;
+}
+
+TrialResult runTrial(const world::World& world, int maze, uint64_t seed) {
+  TrialResult r;
+  r.maze = maze;
+  r.seed = seed;
+  FreeSpaceRunOptions options;
+  options.seed = seed;
+  options.max_attempts = 1;  // the views are what counts here, not the default model
+  auto run = runFreeSpace(world, options);
+  if (!run) {
+    r.error = run.error();
+    return r;
+  }
+  const FreeSpaceRun& fr = run.value();
+  r.wall_s = fr.wall_time_s;
+  if (fr.test.empty() || fr.train.empty()) {
+    r.error = "no views: " + fr.error;
+    return r;
+  }
+  r.label_f = fr.label_quality.truth.f();
+  // The paper trains on all 14 training images: the held-out ones join them.
+  std::vector<freespace::LabelledView> train = fr.train;
+  train.insert(train.end(), fr.held_out.begin(), fr.held_out.end());
+  const freespace::LabelledPixels test = testPixels(fr.test, fr.valid);
+  const std::vector<freespace::Rgb> free =
+      freespace::pixelsLabelled(train, fr.valid, freespace::kFree, 100000);
+  for (const SweepSetting& setting : sweepSettings()) {
+    auto grid = sweep(setting, free, test, seed);
+    if (!grid) {
+      r.error = grid.error();
+      return r;
+    }
+    r.grids.push_back(std::move(grid).value());
+  }
+  r.autos = automatic(fr, seed);
+  r.ok = true;
+  return r;
+}
+
+struct Best {
+  double mean = 0.0, sd = 0.0;
+  int n = 0;
+  double theta = 0.0;
+  size_t parameters = 0;
+};
+
+// Mean F over runs per (n, Θ) of setting `s` in maze `m`, and the best cell.
+Best best(const std::vector<TrialResult>& trials, int m, size_t s, HeatMap* map) {
+  std::vector<const SweepGrid*> grids;
+  for (const TrialResult& t : trials)
+    if (t.ok && t.maze == m) grids.push_back(&t.grids[s]);
+  Best b;
+  if (grids.empty()) return b;
+  const SweepGrid& g0 = *grids[0];
+  if (map != nullptr) {
+    map->ns = g0.ns;
+    map->thetas = g0.thetas;
+    map->f.assign(g0.ns.size(), std::vector<double>(g0.thetas.size(), 0.0));
+  }
+  b.mean = -1;
+  for (size_t i = 0; i < g0.ns.size(); ++i) {
+    for (size_t j = 0; j < g0.thetas.size(); ++j) {
+      double sum = 0, sum2 = 0;
+      for (const SweepGrid* g : grids) {
+        sum += g->f[i][j];
+        sum2 += g->f[i][j] * g->f[i][j];
+      }
+      const double n = static_cast<double>(grids.size());
+      const double mean = sum / n;
+      if (map != nullptr) map->f[i][j] = mean;
+      if (mean > b.mean) {
+        b.mean = mean;
+        b.sd = n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1))) : 0.0;
+        b.n = g0.ns[i];
+        b.theta = g0.thetas[j];
+        b.parameters = g0.parameters[i];
+      }
+    }
+  }
+  return b;
+}
+
+std::string cell(const Best& b, bool histogram) {
+  if (b.mean < 0) return "n/a";
+  char s[96];
+  if (histogram)
+    std::snprintf(s, sizeof s, "**%.3f** ± %.2e {%d³, %.2g}", b.mean, b.sd, b.n, b.theta);
+  else
+    std::snprintf(s, sizeof s, "**%.3f** ± %.2e {%d, %.2g}", b.mean, b.sd, b.n, b.theta);
+  return s;
+}
+
+util::Status writeText(const std::string& path, const std::string& text) {
+  return util::writeFileAtomically(
+      path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+}
+
+}  // namespace
+
+int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, int trials,
+                        int jobs) {
+  std::vector<world::World> worlds;
+  for (const char* maze : kMazes) {
+    auto w = planning::loadWorld(worlds_dir + "/" + maze + ".textproto");
+    if (!w) {
+      std::fprintf(stderr, "autochroma experiment: %s\n", w.error().c_str());
+      return 1;
+    }
+    worlds.push_back(std::move(w).value());
+  }
+  struct Job {
+    int maze;
+    uint64_t seed;
+  };
+  std::vector<Job> list;
+  for (int m = 0; m < 2; ++m)
+    for (int t = 1; t <= trials; ++t)
+      list.push_back({m, static_cast<uint64_t>(t)});
+  std::vector<TrialResult> results(list.size());
+  std::atomic<size_t> next{0};
+  std::mutex print;
+  const auto worker = [&] {
+    for (size_t i = next++; i < list.size(); i = next++) {
+      results[i] = runTrial(worlds[static_cast<size_t>(list[i].maze)], list[i].maze, list[i].seed);
+      const std::lock_guard<std::mutex> lock(print);
+      const TrialResult& r = results[i];
+      std::printf(
+          "[%zu/%zu] %-12s seed %-3llu %s\n", i + 1, list.size(), kMazes[r.maze],
+          static_cast<unsigned long long>(r.seed),
+          r.ok
+              ? fmt("swept, laser labels F %.3f vs truth, %.1f s wall", r.label_f, r.wall_s).c_str()
+              : ("error: " + r.error).c_str());
+      std::fflush(stdout);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, jobs); ++t)
+    pool.emplace_back(worker);
+  for (std::thread& t : pool)
+    t.join();
+
+  const std::vector<SweepSetting> settings = sweepSettings();
+  std::string md = "# Free space in a bird-eye view (seed 001), reproduced\n\n";
+  md += "Best mean F (eq. 11) over " + std::to_string(trials) +
+        " runs per maze, each with 14 training and 14 test views, against the laser's "
+        "labels; ± the sd over runs; {n, Θ} where the mean peaks. Paper in brackets.\n\n";
+  const char* paper_gmm[2][2] = {{"0.867 {1, 0.025}", "0.896 {1, 0.03}"},
+                                 {"0.445 {6, 0.008}", "0.291 {7, 0.00004}"}};
+  const char* paper_hist[2][2] = {{"0.858 {12³, 0.003}", "0.890 {7³, 0.007}"},
+                                  {"0.704 {22³, 0.001}", "0.323 {40³, 0.007}"}};
+  std::string csv = "maze,classifier,space,best_mean_f,sd,n,theta,parameters\n";
+  for (int table = 0; table < 2; ++table) {
+    const bool histogram = table == 1;
+    md += histogram ? "## Table 2: HIST\n\n" : "## Table 1: GMM\n\n";
+    md += "| F ± σ {n, Θ} | Standard RGB | Normalized RGB | Hue-saturation (extra) |\n";
+    md += "|---|---|---|---|\n";
+    for (int m = 0; m < 2; ++m) {
+      md += m == 0 ? "| Map 1 Normal Maze |" : "| Map 2 Colored Maze |";
+      for (int space = 0; space < 3; ++space) {
+        const size_t s = static_cast<size_t>(table * 3 + space);
+        const Best b = best(results, m, s, nullptr);
+        md += " " + cell(b, histogram);
+        if (space < 2)
+          md += std::string(" [") + (histogram ? paper_hist[m][space] : paper_gmm[m][space]) + "]";
+        md += " |";
+        csv += std::string(kMazes[m]) + "," + freespace::name(settings[s].kind) + "," +
+               std::string(freespace::name(settings[s].space)) + "," +
+               fmt("%.4f,%.4f", b.mean, b.sd) + "," + std::to_string(b.n) + "," +
+               fmt("%.3g", b.theta) + "," + std::to_string(b.parameters) + "\n";
+      }
+      md += "\n";
+    }
+    md += "\n";
+  }
+  // The automatic pipeline.
+  md += "## Chosen without looking at the test views (beyond the paper)\n\n";
+  md +=
+      "Θ maximises F on 4 held-out training views; the GMM's K is chosen by BIC (up to 8). "
+      "Mean F ± sd over runs, against the laser's labels and against ground truth.\n\n";
+  md += "| setting | Map 1 F (laser) | Map 1 F (truth) | Map 2 F (laser) | Map 2 F (truth) |\n";
+  md += "|---|---|---|---|---|\n";
+  std::map<std::string, std::vector<std::vector<double>>>
+      autos;  // what -> [laser1, truth1, laser2, truth2]
+  std::vector<std::string> order;
+  for (const TrialResult& r : results) {
+    if (!r.ok) continue;
+    for (const Auto& a : r.autos) {
+      if (!autos.count(a.what)) {
+        order.push_back(a.what);
+        autos[a.what].resize(4);
+      }
+      autos[a.what][static_cast<size_t>(2 * r.maze)].push_back(a.f);
+      autos[a.what][static_cast<size_t>(2 * r.maze + 1)].push_back(a.f_truth);
+    }
+  }
+  for (const std::string& what : order) {
+    md += "| " + what + " |";
+    for (const auto& v : autos[what]) {
+      double mean = 0, sd = 0;
+      for (double x : v)
+        mean += x;
+      mean /= std::max<size_t>(1, v.size());
+      for (double x : v)
+        sd += (x - mean) * (x - mean);
+      sd = v.size() > 1 ? std::sqrt(sd / (v.size() - 1)) : 0.0;
+      md += fmt(" %.3f ± %.3f |", mean, sd);
+    }
+    md += "\n";
+  }
+  double label_f[2] = {0, 0};
+  int label_n[2] = {0, 0};
+  int failed = 0;
+  for (const TrialResult& r : results) {
+    if (!r.ok) {
+      ++failed;
+      continue;
+    }
+    label_f[r.maze] += r.label_f;
+    ++label_n[r.maze];
+  }
+  md += "\nThe laser's labels themselves against ground truth: F " +
+        fmt("%.3f (Map 1), %.3f (Map 2).", label_f[0] / std::max(1, label_n[0]),
+            label_f[1] / std::max(1, label_n[1])) +
+        (failed > 0 ? " " + std::to_string(failed) + " run(s) failed." : "") + "\n\n";
+  md +=
+      "Plots: `freespace-<maze>-<classifier>.png`, mean F over log Θ (across) and n (up), one "
+      "panel per colour space.\n";
+
+  for (int m = 0; m < 2; ++m) {
+    for (int table = 0; table < 2; ++table) {
+      std::vector<vision::RgbImage> panels;
+      for (int space = 0; space < 3; ++space) {
+        const size_t s = static_cast<size_t>(table * 3 + space);
+        HeatMap map;
+        best(results, m, s, &map);
+        if (map.ns.empty()) continue;
+        map.title = std::string(kMazes[m]) + " " + freespace::name(settings[s].kind) + " " +
+                    std::string(freespace::name(settings[s].space));
+        map.n_label = table == 1 ? "bins" : "K";
+        panels.push_back(drawHeatMap(map));
+      }
+      if (panels.empty()) continue;
+      const std::string path =
+          out + "/freespace-" + kMazes[m] + "-" + (table == 1 ? "hist" : "gmm") + ".png";
+      if (auto s = vision::writePng(panelRow(panels), path); !s)
+        std::fprintf(stderr, "autochroma experiment: %s\n", s.error().c_str());
+    }
+  }
+  for (const auto& [path, text] :
+       {std::pair{out + "/freespace.md", md}, std::pair{out + "/freespace.csv", csv}}) {
+    if (auto s = writeText(path, text); !s) {
+      std::fprintf(stderr, "autochroma experiment: %s\n", s.error().c_str());
+      return 1;
+    }
+  }
+  std::fputs(md.c_str(), stdout);
+  std::printf("wrote %s/freespace.md, freespace.csv and freespace-*.png\n", out.c_str());
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace autochroma::app

@@ -1,0 +1,17 @@
+// `autochroma experiment freespace`: seed 001's study (section 3). Both mazes
+// x trials; each trial drives its maze with its own seed and keeps 14 training
+// and 14 test views; on them every setting is swept (freespace_sweep.hpp).
+// Writes the paper's Table 1 (GMM) and Table 2 (histogram), the best mean F
+// over the runs with its sd and {n, Θ}, heat maps of mean F over log Θ and
+// log n, and the automatic choices (K by BIC, Θ on held-out views, the
+// obstacle model) beside them.
+#pragma once
+
+#include <string>
+
+namespace autochroma::app {
+
+int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, int trials,
+                        int jobs);
+
+}  // namespace autochroma::app

@@ -1,0 +1,13 @@
+# Seed 001's free space: the bird-eye view of the omnidirectional image, the
+# laser's occupancy grid and the labels it gives the bird-eye pixels.
+find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
+add_library(autochroma_freespace bird_eye.cpp occupancy_grid.cpp laser_labeler.cpp scan_history.cpp)
+target_include_directories(autochroma_freespace PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
+target_link_libraries(autochroma_freespace PUBLIC autochroma_hal autochroma_util OpenCV::core
+                      PRIVATE OpenCV::imgproc autochroma_options)
+
+# Training and scoring the classifiers on labelled views, and their model message.
+add_library(autochroma_freespace_trainer trainer.cpp model_file.cpp)
+target_link_libraries(autochroma_freespace_trainer
+  PUBLIC autochroma_freespace autochroma_freespace_classifier autochroma_proto OpenCV::core
+  PRIVATE autochroma_options)

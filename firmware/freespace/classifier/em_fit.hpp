@@ -1,0 +1,67 @@
+// Fitting a Gaussian mixture by EM (seed 001 section 2.2.2: "a number of
+// Gaussians is initiated by a K-Mean algorithm ... then an EM algorithm
+// optimizes the likelihood ... until convergence of the likelihood").
+//
+// - Start: k-means++ and Lloyd (kmeans_init.hpp); the hard labels give the
+//   first weights, means and covariances.
+// - E-step: every component's log-density through its inverse Cholesky
+//   factor (gaussian_mixture.hpp), then the responsibilities by a log-sum-exp
+//   down each sample's column (log_sum_exp.hpp), 2048 samples at a time.
+// - M-step: weights, means and full covariances from the responsibility-
+//   weighted sums of 1, x and x xᵀ, one matrix product for all components,
+//   accumulated in the same pass while each block is in cache (em_fit.cpp
+//   says why the uncentred sums are exact enough).
+// - Covariance floor: `covariance_floor` is added to every covariance's
+//   diagonal after each M-step. Identical pixels (a flat synthetic floor, a
+//   saturated patch) would otherwise give a singular covariance and an infinite
+//   likelihood. 1e-6 in feature units squared (features are in [0, 1]) is a
+//   standard deviation of 0.001, a quarter of one 8-bit step, and about the
+//   variance of 8-bit quantisation itself, (1/255)^2 / 12: a pixel value stands
+//   for its whole step, so a model of one flat colour still accepts the
+//   neighbouring values that camera noise gives it. On real data it costs
+//   little: the likelihood falls quadratically in the floor, about 5e-6 nats a
+//   sample on bench/freespace_bench.cpp's floor colours.
+// - Convergence: stop when the mean log-likelihood per sample gains less than
+//   `tolerance` nats, or after `max_iterations` E-steps. Per sample, so the
+//   tolerance does not depend on how many pixels were collected.
+// - Restarts: EM finds a local optimum (the paper blames k-means starts for
+//   its coloured-maze results). `restarts` seedings from one random stream;
+//   the fit with the highest final log-likelihood wins (the first on ties).
+//   K = 1 has a single optimum, the sample mean and covariance, so it runs once.
+// - A component whose responsibilities all vanish is parked at the mean and
+//   covariance of all the data with weight N_k / N (about 0), so it stays
+//   finite and can pick samples up again.
+#pragma once
+
+#include <cstdint>
+
+#include "freespace/classifier/gaussian_mixture.hpp"
+#include "util/expected.hpp"
+
+namespace autochroma::freespace {
+
+struct EmOptions {
+  int components = 1;
+  int restarts = 3;
+  int max_iterations = 200;
+  double tolerance = 1e-7;         // nats per sample
+  double covariance_floor = 1e-6;  // feature units squared, added to the diagonal
+  int kmeans_iterations = 10;      // Lloyd iterations after seeding
+  uint64_t seed = 1;
+};
+
+struct EmFit {
+  GaussianMixture mixture;
+  double mean_log_likelihood = 0.0;  // of `mixture` on the samples, nats per sample
+  int iterations = 0;                // E-steps of the winning restart
+  bool converged = false;
+  int restart = 0;  // which restart won
+};
+
+// `samples`: d x N (gaussian_mixture.hpp), d in 1..3. Errors name the field:
+// samples (no samples, bad dimensions, non-finite values), components (< 1 or
+// more than N), restarts, max_iterations, tolerance, covariance_floor (must be
+// positive: it is what keeps identical pixels finite).
+util::Expected<EmFit> fitGaussianMixture(const SampleMatrix& samples, const EmOptions& options);
+
+}  // namespace autochroma::freespace

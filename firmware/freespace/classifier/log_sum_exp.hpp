@@ -1,0 +1,31 @@
+// Log-sum-exp down the columns of a K x N block of log terms, the inner loop
+// of the E-step: per sample, log Σ_k exp(l_k), and optionally the normalised
+// weights exp(l_k - lse) (the responsibilities). Subtracting the column
+// maximum first keeps exp from underflowing to 0/0 far from every component.
+//
+// Eigen 3.4's vectorised exp and log cost about 9 ns a double on SSE2 (its
+// rounding is emulated without SSE4.1), which made them most of an EM
+// iteration. Here exp runs only on arguments <= 0 (after the maximum is
+// subtracted), so a Cody-Waite reduction and a degree-12 polynomial, two lanes
+// at a time, suffice, accurate to a few ulps. And
+// the E-step needs Σ_n log s_n, not each log: the s_n are in [1, K], so the
+// product of a few hundred of them cannot overflow and costs one log.
+#pragma once
+
+#include "freespace/classifier/sample_matrix.hpp"
+
+namespace autochroma::freespace {
+
+// values[i] = exp(values[i]) for values <= 0 (and -inf -> 0); a few ulps of
+// error, 0 below -708 where exp is subnormal. NaN stays NaN.
+void expNonPositive(double* values, Eigen::Index count);
+
+// Per column, log Σ_k exp(log_terms(k, n)). With `normalise`, `log_terms` is
+// replaced by the responsibilities.
+Eigen::ArrayXd logSumExpColumns(SampleBlock log_terms, bool normalise);
+
+// The E-step form: replaces `log_terms` by the responsibilities and returns
+// Σ_n log Σ_k exp(log_terms(k, n)), the block's log-likelihood.
+double normaliseColumns(SampleBlock log_terms);
+
+}  // namespace autochroma::freespace

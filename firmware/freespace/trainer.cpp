@@ -1,0 +1,406 @@
+#include "freespace/trainer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "freespace/classifier/gmm_classifier.hpp"
+#include "freespace/classifier/histogram_classifier.hpp"
+#include "freespace/classifier/lookup_table.hpp"
+#include "freespace/classifier/obstacle_model.hpp"
+#include "freespace/classifier/pixel_classifier.hpp"
+#include "freespace/classifier/threshold_choice.hpp"
+#include "freespace/classifier/threshold_sweep.hpp"
+#include "freespace/laser_labeler.hpp"
+#include "hal/ycbcr.hpp"
+
+namespace autochroma::freespace {
+
+Rgb ycbcrPixelToRgb(const uint8_t* ycc) {
+  const auto rgb = hal::ycbcrToRgbExact(ycc[0], ycc[1], ycc[2]);
+  const auto byte = [](double v) {
+    return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+  };
+  return {byte(rgb[0]), byte(rgb[1]), byte(rgb[2])};
+}
+
+util::Expected<PixelClassifier> fitClassifier(const TrainerSettings& s,
+                                              std::span<const Rgb> pixels) {
+  if (s.kind == ClassifierKind::kHistogram) {
+    auto h = HistogramClassifier::train(s.space, s.bins, pixels);
+    if (!h) return util::Error{h.error()};
+    return PixelClassifier(std::move(h).value());
+  }
+  EmOptions em;
+  em.components = std::max(1, s.components);
+  em.restarts = s.restarts;
+  em.seed = s.seed;
+  auto g = s.components == 0 ? GmmClassifier::trainByBic(s.space, pixels, s.max_components, em)
+                             : GmmClassifier::train(s.space, pixels, em);
+  if (!g) return util::Error{g.error()};
+  return PixelClassifier(std::move(g).value());
+}
+
+namespace {
+
+// The thresholds tried when choosing on held-out views: the paper's Θ lie
+// between 4e-5 and 3e-2; the sweep spans far wider, five steps a decade.
+std::vector<double> candidateThetas() {
+  return logSpace(1e-8, 1.0, 41).value();
+}
+
+models::FreeSpaceModel::Space spaceMessage(ColorSpace space) {
+  switch (space) {
+    case ColorSpace::kRgb:
+      return models::FreeSpaceModel::RGB;
+    case ColorSpace::kNormalizedRgb:
+      return models::FreeSpaceModel::NORMALIZED_RGB;
+    case ColorSpace::kHueSaturation:
+      return models::FreeSpaceModel::HUE_SATURATION;
+  }
+  return models::FreeSpaceModel::SPACE_UNSPECIFIED;
+}
+
+util::Expected<ColorSpace> spaceOf(models::FreeSpaceModel::Space space) {
+  switch (space) {
+    case models::FreeSpaceModel::RGB:
+      return ColorSpace::kRgb;
+    case models::FreeSpaceModel::NORMALIZED_RGB:
+      return ColorSpace::kNormalizedRgb;
+    case models::FreeSpaceModel::HUE_SATURATION:
+      return ColorSpace::kHueSaturation;
+    default:
+      return util::Error{"space: unknown colour space " + std::to_string(space)};
+  }
+}
+
+models::FreeSpaceModel::Classifier classifierMessage(const PixelClassifier& c) {
+  models::FreeSpaceModel::Classifier out;
+  if (const auto* h = std::get_if<HistogramClassifier>(&c)) {
+    out.set_kind(models::FreeSpaceModel::HISTOGRAM);
+    out.set_space(spaceMessage(h->space()));
+    auto* counts = out.mutable_histogram();
+    counts->set_bins_per_channel(static_cast<uint32_t>(h->binsPerChannel()));
+    counts->set_total(h->total());
+    for (size_t i = 0; i < h->counts().size(); ++i) {
+      if (h->counts()[i] == 0) continue;
+      counts->add_bin_index(static_cast<uint32_t>(i));
+      counts->add_bin_count(h->counts()[i]);
+    }
+  } else {
+    const auto& g = std::get<GmmClassifier>(c);
+    out.set_kind(models::FreeSpaceModel::GMM);
+    out.set_space(spaceMessage(g.space()));
+    auto* m = out.mutable_mixture();
+    const GaussianMixture& mix = g.mixture();
+    m->set_dims(static_cast<uint32_t>(mix.dims()));
+    for (int k = 0; k < mix.components(); ++k) {
+      m->add_weights(mix.weights()(k));
+      for (int d = 0; d < mix.dims(); ++d)
+        m->add_means(mix.means()(d, k));
+      const Eigen::MatrixXd& cov = mix.covariances()[static_cast<size_t>(k)];
+      for (int r = 0; r < mix.dims(); ++r)
+        for (int q = 0; q < mix.dims(); ++q)
+          m->add_covariances(cov(r, q));
+    }
+  }
+  return out;
+}
+
+util::Expected<PixelClassifier> classifierOf(const models::FreeSpaceModel::Classifier& m,
+                                             const std::string& field) {
+  auto space = spaceOf(m.space());
+  if (!space) return util::Error{field + "." + space.error()};
+  if (m.kind() == models::FreeSpaceModel::HISTOGRAM) {
+    const auto& h = m.histogram();
+    const int bins = static_cast<int>(h.bins_per_channel());
+    if (bins < 1 || bins > HistogramClassifier::kMaxBinsPerChannel)
+      return util::Error{field + ".histogram.bins_per_channel: " + std::to_string(bins) +
+                         " is outside 1..256"};
+    if (h.bin_index_size() != h.bin_count_size())
+      return util::Error{field + ".histogram: " + std::to_string(h.bin_index_size()) +
+                         " bin_index but " + std::to_string(h.bin_count_size()) + " bin_count"};
+    size_t cells = 1;
+    for (int d = 0; d < histogramDims(space.value()); ++d)
+      cells *= static_cast<size_t>(bins);
+    std::vector<uint32_t> counts(cells, 0);
+    for (int i = 0; i < h.bin_index_size(); ++i) {
+      if (h.bin_index(i) >= cells)
+        return util::Error{field + ".histogram.bin_index[" + std::to_string(i) +
+                           "]: " + std::to_string(h.bin_index(i)) + " beyond " +
+                           std::to_string(cells) + " bins"};
+      counts[h.bin_index(i)] = h.bin_count(i);
+    }
+    auto hist = HistogramClassifier::fromCounts(space.value(), bins, std::move(counts));
+    if (!hist) return util::Error{field + ".histogram: " + hist.error()};
+    return PixelClassifier(std::move(hist).value());
+  }
+  if (m.kind() == models::FreeSpaceModel::GMM) {
+    const auto& mix = m.mixture();
+    const int d = static_cast<int>(mix.dims());
+    const int k = mix.weights_size();
+    if (d < 1 || d > GaussianMixture::kMaxDims)
+      return util::Error{field + ".mixture.dims: " + std::to_string(d) + " is outside 1..3"};
+    if (mix.means_size() != k * d || mix.covariances_size() != k * d * d)
+      return util::Error{field + ".mixture: " + std::to_string(k) + " weights need " +
+                         std::to_string(k * d) + " means and " + std::to_string(k * d * d) +
+                         " covariance entries, got " + std::to_string(mix.means_size()) + " and " +
+                         std::to_string(mix.covariances_size())};
+    Eigen::VectorXd weights(k);
+    Eigen::MatrixXd means(d, k);
+    std::vector<Eigen::MatrixXd> covs(static_cast<size_t>(k), Eigen::MatrixXd(d, d));
+    for (int c = 0; c < k; ++c) {
+      weights(c) = mix.weights(c);
+      for (int r = 0; r < d; ++r)
+        means(r, c) = mix.means(c * d + r);
+      for (int r = 0; r < d; ++r)
+        for (int q = 0; q < d; ++q)
+          covs[static_cast<size_t>(c)](r, q) = mix.covariances((c * d + r) * d + q);
+    }
+    auto gm =
+        GaussianMixture::fromParameters(std::move(weights), std::move(means), std::move(covs));
+    if (!gm) return util::Error{field + ".mixture." + gm.error()};
+    auto g = GmmClassifier::fromMixture(space.value(), std::move(gm).value());
+    if (!g) return util::Error{field + ".mixture: " + g.error()};
+    return PixelClassifier(std::move(g).value());
+  }
+  return util::Error{field + ".kind: unknown classifier kind " + std::to_string(m.kind())};
+}
+
+}  // namespace
+
+util::Expected<ClassifierKind> parseClassifierKind(std::string_view text) {
+  if (text == "hist") return ClassifierKind::kHistogram;
+  if (text == "gmm") return ClassifierKind::kGmm;
+  return util::Error{"classifier: '" + std::string(text) + "' is not hist or gmm"};
+}
+
+const char* name(ClassifierKind kind) {
+  return kind == ClassifierKind::kHistogram ? "hist" : "gmm";
+}
+
+std::vector<Rgb> pixelsLabelled(const std::vector<LabelledView>& views, const cv::Mat& valid,
+                                uint8_t label, size_t max) {
+  size_t total = 0;
+  for (const LabelledView& v : views)
+    total += static_cast<size_t>(cv::countNonZero((v.labels == label) & (valid != 0)));
+  const size_t stride = max == 0 ? 1 : std::max<size_t>(1, (total + max - 1) / max);
+  std::vector<Rgb> out;
+  out.reserve(total / stride + 1);
+  size_t seen = 0;
+  for (const LabelledView& v : views) {
+    for (int row = 0; row < v.labels.rows; ++row) {
+      const uint8_t* l = v.labels.ptr<uint8_t>(row);
+      const uint8_t* ok = valid.ptr<uint8_t>(row);
+      const uint8_t* px = v.view.ptr<uint8_t>(row);
+      for (int col = 0; col < v.labels.cols; ++col) {
+        if (l[col] != label || ok[col] == 0) continue;
+        if (seen++ % stride == 0) out.push_back(ycbcrPixelToRgb(px + 3 * col));
+      }
+    }
+  }
+  return out;
+}
+
+Scores labelAgreement(const std::vector<LabelledView>& views) {
+  Scores s;
+  for (const LabelledView& v : views) {
+    if (v.truth.empty()) continue;
+    for (int row = 0; row < v.labels.rows; ++row) {
+      const uint8_t* l = v.labels.ptr<uint8_t>(row);
+      const uint8_t* t = v.truth.ptr<uint8_t>(row);
+      for (int col = 0; col < v.labels.cols; ++col)
+        if (l[col] != kUnknown && t[col] != kUnknown) s.truth.add(l[col] == kFree, t[col] == kFree);
+    }
+  }
+  return s;
+}
+
+struct FreeSpaceClassifier::Impl {
+  TrainerSettings settings;
+  std::optional<PixelClassifier> free;
+  std::optional<FreeObstacleClassifier> with_obstacle;
+  double theta = 0.0;
+  size_t training_pixels = 0;
+  ProbabilityTable probability;
+  FreeSpaceTable table;
+  ClassTable classes;
+
+  void compile() {
+    probability = compileProbabilityTable(*free);
+    table = thresholdTable(probability, Threshold::make(theta).value());
+    if (with_obstacle) classes = compileClassTable(*with_obstacle);
+  }
+};
+
+FreeSpaceClassifier::FreeSpaceClassifier() : impl_(std::make_unique<Impl>()) {}
+FreeSpaceClassifier::~FreeSpaceClassifier() = default;
+FreeSpaceClassifier::FreeSpaceClassifier(FreeSpaceClassifier&&) noexcept = default;
+FreeSpaceClassifier& FreeSpaceClassifier::operator=(FreeSpaceClassifier&&) noexcept = default;
+
+util::Status FreeSpaceClassifier::train(const std::vector<LabelledView>& train,
+                                        const std::vector<LabelledView>& held_out,
+                                        const cv::Mat& valid, const TrainerSettings& settings) {
+  Impl next;
+  next.settings = settings;
+  if (settings.theta < 0.0 || settings.theta > 1.0)
+    return util::Error{"theta: " + std::to_string(settings.theta) + " is outside [0, 1]"};
+  const bool choose = settings.theta == 0.0;
+  if (choose && held_out.empty()) return util::Error{"theta: no held-out views to choose it on"};
+  // Choosing Θ: fit on the training views, pick Θ on the held-out ones, then
+  // fit again on both so the model sees every labelled view.
+  std::vector<LabelledView> all = train;
+  all.insert(all.end(), held_out.begin(), held_out.end());
+  if (choose) {
+    const std::vector<Rgb> pixels = pixelsLabelled(train, valid, kFree, settings.max_samples);
+    auto first = fitClassifier(settings, pixels);
+    if (!first) return util::Error{"training: " + first.error()};
+    LabelledPixels probe;
+    for (uint8_t label : {kFree, kObstacle}) {
+      for (const Rgb& p : pixelsLabelled(held_out, valid, label, settings.max_samples)) {
+        probe.pixels.push_back(p);
+        probe.free.push_back(label == kFree ? 1 : 0);
+      }
+    }
+    const std::vector<double> thetas = candidateThetas();
+    auto chosen = chooseThreshold(first.value(), probe, thetas);
+    if (!chosen) return util::Error{"choosing theta: " + chosen.error()};
+    next.theta = chosen.value().theta;
+  } else {
+    next.theta = settings.theta;
+  }
+  const std::vector<Rgb> pixels = pixelsLabelled(all, valid, kFree, settings.max_samples);
+  auto model = fitClassifier(settings, pixels);
+  if (!model) return util::Error{"training: " + model.error()};
+  next.training_pixels = pixels.size();
+  next.free = std::move(model).value();
+  if (settings.obstacle_model) {
+    const std::vector<Rgb> obstacle = pixelsLabelled(all, valid, kObstacle, settings.max_samples);
+    auto o = fitClassifier(settings, obstacle);
+    if (!o) return util::Error{"training the obstacle model: " + o.error()};
+    auto both = FreeObstacleClassifier::make(*next.free, std::move(o).value(),
+                                             Threshold::make(next.theta).value());
+    if (!both) return util::Error{"obstacle model: " + both.error()};
+    next.with_obstacle = std::move(both).value();
+  }
+  next.compile();
+  *impl_ = std::move(next);
+  return util::Ok{};
+}
+
+bool FreeSpaceClassifier::trained() const {
+  return impl_->free.has_value();
+}
+
+void FreeSpaceClassifier::classify(const cv::Mat& view, const cv::Mat& valid,
+                                   cv::Mat& classes) const {
+  classes.create(view.rows, view.cols, CV_8UC1);
+  const std::span<uint8_t> out(classes.ptr<uint8_t>(), classes.total());
+  const auto ok =
+      impl_->with_obstacle
+          ? classifyImage(impl_->classes, view.ptr<uint8_t>(), view.cols, view.rows, view.step, out)
+          : classifyImage(impl_->table, view.ptr<uint8_t>(), view.cols, view.rows, view.step, out);
+  (void)ok;  // sizes match by construction
+  if (!impl_->with_obstacle) {
+    // The binary table says free or not; not free is an obstacle.
+    for (uint8_t& c : out)
+      c = c == kTableFree ? kFree : kObstacle;
+  }
+  classes.setTo(kUnknown, valid == 0);
+}
+
+void FreeSpaceClassifier::probability(const cv::Mat& view, cv::Mat& p) const {
+  p.create(view.rows, view.cols, CV_32FC1);
+  for (int row = 0; row < view.rows; ++row) {
+    const uint8_t* px = view.ptr<uint8_t>(row);
+    float* out = p.ptr<float>(row);
+    for (int col = 0; col < view.cols; ++col, px += 3)
+      out[col] = impl_->probability.at(px[0], px[1], px[2]);
+  }
+}
+
+Scores FreeSpaceClassifier::score(const std::vector<LabelledView>& views,
+                                  const cv::Mat& valid) const {
+  Scores s;
+  cv::Mat classes;
+  for (const LabelledView& v : views) {
+    classify(v.view, valid, classes);
+    for (int row = 0; row < classes.rows; ++row) {
+      const uint8_t* c = classes.ptr<uint8_t>(row);
+      const uint8_t* l = v.labels.ptr<uint8_t>(row);
+      const uint8_t* t = v.truth.empty() ? nullptr : v.truth.ptr<uint8_t>(row);
+      for (int col = 0; col < classes.cols; ++col) {
+        if (c[col] == kUnknown && valid.at<uint8_t>(row, col) == 0) continue;
+        const bool predicted_free = c[col] == kFree;
+        if (l[col] != kUnknown) s.laser.add(predicted_free, l[col] == kFree);
+        if (t != nullptr && t[col] != kUnknown) s.truth.add(predicted_free, t[col] == kFree);
+      }
+    }
+  }
+  return s;
+}
+
+double FreeSpaceClassifier::theta() const {
+  return impl_->theta;
+}
+int FreeSpaceClassifier::components() const {
+  if (!impl_->free) return 0;
+  const auto* g = std::get_if<GmmClassifier>(&*impl_->free);
+  return g != nullptr ? g->mixture().components() : 0;
+}
+size_t FreeSpaceClassifier::parameterCount() const {
+  return impl_->free ? freespace::parameterCount(*impl_->free) : 0;
+}
+size_t FreeSpaceClassifier::trainingPixels() const {
+  return impl_->training_pixels;
+}
+const TrainerSettings& FreeSpaceClassifier::settings() const {
+  return impl_->settings;
+}
+
+models::FreeSpaceModel FreeSpaceClassifier::toMessage() const {
+  models::FreeSpaceModel m;
+  if (!impl_->free) return m;
+  *m.mutable_free() = classifierMessage(*impl_->free);
+  m.set_theta(impl_->theta);
+  if (impl_->with_obstacle) {
+    *m.mutable_obstacle() = classifierMessage(impl_->with_obstacle->obstacleModel());
+  }
+  m.set_training_pixels(impl_->training_pixels);
+  return m;
+}
+
+util::Expected<FreeSpaceClassifier> FreeSpaceClassifier::fromMessage(
+    const models::FreeSpaceModel& message) {
+  auto free = classifierOf(message.free(), "free");
+  if (!free) return util::Error{free.error()};
+  auto theta = Threshold::make(message.theta(), "theta");
+  if (!theta) return util::Error{theta.error()};
+  FreeSpaceClassifier out;
+  Impl& impl = *out.impl_;
+  impl.theta = message.theta();
+  impl.training_pixels = message.training_pixels();
+  impl.settings.kind = message.free().kind() == models::FreeSpaceModel::HISTOGRAM
+                           ? ClassifierKind::kHistogram
+                           : ClassifierKind::kGmm;
+  impl.settings.space = freespace::space(free.value());
+  impl.settings.theta = message.theta();
+  if (const auto* h = std::get_if<HistogramClassifier>(&free.value()))
+    impl.settings.bins = h->binsPerChannel();
+  if (const auto* g = std::get_if<GmmClassifier>(&free.value()))
+    impl.settings.components = g->mixture().components();
+  impl.free = std::move(free).value();
+  if (message.has_obstacle()) {
+    auto obstacle = classifierOf(message.obstacle(), "obstacle");
+    if (!obstacle) return util::Error{obstacle.error()};
+    auto both =
+        FreeObstacleClassifier::make(*impl.free, std::move(obstacle).value(), theta.value());
+    if (!both) return util::Error{"obstacle: " + both.error()};
+    impl.with_obstacle = std::move(both).value();
+    impl.settings.obstacle_model = true;
+  }
+  impl.compile();
+  return out;
+}
+
+}  // namespace autochroma::freespace

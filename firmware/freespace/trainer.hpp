@@ -1,0 +1,103 @@
+// Trains a free-space classifier on laser-labelled bird-eye views and scores
+// it (seed 001, sections 2.2 and 3.1): the histogram (eqs. 4-5) or the
+// Gaussian mixture (eqs. 6-7) on the free pixels, in RGB, normalised RGB
+// (eq. 8) or hue-saturation, compiled into a lookup table; precision, recall
+// and F (eqs. 9-11) against the laser's labels and, where a simulator gives
+// it, against ground truth.
+//
+// Beyond the paper, each optional: the number of components chosen by BIC;
+// the threshold chosen by maximising F on held-out training views; and an
+// explicit obstacle model, which makes the classes (free, obstacle, unknown).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "freespace/classifier/color_space.hpp"
+#include "freespace/classifier/metrics.hpp"
+#include "freespace/classifier/pixel_classifier.hpp"
+#include "freespace/labelled_view.hpp"
+#include "models.pb.h"
+#include "util/expected.hpp"
+
+namespace autochroma::freespace {
+
+enum class ClassifierKind : uint8_t { kHistogram, kGmm };
+
+util::Expected<ClassifierKind> parseClassifierKind(std::string_view text);
+const char* name(ClassifierKind kind);
+
+struct TrainerSettings {
+  ClassifierKind kind = ClassifierKind::kGmm;
+  ColorSpace space = ColorSpace::kNormalizedRgb;
+  int bins = 12;       // histogram: per channel
+  int components = 1;  // GMM; 0: chosen by BIC up to max_components
+  int max_components = 8;
+  double theta = 0.0;  // 0: chosen on the held-out views
+  bool obstacle_model = false;
+  size_t max_samples = 100000;  // training pixels, drawn evenly from the views
+  int restarts = 3;
+  uint64_t seed = 1;
+};
+
+struct Scores {
+  Confusion laser;  // against the laser's labels (the paper's measure)
+  Confusion truth;  // against the simulator's ground truth; empty without it
+};
+
+// A bird-eye pixel's YCbCr bytes as the RGB the classifiers see.
+Rgb ycbcrPixelToRgb(const uint8_t* ycbcr);
+
+// The histogram or mixture of `settings` fitted on free pixels (K = 0: by BIC).
+util::Expected<PixelClassifier> fitClassifier(const TrainerSettings& settings,
+                                              std::span<const Rgb> free_pixels);
+
+// The training pixels of a set of views: RGB of every pixel with `label`
+// where `valid` is set, spread evenly to at most `max` pixels.
+std::vector<Rgb> pixelsLabelled(const std::vector<LabelledView>& views, const cv::Mat& valid,
+                                uint8_t label, size_t max);
+
+// How well the laser's labels agree with ground truth, where both say something.
+Scores labelAgreement(const std::vector<LabelledView>& views);
+
+class FreeSpaceClassifier {
+ public:
+  FreeSpaceClassifier();
+  ~FreeSpaceClassifier();
+  FreeSpaceClassifier(FreeSpaceClassifier&&) noexcept;
+  FreeSpaceClassifier& operator=(FreeSpaceClassifier&&) noexcept;
+
+  // Fits on `train`'s free pixels (and obstacle pixels for the obstacle
+  // model); a threshold of 0 is chosen on `held_out`, after which the model
+  // is refitted on both.
+  util::Status train(const std::vector<LabelledView>& train,
+                     const std::vector<LabelledView>& held_out, const cv::Mat& valid,
+                     const TrainerSettings& settings);
+  bool trained() const;
+
+  // kFree, kObstacle (or kUnknown with the obstacle model) per bird-eye pixel;
+  // pixels outside `valid` are kUnknown.
+  void classify(const cv::Mat& view, const cv::Mat& valid, cv::Mat& classes) const;
+  // P(free) of eq. 4 or 6 per pixel (CV_32F), for sweeping the threshold.
+  void probability(const cv::Mat& view, cv::Mat& p) const;
+  Scores score(const std::vector<LabelledView>& views, const cv::Mat& valid) const;
+
+  double theta() const;
+  int components() const;  // GMM: K; histogram: 0
+  size_t parameterCount() const;
+  size_t trainingPixels() const;
+  const TrainerSettings& settings() const;
+
+  // The model as a camera-only robot loads it.
+  models::FreeSpaceModel toMessage() const;
+  static util::Expected<FreeSpaceClassifier> fromMessage(const models::FreeSpaceModel& message);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace autochroma::freespace

@@ -1,0 +1,183 @@
+#include "free_space/free_space_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "freespace/laser_labeler.hpp"
+#include "hal/frontends.hpp"
+
+namespace autochroma::free_space {
+namespace {
+
+// `count` indices spread evenly over [first, first + size), starting at a
+// fraction `phase` of one spacing: the views of one set come from all along
+// its stretch of the route, and the seed moves which ones.
+std::vector<size_t> spread(size_t first, size_t size, int count, double phase) {
+  std::vector<size_t> out;
+  if (size == 0 || count <= 0) return out;
+  const double step = static_cast<double>(size) / count;
+  for (int k = 0; k < count; ++k) {
+    const auto i = static_cast<size_t>(std::floor((k + phase) * step));
+    const size_t index = first + std::min(i, size - 1);
+    if (out.empty() || out.back() != index) out.push_back(index);
+  }
+  return out;
+}
+
+}  // namespace
+
+FreeSpaceRobot::FreeSpaceRobot(hal::OmniCamera& camera, hal::RangeSensor& laser,
+                               hal::Locomotion& wheels, Operator& op,
+                               const FreeSpaceRobotParams& params)
+    : camera_(camera),
+      laser_(laser),
+      wheels_(wheels),
+      operator_(op),
+      params_(params),
+      bird_eye_(camera.intrinsics(), params.bird_eye) {}
+
+bool FreeSpaceRobot::sense() {
+  const hal::Odometry odometry = wheels_.readOdometry();
+  pose_ = hal::compose(pose_, odometry);
+  travelled_ += std::hypot(odometry.dx_m, odometry.dy_m);
+  hal::RangeScan scan;
+  while (laser_.read(scan)) {
+    if (!hal::validateScan(scan).empty()) {
+      laser_fault_ = true;
+      continue;
+    }
+    laser_fault_ = false;
+    const hal::Odometry mount{params_.laser_mount.x_m, params_.laser_mount.y_m,
+                              params_.laser_mount.theta_rad};
+    scans_.add(scan, hal::compose(pose_, mount), travelled_);
+  }
+  // Frames are asked for only when one is due: rendering or reading one
+  // costs more than the rest of the cycle.
+  latest_.reset();
+  if (collecting_ && travelled_ >= next_capture_m_) latest_ = camera_.grab();
+  if (latest_ && truth_) truth_(latest_truth_);
+  return latest_.has_value();
+}
+
+void FreeSpaceRobot::startAttempt() {
+  ++attempts_;
+  // Every other attempt drives back: the robot is where the last one ended.
+  reversed_ = attempts_ % 2 == 0;
+  attempt_start_m_ = travelled_;
+  operator_.restart(reversed_);
+  const int wanted = (params_.train_views + params_.test_views) * params_.frames_per_view_kept;
+  spacing_m_ = std::max(0.05, operator_.routeLength() / wanted);
+  next_capture_m_ = travelled_ + spacing_m_ / 2;
+}
+
+void FreeSpaceRobot::resumeCollecting() {
+  collecting_ = true;
+}
+
+void FreeSpaceRobot::drive() {
+  wheels_.walk(operator_.command());
+}
+
+void FreeSpaceRobot::stopMotion() {
+  wheels_.stop();
+  collecting_ = false;
+}
+
+void FreeSpaceRobot::collectFrame() {
+  if (!latest_ || travelled_ < next_capture_m_) return;
+  KeptView kept;
+  bird_eye_.remap(*latest_, kept.view);
+  if (!latest_truth_.empty()) bird_eye_.remapLabels(latest_truth_, kept.truth, freespace::kUnknown);
+  kept.pose = pose_;
+  kept.travelled_m = travelled_;
+  const double along = travelled_ - attempt_start_m_;
+  kept.route_m = reversed_ ? operator_.routeLength() - along : along;
+  kept_.push_back(std::move(kept));
+  next_capture_m_ += spacing_m_;
+}
+
+bool FreeSpaceRobot::enoughFrames() const {
+  const int wanted = (params_.train_views + params_.test_views) * params_.frames_per_view_kept;
+  return static_cast<int>(kept_.size()) >= wanted * attempts_;
+}
+
+bool FreeSpaceRobot::routeFinished() const {
+  return operator_.finished();
+}
+
+void FreeSpaceRobot::labelFrames() {
+  freespace::OccupancyGridParams grid_params;
+  grid_params.size_m = params_.grid_size_m;
+  grid_params.cell_m = params_.grid_cell_m;
+  for (KeptView& kept : kept_) {
+    if (!kept.labels.empty()) continue;
+    grid_params.x_min_m = kept.pose.x_m - params_.grid_size_m / 2;
+    grid_params.y_min_m = kept.pose.y_m - params_.grid_size_m / 2;
+    freespace::OccupancyGrid grid(grid_params);
+    scans_.buildGrid(kept.travelled_m, params_.scan_window_m, grid);
+    freespace::labelBirdEye(bird_eye_, grid, kept.pose, kept.labels);
+  }
+  // The first half of the route trains, the second tests: the test views are
+  // "acquired elsewhere on the map" (seed 001, section 1).
+  train_.clear();
+  held_out_.clear();
+  test_.clear();
+  std::vector<KeptView> ordered = kept_;
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [](const KeptView& a, const KeptView& b) { return a.route_m < b.route_m; });
+  size_t half = 0;
+  while (half < ordered.size() && ordered[half].route_m < operator_.routeLength() / 2)
+    ++half;
+  const double phase = static_cast<double>((params_.seed * 0x9E3779B97F4A7C15ULL) >> 40) /
+                       static_cast<double>(1ULL << 24);
+  const std::vector<size_t> train = spread(0, half, params_.train_views, phase);
+  for (size_t k = 0; k < train.size(); ++k) {
+    // Every so many training views is held out, to choose the threshold on.
+    const size_t every = params_.held_out_views > 0
+                             ? std::max<size_t>(1, train.size() / params_.held_out_views)
+                             : train.size() + 1;
+    const bool held = params_.held_out_views > 0 && k % every == every / 2 &&
+                      static_cast<int>(held_out_.size()) < params_.held_out_views;
+    (held ? held_out_ : train_).push_back(ordered[train[k]]);
+  }
+  for (size_t i : spread(half, ordered.size() - half, params_.test_views, phase))
+    test_.push_back(ordered[i]);
+  label_quality_ = freespace::labelAgreement(kept_);
+}
+
+bool FreeSpaceRobot::enoughLabelledPixels() const {
+  size_t free = 0;
+  for (const KeptView& v : train_)
+    free += static_cast<size_t>(cv::countNonZero(v.labels == freespace::kFree));
+  return free >= params_.min_free_pixels && !test_.empty();
+}
+
+void FreeSpaceRobot::train() {
+  freespace::TrainerSettings settings = params_.trainer;
+  settings.seed = params_.seed + static_cast<uint64_t>(attempts_);
+  const util::Status status = classifier_.train(train_, held_out_, bird_eye_.validMask(), settings);
+  trained_ = status.ok();
+  train_error_ = trained_ ? "" : status.error();
+}
+
+void FreeSpaceRobot::validate() {
+  test_scores_ = trained_ ? classifier_.score(test_, bird_eye_.validMask()) : freespace::Scores{};
+}
+
+bool FreeSpaceRobot::modelValid() const {
+  return trained_ && test_scores_.laser.f() >= params_.min_valid_f;
+}
+
+bool FreeSpaceRobot::attemptsLeft() const {
+  return attempts_ < params_.max_attempts;
+}
+
+void FreeSpaceRobot::publish() {
+  if (publisher_) publisher_(classifier_, test_);
+}
+
+void FreeSpaceRobot::writeResults() {
+  if (writer_) writer_(modelValid());
+}
+
+}  // namespace autochroma::free_space
