@@ -42,6 +42,7 @@ bench: build
 experiments: build
 	build/release/firmware/app/autochroma experiment table1 --trials 5 --jobs $(JOBS) --out $(OUT)/experiments
 	build/release/firmware/app/autochroma experiment table2 --trials 10 --jobs $(JOBS) --out $(OUT)/experiments
+	build/release/firmware/app/autochroma experiment freespace --trials 20 --jobs $(JOBS) --out $(OUT)/experiments
 
 # Regenerates the state diagrams in docs/ from the machines themselves.
 diagrams: build

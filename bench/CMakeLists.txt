@@ -36,5 +36,5 @@ find_package(OpenCVModules REQUIRED COMPONENTS core ml)
 add_executable(freespace_bench freespace_bench.cpp)
 target_include_directories(freespace_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(freespace_bench PRIVATE autochroma_bench_support
-                      autochroma_freespace_classifier OpenCV::core OpenCV::ml
+                      autochroma_freespace_classifier autochroma_freespace OpenCV::core OpenCV::ml
                       benchmark::benchmark autochroma_options)

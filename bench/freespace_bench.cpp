@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench_support.hpp"
+#include "freespace/bird_eye.hpp"
 #include "freespace/classifier/em_fit.hpp"
 #include "freespace/classifier/histogram_classifier.hpp"
 #include "freespace/classifier/lookup_table.hpp"
@@ -202,6 +203,42 @@ void BM_ClassifyLut500(benchmark::State& state) {
 }
 BENCHMARK(BM_ClassifyLut500)->Unit(benchmark::kMicrosecond);
 
+// The whole per-frame path: an omni frame (400x400) through the bird-eye
+// remap table (eqs. 1-3) into a 500x500 view, then the free-space table.
+void BM_BirdEyeRemapClassify500(benchmark::State& state) {
+  const auto interpolation = state.range(0) == 0 ? freespace::BirdEyeView::Interpolation::kBilinear
+                                                 : freespace::BirdEyeView::Interpolation::kNearest;
+  util::Random rng(11);
+  const hal::OmniIntrinsics omni;
+  const freespace::BirdEyeView view(omni, freespace::BirdEyeParams{});
+  hal::Frame frame(omni.width_px, omni.height_px);
+  const std::vector<uint8_t> pixels = birdEyeImage(omni.width_px, omni.height_px, rng);
+  std::copy(pixels.begin(), pixels.end(), frame.pixels.begin());
+  std::vector<freespace::Rgb> floor(20000);
+  for (freespace::Rgb& p : floor) {
+    auto channel = [&](double m) {
+      return static_cast<uint8_t>(std::clamp(std::lround(rng.normal(m, 12.0)), 0L, 255L));
+    };
+    p = {channel(120), channel(100), channel(70)};
+  }
+  const freespace::PixelClassifier hist =
+      freespace::HistogramClassifier::train(freespace::ColorSpace::kRgb, 12, floor).value();
+  const freespace::FreeSpaceTable table =
+      freespace::compileFreeSpaceTable(hist, freespace::Threshold::make(0.003).value());
+  cv::Mat be;
+  view.remap(frame, be);  // allocates once
+  std::vector<uint8_t> mask(static_cast<size_t>(be.rows) * static_cast<size_t>(be.cols));
+  for (auto _ : state) {
+    view.remap(frame, be, interpolation);
+    auto ok = freespace::classifyImage(table, be.ptr<uint8_t>(), be.cols, be.rows, be.step, mask);
+    benchmark::DoNotOptimize(mask.data());
+    if (!ok) state.SkipWithError(ok.error().c_str());
+  }
+  state.SetItemsProcessed(state.iterations() * be.rows * be.cols);
+}
+// 0: bilinear (as training sees it), 1: nearest.
+BENCHMARK(BM_BirdEyeRemapClassify500)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 void printLikelihoods(std::ostream& out) {
   out << "\nGMM fit on " << kSamples << " 3-D samples: mean log-likelihood per sample\n"
       << "(target: ours at least 5x faster than OpenCV, and its likelihood equal or better;\n"
@@ -235,6 +272,8 @@ int main(int argc, char** argv) {
       {"BM_EmFit/3/iterations:2", "BM_OpenCvEm/3/iterations:1", 0},
       {"BM_EmFit/6/iterations:2", "BM_OpenCvEm/6/iterations:1", 0},
       {"BM_ClassifyLut500", "", 1e6, 500.0 * 500.0, "pixel"},
+      {"BM_BirdEyeRemapClassify500/0", "", 1e6, 500.0 * 500.0, "pixel"},
+      {"BM_BirdEyeRemapClassify500/1", "", 1e6, 500.0 * 500.0, "pixel"},
   };
   return autochroma::bench::runWithSummary(argc, argv, comparisons,
                                            autochroma::bench::printLikelihoods);

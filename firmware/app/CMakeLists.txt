@@ -28,11 +28,17 @@ target_link_libraries(autochroma_freespace_run
          autochroma_world_file autochroma_image_io
   PRIVATE OpenCV::imgproc autochroma_options)
 
+# `freespace --telemetry URL`.
+add_library(autochroma_freespace_telemetry STATIC freespace_telemetry.cpp)
+target_link_libraries(autochroma_freespace_telemetry
+  PUBLIC autochroma_freespace_run autochroma_telemetry autochroma_hal_linux
+  PRIVATE autochroma_options)
+
 find_package(Threads REQUIRED)  # experiment --jobs
 add_executable(autochroma main.cpp vision_demo.cpp segment_command.cpp render_command.cpp
                           run_command.cpp experiment_command.cpp freespace_command.cpp)
 target_link_libraries(autochroma PRIVATE autochroma_app_support autochroma_run
-                      autochroma_freespace_run
+                      autochroma_freespace_run autochroma_freespace_telemetry
                       autochroma_run_telemetry autochroma_learning
                       autochroma_image_io autochroma_sim autochroma_world_file
                       Threads::Threads autochroma_options)

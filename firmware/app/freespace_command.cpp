@@ -13,6 +13,7 @@
 #include "app/freespace_pictures.hpp"
 #include "app/freespace_report.hpp"
 #include "app/freespace_run.hpp"
+#include "app/freespace_telemetry.hpp"
 #include "freespace/model_file.hpp"
 #include "planning/world_file.hpp"
 #include "vision/image_io.hpp"
@@ -23,7 +24,7 @@ namespace {
 constexpr const char* kHelp =
     R"(usage: autochroma freespace --world FILE [--classifier hist|gmm] [--space rgb|nrgb|hs]
                             [--bins N] [--components K] [--theta T] [--obstacle-model]
-                            [--seed N] [--out DIR] [--load-model FILE]
+                            [--seed N] [--out DIR] [--load-model FILE] [--telemetry URL]
 
 Seed 001 (free space in a bird-eye view) on the simulator HAL. The wheeled
 robot drives the world's route with its omnidirectional camera and laser,
@@ -40,6 +41,9 @@ drive and scores it on views from the second half (precision, recall, F).
   --obstacle-model  also learn the obstacles' colours: (free, obstacle, unknown)
   --load-model FILE  a camera-only robot: no training, score FILE's model
   --seed N      (default 1)
+  --telemetry URL  stream the run as MAVLink v2 (udp://HOST:PORT, pty, file:PATH[.tlog],
+                serial:PATH?baud=N): state, transitions, and the model and a
+                free-space map when they are published
 
 Writes into DIR (default out/freespace): report.json, report.md,
 freespace_model.bin (what a camera-only robot loads), omni.png (the last
@@ -82,7 +86,7 @@ util::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
 int freespaceCommand(int argc, char** argv) {
   const auto parsed = parseArgs(argc, argv, 2,
                                 {{"world", "classifier", "space", "bins", "components", "theta",
-                                  "seed", "out", "load-model", "max-time"},
+                                  "seed", "out", "load-model", "max-time", "telemetry"},
                                  {"obstacle-model"}});
   if (!parsed) return fail(parsed.error(), 2);
   const Args& args = parsed.value();
@@ -119,6 +123,13 @@ int freespaceCommand(int argc, char** argv) {
     std::printf("%s\n", line.c_str());
     std::fflush(stdout);
   };
+  std::unique_ptr<FreeSpaceTelemetry> telemetry;
+  if (!args.get("telemetry").empty()) {
+    auto opened = FreeSpaceTelemetry::open(args.get("telemetry"));
+    if (!opened) return fail(opened.error());
+    telemetry = std::move(opened).value();
+    options.hook = telemetry.get();
+  }
   auto run = runFreeSpace(world.value(), options);
   if (!run) return fail(run.error());
   FreeSpaceRun& r = run.value();
@@ -152,6 +163,7 @@ int freespaceCommand(int argc, char** argv) {
   std::printf("test views vs laser: precision %.3f recall %.3f F %.3f   vs truth: F %.3f\n",
               r.test_scores.laser.precision(), r.test_scores.laser.recall(),
               r.test_scores.laser.f(), r.test_scores.truth.f());
+  if (telemetry) std::printf("%s\n", telemetry->summary().c_str());
   std::printf("wrote %s/report.json, report.md, views.png, omni.png\n", out.c_str());
   return r.ok || loaded ? 0 : 1;
 }

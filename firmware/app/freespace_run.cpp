@@ -57,9 +57,10 @@ class SimOperator final : public free_space::Operator {
 class TransitionLog final : public hsm::Observer {
  public:
   TransitionLog(const free_space::Machine& machine, const hal::Clock& clock, FreeSpaceRun& run,
-                const std::function<void(const std::string&)>& log)
-      : machine_(machine), clock_(clock), run_(run), log_(log) {}
+                const std::function<void(const std::string&)>& log, hsm::Observer* also)
+      : machine_(machine), clock_(clock), run_(run), log_(log), also_(also) {}
   void onTransition(hsm::StateId from, hsm::StateId to, hsm::EventId event) override {
+    if (also_ != nullptr) also_->onTransition(from, to, event);
     char line[160];
     std::snprintf(line, sizeof line, "%7.1f s  %s -> %s  (%s)", clock_.nowUs() * 1e-6,
                   machine_.state(from).name, machine_.state(to).name,
@@ -73,6 +74,7 @@ class TransitionLog final : public hsm::Observer {
   const hal::Clock& clock_;
   FreeSpaceRun& run_;
   const std::function<void(const std::string&)>& log_;
+  hsm::Observer* also_;
 };
 
 }  // namespace
@@ -117,13 +119,17 @@ util::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
   });
   FreeSpaceRun run;
   run.world = world.name();
-  context.setPublisher([&](const freespace::FreeSpaceClassifier& c, const auto&) {
-    if (options.publish) options.publish(c);
+  context.setPublisher([&](const freespace::FreeSpaceClassifier& c, const auto& test) {
+    if (options.hook != nullptr)
+      options.hook->onPublish(c, test, context.birdEye().validMask(),
+                              context.birdEye().metresPerPixel());
   });
 
   free_space::Machine machine(free_space::states(), free_space::transitions(),
                               free_space::eventNames(), free_space::kIdle, context, clock);
-  TransitionLog log(machine, clock, run, options.log);
+  if (options.hook != nullptr) options.hook->onStart(clock);
+  TransitionLog log(machine, clock, run, options.log,
+                    options.hook != nullptr ? options.hook->observer() : nullptr);
   machine.setObserver(&log);
   machine.start();
   machine.post(hsm::Event::of(free_space::kStart));
@@ -145,6 +151,7 @@ util::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
     if (frame) machine.post(hsm::Event::of(free_space::kFrame));
     machine.post(hsm::Event::of(free_space::kTick));
     machine.run();
+    if (options.hook != nullptr) options.hook->onStep(machine.activePath(), machine.active());
   }
   run.final_state = machine.state(machine.active()).name;
   run.ok = machine.active() == free_space::kDone;
@@ -171,6 +178,7 @@ util::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
   }
   run.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (options.hook != nullptr) options.hook->onEnd(run);
   return run;
 }
 

@@ -11,11 +11,32 @@
 
 #include "freespace/labelled_view.hpp"
 #include "freespace/trainer.hpp"
+#include "hal/clock.hpp"
 #include "hal/frame.hpp"
+#include "hsm/machine.hpp"
 #include "util/expected.hpp"
 #include "world.pb.h"
 
 namespace autochroma::app {
+
+struct FreeSpaceRun;
+
+// What watches a run from outside: telemetry. Called on the run's thread.
+class FreeSpaceRunHook {
+ public:
+  virtual ~FreeSpaceRunHook() = default;
+  // Before the machine starts; `clock` is the run's simulated clock.
+  virtual void onStart(const hal::Clock& clock) = 0;
+  // Receives every transition (nullptr: none).
+  virtual hsm::Observer* observer() = 0;
+  // After every control cycle, with the machine's active path and leaf.
+  virtual void onStep(const std::string& state_path, uint32_t state_id) = 0;
+  // When the machine publishes the model it learnt.
+  virtual void onPublish(const freespace::FreeSpaceClassifier& classifier,
+                         const std::vector<freespace::LabelledView>& test_views,
+                         const cv::Mat& valid, double metres_per_px) = 0;
+  virtual void onEnd(const FreeSpaceRun& run) = 0;
+};
 
 struct FreeSpaceRunOptions {
   freespace::TrainerSettings trainer;
@@ -24,8 +45,7 @@ struct FreeSpaceRunOptions {
   int max_attempts = 2;       // drives of the route before the machine gives up
   // One line per state change, when set.
   std::function<void(const std::string&)> log;
-  // Called with the learnt model when the machine publishes it.
-  std::function<void(const freespace::FreeSpaceClassifier&)> publish;
+  FreeSpaceRunHook* hook = nullptr;  // not owned
 };
 
 struct FreeSpaceRun {

@@ -58,11 +58,14 @@ void BirdEyeView::omniOfGround(double x_m, double y_m, double& u, double& v) con
   v = omni_.center_y_px - o.x_omni;
 }
 
-void BirdEyeView::remap(const hal::Frame& omni, cv::Mat& view) const {
+void BirdEyeView::remap(const hal::Frame& omni, cv::Mat& view, Interpolation interpolation) const {
   // A view of the frame's bytes, not a copy: remap only reads it.
   const cv::Mat src(omni.height_px, omni.width_px, CV_8UC3,
                     const_cast<uint8_t*>(omni.pixels.data()), omni.strideBytes());
-  cv::remap(src, view, map_fixed_, map_frac_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  if (interpolation == Interpolation::kNearest)
+    cv::remap(src, view, map_fixed_, cv::noArray(), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+  else
+    cv::remap(src, view, map_fixed_, map_frac_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
 }
 
 void BirdEyeView::remapLabels(const cv::Mat& omni_labels, cv::Mat& view_labels,

@@ -57,8 +57,12 @@ class BirdEyeView {
   void omniOfGround(double x_m, double y_m, double& u, double& v) const;
 
   // Resamples an omni frame (YCbCr) into the bird-eye view (CV_8UC3, YCbCr).
-  // Bilinear, as the omni image is coarser than the view far from the robot.
-  void remap(const hal::Frame& omni, cv::Mat& view) const;
+  // Bilinear by default, as the omni image is coarser than the view far from
+  // the robot (what training sees); nearest is about 3x cheaper, for a robot
+  // that only classifies.
+  enum class Interpolation : uint8_t { kBilinear, kNearest };
+  void remap(const hal::Frame& omni, cv::Mat& view,
+             Interpolation interpolation = Interpolation::kBilinear) const;
   // Nearest neighbour, for per-pixel labels (CV_8UC1 in, CV_8UC1 out).
   void remapLabels(const cv::Mat& omni_labels, cv::Mat& view_labels, uint8_t outside) const;
 

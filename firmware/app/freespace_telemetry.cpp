@@ -1,0 +1,125 @@
+#include "app/freespace_telemetry.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "free_space/free_space_machine.hpp"
+#include "linux/link_url.hpp"
+#include "telemetry/image_messages.hpp"
+
+namespace autochroma::app {
+
+util::Expected<std::unique_ptr<FreeSpaceTelemetry>> FreeSpaceTelemetry::open(
+    const std::string& url) {
+  auto link = hal::linux_links::openByteLink(url);
+  if (!link) return util::Error{"--telemetry " + url + ": " + link.error()};
+  return std::make_unique<FreeSpaceTelemetry>(std::move(link).value());
+}
+
+FreeSpaceTelemetry::FreeSpaceTelemetry(std::unique_ptr<hal::ByteLink> link)
+    : link_(std::move(link)) {}
+
+FreeSpaceTelemetry::~FreeSpaceTelemetry() = default;
+
+void FreeSpaceTelemetry::onStart(const hal::Clock& clock) {
+  clock_ = &clock;
+  telemetry_ = std::make_unique<telemetry::Telemetry>(*link_, clock, telemetry::TelemetryConfig{});
+  telemetry_->setTransitionDescriber([](telemetry::Transition& t) {
+    const auto states = free_space::states();
+    if (t.from_state() < states.size()) t.set_from_name(states[t.from_state()].name);
+    if (t.to_state() < states.size()) t.set_to_name(states[t.to_state()].name);
+    if (t.event() < free_space::eventNames().size())
+      t.set_event_name(free_space::eventNames()[t.event()]);
+  });
+  telemetry_->publishEvent(telemetry::EventLog::INFO, "free-space run started");
+}
+
+hsm::Observer* FreeSpaceTelemetry::observer() {
+  return telemetry_ ? &telemetry_->observer() : nullptr;
+}
+
+void FreeSpaceTelemetry::onStep(const std::string& state_path, uint32_t state_id) {
+  if (!telemetry_) return;
+  if (state_id != last_state_) {
+    last_state_ = state_id;
+    state_since_us_ = clock_->nowUs();
+  }
+  if (telemetry_->due(telemetry::TrafficKind::kStatus)) {
+    telemetry::Status status;
+    status.set_state_path(state_path);
+    status.set_state_id(state_id);
+    status.set_color_index(-1);
+    status.set_time_in_state_s(static_cast<double>(clock_->nowUs() - state_since_us_) * 1e-6);
+    telemetry_->publishStatus(status);
+  }
+  telemetry_->poll();
+}
+
+telemetry::ProbabilityGrid freeSpaceGrid(const cv::Mat& probability, const cv::Mat& valid,
+                                         double metres_per_px, int step) {
+  telemetry::ProbabilityGrid g;
+  g.width = static_cast<uint32_t>(probability.cols / step);
+  g.height = static_cast<uint32_t>(probability.rows / step);
+  g.resolution_m = static_cast<float>(metres_per_px * step);
+  // The robot at the centre; x forward is up the view, y left is left.
+  g.origin_x_m = static_cast<float>(probability.rows / 2.0 * metres_per_px);
+  g.origin_y_m = static_cast<float>(probability.cols / 2.0 * metres_per_px);
+  g.free_probability.reserve(static_cast<size_t>(g.width) * g.height);
+  for (uint32_t r = 0; r < g.height; ++r) {
+    for (uint32_t c = 0; c < g.width; ++c) {
+      double sum = 0;
+      int n = 0;
+      for (int y = 0; y < step; ++y) {
+        for (int x = 0; x < step; ++x) {
+          const int row = static_cast<int>(r) * step + y, col = static_cast<int>(c) * step + x;
+          if (valid.at<uint8_t>(row, col) == 0) continue;
+          sum += probability.at<float>(row, col);
+          ++n;
+        }
+      }
+      g.free_probability.push_back(n > 0 ? static_cast<float>(sum / n)
+                                         : std::numeric_limits<float>::quiet_NaN());
+    }
+  }
+  return g;
+}
+
+void FreeSpaceTelemetry::onPublish(const freespace::FreeSpaceClassifier& classifier,
+                                   const std::vector<freespace::LabelledView>& test_views,
+                                   const cv::Mat& valid, double metres_per_px) {
+  if (!telemetry_) return;
+  telemetry_->publishFreeSpaceModel(classifier.toMessage());
+  if (!test_views.empty()) {
+    // The map is the classifier's verdict (free or not) rather than its raw
+    // probability, which for a GMM cell is a tiny mass: 1 free, 0 not.
+    cv::Mat classes;
+    classifier.classify(test_views.front().view, valid, classes);
+    cv::Mat p(classes.rows, classes.cols, CV_32FC1);
+    for (int i = 0; i < classes.rows * classes.cols; ++i)
+      p.ptr<float>()[i] = classes.data[i] == 1 ? 1.0F : 0.0F;
+    telemetry_->publishFreeSpaceMap(
+        telemetry::freeSpaceMapMessage(freeSpaceGrid(p, valid, metres_per_px, 5)));
+  }
+  telemetry_->publishEvent(telemetry::EventLog::INFO, "free-space model published");
+}
+
+void FreeSpaceTelemetry::onEnd(const FreeSpaceRun& run) {
+  if (!telemetry_) return;
+  telemetry_->publishEvent(run.ok ? telemetry::EventLog::INFO : telemetry::EventLog::WARNING,
+                           "free-space run ended in " + run.final_state);
+  telemetry_->sendHeartbeatNow();
+  for (int i = 0; i < 10000 && !telemetry_->idle(); ++i)
+    telemetry_->poll();
+}
+
+std::string FreeSpaceTelemetry::summary() const {
+  if (!telemetry_) return "telemetry: not started";
+  const telemetry::TelemetryStats s = telemetry_->stats();
+  char line[160];
+  std::snprintf(line, sizeof line, "telemetry: %llu envelopes made",
+                static_cast<unsigned long long>(s.envelopes));
+  return line;
+}
+
+}  // namespace autochroma::app
