@@ -104,11 +104,12 @@ int freespaceCommand(int argc, char** argv) {
     return fail(max_time ? "--max-time must be >= 1" : max_time.error(), 2);
   const auto world = planning::loadWorld(args.get("world"));
   if (!world) return fail(world.error());
-  std::optional<freespace::FreeSpaceClassifier> loaded;
+  std::optional<models::FreeSpaceModel> loaded;
   if (!args.get("load-model").empty()) {
+    // Checked in full (the classifier built) before the run starts.
     auto model = freespace::loadModel(args.get("load-model"));
     if (!model) return fail(model.error());
-    loaded = std::move(model).value();
+    loaded = model.value().toMessage();
   }
   const std::string out = args.get("out", "out/freespace");
   std::error_code ec;
@@ -116,6 +117,7 @@ int freespaceCommand(int argc, char** argv) {
   if (ec) return fail(out + ": " + ec.message());
 
   FreeSpaceRunOptions options;
+  options.model = loaded;
   options.trainer = settings.value();
   options.seed = static_cast<uint64_t>(seed.value());
   options.max_time_s = static_cast<double>(max_time.value());
@@ -133,12 +135,6 @@ int freespaceCommand(int argc, char** argv) {
   auto run = runFreeSpace(world.value(), options);
   if (!run) return fail(run.error());
   FreeSpaceRun& r = run.value();
-  if (loaded) {
-    // The camera-only robot: its views still carry the laser's labels here,
-    // but only to score the loaded model; nothing is trained on them.
-    r.classifier = std::move(*loaded);
-    r.test_scores = r.classifier.score(r.test, r.valid);
-  }
   if (r.classifier.trained() && !loaded) {
     models::FreeSpaceModel message = r.classifier.toMessage();
     message.set_world(r.world);

@@ -107,6 +107,11 @@ util::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
   params.max_attempts = options.max_attempts;
   params.trainer = options.trainer;
   free_space::FreeSpaceRobot context(camera, laser, robot, op, params);
+  if (options.model) {
+    auto model = freespace::FreeSpaceClassifier::fromMessage(*options.model);
+    if (!model) return util::Error{"the loaded model: " + model.error()};
+    context.useModel(std::move(model).value());
+  }
   context.setTruthSource([&camera](cv::Mat& truth) {
     const sim::OmniView& view = camera.lastView();
     truth.create(view.frame.height_px, view.frame.width_px, CV_8UC1);

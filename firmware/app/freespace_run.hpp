@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,8 @@ struct FreeSpaceRunOptions {
   // One line per state change, when set.
   std::function<void(const std::string&)> log;
   FreeSpaceRunHook* hook = nullptr;  // not owned
+  // A camera-only robot's model: used as it is, nothing is trained.
+  std::optional<models::FreeSpaceModel> model;
 };
 
 struct FreeSpaceRun {

@@ -28,7 +28,15 @@ void FreeSpaceTelemetry::onStart(const hal::Clock& clock) {
   telemetry_->setTransitionDescriber([](telemetry::Transition& t) {
     const auto states = free_space::states();
     if (t.from_state() < states.size()) t.set_from_name(states[t.from_state()].name);
-    if (t.to_state() < states.size()) t.set_to_name(states[t.to_state()].name);
+    if (t.to_state() < states.size()) {
+      t.set_to_name(states[t.to_state()].name);
+      // The active path, root first, as Status carries it.
+      std::string path = states[t.to_state()].name;
+      for (hsm::StateId p = states[t.to_state()].parent; p != hsm::kNoState && p < states.size();
+           p = states[p].parent)
+        path = std::string(states[p].name) + " > " + path;
+      t.set_to_path(path);
+    }
     if (t.event() < free_space::eventNames().size())
       t.set_event_name(free_space::eventNames()[t.event()]);
   });

@@ -295,6 +295,10 @@ bool FreeSpaceClassifier::trained() const {
 void FreeSpaceClassifier::classify(const cv::Mat& view, const cv::Mat& valid,
                                    cv::Mat& classes) const {
   classes.create(view.rows, view.cols, CV_8UC1);
+  if (!trained()) {  // nothing learnt: nothing is known
+    classes.setTo(kUnknown);
+    return;
+  }
   const std::span<uint8_t> out(classes.ptr<uint8_t>(), classes.total());
   const auto ok =
       impl_->with_obstacle
@@ -311,6 +315,10 @@ void FreeSpaceClassifier::classify(const cv::Mat& view, const cv::Mat& valid,
 
 void FreeSpaceClassifier::probability(const cv::Mat& view, cv::Mat& p) const {
   p.create(view.rows, view.cols, CV_32FC1);
+  if (!trained()) {
+    p.setTo(0.0F);
+    return;
+  }
   for (int row = 0; row < view.rows; ++row) {
     const uint8_t* px = view.ptr<uint8_t>(row);
     float* out = p.ptr<float>(row);

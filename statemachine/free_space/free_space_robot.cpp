@@ -93,7 +93,9 @@ void FreeSpaceRobot::collectFrame() {
   const double along = travelled_ - attempt_start_m_;
   kept.route_m = reversed_ ? operator_.routeLength() - along : along;
   kept_.push_back(std::move(kept));
-  next_capture_m_ += spacing_m_;
+  // One spacing on, and never behind where the robot is now: after a pause
+  // that moved it, frames do not come in a burst.
+  next_capture_m_ = std::max(next_capture_m_ + spacing_m_, travelled_ + spacing_m_ / 2);
 }
 
 bool FreeSpaceRobot::enoughFrames() const {
@@ -153,6 +155,11 @@ bool FreeSpaceRobot::enoughLabelledPixels() const {
 }
 
 void FreeSpaceRobot::train() {
+  if (preloaded_) {
+    trained_ = classifier_.trained();
+    train_error_ = trained_ ? "" : "the loaded model is empty";
+    return;
+  }
   freespace::TrainerSettings settings = params_.trainer;
   settings.seed = params_.seed + static_cast<uint64_t>(attempts_);
   const util::Status status = classifier_.train(train_, held_out_, bird_eye_.validMask(), settings);

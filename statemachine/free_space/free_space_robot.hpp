@@ -73,6 +73,12 @@ class FreeSpaceRobot final : public FreeSpaceContext {
   void setTruthSource(TruthSource truth) { truth_ = std::move(truth); }
   void setPublisher(Publisher publisher) { publisher_ = std::move(publisher); }
   void setResultWriter(std::function<void(bool ok)> writer) { writer_ = std::move(writer); }
+  // A camera-only robot: Training keeps this model instead of fitting one;
+  // the laser's labels (where a simulator still has a laser) only score it.
+  void useModel(freespace::FreeSpaceClassifier model) {
+    classifier_ = std::move(model);
+    preloaded_ = true;
+  }
 
   // One control cycle's sensing: odometry, the laser, the camera. True when a
   // new omni frame arrived (the driver then posts Frame).
@@ -138,6 +144,7 @@ class FreeSpaceRobot final : public FreeSpaceContext {
   freespace::Scores label_quality_;
   std::string train_error_;
   bool trained_ = false;
+  bool preloaded_ = false;
   int attempts_ = 0;
 };
 

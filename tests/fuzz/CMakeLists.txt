@@ -21,3 +21,5 @@ autochroma_fuzzer(fuzz_color_map_file SOURCES fuzz_color_map_file.cpp LIBS autoc
 autochroma_fuzzer(fuzz_world_file SOURCES fuzz_world_file.cpp LIBS autochroma_world_file)
 autochroma_fuzzer(fuzz_mavlink_parser SOURCES fuzz_mavlink_parser.cpp LIBS autochroma_link)
 autochroma_fuzzer(fuzz_tunnel_reassembly SOURCES fuzz_tunnel_reassembly.cpp LIBS autochroma_link)
+autochroma_fuzzer(fuzz_freespace_model SOURCES fuzz_freespace_model.cpp
+                  LIBS autochroma_freespace_trainer)

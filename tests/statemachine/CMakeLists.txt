@@ -26,3 +26,8 @@ autochroma_test(free_space_machine_tests
   SOURCES free_space_machine_test.cpp
   LIBS autochroma_free_space)
 target_compile_definitions(free_space_machine_tests PRIVATE AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Its robot context on mocked HAL devices (omni camera, laser, wheels).
+autochroma_test(free_space_robot_tests
+  SOURCES free_space_robot_test.cpp
+  LIBS autochroma_free_space_robot)

@@ -1,0 +1,326 @@
+// The free-space trainer on synthetic laser-labelled views whose colours are
+// known: a floor colour the laser called free and a wall colour it called
+// obstacle, each jittered, with the boundary moving from view to view. What
+// the views hold is known exactly, so precision, recall and F are judged
+// against it, not against the trainer's own output.
+#include "freespace/trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "freespace/laser_labeler.hpp"
+#include "hal/ycbcr.hpp"
+#include "util/random.hpp"
+
+namespace autochroma::freespace {
+namespace {
+
+constexpr int kSize = 32;
+constexpr Rgb kFloor{110, 120, 130};  // greyish blue: the free colour
+constexpr Rgb kWall{180, 60, 40};     // brick: the obstacle colour
+constexpr Rgb kGrass{40, 190, 60};    // neither class has seen it
+constexpr int kJitter = 6;            // per channel, either way
+
+void putRgb(uint8_t* ycc, int r, int g, int b) {
+  const auto v = hal::rgbToYcbcrExact(r, g, b);
+  for (int c = 0; c < 3; ++c)
+    ycc[c] = static_cast<uint8_t>(std::clamp(std::lround(v[static_cast<size_t>(c)]), 0L, 255L));
+}
+
+void putJittered(uint8_t* ycc, Rgb rgb, util::Random& random) {
+  const auto jitter = [&](uint8_t v) {
+    return std::clamp(v + static_cast<int>(random.below(2 * kJitter + 1)) - kJitter, 0, 255);
+  };
+  putRgb(ycc, jitter(rgb.r), jitter(rgb.g), jitter(rgb.b));
+}
+
+// Floor left of column `split` (labelled free), wall from it on (obstacle).
+LabelledView twoRegionView(int split, uint64_t seed, Rgb floor = kFloor, Rgb wall = kWall) {
+  util::Random random(seed);
+  LabelledView v;
+  v.view.create(kSize, kSize, CV_8UC3);
+  v.labels.create(kSize, kSize, CV_8UC1);
+  for (int row = 0; row < kSize; ++row) {
+    for (int col = 0; col < kSize; ++col) {
+      const bool free = col < split;
+      putJittered(v.view.ptr<uint8_t>(row) + 3 * col, free ? floor : wall, random);
+      v.labels.at<uint8_t>(row, col) = free ? kFree : kObstacle;
+    }
+  }
+  v.truth = v.labels.clone();
+  return v;
+}
+
+// A view of one colour everywhere (labels free, as it does not matter).
+LabelledView plainView(Rgb rgb, uint64_t seed) {
+  return twoRegionView(kSize, seed, rgb, rgb);
+}
+
+std::vector<LabelledView> views(int count, uint64_t seed) {
+  std::vector<LabelledView> out;
+  for (int i = 0; i < count; ++i)
+    out.push_back(twoRegionView(8 + (i * 5) % 17, seed * 1000 + static_cast<uint64_t>(i)));
+  return out;
+}
+
+cv::Mat allValid() {
+  return cv::Mat::ones(kSize, kSize, CV_8UC1);
+}
+
+TrainerSettings settings(ClassifierKind kind) {
+  TrainerSettings s;
+  s.kind = kind;
+  s.space = ColorSpace::kNormalizedRgb;
+  s.bins = 12;
+  s.components = 1;
+  s.theta = 0.0;
+  s.max_samples = 4000;
+  s.restarts = 1;
+  return s;
+}
+
+class TrainerOnSeparableColours : public ::testing::TestWithParam<ClassifierKind> {};
+
+TEST_P(TrainerOnSeparableColours, ScoresFAtLeast099OnTestViewsWithAThetaInZeroOne) {
+  const std::vector<LabelledView> train = views(6, 1);
+  const std::vector<LabelledView> held_out = views(2, 2);
+  const std::vector<LabelledView> test = views(4, 3);
+  FreeSpaceClassifier c;
+  EXPECT_FALSE(c.trained());
+  const util::Status ok = c.train(train, held_out, allValid(), settings(GetParam()));
+  ASSERT_TRUE(ok.ok()) << ok.error();
+  EXPECT_TRUE(c.trained());
+  EXPECT_GT(c.theta(), 0.0);
+  EXPECT_LE(c.theta(), 1.0);
+  EXPECT_GT(c.trainingPixels(), 0U);
+  EXPECT_LE(c.trainingPixels(), 4000U);
+  const Scores s = c.score(test, allValid());
+  EXPECT_GE(s.laser.f(), 0.99) << "tp " << s.laser.tp << " fp " << s.laser.fp << " fn "
+                               << s.laser.fn << " tn " << s.laser.tn;
+  EXPECT_EQ(s.laser.total(), 4U * kSize * kSize);
+  // The synthetic truth is the labels, so it scores the same.
+  EXPECT_EQ(s.truth, s.laser);
+  // And per pixel: the floor's pixels are free, the wall's are obstacles.
+  cv::Mat classes;
+  c.classify(test[0].view, allValid(), classes);
+  EXPECT_EQ(cv::countNonZero(classes != test[0].labels), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothKinds, TrainerOnSeparableColours,
+                         ::testing::Values(ClassifierKind::kHistogram, ClassifierKind::kGmm),
+                         [](const auto& param_info) {
+                           return std::string(name(param_info.param));
+                         });
+
+TEST(Trainer, AFixedThetaIsKeptAndNeedsNoHeldOutViews) {
+  FreeSpaceClassifier c;
+  TrainerSettings s = settings(ClassifierKind::kHistogram);
+  s.theta = 0.001;
+  const util::Status ok = c.train(views(4, 1), {}, allValid(), s);
+  ASSERT_TRUE(ok.ok()) << ok.error();
+  EXPECT_DOUBLE_EQ(c.theta(), 0.001);
+  EXPECT_EQ(c.components(), 0);
+  EXPECT_EQ(c.parameterCount(), 12U * 12U * 12U);
+}
+
+TEST(Trainer, PixelsOutsideTheValidMaskAreNeitherClassifiedNorScored) {
+  FreeSpaceClassifier c;
+  const util::Status ok =
+      c.train(views(4, 1), views(2, 2), allValid(), settings(ClassifierKind::kGmm));
+  ASSERT_TRUE(ok.ok()) << ok.error();
+  cv::Mat valid = allValid();
+  valid.rowRange(0, 8).setTo(0);
+  cv::Mat classes;
+  const LabelledView v = twoRegionView(16, 9);
+  c.classify(v.view, valid, classes);
+  EXPECT_EQ(cv::countNonZero(classes.rowRange(0, 8) != kUnknown), 0);
+  EXPECT_EQ(cv::countNonZero(classes.rowRange(8, kSize) == kUnknown), 0);
+  EXPECT_EQ(c.score({v}, valid).laser.total(), static_cast<uint64_t>((kSize - 8) * kSize));
+}
+
+TEST(Trainer, ObstacleModelCallsAColourNeitherClassHasUnknown) {
+  for (ClassifierKind kind : {ClassifierKind::kHistogram, ClassifierKind::kGmm}) {
+    SCOPED_TRACE(name(kind));
+    TrainerSettings s = settings(kind);
+    s.obstacle_model = true;
+    FreeSpaceClassifier c;
+    const util::Status ok = c.train(views(6, 1), views(2, 2), allValid(), s);
+    ASSERT_TRUE(ok.ok()) << ok.error();
+    EXPECT_TRUE(c.settings().obstacle_model);
+    cv::Mat classes;
+    c.classify(plainView(kGrass, 5).view, allValid(), classes);
+    EXPECT_EQ(cv::countNonZero(classes != kUnknown), 0) << "grass is neither floor nor wall";
+    c.classify(plainView(kFloor, 6).view, allValid(), classes);
+    EXPECT_EQ(cv::countNonZero(classes != kFree), 0);
+    c.classify(plainView(kWall, 7).view, allValid(), classes);
+    EXPECT_EQ(cv::countNonZero(classes != kObstacle), 0);
+    EXPECT_TRUE(c.toMessage().has_obstacle());
+  }
+}
+
+TEST(Trainer, WithoutAnObstacleModelAnUnseenColourIsNotFree) {
+  FreeSpaceClassifier c;
+  const util::Status ok =
+      c.train(views(6, 1), views(2, 2), allValid(), settings(ClassifierKind::kGmm));
+  ASSERT_TRUE(ok.ok()) << ok.error();
+  cv::Mat classes;
+  c.classify(plainView(kGrass, 5).view, allValid(), classes);
+  EXPECT_EQ(cv::countNonZero(classes != kObstacle), 0);
+  EXPECT_FALSE(c.toMessage().has_obstacle());
+}
+
+TEST(Trainer, BadSettingsAreErrorsAndLeaveTheModelAsItWas) {
+  const std::vector<LabelledView> train = views(4, 1);
+  const std::vector<LabelledView> held_out = views(2, 2);
+  for (ClassifierKind kind : {ClassifierKind::kHistogram, ClassifierKind::kGmm}) {
+    SCOPED_TRACE(name(kind));
+    FreeSpaceClassifier fresh;
+    TrainerSettings s = settings(kind);
+
+    s.theta = -0.1;
+    util::Status st = fresh.train(train, held_out, allValid(), s);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().find("theta"), std::string::npos) << st.error();
+    s.theta = 1.5;
+    st = fresh.train(train, held_out, allValid(), s);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().find("theta"), std::string::npos) << st.error();
+
+    s.theta = 0.0;
+    st = fresh.train(train, {}, allValid(), s);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().find("held-out"), std::string::npos) << st.error();
+
+    // Nothing to train on, with Θ fixed and with Θ to choose.
+    s.theta = 0.01;
+    st = fresh.train({}, {}, allValid(), s);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().find("training"), std::string::npos) << st.error();
+    s.theta = 0.0;
+    st = fresh.train({}, held_out, allValid(), s);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().find("training"), std::string::npos) << st.error();
+    // Views whose pixels are all outside the valid mask are as empty.
+    s.theta = 0.01;
+    st = fresh.train(train, {}, cv::Mat::zeros(kSize, kSize, CV_8UC1), s);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().find("training"), std::string::npos) << st.error();
+    EXPECT_FALSE(fresh.trained());
+
+    // A failed retraining keeps the model that was there.
+    FreeSpaceClassifier c;
+    s.theta = 0.0;
+    st = c.train(train, held_out, allValid(), s);
+    ASSERT_TRUE(st.ok()) << st.error();
+    const double theta = c.theta();
+    s.theta = 2.0;
+    EXPECT_FALSE(c.train(train, held_out, allValid(), s).ok());
+    EXPECT_TRUE(c.trained());
+    EXPECT_EQ(c.theta(), theta);
+    EXPECT_GE(c.score(views(2, 3), allValid()).laser.f(), 0.99);
+  }
+}
+
+TEST(PixelsLabelled, TakesOnlyTheLabelInsideTheValidMask) {
+  // Floor (free) in columns 0..11, wall (obstacle) from 12; columns 0..3 are
+  // outside the valid mask and painted grass there, so a pixel taken from them
+  // would show.
+  LabelledView v = twoRegionView(12, 1);
+  util::Random random(2);
+  for (int row = 0; row < kSize; ++row)
+    for (int col = 0; col < 4; ++col)
+      putJittered(v.view.ptr<uint8_t>(row) + 3 * col, kGrass, random);
+  cv::Mat valid = allValid();
+  valid.colRange(0, 4).setTo(0);
+
+  const std::vector<Rgb> free = pixelsLabelled({v}, valid, kFree, 0);
+  EXPECT_EQ(free.size(), static_cast<size_t>(8 * kSize));
+  const std::vector<Rgb> wall = pixelsLabelled({v}, valid, kObstacle, 0);
+  EXPECT_EQ(wall.size(), static_cast<size_t>(20 * kSize));
+  const auto near = [](const Rgb& p, Rgb c) {
+    return std::abs(p.r - c.r) <= kJitter + 2 && std::abs(p.g - c.g) <= kJitter + 2 &&
+           std::abs(p.b - c.b) <= kJitter + 2;
+  };
+  for (const Rgb& p : free)
+    ASSERT_TRUE(near(p, kFloor)) << int{p.r} << "," << int{p.g} << "," << int{p.b};
+  for (const Rgb& p : wall)
+    ASSERT_TRUE(near(p, kWall)) << int{p.r} << "," << int{p.g} << "," << int{p.b};
+  // With every pixel valid the grass comes in as free.
+  EXPECT_EQ(pixelsLabelled({v}, allValid(), kFree, 0).size(), static_cast<size_t>(12 * kSize));
+  EXPECT_TRUE(pixelsLabelled({v}, valid, kUnknown, 0).empty());
+}
+
+TEST(PixelsLabelled, RespectsTheMaximumCountAndSpreadsOverEveryView) {
+  // Three views of 16 free columns each: 3 * 512 = 1536 free pixels.
+  const std::vector<LabelledView> vs = {twoRegionView(16, 1), twoRegionView(16, 2),
+                                        twoRegionView(16, 3)};
+  const size_t total = 3U * 16U * kSize;
+  EXPECT_EQ(pixelsLabelled(vs, allValid(), kFree, 0).size(), total);
+  EXPECT_EQ(pixelsLabelled(vs, allValid(), kFree, total).size(), total);
+  EXPECT_EQ(pixelsLabelled(vs, allValid(), kFree, 10 * total).size(), total);
+  for (size_t max : {1UL, 7UL, 100UL, 500UL, 1000UL, total - 1}) {
+    const std::vector<Rgb> some = pixelsLabelled(vs, allValid(), kFree, max);
+    EXPECT_LE(some.size(), max) << max;
+    EXPECT_GE(some.size(), std::min(max, total) / 2) << max;  // even spreading, not a prefix cut
+  }
+  // The last view contributes too when the count is capped: make its floor a
+  // different colour and look for it.
+  std::vector<LabelledView> marked = vs;
+  marked[2] = twoRegionView(16, 3, kGrass, kWall);
+  const std::vector<Rgb> some = pixelsLabelled(marked, allValid(), kFree, 100);
+  EXPECT_TRUE(std::any_of(some.begin(), some.end(), [](const Rgb& p) { return p.g > 150; }));
+}
+
+TEST(YcbcrPixelToRgb, InvertsTheCameraEncodingToWithinRounding) {
+  for (Rgb c : {kFloor, kWall, kGrass, Rgb{0, 0, 0}, Rgb{255, 255, 255}}) {
+    uint8_t ycc[3];
+    putRgb(ycc, c.r, c.g, c.b);
+    const Rgb back = ycbcrPixelToRgb(ycc);
+    EXPECT_LE(std::abs(back.r - c.r), 2);
+    EXPECT_LE(std::abs(back.g - c.g), 2);
+    EXPECT_LE(std::abs(back.b - c.b), 2);
+  }
+}
+
+TEST(LabelAgreement, CountsByHandOnATinyExample) {
+  // labels   F F O      truth  F O O
+  //          O U F             F F U
+  // Where both say something: (F,F) tp, (F,O) fp, (O,O) tn, (O,F) fn; the
+  // unknown label and the unknown truth are skipped.
+  LabelledView v;
+  v.labels = (cv::Mat_<uint8_t>(2, 3) << kFree, kFree, kObstacle, kObstacle, kUnknown, kFree);
+  v.truth = (cv::Mat_<uint8_t>(2, 3) << kFree, kObstacle, kObstacle, kFree, kFree, kUnknown);
+  v.view = cv::Mat::zeros(2, 3, CV_8UC3);
+  Scores s = labelAgreement({v});
+  EXPECT_EQ(s.truth, (Confusion{1, 1, 1, 1}));
+  EXPECT_EQ(s.laser.total(), 0U);
+
+  // A view without ground truth adds nothing; a second copy doubles the counts.
+  LabelledView no_truth = v;
+  no_truth.truth = cv::Mat();
+  s = labelAgreement({v, no_truth, v});
+  EXPECT_EQ(s.truth, (Confusion{2, 2, 2, 2}));
+  EXPECT_DOUBLE_EQ(s.truth.precision(), 0.5);
+  EXPECT_DOUBLE_EQ(s.truth.recall(), 0.5);
+  EXPECT_DOUBLE_EQ(s.truth.f(), 0.5);
+  EXPECT_EQ(labelAgreement({no_truth}).truth.total(), 0U);
+  EXPECT_EQ(labelAgreement({}).truth.total(), 0U);
+}
+
+TEST(ClassifierKindNames, ParseAndPrintAreInverse) {
+  for (ClassifierKind kind : {ClassifierKind::kHistogram, ClassifierKind::kGmm}) {
+    auto parsed = parseClassifierKind(name(kind));
+    ASSERT_TRUE(parsed.ok()) << parsed.error();
+    EXPECT_EQ(parsed.value(), kind);
+  }
+  auto bad = parseClassifierKind("svm");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("svm"), std::string::npos) << bad.error();
+}
+
+}  // namespace
+}  // namespace autochroma::freespace
