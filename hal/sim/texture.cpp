@@ -38,7 +38,15 @@ std::array<float, 3> texture(const Material& m, float a, float b) {
     case TextureKind::kPalette: {
       if (m.palette_size == 0) return m.albedo;
       const auto [i, j] = textureCell(m, a, b);
-      return m.palette[hashCell(i, j) % m.palette_size];
+      const auto& c = m.palette[hashCell(i, j) % m.palette_size];
+      if (m.contrast <= 0) return c;
+      // The shade from other bits of the same hash: walls and floor sharing
+      // a palette still show one image, shades included.
+      const int shades = m.shades > 1 ? m.shades : 4;
+      const int shade = static_cast<int>((hashCell(i, j) >> 8) % static_cast<uint32_t>(shades));
+      const float f =
+          1.0F - m.contrast * static_cast<float>(shade) / static_cast<float>(shades - 1);
+      return {c[0] * f, c[1] * f, c[2] * f};
     }
   }
   return m.albedo;

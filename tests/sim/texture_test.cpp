@@ -83,6 +83,36 @@ TEST(Texture, WallAndFloorShowTheSameSequenceUpToBrightness) {
   }
 }
 
+// With a contrast, each cell takes one of `shades` levels, the same on the
+// wall and the floor: the coloured maze's floor and walls still show one image.
+TEST(Texture, PaletteShadesComeFromTheSameHashOnWallAndFloor) {
+  Scene scene = buildScene(paletteWorld()).value();
+  Material& floor = scene.materials[kFloorMaterial];
+  Material& wall = scene.materials[2];
+  for (Material* m : {&floor, &wall}) {
+    m->contrast = 0.3F;
+    m->shades = 4;
+  }
+  std::set<int> levels;
+  for (float a = -3.0F; a < 3.0F; a += 0.07F) {
+    for (float b = 0.0F; b < 1.2F; b += 0.05F) {
+      const auto f = albedoAt(floor, a, b);
+      const auto w = albedoAt(wall, a, b);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_FLOAT_EQ(w[static_cast<size_t>(c)], 0.5F * f[static_cast<size_t>(c)]);
+      // The shade: this cell's colour over its unshaded palette colour.
+      floor.contrast = 0.0F;
+      const auto plain = albedoAt(floor, a, b);
+      floor.contrast = 0.3F;
+      const float k = f[0] / plain[0];
+      EXPECT_GE(k, 0.7F - 1e-5F);
+      EXPECT_LE(k, 1.0F + 1e-5F);
+      levels.insert(static_cast<int>(std::lround(k * 100)));
+    }
+  }
+  EXPECT_EQ(levels, (std::set<int>{70, 80, 90, 100}));
+}
+
 TEST(Texture, RenderedWallAndFloorShareTheirColoursUpToBrightness) {
   // Under ambient light only, every floor pixel shows a palette colour and
   // every wall pixel one at half its brightness.
