@@ -175,9 +175,8 @@ std::vector<uint8_t> birdEyeImage(int w, int h, util::Random& rng) {
   return image;
 }
 
-void BM_ClassifyLut500(benchmark::State& state) {
-  constexpr int kSize = 500;
-  util::Random rng(7);
+// A 12^3 RGB histogram of a brownish floor, compiled at Θ = 0.003.
+freespace::FreeSpaceTable floorTable(util::Random& rng) {
   std::vector<freespace::Rgb> floor(20000);
   for (freespace::Rgb& p : floor) {
     auto channel = [&](double m) {
@@ -187,8 +186,13 @@ void BM_ClassifyLut500(benchmark::State& state) {
   }
   const freespace::PixelClassifier hist =
       freespace::HistogramClassifier::train(freespace::ColorSpace::kRgb, 12, floor).value();
-  const freespace::FreeSpaceTable table =
-      freespace::compileFreeSpaceTable(hist, freespace::Threshold::make(0.003).value());
+  return freespace::compileFreeSpaceTable(hist, freespace::Threshold::make(0.003).value());
+}
+
+void BM_ClassifyLut500(benchmark::State& state) {
+  constexpr int kSize = 500;
+  util::Random rng(7);
+  const freespace::FreeSpaceTable table = floorTable(rng);
   const std::vector<uint8_t> image = birdEyeImage(kSize, kSize, rng);
   std::vector<uint8_t> mask(static_cast<size_t>(kSize) * kSize);
   for (auto _ : state) {
@@ -214,17 +218,7 @@ void BM_BirdEyeRemapClassify500(benchmark::State& state) {
   hal::Frame frame(omni.width_px, omni.height_px);
   const std::vector<uint8_t> pixels = birdEyeImage(omni.width_px, omni.height_px, rng);
   std::copy(pixels.begin(), pixels.end(), frame.pixels.begin());
-  std::vector<freespace::Rgb> floor(20000);
-  for (freespace::Rgb& p : floor) {
-    auto channel = [&](double m) {
-      return static_cast<uint8_t>(std::clamp(std::lround(rng.normal(m, 12.0)), 0L, 255L));
-    };
-    p = {channel(120), channel(100), channel(70)};
-  }
-  const freespace::PixelClassifier hist =
-      freespace::HistogramClassifier::train(freespace::ColorSpace::kRgb, 12, floor).value();
-  const freespace::FreeSpaceTable table =
-      freespace::compileFreeSpaceTable(hist, freespace::Threshold::make(0.003).value());
+  const freespace::FreeSpaceTable table = floorTable(rng);
   cv::Mat be;
   view.remap(frame, be);  // allocates once
   std::vector<uint8_t> mask(static_cast<size_t>(be.rows) * static_cast<size_t>(be.cols));

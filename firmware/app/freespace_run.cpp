@@ -177,10 +177,7 @@ util::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
   run.test_scores = context.testScores();
   run.label_quality = context.labelQuality();
   run.last_omni = camera.lastView().frame;
-  if (context.classifier().trained()) {
-    auto copy = freespace::FreeSpaceClassifier::fromMessage(context.classifier().toMessage());
-    if (copy) run.classifier = std::move(copy).value();
-  }
+  run.classifier = context.takeClassifier();
   run.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (options.hook != nullptr) options.hook->onEnd(run);

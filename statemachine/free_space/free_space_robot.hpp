@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "free_space/free_space_context.hpp"
@@ -107,6 +108,8 @@ class FreeSpaceRobot final : public FreeSpaceContext {
   const std::vector<KeptView>& heldOutViews() const { return held_out_; }
   const std::vector<KeptView>& testViews() const { return test_; }
   const freespace::FreeSpaceClassifier& classifier() const { return classifier_; }
+  // Hands the model over at the end of a run (the robot keeps none).
+  freespace::FreeSpaceClassifier takeClassifier() { return std::move(classifier_); }
   const freespace::Scores& testScores() const { return test_scores_; }
   const freespace::Scores& labelQuality() const { return label_quality_; }
   const freespace::BirdEyeView& birdEye() const { return bird_eye_; }

@@ -7,15 +7,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "mocks/free_space_context_mock.hpp"
+#include "support/diagram_check.hpp"
 
 namespace autochroma::free_space {
 namespace {
@@ -268,28 +266,13 @@ TEST(FreeSpaceMachine, RunsThroughToDone) {
   EXPECT_EQ(spy.calls, expected);
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void checkOrWrite(const std::string& generated, const std::string& path) {
-  if (std::getenv("AUTOCHROMA_WRITE_DIAGRAMS") != nullptr) {
-    std::ofstream(path) << generated;
-    GTEST_SKIP() << "wrote " << path;
-  }
-  EXPECT_EQ(readFile(path), generated) << path << " is stale: run `make diagrams` and commit it";
-}
-
 TEST(FreeSpaceDiagram, DocsAreCurrent) {
   NiceMock<autochroma::testing::MockFreeSpaceContext> ctx;
   hal::ManualClock clock;
   const Machine machine(states(), transitions(), eventNames(), kIdle, ctx, clock);
   const std::string docs = std::string(AUTOCHROMA_SOURCE_DIR) + "/docs/";
-  checkOrWrite(machine.toMermaid(), docs + "free_space.mmd");
-  checkOrWrite(machine.toGraphviz(), docs + "free_space.dot");
+  autochroma::testing::checkOrWriteDiagram(machine.toMermaid(), docs + "free_space.mmd");
+  autochroma::testing::checkOrWriteDiagram(machine.toGraphviz(), docs + "free_space.dot");
 }
 
 }  // namespace
