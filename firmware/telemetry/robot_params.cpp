@@ -48,7 +48,7 @@ ParamTable robotParamTable(RobotTunables& t) {
       bindField(l.min_samples));
   add(table, {"CL_SEARCH_SPD", "rad/s", kReal32, 0.05, 3, 0.5, "rotation speed searching"},
       bindField(l.search_speed_radps));
-  add(table, {"MAP_K_SIGMA", "sigma", kInt32, 1, 10, 3, "k of the k*sigma colour-map gate"},
+  add(table, {"MAP_K_SIGMA", "sigma", kInt32, 1, 10, 4, "k of the k*sigma colour-map gate"},
       bindField(l.map.sigma_gate));
   add(table, {"FIT_TRIALS", "trials", kInt32, 1, 10000, 100, "Algorithm 2 bootstrap trials"},
       bindField(l.learner.fit.num_trials));

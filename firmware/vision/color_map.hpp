@@ -25,7 +25,9 @@ struct ColorMapParams {
   // paper asks for "an integral multiple of the color's standard deviation"; the
   // gate stops early Gaussians from claiming the whole space, which would leave
   // no unlabelled candidate regions for the colours still to learn.
-  int sigma_gate = 3;
+  // 4, not 3: a 3-D Gaussian leaves 2.9 % of its own samples beyond 3 sigma
+  // (0.1 % beyond 4), which speckles every uniformly painted object.
+  int sigma_gate = 4;
   // A histogram claims a cell only where its smoothed eq. 4 mass is at least this.
   // 0 claims every cell with any mass.
   double histogram_min_probability = 0.0;

@@ -70,6 +70,44 @@ CandidateMatch CandidateSearch::inPlace(const planning::ImageBox& predicted,
   return m;
 }
 
+CandidateSearch::Contrast CandidateSearch::ringContrast(const planning::ImageBox& b,
+                                                        const Sums& inside,
+                                                        double open_contrast) const {
+  // The ring is a quarter of the box wide on each side, cut by the image.
+  const int gx = (b.x1 - b.x0) / 4 + 1;
+  const int gy = (b.y1 - b.y0) / 4 + 1;
+  const planning::ImageBox sides[4] = {{std::max(0, b.x0 - gx), b.y0, b.x0, b.y1},    // left
+                                       {b.x1, b.y0, std::min(w_, b.x1 + gx), b.y1},   // right
+                                       {b.x0, std::max(0, b.y0 - gy), b.x1, b.y0},    // above
+                                       {b.x0, b.y1, b.x1, std::min(h_, b.y1 + gy)}};  // below
+  const auto distance2 = [&inside](const Sums& o) {
+    double d2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = inside.s[c] / inside.n - o.s[c] / o.n;
+      d2 += d * d;
+    }
+    return d2;
+  };
+  Contrast out;
+  out.ring2 = out.weakest_side2 = open_contrast * open_contrast;
+  Sums ring;
+  bool any_side = false;
+  for (const planning::ImageBox& side : sides) {
+    if (side.empty()) continue;
+    const Sums o = sums(side);
+    // A side strip a pixel or two deep says little; the ring still counts it.
+    if (o.n >= 0.05 * inside.n) {
+      out.weakest_side2 = any_side ? std::min(out.weakest_side2, distance2(o)) : distance2(o);
+      any_side = true;
+    }
+    ring.n += o.n;
+    for (int c = 0; c < 3; ++c)
+      ring.s[c] += o.s[c];
+  }
+  if (ring.n >= 0.1 * inside.n) out.ring2 = distance2(ring);
+  return out;
+}
+
 CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
                                        const CandidateSearchParams& params) const {
   CandidateMatch best;
@@ -92,26 +130,15 @@ CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
       const Sums s = sums(b);
       if (s.unlabeled < params.min_unlabeled_fraction * s.n) continue;
       const double var = variance(s);
-      // Contrast with a ring around the box: an object stands out from what
-      // surrounds it, a patch of uniform wall does not.
-      const int gx = (b.x1 - b.x0) / 4 + 1;
-      const int gy = (b.y1 - b.y0) / 4 + 1;
-      const planning::ImageBox g{std::max(0, b.x0 - gx), std::max(0, b.y0 - gy),
-                                 std::min(w_, b.x1 + gx), std::min(h_, b.y1 + gy)};
-      const Sums outer = sums(g);
-      const double ring_n = outer.n - s.n;
-      double contrast2 = params.open_contrast * params.open_contrast;
-      if (ring_n >= 0.1 * s.n) {
-        contrast2 = 0;
-        for (int c = 0; c < 3; ++c) {
-          const double d = s.s[c] / s.n - (outer.s[c] - s.s[c]) / ring_n;
-          contrast2 += d * d;
-        }
-      }
+      const Contrast contrast = ringContrast(b, s, params.open_contrast);
       // An object that fills most of the view (a corridor's wall, the floor)
       // has little around it to stand out from, and may match it by design.
       const bool fills_view = bw * bh >= params.fills_view_fraction * w_ * h_;
-      if (!fills_view && contrast2 < params.min_contrast * params.min_contrast) continue;
+      const double min2 = params.min_contrast * params.min_contrast;
+      if (!fills_view &&
+          (contrast.ring2 < min2 || contrast.weakest_side2 < min2 * params.side_share))
+        continue;
+      const double contrast2 = contrast.ring2;
       const double dx = static_cast<double>(i * step_x) / bw;
       const double dy = static_cast<double>(j * step_y) / bh;
       const double score = (var + params.noise_var) / (contrast2 + params.noise_var) *

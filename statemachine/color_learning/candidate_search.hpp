@@ -21,9 +21,12 @@
 namespace autochroma::color_learning {
 
 struct CandidateSearchParams {
-  double search_x = 1.0;  // the window reaches this many box widths either side
+  // The window reaches this many box widths either side: a beacon's band 0.7 m
+  // away is 27 px wide, and 8 cm of position error with 4 degrees of heading
+  // error put it 32 px off the prediction.
+  double search_x = 1.5;
   double search_y = 0.5;  // and this many box heights
-  int steps = 8;          // placements per box size along each axis, each side
+  int steps = 12;         // placements per box size along each axis, each side
   double drift_penalty = 0.5;
   double min_unlabeled_fraction = 0.5;
   // Score = (variance + noise_var) / (contrast^2 + noise_var): uniform inside,
@@ -35,6 +38,11 @@ struct CandidateSearchParams {
   // (Euclidean, 8-bit units) is a patch of something uniform, such as the
   // wall beside a mispredicted object, not the object: it is no candidate.
   double min_contrast = 18.0;
+  // And every side of the ring must differ from the box by this share of
+  // min_contrast^2: a box of wall under a mispredicted object differs from
+  // the floor below it, but not from the wall above. Objects of the world
+  // are bounded on all four sides: by the wall, the floor or a neighbour.
+  double side_share = 0.25;
   double fills_view_fraction = 0.4;  // boxes this large need no contrast
 };
 
@@ -59,6 +67,14 @@ class CandidateSearch {
     double n = 0, unlabeled = 0, s[3] = {0, 0, 0}, sq = 0;
   };
   Sums sums(const planning::ImageBox& b) const;
+  // Squared colour distances (8-bit units) between a box and the ring around
+  // it, whole and its weakest side (left, right, above, below). Where the
+  // image cuts the ring away it counts as contrasting by open_contrast.
+  struct Contrast {
+    double ring2 = 0, weakest_side2 = 0;
+  };
+  Contrast ringContrast(const planning::ImageBox& b, const Sums& inside,
+                        double open_contrast) const;
   // Summed over the three channels.
   static double variance(const Sums& s);
 

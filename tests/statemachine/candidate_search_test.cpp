@@ -74,5 +74,54 @@ TEST(CandidateSearch, LabelledPixelsAreNotSearched) {
   EXPECT_FALSE(m.found && m.box.x0 >= 105 && m.box.x0 <= 115) << "it picked the known colour";
 }
 
+TEST(CandidateSearch, WallAboveTheFloorIsNoCandidateThoughItsRingDiffers) {
+  // The room's wall over a green floor, the object predicted where only wall
+  // is: the box's ring as a whole differs (the floor below), but its other
+  // three sides are the same wall. Before each side was checked, such boxes
+  // were sampled and the wall learnt as the robot's red.
+  hal::Frame f = wall(150);
+  paint(f, {0, 90, 208, 160}, 90, 90, 80);  // floor
+  CandidateSearch search;
+  const vision::LabelImage labels = unlabelled();
+  search.prepare(f.view(), labels);
+  const CandidateMatch m = search.refine({100, 50, 160, 90}, {});
+  EXPECT_FALSE(m.found) << "it took the wall at " << m.box.x0 << "," << m.box.y0;
+  // With the side check switched off the same frame gives a candidate: the
+  // test above is of the side check, not of the search failing anyway.
+  CandidateSearchParams ring_only;
+  ring_only.side_share = 0.0;
+  EXPECT_TRUE(search.refine({100, 50, 160, 90}, ring_only).found);
+}
+
+TEST(CandidateSearch, AnObjectOnTheFloorStandsOutOnEverySide) {
+  hal::Frame f = wall(150);
+  paint(f, {0, 90, 208, 160}, 90, 90, 80);
+  const planning::ImageBox object{120, 60, 150, 90};  // standing on the floor
+  paint(f, object, 70, 110, 200);                     // red
+  CandidateSearch search;
+  const vision::LabelImage labels = unlabelled();
+  search.prepare(f.view(), labels);
+  const CandidateMatch m = search.refine({110, 55, 140, 85}, {});
+  ASSERT_TRUE(m.found);
+  EXPECT_NEAR(m.box.x0, object.x0, 3);
+  EXPECT_NEAR(m.box.y0, object.y0, 3);
+}
+
+TEST(CandidateSearch, FindsABandAWholeBoxWidthAndMoreOffThePrediction) {
+  // Position and heading error together put a beacon band, predicted 27 px
+  // wide and seen 30, 32 px off the prediction.
+  hal::Frame f = wall(150);
+  const planning::ImageBox band{76, 45, 106, 70};
+  paint(f, band, 120, 150, 190);
+  CandidateSearch search;
+  const vision::LabelImage labels = unlabelled();
+  search.prepare(f.view(), labels);
+  const CandidateMatch m = search.refine({110, 45, 137, 70}, {});
+  ASSERT_TRUE(m.found);
+  EXPECT_NEAR(m.box.x0, band.x0, 3);
+  EXPECT_LE(m.box.x1, band.x1);
+  EXPECT_LT(m.sigma, 1.0) << "a box straddling band and wall";
+}
+
 }  // namespace
 }  // namespace autochroma::color_learning

@@ -45,17 +45,17 @@ TEST(RobotParams, SetsReachTheLiveFieldsAndApplyToARun) {
   ParamTable table = robotParamTable(t);
   ASSERT_TRUE(table.set("CL_TIME_COLOR", 30).ok());
   ASSERT_TRUE(table.set("CL_ANG_TH", 3.0).ok());
-  ASSERT_TRUE(table.set("MAP_K_SIGMA", 4).ok());
+  ASSERT_TRUE(table.set("MAP_K_SIGMA", 5).ok());
   ASSERT_TRUE(table.set("FIT_TRIALS", 50).ok());
   ASSERT_TRUE(table.set("FIT_P_THRESH", 0.1).ok());
-  ASSERT_TRUE(table.set("HIST_BINS", 32).ok());
+  ASSERT_TRUE(table.set("HIST_BINS", 24).ok());
   ASSERT_TRUE(table.set("PLAN_W_UNIQUE", 3.5).ok());
   EXPECT_EQ(t.learning.time_per_color_s, 30);
   EXPECT_EQ(t.learning.rotation_limit_rad, 3.0);
-  EXPECT_EQ(t.learning.map.sigma_gate, 4);
+  EXPECT_EQ(t.learning.map.sigma_gate, 5);
   EXPECT_EQ(t.learning.learner.fit.num_trials, 50);
   EXPECT_EQ(t.learning.learner.p_threshold, 0.1);
-  EXPECT_EQ(t.learning.learner.histogram_bins, (std::array<uint16_t, 3>{32, 32, 32}));
+  EXPECT_EQ(t.learning.learner.histogram_bins, (std::array<uint16_t, 3>{24, 24, 24}));
   EXPECT_EQ(t.weights.unique, 3.5);
 
   color_learning::ColorLearningParams run;

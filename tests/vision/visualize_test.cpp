@@ -176,7 +176,8 @@ TEST(ColorMapSlices, OneGaussianShowsInTheProjectionAtItsChroma) {
   ColorMap map(Quantizer{}, {"green"});
   const std::vector<ColorModel> models{
       GaussianModel::fromParameters({120, 100, 90}, {16, 16, 16}, 1000)};
-  map.update(models, ColorMapParams{});
+  // A 3-sigma gate: the swapped chroma below lies 3.5 sigma from the mean.
+  map.update(models, ColorMapParams{.sigma_gate = 3});
   ASSERT_GT(map.cellCount(0), 0U);
   const RgbImage out = colorMapSlices(map);
   const Color3 green = displayColor("green", 0);
