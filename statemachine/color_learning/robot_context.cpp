@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/floor_geometry.hpp"
 #include "vision/color_map_file.hpp"
 #include "vision/segmentation.hpp"
 
@@ -72,7 +73,16 @@ void RobotContext::onFrame(const hal::Frame& frame) {
       params_.search_distance_factor * planning::viewingDistance(candidate, camera, params_.view) +
           params_.search_distance_margin_m;
   const double full_area = view.width_px * view.height_px;
-  if (!candidate.on_floor && area < params_.min_in_view_fraction * full_area) return;
+  // Mostly in view, along each axis: an object wider or taller than the image
+  // (a corridor's wall from 2 m) is in view when it spans the image.
+  if (!candidate.on_floor) {
+    const double f = params_.min_in_view_fraction;
+    const bool wide_enough =
+        box_.x1 - box_.x0 >= f * std::min<double>(view.width_px, camera.width_px);
+    const bool tall_enough =
+        box_.y1 - box_.y0 >= f * std::min<double>(view.height_px, camera.height_px);
+    if (!wide_enough || !tall_enough) return;
+  }
   const planning::ImageBox around = planning::clippedBox(view, camera, 3.0);
   valid_ =
       colorShowsOnlyAt(box_, planning::clippedBox(view, camera, 2.0), view, candidate.on_floor);
@@ -91,8 +101,14 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   } else {
     match = search_.refine(box_, search);
   }
-  // A carpet's pattern is its colour, not a sign of straddling two things.
-  if (!match.found || (!candidate.on_floor && match.sigma > params_.max_region_sigma)) return;
+  // A carpet's pattern is its colour, not a sign of straddling two things;
+  // nor is the spread of a wall that fills the view under uneven light.
+  const bool fills_view =
+      full_area >= params_.search.fills_view_fraction * camera.width_px * camera.height_px;
+  if (!match.found ||
+      (!candidate.on_floor && !fills_view && match.sigma > params_.max_region_sigma)) {
+    return;
+  }
   const int shrink_x =
       static_cast<int>((1.0 - params_.sample_shrink) / 2 * (match.box.x1 - match.box.x0));
   const int shrink_y =
@@ -214,12 +230,22 @@ void RobotContext::collectSamples() {
   }
   frames_without_candidate_ = 0;
   // The still-unlabelled pixels of the predicted box, less those near the
-  // means of colours already known.
+  // means of colours already known. A floor's box is the bounding box of its
+  // image: only the pixels that geometry puts on the floor itself count.
+  const planning::CandidateRegion& candidate = world_.regions[static_cast<size_t>(region_)];
+  const hal::CameraIntrinsics camera = camera_.intrinsics();
+  const hal::CameraPose lens = camera_.pose();
   std::vector<vision::Color3> region;
   for (int y = box_.y0; y < box_.y1; ++y) {
     const uint8_t* px = frame_.pixel(box_.x0, y);
     for (int x = box_.x0; x < box_.x1; ++x, px += 3) {
-      if (labels_.at(x, y) == vision::kUnlabeled) region.push_back({{px[0], px[1], px[2]}});
+      if (labels_.at(x, y) != vision::kUnlabeled) continue;
+      if (candidate.on_floor &&
+          !planning::showsFloorRegion(x, y, candidate, world_.regions, obstacles_, pose_, camera,
+                                      lens, params_.floor_margin_m)) {
+        continue;
+      }
+      region.push_back({{px[0], px[1], px[2]}});
     }
   }
   const auto kept = learning::selectCandidatePixels(region, map_, models_, params_.learner);

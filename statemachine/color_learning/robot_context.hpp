@@ -60,6 +60,10 @@ struct ColorLearningParams {
   double max_region_sigma = 16.0;
   // Samples come from this central share of the found box's width and height.
   double sample_shrink = 0.7;
+  // A floor is sampled only where its pixels' floor points lie this far
+  // inside it, and as far from other floor paint and standing objects: the
+  // pose is this uncertain (planning/floor_geometry.hpp).
+  double floor_margin_m = 0.15;
   // Valid(): pixels of the colour outside the grown box may number at most
   // this many times those inside, plus this share of the pixels outside: a
   // model that labels the wall too is no model of the object.

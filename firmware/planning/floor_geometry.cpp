@@ -1,0 +1,65 @@
+#include "planning/floor_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace autochroma::planning {
+namespace {
+
+// Inside the rectangle `r` (on the floor, turned by its yaw) grown by grow_m
+// (negative: shrunk) on every side.
+bool insideRectangle(const FloorPoint& p, const CandidateRegion& r, double grow_m) {
+  const double dx = p.x_m - r.x_m;
+  const double dy = p.y_m - r.y_m;
+  const double c = std::cos(r.yaw_rad);
+  const double s = std::sin(r.yaw_rad);
+  const double u = c * dx + s * dy;
+  const double w = -s * dx + c * dy;
+  return std::abs(u) <= r.width_m / 2 + grow_m && std::abs(w) <= r.height_m / 2 + grow_m;
+}
+
+// The segment from a to b passes within radius of the disc's centre.
+bool segmentMeetsDisc(const FloorPoint& a, const FloorPoint& b, const Obstacle& o, double radius) {
+  const double vx = b.x_m - a.x_m;
+  const double vy = b.y_m - a.y_m;
+  const double len2 = vx * vx + vy * vy;
+  double t = len2 > 0 ? ((o.x_m - a.x_m) * vx + (o.y_m - a.y_m) * vy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(a.x_m + t * vx - o.x_m, a.y_m + t * vy - o.y_m) <= radius;
+}
+
+}  // namespace
+
+std::optional<FloorPoint> floorPointAt(int x, int y, const hal::Pose2D& robot,
+                                       const hal::CameraIntrinsics& camera,
+                                       const hal::CameraPose& lens) {
+  // The inverse of floorView() in target_pose.cpp: column to bearing, row to
+  // the ray's elevation below the horizontal.
+  const double fx = (camera.width_px / 2.0) / std::tan(camera.fov_horizontal_rad / 2);
+  const double fy = (camera.height_px / 2.0) / std::tan(camera.fov_vertical_rad / 2);
+  const double bearing = std::atan((camera.width_px / 2.0 - (x + 0.5)) / fx);
+  const double elevation = std::atan((camera.height_px / 2.0 - (y + 0.5)) / fy) + lens.tilt_rad;
+  if (elevation >= -1e-6 || lens.height_m <= 0) return std::nullopt;
+  const double forward = lens.height_m / std::tan(-elevation);  // along the bearing's axis
+  const double dist = forward / std::cos(bearing);
+  const double heading = robot.theta_rad + lens.pan_rad + bearing;
+  return FloorPoint{robot.x_m + dist * std::cos(heading), robot.y_m + dist * std::sin(heading)};
+}
+
+bool showsFloorRegion(int x, int y, const CandidateRegion& floor,
+                      std::span<const CandidateRegion> regions, std::span<const Obstacle> obstacles,
+                      const hal::Pose2D& robot, const hal::CameraIntrinsics& camera,
+                      const hal::CameraPose& lens, double margin_m) {
+  const std::optional<FloorPoint> p = floorPointAt(x, y, robot, camera, lens);
+  if (!p || !insideRectangle(*p, floor, -margin_m)) return false;
+  for (const CandidateRegion& r : regions) {
+    if (r.on_floor && r.color != floor.color && insideRectangle(*p, r, margin_m)) return false;
+  }
+  const FloorPoint eye{robot.x_m, robot.y_m};
+  for (const Obstacle& o : obstacles) {
+    if (segmentMeetsDisc(eye, *p, o, o.radius_m + margin_m)) return false;
+  }
+  return true;
+}
+
+}  // namespace autochroma::planning

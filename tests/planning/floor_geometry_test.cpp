@@ -1,0 +1,92 @@
+// Which pixels show a floor rectangle: the backward pinhole model agrees with
+// the forward one of expectedView(), and walls, paint of other colours and
+// standing objects are cut out of a floor's predicted box.
+#include "planning/floor_geometry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planning/target_pose.hpp"
+
+namespace autochroma::planning {
+namespace {
+
+constexpr hal::CameraIntrinsics kCamera{};
+constexpr hal::CameraPose kLens{0.18, 0.0, -0.2};
+
+CandidateRegion floorRect(double x, double y, double w, double h, ColorIndex color) {
+  CandidateRegion r;
+  r.object = "floor";
+  r.color = color;
+  r.x_m = x;
+  r.y_m = y;
+  r.width_m = w;
+  r.height_m = h;
+  r.on_floor = true;
+  return r;
+}
+
+TEST(FloorGeometry, APixelsFloorPointProjectsBackOntoThatPixel) {
+  const hal::Pose2D robot{0.4, -0.3, 0.7};
+  for (int y = 90; y < 160; y += 17) {
+    for (int x = 3; x < 208; x += 29) {
+      const auto p = floorPointAt(x, y, robot, kCamera, kLens);
+      ASSERT_TRUE(p) << x << "," << y;
+      // A tiny floor patch there is seen at that pixel by the forward model.
+      const CandidateRegion patch = floorRect(p->x_m, p->y_m, 1e-3, 1e-3, 0);
+      const ExpectedView v = expectedView(patch, robot, kCamera, kLens);
+      ASSERT_TRUE(v.visible);
+      EXPECT_NEAR(v.center_x_px, x + 0.5, 0.05);
+      EXPECT_NEAR(v.center_y_px, y + 0.5, 0.05);
+    }
+  }
+}
+
+TEST(FloorGeometry, RowsAtOrAboveTheHorizonMeetNoFloor) {
+  const hal::CameraPose level{0.18, 0.0, 0.0};
+  EXPECT_FALSE(floorPointAt(100, 0, {}, kCamera, level));
+  EXPECT_FALSE(floorPointAt(100, 79, {}, kCamera, level));  // just above the centre row
+  EXPECT_TRUE(floorPointAt(100, 81, {}, kCamera, level));
+}
+
+TEST(FloorGeometry, OnlyPixelsWellInsideTheFloorAndClearOfPaintAndObjectsCount) {
+  // A 2 m x 2 m carpet ahead of the robot with a white line across it at
+  // x = 1, and a robot-sized obstacle at (1.6, 0.5).
+  const CandidateRegion carpet = floorRect(1.0, 0.0, 2.0, 2.0, 0);
+  const CandidateRegion line = floorRect(1.0, 0.0, 0.05, 2.0, 1);
+  const std::vector<CandidateRegion> regions{carpet, line};
+  const std::vector<Obstacle> obstacles{{1.6, 0.5, 0.15}};
+  const hal::Pose2D robot{-0.2, 0.0, 0.0};
+  int inside = 0, beyond = 0, on_line = 0, hidden = 0, total = 0;
+  for (int y = 0; y < 160; ++y) {
+    for (int x = 0; x < 208; ++x) {
+      const auto p = floorPointAt(x, y, robot, kCamera, kLens);
+      const bool shows =
+          showsFloorRegion(x, y, carpet, regions, obstacles, robot, kCamera, kLens, 0.1);
+      if (!p) {
+        EXPECT_FALSE(shows);
+        continue;
+      }
+      ++total;
+      if (!shows) continue;
+      ++inside;
+      if (p->x_m > 1.9 || std::abs(p->y_m) > 0.9 || p->x_m < 0.1) ++beyond;
+      if (std::abs(p->x_m - 1.0) < 0.125) ++on_line;
+      // Behind the obstacle, along the ray from the robot.
+      const double bearing = std::atan2(p->y_m - robot.y_m, p->x_m - robot.x_m);
+      const double to_obstacle = std::atan2(0.5, 1.8);
+      if (std::hypot(p->x_m + 0.2, p->y_m) > 1.9 && std::abs(bearing - to_obstacle) < 0.03) {
+        ++hidden;
+      }
+    }
+  }
+  EXPECT_GT(inside, 2000);
+  EXPECT_LT(inside, total) << "the margin and the line take pixels away";
+  EXPECT_EQ(beyond, 0) << "floor points within 10 cm of the carpet's edge";
+  EXPECT_EQ(on_line, 0) << "pixels within 10 cm of the line";
+  EXPECT_EQ(hidden, 0) << "pixels behind the obstacle";
+}
+
+}  // namespace
+}  // namespace autochroma::planning
