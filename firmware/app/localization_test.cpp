@@ -40,6 +40,7 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
 
   localization::ParticleFilterParams params;
   params.count = 500;
+  params.motion.odometry_gain = localization::kLeggedOdometryGain;
   params.seed = seed + 2;
   localization::ParticleFilter filter(params);
   // Where learning left it believing it is, about as sure as its own filter

@@ -104,6 +104,8 @@ bool ParticleFilter::predict(const hal::Odometry& odometry) {
     return false;
   }
   const MotionNoise& m = params_.motion;
+  const hal::Odometry moved{odometry.dx_m * m.odometry_gain, odometry.dy_m * m.odometry_gain,
+                            odometry.dtheta_rad * m.odometry_gain};
   const double distance_m =
       std::sqrt(odometry.dx_m * odometry.dx_m + odometry.dy_m * odometry.dy_m);
   const double sigma_dx_m =
@@ -113,9 +115,9 @@ bool ParticleFilter::predict(const hal::Odometry& odometry) {
   const double sigma_dtheta_rad = m.rotation_fraction * std::abs(odometry.dtheta_rad) +
                                   m.rotation_per_metre * distance_m + m.rotation_floor_rad;
   for (hal::Pose2D& p : poses_) {
-    const hal::Odometry noisy{random_.normal(odometry.dx_m, sigma_dx_m),
-                              random_.normal(odometry.dy_m, sigma_dy_m),
-                              random_.normal(odometry.dtheta_rad, sigma_dtheta_rad)};
+    const hal::Odometry noisy{random_.normal(moved.dx_m, sigma_dx_m),
+                              random_.normal(moved.dy_m, sigma_dy_m),
+                              random_.normal(moved.dtheta_rad, sigma_dtheta_rad)};
     p = hal::compose(p, noisy);
   }
   return true;

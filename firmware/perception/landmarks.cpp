@@ -140,6 +140,7 @@ LandmarkTable buildLandmarkTable(const WorldModel& world, const LandmarkTablePar
       b.top_height_m = top.height_m;
       b.bottom_height_m = bottom.height_m;
       b.width_m = 0.5 * (top.width_m + bottom.width_m);
+      if (stack.size() >= 3) b.base_color = stack[2]->color;
       table.beacons.push_back(b);
       beacon_xy.emplace_back(0.5 * (top.x_m + bottom.x_m), 0.5 * (top.y_m + bottom.y_m));
       continue;

@@ -31,6 +31,9 @@ struct BeaconSpec {
   double top_height_m = 0.0;  // each band's vertical extent
   double bottom_height_m = 0.0;
   double width_m = 0.0;  // the bands' mean width (the cylinder's diameter)
+  // The pole's colour under the bottom band, or -1: its region joins whatever
+  // of that colour stands behind (the white border wall), and hides nothing.
+  planning::ColorIndex base_color = -1;
 
   double topZ() const { return top_center_z_m + top_height_m / 2; }
   // Where the bands meet: the mean of the two faces, which a well-formed beacon

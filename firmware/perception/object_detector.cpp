@@ -127,10 +127,12 @@ bool ObjectDetector::touchesBorder(const Region& r) const {
 }
 
 bool ObjectDetector::edgeCovered(const vision::RegionExtractor& regions, const Region& r,
-                                 bool top_edge, bool stands_on_floor) const {
+                                 bool top_edge, bool stands_on_floor, int base_color) const {
   for (const Region& o : regions.all()) {
     // Unlabelled pixels (the room, when regions of them are found) hide nothing.
     if (o.color == r.color || o.color == vision::kUnlabeled) continue;
+    // Nor does the object's own base under it.
+    if (!top_edge && o.color == base_color) continue;
     // The carpet and the lines meet the foot of whatever stands on them.
     if (!top_edge && stands_on_floor && floor_color_[o.color]) continue;
     const int gap = top_edge ? r.y_min - (o.y_max + 1) : o.y_min - (r.y_max + 1);
@@ -247,7 +249,8 @@ bool ObjectDetector::detectBeacon(const BandPair& pair, const vision::RegionExtr
   // Below the bottom band stands the pole, and behind its foot the field
   // lines, which the pole's colour joins into one region wider than the band:
   // floor colours there hide nothing.
-  out.occluded = edgeCovered(regions, t, true, false) || edgeCovered(regions, b, false, true);
+  out.occluded =
+      edgeCovered(regions, t, true, false) || edgeCovered(regions, b, false, true, spec.base_color);
   if (out.occluded) {
     out.confidence *= 0.7;
     return true;

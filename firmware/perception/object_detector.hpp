@@ -154,9 +154,10 @@ class ObjectDetector {
   bool isUsed(const vision::Region* r) const;
   // Whether a region of another colour meets r's top (or foot) across all of
   // its columns and reaches more than a pixel past them on a side. Floor
-  // colours at the foot of an object standing on the floor do not count.
+  // colours at the foot of an object standing on the floor do not count, nor
+  // does base_color (a beacon's pole) at the foot.
   bool edgeCovered(const vision::RegionExtractor& regions, const vision::Region& r, bool top_edge,
-                   bool stands_on_floor) const;
+                   bool stands_on_floor, int base_color = -1) const;
   bool plausibleBand(const vision::Region& band, double width_m, double height_m) const;
   bool horizonAllows(const vision::Region& r, double z_bottom_m, double z_top_m,
                      const hal::CameraPose& camera) const;

@@ -51,13 +51,25 @@ bool showsFloorRegion(int x, int y, const CandidateRegion& floor,
                       const hal::Pose2D& robot, const hal::CameraIntrinsics& camera,
                       const hal::CameraPose& lens, double margin_m) {
   const std::optional<FloorPoint> p = floorPointAt(x, y, robot, camera, lens);
-  if (!p || !insideRectangle(*p, floor, -margin_m)) return false;
+  // A narrow floor (a line, a shadow) keeps its middle half across.
+  const double inset = std::min(margin_m, 0.25 * std::min(floor.width_m, floor.height_m));
+  if (!p || !insideRectangle(*p, floor, -inset)) return false;
+  // Paint on it is smaller than it: the carpet under a line is no paint on
+  // the line.
   for (const CandidateRegion& r : regions) {
-    if (r.on_floor && r.color != floor.color && insideRectangle(*p, r, margin_m)) return false;
+    if (r.on_floor && r.color != floor.color && r.area() < floor.area() &&
+        insideRectangle(*p, r, margin_m)) {
+      return false;
+    }
   }
   const FloorPoint eye{robot.x_m, robot.y_m};
+  // A floor painted under an object (a robot's shadow) is seen past that
+  // object's disc, or not at all: that disc hides nothing of it.
+  const double floor_reach = 0.5 * std::hypot(floor.width_m, floor.height_m);
   for (const Obstacle& o : obstacles) {
-    if (segmentMeetsDisc(eye, *p, o, o.radius_m + margin_m)) return false;
+    const bool under =
+        std::hypot(floor.x_m - o.x_m, floor.y_m - o.y_m) + floor_reach <= o.radius_m + margin_m;
+    if (!under && segmentMeetsDisc(eye, *p, o, o.radius_m + margin_m)) return false;
   }
   return true;
 }

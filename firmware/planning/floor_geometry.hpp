@@ -33,9 +33,10 @@ std::optional<FloorPoint> floorPointAt(int x, int y, const hal::Pose2D& robot,
                                        const hal::CameraPose& lens);
 
 // True when the pixel's floor point lies inside `floor` shrunk by margin_m on
-// every side, outside every other floor region of another colour grown by
-// margin_m (the lines on a carpet), and its ray passes no standing obstacle
-// (grown by margin_m) on the way.
+// every side (by a quarter of its width at most), outside every smaller floor
+// region of another colour grown by margin_m (the lines on a carpet), and its
+// ray passes no standing obstacle
+// (grown by margin_m) on the way, unless the floor lies under that obstacle.
 bool showsFloorRegion(int x, int y, const CandidateRegion& floor,
                       std::span<const CandidateRegion> regions, std::span<const Obstacle> obstacles,
                       const hal::Pose2D& robot, const hal::CameraIntrinsics& camera,

@@ -48,7 +48,8 @@ void RobotContext::onFrame(const hal::Frame& frame) {
     filter_.resample();
     pose_ = filter_.estimate().pose;
   } else {
-    pose_ = hal::compose(pose_, odo);
+    const double gain = params_.filter.motion.odometry_gain;
+    pose_ = hal::compose(pose_, {odo.dx_m * gain, odo.dy_m * gain, odo.dtheta_rad * gain});
   }
   found_ = false;
   valid_ = false;

@@ -110,6 +110,21 @@ ParticleFilterParams defaultParams(int count, uint64_t seed) {
   return p;
 }
 
+TEST(MotionModel, TheOdometryGainScalesTheMotion) {
+  ParticleFilterParams p = defaultParams(50, 3);
+  p.motion = MotionNoise{0.0, 0.0, 0.0, 0.0, 0.0, 0.95};
+  ParticleFilter filter(p);
+  filter.initialize({0.5, -0.2, 3.0}, {0.3, 0.3, 0.5});
+  const std::vector<hal::Pose2D> before(filter.particles().begin(), filter.particles().end());
+  ASSERT_TRUE(filter.predict({0.1, -0.02, 0.4}));
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    const hal::Pose2D expected = hal::compose(before[i], {0.095, -0.019, 0.38});
+    EXPECT_NEAR(filter.particles()[i].x_m, expected.x_m, 1e-12);
+    EXPECT_NEAR(filter.particles()[i].y_m, expected.y_m, 1e-12);
+    EXPECT_NEAR(filter.particles()[i].theta_rad, expected.theta_rad, 1e-12);
+  }
+}
+
 TEST(MotionModel, ZeroNoiseEqualsCompose) {
   ParticleFilterParams p = defaultParams(200, 3);
   p.motion = MotionNoise{0.0, 0.0, 0.0, 0.0, 0.0};

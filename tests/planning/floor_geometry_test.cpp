@@ -88,5 +88,32 @@ TEST(FloorGeometry, OnlyPixelsWellInsideTheFloorAndClearOfPaintAndObjectsCount) 
   EXPECT_EQ(hidden, 0) << "pixels behind the obstacle";
 }
 
+TEST(FloorGeometry, ALineOnTheCarpetAndAShadowUnderARobotStillShow) {
+  const CandidateRegion carpet = floorRect(1.0, 0.0, 2.0, 2.0, 0);
+  const CandidateRegion line = floorRect(0.5, 0.0, 0.05, 2.0, 1);  // 0.7 m ahead
+  const CandidateRegion shadow = floorRect(1.0, 0.3, 0.3, 0.3, 2);
+  const std::vector<CandidateRegion> regions{carpet, line, shadow};
+  const std::vector<Obstacle> robot_over_shadow{{1.0, 0.3, 0.18}};
+  const hal::Pose2D robot{-0.2, 0.0, 0.0};
+  const auto count = [&](const CandidateRegion& floor) {
+    int n = 0;
+    for (int y = 0; y < 160; ++y)
+      for (int x = 0; x < 208; ++x)
+        n += showsFloorRegion(x, y, floor, regions, robot_over_shadow, robot, kCamera, kLens, 0.15);
+    return n;
+  };
+  // The carpet under the line is not paint on the line, and the line keeps
+  // its middle half; the robot standing on its shadow hides none of it.
+  EXPECT_GT(count(line), 10);
+  EXPECT_GT(count(shadow), 10);
+  // The carpet loses the pixels near the line and the shadow.
+  const std::vector<CandidateRegion> carpet_only{carpet};
+  int bare = 0;
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 208; ++x)
+      bare += showsFloorRegion(x, y, carpet, carpet_only, {}, robot, kCamera, kLens, 0.15);
+  EXPECT_LT(count(carpet), bare - 200);
+}
+
 }  // namespace
 }  // namespace autochroma::planning

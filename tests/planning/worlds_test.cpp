@@ -208,6 +208,15 @@ TEST(Worlds, LabHoldsTheDefaultField) {
   for (const CandidateRegion& b : expected.regions) {
     const auto a = std::find_if(loaded.regions.begin(), loaded.regions.end(),
                                 [&](const CandidateRegion& r) { return r.object == b.object; });
+    // The lab's field lines are objects but no candidates (too thin to learn
+    // white from): they must be absent from Regions[][], not moved.
+    const auto object = std::find_if(lab.objects().begin(), lab.objects().end(),
+                                     [&](const world::Object& o) { return o.label() == b.object; });
+    ASSERT_NE(object, lab.objects().end()) << b.object;
+    if (object->not_a_candidate()) {
+      EXPECT_EQ(a, loaded.regions.end()) << b.object;
+      continue;
+    }
     ASSERT_NE(a, loaded.regions.end()) << b.object;
     EXPECT_EQ(a->color, b.color) << b.object;
     EXPECT_DOUBLE_EQ(a->x_m, b.x_m) << b.object;
@@ -217,12 +226,17 @@ TEST(Worlds, LabHoldsTheDefaultField) {
     EXPECT_DOUBLE_EQ(a->height_m, b.height_m) << b.object;
     EXPECT_EQ(a->needs, b.needs) << b.object;
   }
-  const auto centre_line =
+  const auto border =
       std::find_if(loaded.regions.begin(), loaded.regions.end(),
-                   [](const CandidateRegion& r) { return r.object == "centre_line"; });
-  ASSERT_NE(centre_line, loaded.regions.end());
-  EXPECT_TRUE(centre_line->on_floor);
-  EXPECT_NEAR(centre_line->yaw_rad, std::numbers::pi / 2, 1e-12);  // it runs along y
+                   [](const CandidateRegion& r) { return r.object == "border_left_1"; });
+  ASSERT_NE(border, loaded.regions.end());
+  EXPECT_FALSE(border->on_floor);
+  EXPECT_NEAR(border->yaw_rad, std::numbers::pi / 2, 1e-12);  // its face looks along y
+  const auto carpet =
+      std::find_if(loaded.regions.begin(), loaded.regions.end(),
+                   [](const CandidateRegion& r) { return r.object == "carpet"; });
+  ASSERT_NE(carpet, loaded.regions.end());
+  EXPECT_TRUE(carpet->on_floor);
   EXPECT_DOUBLE_EQ(loaded.bounds.x_max_m, 3.0);
   const hal::CameraIntrinsics camera = cameraIntrinsics(lab);
   EXPECT_EQ(camera.width_px, 208);
