@@ -74,15 +74,17 @@ void RobotContext::onFrame(const hal::Frame& frame) {
       params_.search_distance_factor * planning::viewingDistance(candidate, camera, params_.view) +
           params_.search_distance_margin_m;
   const double full_area = view.width_px * view.height_px;
-  // Mostly in view, along each axis: an object wider or taller than the image
-  // (a corridor's wall from 2 m) is in view when it spans the image.
+  // Mostly in view, along each axis; or filling half the image along it: a
+  // corridor's wall from 2 m is taller than the image and, above the
+  // horizon, out of its top.
   if (!candidate.on_floor) {
-    const double f = params_.min_in_view_fraction;
-    const bool wide_enough =
-        box_.x1 - box_.x0 >= f * std::min<double>(view.width_px, camera.width_px);
-    const bool tall_enough =
-        box_.y1 - box_.y0 >= f * std::min<double>(view.height_px, camera.height_px);
-    if (!wide_enough || !tall_enough) return;
+    const auto in_view = [f = params_.min_in_view_fraction](int seen, double full, int image) {
+      return seen >= f * std::min<double>(full, image) || 2 * seen >= image;
+    };
+    if (!in_view(box_.x1 - box_.x0, view.width_px, camera.width_px) ||
+        !in_view(box_.y1 - box_.y0, view.height_px, camera.height_px)) {
+      return;
+    }
   }
   const planning::ImageBox around = planning::clippedBox(view, camera, 3.0);
   valid_ =
