@@ -87,9 +87,7 @@ struct Row {
 Row runJob(const Job& job) {
   Row row;
   row.job = job;
-  const bool is_config = job.world_path.find("/configs/") != std::string::npos;
-  const auto world =
-      is_config ? planning::loadConfig(job.world_path) : planning::loadWorld(job.world_path);
+  const auto world = planning::loadWorldOrConfig(job.world_path);
   if (!world) {
     row.error = world.error();
     return row;

@@ -69,7 +69,7 @@ int renderCommand(int argc, char** argv) {
     std::fprintf(stderr, "autochroma render: %s\n", seed.error().c_str());
     return 2;
   }
-  const auto world = planning::loadWorld(args.get("world"));
+  const auto world = planning::loadWorldOrConfig(args.get("world"));
   if (!world) {
     std::fprintf(stderr, "autochroma render: %s\n", world.error().c_str());
     return 1;

@@ -118,7 +118,7 @@ int runCommand(int argc, char** argv) {
   const auto max_time = args.getInt("max-time", 900);
   if (!max_time || max_time.value() < 1)
     return fail(max_time ? "--max-time must be >= 1" : max_time.error(), 2);
-  const auto world = planning::loadWorld(args.get("world"));
+  const auto world = planning::loadWorldOrConfig(args.get("world"));
   if (!world) return fail(world.error());
   const std::string out = args.get("out", "out/run");
   std::error_code ec;

@@ -30,9 +30,29 @@ double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsic
   return std::clamp(std::max(d_width, far), params.min_distance_m, params.max_distance_m);
 }
 
+bool onFloorRegion(const CandidateRegion& region, const hal::Pose2D& robot) {
+  const double dx = robot.x_m - region.x_m;
+  const double dy = robot.y_m - region.y_m;
+  const double c = std::cos(region.yaw_rad);
+  const double s = std::sin(region.yaw_rad);
+  // Well inside: a robot beside a line or a shadow is not standing on it.
+  constexpr double kBody = 0.15;
+  return std::abs(c * dx + s * dy) <= region.width_m / 2 - kBody &&
+         std::abs(-s * dx + c * dy) <= region.height_m / 2 - kBody;
+}
+
 hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& robot,
                            const hal::CameraIntrinsics& camera, const FieldBounds& bounds,
                            const ViewParams& params) {
+  // Standing on the floor to learn (the carpet), the robot needs only face
+  // into it: walked back by the viewing distance the target lands outside
+  // the field when the robot starts by its edge.
+  if (region.on_floor && onFloorRegion(region, robot)) {
+    const double dx = region.x_m - robot.x_m;
+    const double dy = region.y_m - robot.y_m;
+    const double heading = std::hypot(dx, dy) > 0.3 ? std::atan2(dy, dx) : robot.theta_rad;
+    return {robot.x_m, robot.y_m, heading};
+  }
   const double d = viewingDistance(region, camera, params);
   double dx = robot.x_m - region.x_m;
   double dy = robot.y_m - region.y_m;

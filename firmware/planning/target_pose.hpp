@@ -26,6 +26,12 @@ struct ViewParams {
 double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsics& camera,
                        const ViewParams& params);
 
+// Whether the robot stands well inside the floor rectangle `region`.
+bool onFloorRegion(const CandidateRegion& region, const hal::Pose2D& robot);
+
+// BestTargetPose(): the pose from which `region` fills `fill` of the view, on
+// the line from the region to the robot; for a floor the robot stands on, where
+// it stands, facing the floor's centre.
 hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& robot,
                            const hal::CameraIntrinsics& camera, const FieldBounds& bounds,
                            const ViewParams& params = {});

@@ -648,6 +648,21 @@ util::Expected<world::World> loadConfig(const std::string& path) {
   return applyConfig(std::move(world).value(), config.value(), path);
 }
 
+util::Expected<world::World> loadWorldOrConfig(const std::string& path) {
+  const auto text = util::readFile(path);
+  if (!text) return util::Error{text.error()};
+  // A config names its base at the top level; a world has no such field.
+  std::string_view rest = text.value();
+  while (!rest.empty()) {
+    const size_t end = rest.find('\n');
+    const std::string_view line = rest.substr(0, end);
+    if (line.starts_with("base:") || line.starts_with("base :")) return loadConfig(path);
+    if (end == std::string_view::npos) break;
+    rest.remove_prefix(end + 1);
+  }
+  return parseWorld(text.value(), path);
+}
+
 WorldModel toWorldModel(const world::World& w) {
   WorldModel model;
   model.colors.assign(w.colors().begin(), w.colors().end());

@@ -36,6 +36,8 @@ util::Expected<world::World> applyConfig(world::World base, const world::Config&
 // Parses the config at `path`, loads its base relative to the config's
 // directory and applies it.
 util::Expected<world::World> loadConfig(const std::string& path);
+// A world file, or a config (one with a top-level `base:`) applied to its base.
+util::Expected<world::World> loadWorldOrConfig(const std::string& path);
 
 // What the robot is told: Colors[] and Regions[][] (objects that are
 // candidates), the field, as the planner takes them.

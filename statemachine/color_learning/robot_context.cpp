@@ -124,7 +124,32 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   for (planning::ColorIndex need : candidate.needs) {
     if (countInBox(around, static_cast<vision::Label>(need)) < params_.min_neighbour_px) return;
   }
+  gatherCandidatePixels(candidate);
+  // A sliver of floor at the image's corner, glimpsed while turning, would
+  // hold the robot in Collecting without ever filling Observed.
+  if (candidate.on_floor && candidate_pixels_.size() < params_.min_floor_px) return;
   found_ = true;
+}
+
+void RobotContext::gatherCandidatePixels(const planning::CandidateRegion& candidate) {
+  // The still-unlabelled pixels of the sampled box. A floor's box is the
+  // bounding box of its image: only the pixels that geometry puts on the
+  // floor itself count.
+  const hal::CameraIntrinsics camera = camera_.intrinsics();
+  const hal::CameraPose lens = camera_.pose();
+  candidate_pixels_.clear();
+  for (int y = box_.y0; y < box_.y1; ++y) {
+    const uint8_t* px = frame_.pixel(box_.x0, y);
+    for (int x = box_.x0; x < box_.x1; ++x, px += 3) {
+      if (labels_.at(x, y) != vision::kUnlabeled) continue;
+      if (candidate.on_floor &&
+          !planning::showsFloorRegion(x, y, candidate, world_.regions, obstacles_, pose_, camera,
+                                      lens, params_.floor_margin_m)) {
+        continue;
+      }
+      candidate_pixels_.push_back({{px[0], px[1], px[2]}});
+    }
+  }
 }
 
 bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown,
@@ -232,26 +257,10 @@ void RobotContext::collectSamples() {
     return;
   }
   frames_without_candidate_ = 0;
-  // The still-unlabelled pixels of the predicted box, less those near the
-  // means of colours already known. A floor's box is the bounding box of its
-  // image: only the pixels that geometry puts on the floor itself count.
-  const planning::CandidateRegion& candidate = world_.regions[static_cast<size_t>(region_)];
-  const hal::CameraIntrinsics camera = camera_.intrinsics();
-  const hal::CameraPose lens = camera_.pose();
-  std::vector<vision::Color3> region;
-  for (int y = box_.y0; y < box_.y1; ++y) {
-    const uint8_t* px = frame_.pixel(box_.x0, y);
-    for (int x = box_.x0; x < box_.x1; ++x, px += 3) {
-      if (labels_.at(x, y) != vision::kUnlabeled) continue;
-      if (candidate.on_floor &&
-          !planning::showsFloorRegion(x, y, candidate, world_.regions, obstacles_, pose_, camera,
-                                      lens, params_.floor_margin_m)) {
-        continue;
-      }
-      region.push_back({{px[0], px[1], px[2]}});
-    }
-  }
-  const auto kept = learning::selectCandidatePixels(region, map_, models_, params_.learner);
+  // The candidate's pixels (onFrame), less those near the means of colours
+  // already known.
+  const auto kept =
+      learning::selectCandidatePixels(candidate_pixels_, map_, models_, params_.learner);
   observed_.insert(observed_.end(), kept.begin(), kept.end());
   ++frames_collected_;
 }

@@ -72,6 +72,8 @@ struct ColorLearningParams {
   // inside it, and as far from other floor paint and standing objects: the
   // pose is this uncertain (planning/floor_geometry.hpp).
   double floor_margin_m = 0.15;
+  // And a floor is a candidate only with this many such pixels in view.
+  size_t min_floor_px = 150;
   // Valid(): pixels of the colour outside the grown box may number at most
   // this many times those inside, plus this share of the pixels outside: a
   // model that labels the wall too is no model of the object.
@@ -176,6 +178,8 @@ class RobotContext final : public ColorLearningContext {
   bool colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown,
                         const planning::ExpectedView& view, bool on_floor) const;
   void walkTowardTarget();
+  // Fills candidate_pixels_ from box_ of the last frame.
+  void gatherCandidatePixels(const planning::CandidateRegion& candidate);
   void noteLearnt();
 
   const planning::WorldModel& world_;
@@ -207,6 +211,7 @@ class RobotContext final : public ColorLearningContext {
 
   hal::Frame frame_;  // a copy: the driver may reuse its buffer
   vision::LabelImage labels_;
+  std::vector<vision::Color3> candidate_pixels_;  // of the candidate, in the last frame
   // Where the candidate should be in the last frame, from the world model, the
   // pose and the lens: the paper's Regions[Color][i] "dynamically modified by
   // the robot, based on its pose and geometric principles".

@@ -146,6 +146,31 @@ TEST(TargetPose, WholeObjectInView) {
   }
 }
 
+TEST(TargetPose, AFloorUnderTheRobotIsSeenFromWhereItStands) {
+  CandidateRegion carpet;
+  carpet.object = "carpet";
+  carpet.on_floor = true;
+  carpet.width_m = 6.0;
+  carpet.height_m = 4.0;
+  const hal::CameraIntrinsics camera;
+  const FieldBounds bounds;
+  // By the field's edge, facing out: turn round to face into the carpet. Backed
+  // off by the viewing distance, the target was off the field.
+  const hal::Pose2D by_edge{0.0, -1.7, -1.5708};
+  const hal::Pose2D t = bestTargetPose(carpet, by_edge, camera, bounds);
+  EXPECT_DOUBLE_EQ(t.x_m, by_edge.x_m);
+  EXPECT_DOUBLE_EQ(t.y_m, by_edge.y_m);
+  EXPECT_NEAR(t.theta_rad, 1.5708, 1e-4);
+  // At its centre any heading will do: it keeps its own.
+  const hal::Pose2D centre{0.1, 0.0, 0.4};
+  EXPECT_DOUBLE_EQ(bestTargetPose(carpet, centre, camera, bounds).theta_rad, 0.4);
+  // A line it stands beside is no floor it stands on: walked to as before.
+  CandidateRegion line = carpet;
+  line.width_m = 0.05;
+  EXPECT_FALSE(onFloorRegion(line, centre));
+  EXPECT_NE(bestTargetPose(line, centre, camera, bounds).x_m, centre.x_m);
+}
+
 TEST(TargetPose, ViewingDistanceFromTheFov) {
   // A 0.8 m goal at fill 0.6 of 56.9 degrees: d = 0.4 / tan(17.07 deg) = 1.303 m.
   const CandidateRegion goal{"goal", 1, -3, 0, 0.15, 0.8, 0.3, {}};

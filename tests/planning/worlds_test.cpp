@@ -188,6 +188,24 @@ TEST(Worlds, EveryConfigLoadsAndSaysWhyItIsHard) {
   }
 }
 
+TEST(Worlds, WorldsAndConfigsLoadThroughOneCall) {
+  // `autochroma run --world` takes either: a config comes back applied, a
+  // world as it is, and a bad file's error still names it.
+  const auto config = loadWorldOrConfig((kWorlds / "configs/long_first_move.textproto").string());
+  ASSERT_TRUE(config) << config.error();
+  EXPECT_EQ(config.value().name(), "long_first_move");
+  const auto lab = loadWorldOrConfig((kWorlds / "lab.textproto").string());
+  ASSERT_TRUE(lab) << lab.error();
+  EXPECT_EQ(lab.value().name(), "lab");
+  const fs::path bad = fs::path(::testing::TempDir()) / "bad_config.textproto";
+  const std::string text = "name: \"x\"\nwhy: \"a test\"\nbase: \"no_such_world.textproto\"\n";
+  ASSERT_TRUE(util::writeFileAtomically(
+      bad.string(), {reinterpret_cast<const uint8_t*>(text.data()), text.size()}));
+  const auto missing = loadWorldOrConfig(bad.string());
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().find("no_such_world"), std::string::npos) << missing.error();
+}
+
 // The world-file fuzzer starts from valid worlds, so that it explores past
 // the parser into the checks.
 TEST(Worlds, FuzzSeedsAreValidWorlds) {
@@ -232,9 +250,8 @@ TEST(Worlds, LabHoldsTheDefaultField) {
   ASSERT_NE(border, loaded.regions.end());
   EXPECT_FALSE(border->on_floor);
   EXPECT_NEAR(border->yaw_rad, std::numbers::pi / 2, 1e-12);  // its face looks along y
-  const auto carpet =
-      std::find_if(loaded.regions.begin(), loaded.regions.end(),
-                   [](const CandidateRegion& r) { return r.object == "carpet"; });
+  const auto carpet = std::find_if(loaded.regions.begin(), loaded.regions.end(),
+                                   [](const CandidateRegion& r) { return r.object == "carpet"; });
   ASSERT_NE(carpet, loaded.regions.end());
   EXPECT_TRUE(carpet->on_floor);
   EXPECT_DOUBLE_EQ(loaded.bounds.x_max_m, 3.0);

@@ -103,8 +103,16 @@ TEST_F(RobotContextTest, PlansWithEquation6AndWalksToTheTarget) {
   EXPECT_CALL(legs, walk(_)).Times(1);
   ctx.beginColor();
   ctx.planTarget();
-  EXPECT_GE(ctx.currentRegion(), 0);
-  EXPECT_FALSE(ctx.atTargetPose());
+  ASSERT_GE(ctx.currentRegion(), 0);
+  const planning::CandidateRegion& region = world.regions[static_cast<size_t>(ctx.currentRegion())];
+  if (region.on_floor && planning::onFloorRegion(region, ctx.pose())) {
+    // The carpet it stands on is seen from where it stands.
+    EXPECT_DOUBLE_EQ(ctx.targetPose().x_m, 0.0);
+    EXPECT_DOUBLE_EQ(ctx.targetPose().y_m, 0.0);
+    EXPECT_TRUE(ctx.atTargetPose());
+  } else {
+    EXPECT_FALSE(ctx.atTargetPose());
+  }
 }
 
 TEST_F(RobotContextTest, NextColorMarksTheColourDone) {
