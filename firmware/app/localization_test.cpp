@@ -38,9 +38,8 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
   sim::SimCamera camera(renderer, robot, clock, seed + 1);
   perception::ObjectDetector detector(perception::buildLandmarkTable(model), intrinsics);
 
-  localization::ParticleFilterParams params;
+  localization::ParticleFilterParams params = localization::leggedFilterParams();
   params.count = 500;
-  params.motion.odometry_gain = localization::kLeggedOdometryGain;
   params.seed = seed + 2;
   localization::ParticleFilter filter(params);
   // Where learning left it believing it is, about as sure as its own filter

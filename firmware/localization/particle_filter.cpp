@@ -104,8 +104,7 @@ bool ParticleFilter::predict(const hal::Odometry& odometry) {
     return false;
   }
   const MotionNoise& m = params_.motion;
-  const hal::Odometry moved{odometry.dx_m * m.odometry_gain, odometry.dy_m * m.odometry_gain,
-                            odometry.dtheta_rad * m.odometry_gain};
+  const hal::Odometry moved = m.calibrated(odometry);
   const double distance_m =
       std::sqrt(odometry.dx_m * odometry.dx_m + odometry.dy_m * odometry.dy_m);
   const double sigma_dx_m =

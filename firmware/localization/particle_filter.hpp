@@ -50,13 +50,6 @@ namespace autochroma::localization {
 //   sigma_dy     = translation_fraction * |dy| + translation_floor_m
 //   sigma_dtheta = rotation_fraction * |dtheta| + rotation_per_metre * |(dx, dy)|
 //                  + rotation_floor_rad
-// The legged walk's calibration on carpet: the body makes this share of the
-// motion its legs report, the rest lost to slippage. Teams measure it on
-// their own carpet; the simulator's worlds lose 5 % on average (slippage
-// 0.05). Uncalibrated, one 360-degree search left 0.2-0.3 rad of heading
-// error that no landmark could correct before the first beacon was learnt.
-inline constexpr double kLeggedOdometryGain = 0.95;
-
 struct MotionNoise {
   double translation_fraction = 0.1;   // metres of sigma per metre moved
   double rotation_fraction = 0.1;      // radians of sigma per radian turned
@@ -65,6 +58,11 @@ struct MotionNoise {
   double rotation_floor_rad = 0.01;    // per step
   // Odometry is scaled by this before it moves the particles.
   double odometry_gain = 1.0;
+
+  // What the body did, by the calibration: odometry scaled by the gain.
+  hal::Odometry calibrated(const hal::Odometry& o) const {
+    return {o.dx_m * odometry_gain, o.dy_m * odometry_gain, o.dtheta_rad * odometry_gain};
+  }
 };
 
 struct ParticleFilterParams {
@@ -88,6 +86,20 @@ struct ParticleFilterParams {
   planning::FieldBounds bounds;
   uint64_t seed = 1;
 };
+
+// The legged walk's calibration on carpet: the body makes this share of the
+// motion its legs report, the rest lost to slippage. Teams measure it on
+// their own carpet; the simulator's worlds lose 5 % on average (slippage
+// 0.05). Uncalibrated, one 360-degree search left 0.2-0.3 rad of heading
+// error that no landmark could correct before the first beacon was learnt.
+inline constexpr double kLeggedOdometryGain = 0.95;
+
+// A legged robot's filter on carpet: the defaults, odometry calibrated.
+inline ParticleFilterParams leggedFilterParams() {
+  ParticleFilterParams p;
+  p.motion.odometry_gain = kLeggedOdometryGain;
+  return p;
+}
 
 struct PoseSigma {
   double x_m = 0.0;

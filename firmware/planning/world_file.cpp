@@ -634,10 +634,11 @@ util::Expected<world::World> applyConfig(world::World base, const world::Config&
   return base;
 }
 
-util::Expected<world::World> loadConfig(const std::string& path) {
-  const auto text = util::readFile(path);
-  if (!text) return util::Error{text.error()};
-  const auto config = parseConfig(text.value(), path);
+namespace {
+
+// loadConfig() of text already read from `path`.
+util::Expected<world::World> configFromText(std::string_view text, const std::string& path) {
+  const auto config = parseConfig(text, path);
   if (!config) return util::Error{config.error()};
   const std::filesystem::path base =
       (std::filesystem::path(path).parent_path() / config.value().base()).lexically_normal();
@@ -648,6 +649,14 @@ util::Expected<world::World> loadConfig(const std::string& path) {
   return applyConfig(std::move(world).value(), config.value(), path);
 }
 
+}  // namespace
+
+util::Expected<world::World> loadConfig(const std::string& path) {
+  const auto text = util::readFile(path);
+  if (!text) return util::Error{text.error()};
+  return configFromText(text.value(), path);
+}
+
 util::Expected<world::World> loadWorldOrConfig(const std::string& path) {
   const auto text = util::readFile(path);
   if (!text) return util::Error{text.error()};
@@ -656,7 +665,9 @@ util::Expected<world::World> loadWorldOrConfig(const std::string& path) {
   while (!rest.empty()) {
     const size_t end = rest.find('\n');
     const std::string_view line = rest.substr(0, end);
-    if (line.starts_with("base:") || line.starts_with("base :")) return loadConfig(path);
+    if (line.starts_with("base:") || line.starts_with("base :")) {
+      return configFromText(text.value(), path);
+    }
     if (end == std::string_view::npos) break;
     rest.remove_prefix(end + 1);
   }

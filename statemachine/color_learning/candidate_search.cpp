@@ -138,10 +138,9 @@ CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
       if (!fills_view &&
           (contrast.ring2 < min2 || contrast.weakest_side2 < min2 * params.side_share))
         continue;
-      const double contrast2 = contrast.ring2;
       const double dx = static_cast<double>(i * step_x) / bw;
       const double dy = static_cast<double>(j * step_y) / bh;
-      const double score = (var + params.noise_var) / (contrast2 + params.noise_var) *
+      const double score = (var + params.noise_var) / (contrast.ring2 + params.noise_var) *
                            (1.0 + params.drift_penalty * (dx * dx + dy * dy));
       if (!best.found || score < best_score) {
         best_score = score;

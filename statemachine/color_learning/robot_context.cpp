@@ -48,8 +48,7 @@ void RobotContext::onFrame(const hal::Frame& frame) {
     filter_.resample();
     pose_ = filter_.estimate().pose;
   } else {
-    const double gain = params_.filter.motion.odometry_gain;
-    pose_ = hal::compose(pose_, {odo.dx_m * gain, odo.dy_m * gain, odo.dtheta_rad * gain});
+    pose_ = hal::compose(pose_, params_.filter.motion.calibrated(odo));
   }
   found_ = false;
   valid_ = false;

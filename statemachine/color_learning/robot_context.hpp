@@ -33,14 +33,6 @@
 
 namespace autochroma::color_learning {
 
-// The particle filter of a legged robot walking on carpet: its odometry
-// calibrated for slippage.
-inline localization::ParticleFilterParams leggedFilterParams() {
-  localization::ParticleFilterParams p;
-  p.motion.odometry_gain = localization::kLeggedOdometryGain;
-  return p;
-}
-
 struct ColorLearningParams {
   double time_per_color_s = 20.0;                 // Time[Color], "approximately 20 sec"
   double rotation_limit_rad = 6.283185307179586;  // Ang_th = 360 degrees
@@ -50,7 +42,7 @@ struct ColorLearningParams {
   planning::WalkParams walk;        // RequiredMotion()
   // Localisation during learning; off, the pose is dead reckoning alone.
   bool localize = true;
-  localization::ParticleFilterParams filter = leggedFilterParams();
+  localization::ParticleFilterParams filter = localization::leggedFilterParams();
   localization::PoseSigma start_sigma{0.05, 0.05, 0.05};  // the known start pose
   int min_landmark_region_px = 12;
   int min_region_px = 30;  // a predicted box smaller than this is no candidate

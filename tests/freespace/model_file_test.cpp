@@ -20,6 +20,7 @@
 
 #include "freespace/laser_labeler.hpp"
 #include "hal/ycbcr.hpp"
+#include "support/two_region_views.hpp"
 #include "util/crc32.hpp"
 #include "util/random.hpp"
 
@@ -28,40 +29,14 @@ namespace {
 
 using Model = models::FreeSpaceModel;
 
-constexpr int kSize = 32;
-constexpr Rgb kFloor{110, 120, 130};
-constexpr Rgb kWall{180, 60, 40};
-
-// Floor (free) left of `split`, wall (obstacle) from it on, jittered.
-LabelledView twoRegionView(int split, uint64_t seed) {
-  util::Random random(seed);
-  LabelledView v;
-  v.view.create(kSize, kSize, CV_8UC3);
-  v.labels.create(kSize, kSize, CV_8UC1);
-  for (int row = 0; row < kSize; ++row) {
-    for (int col = 0; col < kSize; ++col) {
-      const bool free = col < split;
-      const Rgb c = free ? kFloor : kWall;
-      const auto j = [&](uint8_t x) { return x + static_cast<int>(random.below(13)) - 6; };
-      const auto ycc = hal::rgbToYcbcrExact(j(c.r), j(c.g), j(c.b));
-      uint8_t* px = v.view.ptr<uint8_t>(row) + 3 * col;
-      for (size_t k = 0; k < 3; ++k)
-        px[k] = static_cast<uint8_t>(std::clamp(std::lround(ycc[k]), 0L, 255L));
-      v.labels.at<uint8_t>(row, col) = free ? kFree : kObstacle;
-    }
-  }
-  return v;
-}
+using testing::allValid;
+using testing::twoRegionView;
 
 std::vector<LabelledView> views(int count, uint64_t seed) {
   std::vector<LabelledView> out;
   for (int i = 0; i < count; ++i)
     out.push_back(twoRegionView(6 + (i * 7) % 20, seed * 100 + static_cast<uint64_t>(i)));
   return out;
-}
-
-cv::Mat allValid() {
-  return cv::Mat::ones(kSize, kSize, CV_8UC1);
 }
 
 // Every colour the camera can give, once, in a 4096 x 4096 / 8 grid: one

@@ -14,46 +14,21 @@
 
 #include "freespace/laser_labeler.hpp"
 #include "hal/ycbcr.hpp"
+#include "support/two_region_views.hpp"
 #include "util/random.hpp"
 
 namespace autochroma::freespace {
 namespace {
 
-constexpr int kSize = 32;
-constexpr Rgb kFloor{110, 120, 130};  // greyish blue: the free colour
-constexpr Rgb kWall{180, 60, 40};     // brick: the obstacle colour
-constexpr Rgb kGrass{40, 190, 60};    // neither class has seen it
-constexpr int kJitter = 6;            // per channel, either way
-
-void putRgb(uint8_t* ycc, int r, int g, int b) {
-  const auto v = hal::rgbToYcbcrExact(r, g, b);
-  for (int c = 0; c < 3; ++c)
-    ycc[c] = static_cast<uint8_t>(std::clamp(std::lround(v[static_cast<size_t>(c)]), 0L, 255L));
-}
-
-void putJittered(uint8_t* ycc, Rgb rgb, util::Random& random) {
-  const auto jitter = [&](uint8_t v) {
-    return std::clamp(v + static_cast<int>(random.below(2 * kJitter + 1)) - kJitter, 0, 255);
-  };
-  putRgb(ycc, jitter(rgb.r), jitter(rgb.g), jitter(rgb.b));
-}
-
-// Floor left of column `split` (labelled free), wall from it on (obstacle).
-LabelledView twoRegionView(int split, uint64_t seed, Rgb floor = kFloor, Rgb wall = kWall) {
-  util::Random random(seed);
-  LabelledView v;
-  v.view.create(kSize, kSize, CV_8UC3);
-  v.labels.create(kSize, kSize, CV_8UC1);
-  for (int row = 0; row < kSize; ++row) {
-    for (int col = 0; col < kSize; ++col) {
-      const bool free = col < split;
-      putJittered(v.view.ptr<uint8_t>(row) + 3 * col, free ? floor : wall, random);
-      v.labels.at<uint8_t>(row, col) = free ? kFree : kObstacle;
-    }
-  }
-  v.truth = v.labels.clone();
-  return v;
-}
+using testing::allValid;
+using testing::kJitter;
+using testing::putJittered;
+using testing::putRgb;
+using testing::twoRegionView;
+constexpr int kSize = testing::kViewSize;
+constexpr Rgb kFloor = testing::kFloorRgb;
+constexpr Rgb kWall = testing::kWallRgb;
+constexpr Rgb kGrass{40, 190, 60};  // neither class has seen it
 
 // A view of one colour everywhere (labels free, as it does not matter).
 LabelledView plainView(Rgb rgb, uint64_t seed) {
@@ -65,10 +40,6 @@ std::vector<LabelledView> views(int count, uint64_t seed) {
   for (int i = 0; i < count; ++i)
     out.push_back(twoRegionView(8 + (i * 5) % 17, seed * 1000 + static_cast<uint64_t>(i)));
   return out;
-}
-
-cv::Mat allValid() {
-  return cv::Mat::ones(kSize, kSize, CV_8UC1);
 }
 
 TrainerSettings settings(ClassifierKind kind) {
