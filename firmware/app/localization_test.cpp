@@ -41,6 +41,7 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
   localization::ParticleFilterParams params = localization::leggedFilterParams();
   params.count = 500;
   params.seed = seed + 2;
+  params.bounds = model.bounds;
   localization::ParticleFilter filter(params);
   // Where learning left it believing it is, about as sure as its own filter
   // was: a wider prior lets the first bearing alone (which fixes a family of

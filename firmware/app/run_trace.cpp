@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "vision/image_io.hpp"
 #include "vision/visualize.hpp"
@@ -38,7 +39,8 @@ util::Expected<std::unique_ptr<RunTrace>> RunTrace::open(const std::string& dir,
   std::fputs(
       "t_s,state,color,believed_x_m,believed_y_m,believed_theta_rad,true_x_m,true_y_m,"
       "true_theta_rad,target_x_m,target_y_m,target_theta_rad,predicted_x0,predicted_y0,"
-      "predicted_x1,predicted_y1,sample_x0,sample_y0,sample_x1,sample_y1,found,valid\n",
+      "predicted_x1,predicted_y1,sample_x0,sample_y0,sample_x1,sample_y1,found,valid,"
+      "spread_m,heading_spread,effective_particles,detections\n",
       csv);
   return std::unique_ptr<RunTrace>(new RunTrace(dir, csv, world));
 }
@@ -61,10 +63,32 @@ void RunTrace::onFrame(const FrameTrace& f) {
   const planning::ImageBox& s = c.sampleBox();
   std::fprintf(csv_,
                "%.3f,%s,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%d,%d,%d,%d,%d,%d,%d,%d,"
-               "%d,%d\n",
+               "%d,%d,",
                f.sim_time_s, f.path.c_str(), name.c_str(), b.x_m, b.y_m, b.theta_rad, t.x_m, t.y_m,
                t.theta_rad, g.x_m, g.y_m, g.theta_rad, p.x0, p.y0, p.x1, p.y1, s.x0, s.y0, s.x1,
                s.y1, c.targetRegionFound() ? 1 : 0, c.colorValid() ? 1 : 0);
+  const localization::PoseEstimate e = c.poseEstimate();
+  std::fprintf(csv_, "%.3f,%.3f,%.0f,", e.spread_m, e.heading_spread, e.effective_sample_size);
+  // What the filter was told: landmark, bearing (deg) and distance (m, or
+  // "-" when the object gave a bearing only), and why a distance is missing;
+  // space-separated.
+  const auto& landmarks = c.landmarks();
+  const char* sep = "";
+  for (const perception::Detection& d : c.detections()) {
+    const std::string who =
+        d.landmark >= 0 ? landmarks[static_cast<size_t>(d.landmark)].name : std::string("ball");
+    std::fprintf(csv_, "%s%s@%.1f", sep, who.c_str(), d.bearing_rad * 180 / std::numbers::pi);
+    if (d.has_distance) {
+      std::fprintf(csv_, "/%.2f", d.distance_m);
+    } else {
+      std::fputs("/-", csv_);
+    }
+    // Cut by the image border, an edge hidden by something in front.
+    if (d.clipped) std::fputs("/cut", csv_);
+    if (d.occluded) std::fputs("/hidden", csv_);
+    sep = " ";
+  }
+  std::fputc('\n', csv_);
   const bool validating = f.path.find("Validating") != std::string::npos &&
                           last_path_.find("Validating") == std::string::npos;
   if (validating) snapshot(f, "valid-check");

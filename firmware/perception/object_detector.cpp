@@ -93,6 +93,8 @@ ObjectDetector::ObjectDetector(LandmarkTable table, const hal::CameraIntrinsics&
               params.distance_rounding_px >= 0 && params.distance_sigma_floor_m >= 0,
           "sigmas must be > 0");
   require(params.max_candidates_per_color > 0, "max_candidates_per_color must be > 0");
+  require(params.min_floor_under_goal >= 0 && params.min_floor_under_goal <= 1,
+          "min_floor_under_goal must be in [0, 1]");
   require(params.min_distance_m > 0 && params.min_distance_m < params.max_distance_m,
           "0 < min_distance_m < max_distance_m is required");
   const auto color_ok = [](planning::ColorIndex c) { return c >= 0 && c < vision::kMaxColors; };
@@ -141,6 +143,28 @@ bool ObjectDetector::edgeCovered(const vision::RegionExtractor& regions, const R
     if (std::abs(gap) <= 1 && spans && wider) return true;
   }
   return false;
+}
+
+double ObjectDetector::floorShareUnder(const vision::RegionExtractor& regions, const Region& r,
+                                       int rows) const {
+  const bool floor_seen =
+      std::any_of(table_.floor_colors.begin(), table_.floor_colors.end(),
+                  [&](planning::ColorIndex c) { return !regions.regions(label(c)).empty(); });
+  if (!floor_seen) return -1.0;
+  const int y0 = r.y_max + 1;
+  const int y1 = std::min(geometry_.height(), y0 + rows);
+  if (y1 <= y0) return 1.0;  // the foot is on the image's bottom row
+  // Runs are in raster order: from the first of row y0 to the last of y1 - 1.
+  const std::span<const vision::Run> runs = regions.runs();
+  auto run = std::lower_bound(runs.begin(), runs.end(), y0,
+                              [](const vision::Run& a, int y) { return a.y < y; });
+  int floor_px = 0;
+  for (; run != runs.end() && run->y < y1; ++run) {
+    if (!floor_color_[run->color]) continue;
+    floor_px +=
+        std::max(0, std::min<int>(run->x_end, r.x_max + 1) - std::max<int>(run->x_begin, r.x_min));
+  }
+  return static_cast<double>(floor_px) / ((y1 - y0) * r.width());
 }
 
 bool ObjectDetector::isUsed(const Region* r) const {
@@ -310,6 +334,10 @@ bool ObjectDetector::detectGoal(const Region& r, int goal, const vision::RegionE
   out.occluded = !cut_vertically && (edgeCovered(regions, r, true, on_floor) ||
                                      edgeCovered(regions, r, false, on_floor));
   if (out.occluded) out.confidence *= 0.7;
+  if (!cut_vertically && !out.occluded) {
+    const double floor_share = floorShareUnder(regions, r, 2);
+    if (floor_share >= 0 && floor_share < params_.min_floor_under_goal) return false;
+  }
   if (cut_vertically || out.occluded) {
     // Only a lower bound on the aspect is left: the visible height is too small.
     const double seen_aspect = static_cast<double>(r.width()) / r.height();

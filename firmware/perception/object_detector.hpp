@@ -88,6 +88,11 @@ struct DetectorParams {
   bool goal_distances = false;  // see detectGoal(): biased short by the goal's depth
   double goal_bearing_sigma_rad = 5.0 * std::numbers::pi / 180;
   int max_candidates_per_color = 8;  // regions tried, largest first
+  // A goal stands on the floor: once the floor's colours are known, at least
+  // this share of the two rows under its foot must show them, unless
+  // something in front hides the foot. A beacon's band cut by the image
+  // border, over its pole, is not taken for a goal.
+  double min_floor_under_goal = 0.5;
 };
 
 // The camera's projection, shared by the detector and whoever draws what it
@@ -158,6 +163,11 @@ class ObjectDetector {
   // does base_color (a beacon's pole) at the foot.
   bool edgeCovered(const vision::RegionExtractor& regions, const vision::Region& r, bool top_edge,
                    bool stands_on_floor, int base_color = -1) const;
+  // The share of the `rows` rows under r's foot, across its columns, that
+  // shows the floor's colours; -1 when no floor colour shows anywhere in the
+  // frame (the carpet is not learnt yet, so nothing can be said).
+  double floorShareUnder(const vision::RegionExtractor& regions, const vision::Region& r,
+                         int rows) const;
   bool plausibleBand(const vision::Region& band, double width_m, double height_m) const;
   bool horizonAllows(const vision::Region& r, double z_bottom_m, double z_top_m,
                      const hal::CameraPose& camera) const;

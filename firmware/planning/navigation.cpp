@@ -64,10 +64,12 @@ hal::Pose2D nextWaypoint(const hal::Pose2D& from, const hal::Pose2D& goal,
     const double oy = o.y_m - from.y_m;
     const double along = ox * ux + oy * uy;
     const double across = ux * oy - uy * ox;  // left of the line positive
-    // A robot already inside a disc (it was pushed, or its pose estimate
-    // moved) first steps out of it, straight away from the centre.
+    // A robot deep inside a disc (it was pushed, or its pose estimate moved)
+    // first steps out of it, straight away from the centre. In the outer half
+    // of the clearance it walks round as from outside: stepping straight out
+    // there and back in at the edge made it dither on the spot.
     const double centre_m = std::hypot(ox, oy);
-    if (centre_m < reach) {
+    if (centre_m < reach - params.clearance_m / 2) {
       if (centre_m < 1e-6) return goal;
       const double out = reach * 1.2 / centre_m;
       return {o.x_m - ox * out, o.y_m - oy * out, goal.theta_rad};

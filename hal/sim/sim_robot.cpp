@@ -25,24 +25,22 @@ hal::Odometry SimRobot::readOdometry() {
   return out;
 }
 
-bool SimRobot::blocked(double x, double y) const {
+double SimRobot::penetration(double x, double y) const {
   const double r = params_.body_radius_m;
-  if (x < scene_.room_x_min + r || x > scene_.room_x_max - r || y < scene_.room_y_min + r ||
-      y > scene_.room_y_max - r) {
-    return true;
-  }
+  // How far the body disc's bounding square reaches into the room's walls.
+  double depth = std::max({0.0, scene_.room_x_min + r - x, x - (scene_.room_x_max - r),
+                           scene_.room_y_min + r - y, y - (scene_.room_y_max - r)});
   // Solids the body cannot pass: anything reaching below the body's top.
   for (const Solid& s : scene_.solids) {
     if (s.aabb_min[2] > 0.25F) continue;
     // A ball is pushed aside, not walked into: the sim does not move it, so
     // the robot passes through it.
     if (s.aabb_max[2] < 0.1F) continue;
-    if (x > s.aabb_min[0] - r && x < s.aabb_max[0] + r && y > s.aabb_min[1] - r &&
-        y < s.aabb_max[1] + r) {
-      return true;
-    }
+    const double into = std::min({x - (s.aabb_min[0] - r), (s.aabb_max[0] + r) - x,
+                                  y - (s.aabb_min[1] - r), (s.aabb_max[1] + r) - y});
+    depth = std::max(depth, into);
   }
-  return false;
+  return depth;
 }
 
 void SimRobot::advance(double dt_s) {
@@ -77,7 +75,10 @@ void SimRobot::advance(double dt_s) {
   const hal::Pose2D next = hal::compose(
       pose_, {dx * keep, dy * keep,
               dth * keep + rng_.normal(0.0, params_.slippage * 0.2 * std::hypot(dx, dy))});
-  stalled_ = blocked(next.x_m, next.y_m);
+  // A step into a solid stalls; one out of it does not, so a body that
+  // starts against a wall can back away from it.
+  const double into = penetration(next.x_m, next.y_m);
+  stalled_ = into > 0.0 && into >= penetration(pose_.x_m, pose_.y_m);
   if (stalled_) {
     pose_.theta_rad = next.theta_rad;  // it can still turn on the spot
   } else {

@@ -67,7 +67,8 @@ class SimRobot final : public hal::Locomotion {
   bool stalled() const { return stalled_; }
 
  private:
-  bool blocked(double x, double y) const;
+  // How deep the body at (x, y) is in the room's walls or a solid; 0 if clear.
+  double penetration(double x, double y) const;
 
   const Scene& scene_;
   SimRobotParams params_;

@@ -8,6 +8,18 @@
 #include "vision/segmentation.hpp"
 
 namespace autochroma::color_learning {
+namespace {
+
+// The filter keeps its particles on the world's field, whatever the params
+// say: with the lab's 6 x 4 m a corridor's far end drew the off-field penalty
+// and kidnap samples came only from the lab's rectangle.
+localization::ParticleFilterParams onField(localization::ParticleFilterParams p,
+                                           const planning::FieldBounds& field) {
+  p.bounds = field;
+  return p;
+}
+
+}  // namespace
 
 RobotContext::RobotContext(const planning::WorldModel& world,
                            const planning::PlannerWeights& weights,
@@ -26,7 +38,7 @@ RobotContext::RobotContext(const planning::WorldModel& world,
       models_(world.colors.size()),
       obstacles_(planning::obstaclesOf(world)),
       detector_(perception::buildLandmarkTable(world), camera.intrinsics()),
-      filter_(params.filter) {
+      filter_(onField(params.filter, world.bounds)) {
   std::fill_n(pending_.begin(), std::min(world.colors.size(), pending_.size()), true);
   filter_.initialize(start, params_.start_sigma);
 }
@@ -86,8 +98,14 @@ void RobotContext::onFrame(const hal::Frame& frame) {
     }
   }
   const planning::ImageBox around = planning::clippedBox(view, camera, 3.0);
-  valid_ =
-      colorShowsOnlyAt(box_, planning::clippedBox(view, camera, 2.0), view, candidate.on_floor);
+  // Valid() looks where visual feedback last found the object, not where the
+  // pose alone puts it: a few degrees of heading error move a band 0.7 m
+  // away by more than its own width, and the model learnt there is right.
+  planning::ExpectedView found_at = view;
+  found_at.center_x_px += feedback_dx_px_;
+  found_at.center_y_px += feedback_dy_px_;
+  valid_ = colorShowsOnlyAt(planning::clippedBox(found_at, camera),
+                            planning::clippedBox(found_at, camera, 2.0), view, candidate.on_floor);
   if (!near_target) return;
   // Visual feedback: the most uniform mostly-unlabelled placement of the box
   // near the prediction (candidate_search.hpp).
@@ -111,6 +129,9 @@ void RobotContext::onFrame(const hal::Frame& frame) {
       (!candidate.on_floor && !fills_view && match.sigma > params_.max_region_sigma)) {
     return;
   }
+  const auto center = [](int a, int b) { return 0.5 * (a + b); };
+  const double dx = center(match.box.x0, match.box.x1) - center(predicted_.x0, predicted_.x1);
+  const double dy = center(match.box.y0, match.box.y1) - center(predicted_.y0, predicted_.y1);
   const int shrink_x =
       static_cast<int>((1.0 - params_.sample_shrink) / 2 * (match.box.x1 - match.box.x0));
   const int shrink_y =
@@ -128,6 +149,8 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   // hold the robot in Collecting without ever filling Observed.
   if (candidate.on_floor && candidate_pixels_.size() < params_.min_floor_px) return;
   found_ = true;
+  feedback_dx_px_ = dx;
+  feedback_dy_px_ = dy;
 }
 
 void RobotContext::gatherCandidatePixels(const planning::CandidateRegion& candidate) {
@@ -228,6 +251,7 @@ void RobotContext::planTarget() {
   observed_.clear();
   frames_collected_ = 0;
   frames_without_candidate_ = 0;
+  feedback_dx_px_ = feedback_dy_px_ = 0.0;
   walkTowardTarget();
 }
 

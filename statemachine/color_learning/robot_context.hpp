@@ -147,12 +147,14 @@ class RobotContext final : public ColorLearningContext {
   const vision::LabelImage& labels() const { return labels_; }
   // The particle filter's estimate behind pose(): covariance and spread.
   localization::PoseEstimate poseEstimate() const { return filter_.estimate(); }
+  const localization::ParticleFilter& filter() const { return filter_; }
   // An operator's "relearn colour N": the colour's model is forgotten and it
   // is queued again, to be chosen at the next SelectColor. False for the
   // colour being learnt now (it is already being relearnt) or a bad index.
   bool requestRelearn(int color);
   // Landmarks seen in the last frame.
   std::span<const perception::Detection> detections() const { return detections_; }
+  std::span<const localization::Landmark> landmarks() const { return detector_.landmarks(); }
   int currentColor() const { return color_; }
   int currentRegion() const { return region_; }
   const std::vector<vision::ColorModel>& models() const { return models_; }
@@ -209,6 +211,10 @@ class RobotContext final : public ColorLearningContext {
   // the robot, based on its pose and geometric principles".
   planning::ImageBox predicted_;
   planning::ImageBox box_;
+  // Where the candidate search last found the object, relative to the
+  // prediction (image px): the visual feedback Valid() trusts over the pose.
+  double feedback_dx_px_ = 0.0;
+  double feedback_dy_px_ = 0.0;
   CandidateSearch search_;
   vision::RegionExtractor regions_;  // of the last frame, for Valid() and localisation
   std::vector<planning::Obstacle> obstacles_;

@@ -264,6 +264,36 @@ KidnapResult kidnap(double max_injection_fraction, int max_steps) {
   return result;
 }
 
+// Table 2's beacons_all_on_one_side: a beacon's blue band, cut by the image
+// border before pink was learnt, read as the blue goal 60 degrees off where
+// the goal is. A few such frames, among many that see nothing, must not
+// throw a belief that odometry alone has kept.
+TEST(Outliers, AFewMisreadBearingsDoNotThrowTheEstimate) {
+  const hal::Pose2D start{0.1, -0.3, 1.0};
+  ParticleFilter filter(defaultParams(1000, 41));
+  filter.initialize(start, {0.05, 0.05, 3.0 * kDeg});
+  SimulatedRobot robot(start, 42, 0.05);
+  const std::vector<LandmarkObservation> none;
+  LandmarkObservation misread;
+  misread.landmark = kFirstGoal + 1;  // goal_blue
+  misread.bearing_sigma_rad = 5.0 * kDeg;
+  double worst_m = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    filter.predict(robot.move({0.01, 0.0, 0.0}));
+    if (i % 20 == 5 || i % 20 == 6) {
+      const double dx = kLandmarks[5].x_m - robot.truth().x_m;
+      const double dy = kLandmarks[5].y_m - robot.truth().y_m;
+      misread.bearing_rad = hal::wrapAngle(std::atan2(dy, dx) - robot.truth().theta_rad + kPi / 3);
+      filter.update(std::vector<LandmarkObservation>{misread}, kLandmarks);
+    } else {
+      filter.update(none, kLandmarks);
+    }
+    worst_m = std::max(worst_m, positionError(filter.estimate().pose, robot.truth()));
+    filter.resample();
+  }
+  EXPECT_LT(worst_m, 0.15);
+}
+
 TEST(Kidnapping, RecoversAfterTeleportTwoMetres) {
   constexpr int kMaxSteps = 150;
   const KidnapResult r = kidnap(ParticleFilterParams{}.max_injection_fraction, kMaxSteps);

@@ -290,6 +290,43 @@ TEST_F(DetectorTest, BorderClippedObjectsGiveABearingWithoutDistance) {
   }
 }
 
+TEST_F(DetectorTest, AGoalStandsOnTheFloorOnceTheFloorIsKnown) {
+  // beacons_all_on_one_side: a blue band cut by the left border, its pole
+  // not yet learnt, was read as the blue goal 60 degrees from it.
+  const auto& beacon = landmarkAt(landmark("beacon_pink_blue"));
+  // Three quarters of the band in view, the rest cut by the left border.
+  const double half_fov = camera_.fov_horizontal_rad / 2 - 0.5 * kDeg;
+  {
+    SCOPED_TRACE("a band over an unlearnt pole, the carpet learnt");
+    Scene scene(facing(0.0, 0.0, beacon.x_m, beacon.y_m, half_fov));
+    scene.drawFloor(static_cast<vision::Label>(autochroma::testing::kGreen), world_.bounds);
+    const auto& band = region("beacon_pb_blue");
+    // The pole under the bands shows as unlabelled pixels, over the carpet.
+    scene.drawUpright(vision::kUnlabeled, band.x_m, band.y_m, 0.0, band.z_m - band.height_m / 2,
+                      band.width_m);
+    draw(scene, "beacon_pb_blue");
+    detect(scene);
+    EXPECT_EQ(count(DetectionKind::kGoal), 0) << "a band is no goal";
+  }
+  {
+    SCOPED_TRACE("the same band before the carpet is learnt: nothing to tell");
+    Scene scene(facing(0.0, 0.0, beacon.x_m, beacon.y_m, half_fov));
+    draw(scene, "beacon_pb_blue");
+    detect(scene);
+    EXPECT_EQ(count(DetectionKind::kGoal), 1);
+  }
+  {
+    SCOPED_TRACE("the goal itself, cut by the border, on the carpet");
+    const auto& l = landmarkAt(landmark("goal_blue"));
+    Scene scene(facing(1.5, 0.0, l.x_m, l.y_m, -25 * kDeg));
+    scene.drawFloor(static_cast<vision::Label>(autochroma::testing::kGreen), world_.bounds);
+    draw(scene, "goal_blue");
+    detect(scene);
+    ASSERT_EQ(count(DetectionKind::kGoal), 1);
+    EXPECT_EQ(found_[0].landmark, landmark("goal_blue"));
+  }
+}
+
 TEST_F(DetectorTest, AHiddenFootGivesABearingWithoutDistance) {
   using autochroma::testing::kGreen;
   using autochroma::testing::kRed;

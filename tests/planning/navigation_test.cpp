@@ -87,6 +87,21 @@ TEST(Navigation, InsideADiscItFirstStepsOutAwayFromTheCentre) {
   EXPECT_NEAR(next.y_m, 0.0, 1e-9);
 }
 
+TEST(Navigation, StartingInsideTheClearanceItWalksOnWithoutDithering) {
+  const WalkParams params;
+  // Table 2's beacons_all_on_one_side: the robot stands 0.42 m from a robot's
+  // centre, inside the clearance but clear of the body, and its goal lies
+  // past it. Stepping straight out and back in at the disc's edge had it
+  // crawl at 3 cm/s.
+  const std::vector<Obstacle> robot{{-0.8, -0.6, 0.18}};
+  const hal::Pose2D goal{0.27, 0.11, 0.69};
+  const Walk w = walk({-1.1, -0.9, 0.3}, goal, robot, params, 30);
+  EXPECT_TRUE(w.arrived);
+  // 1.7 m at 0.2 m/s, round the robot, with turns.
+  EXPECT_LT(w.seconds, 14.0);
+  EXPECT_GT(w.closest_m, 0.0) << "the body never reached the obstacle";
+}
+
 TEST(Navigation, NearTheGoalItSideStepsInsteadOfSpinning) {
   const WalkParams params;
   // 15 cm to its left, already facing the goal's heading.

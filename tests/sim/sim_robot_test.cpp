@@ -51,6 +51,18 @@ TEST(SimRobot, ObjectsBlockTheBody) {
   EXPECT_GT(robot.truePose().x_m, 1.0);
 }
 
+TEST(SimRobot, ABodyStartedAgainstASolidBacksAwayButGoesNoDeeper) {
+  const Scene s = scene();
+  // The box's face is at x = 1.4; the body's radius 0.12 reaches into it.
+  SimRobot robot(s, SimRobotParams{}, {1.35, 0, 0}, 0.18, 1);
+  walkFor(robot, {0.3, 0, 0}, 1.0);
+  EXPECT_TRUE(robot.stalled());
+  EXPECT_EQ(robot.truePose().x_m, 1.35);
+  walkFor(robot, {-0.3, 0, 0}, 1.0);
+  EXPECT_FALSE(robot.stalled());
+  EXPECT_LT(robot.truePose().x_m, 1.2);
+}
+
 TEST(SimRobot, DeterministicUnderASeed) {
   const Scene s = scene();
   SimRobot a(s, SimRobotParams{}, {-2, 0, 0}, 0.18, 5);

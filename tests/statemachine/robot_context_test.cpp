@@ -161,6 +161,19 @@ TEST_F(RobotContextTest, CandidateIsFoundWherePredictedThenValid) {
   EXPECT_TRUE(ctx.colorValid());
 }
 
+TEST_F(RobotContextTest, TheFilterKeepsToTheWorldsField) {
+  // A corridor, not the lab's 6 x 4 m the filter's params default to.
+  planning::WorldModel corridor = world;
+  corridor.bounds = {-5.0, 5.0, -1.0, 1.0};
+  RobotContext c{corridor, {}, params, camera, legs, clock, map, {4.5, 0.0, 0.0}, 1};
+  const planning::FieldBounds& b = c.filter().params().bounds;
+  EXPECT_EQ(b.x_min_m, -5.0);
+  EXPECT_EQ(b.x_max_m, 5.0);
+  EXPECT_EQ(b.y_min_m, -1.0);
+  EXPECT_EQ(b.y_max_m, 1.0);
+  EXPECT_NEAR(c.poseEstimate().pose.x_m, 4.5, 0.05);
+}
+
 TEST_F(RobotContextTest, SteeringReaimsEachFrame) {
   ctx.chooseNextColor();
   ctx.beginColor();
