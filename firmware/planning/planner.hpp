@@ -6,6 +6,11 @@
 // from the object i maximising w1 + w2 + w3                           (eq. 7).
 // (Eqs. 6 and 7 print f_s(d(c, i)); the text defines f_s on the size s.)
 //
+// d(c, i) is "the amount of motion (distance) required to place the robot in
+// a location suitable to learn the color": from the robot to the region's
+// BestTargetPose, not to the region. A border segment the robot stands by is
+// seen from 2.4 m back, and one across the field may need less walking.
+//
 // The functions, each scaled by its weight:
 //   f_d(d) = w_d exp(-d / d0)      smaller for larger distances (d0 = distance_scale_m)
 //   f_s(s) = w_s (1 - exp(-s / s0)) larger for larger objects, saturating (s0 = size_scale_m2)
@@ -20,7 +25,9 @@
 #include <span>
 #include <vector>
 
+#include "hal/camera.hpp"
 #include "hal/pose.hpp"
+#include "planning/target_pose.hpp"
 #include "planning/world_model.hpp"
 
 namespace autochroma::planning {
@@ -49,8 +56,10 @@ struct Choice {
 
 class Planner {
  public:
-  Planner(const WorldModel& world, PlannerWeights weights = {})
-      : world_(world), weights_(weights) {}
+  // `camera` and `view` place each region's target pose, whose distance is d.
+  Planner(const WorldModel& world, PlannerWeights weights = {},
+          const hal::CameraIntrinsics& camera = {}, const ViewParams& view = {})
+      : world_(world), weights_(weights), camera_(camera), view_(view) {}
 
   // w1 + w2 + w3 of eq. 5 for one region, seen from `robot`.
   double score(int region, const hal::Pose2D& robot, std::span<const bool> known) const;
@@ -66,6 +75,8 @@ class Planner {
  private:
   const WorldModel& world_;
   PlannerWeights weights_;
+  hal::CameraIntrinsics camera_;
+  ViewParams view_;
 };
 
 }  // namespace autochroma::planning

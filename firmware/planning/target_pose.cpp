@@ -11,10 +11,15 @@ double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsic
   // the FOV when d >= w / (2 tan(fill * fov / 2)).
   const double d_width =
       region.width_m / (2.0 * std::tan(params.fill * camera.fov_horizontal_rad / 2));
-  // The vertical angle from the object's foot to its top, seen from the lens,
-  // falls as the robot backs off; find where it drops to the allowed share.
   const double top = region.z_m + region.height_m / 2 - params.camera_height_m;
   const double bottom = region.z_m - region.height_m / 2 - params.camera_height_m;
+  // The learner keeps the head level, so the object's foot and top must each
+  // lie within `fill` of the half vertical FOV of the optical axis: a ball
+  // 30 cm away lies below the image, a beacon's top band 40 cm away above it.
+  const double half_allowed = std::tan(params.fill * camera.fov_vertical_rad / 2);
+  const double d_level = std::max({0.0, -bottom / half_allowed, top / half_allowed});
+  // The vertical angle from the object's foot to its top, seen from the lens,
+  // falls as the robot backs off; find where it drops to the allowed share.
   const auto span = [&](double d) { return std::atan2(top, d) - std::atan2(bottom, d); };
   const double allowed = params.fill * camera.fov_vertical_rad;
   // For an object wholly above or below the lens the angle first grows with
@@ -27,7 +32,8 @@ double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsic
       (span(mid) > allowed ? near : far) = mid;
     }
   }
-  return std::clamp(std::max(d_width, far), params.min_distance_m, params.max_distance_m);
+  return std::clamp(std::max({d_width, far, d_level}), params.min_distance_m,
+                    params.max_distance_m);
 }
 
 bool onFloorRegion(const CandidateRegion& region, const hal::Pose2D& robot) {
@@ -56,6 +62,15 @@ hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& rob
   const double d = viewingDistance(region, camera, params);
   double dx = robot.x_m - region.x_m;
   double dy = robot.y_m - region.y_m;
+  if (region.face) {
+    // A wall is seen whole from in front of it, on the robot's side: from
+    // along the line to the robot a border segment 2 m off lies edge-on.
+    const double nx = std::cos(region.yaw_rad);
+    const double ny = std::sin(region.yaw_rad);
+    const double side = nx * dx + ny * dy >= 0 ? 1.0 : -1.0;
+    dx = side * nx;
+    dy = side * ny;
+  }
   double len = std::hypot(dx, dy);
   if (len < 1e-6) {  // standing on it: back off along the robot's heading
     dx = -std::cos(robot.theta_rad);
@@ -121,9 +136,77 @@ ExpectedView floorView(const CandidateRegion& region, const hal::Pose2D& robot,
 
 }  // namespace
 
+namespace {
+
+// An upright face's image: its four corners through the pinhole the
+// simulator's camera is (forward, left and up axes tilted by the head), after
+// cutting off what lies behind the lens. Along a straight edge in front of the
+// lens the image coordinates run monotonically, so the corners bound the face.
+// They may fall outside the image: width_px and height_px are the whole face's.
+ExpectedView faceView(const CandidateRegion& region, const hal::Pose2D& robot,
+                      const hal::CameraIntrinsics& camera, const hal::CameraPose& lens) {
+  constexpr double kNearM = 0.05;
+  ExpectedView v;
+  const double heading = robot.theta_rad + lens.pan_rad;
+  const double hx = std::cos(heading);
+  const double hy = std::sin(heading);
+  const double cx = region.x_m - robot.x_m;
+  const double cy = region.y_m - robot.y_m;
+  const double wx = -std::sin(region.yaw_rad);  // along the face
+  const double wy = std::cos(region.yaw_rad);
+  // Level lens-frame coordinates of the foot line C + t w: ahead f0 + t fw,
+  // left l0 + t lw.
+  const double f0 = cx * hx + cy * hy;
+  const double fw = wx * hx + wy * hy;
+  const double l0 = -cx * hy + cy * hx;
+  const double lw = -wx * hy + wy * hx;
+  double t0 = -region.width_m / 2;
+  double t1 = region.width_m / 2;
+  if (std::abs(fw) < 1e-12) {
+    if (f0 < kNearM) return v;
+  } else if (fw > 0) {
+    t0 = std::max(t0, (kNearM - f0) / fw);
+  } else {
+    t1 = std::min(t1, (kNearM - f0) / fw);
+  }
+  if (t0 >= t1) return v;
+  const double focal_px = (camera.width_px / 2.0) / std::tan(camera.fov_horizontal_rad / 2);
+  const double focal_v_px = (camera.height_px / 2.0) / std::tan(camera.fov_vertical_rad / 2);
+  const double ct = std::cos(lens.tilt_rad);
+  const double st = std::sin(lens.tilt_rad);
+  double x0 = 1e18, x1 = -1e18, y0 = 1e18, y1 = -1e18;
+  for (const double t : {t0, t1}) {
+    for (const double z : {region.z_m - region.height_m / 2, region.z_m + region.height_m / 2}) {
+      const double ahead = f0 + t * fw;
+      const double up = z - lens.height_m;
+      // Tilted: the optical axis leans up by the tilt.
+      const double depth = std::max(kNearM, ahead * ct + up * st);
+      const double raised = -ahead * st + up * ct;
+      const double x = camera.width_px / 2.0 - focal_px * (l0 + t * lw) / depth;
+      const double y = camera.height_px / 2.0 - focal_v_px * raised / depth;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  if (x1 <= 0 || x0 >= camera.width_px) return v;  // outside the horizontal FOV
+  v.visible = true;
+  v.distance_m = std::hypot(cx, cy);
+  v.bearing_rad = hal::wrapAngle(std::atan2(cy, cx) - robot.theta_rad);
+  v.center_x_px = 0.5 * (x0 + x1);
+  v.width_px = x1 - x0;
+  v.center_y_px = 0.5 * (y0 + y1);
+  v.height_px = y1 - y0;
+  return v;
+}
+
+}  // namespace
+
 ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robot,
                           const hal::CameraIntrinsics& camera, const hal::CameraPose& lens) {
   if (region.on_floor) return floorView(region, robot, camera, lens);
+  if (region.face) return faceView(region, robot, camera, lens);
   ExpectedView v;
   const double dx = region.x_m - robot.x_m;
   const double dy = region.y_m - robot.y_m;

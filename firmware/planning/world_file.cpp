@@ -24,6 +24,9 @@ constexpr double kEps = 1e-9;
 constexpr double kRobotHeight_m = 0.3;
 constexpr double kDefaultRoomHeight_m = 2.5;
 constexpr double kDefaultHorizon_m = 0.6;
+// A box at least this many times as wide as it is deep is a face (a wall),
+// seen foreshortened from the side; a chunkier one looks alike from all sides.
+constexpr double kFaceAspect = 3.0;
 constexpr int kMaxPaletteColours = 16;  // sim::kMaxPalette
 // The wheeled robot's defaults (proto/world.proto, WheeledRobot).
 constexpr double kDefaultBodyRadius_m = 0.25;
@@ -697,6 +700,7 @@ WorldModel toWorldModel(const world::World& w) {
     r.height_m = o.height_m();
     r.on_floor = o.geometry() == world::PLANE;
     r.yaw_rad = o.yaw_deg() * kDegToRad;
+    r.face = o.geometry() == world::BOX && o.width_m() >= kFaceAspect * o.depth_m();
     for (const std::string& need : o.needs())
       r.needs.push_back(index(need));
     model.regions.push_back(std::move(r));

@@ -27,6 +27,11 @@ struct CandidateRegion {
   // foreshortened, not a face.
   bool on_floor = false;
   double yaw_rad = 0.0;
+  // A flat box standing upright (a goal's back wall, a border segment, a
+  // corridor's wall): its width_m x height_m face looks along yaw_rad, either
+  // way, and is foreshortened when seen from the side. Other standing objects
+  // (cylinders, spheres, cubes) look about the same from every side.
+  bool face = false;
 
   double area() const { return width_m * height_m; }
 };

@@ -27,7 +27,7 @@ RobotContext::RobotContext(const planning::WorldModel& world,
                            hal::Locomotion& legs, const hal::Clock& clock, vision::ColorMap& map,
                            const hal::Pose2D& start, uint64_t seed)
     : world_(world),
-      planner_(world, weights),
+      planner_(world, weights, camera.intrinsics(), params.view),
       params_(params),
       camera_(camera),
       legs_(legs),
@@ -79,11 +79,14 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   predicted_ = box_;
   const int area = box_.area();
   if (area < params_.min_region_px) return;
-  // Near enough that the object looks about as large as from the target pose.
+  // Near enough that the object looks about as large as from the target pose;
+  // a floor the robot stands on is as near as it gets, however far its
+  // centre (a corridor's 11 m floor).
   const bool near_target =
-      view.distance_m <=
-      params_.search_distance_factor * planning::viewingDistance(candidate, camera, params_.view) +
-          params_.search_distance_margin_m;
+      (candidate.on_floor && planning::onFloorRegion(candidate, pose_)) ||
+      view.distance_m <= params_.search_distance_factor *
+                                 planning::viewingDistance(candidate, camera, params_.view) +
+                             params_.search_distance_margin_m;
   const double full_area = view.width_px * view.height_px;
   // Mostly in view, along each axis; or filling half the image along it: a
   // corridor's wall from 2 m is taller than the image and, above the

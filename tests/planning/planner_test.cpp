@@ -43,9 +43,31 @@ TEST(Planner, ScoreIsTheSumOfTheThreeWeights) {
   const hal::Pose2D robot{-1.0, 0.0, 0.0};
   bool known[9] = {};
   const CandidateRegion& goal = world.regions[0];  // yellow goal at (-3, 0), 0.8 x 0.3
-  const double expected = fDistance(2.0, planner.weights()) + fSize(0.24, planner.weights()) +
+  // d is the walk to the goal's target pose, not to the goal.
+  const hal::Pose2D target = bestTargetPose(goal, robot, hal::CameraIntrinsics{}, world.bounds);
+  const double walk = std::hypot(target.x_m - robot.x_m, target.y_m - robot.y_m);
+  EXPECT_LT(walk, 2.0 - 0.5) << "the target stands back from the goal";
+  const double expected = fDistance(walk, planner.weights()) + fSize(0.24, planner.weights()) +
                           fUnique(goal, known, planner.weights());
   EXPECT_NEAR(planner.score(0, robot, known), expected, 1e-12);
+}
+
+TEST(Planner, DistanceIsTheWalkToTheTargetPoseNotToTheRegion) {
+  // Table 2's beacons_all_on_one_side: by the right border, the segment in
+  // front is seen from 2.4 m back across the field, while the left border's
+  // segment opposite is seen from nearer the robot.
+  WorldModel world;
+  world.colors = {"white"};
+  CandidateRegion near_wall{"border_right", 0, 0.0, -2.025, 0.06, 1.5, 0.12, {}, false, 0.0};
+  near_wall.face = true;
+  near_wall.yaw_rad = std::numbers::pi / 2;
+  CandidateRegion far_wall = near_wall;
+  far_wall.object = "border_left";
+  far_wall.y_m = 2.025;
+  world.regions = {near_wall, far_wall};
+  const Planner planner(world);
+  bool known[1] = {};
+  EXPECT_EQ(planner.bestRegion(0, {0.0, -1.7, -std::numbers::pi / 2}, known), 1);
 }
 
 TEST(Planner, BestRegionIsEquation7) {
@@ -175,9 +197,14 @@ TEST(TargetPose, ViewingDistanceFromTheFov) {
   // A 0.8 m goal at fill 0.6 of 56.9 degrees: d = 0.4 / tan(17.07 deg) = 1.303 m.
   const CandidateRegion goal{"goal", 1, -3, 0, 0.15, 0.8, 0.3, {}};
   EXPECT_NEAR(viewingDistance(goal, hal::CameraIntrinsics{}, ViewParams{}), 1.303, 1e-3);
-  // A ball is closer than the minimum distance would allow: clamped.
+  // A ball on the floor, with the head level: its foot, 18 cm below the lens,
+  // must lie within 0.6 of the half vertical FOV, 13.56 deg: 0.746 m. From the
+  // 0.3 m minimum it was under the image's bottom edge.
   const CandidateRegion ball{"ball", 3, 0, 0, 0.04, 0.08, 0.08, {}};
-  EXPECT_DOUBLE_EQ(viewingDistance(ball, hal::CameraIntrinsics{}, ViewParams{}), 0.3);
+  const double half_allowed = std::tan(0.6 * hal::CameraIntrinsics{}.fov_vertical_rad / 2);
+  EXPECT_NEAR(viewingDistance(ball, hal::CameraIntrinsics{}, ViewParams{}), 0.18 / half_allowed,
+              1e-9);
+  EXPECT_NEAR(0.18 / half_allowed, 0.746, 1e-3);
 }
 
 TEST(TargetPose, TallObjectsNeedDistanceForTheVerticalFov) {
@@ -189,8 +216,16 @@ TEST(TargetPose, TallObjectsNeedDistanceForTheVerticalFov) {
   const ViewParams params;
   const double d = viewingDistance(pole, hal::CameraIntrinsics{}, params);
   const double span = std::atan2(0.82, d) - std::atan2(-0.18, d);
-  EXPECT_NEAR(span, 0.6 * 0.78889, 1e-6);
-  EXPECT_NEAR(d, 2.025, 0.001);
+  EXPECT_LE(span, 0.6 * 0.78889 + 1e-6);
+  // With the head level its top must also lie within 0.6 of the half FOV
+  // above the axis: 0.82 / tan(13.56 deg) = 3.4 m, beyond the 2.5 m limit.
+  EXPECT_DOUBLE_EQ(d, params.max_distance_m);
+  // A 60 cm pole: its top 0.42 m above the lens sets the distance, 1.74 m,
+  // where the angle from foot to top (19.5 deg) is well inside the FOV.
+  const CandidateRegion short_pole{"pole", 6, 0, 0, 0.3, 0.05, 0.6, {}};
+  const double half_allowed = std::tan(0.6 * hal::CameraIntrinsics{}.fov_vertical_rad / 2);
+  EXPECT_NEAR(viewingDistance(short_pole, hal::CameraIntrinsics{}, params), 0.42 / half_allowed,
+              1e-9);
 }
 
 TEST(TargetPose, PlausibleRegionChecksSizeAndBearing) {
