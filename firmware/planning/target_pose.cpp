@@ -32,7 +32,9 @@ double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsic
       (span(mid) > allowed ? near : far) = mid;
     }
   }
-  return std::clamp(std::max({d_width, far, d_level}), params.min_distance_m,
+  // Those distances are to the seen face; the robot walks to the centre's.
+  const double to_centre = region.on_floor ? 0.0 : region.depth_m / 2;
+  return std::clamp(std::max({d_width, far, d_level}) + to_centre, params.min_distance_m,
                     params.max_distance_m);
 }
 

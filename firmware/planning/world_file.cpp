@@ -699,6 +699,7 @@ WorldModel toWorldModel(const world::World& w) {
     r.width_m = o.width_m();
     r.height_m = o.height_m();
     r.on_floor = o.geometry() == world::PLANE;
+    r.depth_m = o.geometry() == world::BOX ? o.depth_m() : r.on_floor ? 0.0 : o.width_m();
     r.yaw_rad = o.yaw_deg() * kDegToRad;
     r.face = o.geometry() == world::BOX && o.width_m() >= kFaceAspect * o.depth_m();
     for (const std::string& need : o.needs())

@@ -32,6 +32,9 @@ struct CandidateRegion {
   // way, and is foreshortened when seen from the side. Other standing objects
   // (cylinders, spheres, cubes) look about the same from every side.
   bool face = false;
+  // Front to back: the seen face stands this much nearer than the centre
+  // (half of it). A box's depth_m; a cylinder's or sphere's diameter.
+  double depth_m = 0.0;
 
   double area() const { return width_m * height_m; }
 };

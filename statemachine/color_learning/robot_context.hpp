@@ -33,13 +33,22 @@
 
 namespace autochroma::color_learning {
 
+inline planning::WalkParams learningWalk() {
+  planning::WalkParams w;
+  w.heading_tolerance_rad = 0.08;
+  return w;
+}
+
 struct ColorLearningParams {
   double time_per_color_s = 20.0;                 // Time[Color], "approximately 20 sec"
   double rotation_limit_rad = 6.283185307179586;  // Ang_th = 360 degrees
   int frames_per_pose = 5;          // "repeatedly extracts information from several images"
   size_t min_samples = 100;         // below this, Algorithm 2 has nothing to test
   double search_speed_radps = 0.5;  // rotating in place while searching
-  planning::WalkParams walk;        // RequiredMotion()
+  // RequiredMotion(). The robot "stops with the region at the center of its
+  // visual field": an object filling 0.6 of the view leaves it at 11 degrees
+  // of heading error, the walk's default tolerance.
+  planning::WalkParams walk = learningWalk();
   // Localisation during learning; off, the pose is dead reckoning alone.
   bool localize = true;
   localization::ParticleFilterParams filter = localization::leggedFilterParams();

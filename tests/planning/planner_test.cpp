@@ -207,6 +207,17 @@ TEST(TargetPose, ViewingDistanceFromTheFov) {
   EXPECT_NEAR(0.18 / half_allowed, 0.746, 1e-3);
 }
 
+TEST(TargetPose, ViewingDistanceIsToTheSeenFaceAndTheRobotWalksToTheCentres) {
+  // The lab's robots are 0.3 m cubes: the face fits the view from 0.49 m, so
+  // the centre must be 0.15 m farther. From 0.49 m to the centre the body
+  // filled 47 degrees of the 57 and the search never found it.
+  CandidateRegion robot{"robot_dark_blue", 5, 0.9, -0.7, 0.15, 0.3, 0.15, {}};
+  const double face_only = viewingDistance(robot, hal::CameraIntrinsics{}, ViewParams{});
+  robot.depth_m = 0.3;
+  EXPECT_NEAR(viewingDistance(robot, hal::CameraIntrinsics{}, ViewParams{}), face_only + 0.15,
+              1e-12);
+}
+
 TEST(TargetPose, TallObjectsNeedDistanceForTheVerticalFov) {
   // A 1 m pole standing on the floor, seen from 0.18 m: its top is 0.82 m
   // above the lens and its foot 0.18 m below, and the angle between them must
