@@ -175,6 +175,45 @@ void RobotContext::gatherCandidatePixels(const planning::CandidateRegion& candid
       candidate_pixels_.push_back({{px[0], px[1], px[2]}});
     }
   }
+  if (candidate.on_floor) gatherSameColorWalls(candidate);
+}
+
+void RobotContext::gatherSameColorWalls(const planning::CandidateRegion& floor) {
+  // A floor and walls of one colour (corridor 1: "wall and ground") are one
+  // colour under different light: the walls the floor's view shows are
+  // sampled with it, less whatever other standing object stands before them.
+  const hal::CameraIntrinsics camera = camera_.intrinsics();
+  const hal::CameraPose lens = camera_.pose();
+  std::vector<planning::ImageBox> walls;
+  std::vector<planning::ImageBox> others;
+  for (const planning::CandidateRegion& r : world_.regions) {
+    if (r.on_floor) continue;
+    const planning::ExpectedView v = planning::expectedView(r, pose_, camera, lens);
+    if (!v.visible) continue;
+    if (r.color == floor.color && r.face) {
+      walls.push_back(planning::clippedBox(v, camera));
+    } else if (r.color != floor.color) {
+      others.push_back(planning::clippedBox(v, camera, params_.wall_sample_exclusion));
+    }
+  }
+  const auto inside = [](const planning::ImageBox& b, int x, int y) {
+    return x >= b.x0 && x < b.x1 && y >= b.y0 && y < b.y1;
+  };
+  for (const planning::ImageBox& wall : walls) {
+    for (int y = wall.y0; y < wall.y1; ++y) {
+      const uint8_t* px = frame_.pixel(wall.x0, y);
+      for (int x = wall.x0; x < wall.x1; ++x, px += 3) {
+        if (labels_.at(x, y) != vision::kUnlabeled) continue;
+        // Floor pixels were taken above, where geometry allows.
+        if (planning::floorPointAt(x, y, pose_, camera, lens)) continue;
+        if (std::any_of(others.begin(), others.end(),
+                        [&](const planning::ImageBox& b) { return inside(b, x, y); })) {
+          continue;
+        }
+        candidate_pixels_.push_back({{px[0], px[1], px[2]}});
+      }
+    }
+  }
 }
 
 bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown,

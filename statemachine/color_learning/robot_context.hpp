@@ -94,6 +94,9 @@ struct ColorLearningParams {
   // onto whatever unlabelled thing is next to it.
   double search_distance_factor = 1.5;
   double search_distance_margin_m = 0.3;
+  // A floor's samples include the walls of its colour in view, less the
+  // boxes, grown by this factor, of other standing objects before them.
+  double wall_sample_exclusion = 1.5;
   CandidateSearchParams search;
   vision::ColorMapParams map;
   learning::ColorLearnerParams learner;
@@ -183,6 +186,8 @@ class RobotContext final : public ColorLearningContext {
   void walkTowardTarget();
   // Fills candidate_pixels_ from box_ of the last frame.
   void gatherCandidatePixels(const planning::CandidateRegion& candidate);
+  // Adds the pixels of walls of the floor's colour in view (see the .cpp).
+  void gatherSameColorWalls(const planning::CandidateRegion& floor);
   void noteLearnt();
 
   const planning::WorldModel& world_;

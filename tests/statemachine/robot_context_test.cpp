@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 
 #include "color_learning/runner.hpp"
 #include "mocks/hal_mocks.hpp"
@@ -159,6 +160,45 @@ TEST_F(RobotContextTest, CandidateIsFoundWherePredictedThenValid) {
   ctx.onFrame(floorUnderWall());
   EXPECT_FALSE(ctx.targetRegionFound()) << "nothing unlabelled left";
   EXPECT_TRUE(ctx.colorValid());
+}
+
+// Samples of a floor, learnt from 1.7 m left of the centre spot facing it,
+// through one Collecting frame; `wall_color` paints a wall across the far end.
+size_t floorSamples(const hal::Frame& frame, int wall_color) {
+  planning::WorldModel world = autochroma::testing::defaultField();
+  planning::CandidateRegion wall{"far_wall", wall_color, 0.0, -2.1, 0.6, 4.0, 1.2, {}};
+  wall.face = true;
+  wall.yaw_rad = std::numbers::pi / 2;
+  world.regions.push_back(wall);
+  NiceMock<MockCamera> camera;
+  NiceMock<MockLocomotion> legs;
+  FakeClock clock;
+  ON_CALL(camera, intrinsics()).WillByDefault(Return(hal::CameraIntrinsics{}));
+  ON_CALL(camera, pose()).WillByDefault(Return(hal::CameraPose{0.18, 0.0, -0.3}));
+  ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{}));
+  vision::ColorMap map{vision::Quantizer{}, world.colors};
+  ColorLearningParams params;
+  params.localize = false;
+  RobotContext ctx{world, {}, params, camera, legs, clock, map, {0.0, 1.7, -std::numbers::pi / 2},
+                   1};
+  ctx.onFrame(frame);
+  ctx.chooseNextColor();
+  EXPECT_EQ(ctx.currentColor(), autochroma::testing::kGreen);
+  ctx.beginColor();
+  ctx.onFrame(frame);
+  EXPECT_TRUE(ctx.targetRegionFound());
+  ctx.collectSamples();
+  ctx.learnHistogram();
+  return ctx.record(autochroma::testing::kGreen).samples;
+}
+
+TEST_F(RobotContextTest, AFloorIsSampledWithTheWallsOfItsColour) {
+  // Corridor 1's "wall and ground": the wall, lit unlike the floor, must be in
+  // the samples or its histogram misses the walls.
+  const size_t with_wall = floorSamples(floorUnderWall(), autochroma::testing::kGreen);
+  const size_t floor_only = floorSamples(floorUnderWall(), autochroma::testing::kWhite);
+  EXPECT_GT(floor_only, 0U);
+  EXPECT_GT(with_wall, floor_only + 1000) << "the wall's rows above the floor are sampled";
 }
 
 TEST_F(RobotContextTest, TheFilterKeepsToTheWorldsField) {
