@@ -88,7 +88,8 @@ TEST(FaceView, TheWallsBoxIsWhereTheRendererDrawsIt) {
 
 TEST(FaceView, ATargetPoseLooksAtTheFaceSquarelyFromTheRobotsSide) {
   const world::World w = planning::parseWorld(kWorld, "face").value();
-  const planning::CandidateRegion& border = planning::toWorldModel(w).regions[0];
+  // A copy: the model is a temporary.
+  const planning::CandidateRegion border = planning::toWorldModel(w).regions[0];
   const planning::FieldBounds field{-3, 3, -2, 2};
   const hal::Pose2D target =
       planning::bestTargetPose(border, {1.0, -1.7, -90 * kDeg}, hal::CameraIntrinsics{}, field);
