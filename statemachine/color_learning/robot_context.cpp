@@ -201,11 +201,12 @@ void RobotContext::gatherSameColorWalls(const planning::CandidateRegion& floor) 
   };
   for (const planning::ImageBox& wall : walls) {
     for (int y = wall.y0; y < wall.y1; ++y) {
+      // Floor pixels were taken above, where geometry allows. Whether a ray
+      // meets the floor depends on its row alone.
+      if (planning::floorPointAt(wall.x0, y, pose_, camera, lens)) continue;
       const uint8_t* px = frame_.pixel(wall.x0, y);
       for (int x = wall.x0; x < wall.x1; ++x, px += 3) {
         if (labels_.at(x, y) != vision::kUnlabeled) continue;
-        // Floor pixels were taken above, where geometry allows.
-        if (planning::floorPointAt(x, y, pose_, camera, lens)) continue;
         if (std::any_of(others.begin(), others.end(),
                         [&](const planning::ImageBox& b) { return inside(b, x, y); })) {
           continue;
