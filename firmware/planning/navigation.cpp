@@ -46,6 +46,19 @@ std::vector<Obstacle> obstaclesOf(const WorldModel& world) {
   return merged;
 }
 
+double walkDurationS(const hal::Pose2D& from, const hal::Pose2D& goal, const WalkParams& params) {
+  const double dx = goal.x_m - from.x_m;
+  const double dy = goal.y_m - from.y_m;
+  const double distance = std::hypot(dx, dy);
+  if (distance <= params.pose_tolerance_m) {
+    return std::abs(hal::wrapAngle(goal.theta_rad - from.theta_rad)) / params.turn_speed_radps;
+  }
+  const double along = std::atan2(dy, dx);
+  const double turns = std::abs(hal::wrapAngle(along - from.theta_rad)) +
+                       std::abs(hal::wrapAngle(goal.theta_rad - along));
+  return distance / params.walk_speed_mps + turns / params.turn_speed_radps;
+}
+
 hal::Pose2D nextWaypoint(const hal::Pose2D& from, const hal::Pose2D& goal,
                          std::span<const Obstacle> obstacles, const WalkParams& params) {
   const double dx = goal.x_m - from.x_m;

@@ -41,6 +41,11 @@ struct WalkParams {
   double clearance_m = 0.15;  // kept between body and obstacle, pose errors included
 };
 
+// How long walking from `from` to `goal` should take: turning to face it,
+// the straight line at walk speed, and turning to the goal's heading. Detours
+// round obstacles and slowing at the end make the real walk a little longer.
+double walkDurationS(const hal::Pose2D& from, const hal::Pose2D& goal, const WalkParams& params);
+
 // The next point to walk to on the way from `from` to `goal`: the goal, or a
 // waypoint beside the first obstacle the straight line would hit.
 hal::Pose2D nextWaypoint(const hal::Pose2D& from, const hal::Pose2D& goal,

@@ -8,9 +8,12 @@ namespace autochroma::planning {
 double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsics& camera,
                        const ViewParams& params) {
   // An object of width w at distance d spans 2 atan(w / 2d); it fits `fill` of
-  // the FOV when d >= w / (2 tan(fill * fov / 2)).
+  // the FOV when d >= w / (2 tan(fill * fov / 2)). A wall is one colour from
+  // end to end, so part of it is as good as all: fitted whole, a 1.5 m border
+  // segment 12 cm tall stood 2.4 m off and showed a strip 9 px high.
   const double d_width =
-      region.width_m / (2.0 * std::tan(params.fill * camera.fov_horizontal_rad / 2));
+      region.face ? 0.0
+                  : region.width_m / (2.0 * std::tan(params.fill * camera.fov_horizontal_rad / 2));
   const double top = region.z_m + region.height_m / 2 - params.camera_height_m;
   const double bottom = region.z_m - region.height_m / 2 - params.camera_height_m;
   // The learner keeps the head level, so the object's foot and top must each
@@ -140,6 +143,49 @@ ExpectedView floorView(const CandidateRegion& region, const hal::Pose2D& robot,
 
 namespace {
 
+// The largest upright box inside a face's trapezoid (corners by end and by
+// edge: foot, top), within the image. The top and foot edges stay straight
+// lines in the image, so a box spanning columns [u, v] fits between the lower
+// of the top edge's two heights there and the higher of the foot's; a grid of
+// (u, v) pairs finds the widest-by-tallest.
+void fitInnerBox(const double (&x)[2][2], const double (&y)[2][2],
+                 const hal::CameraIntrinsics& camera, ExpectedView& v) {
+  // The ends' columns, inner side first: a tilted head leans the ends.
+  const int left = x[0][0] + x[0][1] <= x[1][0] + x[1][1] ? 0 : 1;
+  const int right = 1 - left;
+  const double xl = std::max(std::max(x[left][0], x[left][1]), 0.0);
+  const double xr = std::min(std::min(x[right][0], x[right][1]), double(camera.width_px));
+  if (xr <= xl) return;
+  const auto along = [&](int edge, double at) {
+    const double span = x[right][edge] - x[left][edge];
+    const double s = std::abs(span) < 1e-9 ? 0.5 : (at - x[left][edge]) / span;
+    return y[left][edge] + s * (y[right][edge] - y[left][edge]);
+  };
+  constexpr int kSteps = 16;
+  double best = 0;
+  for (int i = 0; i < kSteps; ++i) {
+    for (int j = i + 1; j <= kSteps; ++j) {
+      const double u = xl + (xr - xl) * i / kSteps;
+      const double w = xl + (xr - xl) * j / kSteps;
+      // Image y grows downward: the top edge is the smaller y.
+      const double top_full = std::max(along(1, u), along(1, w));
+      const double foot_full = std::min(along(0, u), along(0, w));
+      const double top = std::max(top_full, 0.0);
+      const double foot = std::min(foot_full, double(camera.height_px));
+      const double area = (w - u) * (foot - top);
+      if (foot > top && area > best) {
+        v.inner_full_height_px = foot_full - top_full;
+        best = area;
+        v.has_inner = true;
+        v.inner_x0_px = u;
+        v.inner_x1_px = w;
+        v.inner_y0_px = top;
+        v.inner_y1_px = foot;
+      }
+    }
+  }
+}
+
 // An upright face's image: its four corners through the pinhole the
 // simulator's camera is (forward, left and up axes tilted by the head), after
 // cutting off what lies behind the lens. Along a straight edge in front of the
@@ -177,8 +223,12 @@ ExpectedView faceView(const CandidateRegion& region, const hal::Pose2D& robot,
   const double ct = std::cos(lens.tilt_rad);
   const double st = std::sin(lens.tilt_rad);
   double x0 = 1e18, x1 = -1e18, y0 = 1e18, y1 = -1e18;
-  for (const double t : {t0, t1}) {
-    for (const double z : {region.z_m - region.height_m / 2, region.z_m + region.height_m / 2}) {
+  // Corners by end (t0, t1) and edge (foot, top), for the inner box.
+  double cx_px[2][2], cy_px[2][2];
+  for (int end = 0; end < 2; ++end) {
+    const double t = end == 0 ? t0 : t1;
+    for (int edge = 0; edge < 2; ++edge) {
+      const double z = region.z_m + (edge == 0 ? -0.5 : 0.5) * region.height_m;
       const double ahead = f0 + t * fw;
       const double up = z - lens.height_m;
       // Tilted: the optical axis leans up by the tilt.
@@ -186,6 +236,8 @@ ExpectedView faceView(const CandidateRegion& region, const hal::Pose2D& robot,
       const double raised = -ahead * st + up * ct;
       const double x = camera.width_px / 2.0 - focal_px * (l0 + t * lw) / depth;
       const double y = camera.height_px / 2.0 - focal_v_px * raised / depth;
+      cx_px[end][edge] = x;
+      cy_px[end][edge] = y;
       x0 = std::min(x0, x);
       x1 = std::max(x1, x);
       y0 = std::min(y0, y);
@@ -193,6 +245,7 @@ ExpectedView faceView(const CandidateRegion& region, const hal::Pose2D& robot,
     }
   }
   if (x1 <= 0 || x0 >= camera.width_px) return v;  // outside the horizontal FOV
+  fitInnerBox(cx_px, cy_px, camera, v);
   v.visible = true;
   v.distance_m = std::hypot(cx, cy);
   v.bearing_rad = hal::wrapAngle(std::atan2(cy, cx) - robot.theta_rad);
@@ -239,6 +292,24 @@ ImageBox clippedBox(const ExpectedView& view, const hal::CameraIntrinsics& camer
                   clampTo(view.center_y_px - hh, camera.height_px),
                   clampTo(view.center_x_px + hw, camera.width_px),
                   clampTo(view.center_y_px + hh, camera.height_px)};
+}
+
+ImageBox innerBox(const ExpectedView& view, const hal::CameraIntrinsics& camera, double dx_px,
+                  double dy_px) {
+  if (!view.visible) return {};
+  if (!view.has_inner) {
+    ExpectedView moved = view;
+    moved.center_x_px += dx_px;
+    moved.center_y_px += dy_px;
+    return clippedBox(moved, camera);
+  }
+  const auto clampTo = [](double v, int hi) {
+    return static_cast<int>(std::clamp(std::lround(v), 0L, static_cast<long>(hi)));
+  };
+  return ImageBox{clampTo(view.inner_x0_px + dx_px, camera.width_px),
+                  clampTo(view.inner_y0_px + dy_px, camera.height_px),
+                  clampTo(view.inner_x1_px + dx_px, camera.width_px),
+                  clampTo(view.inner_y1_px + dy_px, camera.height_px)};
 }
 
 bool plausibleRegion(const ExpectedView& expected, double center_x_px, double width_px,

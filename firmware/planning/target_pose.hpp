@@ -47,6 +47,18 @@ struct ExpectedView {
   double height_px = 0.0;
   double distance_m = 0.0;
   double bearing_rad = 0.0;  // robot frame, positive left
+  // The largest upright box wholly inside the object's image, in image
+  // coordinates (it may reach past the image). A face seen at a slant is a
+  // trapezoid whose bounding box takes in floor below its near end and room
+  // above its far end; this box holds the face's pixels alone. For anything
+  // else it is the bounding box.
+  bool has_inner = false;
+  double inner_x0_px = 0.0;
+  double inner_y0_px = 0.0;
+  double inner_x1_px = 0.0;
+  double inner_y1_px = 0.0;
+  // The face's height at the inner box's columns before the image cuts it.
+  double inner_full_height_px = 0.0;
 };
 ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robot,
                           const hal::CameraIntrinsics& camera, const hal::CameraPose& lens = {});
@@ -63,6 +75,10 @@ struct ImageBox {
 };
 ImageBox clippedBox(const ExpectedView& view, const hal::CameraIntrinsics& camera,
                     double grow = 1.0);
+// The inner box (above), moved by (dx, dy) pixels and clipped to the image:
+// where only the candidate's pixels should be.
+ImageBox innerBox(const ExpectedView& view, const hal::CameraIntrinsics& camera, double dx_px = 0,
+                  double dy_px = 0);
 
 // The geometric sanity check: does an image region of this size and centre
 // column plausibly show `region` from `robot`? Width and height within a factor

@@ -689,7 +689,7 @@ WorldModel toWorldModel(const world::World& w) {
     return ColorIndex{-1};
   };
   for (const world::Object& o : w.objects()) {
-    if (o.not_a_candidate()) continue;
+    if (o.not_a_candidate() && o.geometry() != world::PLANE) continue;
     CandidateRegion r;
     r.object = o.label();
     r.color = index(o.color());
@@ -704,7 +704,7 @@ WorldModel toWorldModel(const world::World& w) {
     r.face = o.geometry() == world::BOX && o.width_m() >= kFaceAspect * o.depth_m();
     for (const std::string& need : o.needs())
       r.needs.push_back(index(need));
-    model.regions.push_back(std::move(r));
+    (o.not_a_candidate() ? model.markings : model.regions).push_back(std::move(r));
   }
   return model;
 }

@@ -49,6 +49,9 @@ struct FieldBounds {
 struct WorldModel {
   std::vector<std::string> colors;       // Colors[]
   std::vector<CandidateRegion> regions;  // Regions[][], flattened
+  // Paint on the floor that is no candidate (the field's lines, too narrow to
+  // learn from): known, so that a floor's samples leave it out.
+  std::vector<CandidateRegion> markings;
   FieldBounds bounds;
 };
 

@@ -71,8 +71,8 @@ CandidateMatch CandidateSearch::inPlace(const planning::ImageBox& predicted,
 }
 
 CandidateSearch::Contrast CandidateSearch::ringContrast(const planning::ImageBox& b,
-                                                        const Sums& inside,
-                                                        double open_contrast) const {
+                                                        const Sums& inside, double open_contrast,
+                                                        bool open_ends) const {
   // The ring is a quarter of the box wide on each side, cut by the image.
   const int gx = (b.x1 - b.x0) / 4 + 1;
   const int gy = (b.y1 - b.y0) / 4 + 1;
@@ -92,11 +92,12 @@ CandidateSearch::Contrast CandidateSearch::ringContrast(const planning::ImageBox
   out.ring2 = out.weakest_side2 = open_contrast * open_contrast;
   Sums ring;
   bool any_side = false;
-  for (const planning::ImageBox& side : sides) {
+  for (int k = 0; k < 4; ++k) {
+    const planning::ImageBox& side = sides[k];
     if (side.empty()) continue;
     const Sums o = sums(side);
     // A side strip a pixel or two deep says little; the ring still counts it.
-    if (o.n >= 0.05 * inside.n) {
+    if (o.n >= 0.05 * inside.n && !(open_ends && k < 2)) {
       out.weakest_side2 = any_side ? std::min(out.weakest_side2, distance2(o)) : distance2(o);
       any_side = true;
     }
@@ -114,7 +115,8 @@ CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
   if (predicted.empty() || w_ == 0) return best;
   const int bw = predicted.x1 - predicted.x0;
   const int bh = predicted.y1 - predicted.y0;
-  const int step_x = std::max(1, static_cast<int>(bw * params.search_x) / params.steps);
+  const double reach_x = std::min(bw * params.search_x, w_ * params.max_shift_fraction);
+  const int step_x = std::max(1, static_cast<int>(reach_x) / params.steps);
   const int step_y = std::max(1, static_cast<int>(bh * params.search_y) / params.steps);
   double best_score = 0;
   for (int j = -params.steps; j <= params.steps; ++j) {
@@ -130,7 +132,7 @@ CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
       const Sums s = sums(b);
       if (s.unlabeled < params.min_unlabeled_fraction * s.n) continue;
       const double var = variance(s);
-      const Contrast contrast = ringContrast(b, s, params.open_contrast);
+      const Contrast contrast = ringContrast(b, s, params.open_contrast, params.open_ends);
       // An object that fills most of the view (a corridor's wall, the floor)
       // has little around it to stand out from, and may match it by design.
       const bool fills_view = bw * bh >= params.fills_view_fraction * w_ * h_;

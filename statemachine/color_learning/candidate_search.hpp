@@ -26,7 +26,13 @@ struct CandidateSearchParams {
   // error put it 32 px off the prediction.
   double search_x = 1.5;
   double search_y = 0.5;  // and this many box heights
-  int steps = 12;         // placements per box size along each axis, each side
+  // But never further than this share of the image width (14 degrees of the
+  // ERS-7's 57): the error comes from the pose, whose heading and position
+  // shift a wide object (a border wall 118 px across) by as many pixels as a
+  // narrow one. Searching 1.5 widths of a wall swept the whole image and
+  // settled on the unlearnt goal beside it.
+  double max_shift_fraction = 0.25;
+  int steps = 12;  // placements per box size along each axis, each side
   double drift_penalty = 0.5;
   double min_unlabeled_fraction = 0.5;
   // Score = (variance + noise_var) / (contrast^2 + noise_var): uniform inside,
@@ -43,6 +49,9 @@ struct CandidateSearchParams {
   // the floor below it, but not from the wall above. Objects of the world
   // are bounded on all four sides: by the wall, the floor or a neighbour.
   double side_share = 0.25;
+  // A wall may run on into its same-colour neighbour (the border's next
+  // segment), so only above and below must it stand out.
+  bool open_ends = false;
   double fills_view_fraction = 0.4;  // boxes this large need no contrast
 };
 
@@ -73,8 +82,8 @@ class CandidateSearch {
   struct Contrast {
     double ring2 = 0, weakest_side2 = 0;
   };
-  Contrast ringContrast(const planning::ImageBox& b, const Sums& inside,
-                        double open_contrast) const;
+  Contrast ringContrast(const planning::ImageBox& b, const Sums& inside, double open_contrast,
+                        bool open_ends) const;
   // Summed over the three channels.
   static double variance(const Sums& s);
 

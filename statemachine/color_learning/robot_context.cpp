@@ -19,6 +19,14 @@ localization::ParticleFilterParams onField(localization::ParticleFilterParams p,
   return p;
 }
 
+std::vector<planning::CandidateRegion> floorPaintOf(const planning::WorldModel& world) {
+  std::vector<planning::CandidateRegion> paint = world.markings;
+  for (const planning::CandidateRegion& r : world.regions) {
+    if (r.on_floor) paint.push_back(r);
+  }
+  return paint;
+}
+
 }  // namespace
 
 RobotContext::RobotContext(const planning::WorldModel& world,
@@ -37,6 +45,7 @@ RobotContext::RobotContext(const planning::WorldModel& world,
       pose_(start),
       models_(world.colors.size()),
       obstacles_(planning::obstaclesOf(world)),
+      floor_paint_(floorPaintOf(world)),
       detector_(perception::buildLandmarkTable(world), camera.intrinsics()),
       filter_(onField(params.filter, world.bounds)) {
   std::fill_n(pending_.begin(), std::min(world.colors.size(), pending_.size()), true);
@@ -75,7 +84,7 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   const hal::CameraIntrinsics camera = camera_.intrinsics();
   const planning::ExpectedView view =
       planning::expectedView(candidate, pose_, camera, camera_.pose());
-  box_ = planning::clippedBox(view, camera);
+  box_ = planning::innerBox(view, camera);
   predicted_ = box_;
   const int area = box_.area();
   if (area < params_.min_region_px) return;
@@ -95,8 +104,10 @@ void RobotContext::onFrame(const hal::Frame& frame) {
     const auto in_view = [f = params_.min_in_view_fraction](int seen, double full, int image) {
       return seen >= f * std::min<double>(full, image) || 2 * seen >= image;
     };
+    // A face's box is the part of it that shows whole from foot to top.
+    const double full_height = view.has_inner ? view.inner_full_height_px : view.height_px;
     if (!in_view(box_.x1 - box_.x0, view.width_px, camera.width_px) ||
-        !in_view(box_.y1 - box_.y0, view.height_px, camera.height_px)) {
+        !in_view(box_.y1 - box_.y0, full_height, camera.height_px)) {
       return;
     }
   }
@@ -107,7 +118,7 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   planning::ExpectedView found_at = view;
   found_at.center_x_px += feedback_dx_px_;
   found_at.center_y_px += feedback_dy_px_;
-  valid_ = colorShowsOnlyAt(planning::clippedBox(found_at, camera),
+  valid_ = colorShowsOnlyAt(planning::innerBox(view, camera, feedback_dx_px_, feedback_dy_px_),
                             planning::clippedBox(found_at, camera, 2.0), view, candidate.on_floor);
   if (!near_target) return;
   // Visual feedback: the most uniform mostly-unlabelled placement of the box
@@ -115,6 +126,7 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   search_.prepare(frame_.view(), labels_);
   CandidateSearchParams search = params_.search;
   search.min_unlabeled_fraction = params_.min_unlabeled_fraction;
+  search.open_ends = candidate.face;
   CandidateMatch match;
   if (candidate.on_floor) {
     // The floor does not move when the legs slip, and sliding toward the most
@@ -168,7 +180,7 @@ void RobotContext::gatherCandidatePixels(const planning::CandidateRegion& candid
     for (int x = box_.x0; x < box_.x1; ++x, px += 3) {
       if (labels_.at(x, y) != vision::kUnlabeled) continue;
       if (candidate.on_floor &&
-          !planning::showsFloorRegion(x, y, candidate, world_.regions, obstacles_, pose_, camera,
+          !planning::showsFloorRegion(x, y, candidate, floor_paint_, obstacles_, pose_, camera,
                                       lens, params_.floor_margin_m)) {
         continue;
       }
@@ -274,6 +286,7 @@ void RobotContext::beginColor() {
   if (timed_color_ != color_) {
     timed_color_ = color_;
     color_start_us_ = clock_.nowUs();
+    walk_allowance_s_ = -1.0;
     rotation_rad_ = 0.0;
   }
   rotating_ = false;
@@ -283,7 +296,8 @@ void RobotContext::beginColor() {
 }
 
 bool RobotContext::colorTimeExceeded() const {
-  return static_cast<double>(clock_.nowUs() - color_start_us_) >= params_.time_per_color_s * 1e6;
+  const double allowed_s = params_.time_per_color_s + std::max(walk_allowance_s_, 0.0);
+  return static_cast<double>(clock_.nowUs() - color_start_us_) >= allowed_s * 1e6;
 }
 
 void RobotContext::planTarget() {
@@ -291,6 +305,11 @@ void RobotContext::planTarget() {
   if (best >= 0) region_ = best;
   target_ = planning::bestTargetPose(world_.regions[static_cast<size_t>(region_)], pose_,
                                      camera_.intrinsics(), world_.bounds, params_.view);
+  // Time[Color] bounds the search for a colour, not the walk to it: the
+  // first target's walk is added, so a goal at the field's far end (4 m, 20 s
+  // at walking speed) is not given up on the way there.
+  if (walk_allowance_s_ < 0)
+    walk_allowance_s_ = planning::walkDurationS(pose_, target_, params_.walk);
   observed_.clear();
   frames_collected_ = 0;
   frames_without_candidate_ = 0;

@@ -213,7 +213,8 @@ class RobotContext final : public ColorLearningContext {
   int region_ = -1;
   hal::Pose2D target_;
   int64_t color_start_us_ = 0;
-  int timed_color_ = -1;  // the colour color_start_us_ belongs to
+  int timed_color_ = -1;            // the colour color_start_us_ belongs to
+  double walk_allowance_s_ = -1.0;  // added to Time[Color]; unset until the first target
   bool rotating_ = false;
   double rotation_rad_ = 0.0;
 
@@ -232,6 +233,8 @@ class RobotContext final : public ColorLearningContext {
   CandidateSearch search_;
   vision::RegionExtractor regions_;  // of the last frame, for Valid() and localisation
   std::vector<planning::Obstacle> obstacles_;
+  // Every region of the floor and the paint on it, candidates or not (lines).
+  std::vector<planning::CandidateRegion> floor_paint_;
   perception::ObjectDetector detector_;
   localization::ParticleFilter filter_;
   std::vector<perception::Detection> detections_;

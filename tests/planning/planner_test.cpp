@@ -53,21 +53,26 @@ TEST(Planner, ScoreIsTheSumOfTheThreeWeights) {
 }
 
 TEST(Planner, DistanceIsTheWalkToTheTargetPoseNotToTheRegion) {
-  // Table 2's beacons_all_on_one_side: by the right border, the segment in
-  // front is seen from 2.4 m back across the field, while the left border's
-  // segment opposite is seen from nearer the robot.
+  // Two balls: one at the robot's feet, which it must back 0.65 m away from
+  // to see whole with a level head, and one 0.8 m to its left, already seen
+  // from where the robot stands. The paper's d(c, i) is "the amount of
+  // motion required to place the robot in a location suitable to learn the
+  // color": the second is nearer by that measure.
   WorldModel world;
-  world.colors = {"white"};
-  CandidateRegion near_wall{"border_right", 0, 0.0, -2.025, 0.06, 1.5, 0.12, {}, false, 0.0};
-  near_wall.face = true;
-  near_wall.yaw_rad = std::numbers::pi / 2;
-  CandidateRegion far_wall = near_wall;
-  far_wall.object = "border_left";
-  far_wall.y_m = 2.025;
-  world.regions = {near_wall, far_wall};
+  world.colors = {"orange"};
+  CandidateRegion at_feet{"ball_a", 0, 0.15, 0.0, 0.05, 0.1, 0.1, {}, false, 0.0};
+  at_feet.depth_m = 0.1;
+  CandidateRegion beside = at_feet;
+  beside.object = "ball_b";
+  beside.x_m = 0.0;
+  beside.y_m = 0.8;
+  world.regions = {at_feet, beside};
   const Planner planner(world);
+  const hal::Pose2D robot{0.0, 0.0, 0.0};
   bool known[1] = {};
-  EXPECT_EQ(planner.bestRegion(0, {0.0, -1.7, -std::numbers::pi / 2}, known), 1);
+  const double d = viewingDistance(at_feet, hal::CameraIntrinsics{}, ViewParams{});
+  ASSERT_GT(d, 0.7) << "the premise: a ball is seen whole from further than either stands";
+  EXPECT_EQ(planner.bestRegion(0, robot, known), 1);
 }
 
 TEST(Planner, BestRegionIsEquation7) {

@@ -86,6 +86,48 @@ TEST(FaceView, TheWallsBoxIsWhereTheRendererDrawsIt) {
   }
 }
 
+TEST(FaceView, TheInnerBoxHoldsOnlyTheWallSeenAtASlant) {
+  const world::World w = planning::parseWorld(kWorld, "face").value();
+  const planning::CandidateRegion border = planning::toWorldModel(w).regions[0];
+  const Scene scene = buildScene(w).value();
+  const hal::CameraIntrinsics camera;
+  Renderer renderer(scene, camera);
+  for (const hal::Pose2D robot :
+       {hal::Pose2D{0.5, -1.2, -135 * kDeg}, hal::Pose2D{0.0, -1.7, -150 * kDeg},
+        hal::Pose2D{-0.75, -1.25, -90 * kDeg}}) {
+    SCOPED_TRACE(robot.theta_rad);
+    util::Random noise(1);
+    RenderedView out;
+    renderer.render({robot.x_m, robot.y_m, 0.18, robot.theta_rad, 0.0}, noise, out);
+    const planning::ExpectedView view = planning::expectedView(border, robot, camera, {0.18, 0, 0});
+    ASSERT_TRUE(view.has_inner);
+    const planning::ImageBox inner = planning::innerBox(view, camera);
+    const planning::ImageBox whole = planning::clippedBox(view, camera);
+    int wall_inside = 0, wall_in_whole = 0;
+    for (int y = 0; y < camera.height_px; ++y) {
+      for (int x = 0; x < camera.width_px; ++x) {
+        if (out.object[static_cast<size_t>(y * camera.width_px + x)] != 0) continue;
+        const auto in = [x, y](const planning::ImageBox& b) {
+          return x >= b.x0 && x < b.x1 && y >= b.y0 && y < b.y1;
+        };
+        wall_inside += in(inner) ? 1 : 0;
+        wall_in_whole += in(whole) ? 1 : 0;
+      }
+    }
+    // Within a pixel's rounding at its edges, the inner box is all wall; the
+    // bounding box of a slanted wall is not.
+    EXPECT_GE(wall_inside, 0.93 * inner.area());
+    // A rectangle inside a wedge holds at most half of it; seen 60 deg off
+    // its normal, with one end behind the lens, the wall is such a wedge.
+    EXPECT_GE(wall_inside, 0.3 * wall_in_whole) << "and it holds a fair share of the wall";
+  }
+  // Seen at a slant the bounding box takes in carpet and room as well.
+  const hal::Pose2D slant{0.5, -1.2, -135 * kDeg};
+  const planning::ExpectedView view = planning::expectedView(border, slant, camera, {0.18, 0, 0});
+  EXPECT_LT(planning::innerBox(view, camera).area(),
+            0.7 * planning::clippedBox(view, camera).area());
+}
+
 TEST(FaceView, ATargetPoseLooksAtTheFaceSquarelyFromTheRobotsSide) {
   const world::World w = planning::parseWorld(kWorld, "face").value();
   // A copy: the model is a temporary.
@@ -94,7 +136,11 @@ TEST(FaceView, ATargetPoseLooksAtTheFaceSquarelyFromTheRobotsSide) {
   const hal::Pose2D target =
       planning::bestTargetPose(border, {1.0, -1.7, -90 * kDeg}, hal::CameraIntrinsics{}, field);
   EXPECT_NEAR(target.x_m, border.x_m, 1e-9) << "in front of its middle";
-  EXPECT_GT(target.y_m, border.y_m + 1.0) << "on the field's side, far enough back";
+  // Near enough for the 12 cm wall to fill the level head's view to its foot
+  // (0.75 m from the lens at 18 cm), not back where all 1.5 m fit (2.4 m):
+  // from there it was a strip 9 px high.
+  EXPECT_GT(target.y_m, border.y_m + 0.6) << "on the field's side";
+  EXPECT_LT(target.y_m, border.y_m + 1.0) << "close enough to show the wall tall";
   EXPECT_NEAR(target.theta_rad, -90 * kDeg, 1e-9) << "facing it squarely";
 }
 
