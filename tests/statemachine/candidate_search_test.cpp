@@ -123,5 +123,39 @@ TEST(CandidateSearch, FindsABandAWholeBoxWidthAndMoreOffThePrediction) {
   EXPECT_LT(m.sigma, 1.0) << "a box straddling band and wall";
 }
 
+TEST(CandidateSearch, AWideBoxIsSearchedAQuarterOfTheImageNotItsWidth) {
+  // A wide prediction over plain wall, and an unlearnt object of its size
+  // 90 px away. Pose error moves a wide object no further than a narrow one:
+  // 1.5 widths of a 118 px border strip swept the whole image and settled on
+  // the goal beside it.
+  hal::Frame f = wall(150);
+  paint(f, {110, 60, 170, 80}, 90, 200, 100);
+  CandidateSearch search;
+  const vision::LabelImage labels = unlabelled();
+  search.prepare(f.view(), labels);
+  const CandidateMatch m = search.refine({20, 60, 80, 80}, {});
+  EXPECT_FALSE(m.found && m.box.x0 > 100) << "it reached 90 px for a 60 px box";
+  CandidateSearchParams by_width;
+  by_width.max_shift_fraction = 10.0;
+  const CandidateMatch far = search.refine({20, 60, 80, 80}, by_width);
+  ASSERT_TRUE(far.found) << "the premise: by its width alone the search reaches it";
+  EXPECT_NEAR(far.box.x0, 110, 8) << "within a step (7 px) of it";
+}
+
+TEST(CandidateSearch, AWallMayRunOnIntoItsNeighbourAtItsEnds) {
+  // A border segment's box inside a longer strip of the same white: above and
+  // below it differs, at its ends it does not.
+  hal::Frame f = wall(150);
+  paint(f, {0, 100, 208, 160}, 90, 90, 80);
+  paint(f, {0, 84, 208, 100}, 200, 128, 128);
+  CandidateSearch search;
+  const vision::LabelImage labels = unlabelled();
+  search.prepare(f.view(), labels);
+  CandidateSearchParams face;
+  face.open_ends = true;
+  EXPECT_TRUE(search.refine({50, 84, 150, 100}, face).found);
+  EXPECT_FALSE(search.refine({50, 84, 150, 100}, {}).found) << "an object must stand out all round";
+}
+
 }  // namespace
 }  // namespace autochroma::color_learning

@@ -164,8 +164,10 @@ TEST_F(RobotContextTest, CandidateIsFoundWherePredictedThenValid) {
 
 // Samples of a floor, learnt from 1.7 m left of the centre spot facing it,
 // through one Collecting frame; `wall_color` paints a wall across the far end.
-size_t floorSamples(const hal::Frame& frame, int wall_color) {
+size_t floorSamples(const hal::Frame& frame, int wall_color,
+                    std::vector<planning::CandidateRegion> markings = {}) {
   planning::WorldModel world = autochroma::testing::defaultField();
+  world.markings = std::move(markings);
   planning::CandidateRegion wall{"far_wall", wall_color, 0.0, -2.1, 0.6, 4.0, 1.2, {}};
   wall.face = true;
   wall.yaw_rad = std::numbers::pi / 2;
@@ -199,6 +201,37 @@ TEST_F(RobotContextTest, AFloorIsSampledWithTheWallsOfItsColour) {
   const size_t floor_only = floorSamples(floorUnderWall(), autochroma::testing::kWhite);
   EXPECT_GT(floor_only, 0U);
   EXPECT_GT(with_wall, floor_only + 1000) << "the wall's rows above the floor are sampled";
+}
+
+TEST_F(RobotContextTest, TheFieldsLinesAreNotSampledAsTheCarpet) {
+  // A line is no candidate (too narrow to learn from), but the robot knows
+  // where it is painted: sampled as the carpet, it taught green the white.
+  planning::CandidateRegion line{
+      "a_line", autochroma::testing::kWhite, 0.0, 0.9, 0.0, 4.0, 0.3, {}, true, 0.0};
+  const size_t without = floorSamples(floorUnderWall(), autochroma::testing::kWhite);
+  const size_t with_line = floorSamples(floorUnderWall(), autochroma::testing::kWhite, {line});
+  EXPECT_GT(with_line, 0U);
+  EXPECT_LT(with_line + 500, without) << "the line's rows, and a margin, are left out";
+}
+
+TEST_F(RobotContextTest, TimeForAColourAddsItsFirstWalk) {
+  // Time[Color] bounds the search, not the walk: a goal at the field's far
+  // end is 20 s away at walking speed.
+  ctx.chooseNextColor();  // the carpet it stands on: no walk
+  ctx.beginColor();
+  ctx.planTarget();
+  ctx.nextColor();
+  ctx.chooseNextColor();
+  ctx.beginColor();
+  ctx.planTarget();
+  const double walk_s = planning::walkDurationS(ctx.pose(), ctx.targetPose(), params.walk);
+  ASSERT_GT(walk_s, 1.0) << "the premise: the target is a walk away";
+  clock.advanceSeconds(params.time_per_color_s + walk_s - 0.5);
+  EXPECT_FALSE(ctx.colorTimeExceeded());
+  // Planning again (a lost candidate) does not extend it further.
+  ctx.planTarget();
+  clock.advanceSeconds(1.0);
+  EXPECT_TRUE(ctx.colorTimeExceeded());
 }
 
 TEST_F(RobotContextTest, TheFilterKeepsToTheWorldsField) {
