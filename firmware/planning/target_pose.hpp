@@ -47,8 +47,8 @@ struct ExpectedView {
   double height_px = 0.0;
   double distance_m = 0.0;
   double bearing_rad = 0.0;  // robot frame, positive left
-  // The largest upright box wholly inside the object's image, in image
-  // coordinates (it may reach past the image). A face seen at a slant is a
+  // The largest upright box wholly inside the object's image and the image
+  // itself, in image coordinates. A face seen at a slant is a
   // trapezoid whose bounding box takes in floor below its near end and room
   // above its far end; this box holds the face's pixels alone. For anything
   // else it is the bounding box.
