@@ -281,35 +281,39 @@ ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robo
   return v;
 }
 
-ImageBox clippedBox(const ExpectedView& view, const hal::CameraIntrinsics& camera, double grow) {
-  if (!view.visible) return {};
+namespace {
+
+// [x0, x1) x [y0, y1) in image coordinates, rounded to pixels and clipped.
+ImageBox roundedInImage(double x0, double y0, double x1, double y1,
+                        const hal::CameraIntrinsics& camera) {
   const auto clampTo = [](double v, int hi) {
     return static_cast<int>(std::clamp(std::lround(v), 0L, static_cast<long>(hi)));
   };
+  return ImageBox{clampTo(x0, camera.width_px), clampTo(y0, camera.height_px),
+                  clampTo(x1, camera.width_px), clampTo(y1, camera.height_px)};
+}
+
+}  // namespace
+
+ImageBox clippedBox(const ExpectedView& view, const hal::CameraIntrinsics& camera, double grow) {
+  if (!view.visible) return {};
   const double hw = view.width_px * grow / 2;
   const double hh = view.height_px * grow / 2;
-  return ImageBox{clampTo(view.center_x_px - hw, camera.width_px),
-                  clampTo(view.center_y_px - hh, camera.height_px),
-                  clampTo(view.center_x_px + hw, camera.width_px),
-                  clampTo(view.center_y_px + hh, camera.height_px)};
+  return roundedInImage(view.center_x_px - hw, view.center_y_px - hh, view.center_x_px + hw,
+                        view.center_y_px + hh, camera);
 }
 
 ImageBox innerBox(const ExpectedView& view, const hal::CameraIntrinsics& camera, double dx_px,
                   double dy_px) {
   if (!view.visible) return {};
   if (!view.has_inner) {
-    ExpectedView moved = view;
-    moved.center_x_px += dx_px;
-    moved.center_y_px += dy_px;
-    return clippedBox(moved, camera);
+    const double hw = view.width_px / 2;
+    const double hh = view.height_px / 2;
+    return roundedInImage(view.center_x_px + dx_px - hw, view.center_y_px + dy_px - hh,
+                          view.center_x_px + dx_px + hw, view.center_y_px + dy_px + hh, camera);
   }
-  const auto clampTo = [](double v, int hi) {
-    return static_cast<int>(std::clamp(std::lround(v), 0L, static_cast<long>(hi)));
-  };
-  return ImageBox{clampTo(view.inner_x0_px + dx_px, camera.width_px),
-                  clampTo(view.inner_y0_px + dy_px, camera.height_px),
-                  clampTo(view.inner_x1_px + dx_px, camera.width_px),
-                  clampTo(view.inner_y1_px + dy_px, camera.height_px)};
+  return roundedInImage(view.inner_x0_px + dx_px, view.inner_y0_px + dy_px,
+                        view.inner_x1_px + dx_px, view.inner_y1_px + dy_px, camera);
 }
 
 bool plausibleRegion(const ExpectedView& expected, double center_x_px, double width_px,

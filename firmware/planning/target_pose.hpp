@@ -50,8 +50,8 @@ struct ExpectedView {
   // The largest upright box wholly inside the object's image and the image
   // itself, in image coordinates. A face seen at a slant is a
   // trapezoid whose bounding box takes in floor below its near end and room
-  // above its far end; this box holds the face's pixels alone. For anything
-  // else it is the bounding box.
+  // above its far end; this box holds the face's pixels alone. Set for faces
+  // only (has_inner); for anything else innerBox() gives the bounding box.
   bool has_inner = false;
   double inner_x0_px = 0.0;
   double inner_y0_px = 0.0;
