@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/occlusion.hpp"
+
 namespace autochroma::planning {
 
 double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsics& camera,
@@ -52,9 +54,26 @@ bool onFloorRegion(const CandidateRegion& region, const hal::Pose2D& robot) {
          std::abs(-s * dx + c * dy) <= region.height_m / 2 - kBody;
 }
 
+namespace {
+
+// The pose `d` from the region's centre along `direction`, inside the field,
+// facing the centre.
+hal::Pose2D standOff(const CandidateRegion& region, double direction_rad, double d,
+                     const FieldBounds& bounds) {
+  hal::Pose2D target{region.x_m + std::cos(direction_rad) * d,
+                     region.y_m + std::sin(direction_rad) * d, 0.0};
+  target.x_m = std::clamp(target.x_m, bounds.x_min_m, bounds.x_max_m);
+  target.y_m = std::clamp(target.y_m, bounds.y_min_m, bounds.y_max_m);
+  target.theta_rad = std::atan2(region.y_m - target.y_m, region.x_m - target.x_m);
+  return target;
+}
+
+}  // namespace
+
 hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& robot,
                            const hal::CameraIntrinsics& camera, const FieldBounds& bounds,
-                           const ViewParams& params) {
+                           const ViewParams& params,
+                           std::span<const CandidateRegion> objects) {
   // Standing on the floor to learn (the carpet), the robot needs only face
   // into it: walked back by the viewing distance the target lands outside
   // the field when the robot starts by its edge.
@@ -76,17 +95,35 @@ hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& rob
     dx = side * nx;
     dy = side * ny;
   }
-  double len = std::hypot(dx, dy);
-  if (len < 1e-6) {  // standing on it: back off along the robot's heading
+  if (std::hypot(dx, dy) < 1e-6) {  // standing on it: back off along the robot's heading
     dx = -std::cos(robot.theta_rad);
     dy = -std::sin(robot.theta_rad);
-    len = 1.0;
   }
-  hal::Pose2D target{region.x_m + dx / len * d, region.y_m + dy / len * d, 0.0};
-  target.x_m = std::clamp(target.x_m, bounds.x_min_m, bounds.x_max_m);
-  target.y_m = std::clamp(target.y_m, bounds.y_min_m, bounds.y_max_m);
-  target.theta_rad = std::atan2(region.y_m - target.y_m, region.x_m - target.x_m);
-  return target;
+  const double nominal = std::atan2(dy, dx);
+  const hal::Pose2D straight = standOff(region, nominal, d, bounds);
+  if (objects.empty() || region.on_floor) return straight;
+  // Objects in the way (robots before a goal): the nearest turn of the line
+  // of sight about the region that sees it clearly, and no object stands on.
+  // Failing that, the clearest of them.
+  // The robot's side of the line of sight first: the shorter walk.
+  const double lateral = -std::sin(nominal) * (robot.x_m - region.x_m) +
+                         std::cos(nominal) * (robot.y_m - region.y_m);
+  const int first = lateral >= 0 ? 1 : -1;
+  hal::Pose2D best = straight;
+  double best_hidden = 2.0;
+  for (int k = 0; k <= 2 * params.occlusion_turns; ++k) {
+    const int step = (k + 1) / 2 * (k % 2 == 1 ? first : -first);
+    const hal::Pose2D at =
+        standOff(region, nominal + step * params.occlusion_turn_rad, d, bounds);
+    if (collides(at, params.body_radius_m, objects)) continue;
+    const double hidden = occludedFraction(region, at, params.camera_height_m, objects);
+    if (hidden <= params.max_occluded_fraction) return at;
+    if (hidden < best_hidden) {
+      best = at;
+      best_hidden = hidden;
+    }
+  }
+  return best;
 }
 
 namespace {

@@ -7,6 +7,8 @@
 // robot to the object, facing it, and inside the field.
 #pragma once
 
+#include <span>
+
 #include "hal/camera.hpp"
 #include "hal/pose.hpp"
 #include "planning/world_model.hpp"
@@ -18,6 +20,13 @@ struct ViewParams {
   double camera_height_m = 0.18;  // lens above the floor (ERS-7 standing: about 18 cm)
   double min_distance_m = 0.3;    // closer, legged robots bump into things
   double max_distance_m = 2.5;    // farther, regions are too few pixels to learn from
+  // Objects in the way: the line of sight turns about the region by this
+  // much, up to this many times each way, until at most this share of the
+  // region is hidden (planning/occlusion.hpp).
+  double occlusion_turn_rad = 0.349;  // 20 degrees
+  int occlusion_turns = 3;
+  double max_occluded_fraction = 0.25;
+  double body_radius_m = 0.15;  // a target pose keeps this clear of standing objects
 };
 
 // The distance from which `region` fills `fill` of the camera's view: its width
@@ -30,11 +39,15 @@ double viewingDistance(const CandidateRegion& region, const hal::CameraIntrinsic
 bool onFloorRegion(const CandidateRegion& region, const hal::Pose2D& robot);
 
 // BestTargetPose(): the pose from which `region` fills `fill` of the view, on
-// the line from the region to the robot; for a floor the robot stands on, where
-// it stands, facing the floor's centre.
+// the line from the region to the robot (a face: along its normal); for a
+// floor the robot stands on, where it stands, facing the floor's centre.
+// Given the world's `objects`, a pose from which they hide the region, or
+// that stands on one of them, gives way to the nearest clear turn of the line
+// of sight about the region.
 hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& robot,
                            const hal::CameraIntrinsics& camera, const FieldBounds& bounds,
-                           const ViewParams& params = {});
+                           const ViewParams& params = {},
+                           std::span<const CandidateRegion> objects = {});
 
 // Where and how large `region` should appear in the image from `robot`:
 // centre column and expected width and height in pixels. Nothing if it is
