@@ -93,6 +93,7 @@ ObjectDetector::ObjectDetector(LandmarkTable table, const hal::CameraIntrinsics&
               params.distance_rounding_px >= 0 && params.distance_sigma_floor_m >= 0,
           "sigmas must be > 0");
   require(params.max_candidates_per_color > 0, "max_candidates_per_color must be > 0");
+  require(params.max_goal_hidden_width_factor >= 1.0, "max_goal_hidden_width_factor must be >= 1");
   require(params.min_floor_under_goal >= 0 && params.min_floor_under_goal <= 1,
           "min_floor_under_goal must be in [0, 1]");
   require(params.min_distance_m > 0 && params.min_distance_m < params.max_distance_m,
@@ -331,8 +332,10 @@ bool ObjectDetector::detectGoal(const Region& r, int goal, const vision::RegionE
   if (out.clipped) out.confidence *= 0.5;
 
   const bool on_floor = spec.bottomZ() <= kOnFloorM;
-  out.occluded = !cut_vertically && (edgeCovered(regions, r, true, on_floor) ||
-                                     edgeCovered(regions, r, false, on_floor));
+  const bool top_covered = !cut_vertically && edgeCovered(regions, r, true, on_floor);
+  const bool foot_covered =
+      !cut_vertically && !top_covered && edgeCovered(regions, r, false, on_floor);
+  out.occluded = top_covered || foot_covered;
   if (out.occluded) out.confidence *= 0.7;
   if (!cut_vertically && !out.occluded) {
     const double floor_share = floorShareUnder(regions, r, 2);
@@ -341,7 +344,25 @@ bool ObjectDetector::detectGoal(const Region& r, int goal, const vision::RegionE
   if (cut_vertically || out.occluded) {
     // Only a lower bound on the aspect is left: the visible height is too small.
     const double seen_aspect = static_cast<double>(r.width()) / r.height();
-    return cut_left || cut_right || seen_aspect * tol >= aspect;
+    if (cut_left || cut_right) return true;
+    if (seen_aspect * tol < aspect) return false;
+    if (!out.occluded) return true;
+    // The edge left in view still gives the distance, and with it the width
+    // the goal must show. Something in front may hide its foot and part of
+    // its width, but not most of it: a beacon's band over a robot's back is
+    // as wide as a goal 14 m off while its top says 1.7 m.
+    const double edge_row = top_covered ? bottom(r) : top(r);
+    const double edge_z = top_covered ? spec.bottomZ() : spec.topZ();
+    const double elevation = geometry_.elevationOfRow(edge_row, camera.tilt_rad);
+    const double rise = edge_z - camera.height_m;
+    if (std::abs(std::tan(elevation)) < 1e-6 || rise / std::tan(elevation) <= 0) return false;
+    const double d_edge = rise / std::tan(elevation);
+    const double cam_bearing = out.bearing_rad - camera.pan_rad;
+    const double half = std::atan(spec.width_m / 2 / d_edge);
+    if (std::abs(cam_bearing) + half > kMaxElevationRad) return true;  // cannot be checked
+    const double expected_width = geometry_.columnOfBearing(cam_bearing - half) -
+                                  geometry_.columnOfBearing(cam_bearing + half);
+    return r.width() * params_.max_goal_hidden_width_factor >= expected_width;
   }
   const double d =
       geometry_.distanceFromRows(top(r), bottom(r), spec.topZ(), spec.bottomZ(), camera.tilt_rad);

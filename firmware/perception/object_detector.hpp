@@ -93,6 +93,9 @@ struct DetectorParams {
   // something in front hides the foot. A beacon's band cut by the image
   // border, over its pole, is not taken for a goal.
   double min_floor_under_goal = 0.5;
+  // A goal whose top or foot is hidden shows at least 1 / this of the width
+  // its other edge's distance gives it.
+  double max_goal_hidden_width_factor = 4.0;
 };
 
 // The camera's projection, shared by the detector and whoever draws what it

@@ -72,8 +72,7 @@ hal::Pose2D standOff(const CandidateRegion& region, double direction_rad, double
 
 hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& robot,
                            const hal::CameraIntrinsics& camera, const FieldBounds& bounds,
-                           const ViewParams& params,
-                           std::span<const CandidateRegion> objects) {
+                           const ViewParams& params, std::span<const CandidateRegion> objects) {
   // Standing on the floor to learn (the carpet), the robot needs only face
   // into it: walked back by the viewing distance the target lands outside
   // the field when the robot starts by its edge.
@@ -106,15 +105,14 @@ hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& rob
   // of sight about the region that sees it clearly, and no object stands on.
   // Failing that, the clearest of them.
   // The robot's side of the line of sight first: the shorter walk.
-  const double lateral = -std::sin(nominal) * (robot.x_m - region.x_m) +
-                         std::cos(nominal) * (robot.y_m - region.y_m);
+  const double lateral =
+      -std::sin(nominal) * (robot.x_m - region.x_m) + std::cos(nominal) * (robot.y_m - region.y_m);
   const int first = lateral >= 0 ? 1 : -1;
   hal::Pose2D best = straight;
   double best_hidden = 2.0;
   for (int k = 0; k <= 2 * params.occlusion_turns; ++k) {
     const int step = (k + 1) / 2 * (k % 2 == 1 ? first : -first);
-    const hal::Pose2D at =
-        standOff(region, nominal + step * params.occlusion_turn_rad, d, bounds);
+    const hal::Pose2D at = standOff(region, nominal + step * params.occlusion_turn_rad, d, bounds);
     if (collides(at, params.body_radius_m, objects)) continue;
     const double hidden = occludedFraction(region, at, params.camera_height_m, objects);
     if (hidden <= params.max_occluded_fraction) return at;

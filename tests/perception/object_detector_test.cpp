@@ -385,6 +385,28 @@ TEST_F(DetectorTest, AHiddenFootGivesABearingWithoutDistance) {
   }
 }
 
+TEST_F(DetectorTest, ABandOverARobotsBackIsNoGoal) {
+  // robots_in_front_of_beacons: pink not yet learnt, the yellow band above a
+  // robot's back was a yellow goal whose foot the robot hid, and the filter
+  // jumped 1.8 m to agree with it.
+  using autochroma::testing::kRed;
+  const auto& l = landmarkAt(landmark("beacon_pink_yellow"));
+  // 1.6 m from the beacon, a robot 0.7 m in front: the band's top half shows.
+  const double ux = l.x_m / std::hypot(l.x_m, l.y_m);
+  const double uy = l.y_m / std::hypot(l.x_m, l.y_m);
+  const double rx = l.x_m - 1.6 * ux;
+  const double ry = l.y_m - 1.6 * uy;
+  Scene scene(facing(rx, ry, l.x_m, l.y_m, 3 * kDeg));
+  draw(scene, "beacon_py_yellow");
+  scene.drawUpright(kRed, rx + 0.7 * ux, ry + 0.7 * uy, 0.0, 0.21, 0.3);
+  detect(scene);
+  EXPECT_EQ(count(DetectionKind::kGoal), 0);
+  // The premise: the band shows wide enough for the aspect test alone.
+  const auto bands = scene.regions().regions(static_cast<vision::Label>(kYellow));
+  ASSERT_EQ(bands.size(), 1U);
+  EXPECT_GE(2.0 * bands[0].width(), 0.8 / 0.3 * bands[0].height());
+}
+
 TEST_F(DetectorTest, HeadPanShiftsTheImageNotTheBearing) {
   const auto& l = landmarkAt(landmark("beacon_pink_blue"));
   const hal::Pose2D robot = facing(0.3, 0.4, l.x_m, l.y_m, 5 * kDeg);
