@@ -10,17 +10,9 @@ struct Point3 {
   double x, y, z;
 };
 
-// Parts of one object stand on one spot: a beacon's bands and pole share their
-// centre, a robot's body and legs lie within its width.
-bool sameStack(const CandidateRegion& a, const CandidateRegion& b) {
-  constexpr double kGapM = 0.02;
-  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) <= (a.width_m + b.width_m) / 2 + kGapM &&
-         !a.face && !b.face;
-}
-
 bool skipped(const CandidateRegion& region, const CandidateRegion& other) {
   return &other == &region || other.on_floor || other.color == region.color ||
-         sameStack(region, other);
+         stackedTogether(region, other);
 }
 
 // Where along the ray (0 at the lens, 1 at the target) it passes `other`'s
@@ -60,6 +52,12 @@ bool blocked(const Point3& lens, const Point3& target, const CandidateRegion& ot
 }
 
 }  // namespace
+
+bool stackedTogether(const CandidateRegion& a, const CandidateRegion& b) {
+  constexpr double kGapM = 0.02;
+  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) <= (a.width_m + b.width_m) / 2 + kGapM &&
+         !a.face && !b.face && !a.on_floor && !b.on_floor;
+}
 
 double occludedFraction(const CandidateRegion& region, const hal::Pose2D& from,
                         double lens_height_m, std::span<const CandidateRegion> objects) {

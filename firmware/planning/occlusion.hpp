@@ -23,6 +23,11 @@
 
 namespace autochroma::planning {
 
+// Whether two regions are parts of one object stacked on one spot: a
+// beacon's bands and pole share their centre, a robot's body and legs lie
+// within its width. Faces are never stacked.
+bool stackedTogether(const CandidateRegion& a, const CandidateRegion& b);
+
 // The share (0 to 1) of the grid's rays from a lens `lens_height_m` above
 // `from` to `region` that one of `objects` blocks. Floor regions, the region
 // itself and the excluded objects above are skipped among `objects`.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planning/floor_geometry.hpp"
+#include "planning/occlusion.hpp"
 #include "vision/color_map_file.hpp"
 #include "vision/segmentation.hpp"
 
@@ -84,8 +85,11 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   const hal::CameraIntrinsics camera = camera_.intrinsics();
   const planning::ExpectedView view =
       planning::expectedView(candidate, pose_, camera, camera_.pose());
-  box_ = planning::innerBox(view, camera);
-  predicted_ = box_;
+  predicted_ = planning::innerBox(view, camera);
+  // A known neighbour in view (the yellow band under a pink one) shows how
+  // far the pose's error has moved the prediction.
+  const ImageOffset anchor = neighbourShift(candidate, camera);
+  box_ = planning::innerBox(view, camera, anchor.dx_px, anchor.dy_px);
   const int area = box_.area();
   if (area < params_.min_region_px) return;
   // Near enough that the object looks about as large as from the target pose;
@@ -111,7 +115,6 @@ void RobotContext::onFrame(const hal::Frame& frame) {
       return;
     }
   }
-  const planning::ImageBox around = planning::clippedBox(view, camera, 3.0);
   // Valid() looks where visual feedback last found the object, not where the
   // pose alone puts it: a few degrees of heading error move a band 0.7 m
   // away by more than its own width, and the model learnt there is right.
@@ -155,7 +158,11 @@ void RobotContext::onFrame(const hal::Frame& frame) {
           match.box.y1 - shrink_y};
   if (box_.area() < params_.min_region_px) return;
   // A region that needs another colour is told apart by it: that colour must
-  // show around the box (a pink band next to the yellow one).
+  // show around the box where it was found (a pink band next to the yellow one).
+  planning::ExpectedView match_view = view;
+  match_view.center_x_px += dx;
+  match_view.center_y_px += dy;
+  const planning::ImageBox around = planning::clippedBox(match_view, camera, 3.0);
   for (planning::ColorIndex need : candidate.needs) {
     if (countInBox(around, static_cast<vision::Label>(need)) < params_.min_neighbour_px) return;
   }
@@ -166,6 +173,25 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   found_ = true;
   feedback_dx_px_ = dx;
   feedback_dy_px_ = dy;
+}
+
+ImageOffset RobotContext::neighbourShift(const planning::CandidateRegion& candidate,
+                                         const hal::CameraIntrinsics& camera) const {
+  if (candidate.on_floor) return {};
+  for (const planning::CandidateRegion& n : world_.regions) {
+    if (&n == &candidate || !known_[static_cast<size_t>(n.color)] ||
+        std::find(candidate.needs.begin(), candidate.needs.end(), n.color) ==
+            candidate.needs.end() ||
+        !planning::stackedTogether(candidate, n)) {
+      continue;
+    }
+    const planning::ExpectedView seen = planning::expectedView(n, pose_, camera, camera_.pose());
+    if (const auto shift = neighbourOffset(regions_, static_cast<vision::Label>(n.color), seen,
+                                           camera, params_.anchor)) {
+      return *shift;
+    }
+  }
+  return {};
 }
 
 void RobotContext::gatherCandidatePixels(const planning::CandidateRegion& candidate) {

@@ -17,6 +17,7 @@
 
 #include "color_learning/candidate_search.hpp"
 #include "color_learning/color_learning_context.hpp"
+#include "color_learning/neighbour_anchor.hpp"
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
 #include "hal/joints.hpp"
@@ -98,6 +99,7 @@ struct ColorLearningParams {
   // boxes, grown by this factor, of other standing objects before them.
   double wall_sample_exclusion = 1.5;
   CandidateSearchParams search;
+  AnchorParams anchor;  // a known neighbour moves the prediction (neighbour_anchor.hpp)
   vision::ColorMapParams map;
   learning::ColorLearnerParams learner;
   planning::ViewParams view;
@@ -184,6 +186,10 @@ class RobotContext final : public ColorLearningContext {
   bool colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown,
                         const planning::ExpectedView& view, bool on_floor) const;
   void walkTowardTarget();
+  // Where a known neighbour stacked with the candidate shows, relative to its
+  // prediction in the last frame; zero when none shows.
+  ImageOffset neighbourShift(const planning::CandidateRegion& candidate,
+                             const hal::CameraIntrinsics& camera) const;
   // Fills candidate_pixels_ from box_ of the last frame.
   void gatherCandidatePixels(const planning::CandidateRegion& candidate);
   // Adds the pixels of walls of the floor's colour in view (see the .cpp).
