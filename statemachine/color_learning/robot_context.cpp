@@ -329,9 +329,9 @@ bool RobotContext::colorTimeExceeded() const {
 void RobotContext::planTarget() {
   const int best = planner_.bestRegion(color_, pose_, known());
   if (best >= 0) region_ = best;
-  target_ = planning::bestTargetPose(world_.regions[static_cast<size_t>(region_)], pose_,
-                                     camera_.intrinsics(), world_.bounds, params_.view,
-                                     world_.regions);
+  target_ =
+      planning::bestTargetPose(world_.regions[static_cast<size_t>(region_)], pose_,
+                               camera_.intrinsics(), world_.bounds, params_.view, world_.regions);
   // Time[Color] bounds the search for a colour, not the walk to it: the
   // first target's walk is added, so a goal at the field's far end (4 m, 20 s
   // at walking speed) is not given up on the way there.
