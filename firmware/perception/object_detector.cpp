@@ -344,7 +344,10 @@ bool ObjectDetector::detectGoal(const Region& r, int goal, const vision::RegionE
   if (cut_vertically || out.occluded) {
     // Only a lower bound on the aspect is left: the visible height is too small.
     const double seen_aspect = static_cast<double>(r.width()) / r.height();
-    if (cut_left || cut_right) return true;
+    // Cut at a side with its top or foot hidden, nothing of its size is left
+    // to check: a beacon's band at the image border, its foot meeting the
+    // white border wall behind, was the yellow goal to the filter.
+    if (cut_left || cut_right) return !out.occluded;
     if (seen_aspect * tol < aspect) return false;
     if (!out.occluded) return true;
     // The edge left in view still gives the distance, and with it the width

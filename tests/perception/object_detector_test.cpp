@@ -405,6 +405,15 @@ TEST_F(DetectorTest, ABandOverARobotsBackIsNoGoal) {
   const auto bands = scene.regions().regions(static_cast<vision::Label>(kYellow));
   ASSERT_EQ(bands.size(), 1U);
   EXPECT_GE(2.0 * bands[0].width(), 0.8 / 0.3 * bands[0].height());
+
+  // beacons_swapped_ends: the band cut by the image border, its foot meeting
+  // a wide region of another colour (there the border wall behind the pole).
+  const double half_fov = camera_.fov_horizontal_rad / 2 - 0.5 * kDeg;
+  Scene cut(facing(rx, ry, l.x_m, l.y_m, half_fov));
+  draw(cut, "beacon_py_yellow");
+  cut.drawUpright(kRed, rx + 0.7 * ux, ry + 0.7 * uy, 0.0, 0.195, 1.0);
+  detect(cut);
+  EXPECT_EQ(count(DetectionKind::kGoal), 0);
 }
 
 TEST_F(DetectorTest, HeadPanShiftsTheImageNotTheBearing) {
