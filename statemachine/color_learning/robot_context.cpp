@@ -121,8 +121,10 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   planning::ExpectedView found_at = view;
   found_at.center_x_px += feedback_dx_px_;
   found_at.center_y_px += feedback_dy_px_;
-  valid_ = colorShowsOnlyAt(planning::innerBox(view, camera, feedback_dx_px_, feedback_dy_px_),
-                            planning::clippedBox(found_at, camera, 2.0), view, candidate.on_floor);
+  valid_ =
+      colorShowsOnlyAt(planning::innerBox(view, camera, feedback_dx_px_, feedback_dy_px_),
+                       planning::clippedBox(found_at, camera, 2.0), view, candidate.on_floor) &&
+      !paintsTheRoom();
   if (!near_target) return;
   // Visual feedback: the most uniform mostly-unlabelled placement of the box
   // near the prediction (candidate_search.hpp).
@@ -289,6 +291,40 @@ bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box, const plannin
   const int outside_px = labels_.width() * labels_.height() - grown.area();
   return total - inside <=
          params_.valid_max_spill_ratio * inside + params_.valid_max_spill_fraction * outside_px;
+}
+
+bool RobotContext::paintsTheRoom() const {
+  // A floor's colour may rightly cover the walls (corridor 1's "wall and
+  // ground"); an object's may not show above everything the world model has.
+  const auto color = static_cast<planning::ColorIndex>(color_);
+  if (std::any_of(
+          world_.regions.begin(), world_.regions.end(),
+          [color](const planning::CandidateRegion& r) { return r.on_floor && r.color == color; })) {
+    return false;
+  }
+  // Per column, the first row of any standing object in view, its box grown
+  // for the pose's error: above it is the room.
+  const hal::CameraIntrinsics camera = camera_.intrinsics();
+  const hal::CameraPose lens = camera_.pose();
+  std::vector<int> top(static_cast<size_t>(labels_.width()), labels_.height());
+  for (const planning::CandidateRegion& r : world_.regions) {
+    if (r.on_floor) continue;
+    const planning::ExpectedView v = planning::expectedView(r, pose_, camera, lens);
+    if (!v.visible) continue;
+    const planning::ImageBox b = planning::clippedBox(v, camera, params_.room_object_grow);
+    for (int x = b.x0; x < b.x1; ++x)
+      top[static_cast<size_t>(x)] = std::min(top[static_cast<size_t>(x)], b.y0);
+  }
+  const auto label = static_cast<vision::Label>(color_);
+  int room = 0;
+  int painted = 0;
+  for (int x = 0; x < labels_.width(); ++x) {
+    for (int y = 0; y < top[static_cast<size_t>(x)]; ++y) {
+      ++room;
+      painted += labels_.at(x, y) == label ? 1 : 0;
+    }
+  }
+  return painted > params_.valid_max_room_fraction * room + params_.valid_room_slack_px;
 }
 
 int RobotContext::countInBox(const planning::ImageBox& box, vision::Label label) const {

@@ -81,6 +81,14 @@ struct ColorLearningParams {
   // model that labels the wall too is no model of the object.
   double valid_max_spill_ratio = 2.0;
   double valid_max_spill_fraction = 0.02;
+  // Valid(): an object's colour may cover at most this share of the room
+  // (the pixels above every standing object in view, boxes grown by
+  // room_object_grow for the pose's error), plus a few pixels. Blue learnt
+  // from the room wall beside the blue goal, after a 4 m walk with no
+  // landmark in view, showed the goal in every later frame.
+  double valid_max_room_fraction = 0.05;
+  int valid_room_slack_px = 50;
+  double room_object_grow = 2.0;
   // Collecting gives up and plans again after this many frames in a row
   // without the candidate.
   int max_frames_without_candidate = 10;
@@ -185,6 +193,8 @@ class RobotContext final : public ColorLearningContext {
   // Valid(): the colour shows where the object should be, and not all over.
   bool colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown,
                         const planning::ExpectedView& view, bool on_floor) const;
+  // Valid(): the colour being learnt paints the room (see the params).
+  bool paintsTheRoom() const;
   void walkTowardTarget();
   // Where a known neighbour stacked with the candidate shows, relative to its
   // prediction in the last frame; zero when none shows.

@@ -256,6 +256,67 @@ TEST_F(RobotContextTest, SteeringReaimsEachFrame) {
   ctx.steer();
 }
 
+// Valid() for the yellow goal seen from 1.5 m: the goal's box painted in the
+// goal's colour, and with `room_patch` a 60 x 20 px patch of it high on the
+// room wall. `room_fraction` is valid_max_room_fraction.
+bool goalValid(bool room_patch, double room_fraction) {
+  planning::WorldModel world;
+  world.colors = {"yellow"};
+  planning::CandidateRegion goal{"goal_yellow", 0, -3.0, 0.0, 0.15, 0.8, 0.3, {}};
+  goal.face = true;
+  goal.depth_m = 0.05;
+  world.regions.push_back(goal);
+  NiceMock<MockCamera> camera;
+  NiceMock<MockLocomotion> legs;
+  FakeClock clock;
+  const hal::CameraPose lens{0.18, 0.0, 0.0};
+  ON_CALL(camera, intrinsics()).WillByDefault(Return(hal::CameraIntrinsics{}));
+  ON_CALL(camera, pose()).WillByDefault(Return(lens));
+  ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{}));
+  vision::ColorMap map{vision::Quantizer{}, world.colors};
+  ColorLearningParams params;
+  params.localize = false;
+  params.valid_max_room_fraction = room_fraction;
+  const hal::Pose2D at{-1.5, 0.0, std::numbers::pi};
+  RobotContext ctx{world, {}, params, camera, legs, clock, map, at, 1};
+
+  hal::Frame frame(208, 160);
+  const auto paint = [&frame](int x0, int y0, int x1, int y1, uint8_t y, uint8_t cb, uint8_t cr) {
+    for (int py = y0; py < y1; ++py)
+      for (int px = x0; px < x1; ++px) {
+        uint8_t* p = frame.pixel(px, py);
+        p[0] = y;
+        p[1] = cb;
+        p[2] = cr;
+      }
+  };
+  paint(0, 0, 208, 160, 128, 128, 128);  // the room
+  const planning::ImageBox box = planning::clippedBox(
+      planning::expectedView(goal, at, hal::CameraIntrinsics{}, lens), hal::CameraIntrinsics{});
+  paint(0, box.y1, 208, 160, 60, 100, 100);  // the floor
+  paint(box.x0, box.y0, box.x1, box.y1, 200, 60, 160);
+  if (room_patch) paint(20, 2, 80, 22, 200, 60, 160);
+
+  std::vector<vision::ColorModel> models(1);
+  models[0] = vision::GaussianModel::fromParameters({200.0, 60.0, 160.0}, {4.0, 4.0, 4.0}, 100);
+  map.update(models, {});
+  ctx.chooseNextColor();
+  EXPECT_EQ(ctx.currentColor(), 0);
+  ctx.beginColor();
+  ctx.onFrame(frame);
+  return ctx.colorValid();
+}
+
+TEST_F(RobotContextTest, AnObjectsColourThatPaintsTheRoomIsNotValid) {
+  // facing_out_between_beacons: blue learnt from the room wall beside the
+  // blue goal passed Valid(), and every later frame showed the goal.
+  EXPECT_TRUE(goalValid(false, 0.05));
+  EXPECT_FALSE(goalValid(true, 0.05));
+  // The control: without the room check the same frame passes, so it is the
+  // room check that refuses it, not the spill limit around the goal.
+  EXPECT_TRUE(goalValid(true, 1.0));
+}
+
 TEST_F(RobotContextTest, UnvalidatedColourIsTakenOutAtNextColor) {
   ctx.chooseNextColor();
   const int c = ctx.currentColor();
