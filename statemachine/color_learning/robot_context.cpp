@@ -306,7 +306,8 @@ bool RobotContext::paintsTheRoom() const {
   // for the pose's error: above it is the room.
   const hal::CameraIntrinsics camera = camera_.intrinsics();
   const hal::CameraPose lens = camera_.pose();
-  std::vector<int> top(static_cast<size_t>(labels_.width()), labels_.height());
+  std::vector<int>& top = room_top_;
+  top.assign(static_cast<size_t>(labels_.width()), labels_.height());
   for (const planning::CandidateRegion& r : world_.regions) {
     if (r.on_floor) continue;
     const planning::ExpectedView v = planning::expectedView(r, pose_, camera, lens);

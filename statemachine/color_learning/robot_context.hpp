@@ -258,6 +258,9 @@ class RobotContext final : public ColorLearningContext {
   bool found_ = false;
   bool valid_ = false;
 
+  // paintsTheRoom()'s scratch, per column: kept so a frame allocates nothing.
+  mutable std::vector<int> room_top_;
+
   std::vector<vision::Color3> observed_;
   int frames_collected_ = 0;
   int frames_without_candidate_ = 0;  // in a row, while collecting
