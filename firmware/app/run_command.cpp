@@ -38,6 +38,11 @@ clock stepped one camera frame at a time). Then segments the world's test
 views with the learnt map and with a map built from ground truth, and has the
 robot walk to the world's test points localising with each map.
 
+FILE is a world (worlds/lab.textproto, corridor1, corridor2, lab-repainted) or
+one of the planning configurations in worlds/configs/, each a world with its
+objects moved and a start pose chosen to be hard (its "why" says how); see
+docs/worlds.md. `autochroma experiment table2` runs all of them.
+
 Writes into DIR (default out/run): colormap.bin, models.textproto, report.json,
 report.md, segmented.png (test views, original beside segmented) and
 colormap-slices.png.
