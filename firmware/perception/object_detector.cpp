@@ -84,6 +84,21 @@ double CameraGeometry::distanceFromRows(double y_top_px, double y_bottom_px, dou
   return (z_top_m - z_bottom_m) / spread;
 }
 
+double CameraGeometry::distanceFromRow(double y_px, double z_m, double lens_height_m,
+                                       double tilt_rad) const {
+  const double tan_e = std::tan(elevationOfRow(y_px, tilt_rad));
+  if (std::abs(tan_e) < 1e-6) return -1.0;
+  const double d = (z_m - lens_height_m) / tan_e;
+  return d > 0 ? d : -1.0;
+}
+
+double CameraGeometry::widthInImagePx(double width_m, double distance_m,
+                                      double camera_bearing_rad) const {
+  const double half = std::atan(width_m / 2 / distance_m);
+  if (std::abs(camera_bearing_rad) + half > kMaxElevationRad) return -1.0;
+  return columnOfBearing(camera_bearing_rad - half) - columnOfBearing(camera_bearing_rad + half);
+}
+
 ObjectDetector::ObjectDetector(LandmarkTable table, const hal::CameraIntrinsics& camera,
                                const DetectorParams& params)
     : table_(std::move(table)), geometry_(camera), params_(params) {
@@ -286,11 +301,9 @@ bool ObjectDetector::detectBeacon(const BandPair& pair, const vision::RegionExtr
       geometry_.distanceFromRows(top(t), bottom(b), spec.topZ(), spec.bottomZ(), camera.tilt_rad);
   if (!(d >= params_.min_distance_m && d <= params_.max_distance_m)) return false;
   // The shape must fit that distance: the bands' width, and where they meet.
-  const double cam_bearing = out.bearing_rad - camera.pan_rad;
-  const double half = std::atan(spec.width_m / 2 / d);
-  if (std::abs(cam_bearing) + half > kMaxElevationRad) return false;
   const double expected_width =
-      geometry_.columnOfBearing(cam_bearing - half) - geometry_.columnOfBearing(cam_bearing + half);
+      geometry_.widthInImagePx(spec.width_m, d, out.bearing_rad - camera.pan_rad);
+  if (expected_width < 0) return false;
   if (!within(0.5 * (t.width() + b.width()), expected_width, params_.size_tolerance)) {
     return false;
   }
@@ -354,27 +367,22 @@ bool ObjectDetector::detectGoal(const Region& r, int goal, const vision::RegionE
     // the goal must show. Something in front may hide its foot and part of
     // its width, but not most of it: a beacon's band over a robot's back is
     // as wide as a goal 14 m off while its top says 1.7 m.
-    const double edge_row = top_covered ? bottom(r) : top(r);
-    const double edge_z = top_covered ? spec.bottomZ() : spec.topZ();
-    const double elevation = geometry_.elevationOfRow(edge_row, camera.tilt_rad);
-    const double rise = edge_z - camera.height_m;
-    if (std::abs(std::tan(elevation)) < 1e-6 || rise / std::tan(elevation) <= 0) return false;
-    const double d_edge = rise / std::tan(elevation);
-    const double cam_bearing = out.bearing_rad - camera.pan_rad;
-    const double half = std::atan(spec.width_m / 2 / d_edge);
-    if (std::abs(cam_bearing) + half > kMaxElevationRad) return true;  // cannot be checked
-    const double expected_width = geometry_.columnOfBearing(cam_bearing - half) -
-                                  geometry_.columnOfBearing(cam_bearing + half);
+    const double d_edge = geometry_.distanceFromRow(top_covered ? bottom(r) : top(r),
+                                                    top_covered ? spec.bottomZ() : spec.topZ(),
+                                                    camera.height_m, camera.tilt_rad);
+    if (d_edge < 0) return false;
+    const double expected_width =
+        geometry_.widthInImagePx(spec.width_m, d_edge, out.bearing_rad - camera.pan_rad);
+    if (expected_width < 0) return true;  // cannot be checked
     return r.width() * params_.max_goal_hidden_width_factor >= expected_width;
   }
   const double d =
       geometry_.distanceFromRows(top(r), bottom(r), spec.topZ(), spec.bottomZ(), camera.tilt_rad);
   if (!(d >= params_.min_distance_m && d <= params_.max_distance_m)) return false;
   const double half = std::atan(spec.width_m / 2 / d);
-  const double cam_bearing = out.bearing_rad - camera.pan_rad;
-  if (std::abs(cam_bearing) + half > kMaxElevationRad) return false;
   const double expected_width =
-      geometry_.columnOfBearing(cam_bearing - half) - geometry_.columnOfBearing(cam_bearing + half);
+      geometry_.widthInImagePx(spec.width_m, d, out.bearing_rad - camera.pan_rad);
+  if (expected_width < 0) return false;
   if (cut_left || cut_right) {
     if (r.width() > expected_width * tol) return false;
     if (cut_left != cut_right) {

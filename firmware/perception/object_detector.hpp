@@ -123,6 +123,13 @@ class CameraGeometry {
   // tan e_bottom). Negative when the rows cannot show the segment.
   double distanceFromRows(double y_top_px, double y_bottom_px, double z_top_m, double z_bottom_m,
                           double tilt_rad) const;
+  // Horizontal distance at which a point z_m above the floor shows at row
+  // y_px, seen from a lens lens_height_m high: negative when it cannot.
+  double distanceFromRow(double y_px, double z_m, double lens_height_m, double tilt_rad) const;
+  // The columns an object width_m wide spans at distance_m and bearing
+  // camera_bearing_rad (camera frame): negative when it would reach past the
+  // lens's side.
+  double widthInImagePx(double width_m, double distance_m, double camera_bearing_rad) const;
 
  private:
   int width_px_;

@@ -354,10 +354,8 @@ ImageBox innerBox(const ExpectedView& view, const hal::CameraIntrinsics& camera,
 bool plausibleRegion(const ExpectedView& expected, double center_x_px, double width_px,
                      double height_px, const RegionCheckParams& params) {
   if (!expected.visible || width_px <= 0 || height_px <= 0) return false;
-  const auto within = [&](double seen, double want) {
-    return seen <= want * params.size_tolerance && seen * params.size_tolerance >= want;
-  };
-  return within(width_px, expected.width_px) && within(height_px, expected.height_px) &&
+  return sizeFits(width_px, expected.width_px, params.size_tolerance) &&
+         sizeFits(height_px, expected.height_px, params.size_tolerance) &&
          std::abs(center_x_px - expected.center_x_px) <= params.bearing_tolerance_px;
 }
 

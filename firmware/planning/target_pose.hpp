@@ -102,6 +102,10 @@ struct RegionCheckParams {
   double size_tolerance = 2.0;
   double bearing_tolerance_px = 40.0;
 };
+// Whether a seen size is within `tolerance` times the expected one, either way.
+inline bool sizeFits(double seen, double want, double tolerance) {
+  return seen <= want * tolerance && seen * tolerance >= want;
+}
 bool plausibleRegion(const ExpectedView& expected, double center_x_px, double width_px,
                      double height_px, const RegionCheckParams& params = {});
 

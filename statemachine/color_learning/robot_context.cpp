@@ -28,6 +28,14 @@ std::vector<planning::CandidateRegion> floorPaintOf(const planning::WorldModel& 
   return paint;
 }
 
+// The view with its centre moved by (dx, dy) pixels: where visual feedback
+// found the object rather than where the pose puts it.
+planning::ExpectedView movedBy(planning::ExpectedView view, double dx_px, double dy_px) {
+  view.center_x_px += dx_px;
+  view.center_y_px += dy_px;
+  return view;
+}
+
 }  // namespace
 
 RobotContext::RobotContext(const planning::WorldModel& world,
@@ -118,13 +126,11 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   // Valid() looks where visual feedback last found the object, not where the
   // pose alone puts it: a few degrees of heading error move a band 0.7 m
   // away by more than its own width, and the model learnt there is right.
-  planning::ExpectedView found_at = view;
-  found_at.center_x_px += feedback_dx_px_;
-  found_at.center_y_px += feedback_dy_px_;
-  valid_ =
-      colorShowsOnlyAt(planning::innerBox(view, camera, feedback_dx_px_, feedback_dy_px_),
-                       planning::clippedBox(found_at, camera, 2.0), view, candidate.on_floor) &&
-      !paintsTheRoom();
+  valid_ = colorShowsOnlyAt(
+               planning::innerBox(view, camera, feedback_dx_px_, feedback_dy_px_),
+               planning::clippedBox(movedBy(view, feedback_dx_px_, feedback_dy_px_), camera, 2.0),
+               view, candidate.on_floor) &&
+           !paintsTheRoom();
   if (!near_target) return;
   // Visual feedback: the most uniform mostly-unlabelled placement of the box
   // near the prediction (candidate_search.hpp).
@@ -161,10 +167,7 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   if (box_.area() < params_.min_region_px) return;
   // A region that needs another colour is told apart by it: that colour must
   // show around the box where it was found (a pink band next to the yellow one).
-  planning::ExpectedView match_view = view;
-  match_view.center_x_px += dx;
-  match_view.center_y_px += dy;
-  const planning::ImageBox around = planning::clippedBox(match_view, camera, 3.0);
+  const planning::ImageBox around = planning::clippedBox(movedBy(view, dx, dy), camera, 3.0);
   for (planning::ColorIndex need : candidate.needs) {
     if (countInBox(around, static_cast<vision::Label>(need)) < params_.min_neighbour_px) return;
   }
@@ -275,11 +278,8 @@ bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box, const plannin
         const bool cut_x = r.x_min <= 0 || r.x_max >= labels_.width() - 1;
         const bool cut_y = r.y_min <= 0 || r.y_max >= labels_.height() - 1;
         const double tol = params_.region_check.size_tolerance;
-        const auto fits = [tol](double seen, double want) {
-          return seen <= want * tol && seen * tol >= want;
-        };
-        if (!cut_x && !fits(r.width(), view.width_px)) continue;
-        if (!cut_y && !fits(r.height(), view.height_px)) continue;
+        if (!cut_x && !planning::sizeFits(r.width(), view.width_px, tol)) continue;
+        if (!cut_y && !planning::sizeFits(r.height(), view.height_px, tol)) continue;
         // However it is cut, it is no larger than the whole object could be.
         if (r.area_px > tol * tol * view.width_px * view.height_px) continue;
       }
