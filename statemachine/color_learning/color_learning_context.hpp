@@ -46,6 +46,15 @@ class ColorLearningContext {
   // (the robot slipped, or a pose correction moved the prediction off it):
   // plan the target again rather than wait for Time[Color] to run out.
   virtual bool candidateLost() const = 0;
+  // A wall much longer than the view is sampled at several stations along it
+  // (planning/stations.hpp), into one Observed: stationSampled() says this
+  // station has given its frames and another remains; nextStation() walks
+  // on, keeping Observed.
+  virtual bool stationSampled() const = 0;
+  virtual void nextStation() = 0;
+  // The search at a later station came round empty, but the stations before
+  // gave Algorithm 2 enough to test.
+  virtual bool stationMissed() const = 0;
   // Line 10, PossibleGaussianFit: Algorithm 2 on Observed.
   virtual void runFitTest() = 0;
   virtual bool gaussianFits() const = 0;

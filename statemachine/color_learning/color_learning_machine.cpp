@@ -34,6 +34,12 @@ bool enoughSamples(const Ctx& c, const Event&) {
 bool candidateLost(const Ctx& c, const Event&) {
   return c.candidateLost();
 }
+bool stationSampled(const Ctx& c, const Event&) {
+  return c.stationSampled();
+}
+bool stationMissed(const Ctx& c, const Event&) {
+  return c.stationMissed();
+}
 bool gaussianFits(const Ctx& c, const Event&) {
   return c.gaussianFits();
 }
@@ -53,6 +59,9 @@ void startRotation(Ctx& c, const Event&) {
 }
 void collectSamples(Ctx& c, const Event&) {
   c.collectSamples();
+}
+void nextStation(Ctx& c, const Event&) {
+  c.nextStation();
 }
 void removeColorFromMap(Ctx& c, const Event&) {
   c.removeColorFromMap();
@@ -122,7 +131,7 @@ const std::array<StateDef, kStateCount> kStates{{
 
 // In table order within a source: the first transition whose guard holds wins,
 // and an event a state does not handle bubbles to its parent.
-const std::array<TransitionDef, 31> kTransitions{{
+const std::array<TransitionDef, 33> kTransitions{{
     {kIdle, kStart, kLearning},
     {kIdle, kAbort, kAborted},
     // Operator commands and faults, for every state inside Learning.
@@ -146,9 +155,12 @@ const std::array<TransitionDef, 31> kTransitions{{
     {kMoving, kFrame, kSearching, atTargetPose, "atTargetPose", startRotation},
     {kMoving, kFrame, kNoState, nullptr, nullptr, steer},  // monitored frame by frame
     {kSearching, kFrame, kModelling, targetRegionFound, "targetRegionFound", stopMotion},
+    // A later station of a long wall not found: learn from the earlier ones.
+    {kSearching, kFrame, kFitTest, stationMissed, "stationMissed", stopMotion},
     {kSearching, kFrame, kNextColor, rotationExceeded, "rotationExceeded"},
     {kSearching, kFrame, kNoState},  // keep turning
-    // Lines 9-16.
+    // Lines 9-16. Line 9 over every station of a long wall, then the test.
+    {kCollecting, kFrame, kSelectTarget, stationSampled, "stationSampled", nextStation},
     {kCollecting, kFrame, kFitTest, enoughSamples, "enoughSamples"},
     {kCollecting, kFrame, kSelectTarget, candidateLost, "candidateLost"},
     {kCollecting, kFrame, kNoState, nullptr, nullptr, collectSamples},

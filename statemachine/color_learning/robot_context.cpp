@@ -108,6 +108,11 @@ void RobotContext::onFrame(const hal::Frame& frame) {
       view.distance_m <= params_.search_distance_factor *
                                  planning::viewingDistance(candidate, camera, params_.view) +
                              params_.search_distance_margin_m;
+  // A station of a long wall counts only from in front of it: from the last
+  // one the wall is still in view.
+  const bool at_station =
+      stations_.size() < 2 ||
+      std::hypot(pose_.x_m - target_.x_m, pose_.y_m - target_.y_m) <= params_.stations.reach_m;
   const double full_area = view.width_px * view.height_px;
   // Mostly in view, along each axis; or filling half the image along it: a
   // corridor's wall from 2 m is taller than the image and, above the
@@ -131,7 +136,7 @@ void RobotContext::onFrame(const hal::Frame& frame) {
                planning::clippedBox(movedBy(view, feedback_dx_px_, feedback_dy_px_), camera, 2.0),
                view, candidate.on_floor) &&
            !paintsTheRoom();
-  if (!near_target) return;
+  if (!near_target || !at_station) return;
   // Visual feedback: the most uniform mostly-unlabelled placement of the box
   // near the prediction (candidate_search.hpp).
   search_.prepare(frame_.view(), labels_);
@@ -354,6 +359,7 @@ void RobotContext::beginColor() {
   }
   rotating_ = false;
   observed_.clear();
+  station_ = 0;
   frames_collected_ = 0;
   frames_without_candidate_ = 0;
 }
@@ -364,17 +370,30 @@ bool RobotContext::colorTimeExceeded() const {
 }
 
 void RobotContext::planTarget() {
-  const int best = planner_.bestRegion(color_, pose_, known());
-  if (best >= 0) region_ = best;
-  target_ =
-      planning::bestTargetPose(world_.regions[static_cast<size_t>(region_)], pose_,
-                               camera_.intrinsics(), world_.bounds, params_.view, world_.regions);
+  // A later station walks on with Observed kept; anything else starts the
+  // candidate afresh.
+  if (station_ == 0) {
+    const int best = planner_.bestRegion(color_, pose_, known());
+    if (best >= 0) region_ = best;
+    stations_ = planning::samplingStations(world_.regions[static_cast<size_t>(region_)], pose_,
+                                           camera_.intrinsics(), world_.bounds, params_.view,
+                                           params_.stations);
+    observed_.clear();
+  }
+  target_ = planning::bestTargetPose(
+      stations_[station_], pose_, camera_.intrinsics(), world_.bounds,
+      planning::stationView(params_.view, stations_.size(), params_.stations), world_.regions);
   // Time[Color] bounds the search for a colour, not the walk to it: the
   // first target's walk is added, so a goal at the field's far end (4 m, 20 s
-  // at walking speed) is not given up on the way there.
-  if (walk_allowance_s_ < 0)
+  // at walking speed) is not given up on the way there; so is each walk on
+  // to a later station.
+  if (walk_allowance_s_ < 0) {
     walk_allowance_s_ = planning::walkDurationS(pose_, target_, params_.walk);
-  observed_.clear();
+    walked_station_ = 0;
+  } else if (station_ > walked_station_) {
+    walk_allowance_s_ += planning::walkDurationS(pose_, target_, params_.walk);
+    walked_station_ = station_;
+  }
   frames_collected_ = 0;
   frames_without_candidate_ = 0;
   feedback_dx_px_ = feedback_dy_px_ = 0.0;
@@ -412,6 +431,18 @@ void RobotContext::collectSamples() {
       learning::selectCandidatePixels(candidate_pixels_, map_, models_, params_.learner);
   observed_.insert(observed_.end(), kept.begin(), kept.end());
   ++frames_collected_;
+}
+
+bool RobotContext::stationSampled() const {
+  return station_ + 1 < stations_.size() && frames_collected_ >= params_.frames_per_pose;
+}
+
+void RobotContext::nextStation() {
+  ++station_;
+}
+
+bool RobotContext::stationMissed() const {
+  return station_ > 0 && rotationExceeded() && observed_.size() >= params_.min_samples;
 }
 
 bool RobotContext::enoughSamples() const {
@@ -463,6 +494,7 @@ void RobotContext::updateColorMap() {
 }
 
 void RobotContext::removeColorFromMap() {
+  station_ = 0;  // the retry samples every station again
   models_[static_cast<size_t>(color_)] = std::monostate{};
   map_.remove(static_cast<vision::Label>(color_));
 }

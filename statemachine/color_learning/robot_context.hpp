@@ -26,6 +26,7 @@
 #include "perception/object_detector.hpp"
 #include "planning/navigation.hpp"
 #include "planning/planner.hpp"
+#include "planning/stations.hpp"
 #include "planning/target_pose.hpp"
 #include "util/random.hpp"
 #include "vision/color_map.hpp"
@@ -106,6 +107,8 @@ struct ColorLearningParams {
   // A floor's samples include the walls of its colour in view, less the
   // boxes, grown by this factor, of other standing objects before them.
   double wall_sample_exclusion = 1.5;
+  // A long wall is sampled at stations along it (planning/stations.hpp).
+  planning::StationParams stations;
   CandidateSearchParams search;
   AnchorParams anchor;  // a known neighbour moves the prediction (neighbour_anchor.hpp)
   vision::ColorMapParams map;
@@ -150,6 +153,9 @@ class RobotContext final : public ColorLearningContext {
   bool candidateLost() const override {
     return frames_without_candidate_ >= params_.max_frames_without_candidate;
   }
+  bool stationSampled() const override;
+  void nextStation() override;
+  bool stationMissed() const override;
   void runFitTest() override;
   bool gaussianFits() const override { return fit_.p_value >= params_.learner.p_threshold; }
   void learnGaussian() override;
@@ -179,6 +185,10 @@ class RobotContext final : public ColorLearningContext {
   std::span<const localization::Landmark> landmarks() const { return detector_.landmarks(); }
   int currentColor() const { return color_; }
   int currentRegion() const { return region_; }
+  // The stretches of the candidate being sampled, and the one walked to now.
+  std::span<const planning::CandidateRegion> stations() const { return stations_; }
+  size_t station() const { return station_; }
+  size_t observedCount() const { return observed_.size(); }
   const std::vector<vision::ColorModel>& models() const { return models_; }
   const learning::GoodnessOfFitResult& lastFit() const { return fit_; }
   const ColorRecord& record(int color) const { return records_[static_cast<size_t>(color)]; }
@@ -228,6 +238,10 @@ class RobotContext final : public ColorLearningContext {
   int color_ = -1;
   int region_ = -1;
   hal::Pose2D target_;
+  // The candidate's sampling stations; Observed gathers over all of them.
+  std::vector<planning::CandidateRegion> stations_;
+  size_t station_ = 0;
+  size_t walked_station_ = 0;  // the last station whose walk Time[Color] allows for
   int64_t color_start_us_ = 0;
   int timed_color_ = -1;            // the colour color_start_us_ belongs to
   double walk_allowance_s_ = -1.0;  // added to Time[Color]; unset until the first target

@@ -23,6 +23,9 @@ class MockColorLearningContext : public color_learning::ColorLearningContext {
   MOCK_METHOD(void, collectSamples, (), (override));
   MOCK_METHOD(bool, enoughSamples, (), (const, override));
   MOCK_METHOD(bool, candidateLost, (), (const, override));
+  MOCK_METHOD(bool, stationSampled, (), (const, override));
+  MOCK_METHOD(void, nextStation, (), (override));
+  MOCK_METHOD(bool, stationMissed, (), (const, override));
   MOCK_METHOD(void, runFitTest, (), (override));
   MOCK_METHOD(bool, gaussianFits, (), (const, override));
   MOCK_METHOD(void, learnGaussian, (), (override));

@@ -27,6 +27,8 @@ struct Guards {
   bool rotated = false;
   bool enough = false;
   bool lost = false;
+  bool station_done = false;
+  bool station_missed = false;
   bool fits = true;
   bool valid = true;
 };
@@ -61,6 +63,9 @@ class Spy {
     ON_CALL(ctx, rotationExceeded()).WillByDefault(Return(g.rotated));
     ON_CALL(ctx, enoughSamples()).WillByDefault(Return(g.enough));
     ON_CALL(ctx, candidateLost()).WillByDefault(Return(g.lost));
+    ON_CALL(ctx, stationSampled()).WillByDefault(Return(g.station_done));
+    ON_CALL(ctx, stationMissed()).WillByDefault(Return(g.station_missed));
+    ON_CALL(ctx, nextStation()).WillByDefault([this] { calls.push_back("nextStation"); });
     ON_CALL(ctx, gaussianFits()).WillByDefault(Return(g.fits));
     ON_CALL(ctx, colorValid()).WillByDefault(Return(g.valid));
     ON_CALL(ctx, chooseNextColor()).WillByDefault([this] { calls.push_back("chooseNextColor"); });
@@ -195,6 +200,13 @@ const std::vector<Case>& cases() {
        {kSearching, kFrame, kModelling, "targetRegionFound"},
        kCollecting,
        {"stopMotion"}},
+      {"LaterStationMissedLearnsFromTheEarlier",
+       kSearching,
+       kFrame,
+       {.rotated = true, .station_missed = true},
+       {kSearching, kFrame, kFitTest, "stationMissed"},
+       kFitTest,
+       {"stopMotion", "runFitTest"}},
       {"RotationLimitReached",
        kSearching,
        kFrame,
@@ -216,6 +228,13 @@ const std::vector<Case>& cases() {
        {kCollecting, kFrame, kFitTest, "enoughSamples"},
        kFitTest,
        {"runFitTest"}},
+      {"StationSampledWalksToTheNext",
+       kCollecting,
+       kFrame,
+       {.enough = true, .station_done = true},
+       {kCollecting, kFrame, kSelectTarget, "stationSampled"},
+       kSelectTarget,
+       {"nextStation", "planTarget"}},
       {"LostCandidatePlansAgain",
        kCollecting,
        kFrame,

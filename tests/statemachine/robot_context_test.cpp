@@ -234,6 +234,125 @@ TEST_F(RobotContextTest, TimeForAColourAddsItsFirstWalk) {
   EXPECT_TRUE(ctx.colorTimeExceeded());
 }
 
+// The odometry that moves `from` to `to`, in from's frame.
+hal::Odometry odometryTo(const hal::Pose2D& from, const hal::Pose2D& to) {
+  const double c = std::cos(from.theta_rad);
+  const double s = std::sin(from.theta_rad);
+  const double dx = to.x_m - from.x_m;
+  const double dy = to.y_m - from.y_m;
+  return {c * dx + s * dy, -s * dx + c * dy, hal::wrapAngle(to.theta_rad - from.theta_rad)};
+}
+
+TEST_F(RobotContextTest, ALongWallIsSampledAtEveryStationIntoOneObserved) {
+  // Corridor 2's 9 m wall, under lamps a few metres apart: one stretch of it
+  // is not the colour of the rest.
+  planning::WorldModel corridor;
+  corridor.colors = {"wall"};
+  corridor.bounds = {-4.0, 4.0, -1.2, 1.2};
+  planning::CandidateRegion wall{"wall_right", 0, 0.0, -1.25, 1.3, 9.0, 2.6, {}};
+  wall.face = true;
+  wall.depth_m = 0.1;
+  wall.yaw_rad = std::numbers::pi / 2;
+  corridor.regions = {wall};
+  ColorLearningParams p;
+  p.localize = false;
+  p.filter.motion.odometry_gain = 1.0;
+  p.learner.policy = learning::ModelPolicy::kAllHist;
+  hal::Pose2D at{3.0, 0.0, -std::numbers::pi / 2};
+  vision::ColorMap corridor_map{vision::Quantizer{}, corridor.colors};
+  RobotContext c{corridor, {}, p, camera, legs, clock, corridor_map, at, 1};
+  ON_CALL(camera, pose()).WillByDefault(Return(hal::CameraPose{0.18, 0.0, 0.0}));
+  // A grey wall fills the view, wherever the robot stands.
+  hal::Frame grey(208, 160);
+  std::fill(grey.pixels.begin(), grey.pixels.end(), uint8_t{128});
+
+  c.onFrame(grey);
+  c.chooseNextColor();
+  ASSERT_EQ(c.currentColor(), 0);
+  c.beginColor();
+  c.planTarget();
+  ASSERT_EQ(c.stations().size(), 3u);
+  size_t collected = 0;
+  for (size_t k = 0; k < 3; ++k) {
+    ASSERT_EQ(c.station(), k);
+    EXPECT_NEAR(c.targetPose().x_m, c.stations()[k].x_m, 1e-6) << "faces its own stretch";
+    if (k > 0) {
+      // Seen from the last station the wall is in view, but that stretch is
+      // sampled: nothing is found until the robot stands at this one.
+      c.onFrame(grey);
+      EXPECT_FALSE(c.targetRegionFound()) << k;
+    }
+    EXPECT_CALL(legs, readOdometry())
+        .WillOnce(Return(odometryTo(at, c.targetPose())))
+        .WillRepeatedly(Return(hal::Odometry{}));
+    at = c.targetPose();
+    c.onFrame(grey);
+    ASSERT_TRUE(c.targetRegionFound()) << k;
+    for (int f = 0; f < p.frames_per_pose; ++f) {
+      EXPECT_FALSE(c.stationSampled()) << k;
+      c.onFrame(grey);
+      c.collectSamples();
+    }
+    if (k + 1 < 3) {
+      ASSERT_TRUE(c.stationSampled()) << k;
+      c.nextStation();
+      c.planTarget();  // on to the next, keeping Observed
+    } else {
+      EXPECT_FALSE(c.stationSampled()) << "the last station ends in the test";
+      EXPECT_TRUE(c.enoughSamples());
+    }
+    EXPECT_GT(c.observedCount(), collected) << "station " << k << " adds to the earlier ones";
+    collected = c.observedCount();
+  }
+  c.learnHistogram();
+  EXPECT_EQ(c.record(0).samples, collected);
+  // A retry after a failed Valid() starts again at the first station, afresh.
+  c.removeColorFromMap();
+  c.planTarget();
+  EXPECT_EQ(c.station(), 0u);
+  EXPECT_EQ(c.observedCount(), 0u);
+}
+
+TEST_F(RobotContextTest, ALaterStationMissedLearnsFromTheEarlierOnes) {
+  planning::WorldModel corridor;
+  corridor.colors = {"wall"};
+  corridor.bounds = {-4.0, 4.0, -1.2, 1.2};
+  planning::CandidateRegion wall{"wall_right", 0, 0.0, -1.25, 1.3, 9.0, 2.6, {}};
+  wall.face = true;
+  wall.yaw_rad = std::numbers::pi / 2;
+  corridor.regions = {wall};
+  ColorLearningParams p;
+  p.localize = false;
+  p.filter.motion.odometry_gain = 1.0;
+  const hal::Pose2D start{3.0, 0.0, -std::numbers::pi / 2};
+  vision::ColorMap corridor_map{vision::Quantizer{}, corridor.colors};
+  RobotContext c{corridor, {}, p, camera, legs, clock, corridor_map, start, 1};
+  ON_CALL(camera, pose()).WillByDefault(Return(hal::CameraPose{0.18, 0.0, 0.0}));
+  hal::Frame grey(208, 160);
+  std::fill(grey.pixels.begin(), grey.pixels.end(), uint8_t{128});
+  c.onFrame(grey);
+  c.chooseNextColor();
+  c.beginColor();
+  c.planTarget();
+  EXPECT_CALL(legs, readOdometry())
+      .WillOnce(Return(odometryTo(start, c.targetPose())))
+      .WillRepeatedly(Return(hal::Odometry{}));
+  for (int f = 0; f <= p.frames_per_pose; ++f) {
+    c.onFrame(grey);
+    c.collectSamples();
+  }
+  ASSERT_GE(c.observedCount(), p.min_samples);
+  c.nextStation();
+  c.planTarget();
+  c.startRotation();
+  EXPECT_FALSE(c.stationMissed()) << "still turning";
+  EXPECT_CALL(legs, readOdometry()).WillRepeatedly(Return(hal::Odometry{0.0, 0.0, 1.0}));
+  for (int f = 0; f < 7; ++f)
+    c.onFrame(grey);
+  ASSERT_TRUE(c.rotationExceeded());
+  EXPECT_TRUE(c.stationMissed());
+}
+
 TEST_F(RobotContextTest, TheFilterKeepsToTheWorldsField) {
   // A corridor, not the lab's 6 x 4 m the filter's params default to.
   planning::WorldModel corridor = world;
