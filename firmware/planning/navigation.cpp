@@ -16,6 +16,15 @@ constexpr double kMaxDiscWidthM = 1.0;
 
 }  // namespace
 
+std::vector<Obstacle> occludersOf(const WorldModel& world) {
+  std::vector<Obstacle> out;
+  for (const CandidateRegion& r : world.regions) {
+    if (r.on_floor || r.width_m > kMaxDiscWidthM) continue;
+    out.push_back({r.x_m, r.y_m, r.width_m / 2});
+  }
+  return out;
+}
+
 std::vector<Obstacle> obstaclesOf(const WorldModel& world) {
   std::vector<Obstacle> out;
   for (const CandidateRegion& r : world.regions) {

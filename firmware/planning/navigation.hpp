@@ -27,6 +27,9 @@ struct Obstacle {
 // The solid objects of `world` that stand in a walking robot's way: not floor
 // markings, and not the ball, which a robot pushes aside.
 std::vector<Obstacle> obstaclesOf(const WorldModel& world);
+// Every standing object narrower than a wall, the ball and raised parts
+// included, one disc each: what may stand between the lens and the floor.
+std::vector<Obstacle> occludersOf(const WorldModel& world);
 
 struct WalkParams {
   double walk_speed_mps = 0.2;

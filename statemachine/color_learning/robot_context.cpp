@@ -54,6 +54,7 @@ RobotContext::RobotContext(const planning::WorldModel& world,
       pose_(start),
       models_(world.colors.size()),
       obstacles_(planning::obstaclesOf(world)),
+      occluders_(planning::occludersOf(world)),
       floor_paint_(floorPaintOf(world)),
       detector_(perception::buildLandmarkTable(world), camera.intrinsics()),
       filter_(onField(params.filter, world.bounds)) {
@@ -163,10 +164,13 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   const auto center = [](int a, int b) { return 0.5 * (a + b); };
   const double dx = center(match.box.x0, match.box.x1) - center(predicted_.x0, predicted_.x1);
   const double dy = center(match.box.y0, match.box.y1) - center(predicted_.y0, predicted_.y1);
-  const int shrink_x =
-      static_cast<int>((1.0 - params_.sample_shrink) / 2 * (match.box.x1 - match.box.x0));
-  const int shrink_y =
-      static_cast<int>((1.0 - params_.sample_shrink) / 2 * (match.box.y1 - match.box.y0));
+  // An object's box is shrunk to keep its edges (and what is behind them) out.
+  // A floor's pixels are picked by geometry with a margin instead, and its
+  // box is the whole of its image: shrunk, it left out the corners the lens
+  // darkens, and a Gaussian of the middle missed 8 % of the lab's carpet.
+  const double shrink = candidate.on_floor ? 1.0 : params_.sample_shrink;
+  const int shrink_x = static_cast<int>((1.0 - shrink) / 2 * (match.box.x1 - match.box.x0));
+  const int shrink_y = static_cast<int>((1.0 - shrink) / 2 * (match.box.y1 - match.box.y0));
   box_ = {match.box.x0 + shrink_x, match.box.y0 + shrink_y, match.box.x1 - shrink_x,
           match.box.y1 - shrink_y};
   if (box_.area() < params_.min_region_px) return;
@@ -216,7 +220,7 @@ void RobotContext::gatherCandidatePixels(const planning::CandidateRegion& candid
     for (int x = box_.x0; x < box_.x1; ++x, px += 3) {
       if (labels_.at(x, y) != vision::kUnlabeled) continue;
       if (candidate.on_floor &&
-          !planning::showsFloorRegion(x, y, candidate, floor_paint_, obstacles_, pose_, camera,
+          !planning::showsFloorRegion(x, y, candidate, floor_paint_, occluders_, pose_, camera,
                                       lens, params_.floor_margin_m)) {
         continue;
       }

@@ -261,8 +261,10 @@ class RobotContext final : public ColorLearningContext {
   double feedback_dx_px_ = 0.0;
   double feedback_dy_px_ = 0.0;
   CandidateSearch search_;
-  vision::RegionExtractor regions_;  // of the last frame, for Valid() and localisation
-  std::vector<planning::Obstacle> obstacles_;
+  vision::RegionExtractor regions_;            // of the last frame, for Valid() and localisation
+  std::vector<planning::Obstacle> obstacles_;  // in the walk's way
+  // What may hide the floor: the ball too, which the walk pushes aside.
+  std::vector<planning::Obstacle> occluders_;
   // Every region of the floor and the paint on it, candidates or not (lines).
   std::vector<planning::CandidateRegion> floor_paint_;
   perception::ObjectDetector detector_;

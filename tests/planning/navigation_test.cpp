@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -133,6 +134,24 @@ TEST(Navigation, ObstaclesAreTheStandingObjectsMergedByObject) {
   WorldModel corridor;
   corridor.regions.push_back({"wall_left", 0, 0.0, 1.05, 1.25, 11.0, 2.5, {}});
   EXPECT_TRUE(obstaclesOf(corridor).empty()) << "a wall is no disc over the whole field";
+}
+
+TEST(Navigation, WhatHidesTheFloorIncludesTheBall) {
+  // The walk pushes the ball aside, but the lens cannot see the carpet
+  // through it: sampled as floor, it taught green orange.
+  const WorldModel field = autochroma::testing::defaultField();
+  const std::vector<Obstacle> occluders = occludersOf(field);
+  const auto at = [&](double x, double y) {
+    return std::count_if(occluders.begin(), occluders.end(), [&](const Obstacle& o) {
+      return std::hypot(o.x_m - x, o.y_m - y) < 1e-9;
+    });
+  };
+  EXPECT_EQ(at(0.5, 0.3), 1) << "the ball";
+  EXPECT_EQ(at(-0.8, -0.6), 1) << "the red robot";
+  EXPECT_EQ(at(0.0, 0.0), 0) << "floor paint hides nothing";
+  WorldModel corridor;
+  corridor.regions.push_back({"wall_left", 0, 0.0, 1.05, 1.25, 11.0, 2.5, {}});
+  EXPECT_TRUE(occludersOf(corridor).empty());
 }
 
 }  // namespace

@@ -165,9 +165,14 @@ TEST_F(RobotContextTest, CandidateIsFoundWherePredictedThenValid) {
 // Samples of a floor, learnt from 1.7 m left of the centre spot facing it,
 // through one Collecting frame; `wall_color` paints a wall across the far end.
 size_t floorSamples(const hal::Frame& frame, int wall_color,
-                    std::vector<planning::CandidateRegion> markings = {}) {
+                    std::vector<planning::CandidateRegion> markings = {}, bool with_ball = true,
+                    vision::ColorModel* learnt = nullptr) {
   planning::WorldModel world = autochroma::testing::defaultField();
   world.markings = std::move(markings);
+  if (!with_ball) {
+    std::erase_if(world.regions,
+                  [](const planning::CandidateRegion& r) { return r.object == "ball"; });
+  }
   planning::CandidateRegion wall{"far_wall", wall_color, 0.0, -2.1, 0.6, 4.0, 1.2, {}};
   wall.face = true;
   wall.yaw_rad = std::numbers::pi / 2;
@@ -191,6 +196,7 @@ size_t floorSamples(const hal::Frame& frame, int wall_color,
   EXPECT_TRUE(ctx.targetRegionFound());
   ctx.collectSamples();
   ctx.learnHistogram();
+  if (learnt != nullptr) *learnt = ctx.models()[autochroma::testing::kGreen];
   return ctx.record(autochroma::testing::kGreen).samples;
 }
 
@@ -201,6 +207,30 @@ TEST_F(RobotContextTest, AFloorIsSampledWithTheWallsOfItsColour) {
   const size_t floor_only = floorSamples(floorUnderWall(), autochroma::testing::kWhite);
   EXPECT_GT(floor_only, 0U);
   EXPECT_GT(with_wall, floor_only + 1000) << "the wall's rows above the floor are sampled";
+}
+
+TEST_F(RobotContextTest, TheBallIsNotSampledAsTheCarpet) {
+  // From 1.7 m left of the centre spot the ball (0.5, 0.3) lies in view.
+  const size_t with_ball = floorSamples(floorUnderWall(), autochroma::testing::kWhite);
+  const size_t without = floorSamples(floorUnderWall(), autochroma::testing::kWhite, {}, false);
+  EXPECT_LT(with_ball + 50, without) << "the ball's pixels, and what it hides, are left out";
+}
+
+TEST_F(RobotContextTest, AFloorIsSampledIntoTheImagesCorners) {
+  // The lens darkens the corners; a carpet sampled only in the middle of its
+  // image gave a Gaussian that missed 8 % of the lab's carpet. The floor's
+  // image from here (head tilted down) spans columns 1-207 and rows 34-110:
+  // a darker patch at its lower left corner.
+  hal::Frame frame = floorUnderWall();
+  const vision::Color3 corner{{40, 128, 128}};
+  for (int y = 98; y < 110; ++y)
+    for (int x = 2; x < 14; ++x)
+      std::copy(corner.c.begin(), corner.c.end(), frame.pixel(x, y));
+  vision::ColorModel learnt;
+  floorSamples(frame, autochroma::testing::kWhite, {}, true, &learnt);
+  const auto* h = std::get_if<vision::HistogramModel>(&learnt);
+  ASSERT_NE(h, nullptr);
+  EXPECT_GT(h->probability(corner), 0.0);
 }
 
 TEST_F(RobotContextTest, TheFieldsLinesAreNotSampledAsTheCarpet) {
