@@ -18,14 +18,23 @@ bool insideRectangle(const FloorPoint& p, const CandidateRegion& r, double grow_
   return std::abs(u) <= r.width_m / 2 + grow_m && std::abs(w) <= r.height_m / 2 + grow_m;
 }
 
-// The segment from a to b passes within radius of the disc's centre.
-bool segmentMeetsDisc(const FloorPoint& a, const FloorPoint& b, const Obstacle& o, double radius) {
+// The ray from a lens `lens_height_m` above a to the floor at b meets the
+// object: its ground track passes within `radius` of the object's centre, at
+// or below the object's top. The ray falls as it goes, so it clears the
+// object when it is still above the top where its track leaves the disc.
+bool rayMeetsObject(const FloorPoint& a, const FloorPoint& b, double lens_height_m,
+                    const Obstacle& o, double radius) {
   const double vx = b.x_m - a.x_m;
   const double vy = b.y_m - a.y_m;
   const double len2 = vx * vx + vy * vy;
-  double t = len2 > 0 ? ((o.x_m - a.x_m) * vx + (o.y_m - a.y_m) * vy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(a.x_m + t * vx - o.x_m, a.y_m + t * vy - o.y_m) <= radius;
+  if (len2 <= 0) return std::hypot(a.x_m - o.x_m, a.y_m - o.y_m) <= radius;
+  const double t = ((o.x_m - a.x_m) * vx + (o.y_m - a.y_m) * vy) / len2;
+  const double off2 = std::pow(a.x_m + t * vx - o.x_m, 2) + std::pow(a.y_m + t * vy - o.y_m, 2);
+  if (off2 > radius * radius) return false;
+  const double half = std::sqrt((radius * radius - off2) / len2);
+  if (t + half < 0.0 || t - half > 1.0) return false;  // the disc lies behind the lens or past b
+  const double leaves = std::min(t + half, 1.0);
+  return lens_height_m * (1.0 - leaves) <= o.height_m;
 }
 
 }  // namespace
@@ -69,7 +78,7 @@ bool showsFloorRegion(int x, int y, const CandidateRegion& floor,
   for (const Obstacle& o : obstacles) {
     const bool under =
         std::hypot(floor.x_m - o.x_m, floor.y_m - o.y_m) + floor_reach <= o.radius_m + margin_m;
-    if (!under && segmentMeetsDisc(eye, *p, o, o.radius_m + margin_m)) return false;
+    if (!under && rayMeetsObject(eye, *p, lens.height_m, o, o.radius_m + margin_m)) return false;
   }
   return true;
 }

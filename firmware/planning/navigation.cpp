@@ -20,7 +20,7 @@ std::vector<Obstacle> occludersOf(const WorldModel& world) {
   std::vector<Obstacle> out;
   for (const CandidateRegion& r : world.regions) {
     if (r.on_floor || r.width_m > kMaxDiscWidthM) continue;
-    out.push_back({r.x_m, r.y_m, r.width_m / 2});
+    out.push_back({r.x_m, r.y_m, r.width_m / 2, r.z_m + r.height_m / 2});
   }
   return out;
 }

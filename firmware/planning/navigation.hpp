@@ -9,6 +9,7 @@
 // need no more, and it costs nothing per frame.
 #pragma once
 
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct Obstacle {
   double x_m = 0.0;
   double y_m = 0.0;
   double radius_m = 0.0;
+  // Its top above the floor: a ray from the lens clears a ball it passes
+  // over. Unknown, it is taken as taller than anything seen over it.
+  double height_m = std::numeric_limits<double>::infinity();
 };
 
 // The solid objects of `world` that stand in a walking robot's way: not floor
