@@ -167,9 +167,13 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   // An object's box is shrunk to keep its edges (and what is behind them) out.
   // A floor's pixels are picked by geometry with a margin instead, and its
   // box is the whole of its image: shrunk, it left out the corners the lens
-  // darkens, and a Gaussian of the middle missed 8 % of the lab's carpet.
+  // darkens, and a Gaussian of the middle missed 8 % of the lab's carpet. A
+  // face's box lies inside it from end to end: only its foot and top, where
+  // the pose's error shows, are kept out (across, a fifth of the lab's blue
+  // goal and white border were missed).
   const double shrink = candidate.on_floor ? 1.0 : params_.sample_shrink;
-  const int shrink_x = static_cast<int>((1.0 - shrink) / 2 * (match.box.x1 - match.box.x0));
+  const double shrink_across = candidate.on_floor || candidate.face ? 1.0 : params_.sample_shrink;
+  const int shrink_x = static_cast<int>((1.0 - shrink_across) / 2 * (match.box.x1 - match.box.x0));
   const int shrink_y = static_cast<int>((1.0 - shrink) / 2 * (match.box.y1 - match.box.y0));
   box_ = {match.box.x0 + shrink_x, match.box.y0 + shrink_y, match.box.x1 - shrink_x,
           match.box.y1 - shrink_y};

@@ -88,6 +88,37 @@ TEST(FloorGeometry, OnlyPixelsWellInsideTheFloorAndClearOfPaintAndObjectsCount) 
   EXPECT_EQ(hidden, 0) << "pixels behind the obstacle";
 }
 
+TEST(FloorGeometry, ARayPassesOverAnObjectLowerThanItNotATallOne) {
+  // A ball (8 cm tall) 1 m ahead hides the carpet just behind it, not to the
+  // horizon as a robot taller than the lens does.
+  const CandidateRegion carpet = floorRect(2.0, 0.0, 4.0, 2.0, 0);
+  const std::vector<CandidateRegion> regions{carpet};
+  const hal::Pose2D robot{0.0, 0.0, 0.0};
+  const hal::CameraPose level{0.18, 0.0, 0.0};
+  const auto hiddenAlongTheAxis = [&](const Obstacle& o, double near_m, double far_m) {
+    int hidden = 0, seen = 0;
+    for (int y = 81; y < 160; ++y) {
+      const auto p = floorPointAt(103, y, robot, kCamera, level);
+      if (!p || p->x_m < near_m || p->x_m > far_m) continue;
+      const std::vector<Obstacle> in_the_way{o};
+      (showsFloorRegion(103, y, carpet, regions, in_the_way, robot, kCamera, level, 0.0)
+           ? seen
+           : hidden)++;
+    }
+    return std::pair{hidden, seen};
+  };
+  const Obstacle ball{1.0, 0.0, 0.04, 0.08};
+  // Over the ball the ray from 18 cm drops to 8 cm at 1.04 / (1 - 8 / 18) = 1.87 m.
+  EXPECT_EQ(hiddenAlongTheAxis(ball, 0.97, 1.8).second, 0) << "the ball and the floor behind it";
+  const auto [ball_hidden, ball_seen] = hiddenAlongTheAxis(ball, 1.95, 3.9);
+  EXPECT_EQ(ball_hidden, 0);
+  EXPECT_GT(ball_seen, 0) << "the carpet beyond shows over the ball";
+  const Obstacle robot_body{1.0, 0.0, 0.04};  // height unknown: taller than the lens
+  EXPECT_EQ(hiddenAlongTheAxis(robot_body, 1.95, 3.9).second, 0);
+  // Nearer than the object nothing is hidden.
+  EXPECT_EQ(hiddenAlongTheAxis(robot_body, 0.3, 0.9).first, 0);
+}
+
 TEST(FloorGeometry, ALineOnTheCarpetAndAShadowUnderARobotStillShow) {
   const CandidateRegion carpet = floorRect(1.0, 0.0, 2.0, 2.0, 0);
   const CandidateRegion line = floorRect(0.5, 0.0, 0.05, 2.0, 1);  // 0.7 m ahead

@@ -343,6 +343,42 @@ TEST_F(RobotContextTest, ALongWallIsSampledAtEveryStationIntoOneObserved) {
   EXPECT_EQ(c.observedCount(), 0u);
 }
 
+TEST_F(RobotContextTest, AWallIsSampledAcrossItsWholeWidth) {
+  // A face's box lies inside it from end to end; shrunk across as well, it
+  // left out the ends the lens darkens, and a Gaussian of the middle missed
+  // a fifth of the lab's blue goal and white border. Its foot and top, where
+  // the pose's error shows, are still kept out.
+  planning::WorldModel corridor;
+  corridor.colors = {"wall"};
+  corridor.bounds = {-4.0, 4.0, -1.2, 1.2};
+  planning::CandidateRegion wall{"wall_right", 0, 0.0, -1.25, 1.3, 2.0, 2.6, {}};
+  wall.face = true;
+  wall.yaw_rad = std::numbers::pi / 2;
+  corridor.regions = {wall};
+  ColorLearningParams p;
+  p.localize = false;
+  vision::ColorMap corridor_map{vision::Quantizer{}, corridor.colors};
+  // 1.25 m before the 2 m wall, which fills the view's width.
+  RobotContext c{
+      corridor, {}, p, camera, legs, clock, corridor_map, {0.0, 0.0, -std::numbers::pi / 2}, 1};
+  ON_CALL(camera, pose()).WillByDefault(Return(hal::CameraPose{0.18, 0.0, 0.0}));
+  hal::Frame frame(208, 160);
+  std::fill(frame.pixels.begin(), frame.pixels.end(), uint8_t{128});
+  c.onFrame(frame);
+  c.chooseNextColor();
+  c.beginColor();
+  c.planTarget();
+  c.onFrame(frame);
+  ASSERT_TRUE(c.targetRegionFound());
+  const planning::ImageBox predicted = c.predictedBox();
+  ASSERT_EQ(predicted.x0, 0);
+  ASSERT_EQ(predicted.x1, 208);
+  EXPECT_EQ(c.sampleBox().x0, 0);
+  EXPECT_EQ(c.sampleBox().x1, 208);
+  EXPECT_GT(c.sampleBox().y0, predicted.y0);
+  EXPECT_LT(c.sampleBox().y1, predicted.y1);
+}
+
 TEST_F(RobotContextTest, ALaterStationMissedLearnsFromTheEarlierOnes) {
   planning::WorldModel corridor;
   corridor.colors = {"wall"};
