@@ -273,20 +273,33 @@ hal::Odometry odometryTo(const hal::Pose2D& from, const hal::Pose2D& to) {
   return {c * dx + s * dy, -s * dx + c * dy, hal::wrapAngle(to.theta_rad - from.theta_rad)};
 }
 
-TEST_F(RobotContextTest, ALongWallIsSampledAtEveryStationIntoOneObserved) {
-  // Corridor 2's 9 m wall, under lamps a few metres apart: one stretch of it
-  // is not the colour of the rest.
+// Corridor 2's field and one wall of the given length, the only colour, its
+// face looking along +y into the corridor.
+planning::WorldModel corridorWithWall(double length_m) {
   planning::WorldModel corridor;
   corridor.colors = {"wall"};
   corridor.bounds = {-4.0, 4.0, -1.2, 1.2};
-  planning::CandidateRegion wall{"wall_right", 0, 0.0, -1.25, 1.3, 9.0, 2.6, {}};
+  planning::CandidateRegion wall{"wall_right", 0, 0.0, -1.25, 1.3, length_m, 2.6, {}};
   wall.face = true;
   wall.depth_m = 0.1;
   wall.yaw_rad = std::numbers::pi / 2;
   corridor.regions = {wall};
+  return corridor;
+}
+
+// Dead reckoning that is exact, so that a test puts the robot where it wants.
+ColorLearningParams exactOdometry() {
   ColorLearningParams p;
   p.localize = false;
   p.filter.motion.odometry_gain = 1.0;
+  return p;
+}
+
+TEST_F(RobotContextTest, ALongWallIsSampledAtEveryStationIntoOneObserved) {
+  // Corridor 2's 9 m wall, under lamps a few metres apart: one stretch of it
+  // is not the colour of the rest.
+  const planning::WorldModel corridor = corridorWithWall(9.0);
+  ColorLearningParams p = exactOdometry();
   p.learner.policy = learning::ModelPolicy::kAllHist;
   hal::Pose2D at{3.0, 0.0, -std::numbers::pi / 2};
   vision::ColorMap corridor_map{vision::Quantizer{}, corridor.colors};
@@ -348,15 +361,8 @@ TEST_F(RobotContextTest, AWallIsSampledAcrossItsWholeWidth) {
   // left out the ends the lens darkens, and a Gaussian of the middle missed
   // a fifth of the lab's blue goal and white border. Its foot and top, where
   // the pose's error shows, are still kept out.
-  planning::WorldModel corridor;
-  corridor.colors = {"wall"};
-  corridor.bounds = {-4.0, 4.0, -1.2, 1.2};
-  planning::CandidateRegion wall{"wall_right", 0, 0.0, -1.25, 1.3, 2.0, 2.6, {}};
-  wall.face = true;
-  wall.yaw_rad = std::numbers::pi / 2;
-  corridor.regions = {wall};
-  ColorLearningParams p;
-  p.localize = false;
+  const planning::WorldModel corridor = corridorWithWall(2.0);
+  ColorLearningParams p = exactOdometry();
   vision::ColorMap corridor_map{vision::Quantizer{}, corridor.colors};
   // 1.25 m before the 2 m wall, which fills the view's width.
   RobotContext c{
@@ -380,16 +386,8 @@ TEST_F(RobotContextTest, AWallIsSampledAcrossItsWholeWidth) {
 }
 
 TEST_F(RobotContextTest, ALaterStationMissedLearnsFromTheEarlierOnes) {
-  planning::WorldModel corridor;
-  corridor.colors = {"wall"};
-  corridor.bounds = {-4.0, 4.0, -1.2, 1.2};
-  planning::CandidateRegion wall{"wall_right", 0, 0.0, -1.25, 1.3, 9.0, 2.6, {}};
-  wall.face = true;
-  wall.yaw_rad = std::numbers::pi / 2;
-  corridor.regions = {wall};
-  ColorLearningParams p;
-  p.localize = false;
-  p.filter.motion.odometry_gain = 1.0;
+  const planning::WorldModel corridor = corridorWithWall(9.0);
+  ColorLearningParams p = exactOdometry();
   const hal::Pose2D start{3.0, 0.0, -std::numbers::pi / 2};
   vision::ColorMap corridor_map{vision::Quantizer{}, corridor.colors};
   RobotContext c{corridor, {}, p, camera, legs, clock, corridor_map, start, 1};
