@@ -6,9 +6,9 @@
 
 namespace autochroma::planning {
 
-ViewParams stationView(const ViewParams& view, std::size_t stations, const StationParams& params) {
+ViewParams stationView(const ViewParams& view, bool several, const StationParams& params) {
   ViewParams v = view;
-  if (stations > 1) v.max_distance_m = std::min(v.max_distance_m, params.max_distance_m);
+  if (several) v.max_distance_m = std::min(v.max_distance_m, params.max_distance_m);
   return v;
 }
 
@@ -36,7 +36,7 @@ std::vector<CandidateRegion> samplingStations(const CandidateRegion& region,
   limit(region.y_m, wy, bounds.y_min_m, bounds.y_max_m);
   if (t1 <= t0) return {region};
   // From the viewing distance the view spans 2 d tan(fov / 2) of the face.
-  const double covered = 2.0 * viewingDistance(region, camera, stationView(view, 2, params)) *
+  const double covered = 2.0 * viewingDistance(region, camera, stationView(view, true, params)) *
                          std::tan(camera.fov_horizontal_rad / 2);
   const double length = t1 - t0;
   const int n =

@@ -32,8 +32,9 @@ struct StationParams {
   double max_distance_m = 1.8;
 };
 
-// The view parameters for sampling `stations` (more than one: closer).
-ViewParams stationView(const ViewParams& view, std::size_t stations, const StationParams& params);
+// The view parameters for a station: closer than `view`'s when the region
+// has several.
+ViewParams stationView(const ViewParams& view, bool several, const StationParams& params);
 
 // The stretches of `region` to sample, each a region of its own (centre and
 // width along the face), in walking order from the end nearest `robot`.

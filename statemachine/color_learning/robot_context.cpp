@@ -171,10 +171,10 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   // face's box lies inside it from end to end: only its foot and top, where
   // the pose's error shows, are kept out (across, a fifth of the lab's blue
   // goal and white border were missed).
-  const double shrink = candidate.on_floor ? 1.0 : params_.sample_shrink;
-  const double shrink_across = candidate.on_floor || candidate.face ? 1.0 : params_.sample_shrink;
-  const int shrink_x = static_cast<int>((1.0 - shrink_across) / 2 * (match.box.x1 - match.box.x0));
-  const int shrink_y = static_cast<int>((1.0 - shrink) / 2 * (match.box.y1 - match.box.y0));
+  const double kept_down = candidate.on_floor ? 1.0 : params_.sample_shrink;
+  const double kept_across = candidate.on_floor || candidate.face ? 1.0 : params_.sample_shrink;
+  const int shrink_x = static_cast<int>((1.0 - kept_across) / 2 * (match.box.x1 - match.box.x0));
+  const int shrink_y = static_cast<int>((1.0 - kept_down) / 2 * (match.box.y1 - match.box.y0));
   box_ = {match.box.x0 + shrink_x, match.box.y0 + shrink_y, match.box.x1 - shrink_x,
           match.box.y1 - shrink_y};
   if (box_.area() < params_.min_region_px) return;
@@ -390,7 +390,7 @@ void RobotContext::planTarget() {
   }
   target_ = planning::bestTargetPose(
       stations_[station_], pose_, camera_.intrinsics(), world_.bounds,
-      planning::stationView(params_.view, stations_.size(), params_.stations), world_.regions);
+      planning::stationView(params_.view, stations_.size() > 1, params_.stations), world_.regions);
   // Time[Color] bounds the search for a colour, not the walk to it: the
   // first target's walk is added, so a goal at the field's far end (4 m, 20 s
   // at walking speed) is not given up on the way there; so is each walk on

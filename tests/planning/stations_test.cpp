@@ -90,8 +90,8 @@ TEST(Stations, StationsStandCloserAndFaceTheirStretch) {
   const ViewParams view;
   const StationParams params;
   // One station keeps the view's own distance; several stand within reach of the wall.
-  EXPECT_DOUBLE_EQ(stationView(view, 1, params).max_distance_m, view.max_distance_m);
-  const ViewParams near = stationView(view, 3, params);
+  EXPECT_DOUBLE_EQ(stationView(view, false, params).max_distance_m, view.max_distance_m);
+  const ViewParams near = stationView(view, true, params);
   EXPECT_DOUBLE_EQ(near.max_distance_m, params.max_distance_m);
   const auto stations = samplingStations(rightWall(), {3.0, 0.0, 0.0}, camera, corridor(), view);
   for (const CandidateRegion& s : stations) {
