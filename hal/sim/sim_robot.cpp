@@ -25,22 +25,51 @@ hal::Odometry SimRobot::readOdometry() {
   return out;
 }
 
-double SimRobot::penetration(double x, double y) const {
+SimRobot::Contact SimRobot::contact(double x, double y) const {
   const double r = params_.body_radius_m;
-  // How far the body disc's bounding square reaches into the room's walls.
-  double depth = std::max({0.0, scene_.room_x_min + r - x, x - (scene_.room_x_max - r),
-                           scene_.room_y_min + r - y, y - (scene_.room_y_max - r)});
+  Contact deepest;
+  const auto consider = [&](double depth, double nx, double ny) {
+    if (depth > deepest.depth) deepest = {depth, nx, ny};
+  };
+  // The room's walls, each a plane.
+  consider(scene_.room_x_min + r - x, 1, 0);
+  consider(x - (scene_.room_x_max - r), -1, 0);
+  consider(scene_.room_y_min + r - y, 0, 1);
+  consider(y - (scene_.room_y_max - r), 0, -1);
   // Solids the body cannot pass: anything reaching below the body's top.
   for (const Solid& s : scene_.solids) {
     if (s.aabb_min[2] > 0.25F) continue;
     // A ball is pushed aside, not walked into: the sim does not move it, so
     // the robot passes through it.
     if (s.aabb_max[2] < 0.1F) continue;
-    const double into = std::min({x - (s.aabb_min[0] - r), (s.aabb_max[0] + r) - x,
-                                  y - (s.aabb_min[1] - r), (s.aabb_max[1] + r) - y});
-    depth = std::max(depth, into);
+    // The disc against the box's footprint: the nearest point of the
+    // footprint, and how far inside the radius it is. A corner pushes the
+    // body away along the diagonal, so a grazed corner turns it aside.
+    const double cx =
+        std::clamp(x, static_cast<double>(s.aabb_min[0]), static_cast<double>(s.aabb_max[0]));
+    const double cy =
+        std::clamp(y, static_cast<double>(s.aabb_min[1]), static_cast<double>(s.aabb_max[1]));
+    const double d = std::hypot(x - cx, y - cy);
+    if (d > 0.0) {
+      consider(r - d, (x - cx) / d, (y - cy) / d);
+      continue;
+    }
+    // The centre inside the footprint: out through the nearest face.
+    const double to_x0 = x - s.aabb_min[0];
+    const double to_x1 = s.aabb_max[0] - x;
+    const double to_y0 = y - s.aabb_min[1];
+    const double to_y1 = s.aabb_max[1] - y;
+    const double nearest = std::min({to_x0, to_x1, to_y0, to_y1});
+    if (nearest == to_x0)
+      consider(r + to_x0, -1, 0);
+    else if (nearest == to_x1)
+      consider(r + to_x1, 1, 0);
+    else if (nearest == to_y0)
+      consider(r + to_y0, 0, -1);
+    else
+      consider(r + to_y1, 0, 1);
   }
-  return depth;
+  return deepest;
 }
 
 void SimRobot::advance(double dt_s) {
@@ -75,14 +104,37 @@ void SimRobot::advance(double dt_s) {
   const hal::Pose2D next = hal::compose(
       pose_, {dx * keep, dy * keep,
               dth * keep + rng_.normal(0.0, params_.slippage * 0.2 * std::hypot(dx, dy))});
-  // A step into a solid stalls; one out of it does not, so a body that
-  // starts against a wall can back away from it.
-  const double into = penetration(next.x_m, next.y_m);
-  stalled_ = into > 0.0 && into >= penetration(pose_.x_m, pose_.y_m);
-  if (stalled_) {
-    pose_.theta_rad = next.theta_rad;  // it can still turn on the spot
-  } else {
+  // A step into a solid is refused; one out of it is not, so a body that
+  // starts against a wall can back away from it. A refused step slides along
+  // the surface it met instead (the part of the step along the contact's
+  // normal is dropped): legs that graze a corner are pushed around it, as a
+  // real robot's are, rather than walking on the spot for as long as they push.
+  const double here = contact(pose_.x_m, pose_.y_m).depth;
+  const auto refused = [&](double x, double y) {
+    const double into = contact(x, y).depth;
+    return into > 0.0 && into >= here;
+  };
+  stalled_ = refused(next.x_m, next.y_m);
+  if (!stalled_) {
     pose_ = next;
+  } else {
+    const Contact c = contact(next.x_m, next.y_m);
+    const double step_x = next.x_m - pose_.x_m;
+    const double step_y = next.y_m - pose_.y_m;
+    const double along_normal = step_x * c.nx + step_y * c.ny;
+    double slide_x = pose_.x_m + step_x - along_normal * c.nx;
+    double slide_y = pose_.y_m + step_y - along_normal * c.ny;
+    // Around a corner the tangent leaves the body a hair inside the curve:
+    // it is pushed back out, to no deeper than it was.
+    const Contact after = contact(slide_x, slide_y);
+    const double deeper = std::max(0.0, after.depth - here);
+    slide_x += deeper * after.nx;
+    slide_y += deeper * after.ny;
+    if (contact(slide_x, slide_y).depth <= std::max(here, 1e-9)) {
+      pose_.x_m = slide_x;
+      pose_.y_m = slide_y;
+    }
+    pose_.theta_rad = next.theta_rad;  // it can still turn on the spot
   }
   gait_phase_ =
       std::fmod(gait_phase_ + 2 * std::numbers::pi * params_.gait_hz * dt_s, 2 * std::numbers::pi);

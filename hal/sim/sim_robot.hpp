@@ -67,8 +67,14 @@ class SimRobot final : public hal::Locomotion {
   bool stalled() const { return stalled_; }
 
  private:
-  // How deep the body at (x, y) is in the room's walls or a solid; 0 if clear.
-  double penetration(double x, double y) const;
+  // How deep the body's disc at (x, y) is in the room's walls or a solid (0 if
+  // clear), and the unit normal pointing out of the deepest contact.
+  struct Contact {
+    double depth = 0.0;
+    double nx = 0.0;
+    double ny = 0.0;
+  };
+  Contact contact(double x, double y) const;
 
   const Scene& scene_;
   SimRobotParams params_;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "planning/world_file.hpp"
 
 namespace autochroma::sim {
@@ -49,6 +51,29 @@ TEST(SimRobot, ObjectsBlockTheBody) {
   EXPECT_TRUE(robot.stalled());
   EXPECT_LT(robot.truePose().x_m, 1.4 - 0.12 + 1e-6);
   EXPECT_GT(robot.truePose().x_m, 1.0);
+}
+
+TEST(SimRobot, ABodyWalkingObliquelyIntoASolidSlidesAlongItsFace) {
+  const Scene s = scene();
+  // 30 degrees off the box's x = 1.4 face (it spans y = -1 .. 1).
+  SimRobot robot(s, SimRobotParams{}, {1.0, -0.5, std::numbers::pi / 6}, 0.18, 1);
+  walkFor(robot, {0.3, 0, 0}, 6.0);
+  EXPECT_TRUE(robot.stalled());
+  EXPECT_LT(robot.truePose().x_m, 1.4 - 0.12 + 1e-6);
+  // Held at the face, it would have stopped at y = -0.34; sliding, it keeps
+  // the half of the 1.8 m commanded that runs along the face.
+  EXPECT_GT(robot.truePose().y_m, 0.1);
+  EXPECT_LT(robot.truePose().y_m, 0.45);
+}
+
+TEST(SimRobot, ABodyGrazingACornerIsPushedPastIt) {
+  const Scene s = scene();
+  // The box's corner is at (1.4, 1.0): a walk along y = 1.06 clips it with the
+  // body's 0.12 m radius. The corner pushes the body aside, and it walks on.
+  SimRobot robot(s, SimRobotParams{}, {0.5, 1.06, 0}, 0.18, 1);
+  walkFor(robot, {0.3, 0, 0}, 8.0);
+  EXPECT_GT(robot.truePose().x_m, 2.0);
+  EXPECT_GE(robot.truePose().y_m, 1.0 + 0.12 - 1e-6);
 }
 
 TEST(SimRobot, ABodyStartedAgainstASolidBacksAwayButGoesNoDeeper) {
