@@ -1,5 +1,6 @@
 #include "telemetry/robot_params.hpp"
 
+#include <array>
 #include <stdexcept>
 
 namespace autochroma::telemetry {
@@ -54,11 +55,18 @@ ParamTable robotParamTable(RobotTunables& t) {
       bindField(l.learner.fit.num_trials));
   add(table, {"FIT_P_THRESH", "", kReal32, 0, 1, 0.05, "Gaussian iff p >= this"},
       bindField(l.learner.p_threshold));
-  add(table,
-      {"HIST_BINS", "bins", kInt32, 1, 256, learning::ColorLearnerParams{}.histogram_bins[0],
-       "histogram bins per channel"},
+  // Luminance and chroma apart, as the learner keeps them (16 and 32): one
+  // value for all three would undo that with any PARAM_SET.
+  constexpr std::array<uint16_t, 3> bins = learning::ColorLearnerParams{}.histogram_bins;
+  add(table, {"HIST_BINS_Y", "bins", kInt32, 1, 256, bins[0], "histogram bins of luminance"},
       {[&l] { return static_cast<double>(l.learner.histogram_bins[0]); },
-       [&l](double v) { l.learner.histogram_bins.fill(static_cast<uint16_t>(v)); }});
+       [&l](double v) { l.learner.histogram_bins[0] = static_cast<uint16_t>(v); }});
+  add(table, {"HIST_BINS_C", "bins", kInt32, 1, 256, bins[1], "histogram bins of Cb and of Cr"},
+      {[&l] { return static_cast<double>(l.learner.histogram_bins[1]); },
+       [&l](double v) {
+         l.learner.histogram_bins[1] = static_cast<uint16_t>(v);
+         l.learner.histogram_bins[2] = static_cast<uint16_t>(v);
+       }});
   add(table, {"LRN_EXCL_SIGMA", "sigma", kReal32, 0, 20, 4, "skip pixels near known means"},
       bindField(l.learner.exclusion_sigmas));
   planning::PlannerWeights& w = t.weights;

@@ -34,8 +34,9 @@ TEST(RobotParams, EveryEntryIsAValidMavlinkNameAndStartsAtTheStructDefault) {
     EXPECT_DOUBLE_EQ(table.value(i), s.default_value) << s.name;
   }
   for (const char* name :
-       {"CL_TIME_COLOR", "CL_ANG_TH", "MAP_K_SIGMA", "FIT_TRIALS", "FIT_P_THRESH", "HIST_BINS",
-        "PLAN_W_DIST", "PLAN_W_SIZE", "PLAN_W_UNIQUE", "FS_HIST_BINS", "FS_GMM_COMP", "FS_THETA"}) {
+       {"CL_TIME_COLOR", "CL_ANG_TH", "MAP_K_SIGMA", "FIT_TRIALS", "FIT_P_THRESH", "HIST_BINS_Y",
+        "HIST_BINS_C", "PLAN_W_DIST", "PLAN_W_SIZE", "PLAN_W_UNIQUE", "FS_HIST_BINS", "FS_GMM_COMP",
+        "FS_THETA"}) {
     EXPECT_TRUE(table.find(name).has_value()) << name;
   }
 }
@@ -48,14 +49,15 @@ TEST(RobotParams, SetsReachTheLiveFieldsAndApplyToARun) {
   ASSERT_TRUE(table.set("MAP_K_SIGMA", 5).ok());
   ASSERT_TRUE(table.set("FIT_TRIALS", 50).ok());
   ASSERT_TRUE(table.set("FIT_P_THRESH", 0.1).ok());
-  ASSERT_TRUE(table.set("HIST_BINS", 24).ok());
+  ASSERT_TRUE(table.set("HIST_BINS_Y", 24).ok());
+  ASSERT_TRUE(table.set("HIST_BINS_C", 40).ok());
   ASSERT_TRUE(table.set("PLAN_W_UNIQUE", 3.5).ok());
   EXPECT_EQ(t.learning.time_per_color_s, 30);
   EXPECT_EQ(t.learning.rotation_limit_rad, 3.0);
   EXPECT_EQ(t.learning.map.sigma_gate, 5);
   EXPECT_EQ(t.learning.learner.fit.num_trials, 50);
   EXPECT_EQ(t.learning.learner.p_threshold, 0.1);
-  EXPECT_EQ(t.learning.learner.histogram_bins, (std::array<uint16_t, 3>{24, 24, 24}));
+  EXPECT_EQ(t.learning.learner.histogram_bins, (std::array<uint16_t, 3>{24, 40, 40}));
   EXPECT_EQ(t.weights.unique, 3.5);
 
   color_learning::ColorLearningParams run;
