@@ -110,20 +110,16 @@ void SimRobot::advance(double dt_s) {
   // normal is dropped): legs that graze a corner are pushed around it, as a
   // real robot's are, rather than walking on the spot for as long as they push.
   const double here = contact(pose_.x_m, pose_.y_m).depth;
-  const auto refused = [&](double x, double y) {
-    const double into = contact(x, y).depth;
-    return into > 0.0 && into >= here;
-  };
-  stalled_ = refused(next.x_m, next.y_m);
+  const Contact met = contact(next.x_m, next.y_m);
+  stalled_ = met.depth > 0.0 && met.depth >= here;
   if (!stalled_) {
     pose_ = next;
   } else {
-    const Contact c = contact(next.x_m, next.y_m);
     const double step_x = next.x_m - pose_.x_m;
     const double step_y = next.y_m - pose_.y_m;
-    const double along_normal = step_x * c.nx + step_y * c.ny;
-    double slide_x = pose_.x_m + step_x - along_normal * c.nx;
-    double slide_y = pose_.y_m + step_y - along_normal * c.ny;
+    const double along_normal = step_x * met.nx + step_y * met.ny;
+    double slide_x = pose_.x_m + step_x - along_normal * met.nx;
+    double slide_y = pose_.y_m + step_y - along_normal * met.ny;
     // Around a corner the tangent leaves the body a hair inside the curve:
     // it is pushed back out, to no deeper than it was.
     const Contact after = contact(slide_x, slide_y);
