@@ -379,6 +379,14 @@ bool ObjectDetector::detectGoal(const Region& r, int goal, const vision::RegionE
   const double d =
       geometry_.distanceFromRows(top(r), bottom(r), spec.topZ(), spec.bottomZ(), camera.tilt_rad);
   if (!(d >= params_.min_distance_m && d <= params_.max_distance_m)) return false;
+  // Its foot stands on the floor at that distance: a beacon's band, cut at
+  // the image's side where its width says nothing, spans rows a goal would
+  // 3 times as far off, but its lower edge is above the lens, where no
+  // goal's foot can show. Corridor 1 put its yellow goal 2.5 m from where it
+  // stood once the band's yellow was learnt.
+  const double d_foot =
+      geometry_.distanceFromRow(bottom(r), spec.bottomZ(), camera.height_m, camera.tilt_rad);
+  if (!(d_foot > 0) || !within(d_foot, d, tol)) return false;
   const double half = std::atan(spec.width_m / 2 / d);
   const double expected_width =
       geometry_.widthInImagePx(spec.width_m, d, out.bearing_rad - camera.pan_rad);

@@ -59,6 +59,18 @@ double CandidateSearch::variance(const Sums& s) {
   return std::max(var, 0.0);  // rounding can take it just below 0
 }
 
+bool CandidateSearch::nearReference(const Sums& s, const CandidateSearchParams& params) {
+  if (!params.use_reference) return true;
+  const std::array<double, 3>& ref = params.reference;
+  const double gain = (s.s[0] / s.n) / std::max(ref[0], 1.0);
+  double d2 = 0;
+  for (int c = 1; c < 3; ++c) {
+    const double d = (s.s[c] / s.n - 128.0) - gain * (ref[c] - 128.0);
+    d2 += d * d;
+  }
+  return d2 <= params.reference_distance * params.reference_distance;
+}
+
 CandidateMatch CandidateSearch::inPlace(const planning::ImageBox& predicted,
                                         double min_unlabeled_fraction) const {
   CandidateMatch m;
@@ -130,7 +142,7 @@ CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
       // Mostly inside the image, so the statistics are of the object.
       if (b.area() * 2 < bw * bh) continue;
       const Sums s = sums(b);
-      if (s.unlabeled < params.min_unlabeled_fraction * s.n) continue;
+      if (s.unlabeled < params.min_unlabeled_fraction * s.n || !nearReference(s, params)) continue;
       const double var = variance(s);
       const Contrast contrast = ringContrast(b, s, params.open_contrast, params.open_ends);
       // An object that fills most of the view (a corridor's wall, the floor)

@@ -11,6 +11,7 @@
 // straying from the prediction. Integral images make each placement O(1).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -53,6 +54,13 @@ struct CandidateSearchParams {
   // segment), so only above and below must it stand out.
   bool open_ends = false;
   double fills_view_fraction = 0.4;  // boxes this large need no contrast
+  // Refining a known colour from another object: only placements whose mean
+  // chroma lies within reference_distance of the reference's, scaled by
+  // the ratio of their luminances (a dimmer light scales Y, Cb - 128 and
+  // Cr - 128 alike), are candidates.
+  bool use_reference = false;
+  std::array<double, 3> reference{};  // Y, Cb, Cr
+  double reference_distance = 20.0;
 };
 
 struct CandidateMatch {
@@ -86,6 +94,8 @@ class CandidateSearch {
                         bool open_ends) const;
   // Summed over the three channels.
   static double variance(const Sums& s);
+  // Whether the mean colour of `s` is the reference's under other light.
+  static bool nearReference(const Sums& s, const CandidateSearchParams& params);
 
   int w_ = 0, h_ = 0;
   // (w + 1) x (h + 1) each: channel sums, sum of squares, unlabelled count.

@@ -64,8 +64,19 @@ class ColorLearningContext {
   // Line 18, Valid(): a suitable object is found with the updated map.
   virtual bool colorValid() const = 0;
   virtual void removeColorFromMap() = 0;  // line 19
-  virtual void nextColor() = 0;           // line 25: i = i + 1
-  virtual void writeResults() = 0;        // line 29
+  // Line 15 over more objects than one (refinement.hpp): a valid histogram
+  // is updated from the colour's other candidates that another colour needs
+  // beside them, one at a time, while Time[Color] lasts. refinable(): the
+  // colour just validated is a histogram and such a candidate is left;
+  // refine() keeps the validated model and makes that candidate the target.
+  virtual bool refinable() const = 0;
+  virtual void refine() = 0;
+  // The colour being learnt is valid already, and is being refined.
+  virtual bool refining() const = 0;
+  // A refined histogram that fails Valid() gives way to the validated one.
+  virtual void revertRefinement() = 0;
+  virtual void nextColor() = 0;     // line 25: i = i + 1
+  virtual void writeResults() = 0;  // line 29
 };
 
 }  // namespace autochroma::color_learning

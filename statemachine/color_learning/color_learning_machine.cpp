@@ -46,6 +46,20 @@ bool gaussianFits(const Ctx& c, const Event&) {
 bool colorValid(const Ctx& c, const Event&) {
   return c.colorValid();
 }
+bool refinable(const Ctx& c, const Event&) {
+  return c.refinable();
+}
+bool refining(const Ctx& c, const Event&) {
+  return c.refining();
+}
+// Refining, the candidate already shows as the colour: nothing to add.
+bool candidateShowsColor(const Ctx& c, const Event&) {
+  return c.refining() && c.colorValid();
+}
+// Refining, the model type is chosen: the samples update the histogram.
+bool refinementSampled(const Ctx& c, const Event&) {
+  return c.refining() && c.enoughSamples();
+}
 
 // Transition actions.
 void stopMotion(Ctx& c, const Event&) {
@@ -65,6 +79,12 @@ void nextStation(Ctx& c, const Event&) {
 }
 void removeColorFromMap(Ctx& c, const Event&) {
   c.removeColorFromMap();
+}
+void refine(Ctx& c, const Event&) {
+  c.refine();
+}
+void revertRefinement(Ctx& c, const Event&) {
+  c.revertRefinement();
 }
 
 // Entry and exit actions: each step of Algorithm 1 runs once, on entry.
@@ -131,7 +151,7 @@ const std::array<StateDef, kStateCount> kStates{{
 
 // In table order within a source: the first transition whose guard holds wins,
 // and an event a state does not handle bubbles to its parent.
-const std::array<TransitionDef, 33> kTransitions{{
+const std::array<TransitionDef, 38> kTransitions{{
     {kIdle, kStart, kLearning},
     {kIdle, kAbort, kAborted},
     // Operator commands and faults, for every state inside Learning.
@@ -151,9 +171,11 @@ const std::array<TransitionDef, 33> kTransitions{{
     {kLearningColor, kTick, kNextColor, colorTimeExceeded, "colorTimeExceeded"},
     // Lines 5-8 and 22.
     {kSelectTarget, kFrame, kMoving},
+    {kMoving, kFrame, kValidating, candidateShowsColor, "candidateShowsColor", stopMotion},
     {kMoving, kFrame, kModelling, targetRegionFound, "targetRegionFound", stopMotion},
     {kMoving, kFrame, kSearching, atTargetPose, "atTargetPose", startRotation},
     {kMoving, kFrame, kNoState, nullptr, nullptr, steer},  // monitored frame by frame
+    {kSearching, kFrame, kValidating, candidateShowsColor, "candidateShowsColor", stopMotion},
     {kSearching, kFrame, kModelling, targetRegionFound, "targetRegionFound", stopMotion},
     // A later station of a long wall not found: learn from the earlier ones.
     {kSearching, kFrame, kFitTest, stationMissed, "stationMissed", stopMotion},
@@ -161,6 +183,7 @@ const std::array<TransitionDef, 33> kTransitions{{
     {kSearching, kFrame, kNoState},  // keep turning
     // Lines 9-16. Line 9 over every station of a long wall, then the test.
     {kCollecting, kFrame, kSelectTarget, stationSampled, "stationSampled", nextStation},
+    {kCollecting, kFrame, kLearnHistogram, refinementSampled, "refinementSampled"},
     {kCollecting, kFrame, kFitTest, enoughSamples, "enoughSamples"},
     {kCollecting, kFrame, kSelectTarget, candidateLost, "candidateLost"},
     {kCollecting, kFrame, kNoState, nullptr, nullptr, collectSamples},
@@ -169,9 +192,12 @@ const std::array<TransitionDef, 33> kTransitions{{
     {kLearnGaussian, kFrame, kUpdatingMap},
     {kLearnHistogram, kFrame, kUpdatingMap},
     // Lines 17-20: an invalid colour is removed and the attempt starts over
-    // until Time[Color] runs out.
+    // until Time[Color] runs out. A valid histogram is refined (line 15) from
+    // the colour's other candidates; a refinement that is not valid is undone.
     {kUpdatingMap, kFrame, kValidating},
+    {kValidating, kFrame, kSelectTarget, refinable, "refinable", refine},
     {kValidating, kFrame, kNextColor, colorValid, "colorValid"},
+    {kValidating, kFrame, kNextColor, refining, "refining", revertRefinement},
     {kValidating, kFrame, kSelectTarget, nullptr, "else", removeColorFromMap},
     // Lines 25-26 ran on entry; back to line 4.
     {kNextColor, kFrame, kSelectColor},

@@ -14,7 +14,10 @@
 //         LearnGaussian  lines 11-12
 //         LearnHistogram lines 14-15
 //       UpdatingMap    line 17
-//       Validating     lines 18-19  Valid(), else RemoveFromMap and retry
+//       Validating     lines 18-19  Valid(), else RemoveFromMap and retry; a
+//                      valid histogram goes on to the colour's next candidate
+//                      (line 15 again: SelectTarget, and from Collecting
+//                      straight to LearnHistogram), undone if not valid
 //     NextColor        lines 24-26
 //   Paused, Fault      operator pause; HAL fault or lost camera; both resume
 //                      Learning through its history

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "color_learning/refinement.hpp"
 #include "planning/floor_geometry.hpp"
 #include "planning/occlusion.hpp"
 #include "vision/color_map_file.hpp"
@@ -144,6 +145,11 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   CandidateSearchParams search = params_.search;
   search.min_unlabeled_fraction = params_.min_unlabeled_fraction;
   search.open_ends = candidate.face;
+  if (refining_) {
+    search.use_reference = true;
+    search.reference = learnt_mean_[static_cast<size_t>(color_)];
+    search.reference_distance = params_.refine_max_chroma_distance;
+  }
   CandidateMatch match;
   if (candidate.on_floor) {
     // The floor does not move when the legs slip, and sliding toward the most
@@ -180,8 +186,11 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   if (box_.area() < params_.min_region_px) return;
   // A region that needs another colour is told apart by it: that colour must
   // show around the box where it was found (a pink band next to the yellow one).
+  // Refining a known colour, its chroma told the region apart instead.
   const planning::ImageBox around = planning::clippedBox(movedBy(view, dx, dy), camera, 3.0);
-  for (planning::ColorIndex need : candidate.needs) {
+  const std::span<const planning::ColorIndex> needs =
+      refining_ ? std::span<const planning::ColorIndex>{} : candidate.needs;
+  for (planning::ColorIndex need : needs) {
     if (countInBox(around, static_cast<vision::Label>(need)) < params_.min_neighbour_px) return;
   }
   gatherCandidatePixels(candidate);
@@ -364,6 +373,9 @@ void RobotContext::beginColor() {
     color_start_us_ = clock_.nowUs();
     walk_allowance_s_ = -1.0;
     rotation_rad_ = 0.0;
+    refining_ = false;
+    refinement_unvalidated_ = false;
+    refined_regions_.clear();
   }
   rotating_ = false;
   observed_.clear();
@@ -381,7 +393,8 @@ void RobotContext::planTarget() {
   // A later station walks on with Observed kept; anything else starts the
   // candidate afresh.
   if (station_ == 0) {
-    const int best = planner_.bestRegion(color_, pose_, known());
+    // Refining, the target is the candidate refine() chose.
+    const int best = refining_ ? -1 : planner_.bestRegion(color_, pose_, known());
     if (best >= 0) region_ = best;
     stations_ = planning::samplingStations(world_.regions[static_cast<size_t>(region_)], pose_,
                                            camera_.intrinsics(), world_.bounds, params_.view,
@@ -398,10 +411,11 @@ void RobotContext::planTarget() {
   if (walk_allowance_s_ < 0) {
     walk_allowance_s_ = planning::walkDurationS(pose_, target_, params_.walk);
     walked_station_ = 0;
-  } else if (station_ > walked_station_) {
+  } else if (station_ > walked_station_ || refinement_walk_) {
     walk_allowance_s_ += planning::walkDurationS(pose_, target_, params_.walk);
     walked_station_ = station_;
   }
+  refinement_walk_ = false;
   frames_collected_ = 0;
   frames_without_candidate_ = 0;
   feedback_dx_px_ = feedback_dy_px_ = 0.0;
@@ -483,13 +497,34 @@ void RobotContext::learnGaussian() {
 }
 
 void RobotContext::learnHistogram() {
+  const auto c = static_cast<size_t>(color_);
+  if (refining_) {
+    // Line 15: the validated histogram, updated with this object's samples.
+    if (const auto* valid = std::get_if<vision::HistogramModel>(&validated_model_)) {
+      vision::HistogramModel h = *valid;
+      h.add(observed_);
+      models_[c] = std::move(h);
+      refinement_unvalidated_ = true;
+      records_[c].samples += observed_.size();
+      ++records_[c].refinements;
+    }
+    return;
+  }
   vision::HistogramModel h(params_.learner.histogram_bins, params_.learner.smoothing);
   h.add(observed_);
-  models_[static_cast<size_t>(color_)] = std::move(h);
+  models_[c] = std::move(h);
   noteLearnt();
 }
 
 void RobotContext::noteLearnt() {
+  vision::Vec3 mean{};
+  for (const vision::Color3& px : observed_) {
+    for (size_t k = 0; k < 3; ++k)
+      mean[k] += px[k];
+  }
+  for (double& m : mean)
+    m /= std::max<double>(1.0, static_cast<double>(observed_.size()));
+  learnt_mean_[static_cast<size_t>(color_)] = mean;
   ColorRecord& r = records_[static_cast<size_t>(color_)];
   // The baselines without a test report no p-value.
   r.p_value = params_.learner.policy == learning::ModelPolicy::kGaussHist ? fit_.p_value : -1.0;
@@ -507,8 +542,62 @@ void RobotContext::removeColorFromMap() {
   map_.remove(static_cast<vision::Label>(color_));
 }
 
+std::vector<int> RobotContext::refinementTargets() const {
+  if (color_ < 0) return {};
+  std::vector<int> tried = refined_regions_;
+  tried.push_back(region_);
+  return refinementCandidates(world_, static_cast<planning::ColorIndex>(color_), tried, pose_);
+}
+
+bool RobotContext::refinable() const {
+  if (!valid_ || color_ < 0 ||
+      !std::holds_alternative<vision::HistogramModel>(models_[static_cast<size_t>(color_)])) {
+    return false;
+  }
+  // Refining, the candidates before this one are in refined_regions_, the
+  // first (learnt from, not refined from) among them.
+  const size_t visited = refining_ ? refined_regions_.size() : 0;
+  return visited < static_cast<size_t>(std::max(params_.max_refinements, 0)) &&
+         !refinementTargets().empty();
+}
+
+void RobotContext::refine() {
+  const auto c = static_cast<size_t>(color_);
+  const std::vector<int> next = refinementTargets();
+  if (!refining_) {
+    // The colour is valid: known from now on, whatever the refinement does.
+    known_[c] = true;
+    records_[c].learnt_at_s = static_cast<double>(clock_.nowUs()) * 1e-6;
+    refining_ = true;
+  }
+  refined_regions_.push_back(region_);
+  validated_model_ = models_[c];
+  refinement_unvalidated_ = false;
+  if (next.empty()) return;  // refinable() said otherwise; nothing to target
+  region_ = next.front();
+  station_ = 0;
+  refinement_walk_ = true;
+}
+
+void RobotContext::revertRefinement() {
+  const auto c = static_cast<size_t>(color_);
+  if (refinement_unvalidated_) {
+    models_[c] = validated_model_;
+    map_.update(models_, params_.map);
+    refinement_unvalidated_ = false;
+    records_[c].samples -= std::min(records_[c].samples, observed_.size());
+    --records_[c].refinements;
+  }
+}
+
 void RobotContext::nextColor() {
-  if (color_ >= 0) {
+  if (color_ >= 0 && refining_) {
+    // Valid before it was refined: known, with the last model that passed.
+    revertRefinement();
+    pending_[static_cast<size_t>(color_)] = false;
+    refining_ = false;
+    refined_regions_.clear();
+  } else if (color_ >= 0) {
     const auto c = static_cast<size_t>(color_);
     pending_[c] = false;
     // Only a validated colour counts as known. One whose time ran out between

@@ -110,6 +110,13 @@ struct ColorLearningParams {
   // A long wall is sampled at stations along it (planning/stations.hpp).
   planning::StationParams stations;
   CandidateSearchParams search;
+  // Refining a histogram from another object (refinement.hpp): at most this
+  // many, and only where the placement's mean chroma lies within this
+  // distance (8-bit units) of the colour's learnt mean, scaled with its
+  // luminance. The band next to the one refined is as uniform and as
+  // unlabelled, and its colour is not known yet: chroma tells them apart.
+  int max_refinements = 2;
+  double refine_max_chroma_distance = 20.0;
   AnchorParams anchor;  // a known neighbour moves the prediction (neighbour_anchor.hpp)
   vision::ColorMapParams map;
   learning::ColorLearnerParams learner;
@@ -122,6 +129,7 @@ struct ColorRecord {
   double p_value = -1.0;      // of the last Algorithm 2 test; -1: never tested
   size_t samples = 0;         // pixels the last model was learnt from
   int attempts = 0;           // models learnt (a failed Valid() retries)
+  int refinements = 0;        // other objects a valid histogram was updated from
   double learnt_at_s = -1.0;  // clock time when it was validated; -1: never
 };
 
@@ -163,6 +171,10 @@ class RobotContext final : public ColorLearningContext {
   void updateColorMap() override;
   bool colorValid() const override { return valid_; }
   void removeColorFromMap() override;
+  bool refinable() const override;
+  void refine() override;
+  bool refining() const override { return refining_; }
+  void revertRefinement() override;
   void nextColor() override;
   void writeResults() override;
 
@@ -215,6 +227,8 @@ class RobotContext final : public ColorLearningContext {
   // Adds the pixels of walls of the floor's colour in view (see the .cpp).
   void gatherSameColorWalls(const planning::CandidateRegion& floor);
   void noteLearnt();
+  // The candidate regions a valid histogram of the colour may be refined from.
+  std::vector<int> refinementTargets() const;
 
   const planning::WorldModel& world_;
   planning::Planner planner_;
@@ -281,6 +295,17 @@ class RobotContext final : public ColorLearningContext {
   int frames_collected_ = 0;
   int frames_without_candidate_ = 0;  // in a row, while collecting
   learning::GoodnessOfFitResult fit_;
+  // Each colour's mean over the samples it was learnt from: refinement's
+  // reference for which placement shows the colour.
+  std::array<vision::Vec3, vision::kMaxColors> learnt_mean_{};
+  // Refining the current colour: the model that passed Valid(), the regions
+  // sampled or checked so far, and whether the map holds a refined model not
+  // yet validated.
+  bool refining_ = false;
+  vision::ColorModel validated_model_;
+  std::vector<int> refined_regions_;
+  bool refinement_unvalidated_ = false;
+  bool refinement_walk_ = false;  // the next target's walk is added to Time[Color]
   std::string output_path_;
   std::string last_error_;
 };

@@ -33,6 +33,10 @@ class MockColorLearningContext : public color_learning::ColorLearningContext {
   MOCK_METHOD(void, updateColorMap, (), (override));
   MOCK_METHOD(bool, colorValid, (), (const, override));
   MOCK_METHOD(void, removeColorFromMap, (), (override));
+  MOCK_METHOD(bool, refinable, (), (const, override));
+  MOCK_METHOD(void, refine, (), (override));
+  MOCK_METHOD(bool, refining, (), (const, override));
+  MOCK_METHOD(void, revertRefinement, (), (override));
   MOCK_METHOD(void, nextColor, (), (override));
   MOCK_METHOD(void, writeResults, (), (override));
 };

@@ -309,11 +309,13 @@ TEST_F(DetectorTest, AGoalStandsOnTheFloorOnceTheFloorIsKnown) {
     EXPECT_EQ(count(DetectionKind::kGoal), 0) << "a band is no goal";
   }
   {
-    SCOPED_TRACE("the same band before the carpet is learnt: nothing to tell");
+    SCOPED_TRACE("the same band before the carpet is learnt");
     Scene scene(facing(0.0, 0.0, beacon.x_m, beacon.y_m, half_fov));
     draw(scene, "beacon_pb_blue");
     detect(scene);
-    EXPECT_EQ(count(DetectionKind::kGoal), 1);
+    // Nothing under it tells it apart, but its lower edge is above the lens,
+    // where no goal's foot can show.
+    EXPECT_EQ(count(DetectionKind::kGoal), 0);
   }
   {
     SCOPED_TRACE("the goal itself, cut by the border, on the carpet");

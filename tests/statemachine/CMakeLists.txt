@@ -17,8 +17,8 @@ autochroma_test(hsm_allocation_tests
 # and runner on mocked HAL devices.
 autochroma_test(color_learning_tests
   SOURCES color_learning_test.cpp robot_context_test.cpp color_learning_diagram_test.cpp
-          candidate_search_test.cpp neighbour_anchor_test.cpp
-  LIBS autochroma_color_learning_robot)
+          candidate_search_test.cpp neighbour_anchor_test.cpp refinement_test.cpp
+  LIBS autochroma_color_learning_robot autochroma_world_file)
 target_compile_definitions(color_learning_tests PRIVATE AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Seed 001's free-space learning: the transition table on a mocked context.

@@ -157,5 +157,39 @@ TEST(CandidateSearch, AWallMayRunOnIntoItsNeighbourAtItsEnds) {
   EXPECT_FALSE(search.refine({50, 84, 150, 100}, {}).found) << "an object must stand out all round";
 }
 
+TEST(CandidateSearch, AReferenceColourPicksItsBandUnderOtherLight) {
+  // A beacon: a pink band over a yellow one, both unlabelled, the prediction
+  // on the pink one (the pose is a band's height off). Refining yellow,
+  // learnt elsewhere at twice this light, the search must take the yellow
+  // band, though the pink one is as uniform and nearer the prediction.
+  hal::Frame f = wall(150);
+  const planning::ImageBox pink{100, 40, 124, 64};
+  const planning::ImageBox yellow{100, 64, 124, 88};
+  paint(f, pink, 70, 120, 170);   // Cb - 128 = -8, Cr - 128 = 42
+  paint(f, yellow, 80, 88, 136);  // -40, 8: half of the reference's
+  const vision::LabelImage labels = unlabelled();
+  CandidateSearch search;
+  search.prepare(f.view(), labels);
+  const planning::ImageBox predicted{100, 44, 124, 68};
+  CandidateSearchParams params;
+  params.search_y = 1.0;
+  {
+    SCOPED_TRACE("no reference: the nearer band");
+    const CandidateMatch m = search.refine(predicted, params);
+    ASSERT_TRUE(m.found);
+    EXPECT_LT(m.box.y0, 52);
+  }
+  params.use_reference = true;
+  params.reference = {160.0, 48.0, 144.0};  // the yellow goal in a lamp's light
+  {
+    SCOPED_TRACE("yellow's reference: the yellow band");
+    const CandidateMatch m = search.refine(predicted, params);
+    ASSERT_TRUE(m.found);
+    EXPECT_NEAR(m.box.y0, yellow.y0, 3);
+  }
+  params.reference = {160.0, 188.0, 108.0};  // a blue: neither band, nor the wall
+  EXPECT_FALSE(search.refine(predicted, params).found);
+}
+
 }  // namespace
 }  // namespace autochroma::color_learning

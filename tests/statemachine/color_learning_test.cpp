@@ -31,6 +31,8 @@ struct Guards {
   bool station_missed = false;
   bool fits = true;
   bool valid = true;
+  bool refinable = false;
+  bool refining = false;
 };
 
 // The table row a case exercises: source, event, target and guard name.
@@ -68,6 +70,10 @@ class Spy {
     ON_CALL(ctx, nextStation()).WillByDefault([this] { calls.push_back("nextStation"); });
     ON_CALL(ctx, gaussianFits()).WillByDefault(Return(g.fits));
     ON_CALL(ctx, colorValid()).WillByDefault(Return(g.valid));
+    ON_CALL(ctx, refinable()).WillByDefault(Return(g.refinable));
+    ON_CALL(ctx, refining()).WillByDefault(Return(g.refining));
+    ON_CALL(ctx, refine()).WillByDefault([this] { calls.push_back("refine"); });
+    ON_CALL(ctx, revertRefinement()).WillByDefault([this] { calls.push_back("revertRefinement"); });
     ON_CALL(ctx, chooseNextColor()).WillByDefault([this] { calls.push_back("chooseNextColor"); });
     ON_CALL(ctx, beginColor()).WillByDefault([this] { calls.push_back("beginColor"); });
     ON_CALL(ctx, planTarget()).WillByDefault([this] { calls.push_back("planTarget"); });
@@ -291,6 +297,48 @@ const std::vector<Case>& cases() {
        {kValidating, kFrame, kNextColor, "colorValid"},
        kNextColor,
        {"stopMotion", "nextColor"}},
+      {"ValidHistogramIsRefinedFromTheNextCandidate",
+       kValidating,
+       kFrame,
+       {.valid = true, .refinable = true},
+       {kValidating, kFrame, kSelectTarget, "refinable"},
+       kSelectTarget,
+       {"refine", "planTarget"}},
+      {"ValidRefinementWithNoCandidateLeftMovesOn",
+       kValidating,
+       kFrame,
+       {.valid = true, .refining = true},
+       {kValidating, kFrame, kNextColor, "colorValid"},
+       kNextColor,
+       {"stopMotion", "nextColor"}},
+      {"InvalidRefinementIsUndoneAndMovesOn",
+       kValidating,
+       kFrame,
+       {.valid = false, .refining = true},
+       {kValidating, kFrame, kNextColor, "refining"},
+       kNextColor,
+       {"stopMotion", "revertRefinement", "nextColor"}},
+      {"RefiningSamplesUpdateTheHistogramWithoutATest",
+       kCollecting,
+       kFrame,
+       {.enough = true, .refining = true},
+       {kCollecting, kFrame, kLearnHistogram, "refinementSampled"},
+       kLearnHistogram,
+       {"learnHistogram"}},
+      {"RefiningACandidateThatShowsTheColourAlreadyIsValidated",
+       kMoving,
+       kFrame,
+       {.found = true, .valid = true, .refining = true},
+       {kMoving, kFrame, kValidating, "candidateShowsColor"},
+       kValidating,
+       {"stopMotion"}},
+      {"RefiningASearchThatFindsTheColourShownIsValidated",
+       kSearching,
+       kFrame,
+       {.found = true, .valid = true, .refining = true},
+       {kSearching, kFrame, kValidating, "candidateShowsColor"},
+       kValidating,
+       {"stopMotion"}},
       {"InvalidColorIsRemovedAndRetried",
        kValidating,
        kFrame,

@@ -510,6 +510,48 @@ TEST_F(RobotContextTest, UnvalidatedColourIsTakenOutAtNextColor) {
   EXPECT_FALSE(vision::isLearnt(ctx.models()[static_cast<size_t>(c)]));
 }
 
+TEST_F(RobotContextTest, ARefinementNotYetValidGivesWayToTheValidHistogram) {
+  // Line 15 over a second object: the valid histogram stays known whatever
+  // the refinement does, and one that Time[Color] cut off before Valid() is
+  // undone, its samples with it.
+  ON_CALL(camera, pose()).WillByDefault(Return(hal::CameraPose{0.18, 0.0, -0.3}));
+  EXPECT_CALL(legs, readOdometry())
+      .WillOnce(Return(hal::Odometry{0.0, 1.7, -1.5707963267948966}))
+      .WillRepeatedly(Return(hal::Odometry{}));
+  ctx.onFrame(floorUnderWall());
+  ctx.chooseNextColor();
+  const int c = ctx.currentColor();
+  ctx.beginColor();
+  ctx.onFrame(floorUnderWall());
+  ASSERT_TRUE(ctx.targetRegionFound());
+  ctx.collectSamples();
+  ctx.learnHistogram();
+  const auto* valid = std::get_if<vision::HistogramModel>(&ctx.models()[static_cast<size_t>(c)]);
+  ASSERT_NE(valid, nullptr);
+  const uint64_t valid_total = valid->total();
+  const size_t valid_samples = ctx.record(c).samples;
+  ASSERT_GT(valid_samples, 0U);
+
+  ctx.refine();
+  EXPECT_TRUE(ctx.refining());
+  EXPECT_TRUE(ctx.learnt(c)) << "valid before it is refined";
+  ctx.collectSamples();  // the same frame again: the carpet is still unlabelled
+  ctx.learnHistogram();
+  const auto* refined = std::get_if<vision::HistogramModel>(&ctx.models()[static_cast<size_t>(c)]);
+  ASSERT_NE(refined, nullptr);
+  EXPECT_GT(refined->total(), valid_total) << "the histogram is updated, not replaced";
+  EXPECT_EQ(ctx.record(c).refinements, 1);
+
+  ctx.nextColor();  // Time[Color] ran out before Valid()
+  EXPECT_TRUE(ctx.learnt(c));
+  EXPECT_FALSE(ctx.refining());
+  const auto* kept = std::get_if<vision::HistogramModel>(&ctx.models()[static_cast<size_t>(c)]);
+  ASSERT_NE(kept, nullptr);
+  EXPECT_EQ(kept->total(), valid_total);
+  EXPECT_EQ(ctx.record(c).samples, valid_samples);
+  EXPECT_EQ(ctx.record(c).refinements, 0);
+}
+
 class RunnerTest : public RobotContextTest {
  protected:
   Machine machine{states(), transitions(), eventNames(), kIdle, ctx, clock};
