@@ -17,6 +17,8 @@ std::vector<CandidateRegion> samplingStations(const CandidateRegion& region,
                                               const hal::CameraIntrinsics& camera,
                                               const FieldBounds& bounds, const ViewParams& view,
                                               const StationParams& params) {
+  if (region.on_floor && onFloorRegion(region, robot) && params.floor_turns > 0)
+    return std::vector<CandidateRegion>(static_cast<size_t>(params.floor_turns) + 2, region);
   if (!region.face || region.width_m < params.min_width_m || params.max_stations < 2)
     return {region};
   // The face runs along w from its centre c: p(t) = c + t w, |t| <= width / 2.
@@ -57,6 +59,13 @@ std::vector<CandidateRegion> samplingStations(const CandidateRegion& region,
     stations.push_back(std::move(part));
   }
   return stations;
+}
+
+double floorViewHeading(double facing_rad, size_t k, size_t views, const StationParams& params) {
+  if (k == 0 || k + 1 >= views) return facing_rad;
+  const double steps = static_cast<double>((k - 1) / 2 + 1);
+  const double side = (k - 1) % 2 == 0 ? 1.0 : -1.0;
+  return hal::wrapAngle(facing_rad + side * steps * params.floor_view_step_rad);
 }
 
 }  // namespace autochroma::planning

@@ -12,6 +12,10 @@
 namespace autochroma::color_learning {
 namespace {
 
+// Marks the pixels of objects before the candidate in search_labels_: no
+// colour has this label.
+constexpr vision::Label kHidden = vision::kMaxColors;
+
 // The filter keeps its particles on the world's field, whatever the params
 // say: with the lab's 6 x 4 m a corridor's far end drew the off-field penalty
 // and kidnap samples came only from the lab's rectangle.
@@ -112,9 +116,15 @@ void RobotContext::onFrame(const hal::Frame& frame) {
                              params_.search_distance_margin_m;
   // A station of a long wall counts only from in front of it: from the last
   // one the wall is still in view.
+  // A floor's turned views count only once turned to their heading, or
+  // wherever the search turns when one showed too little of it.
   const bool at_station =
       stations_.size() < 2 ||
-      std::hypot(pose_.x_m - target_.x_m, pose_.y_m - target_.y_m) <= params_.stations.reach_m;
+      (candidate.on_floor ? station_ == 0 || rotating_ ||
+                                std::abs(hal::wrapAngle(pose_.theta_rad - target_.theta_rad)) <=
+                                    params_.stations.floor_view_tolerance_rad
+                          : std::hypot(pose_.x_m - target_.x_m, pose_.y_m - target_.y_m) <=
+                                params_.stations.reach_m);
   const double full_area = view.width_px * view.height_px;
   // Mostly in view, along each axis; or filling half the image along it: a
   // corridor's wall from 2 m is taller than the image and, above the
@@ -141,7 +151,8 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   if (!near_target || !at_station) return;
   // Visual feedback: the most uniform mostly-unlabelled placement of the box
   // near the prediction (candidate_search.hpp).
-  search_.prepare(frame_.view(), labels_);
+  hideObjectsBefore(candidate, view, camera);
+  search_.prepare(frame_.view(), search_labels_);
   CandidateSearchParams search = params_.search;
   search.min_unlabeled_fraction = params_.min_unlabeled_fraction;
   search.open_ends = candidate.face;
@@ -202,6 +213,35 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   feedback_dy_px_ = dy;
 }
 
+void RobotContext::hideObjectsBefore(const planning::CandidateRegion& candidate,
+                                     const planning::ExpectedView& view,
+                                     const hal::CameraIntrinsics& camera) {
+  // What the world model stands before the candidate is no part of it: two
+  // robots in front of the yellow goal were the most uniform unlabelled
+  // placement near its prediction, and yellow was learnt from the dark-blue
+  // uniform (robots_block_yellow_goal). Their boxes, grown for the pose's
+  // error, count as labelled for the search and the samples. Walls stand
+  // behind everything, and a floor's pixels are picked by geometry.
+  search_labels_ = labels_;
+  if (candidate.on_floor) return;
+  const hal::CameraPose lens = camera_.pose();
+  for (const planning::CandidateRegion& r : world_.regions) {
+    if (&r == &candidate || r.on_floor || r.face || r.color == candidate.color ||
+        planning::stackedTogether(r, candidate)) {
+      continue;
+    }
+    const planning::ExpectedView v = planning::expectedView(r, pose_, camera, lens);
+    if (!v.visible ||
+        v.distance_m + 0.5 * (r.depth_m + candidate.depth_m) + params_.occluder_margin_m >=
+            view.distance_m) {
+      continue;
+    }
+    const planning::ImageBox b = planning::clippedBox(v, camera, params_.occluder_grow);
+    for (int y = b.y0; y < b.y1; ++y)
+      std::fill(search_labels_.row(y) + b.x0, search_labels_.row(y) + b.x1, kHidden);
+  }
+}
+
 ImageOffset RobotContext::neighbourShift(const planning::CandidateRegion& candidate,
                                          const hal::CameraIntrinsics& camera) const {
   if (candidate.on_floor) return {};
@@ -231,7 +271,7 @@ void RobotContext::gatherCandidatePixels(const planning::CandidateRegion& candid
   for (int y = box_.y0; y < box_.y1; ++y) {
     const uint8_t* px = frame_.pixel(box_.x0, y);
     for (int x = box_.x0; x < box_.x1; ++x, px += 3) {
-      if (labels_.at(x, y) != vision::kUnlabeled) continue;
+      if (search_labels_.at(x, y) != vision::kUnlabeled) continue;
       if (candidate.on_floor &&
           !planning::showsFloorRegion(x, y, candidate, floor_paint_, occluders_, pose_, camera,
                                       lens, params_.floor_margin_m)) {
@@ -401,9 +441,26 @@ void RobotContext::planTarget() {
                                            params_.stations);
     observed_.clear();
   }
-  target_ = planning::bestTargetPose(
-      stations_[station_], pose_, camera_.intrinsics(), world_.bounds,
-      planning::stationView(params_.view, stations_.size() > 1, params_.stations), world_.regions);
+  if (station_ == 0) {
+    first_view_ = planning::bestTargetPose(
+        stations_[0], pose_, camera_.intrinsics(), world_.bounds,
+        planning::stationView(params_.view, stations_.size() > 1, params_.stations),
+        world_.regions);
+  }
+  if (station_ > 0 && stations_[station_].on_floor) {
+    // A floor's views turn from the heading that faces into it, where the
+    // robot stands (walking back to where the first view stood, inside a
+    // goal, ran into its side wall until Time[Color] was up).
+    target_ = {pose_.x_m, pose_.y_m,
+               planning::floorViewHeading(first_view_.theta_rad, station_, stations_.size(),
+                                          params_.stations)};
+  } else {
+    target_ = station_ == 0 ? first_view_
+                            : planning::bestTargetPose(
+                                  stations_[station_], pose_, camera_.intrinsics(), world_.bounds,
+                                  planning::stationView(params_.view, true, params_.stations),
+                                  world_.regions);
+  }
   // Time[Color] bounds the search for a colour, not the walk to it: the
   // first target's walk is added, so a goal at the field's far end (4 m, 20 s
   // at walking speed) is not given up on the way there; so is each walk on

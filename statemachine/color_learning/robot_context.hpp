@@ -107,6 +107,11 @@ struct ColorLearningParams {
   // A floor's samples include the walls of its colour in view, less the
   // boxes, grown by this factor, of other standing objects before them.
   double wall_sample_exclusion = 1.5;
+  // Standing objects nearer than the candidate by this much (beyond their
+  // half depths) hide their boxes, grown by occluder_grow, from the search
+  // and the samples (RobotContext::hideObjectsBefore).
+  double occluder_margin_m = 0.05;
+  double occluder_grow = 1.3;
   // A long wall is sampled at stations along it (planning/stations.hpp).
   planning::StationParams stations;
   CandidateSearchParams search;
@@ -222,6 +227,10 @@ class RobotContext final : public ColorLearningContext {
   // prediction in the last frame; zero when none shows.
   ImageOffset neighbourShift(const planning::CandidateRegion& candidate,
                              const hal::CameraIntrinsics& camera) const;
+  // search_labels_: the last frame's labels, with the boxes of standing
+  // objects before the candidate marked as labelled.
+  void hideObjectsBefore(const planning::CandidateRegion& candidate,
+                         const planning::ExpectedView& view, const hal::CameraIntrinsics& camera);
   // Fills candidate_pixels_ from box_ of the last frame.
   void gatherCandidatePixels(const planning::CandidateRegion& candidate);
   // Adds the pixels of walls of the floor's colour in view (see the .cpp).
@@ -256,6 +265,7 @@ class RobotContext final : public ColorLearningContext {
   std::vector<planning::CandidateRegion> stations_;
   size_t station_ = 0;
   size_t walked_station_ = 0;  // the last station whose walk Time[Color] allows for
+  hal::Pose2D first_view_;     // station 0's target: a floor's later views turn from it
   int64_t color_start_us_ = 0;
   int timed_color_ = -1;            // the colour color_start_us_ belongs to
   double walk_allowance_s_ = -1.0;  // added to Time[Color]; unset until the first target
@@ -264,6 +274,7 @@ class RobotContext final : public ColorLearningContext {
 
   hal::Frame frame_;  // a copy: the driver may reuse its buffer
   vision::LabelImage labels_;
+  vision::LabelImage search_labels_;              // labels_ less what stands before the candidate
   std::vector<vision::Color3> candidate_pixels_;  // of the candidate, in the last frame
   // Where the candidate should be in the last frame, from the world model, the
   // pose and the lens: the paper's Regions[Color][i] "dynamically modified by

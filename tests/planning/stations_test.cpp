@@ -78,11 +78,46 @@ TEST(Stations, ShortFacesAndObjectsAreOneStationThemselves) {
   ASSERT_EQ(one.size(), 1u);
   EXPECT_DOUBLE_EQ(one[0].width_m, 1.5);
   EXPECT_DOUBLE_EQ(one[0].x_m, 0.0);
-  // A long thing that is no face (a carpet strip seen from above).
+  // A long thing that is no face (a carpet strip seen from above), the robot
+  // off it.
   CandidateRegion strip = rightWall();
   strip.face = false;
   strip.on_floor = true;
-  EXPECT_EQ(samplingStations(strip, {}, camera, corridor(), view).size(), 1u);
+  EXPECT_EQ(samplingStations(strip, {3.0, 0.0, 0.0}, camera, corridor(), view).size(), 1u);
+}
+
+TEST(Stations, AFloorUnderfootIsSampledInSeveralHeadings) {
+  // crowded_centre: one view of the carpet from a corner was fitted by a
+  // Gaussian that left a third of the carpet in the test views unlabelled.
+  const hal::CameraIntrinsics camera;
+  const ViewParams view;
+  const StationParams params;
+  CandidateRegion carpet;
+  carpet.object = "carpet";
+  carpet.on_floor = true;
+  carpet.width_m = 6.0;
+  carpet.height_m = 4.0;
+  const auto views = samplingStations(carpet, {2.5, -1.5, 0.0}, camera, corridor(), view, params);
+  ASSERT_EQ(views.size(), static_cast<size_t>(params.floor_turns) + 2);
+  for (const CandidateRegion& v : views) {
+    EXPECT_EQ(v.object, "carpet");
+    EXPECT_DOUBLE_EQ(v.width_m, 6.0) << "each view is of the whole floor";
+  }
+  // Facing into it, a step left, a step right, two left..., and facing into
+  // it again last, where Valid() then looks.
+  const double step = params.floor_view_step_rad;
+  EXPECT_DOUBLE_EQ(floorViewHeading(0.5, 0, 4, params), 0.5);
+  EXPECT_NEAR(floorViewHeading(0.5, 1, 4, params), 0.5 + step, 1e-12);
+  EXPECT_NEAR(floorViewHeading(0.5, 2, 4, params), 0.5 - step, 1e-12);
+  EXPECT_DOUBLE_EQ(floorViewHeading(0.5, 3, 4, params), 0.5);
+  EXPECT_NEAR(floorViewHeading(0.5, 3, 6, params), 0.5 + 2 * step, 1e-12);
+  EXPECT_DOUBLE_EQ(floorViewHeading(0.5, 5, 6, params), 0.5);
+  EXPECT_NEAR(floorViewHeading(kPi - 0.1, 1, 4, params), -kPi - 0.1 + step, 1e-12) << "wrapped";
+  // A floor seen from off it is one station, and one view is one station.
+  EXPECT_EQ(samplingStations(carpet, {4.0, 0.0, 0.0}, camera, corridor(), view, params).size(), 1u);
+  StationParams one = params;
+  one.floor_turns = 0;
+  EXPECT_EQ(samplingStations(carpet, {2.5, -1.5, 0.0}, camera, corridor(), view, one).size(), 1u);
 }
 
 TEST(Stations, StationsStandCloserAndFaceTheirStretch) {

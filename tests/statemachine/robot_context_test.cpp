@@ -500,6 +500,88 @@ TEST_F(RobotContextTest, AnObjectsColourThatPaintsTheRoomIsNotValid) {
   EXPECT_TRUE(goalValid(true, 1.0));
 }
 
+// The yellow goal learnt from 1 m with the dark-blue robot standing
+// between: whether the goal was found, and the probability the learnt
+// histogram gives the robot's colour. `grow` is occluder_grow; 0 hides
+// nothing.
+struct BehindRobot {
+  bool found = false;
+  double robot_probability = 0.0;
+};
+BehindRobot learnGoalBehindRobot(double grow) {
+  planning::WorldModel world;
+  world.colors = {"yellow", "dark_blue"};
+  planning::CandidateRegion goal{"goal_yellow", 0, -3.0, 0.0, 0.15, 0.8, 0.3, {}};
+  goal.face = true;
+  goal.depth_m = 0.05;
+  world.regions.push_back(goal);
+  // Needing yellow, the robot waits for it: yellow is learnt first.
+  planning::CandidateRegion robot{"robot_dark_blue", 1, -2.5, 0.0, 0.15, 0.3, 0.3, {0}};
+  robot.depth_m = 0.15;
+  world.regions.push_back(robot);
+  NiceMock<MockCamera> camera;
+  NiceMock<MockLocomotion> legs;
+  FakeClock clock;
+  const hal::CameraPose lens{0.18, 0.0, 0.0};
+  const hal::CameraIntrinsics intrinsics;
+  ON_CALL(camera, intrinsics()).WillByDefault(Return(intrinsics));
+  ON_CALL(camera, pose()).WillByDefault(Return(lens));
+  ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{}));
+  vision::ColorMap map{vision::Quantizer{}, world.colors};
+  ColorLearningParams params;
+  params.localize = false;
+  params.occluder_grow = grow;
+  const hal::Pose2D at{-2.0, 0.0, std::numbers::pi};
+  RobotContext ctx{world, {}, params, camera, legs, clock, map, at, 1};
+
+  hal::Frame frame(208, 160);
+  const auto paint = [&frame](const planning::ImageBox& b, uint8_t y, uint8_t cb, uint8_t cr) {
+    for (int py = b.y0; py < b.y1; ++py)
+      for (int px = b.x0; px < b.x1; ++px) {
+        uint8_t* p = frame.pixel(px, py);
+        p[0] = y;
+        p[1] = cb;
+        p[2] = cr;
+      }
+  };
+  const auto box = [&](const planning::CandidateRegion& r) {
+    return planning::clippedBox(planning::expectedView(r, at, intrinsics, lens), intrinsics);
+  };
+  paint({0, 0, 208, 160}, 128, 128, 128);  // the room
+  const planning::ImageBox goal_box = box(goal);
+  paint({0, goal_box.y1, 208, 160}, 60, 100, 100);  // the floor
+  // Where the goal should show, the robot's uniform does: the world model
+  // stands the robot 0.5 m before the goal, across most of it.
+  paint(goal_box, 40, 170, 110);
+  ctx.chooseNextColor();
+  EXPECT_EQ(ctx.currentColor(), 0);
+  ctx.beginColor();
+  ctx.onFrame(frame);
+  BehindRobot out;
+  out.found = ctx.targetRegionFound();
+  if (!out.found) return out;
+  ctx.collectSamples();
+  ctx.learnHistogram();
+  const auto& h = std::get<vision::HistogramModel>(ctx.models()[0]);
+  out.robot_probability = h.probability({40, 170, 110});
+  return out;
+}
+
+TEST_F(RobotContextTest, AnObjectBeforeTheCandidateIsNotSampled) {
+  // robots_block_yellow_goal: the dark-blue uniform before the goal was the
+  // most uniform unlabelled placement near the goal's prediction, and yellow
+  // was learnt from it.
+  // The robot hides the goal: too little of it shows to be learnt
+  // from this pose, and nothing of the robot is.
+  const BehindRobot hidden = learnGoalBehindRobot(ColorLearningParams{}.occluder_grow);
+  EXPECT_EQ(hidden.robot_probability, 0.0);
+  EXPECT_FALSE(hidden.found);
+  // The control: with nothing hidden, the same frame teaches yellow the robot.
+  const BehindRobot open = learnGoalBehindRobot(0.0);
+  ASSERT_TRUE(open.found);
+  EXPECT_GT(open.robot_probability, 0.0);
+}
+
 TEST_F(RobotContextTest, UnvalidatedColourIsTakenOutAtNextColor) {
   ctx.chooseNextColor();
   const int c = ctx.currentColor();
