@@ -62,7 +62,8 @@ RobotContext::RobotContext(const planning::WorldModel& world,
       occluders_(planning::occludersOf(world)),
       floor_paint_(floorPaintOf(world)),
       detector_(perception::buildLandmarkTable(world), camera.intrinsics()),
-      filter_(onField(params.filter, world.bounds)) {
+      filter_(onField(params.filter, world.bounds)),
+      relocaliser_(params.relocalise) {
   std::fill_n(pending_.begin(), std::min(world.colors.size(), pending_.size()), true);
   filter_.initialize(start, params_.start_sigma);
 }
@@ -480,6 +481,17 @@ void RobotContext::planTarget() {
 }
 
 void RobotContext::walkTowardTarget() {
+  // Monitored by localisation: lost on the way, the robot first turns to a
+  // landmark the colours learnt so far show, and the time that takes is
+  // added to Time[Color], as a walk's is.
+  hal::WalkCommand turn;
+  if (params_.localize &&
+      relocaliser_.update(filter_.estimate(), knownLandmarks(detector_.table(), known()),
+                          clock_.nowUs(), &turn)) {
+    legs_.walk(turn);
+    return;
+  }
+  if (walk_allowance_s_ >= 0) walk_allowance_s_ += relocaliser_.takeSpentS();
   // RequiredMotion: around the objects in the way, then turn to face the target.
   legs_.walk(planning::steer(pose_, target_, obstacles_, params_.walk));
 }

@@ -18,6 +18,7 @@
 #include "color_learning/candidate_search.hpp"
 #include "color_learning/color_learning_context.hpp"
 #include "color_learning/neighbour_anchor.hpp"
+#include "color_learning/relocalisation.hpp"
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
 #include "hal/joints.hpp"
@@ -115,6 +116,8 @@ struct ColorLearningParams {
   // A long wall is sampled at stations along it (planning/stations.hpp).
   planning::StationParams stations;
   CandidateSearchParams search;
+  // A walk that has lost its pose turns to a known landmark (relocalisation.hpp).
+  RelocaliseParams relocalise;
   // Refining a histogram from another object (refinement.hpp): at most this
   // many, and only where the placement's mean chroma lies within this
   // distance (8-bit units) of the colour's learnt mean, scaled with its
@@ -294,6 +297,7 @@ class RobotContext final : public ColorLearningContext {
   std::vector<planning::CandidateRegion> floor_paint_;
   perception::ObjectDetector detector_;
   localization::ParticleFilter filter_;
+  Relocaliser relocaliser_;
   std::vector<perception::Detection> detections_;
   std::vector<localization::LandmarkObservation> observations_;
   bool found_ = false;
