@@ -65,6 +65,9 @@ bool Relocaliser::update(const localization::PoseEstimate& estimate,
         break;
       }
     }
+    // One landmark cannot fix the pose: with only the yellow goal known, the
+    // walk to the blue one turned back to it every few steps.
+    if (targets_.size() < 2) return false;
     active_ = true;
     target_ = 0;
     facing_since_us_ = -1;

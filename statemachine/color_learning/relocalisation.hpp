@@ -39,6 +39,8 @@ struct RelocaliseParams {
   double facing_tolerance_rad = 0.05;  // facing it, it stands still to look
 };
 
+// Turning needs two landmarks in reach, well apart: one cannot fix the pose.
+//
 // The landmarks the known colours let the detector see: beacons whose two
 // bands are known, goals whose colour is.
 std::vector<localization::Landmark> knownLandmarks(const perception::LandmarkTable& table,

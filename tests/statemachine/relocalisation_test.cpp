@@ -69,7 +69,7 @@ TEST(Relocalisation, ALostWalkLooksAtTheNearestLandmarkThenASecondApart) {
 TEST(Relocalisation, ItGivesUpWhenTheLandmarksDoNotShow) {
   RelocaliseParams params;
   Relocaliser r(params);
-  const std::vector<localization::Landmark> landmarks = {{"behind", -2.0, 0.0}};
+  const std::vector<localization::Landmark> landmarks = {{"behind", -2.0, 0.0}, {"left", 0.0, 2.0}};
   hal::WalkCommand turn;
   ASSERT_TRUE(r.update(lost(0, 0, 0, 0.5), landmarks, 0, &turn));
   EXPECT_GT(std::abs(turn.omega_radps), 0.0) << "it turns toward the landmark behind";
@@ -85,6 +85,13 @@ TEST(Relocalisation, NoLandmarkInReachMeansWalkingOn) {
   const std::vector<localization::Landmark> too_far = {{"far", 9.0, 0.0}, {"at_feet", 0.2, 0.0}};
   EXPECT_FALSE(r.update(lost(0, 0, 0, 0.5), too_far, 0, &turn));
   EXPECT_FALSE(r.update(lost(0, 0, 0, 0.5), {}, 0, &turn));
+  // Nor does one landmark alone, or two seen along one line: neither fixes
+  // the pose. With only the yellow goal known, the walk to the blue one
+  // turned back to it every few steps.
+  const std::vector<localization::Landmark> one = {{"goal", -2.0, 0.0}};
+  EXPECT_FALSE(r.update(lost(0, 0, 0, 0.5), one, 0, &turn));
+  const std::vector<localization::Landmark> in_line = {{"a", 1.0, 0.0}, {"b", 2.0, 0.1}};
+  EXPECT_FALSE(r.update(lost(0, 0, 0, 0.5), in_line, 0, &turn));
 }
 
 }  // namespace
