@@ -439,6 +439,29 @@ TEST_F(RobotContextTest, SteeringReaimsEachFrame) {
   ctx.steer();
 }
 
+// Camera, legs and clock of a robot standing still with its head level.
+struct StillDevices {
+  StillDevices() {
+    ON_CALL(camera, intrinsics()).WillByDefault(Return(hal::CameraIntrinsics{}));
+    ON_CALL(camera, pose()).WillByDefault(Return(lens));
+    ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{}));
+  }
+  const hal::CameraPose lens{0.18, 0.0, 0.0};
+  NiceMock<MockCamera> camera;
+  NiceMock<MockLocomotion> legs;
+  FakeClock clock;
+};
+
+void paintBox(hal::Frame& frame, const planning::ImageBox& b, uint8_t y, uint8_t cb, uint8_t cr) {
+  for (int py = b.y0; py < b.y1; ++py)
+    for (int px = b.x0; px < b.x1; ++px) {
+      uint8_t* p = frame.pixel(px, py);
+      p[0] = y;
+      p[1] = cb;
+      p[2] = cr;
+    }
+}
+
 // Valid() for the yellow goal seen from 1.5 m: the goal's box painted in the
 // goal's colour, and with `room_patch` a 60 x 20 px patch of it high on the
 // room wall. `room_fraction` is valid_max_room_fraction.
@@ -449,36 +472,21 @@ bool goalValid(bool room_patch, double room_fraction) {
   goal.face = true;
   goal.depth_m = 0.05;
   world.regions.push_back(goal);
-  NiceMock<MockCamera> camera;
-  NiceMock<MockLocomotion> legs;
-  FakeClock clock;
-  const hal::CameraPose lens{0.18, 0.0, 0.0};
-  ON_CALL(camera, intrinsics()).WillByDefault(Return(hal::CameraIntrinsics{}));
-  ON_CALL(camera, pose()).WillByDefault(Return(lens));
-  ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{}));
+  StillDevices d;
   vision::ColorMap map{vision::Quantizer{}, world.colors};
   ColorLearningParams params;
   params.localize = false;
   params.valid_max_room_fraction = room_fraction;
   const hal::Pose2D at{-1.5, 0.0, std::numbers::pi};
-  RobotContext ctx{world, {}, params, camera, legs, clock, map, at, 1};
+  RobotContext ctx{world, {}, params, d.camera, d.legs, d.clock, map, at, 1};
 
   hal::Frame frame(208, 160);
-  const auto paint = [&frame](int x0, int y0, int x1, int y1, uint8_t y, uint8_t cb, uint8_t cr) {
-    for (int py = y0; py < y1; ++py)
-      for (int px = x0; px < x1; ++px) {
-        uint8_t* p = frame.pixel(px, py);
-        p[0] = y;
-        p[1] = cb;
-        p[2] = cr;
-      }
-  };
-  paint(0, 0, 208, 160, 128, 128, 128);  // the room
+  paintBox(frame, {0, 0, 208, 160}, 128, 128, 128);  // the room
   const planning::ImageBox box = planning::clippedBox(
-      planning::expectedView(goal, at, hal::CameraIntrinsics{}, lens), hal::CameraIntrinsics{});
-  paint(0, box.y1, 208, 160, 60, 100, 100);  // the floor
-  paint(box.x0, box.y0, box.x1, box.y1, 200, 60, 160);
-  if (room_patch) paint(20, 2, 80, 22, 200, 60, 160);
+      planning::expectedView(goal, at, hal::CameraIntrinsics{}, d.lens), hal::CameraIntrinsics{});
+  paintBox(frame, {0, box.y1, 208, 160}, 60, 100, 100);  // the floor
+  paintBox(frame, box, 200, 60, 160);
+  if (room_patch) paintBox(frame, {20, 2, 80, 22}, 200, 60, 160);
 
   std::vector<vision::ColorModel> models(1);
   models[0] = vision::GaussianModel::fromParameters({200.0, 60.0, 160.0}, {4.0, 4.0, 4.0}, 100);
@@ -519,40 +527,25 @@ BehindRobot learnGoalBehindRobot(double grow) {
   planning::CandidateRegion robot{"robot_dark_blue", 1, -2.5, 0.0, 0.15, 0.3, 0.3, {0}};
   robot.depth_m = 0.15;
   world.regions.push_back(robot);
-  NiceMock<MockCamera> camera;
-  NiceMock<MockLocomotion> legs;
-  FakeClock clock;
-  const hal::CameraPose lens{0.18, 0.0, 0.0};
+  StillDevices d;
   const hal::CameraIntrinsics intrinsics;
-  ON_CALL(camera, intrinsics()).WillByDefault(Return(intrinsics));
-  ON_CALL(camera, pose()).WillByDefault(Return(lens));
-  ON_CALL(legs, readOdometry()).WillByDefault(Return(hal::Odometry{}));
   vision::ColorMap map{vision::Quantizer{}, world.colors};
   ColorLearningParams params;
   params.localize = false;
   params.occluder_grow = grow;
   const hal::Pose2D at{-2.0, 0.0, std::numbers::pi};
-  RobotContext ctx{world, {}, params, camera, legs, clock, map, at, 1};
+  RobotContext ctx{world, {}, params, d.camera, d.legs, d.clock, map, at, 1};
 
   hal::Frame frame(208, 160);
-  const auto paint = [&frame](const planning::ImageBox& b, uint8_t y, uint8_t cb, uint8_t cr) {
-    for (int py = b.y0; py < b.y1; ++py)
-      for (int px = b.x0; px < b.x1; ++px) {
-        uint8_t* p = frame.pixel(px, py);
-        p[0] = y;
-        p[1] = cb;
-        p[2] = cr;
-      }
-  };
   const auto box = [&](const planning::CandidateRegion& r) {
-    return planning::clippedBox(planning::expectedView(r, at, intrinsics, lens), intrinsics);
+    return planning::clippedBox(planning::expectedView(r, at, intrinsics, d.lens), intrinsics);
   };
-  paint({0, 0, 208, 160}, 128, 128, 128);  // the room
+  paintBox(frame, {0, 0, 208, 160}, 128, 128, 128);  // the room
   const planning::ImageBox goal_box = box(goal);
-  paint({0, goal_box.y1, 208, 160}, 60, 100, 100);  // the floor
+  paintBox(frame, {0, goal_box.y1, 208, 160}, 60, 100, 100);  // the floor
   // Where the goal should show, the robot's uniform does: the world model
   // stands the robot 0.5 m before the goal, across most of it.
-  paint(goal_box, 40, 170, 110);
+  paintBox(frame, goal_box, 40, 170, 110);
   ctx.chooseNextColor();
   EXPECT_EQ(ctx.currentColor(), 0);
   ctx.beginColor();
