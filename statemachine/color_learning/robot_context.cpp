@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "color_learning/occluders.hpp"
 #include "color_learning/refinement.hpp"
 #include "planning/floor_geometry.hpp"
 #include "planning/occlusion.hpp"
@@ -11,10 +12,6 @@
 
 namespace autochroma::color_learning {
 namespace {
-
-// Marks the pixels of objects before the candidate in search_labels_: no
-// colour has this label.
-constexpr vision::Label kHidden = vision::kMaxColors;
 
 // The filter keeps its particles on the world's field, whatever the params
 // say: with the lab's 6 x 4 m a corridor's far end drew the off-field penalty
@@ -152,7 +149,9 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   if (!near_target || !at_station) return;
   // Visual feedback: the most uniform mostly-unlabelled placement of the box
   // near the prediction (candidate_search.hpp).
-  hideObjectsBefore(candidate, view, camera);
+  search_labels_ = labels_;
+  hideObjectsBefore(world_, candidate, view, pose_, camera, camera_.pose(),
+                    params_.occluder_margin_m, params_.occluder_grow, search_labels_);
   search_.prepare(frame_.view(), search_labels_);
   CandidateSearchParams search = params_.search;
   search.min_unlabeled_fraction = params_.min_unlabeled_fraction;
@@ -212,35 +211,6 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   found_ = true;
   feedback_dx_px_ = dx;
   feedback_dy_px_ = dy;
-}
-
-void RobotContext::hideObjectsBefore(const planning::CandidateRegion& candidate,
-                                     const planning::ExpectedView& view,
-                                     const hal::CameraIntrinsics& camera) {
-  // What the world model stands before the candidate is no part of it: two
-  // robots in front of the yellow goal were the most uniform unlabelled
-  // placement near its prediction, and yellow was learnt from the dark-blue
-  // uniform (robots_block_yellow_goal). Their boxes, grown for the pose's
-  // error, count as labelled for the search and the samples. Walls stand
-  // behind everything, and a floor's pixels are picked by geometry.
-  search_labels_ = labels_;
-  if (candidate.on_floor) return;
-  const hal::CameraPose lens = camera_.pose();
-  for (const planning::CandidateRegion& r : world_.regions) {
-    if (&r == &candidate || r.on_floor || r.face || r.color == candidate.color ||
-        planning::stackedTogether(r, candidate)) {
-      continue;
-    }
-    const planning::ExpectedView v = planning::expectedView(r, pose_, camera, lens);
-    if (!v.visible ||
-        v.distance_m + 0.5 * (r.depth_m + candidate.depth_m) + params_.occluder_margin_m >=
-            view.distance_m) {
-      continue;
-    }
-    const planning::ImageBox b = planning::clippedBox(v, camera, params_.occluder_grow);
-    for (int y = b.y0; y < b.y1; ++y)
-      std::fill(search_labels_.row(y) + b.x0, search_labels_.row(y) + b.x1, kHidden);
-  }
 }
 
 ImageOffset RobotContext::neighbourShift(const planning::CandidateRegion& candidate,

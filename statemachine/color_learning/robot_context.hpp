@@ -110,7 +110,7 @@ struct ColorLearningParams {
   double wall_sample_exclusion = 1.5;
   // Standing objects nearer than the candidate by this much (beyond their
   // half depths) hide their boxes, grown by occluder_grow, from the search
-  // and the samples (RobotContext::hideObjectsBefore).
+  // and the samples (occluders.hpp).
   double occluder_margin_m = 0.05;
   double occluder_grow = 1.3;
   // A long wall is sampled at stations along it (planning/stations.hpp).
@@ -230,10 +230,6 @@ class RobotContext final : public ColorLearningContext {
   // prediction in the last frame; zero when none shows.
   ImageOffset neighbourShift(const planning::CandidateRegion& candidate,
                              const hal::CameraIntrinsics& camera) const;
-  // search_labels_: the last frame's labels, with the boxes of standing
-  // objects before the candidate marked as labelled.
-  void hideObjectsBefore(const planning::CandidateRegion& candidate,
-                         const planning::ExpectedView& view, const hal::CameraIntrinsics& camera);
   // Fills candidate_pixels_ from box_ of the last frame.
   void gatherCandidatePixels(const planning::CandidateRegion& candidate);
   // Adds the pixels of walls of the floor's colour in view (see the .cpp).
