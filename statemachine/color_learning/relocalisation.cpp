@@ -8,12 +8,12 @@
 
 namespace autochroma::color_learning {
 
-std::vector<localization::Landmark> knownLandmarks(const perception::LandmarkTable& table,
-                                                   std::span<const bool> known) {
+void knownLandmarks(const perception::LandmarkTable& table, std::span<const bool> known,
+                    std::vector<localization::Landmark>& out) {
   const auto is_known = [&](planning::ColorIndex c) {
     return c >= 0 && static_cast<size_t>(c) < known.size() && known[static_cast<size_t>(c)];
   };
-  std::vector<localization::Landmark> out;
+  out.clear();
   for (const perception::BeaconSpec& b : table.beacons) {
     if (is_known(b.top_color) && is_known(b.bottom_color))
       out.push_back(table.landmarks[static_cast<size_t>(b.landmark)]);
@@ -21,7 +21,6 @@ std::vector<localization::Landmark> knownLandmarks(const perception::LandmarkTab
   for (const perception::GoalSpec& g : table.goals) {
     if (is_known(g.color)) out.push_back(table.landmarks[static_cast<size_t>(g.landmark)]);
   }
-  return out;
 }
 
 bool Relocaliser::update(const localization::PoseEstimate& estimate,

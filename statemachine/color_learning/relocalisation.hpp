@@ -43,8 +43,9 @@ struct RelocaliseParams {
 //
 // The landmarks the known colours let the detector see: beacons whose two
 // bands are known, goals whose colour is.
-std::vector<localization::Landmark> knownLandmarks(const perception::LandmarkTable& table,
-                                                   std::span<const bool> known);
+// `out` is cleared first and reused: the walk asks each control cycle.
+void knownLandmarks(const perception::LandmarkTable& table, std::span<const bool> known,
+                    std::vector<localization::Landmark>& out);
 
 class Relocaliser {
  public:

@@ -80,7 +80,8 @@ void RobotContext::onFrame(const hal::Frame& frame) {
     perception::appendObservations(detections_, observations_);
     filter_.update(observations_, detector_.landmarks());
     filter_.resample();
-    pose_ = filter_.estimate().pose;
+    estimate_ = filter_.estimate();
+    pose_ = estimate_.pose;
   } else {
     pose_ = hal::compose(pose_, params_.filter.motion.calibrated(odo));
   }
@@ -112,17 +113,7 @@ void RobotContext::onFrame(const hal::Frame& frame) {
       view.distance_m <= params_.search_distance_factor *
                                  planning::viewingDistance(candidate, camera, params_.view) +
                              params_.search_distance_margin_m;
-  // A station of a long wall counts only from in front of it: from the last
-  // one the wall is still in view.
-  // A floor's turned views count only once turned to their heading, or
-  // wherever the search turns when one showed too little of it.
-  const bool at_station =
-      stations_.size() < 2 ||
-      (candidate.on_floor ? station_ == 0 || rotating_ ||
-                                std::abs(hal::wrapAngle(pose_.theta_rad - target_.theta_rad)) <=
-                                    params_.stations.floor_view_tolerance_rad
-                          : std::hypot(pose_.x_m - target_.x_m, pose_.y_m - target_.y_m) <=
-                                params_.stations.reach_m);
+  const bool at_station = atStation(candidate);
   const double full_area = view.width_px * view.height_px;
   // Mostly in view, along each axis; or filling half the image along it: a
   // corridor's wall from 2 m is taller than the image and, above the
@@ -211,6 +202,20 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   found_ = true;
   feedback_dx_px_ = dx;
   feedback_dy_px_ = dy;
+}
+
+bool RobotContext::atStation(const planning::CandidateRegion& candidate) const {
+  if (stations_.size() < 2) return true;
+  // A floor's turned views count only once turned to their heading, or
+  // wherever the search turns when one showed too little of it.
+  if (candidate.on_floor) {
+    return station_ == 0 || rotating_ ||
+           std::abs(hal::wrapAngle(pose_.theta_rad - target_.theta_rad)) <=
+               params_.stations.floor_view_tolerance_rad;
+  }
+  // A station of a long wall counts only from in front of it: from the last
+  // one the wall is still in view.
+  return std::hypot(pose_.x_m - target_.x_m, pose_.y_m - target_.y_m) <= params_.stations.reach_m;
 }
 
 ImageOffset RobotContext::neighbourShift(const planning::CandidateRegion& candidate,
@@ -412,12 +417,6 @@ void RobotContext::planTarget() {
                                            params_.stations);
     observed_.clear();
   }
-  if (station_ == 0) {
-    first_view_ = planning::bestTargetPose(
-        stations_[0], pose_, camera_.intrinsics(), world_.bounds,
-        planning::stationView(params_.view, stations_.size() > 1, params_.stations),
-        world_.regions);
-  }
   if (station_ > 0 && stations_[station_].on_floor) {
     // A floor's views turn from the heading that faces into it, where the
     // robot stands (walking back to where the first view stood, inside a
@@ -426,11 +425,11 @@ void RobotContext::planTarget() {
                planning::floorViewHeading(first_view_.theta_rad, station_, stations_.size(),
                                           params_.stations)};
   } else {
-    target_ = station_ == 0 ? first_view_
-                            : planning::bestTargetPose(
-                                  stations_[station_], pose_, camera_.intrinsics(), world_.bounds,
-                                  planning::stationView(params_.view, true, params_.stations),
-                                  world_.regions);
+    target_ = planning::bestTargetPose(
+        stations_[station_], pose_, camera_.intrinsics(), world_.bounds,
+        planning::stationView(params_.view, stations_.size() > 1, params_.stations),
+        world_.regions);
+    if (station_ == 0) first_view_ = target_;
   }
   // Time[Color] bounds the search for a colour, not the walk to it: the
   // first target's walk is added, so a goal at the field's far end (4 m, 20 s
@@ -455,9 +454,8 @@ void RobotContext::walkTowardTarget() {
   // landmark the colours learnt so far show, and the time that takes is
   // added to Time[Color], as a walk's is.
   hal::WalkCommand turn;
-  if (params_.localize &&
-      relocaliser_.update(filter_.estimate(), knownLandmarks(detector_.table(), known()),
-                          clock_.nowUs(), &turn)) {
+  if (params_.localize) knownLandmarks(detector_.table(), known(), known_landmarks_);
+  if (params_.localize && relocaliser_.update(estimate_, known_landmarks_, clock_.nowUs(), &turn)) {
     legs_.walk(turn);
     return;
   }
@@ -556,14 +554,9 @@ void RobotContext::learnHistogram() {
 }
 
 void RobotContext::noteLearnt() {
-  vision::Vec3 mean{};
-  for (const vision::Color3& px : observed_) {
-    for (size_t k = 0; k < 3; ++k)
-      mean[k] += px[k];
-  }
-  for (double& m : mean)
-    m /= std::max<double>(1.0, static_cast<double>(observed_.size()));
-  learnt_mean_[static_cast<size_t>(color_)] = mean;
+  vision::GaussianModel moments;
+  moments.add(observed_);
+  learnt_mean_[static_cast<size_t>(color_)] = moments.mean();
   ColorRecord& r = records_[static_cast<size_t>(color_)];
   // The baselines without a test report no p-value.
   r.p_value = params_.learner.policy == learning::ModelPolicy::kGaussHist ? fit_.p_value : -1.0;
@@ -611,6 +604,7 @@ void RobotContext::refine() {
   }
   refined_regions_.push_back(region_);
   validated_model_ = models_[c];
+  validated_record_ = records_[c];
   refinement_unvalidated_ = false;
   if (next.empty()) return;  // refinable() said otherwise; nothing to target
   region_ = next.front();
@@ -622,10 +616,9 @@ void RobotContext::revertRefinement() {
   const auto c = static_cast<size_t>(color_);
   if (refinement_unvalidated_) {
     models_[c] = validated_model_;
+    records_[c] = validated_record_;
     map_.update(models_, params_.map);
     refinement_unvalidated_ = false;
-    records_[c].samples -= std::min(records_[c].samples, observed_.size());
-    --records_[c].refinements;
   }
 }
 

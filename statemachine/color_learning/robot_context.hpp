@@ -235,6 +235,8 @@ class RobotContext final : public ColorLearningContext {
   // Adds the pixels of walls of the floor's colour in view (see the .cpp).
   void gatherSameColorWalls(const planning::CandidateRegion& floor);
   void noteLearnt();
+  // TargetRegionFound: at the station being sampled, if the candidate has several.
+  bool atStation(const planning::CandidateRegion& candidate) const;
   // The candidate regions a valid histogram of the colour may be refined from.
   std::vector<int> refinementTargets() const;
 
@@ -293,7 +295,9 @@ class RobotContext final : public ColorLearningContext {
   std::vector<planning::CandidateRegion> floor_paint_;
   perception::ObjectDetector detector_;
   localization::ParticleFilter filter_;
+  localization::PoseEstimate estimate_;  // the filter's, at the last frame
   Relocaliser relocaliser_;
+  std::vector<localization::Landmark> known_landmarks_;  // relocaliser_'s, kept to reuse
   std::vector<perception::Detection> detections_;
   std::vector<localization::LandmarkObservation> observations_;
   bool found_ = false;
@@ -309,11 +313,13 @@ class RobotContext final : public ColorLearningContext {
   // Each colour's mean over the samples it was learnt from: refinement's
   // reference for which placement shows the colour.
   std::array<vision::Vec3, vision::kMaxColors> learnt_mean_{};
-  // Refining the current colour: the model that passed Valid(), the regions
+  // Refining the current colour: the model that passed Valid() and its
+  // record, the regions
   // sampled or checked so far, and whether the map holds a refined model not
   // yet validated.
   bool refining_ = false;
   vision::ColorModel validated_model_;
+  ColorRecord validated_record_;
   std::vector<int> refined_regions_;
   bool refinement_unvalidated_ = false;
   bool refinement_walk_ = false;  // the next target's walk is added to Time[Color]

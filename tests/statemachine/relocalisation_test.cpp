@@ -30,13 +30,15 @@ TEST(Relocalisation, OnlyLandmarksOfKnownColoursCount) {
   const perception::LandmarkTable table =
       perception::buildLandmarkTable(autochroma::testing::defaultField());
   std::array<bool, 9> known{};
-  EXPECT_TRUE(knownLandmarks(table, known).empty());
+  std::vector<localization::Landmark> seen = {{"stale", 0.0, 0.0}};
+  knownLandmarks(table, known, seen);
+  EXPECT_TRUE(seen.empty());
   known[kYellow] = true;
-  auto seen = knownLandmarks(table, known);
+  knownLandmarks(table, known, seen);
   ASSERT_EQ(seen.size(), 1U) << "the yellow goal; a beacon needs both its bands";
   EXPECT_EQ(seen[0].name, "goal_yellow");
   known[kPink] = known[kBlue] = true;
-  seen = knownLandmarks(table, known);
+  knownLandmarks(table, known, seen);
   EXPECT_EQ(seen.size(), 6U) << "four beacons and two goals";
 }
 
