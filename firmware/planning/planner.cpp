@@ -34,7 +34,8 @@ double fUnique(const CandidateRegion& region, std::span<const bool> known,
 
 double Planner::score(int region, const hal::Pose2D& robot, std::span<const bool> known) const {
   const CandidateRegion& r = world_.regions[static_cast<size_t>(region)];
-  const hal::Pose2D target = bestTargetPose(r, robot, camera_, world_.bounds, view_, world_.regions);
+  const hal::Pose2D target =
+      bestTargetPose(r, robot, camera_, world_.bounds, view_, world_.regions);
   const double d = std::hypot(target.x_m - robot.x_m, target.y_m - robot.y_m);
   return fDistance(d, weights_) + fSize(seenArea(r), weights_) + fUnique(r, known, weights_);
 }

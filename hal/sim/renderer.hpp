@@ -41,8 +41,7 @@ struct RenderedView {
 
 class Renderer {
  public:
-  Renderer(const Scene& scene, const hal::CameraIntrinsics& camera,
-           float light_map_cell_m = 0.04F);
+  Renderer(const Scene& scene, const hal::CameraIntrinsics& camera, float light_map_cell_m = 0.04F);
 
   // Renders `view`; `noise` supplies the sensor noise (pass a generator with
   // noise_sigma 0 in the scene for a clean image).

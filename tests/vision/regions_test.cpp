@@ -622,7 +622,8 @@ TEST(RegionExtractor, UnlabelledRegionsOnRequest) {
   LabelImage img(6, 4);
   std::fill(img.data().begin(), img.data().end(), Label{0});
   for (int y = 1; y < 3; ++y) {
-    for (int x = 2; x < 5; ++x) img.at(x, y) = kUnlabeled;
+    for (int x = 2; x < 5; ++x)
+      img.at(x, y) = kUnlabeled;
   }
   RegionExtractor ex;
   ex.extract(img);
