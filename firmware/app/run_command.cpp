@@ -5,10 +5,14 @@
 #include <google/protobuf/text_format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
@@ -30,7 +34,7 @@ namespace {
 constexpr const char* kHelp =
     R"(usage: autochroma run --world FILE [--hal sim] [--model gausshist|allgauss|allhist]
                       [--seed N] [--out DIR] [--max-time S] [--skip-localization]
-                      [--trace DIR] [--telemetry URL [--telemetry-baud N] [--key-file F]]
+                      [--trace DIR [--trace-at S,...]] [--telemetry URL [--telemetry-baud N] [--key-file F]]
 
 Runs Algorithm 1 (planned colour learning) on the simulator HAL in the world
 FILE until every colour is learnt or given up, at simulated time (a manual
@@ -53,6 +57,7 @@ colormap-slices.png.
   --skip-localization  leave out the localisation test (faster)
   --trace DIR   write DIR/trace.csv (state, poses and boxes every frame) and
                 a PNG at every Valid() check and every colour given up
+  --trace-at S,...  and a PNG at each of these simulated times (seconds)
   --telemetry URL  stream the run as MAVLink v2 (docs/telemetry.md): udp://HOST:PORT,
                 serial:PATH?baud=N, pty, pty:PATH, file:PATH (raw, or .tlog);
                 parameters persist in DIR/params.txt
@@ -93,6 +98,23 @@ vision::RgbImage segmentedViews(const vision::ColorMap& map, sim::Renderer& rend
   return out;
 }
 
+// "12.5,40" -> {12.5, 40}; empty -> {}.
+util::Expected<std::vector<double>> parseTimes(const std::string& list) {
+  std::vector<double> out;
+  size_t at = 0;
+  while (at < list.size()) {
+    const size_t comma = std::min(list.find(',', at), list.size());
+    const std::string item = list.substr(at, comma - at);
+    char* end = nullptr;
+    const double t = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(t) || t < 0)
+      return util::Error{"'" + item + "' is not a time in seconds (>= 0)"};
+    out.push_back(t);
+    at = comma + 1;
+  }
+  return out;
+}
+
 int fail(const std::string& message, int code = 1) {
   std::fprintf(stderr, "autochroma run: %s\n", message.c_str());
   return code;
@@ -104,7 +126,7 @@ int runCommand(int argc, char** argv) {
   const auto wall0 = std::chrono::steady_clock::now();
   const auto parsed = parseArgs(argc, argv, 2,
                                 {{"world", "hal", "model", "seed", "out", "max-time", "trace",
-                                  "telemetry", "telemetry-baud", "key-file"},
+                                  "trace-at", "telemetry", "telemetry-baud", "key-file"},
                                  {"skip-localization"}});
   if (!parsed) return fail(parsed.error(), 2);
   const Args& args = parsed.value();
@@ -145,6 +167,9 @@ int runCommand(int argc, char** argv) {
     auto opened = RunTrace::open(args.get("trace"), world_model);
     if (!opened) return fail(opened.error());
     trace = std::move(opened).value();
+    const auto times = parseTimes(args.get("trace-at"));
+    if (!times) return fail("--trace-at: " + times.error(), 2);
+    trace->snapshotAt(times.value());
     options.on_frame = [&trace](const FrameTrace& f) { trace->onFrame(f); };
   }
   std::unique_ptr<RunTelemetry> telemetry;

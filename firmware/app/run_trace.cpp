@@ -1,5 +1,6 @@
 #include "app/run_trace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -92,11 +93,24 @@ void RunTrace::onFrame(const FrameTrace& f) {
   const bool validating = f.path.find("Validating") != std::string::npos &&
                           last_path_.find("Validating") == std::string::npos;
   if (validating) snapshot(f, "valid-check");
+  if (next_snapshot_ < snapshot_times_s_.size() &&
+      f.sim_time_s >= snapshot_times_s_[next_snapshot_]) {
+    snapshot(f, "at");
+    while (next_snapshot_ < snapshot_times_s_.size() &&
+           f.sim_time_s >= snapshot_times_s_[next_snapshot_])
+      ++next_snapshot_;
+  }
   // The colour changed without this one being learnt: it was given up.
   if (last_color_ >= 0 && color != last_color_ && !c.learnt(last_color_))
     snapshot(f, "gave-up-" + world_.colors[static_cast<size_t>(last_color_)]);
   last_path_ = f.path;
   last_color_ = color;
+}
+
+void RunTrace::snapshotAt(std::vector<double> times_s) {
+  std::sort(times_s.begin(), times_s.end());
+  snapshot_times_s_ = std::move(times_s);
+  next_snapshot_ = 0;
 }
 
 void RunTrace::snapshot(const FrameTrace& f, const std::string& why) {

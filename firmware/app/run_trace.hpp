@@ -2,12 +2,13 @@
 // people tuning the learner. One CSV row a frame (state, believed and true
 // pose, the predicted and the sampled box) and a picture at every Valid()
 // check and every colour given up: the frame with both boxes drawn, beside its
-// segmentation.
+// segmentation; and one at each of the times asked for (--trace-at).
 #pragma once
 
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/learning_run.hpp"
 #include "planning/world_model.hpp"
@@ -25,6 +26,9 @@ class RunTrace {
   RunTrace& operator=(const RunTrace&) = delete;
 
   void onFrame(const FrameTrace& frame);
+  // Also a picture at the first frame at or after each of these simulated
+  // times (seconds).
+  void snapshotAt(std::vector<double> times_s);
 
  private:
   RunTrace(std::string dir, std::FILE* csv, const planning::WorldModel& world);
@@ -36,6 +40,8 @@ class RunTrace {
   std::string last_path_;
   int last_color_ = -1;
   int snapshots_ = 0;
+  std::vector<double> snapshot_times_s_;  // sorted; the next one first
+  size_t next_snapshot_ = 0;
 };
 
 }  // namespace autochroma::app
