@@ -59,16 +59,48 @@ double CandidateSearch::variance(const Sums& s) {
   return std::max(var, 0.0);  // rounding can take it just below 0
 }
 
-bool CandidateSearch::nearReference(const Sums& s, const CandidateSearchParams& params) {
-  if (!params.use_reference) return true;
-  const std::array<double, 3>& ref = params.reference;
+double CandidateSearch::lightScaledDistance2(const Sums& s, const std::array<double, 3>& ref) {
   const double gain = (s.s[0] / s.n) / std::max(ref[0], 1.0);
   double d2 = 0;
   for (int c = 1; c < 3; ++c) {
     const double d = (s.s[c] / s.n - 128.0) - gain * (ref[c] - 128.0);
     d2 += d * d;
   }
-  return d2 <= params.reference_distance * params.reference_distance;
+  return d2;
+}
+
+bool CandidateSearch::nearReference(const Sums& s, const CandidateSearchParams& params) {
+  if (!params.use_reference) return true;
+  return lightScaledDistance2(s, params.reference) <=
+         params.reference_distance * params.reference_distance;
+}
+
+planning::ImageBox CandidateSearch::trimCutEdges(const planning::ImageBox& b,
+                                                 double trim_distance) const {
+  // Which sides the image cuts the ring of, as ringContrast() builds it.
+  const int gx = (b.x1 - b.x0) / 4 + 1;
+  const int gy = (b.y1 - b.y0) / 4 + 1;
+  const bool cut[4] = {b.x0 - gx<0, b.x1 + gx> w_, b.y0 - gy<0, b.y1 + gy> h_};
+  const int bw = b.x1 - b.x0;
+  const int bh = b.y1 - b.y0;
+  const Sums core_sums = sums({b.x0 + bw / 4, b.y0 + bh / 4, b.x1 - bw / 4, b.y1 - bh / 4});
+  if (core_sums.n <= 0) return b;
+  const std::array<double, 3> core{core_sums.s[0] / core_sums.n, core_sums.s[1] / core_sums.n,
+                                   core_sums.s[2] / core_sums.n};
+  const double limit2 = trim_distance * trim_distance;
+  const auto off = [&](const planning::ImageBox& strip) {
+    return lightScaledDistance2(sums(strip), core) > limit2;
+  };
+  planning::ImageBox t = b;
+  while (cut[0] && 2 * (t.x1 - t.x0) > bw && off({t.x0, t.y0, t.x0 + 1, t.y1}))
+    ++t.x0;
+  while (cut[1] && 2 * (t.x1 - t.x0) > bw && off({t.x1 - 1, t.y0, t.x1, t.y1}))
+    --t.x1;
+  while (cut[2] && 2 * (t.y1 - t.y0) > bh && off({t.x0, t.y0, t.x1, t.y0 + 1}))
+    ++t.y0;
+  while (cut[3] && 2 * (t.y1 - t.y0) > bh && off({t.x0, t.y1 - 1, t.x1, t.y1}))
+    --t.y1;
+  return t;
 }
 
 CandidateMatch CandidateSearch::inPlace(const planning::ImageBox& predicted,
@@ -141,6 +173,7 @@ CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
       b.y1 = std::clamp(b.y1, 0, h_);
       // Mostly inside the image, so the statistics are of the object.
       if (b.area() * 2 < bw * bh) continue;
+      b = trimCutEdges(b, params.trim_distance);
       const Sums s = sums(b);
       if (s.unlabeled < params.min_unlabeled_fraction * s.n || !nearReference(s, params)) continue;
       const double var = variance(s);

@@ -61,6 +61,15 @@ struct CandidateSearchParams {
   bool use_reference = false;
   std::array<double, 3> reference{};  // Y, Cb, Cr
   double reference_distance = 20.0;
+  // Where the image cuts a placement's ring, the ring cannot show that the
+  // box runs past the object: a goal's box slid over the room wall beyond
+  // the goal's end at the image's side (5 % of robots_block_yellow_goal's
+  // yellow samples were that wall). On those sides the box's own edge
+  // strips (a pixel deep) whose mean colour is not its core's under other
+  // light (the reference's test, within trim_distance) are peeled off, at
+  // most down to half the box. Shading across a cylinder or under a lamp
+  // scales luminance and chroma alike, and stays.
+  double trim_distance = 20.0;
 };
 
 struct CandidateMatch {
@@ -96,6 +105,12 @@ class CandidateSearch {
   static double variance(const Sums& s);
   // Whether the mean colour of `s` is the reference's under other light.
   static bool nearReference(const Sums& s, const CandidateSearchParams& params);
+  // Squared chroma distance of `s`'s mean from `ref`'s, `ref` scaled to the
+  // luminance of `s` (a dimmer light scales Y, Cb - 128 and Cr - 128 alike).
+  static double lightScaledDistance2(const Sums& s, const std::array<double, 3>& ref);
+  // The box less its edge strips, on the sides where the image cuts its ring,
+  // that are not of its core's colour.
+  planning::ImageBox trimCutEdges(const planning::ImageBox& b, double trim_distance) const;
 
   int w_ = 0, h_ = 0;
   // (w + 1) x (h + 1) each: channel sums, sum of squares, unlabelled count.

@@ -191,5 +191,33 @@ TEST(CandidateSearch, AReferenceColourPicksItsBandUnderOtherLight) {
   EXPECT_FALSE(search.refine(predicted, params).found);
 }
 
+TEST(CandidateSearch, AnObjectCutByTheImageSideLeavesTheWallBeyondItsEndOut) {
+  // robots_block_yellow_goal: the goal's shaded side runs to 8 px from the
+  // image's left edge, the room wall beyond; a dark-blue robot stands at its
+  // right. The prediction is wider than the goal shows (pose error), and the
+  // image's edge cuts the ring away there, which counts as contrasting: the
+  // box slid over the wall's columns rather than the robot's, and 5 % of
+  // yellow's samples were grey.
+  hal::Frame f = wall(125);
+  const planning::ImageBox goal{8, 30, 141, 130};
+  paint(f, goal, 150, 62, 150);                // the side, shaded
+  paint(f, {45, 30, 141, 130}, 183, 45, 154);  // the back, lit
+  paint(f, {141, 40, 208, 130}, 36, 156, 118);
+  CandidateSearch search;
+  const vision::LabelImage labels = unlabelled();
+  search.prepare(f.view(), labels);
+  CandidateSearchParams face;
+  face.open_ends = true;
+  const planning::ImageBox predicted{22, 30, 161, 130};
+  const CandidateMatch m = search.refine(predicted, face);
+  ASSERT_TRUE(m.found);
+  EXPECT_GE(m.box.x0, goal.x0) << "the wall's columns are in the box";
+  EXPECT_LE(m.box.x1, goal.x1) << "the robot's columns are in the box";
+  CandidateSearchParams untrimmed = face;
+  untrimmed.trim_distance = 1e9;
+  EXPECT_LT(search.refine(predicted, untrimmed).box.x0, goal.x0)
+      << "the premise: untrimmed, the box reaches over the wall";
+}
+
 }  // namespace
 }  // namespace autochroma::color_learning
