@@ -126,6 +126,8 @@ hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& rob
 
 namespace {
 
+constexpr double kMaxPartlySeenBearingRad = 1.4;
+
 // A floor rectangle's image: the bounding box of a grid of its points that lie
 // in front of the lens, within the FOV and nearer than max_range_m.
 ExpectedView floorView(const CandidateRegion& region, const hal::Pose2D& robot,
@@ -303,7 +305,14 @@ ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robo
   v.distance_m = std::hypot(dx, dy);
   v.bearing_rad = hal::wrapAngle(std::atan2(dy, dx) - robot.theta_rad);
   const double half_fov = camera.fov_horizontal_rad / 2;
-  if (v.distance_m < 1e-6 || std::abs(v.bearing_rad) >= half_fov) return v;
+  if (v.distance_m < 1e-6) return v;
+  // Partly in view counts: a beacon whose centre is just past the image's side
+  // shows half its width there, and the boxes that keep other objects out of
+  // a colour's samples must take it in (corridor 1's ground took in a beacon's
+  // pink and blue bands from a floor view that cut it). Short of 90 degrees,
+  // where the pinhole's tangent is still finite.
+  const double reach = std::atan2(0.5 * std::max(region.width_m, region.depth_m), v.distance_m);
+  if (std::abs(v.bearing_rad) >= std::min(half_fov + reach, kMaxPartlySeenBearingRad)) return v;
   // Pinhole: focal length in pixels from the horizontal FOV.
   const double focal_px = (camera.width_px / 2.0) / std::tan(half_fov);
   v.visible = true;

@@ -51,7 +51,8 @@ hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& rob
 
 // Where and how large `region` should appear in the image from `robot`:
 // centre column and expected width and height in pixels. Nothing if it is
-// behind the camera or outside the horizontal FOV.
+// behind the camera or wholly outside the horizontal FOV; an object partly in
+// view has its centre column outside the image.
 struct ExpectedView {
   bool visible = false;
   double center_x_px = 0.0;

@@ -260,5 +260,30 @@ TEST(TargetPose, PlausibleRegionChecksSizeAndBearing) {
   EXPECT_FALSE(plausibleRegion(behind, 104, 100, 40));
 }
 
+TEST(TargetPose, AnObjectPartlyInViewIsVisibleWithItsCentreOutsideTheImage) {
+  // Corridor 1's floor view from its start: a beacon 0.56 m off, its centre
+  // just past the image's left side, shows half its width at the border.
+  // Counted out, it was not kept out of the walls' samples, and the ground
+  // learnt its pink and blue bands.
+  const CandidateRegion band{"band", 2, 0, 0, 0.35, 0.1, 0.1, {}};
+  const hal::CameraIntrinsics camera;
+  const double half_fov = camera.fov_horizontal_rad / 2;
+  const double d = 0.56;
+  const double reach = std::atan2(0.05, d);  // half its width, seen from here
+  const auto seenAt = [&](double bearing) {
+    // The robot d behind the band, turned so the band is at `bearing` (left).
+    return expectedView(band, {-d, 0.0, -bearing}, camera);
+  };
+  const ExpectedView cut = seenAt(half_fov + 0.5 * reach);
+  ASSERT_TRUE(cut.visible);
+  EXPECT_LT(cut.center_x_px, 0.0);
+  const ImageBox box = clippedBox(cut, camera, 1.0);
+  EXPECT_EQ(box.x0, 0);
+  EXPECT_GT(box.x1, 0) << "its visible half is in the box";
+  EXPECT_FALSE(seenAt(half_fov + reach + 0.02).visible) << "wholly outside the view";
+  EXPECT_FALSE(seenAt(-(half_fov + reach + 0.02)).visible);
+  EXPECT_TRUE(seenAt(-(half_fov + 0.5 * reach)).visible);
+}
+
 }  // namespace
 }  // namespace autochroma::planning
