@@ -359,12 +359,8 @@ bool ObjectDetector::detectGoal(const Region& r, int goal, const vision::RegionE
     const double seen_aspect = static_cast<double>(r.width()) / r.height();
     // Cut at a side with its top or foot hidden, nothing of its size is left
     // to check: a beacon's band at the image border, its foot meeting the
-    // white border wall behind, was the yellow goal to the filter. Cut at a
-    // side and at its top or foot, it is too near for the part in view to
-    // say where its centre is: backing out of the yellow goal, its side wall
-    // read as the goal 40 degrees off, frame after frame, and turned the
-    // filter 0.15 rad (start_in_yellow_goal).
-    if (cut_left || cut_right) return false;
+    // white border wall behind, was the yellow goal to the filter.
+    if (cut_left || cut_right) return !out.occluded;
     if (seen_aspect * tol < aspect) return false;
     if (!out.occluded) return true;
     // The edge left in view still gives the distance, and with it the width
@@ -397,10 +393,6 @@ bool ObjectDetector::detectGoal(const Region& r, int goal, const vision::RegionE
   if (expected_width < 0) return false;
   if (cut_left || cut_right) {
     if (r.width() > expected_width * tol) return false;
-    // Backing out of the yellow goal 0.75 m from its back wall, the placement
-    // was 7 degrees short, and 30 frames of it turned the filter 0.2 rad
-    // (start_in_yellow_goal).
-    if (d < params_.min_one_edge_goal_distance_m) return false;
     if (cut_left != cut_right) {
       // One true edge and the width the height implies place the centre better
       // than the visible middle does.

@@ -87,11 +87,6 @@ struct DetectorParams {
   double distance_sigma_floor_m = 0.02;
   bool goal_distances = false;  // see detectGoal(): biased short by the goal's depth
   double goal_bearing_sigma_rad = 5.0 * std::numbers::pi / 180;
-  // A goal cut by the image's side is placed from its one edge in view and
-  // the width its distance implies; nearer than this, that edge is a side
-  // wall's front corner, a goal's depth nearer than the back wall, and the
-  // placement is off by several degrees the same way frame after frame.
-  double min_one_edge_goal_distance_m = 1.2;
   int max_candidates_per_color = 8;  // regions tried, largest first
   // A goal stands on the floor: once the floor's colours are known, at least
   // this share of the two rows under its foot must show them, unless

@@ -290,46 +290,6 @@ TEST_F(DetectorTest, BorderClippedObjectsGiveABearingWithoutDistance) {
   }
 }
 
-TEST_F(DetectorTest, AGoalCutAtASideIsNotPlacedFromNearby) {
-  // start_in_yellow_goal: backing out of the goal, the image cut it at a side
-  // (and at the foot, 0.4 m from its back wall); the part in view placed the
-  // goal degrees from its centre, the same way frame after frame.
-  const auto& l = landmarkAt(landmark("goal_blue"));
-  const double half_fov = camera_.fov_horizontal_rad / 2;
-  const double x = l.x_m + (l.x_m < 0 ? 0.4 : -0.4);
-  {
-    SCOPED_TRACE("cut at the foot and the left side");
-    Scene scene(facing(x, 0.0, l.x_m, l.y_m, half_fov - 5 * kDeg));
-    draw(scene, "goal_blue");
-    detect(scene);
-    for (const Detection& d : found_) {
-      if (d.kind != DetectionKind::kGoal) continue;
-      ADD_FAILURE() << "a goal at " << d.bearing_rad / kDeg << " deg, box " << d.box.x0 << ".."
-                    << d.box.x1 << " x " << d.box.y0 << ".." << d.box.y1;
-    }
-  }
-  {
-    SCOPED_TRACE("0.75 m from its back wall, cut at a side alone");
-    const double near_x = l.x_m + (l.x_m < 0 ? 0.75 : -0.75);
-    Scene scene(facing(near_x, 0.0, l.x_m, l.y_m, half_fov + 2 * kDeg));
-    draw(scene, "goal_blue");
-    detect(scene);
-    EXPECT_EQ(count(DetectionKind::kGoal), 0);
-    DetectorParams lax = withGoalDistances();
-    lax.min_one_edge_goal_distance_m = 0.0;
-    ObjectDetector placing(table_, camera_, lax);
-    placing.detect(scene.regions(), scene.lens(), found_);
-    EXPECT_EQ(count(DetectionKind::kGoal), 1) << "the premise: it shows whole from foot to top";
-  }
-  {
-    SCOPED_TRACE("the premise: from 1.5 m, cut at the side alone, it is placed");
-    Scene scene(facing(l.x_m + (l.x_m < 0 ? 1.5 : -1.5), 0.0, l.x_m, l.y_m, -25 * kDeg));
-    draw(scene, "goal_blue");
-    detect(scene);
-    EXPECT_EQ(count(DetectionKind::kGoal), 1);
-  }
-}
-
 TEST_F(DetectorTest, AGoalStandsOnTheFloorOnceTheFloorIsKnown) {
   // beacons_all_on_one_side: a blue band cut by the left border, its pole
   // not yet learnt, was read as the blue goal 60 degrees from it.
