@@ -319,6 +319,22 @@ ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robo
   v.center_x_px = camera.width_px / 2.0 - focal_px * std::tan(v.bearing_rad);
   v.width_px = focal_px * region.width_m / v.distance_m;
   v.height_px = focal_px * region.height_m / v.distance_m;
+  v.face_width_px = v.width_px;
+  if (region.elongated_box) {
+    // Across the line of sight the width face (along the box's local y) and
+    // the end face (along its local x) show |cos| and |sin| of themselves.
+    // Corridor 2's goal box, seen from near its end, showed 48 px of end
+    // face where its 0.8 m width predicted 122, and the search found no
+    // uniform box that wide.
+    const double ux = dx / v.distance_m;
+    const double uy = dy / v.distance_m;
+    const double c = std::cos(region.yaw_rad);
+    const double s = std::sin(region.yaw_rad);
+    v.face_width_px = focal_px *
+                      std::max(region.width_m * std::abs(ux * c + uy * s),
+                               region.depth_m * std::abs(ux * s - uy * c)) /
+                      v.distance_m;
+  }
   const double focal_v_px = (camera.height_px / 2.0) / std::tan(camera.fov_vertical_rad / 2);
   const double elevation = std::atan2(region.z_m - lens.height_m, v.distance_m);
   v.center_y_px = camera.height_px / 2.0 - focal_v_px * std::tan(elevation - lens.tilt_rad);
@@ -351,7 +367,7 @@ ImageBox innerBox(const ExpectedView& view, const hal::CameraIntrinsics& camera,
                   double dy_px) {
   if (!view.visible) return {};
   if (!view.has_inner) {
-    const double hw = view.width_px / 2;
+    const double hw = (view.face_width_px > 0 ? view.face_width_px : view.width_px) / 2;
     const double hh = view.height_px / 2;
     return roundedInImage(view.center_x_px + dx_px - hw, view.center_y_px + dy_px - hh,
                           view.center_x_px + dx_px + hw, view.center_y_px + dy_px + hh, camera);

@@ -59,6 +59,10 @@ struct ExpectedView {
   double center_y_px = 0.0;  // from the lens height and tilt
   double width_px = 0.0;
   double height_px = 0.0;
+  // Where samples are taken: the wider of an elongated box's two faces in
+  // view (one face, not two lit differently); width_px for any other
+  // object; 0 for floors and faces. innerBox() centres a box this wide on it.
+  double face_width_px = 0.0;
   double distance_m = 0.0;
   double bearing_rad = 0.0;  // robot frame, positive left
   // The largest upright box wholly inside the object's image and the image

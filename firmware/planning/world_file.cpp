@@ -27,6 +27,7 @@ constexpr double kDefaultHorizon_m = 0.6;
 // A box at least this many times as wide as it is deep is a face (a wall),
 // seen foreshortened from the side; a chunkier one looks alike from all sides.
 constexpr double kFaceAspect = 3.0;
+constexpr double kElongatedAspect = 1.5;
 constexpr int kMaxPaletteColours = 16;  // sim::kMaxPalette
 // The wheeled robot's defaults (proto/world.proto, WheeledRobot).
 constexpr double kDefaultBodyRadius_m = 0.25;
@@ -702,6 +703,9 @@ WorldModel toWorldModel(const world::World& w) {
     r.depth_m = o.geometry() == world::BOX ? o.depth_m() : r.on_floor ? 0.0 : o.width_m();
     r.yaw_rad = o.yaw_deg() * kDegToRad;
     r.face = o.geometry() == world::BOX && o.width_m() >= kFaceAspect * o.depth_m();
+    r.elongated_box =
+        o.geometry() == world::BOX && !r.face &&
+        std::max(o.width_m(), o.depth_m()) >= kElongatedAspect * std::min(o.width_m(), o.depth_m());
     for (const std::string& need : o.needs())
       r.needs.push_back(index(need));
     (o.not_a_candidate() ? model.markings : model.regions).push_back(std::move(r));

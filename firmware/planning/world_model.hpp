@@ -32,6 +32,10 @@ struct CandidateRegion {
   // way, and is foreshortened when seen from the side. Other standing objects
   // (cylinders, spheres, cubes) look about the same from every side.
   bool face = false;
+  // A standing box too deep to be a face but longer than it is deep
+  // (corridor 2's goal box): seen from its end, its end face shows, not
+  // width_m. Cubes (a robot's body) look about the same from every side.
+  bool elongated_box = false;
   // Front to back: the seen face stands this much nearer than the centre
   // (half of it). A box's depth_m; a cylinder's or sphere's diameter.
   double depth_m = 0.0;

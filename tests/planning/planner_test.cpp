@@ -285,5 +285,33 @@ TEST(TargetPose, AnObjectPartlyInViewIsVisibleWithItsCentreOutsideTheImage) {
   EXPECT_TRUE(seenAt(-(half_fov + 0.5 * reach)).visible);
 }
 
+TEST(TargetPose, AnElongatedBoxSeenFromItsEndIsSampledOnItsEndFace) {
+  // Corridor 2's goal box: 0.8 m wide (across the corridor, its local y),
+  // 0.3 m deep. Face-on, its width shows; from near its end, its end face.
+  CandidateRegion box{"goal_blue", 1, 3.85, 0.0, 0.15, 0.8, 0.3, {}};
+  box.depth_m = 0.3;
+  box.elongated_box = true;
+  const hal::CameraIntrinsics camera;
+  const double focal = (camera.width_px / 2.0) / std::tan(camera.fov_horizontal_rad / 2);
+  const ExpectedView face_on = expectedView(box, {2.6, 0.0, 0.0}, camera);
+  ASSERT_TRUE(face_on.visible);
+  EXPECT_NEAR(face_on.face_width_px, focal * 0.8 / 1.25, 0.5);
+  // From (3.85, 1.25), looking down the box's length: only its end.
+  const ExpectedView end_on = expectedView(box, {3.85, 1.25, -std::numbers::pi / 2}, camera);
+  ASSERT_TRUE(end_on.visible);
+  EXPECT_NEAR(end_on.face_width_px, focal * 0.3 / 1.25, 0.5);
+  EXPECT_NEAR(end_on.width_px, focal * 0.8 / 1.25, 0.5) << "width_px is the box's width still";
+  const ImageBox sampled = innerBox(end_on, camera);
+  EXPECT_NEAR(sampled.x1 - sampled.x0, end_on.face_width_px, 1.5);
+  // At 45 degrees the wider projection of the two faces.
+  const double r = 1.25 / std::sqrt(2.0);
+  const ExpectedView slant = expectedView(box, {3.85 - r, r, -std::numbers::pi / 4}, camera);
+  EXPECT_NEAR(slant.face_width_px, focal * 0.8 * std::sqrt(0.5) / 1.25, 0.5);
+  // Anything else keeps its width.
+  box.elongated_box = false;
+  EXPECT_NEAR(expectedView(box, {3.85, 1.25, -std::numbers::pi / 2}, camera).face_width_px,
+              end_on.width_px, 1e-9);
+}
+
 }  // namespace
 }  // namespace autochroma::planning

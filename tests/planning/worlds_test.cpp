@@ -277,6 +277,24 @@ std::string swapped(const std::string& color) {
   return color;
 }
 
+TEST(Worlds, OnlyElongatedBoxesAreSampledOnOneFace) {
+  // Corridor 2's goal boxes (0.8 x 0.3 m) turn their end toward a robot
+  // beside them; a robot's square body, a beacon's cylinder and a goal's
+  // flat back wall do not count as such.
+  const WorldModel model = toWorldModel(world("corridor2"));
+  const auto find = [&](const std::string& name) {
+    const auto it = std::find_if(model.regions.begin(), model.regions.end(),
+                                 [&](const CandidateRegion& r) { return r.object == name; });
+    EXPECT_NE(it, model.regions.end()) << name;
+    return it == model.regions.end() ? CandidateRegion{} : *it;
+  };
+  EXPECT_TRUE(find("goal_blue").elongated_box);
+  EXPECT_TRUE(find("goal_yellow").elongated_box);
+  EXPECT_FALSE(find("robot_red").elongated_box);
+  EXPECT_FALSE(find("beacon_pb_blue").elongated_box);
+  EXPECT_FALSE(find("wall_left").elongated_box);
+}
+
 TEST(Worlds, RepaintedLabSwapsYellowAndWhite) {
   const world::World lab = world("lab");
   const world::World repainted = world("lab-repainted");
