@@ -1,6 +1,9 @@
 #include "app/cli_args.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 namespace autochroma::app {
 
@@ -19,6 +22,23 @@ util::Expected<long long> Args::getInt(const std::string& option, long long fall
     return util::Error{"--" + option + ": '" + text + "' is not an integer"};
   }
   return value;
+}
+
+util::Expected<std::vector<double>> Args::getSeconds(const std::string& option) const {
+  const std::string list = get(option);
+  std::vector<double> out;
+  size_t at = 0;
+  while (at < list.size()) {
+    const size_t comma = std::min(list.find(',', at), list.size());
+    const std::string item = list.substr(at, comma - at);
+    char* end = nullptr;
+    const double t = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(t) || t < 0)
+      return util::Error{"--" + option + ": '" + item + "' is not a time in seconds (>= 0)"};
+    out.push_back(t);
+    at = comma + 1;
+  }
+  return out;
 }
 
 util::Expected<Args> parseArgs(int argc, char** argv, int first, const ArgSpec& spec) {

@@ -26,6 +26,9 @@ struct Args {
   std::string get(const std::string& option, const std::string& fallback = "") const;
   // Parses an integer option; the error names the option and the bad text.
   util::Expected<long long> getInt(const std::string& option, long long fallback) const;
+  // Parses a comma-separated list of times in seconds, each >= 0 ("12.5,40");
+  // absent or empty gives none. The error names the option and the bad item.
+  util::Expected<std::vector<double>> getSeconds(const std::string& option) const;
 };
 
 // `argv[first]..argv[argc-1]`. "--help" is always accepted as a flag.

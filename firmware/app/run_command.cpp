@@ -12,7 +12,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-#include <vector>
 
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
@@ -98,23 +97,6 @@ vision::RgbImage segmentedViews(const vision::ColorMap& map, sim::Renderer& rend
   return out;
 }
 
-// "12.5,40" -> {12.5, 40}; empty -> {}.
-util::Expected<std::vector<double>> parseTimes(const std::string& list) {
-  std::vector<double> out;
-  size_t at = 0;
-  while (at < list.size()) {
-    const size_t comma = std::min(list.find(',', at), list.size());
-    const std::string item = list.substr(at, comma - at);
-    char* end = nullptr;
-    const double t = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(t) || t < 0)
-      return util::Error{"'" + item + "' is not a time in seconds (>= 0)"};
-    out.push_back(t);
-    at = comma + 1;
-  }
-  return out;
-}
-
 int fail(const std::string& message, int code = 1) {
   std::fprintf(stderr, "autochroma run: %s\n", message.c_str());
   return code;
@@ -167,8 +149,8 @@ int runCommand(int argc, char** argv) {
     auto opened = RunTrace::open(args.get("trace"), world_model);
     if (!opened) return fail(opened.error());
     trace = std::move(opened).value();
-    const auto times = parseTimes(args.get("trace-at"));
-    if (!times) return fail("--trace-at: " + times.error(), 2);
+    const auto times = args.getSeconds("trace-at");
+    if (!times) return fail(times.error(), 2);
     trace->snapshotAt(times.value());
     options.on_frame = [&trace](const FrameTrace& f) { trace->onFrame(f); };
   }

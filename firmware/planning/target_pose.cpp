@@ -126,8 +126,6 @@ hal::Pose2D bestTargetPose(const CandidateRegion& region, const hal::Pose2D& rob
 
 namespace {
 
-constexpr double kMaxPartlySeenBearingRad = 1.4;
-
 // A floor rectangle's image: the bounding box of a grid of its points that lie
 // in front of the lens, within the FOV and nearer than max_range_m.
 ExpectedView floorView(const CandidateRegion& region, const hal::Pose2D& robot,
@@ -312,6 +310,7 @@ ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robo
   // pink and blue bands from a floor view that cut it). Short of 90 degrees,
   // where the pinhole's tangent is still finite.
   const double reach = std::atan2(0.5 * std::max(region.width_m, region.depth_m), v.distance_m);
+  constexpr double kMaxPartlySeenBearingRad = 1.4;
   if (std::abs(v.bearing_rad) >= std::min(half_fov + reach, kMaxPartlySeenBearingRad)) return v;
   // Pinhole: focal length in pixels from the horizontal FOV.
   const double focal_px = (camera.width_px / 2.0) / std::tan(half_fov);
@@ -367,7 +366,7 @@ ImageBox innerBox(const ExpectedView& view, const hal::CameraIntrinsics& camera,
                   double dy_px) {
   if (!view.visible) return {};
   if (!view.has_inner) {
-    const double hw = (view.face_width_px > 0 ? view.face_width_px : view.width_px) / 2;
+    const double hw = view.sampleWidthPx() / 2;
     const double hh = view.height_px / 2;
     return roundedInImage(view.center_x_px + dx_px - hw, view.center_y_px + dy_px - hh,
                           view.center_x_px + dx_px + hw, view.center_y_px + dy_px + hh, camera);

@@ -63,6 +63,9 @@ struct ExpectedView {
   // view (one face, not two lit differently); width_px for any other
   // object; 0 for floors and faces. innerBox() centres a box this wide on it.
   double face_width_px = 0.0;
+  // The width a region of the object's colour should show: its face width
+  // where there is one, else its width.
+  double sampleWidthPx() const { return face_width_px > 0 ? face_width_px : width_px; }
   double distance_m = 0.0;
   double bearing_rad = 0.0;  // robot frame, positive left
   // The largest upright box wholly inside the object's image and the image

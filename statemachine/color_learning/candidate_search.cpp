@@ -77,12 +77,12 @@ bool CandidateSearch::nearReference(const Sums& s, const CandidateSearchParams& 
 
 planning::ImageBox CandidateSearch::trimCutEdges(const planning::ImageBox& b,
                                                  double trim_distance) const {
-  // Which sides the image cuts the ring of, as ringContrast() builds it.
-  const int gx = (b.x1 - b.x0) / 4 + 1;
-  const int gy = (b.y1 - b.y0) / 4 + 1;
-  const bool cut[4] = {b.x0 - gx<0, b.x1 + gx> w_, b.y0 - gy<0, b.y1 + gy> h_};
   const int bw = b.x1 - b.x0;
   const int bh = b.y1 - b.y0;
+  // Which sides the image cuts the ring of, as ringContrast() builds it.
+  const RingDepth ring = ringDepth(b);
+  const bool cut[4] = {(b.x0 - ring.x) < 0, (b.x1 + ring.x) > w_, (b.y0 - ring.y) < 0,
+                       (b.y1 + ring.y) > h_};
   const Sums core_sums = sums({b.x0 + bw / 4, b.y0 + bh / 4, b.x1 - bw / 4, b.y1 - bh / 4});
   if (core_sums.n <= 0) return b;
   const std::array<double, 3> core{core_sums.s[0] / core_sums.n, core_sums.s[1] / core_sums.n,
@@ -117,9 +117,9 @@ CandidateMatch CandidateSearch::inPlace(const planning::ImageBox& predicted,
 CandidateSearch::Contrast CandidateSearch::ringContrast(const planning::ImageBox& b,
                                                         const Sums& inside, double open_contrast,
                                                         bool open_ends) const {
-  // The ring is a quarter of the box wide on each side, cut by the image.
-  const int gx = (b.x1 - b.x0) / 4 + 1;
-  const int gy = (b.y1 - b.y0) / 4 + 1;
+  const RingDepth depth = ringDepth(b);
+  const int gx = depth.x;
+  const int gy = depth.y;
   const planning::ImageBox sides[4] = {{std::max(0, b.x0 - gx), b.y0, b.x0, b.y1},    // left
                                        {b.x1, b.y0, std::min(w_, b.x1 + gx), b.y1},   // right
                                        {b.x0, std::max(0, b.y0 - gy), b.x1, b.y0},    // above

@@ -99,6 +99,13 @@ class CandidateSearch {
   struct Contrast {
     double ring2 = 0, weakest_side2 = 0;
   };
+  // The ring is a quarter of the box wide on each side (before the image cuts it).
+  struct RingDepth {
+    int x = 0, y = 0;
+  };
+  static RingDepth ringDepth(const planning::ImageBox& b) {
+    return {(b.x1 - b.x0) / 4 + 1, (b.y1 - b.y0) / 4 + 1};
+  }
   Contrast ringContrast(const planning::ImageBox& b, const Sums& inside, double open_contrast,
                         bool open_ends) const;
   // Summed over the three channels.

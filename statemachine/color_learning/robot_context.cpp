@@ -124,8 +124,7 @@ void RobotContext::onFrame(const hal::Frame& frame) {
     };
     // A face's box is the part of it that shows whole from foot to top.
     const double full_height = view.has_inner ? view.inner_full_height_px : view.height_px;
-    const double full_width = view.face_width_px > 0 ? view.face_width_px : view.width_px;
-    if (!in_view(box_.x1 - box_.x0, full_width, camera.width_px) ||
+    if (!in_view(box_.x1 - box_.x0, view.sampleWidthPx(), camera.width_px) ||
         !in_view(box_.y1 - box_.y0, full_height, camera.height_px)) {
       return;
     }
@@ -318,8 +317,7 @@ bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box, const plannin
         const bool cut_y = r.y_min <= 0 || r.y_max >= labels_.height() - 1;
         const double tol = params_.region_check.size_tolerance;
         // An elongated box's samples came from one face, which its model labels.
-        const double width = view.face_width_px > 0 ? view.face_width_px : view.width_px;
-        if (!cut_x && !planning::sizeFits(r.width(), width, tol)) continue;
+        if (!cut_x && !planning::sizeFits(r.width(), view.sampleWidthPx(), tol)) continue;
         if (!cut_y && !planning::sizeFits(r.height(), view.height_px, tol)) continue;
         // However it is cut, it is no larger than the whole object could be.
         if (r.area_px > tol * tol * view.width_px * view.height_px) continue;

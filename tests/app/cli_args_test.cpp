@@ -218,5 +218,30 @@ TEST(ArgsGetInt, OverflowIsAnError) {
   EXPECT_THAT(intErrorOf("-99999999999999999999"), HasSubstr("--seed"));
 }
 
+util::Expected<std::vector<double>> secondsOf(const std::string& text) {
+  const auto args = parse({"--at", text}, ArgSpec{{"at"}, {}});
+  EXPECT_TRUE(args) << args.error();
+  return args.value().getSeconds("at");
+}
+
+TEST(ArgsGetSeconds, ParsesACommaSeparatedList) {
+  const auto times = secondsOf("12.5,40,0");
+  ASSERT_TRUE(times) << times.error();
+  EXPECT_EQ(times.value(), (std::vector<double>{12.5, 40.0, 0.0}));
+  const auto none = parse({}, ArgSpec{{"at"}, {}});
+  ASSERT_TRUE(none) << none.error();
+  const auto absent = none.value().getSeconds("at");
+  ASSERT_TRUE(absent) << absent.error();
+  EXPECT_TRUE(absent.value().empty());
+}
+
+TEST(ArgsGetSeconds, ABadItemIsAnErrorNamingOptionAndItem) {
+  EXPECT_EQ(secondsOf("12,x5").error(), "--at: 'x5' is not a time in seconds (>= 0)");
+  EXPECT_THAT(secondsOf("3,-1").error(), HasSubstr("'-1'"));
+  EXPECT_THAT(secondsOf("1,,2").error(), HasSubstr("''"));
+  EXPECT_THAT(secondsOf("inf").error(), HasSubstr("'inf'"));
+  EXPECT_THAT(secondsOf("4s").error(), HasSubstr("'4s'"));
+}
+
 }  // namespace
 }  // namespace autochroma::app
