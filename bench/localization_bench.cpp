@@ -55,7 +55,7 @@ void BM_ParticleFilterUpdate(benchmark::State& state) {
   int64_t resampled = 0;
   for (auto _ : state) {
     filter.predict((cycle++ & 1) == 0 ? forward : back);
-    filter.update(observations, kLandmarks);
+    filter.update(observations, kLandmarks, cycle * 33'333);
     resampled += filter.resample() ? 1 : 0;
     benchmark::DoNotOptimize(filter.weights().data());
   }

@@ -76,7 +76,7 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
       perception::appendObservations(detections, observations);
       seen += static_cast<double>(observations.size());
       ++frames;
-      filter.update(observations, detector.landmarks());
+      filter.update(observations, detector.landmarks(), frame->timestamp_us);
       filter.resample();
     }
     const hal::Pose2D est = filter.estimate().pose;

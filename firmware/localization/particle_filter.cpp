@@ -50,6 +50,7 @@ void validate(const ParticleFilterParams& p) {
           "outside_field_log_penalty must be finite and <= 0");
   require(std::isfinite(p.injected_log_weight) && p.injected_log_weight <= 0.0,
           "injected_log_weight must be finite and <= 0");
+  require(finiteNonNegative(p.decorrelation_time_s), "decorrelation_time_s must be finite, >= 0");
   requireBounds(p.bounds, "ParticleFilterParams");
 }
 
@@ -83,9 +84,7 @@ void ParticleFilter::initialize(const hal::Pose2D& pose, const PoseSigma& sigma)
     p.theta_rad = hal::wrapAngle(random_.normal(pose.theta_rad, sigma.theta_rad));
   }
   setUniformWeights();
-  seen_count_ = 0;
-  w_slow_ = 0.0;
-  w_fast_ = 0.0;
+  forgetHistory();
 }
 
 void ParticleFilter::initializeUniform(const planning::FieldBounds& bounds) {
@@ -93,9 +92,7 @@ void ParticleFilter::initializeUniform(const planning::FieldBounds& bounds) {
   for (hal::Pose2D& p : poses_)
     p = uniformPose(bounds);
   setUniformWeights();
-  seen_count_ = 0;
-  w_slow_ = 0.0;
-  w_fast_ = 0.0;
+  forgetHistory();
 }
 
 bool ParticleFilter::predict(const hal::Odometry& odometry) {
@@ -122,12 +119,31 @@ bool ParticleFilter::predict(const hal::Odometry& odometry) {
   return true;
 }
 
+void ParticleFilter::forgetHistory() {
+  seen_count_ = 0;
+  last_counted_us_.fill(kNever);
+  w_slow_ = 0.0;
+  w_fast_ = 0.0;
+}
+
+double ParticleFilter::observationWeight(int landmark, int64_t timestamp_us) {
+  const auto index = static_cast<std::size_t>(landmark);
+  if (params_.decorrelation_time_s <= 0.0 || index >= kMaxTrackedLandmarks) return 1.0;
+  const int64_t last_us = last_counted_us_[index];
+  last_counted_us_[index] = timestamp_us;
+  // A clock that went backwards is a new clock: the history says nothing.
+  if (last_us == kNever || timestamp_us < last_us) return 1.0;
+  const double elapsed_s = static_cast<double>(timestamp_us - last_us) * 1e-6;
+  return std::min(1.0, elapsed_s / params_.decorrelation_time_s);
+}
+
 int ParticleFilter::update(std::span<const LandmarkObservation> observations,
-                           std::span<const Landmark> landmarks) {
+                           std::span<const Landmark> landmarks, int64_t timestamp_us) {
   const std::size_t n = poses_.size();
   // Observation by observation over all particles: the usability check runs
   // once per observation and the inner loop stays branch-free.
   int used = 0;
+  double counted = 0.0;  // sum of the observations' weights
   for (const LandmarkObservation& obs : observations) {
     if (!isUsable(obs, landmarks)) continue;
     const Landmark& landmark = landmarks[static_cast<std::size_t>(obs.landmark)];
@@ -137,11 +153,16 @@ int ParticleFilter::update(std::span<const LandmarkObservation> observations,
     }
     ++used;
     if (seen_count_ < kMaxSeen) seen_[seen_count_++] = {obs, landmark.x_m, landmark.y_m};
+    // The tempered likelihood p(z | x)^weight; see decorrelation_time_s.
+    const double weight = observationWeight(obs.landmark, timestamp_us);
+    counted += weight;
+    if (weight == 0.0) continue;
     for (std::size_t i = 0; i < n; ++i)
-      log_weights_[i] +=
-          observationLogLikelihood(poses_[i], obs, landmark, params_.observation_floor_log);
+      log_weights_[i] += weight * observationLogLikelihood(poses_[i], obs, landmark,
+                                                           params_.observation_floor_log);
   }
   if (used == 0) return 0;
+  if (counted == 0.0) return used;  // repeats within this frame: nothing new
 
   // a_i = log(w_i * p(z | x_i)); its log-sum-exp is log E[p(z)], the average
   // likelihood augmented MCL tracks. Shifting by the largest term keeps every
@@ -171,7 +192,9 @@ int ParticleFilter::update(std::span<const LandmarkObservation> observations,
   // Per observation (geometric mean), so that a frame seeing three landmarks
   // does not look three times as surprising as one seeing a single landmark:
   // w_fast / w_slow should react to the pose being wrong, not to what is in view.
-  const double log_average = (max_a + std::log(sum_a)) / static_cast<double>(used);
+  // Tempered observations count by their weight, so a stared-at landmark's
+  // tenth-weight frames still report its full per-observation likelihood.
+  const double log_average = (max_a + std::log(sum_a)) / counted;
   const double w_average = std::exp(log_average);
   w_slow_ += params_.alpha_slow * (w_average - w_slow_);
   w_fast_ += params_.alpha_fast * (w_average - w_fast_);

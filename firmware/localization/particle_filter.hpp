@@ -9,6 +9,13 @@
 //  - Measurement model: observation_model.hpp, summed in log space over the
 //    observations; the weights are renormalised by subtracting the largest log
 //    weight before exponentiating, so many sharp observations cannot underflow.
+//  - Correlated frames: at 30 Hz consecutive views of one landmark share their
+//    error (the same misplaced edge, the same pose), so they are not
+//    independent. Each observation's log likelihood is scaled by
+//    min(1, time since its landmark last counted / decorrelation_time_s): a
+//    landmark stared at counts about once per decorrelation time, a glimpse
+//    after a pause counts in full. Tempering the likelihood this way is the
+//    same as widening its sigma by sqrt(frames per decorrelation time).
 //  - Resampling: low-variance (systematic), when the effective sample size falls
 //    below a fraction of the particle count, or when particles are to be injected.
 //  - Injection: augmented MCL (Thrun, Burgard & Fox, Probabilistic Robotics,
@@ -33,6 +40,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -83,6 +91,9 @@ struct ParticleFilterParams {
   double outside_field_log_penalty = -10.0;
   // Log weight of an injected particle relative to a resampled one; see resample().
   double injected_log_weight = -8.0;
+  // Seconds over which one landmark's observations are taken to share their
+  // error; 0 counts every frame's observation as independent. See the header.
+  double decorrelation_time_s = 0.0;
   planning::FieldBounds bounds;
   uint64_t seed = 1;
 };
@@ -94,10 +105,17 @@ struct ParticleFilterParams {
 // error that no landmark could correct before the first beacon was learnt.
 inline constexpr double kLeggedOdometryGain = 0.95;
 
+// How long a legged robot's view of one landmark keeps the same error: about
+// a step. Its head bobs and it moves on within that; a standing robot's frames
+// repeat one view. Counting 30 frames of a goal whose corner was taken for its
+// edge as 30 observations turned the filter 0.2 rad in start_in_yellow_goal.
+inline constexpr double kLeggedDecorrelationTimeS = 0.3;
+
 // A legged robot's filter on carpet: the defaults, odometry calibrated.
 inline ParticleFilterParams leggedFilterParams() {
   ParticleFilterParams p;
   p.motion.odometry_gain = kLeggedOdometryGain;
+  p.decorrelation_time_s = kLeggedDecorrelationTimeS;
   return p;
 }
 
@@ -131,10 +149,11 @@ class ParticleFilter {
   // is ignored (returns false), as a glitch from the joints must not move us.
   bool predict(const hal::Odometry& odometry);
 
-  // Reweights by the usable observations and returns how many were used. With
-  // none, the weights and the likelihood averages are left exactly as they were.
-  int update(std::span<const LandmarkObservation> observations,
-             std::span<const Landmark> landmarks);
+  // Reweights by the usable observations, taken at `timestamp_us` (any
+  // monotonic clock), and returns how many were used. With none, the weights
+  // and the likelihood averages are left exactly as they were.
+  int update(std::span<const LandmarkObservation> observations, std::span<const Landmark> landmarks,
+             int64_t timestamp_us);
 
   // Systematic resampling plus injection, when needed; returns whether it ran.
   bool resample();
@@ -163,6 +182,12 @@ class ParticleFilter {
   };
   static constexpr std::size_t kMaxSeen = 16;
   void setUniformWeights();
+  // Clears what the filter remembers of past frames: the last observations,
+  // when each landmark last counted, and the likelihood averages.
+  void forgetHistory();
+  // The share of a full observation one of `landmark` at `timestamp_us` counts
+  // for (see decorrelation_time_s); records it as counted.
+  double observationWeight(int landmark, int64_t timestamp_us);
 
   ParticleFilterParams params_;
   util::Random random_;
@@ -172,6 +197,11 @@ class ParticleFilter {
   std::vector<hal::Pose2D> scratch_poses_;
   std::array<Seen, kMaxSeen> seen_{};
   std::size_t seen_count_ = 0;
+  // When each landmark last counted, by index; landmarks beyond it always
+  // count in full. kNever: not since the filter was (re)initialised.
+  static constexpr std::size_t kMaxTrackedLandmarks = 64;
+  static constexpr int64_t kNever = std::numeric_limits<int64_t>::min();
+  std::array<int64_t, kMaxTrackedLandmarks> last_counted_us_{};
   double w_slow_ = 0.0;
   double w_fast_ = 0.0;
 };

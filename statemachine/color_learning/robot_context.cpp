@@ -78,7 +78,7 @@ void RobotContext::onFrame(const hal::Frame& frame) {
     detector_.detect(regions_, camera_.pose(), detections_);
     observations_.clear();
     perception::appendObservations(detections_, observations_);
-    filter_.update(observations_, detector_.landmarks());
+    filter_.update(observations_, detector_.landmarks(), frame.timestamp_us);
     filter_.resample();
     estimate_ = filter_.estimate();
     pose_ = estimate_.pose;

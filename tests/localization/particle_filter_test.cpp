@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -50,6 +52,7 @@ class SimulatedRobot {
   // off by a Gaussian fraction of itself.
   hal::Odometry move(const hal::Odometry& commanded) {
     truth_ = hal::compose(truth_, commanded);
+    now_us_ += kFrameUs;
     const double f = odometry_noise_fraction_;
     return {commanded.dx_m * (1.0 + random_.normal(0.0, f)),
             commanded.dy_m * (1.0 + random_.normal(0.0, f)),
@@ -82,12 +85,16 @@ class SimulatedRobot {
   }
 
   const hal::Pose2D& truth() const { return truth_; }
+  // One camera frame per move(), at 30 Hz.
+  int64_t nowUs() const { return now_us_; }
+  static constexpr int64_t kFrameUs = 33'333;
   void teleport(const hal::Pose2D& pose) { truth_ = pose; }
 
   static constexpr double kBearingSigmaRad = 2.0 * kDeg;
 
  private:
   hal::Pose2D truth_;
+  int64_t now_us_ = 0;
   util::Random random_;
   double odometry_noise_fraction_;
   std::vector<LandmarkObservation> observations_;
@@ -97,7 +104,7 @@ class SimulatedRobot {
 // the weights are the posterior.
 PoseEstimate step(ParticleFilter& filter, SimulatedRobot& robot, const hal::Odometry& commanded) {
   filter.predict(robot.move(commanded));
-  filter.update(robot.observe(), kLandmarks);
+  filter.update(robot.observe(), kLandmarks, robot.nowUs());
   const PoseEstimate estimate = filter.estimate();
   filter.resample();
   return estimate;
@@ -284,9 +291,9 @@ TEST(Outliers, AFewMisreadBearingsDoNotThrowTheEstimate) {
       const double dx = kLandmarks[5].x_m - robot.truth().x_m;
       const double dy = kLandmarks[5].y_m - robot.truth().y_m;
       misread.bearing_rad = hal::wrapAngle(std::atan2(dy, dx) - robot.truth().theta_rad + kPi / 3);
-      filter.update(std::vector<LandmarkObservation>{misread}, kLandmarks);
+      filter.update(std::vector<LandmarkObservation>{misread}, kLandmarks, robot.nowUs());
     } else {
-      filter.update(none, kLandmarks);
+      filter.update(none, kLandmarks, robot.nowUs());
     }
     worst_m = std::max(worst_m, positionError(filter.estimate().pose, robot.truth()));
     filter.resample();
@@ -308,6 +315,111 @@ TEST(Kidnapping, WithoutInjectionStaysLost) {
   EXPECT_GT(r.final_error_m, 0.5);
 }
 
+// Decorrelation: consecutive frames of one landmark count as one observation
+// per decorrelation time. Filters built alike hold the same particles, so
+// their weights after updates whose weights sum alike must agree.
+namespace decorrelation {
+
+constexpr int64_t kSecondUs = 1'000'000;
+
+LandmarkObservation beaconSeenFromOrigin() {
+  LandmarkObservation obs;
+  obs.landmark = 0;
+  obs.bearing_rad = std::atan2(1.95, 1.35) + 3.0 * kDeg;  // biased, to move the weights
+  obs.bearing_sigma_rad = 2.0 * kDeg;
+  obs.has_distance = true;
+  obs.distance_m = std::hypot(1.35, 1.95) + 0.1;
+  obs.distance_sigma_m = 0.1;
+  return obs;
+}
+
+ParticleFilter filterWith(double decorrelation_time_s) {
+  ParticleFilterParams p = defaultParams(400, 81);
+  p.decorrelation_time_s = decorrelation_time_s;
+  ParticleFilter filter(p);
+  filter.initialize({0.0, 0.0, 0.0}, {0.3, 0.3, 0.2});
+  return filter;
+}
+
+// Feeds `obs` at each of `times_us` and returns the weights.
+std::vector<double> weightsAfter(ParticleFilter& filter, const LandmarkObservation& obs,
+                                 std::initializer_list<int64_t> times_us) {
+  for (const int64_t t : times_us)
+    EXPECT_EQ(filter.update(std::span(&obs, 1), kLandmarks, t), 1);
+  return {filter.weights().begin(), filter.weights().end()};
+}
+
+double largestDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, std::abs(a[i] - b[i]) / std::max(a[i], b[i]));
+  return worst;
+}
+
+}  // namespace decorrelation
+
+TEST(Decorrelation, AStaredAtLandmarkCountsOncePerDecorrelationTime) {
+  using namespace decorrelation;
+  const LandmarkObservation obs = beaconSeenFromOrigin();
+  // Four frames 0.1 s apart count 1 + 3 x 1/3; two frames 0.3 s apart, 1 + 1.
+  ParticleFilter staring = filterWith(0.3);
+  ParticleFilter twice = filterWith(0.3);
+  const auto stared =
+      weightsAfter(staring, obs, {0, kSecondUs / 10, kSecondUs / 5, 3 * kSecondUs / 10});
+  const auto spaced = weightsAfter(twice, obs, {0, 3 * kSecondUs / 10});
+  EXPECT_LT(largestDifference(stared, spaced), 1e-9);
+  // Without decorrelation the same four frames are four observations.
+  ParticleFilter independent = filterWith(0.0);
+  const auto four =
+      weightsAfter(independent, obs, {0, kSecondUs / 10, kSecondUs / 5, 3 * kSecondUs / 10});
+  EXPECT_GT(largestDifference(four, spaced), 0.5);
+}
+
+TEST(Decorrelation, AGlimpseAfterAPauseCountsInFull) {
+  using namespace decorrelation;
+  const LandmarkObservation obs = beaconSeenFromOrigin();
+  ParticleFilter paused = filterWith(0.3);
+  ParticleFilter independent = filterWith(0.0);
+  EXPECT_LT(largestDifference(weightsAfter(paused, obs, {0, kSecondUs}),
+                              weightsAfter(independent, obs, {0, kSecondUs})),
+            1e-9);
+}
+
+TEST(Decorrelation, EachLandmarkKeepsItsOwnClock) {
+  using namespace decorrelation;
+  const LandmarkObservation beacon = beaconSeenFromOrigin();
+  LandmarkObservation goal;
+  goal.landmark = kFirstGoal;
+  goal.bearing_rad = 0.05;
+  goal.bearing_sigma_rad = 5.0 * kDeg;
+  ParticleFilter decorrelated = filterWith(0.3);
+  ParticleFilter independent = filterWith(0.0);
+  for (ParticleFilter* f : {&decorrelated, &independent}) {
+    // The goal a frame after the beacon is its first sighting: it counts in full.
+    f->update(std::span(&beacon, 1), kLandmarks, 0);
+    f->update(std::span(&goal, 1), kLandmarks, 33'333);
+  }
+  EXPECT_LT(largestDifference({decorrelated.weights().begin(), decorrelated.weights().end()},
+                              {independent.weights().begin(), independent.weights().end()}),
+            1e-9);
+}
+
+TEST(Decorrelation, ReinitialisingForgetsWhenLandmarksWereSeen) {
+  using namespace decorrelation;
+  const LandmarkObservation obs = beaconSeenFromOrigin();
+  const planning::FieldBounds bounds = ParticleFilterParams{}.bounds;
+  // update() draws no random numbers, so both filters draw the same uniform
+  // particles; they differ only in that one saw the beacon a frame before.
+  ParticleFilter again = filterWith(0.3);
+  again.update(std::span(&obs, 1), kLandmarks, 0);
+  again.initializeUniform(bounds);
+  ParticleFilter fresh = filterWith(0.3);
+  fresh.initializeUniform(bounds);
+  EXPECT_LT(
+      largestDifference(weightsAfter(again, obs, {33'333}), weightsAfter(fresh, obs, {33'333})),
+      1e-9);
+}
+
 TEST(Degenerate, InvalidParamsAreRejected) {
   const auto rejects = [](auto mutate) {
     ParticleFilterParams p;
@@ -324,6 +436,10 @@ TEST(Degenerate, InvalidParamsAreRejected) {
   rejects([](ParticleFilterParams& p) { p.alpha_slow = 0.5, p.alpha_fast = 0.1; });
   rejects([](ParticleFilterParams& p) { p.max_injection_fraction = -0.1; });
   rejects([](ParticleFilterParams& p) { p.observation_floor_log = 0.0; });
+  rejects([](ParticleFilterParams& p) { p.decorrelation_time_s = -0.1; });
+  rejects([](ParticleFilterParams& p) {
+    p.decorrelation_time_s = std::numeric_limits<double>::infinity();
+  });
   rejects([](ParticleFilterParams& p) { p.bounds.x_min_m = 4.0; });
   EXPECT_NO_THROW(ParticleFilter{ParticleFilterParams{}});
 
@@ -338,13 +454,13 @@ TEST(Degenerate, NoObservationsLeavesWeightsUnchanged) {
   LandmarkObservation obs;
   obs.landmark = 4;
   obs.bearing_rad = 0.1;
-  ASSERT_EQ(filter.update(std::span(&obs, 1), kLandmarks), 1);
+  ASSERT_EQ(filter.update(std::span(&obs, 1), kLandmarks, 0), 1);
   const std::vector<double> before(filter.weights().begin(), filter.weights().end());
   const double w_slow = filter.wSlow();
   const double w_fast = filter.wFast();
-  EXPECT_EQ(filter.update({}, kLandmarks), 0);
+  EXPECT_EQ(filter.update({}, kLandmarks, 1), 0);
   obs.landmark = 99;  // unknown landmark: nothing usable either
-  EXPECT_EQ(filter.update(std::span(&obs, 1), kLandmarks), 0);
+  EXPECT_EQ(filter.update(std::span(&obs, 1), kLandmarks, 2), 0);
   for (std::size_t i = 0; i < before.size(); ++i)
     EXPECT_EQ(filter.weights()[i], before[i]);
   EXPECT_EQ(filter.wSlow(), w_slow);
@@ -369,8 +485,8 @@ TEST(Degenerate, NanObservationsAreIgnoredNotPropagated) {
 
   ParticleFilter clean(defaultParams(300, 51));
   ParticleFilter dirty(defaultParams(300, 51));
-  EXPECT_EQ(clean.update(std::span(&good, 1), kLandmarks), 1);
-  EXPECT_EQ(dirty.update(mixed, kLandmarks), 1);
+  EXPECT_EQ(clean.update(std::span(&good, 1), kLandmarks, 0), 1);
+  EXPECT_EQ(dirty.update(mixed, kLandmarks, 0), 1);
   for (std::size_t i = 0; i < 300; ++i) {
     ASSERT_TRUE(std::isfinite(dirty.weights()[i]));
     EXPECT_EQ(dirty.weights()[i], clean.weights()[i]);
@@ -387,7 +503,7 @@ TEST(Weights, OffFieldParticlesWeighMuchLess) {
   const Landmark far_ahead[] = {{"marker", 50.0, 0.0}};
   LandmarkObservation obs;
   obs.landmark = 0;
-  ASSERT_EQ(filter.update(std::span(&obs, 1), far_ahead), 1);
+  ASSERT_EQ(filter.update(std::span(&obs, 1), far_ahead, 0), 1);
   double inside_w = 0.0;
   double outside_w = 0.0;
   for (std::size_t i = 0; i < filter.particles().size(); ++i) {
@@ -409,7 +525,7 @@ TEST(Resampling, OnlyWhenDegenerateAndThenUniform) {
   obs.has_distance = true;
   obs.distance_m = std::hypot(1.35, 1.95);
   obs.distance_sigma_m = 0.05;
-  filter.update(std::span(&obs, 1), kLandmarks);
+  filter.update(std::span(&obs, 1), kLandmarks, 0);
   ASSERT_LT(filter.effectiveSampleSize(), 0.5 * 500);
   const hal::Pose2D before = filter.estimate().pose;
   EXPECT_TRUE(filter.resample());
@@ -446,7 +562,7 @@ TEST(Allocation, CycleAllocatesNothingAfterConstruction) {
   const int64_t before = autochroma::testing::allocationCount();
   for (const hal::Odometry& o : odometry) {
     filter.predict(o);
-    filter.update(seen, kLandmarks);
+    filter.update(seen, kLandmarks, robot.nowUs());
     filter.estimate();
     filter.resample();
   }

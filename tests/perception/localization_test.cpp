@@ -55,7 +55,7 @@ TEST(PerceptionToLocalization, FilterConvergesOnTheTruePose) {
       detector.detect(scene.regions(), scene.lens(), found);
       observations.clear();
       appendObservations(found, observations);
-      used += filter.update(observations, detector.landmarks());
+      used += filter.update(observations, detector.landmarks(), frame * 33'333);
       filter.resample();
     }
     EXPECT_GE(used, 12);
