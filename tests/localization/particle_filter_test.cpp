@@ -420,6 +420,49 @@ TEST(Decorrelation, ReinitialisingForgetsWhenLandmarksWereSeen) {
       1e-9);
 }
 
+// start_in_yellow_goal: backing out of the goal, its side-wall corner was
+// taken for its edge, 7 degrees off the same way for 30 frames. Counted as 30
+// independent observations, the filter follows the bias and is sure of it;
+// decorrelated it follows less and knows it is unsure: its heading error
+// stays within its own spread, so a later landmark can still correct it.
+struct HeadingAfterStaring {
+  double error_rad = 0.0;
+  double spread_rad = 0.0;  // the estimate's own standard deviation
+};
+
+HeadingAfterStaring stareAtABiasedGoal(double decorrelation_time_s) {
+  const hal::Pose2D start{2.0, 0.3, 0.0};
+  ParticleFilterParams p = defaultParams(1000, 91);
+  p.decorrelation_time_s = decorrelation_time_s;
+  ParticleFilter filter(p);
+  filter.initialize(start, {0.05, 0.05, 3.0 * kDeg});
+  SimulatedRobot robot(start, 92, 0.05);
+  LandmarkObservation biased;
+  biased.landmark = kFirstGoal;  // goal_yellow
+  biased.bearing_sigma_rad = 5.0 * kDeg;
+  for (int i = 0; i < 30; ++i) {
+    filter.predict(robot.move({-0.005, 0.0, 0.0}));
+    const double dx = kLandmarks[kFirstGoal].x_m - robot.truth().x_m;
+    const double dy = kLandmarks[kFirstGoal].y_m - robot.truth().y_m;
+    biased.bearing_rad = hal::wrapAngle(std::atan2(dy, dx) - robot.truth().theta_rad + 7.0 * kDeg);
+    filter.update(std::span(&biased, 1), kLandmarks, robot.nowUs());
+    filter.resample();
+  }
+  const PoseEstimate e = filter.estimate();
+  return {headingError(e.pose, robot.truth()), std::sqrt(e.covariance[8])};
+}
+
+TEST(Decorrelation, OneBiasedViewStaredAtLeavesTheFilterUnsureNotWrong) {
+  const HeadingAfterStaring independent = stareAtABiasedGoal(0.0);
+  const HeadingAfterStaring decorrelated = stareAtABiasedGoal(kLeggedDecorrelationTimeS);
+  EXPECT_LT(decorrelated.error_rad, independent.error_rad);
+  EXPECT_GT(decorrelated.spread_rad, independent.spread_rad);
+  // Measured: 0.071 rad of error against 0.060 of spread; counting every
+  // frame, 0.089 against 0.048.
+  EXPECT_LT(decorrelated.error_rad, 1.5 * decorrelated.spread_rad);
+  EXPECT_GT(independent.error_rad, 1.5 * independent.spread_rad);
+}
+
 TEST(Degenerate, InvalidParamsAreRejected) {
   const auto rejects = [](auto mutate) {
     ParticleFilterParams p;
