@@ -6,7 +6,7 @@ target_link_libraries(autochroma_color_learning PUBLIC autochroma_hsm PRIVATE au
 # Its context on the robot: HAL, planner, learner and colour map.
 add_library(autochroma_color_learning_robot robot_context.cpp runner.cpp candidate_search.cpp
             neighbour_anchor.cpp refinement.cpp relocalisation.cpp
-            occluders.cpp)
+            occluders.cpp valid_check.cpp candidate_pixels.cpp)
 target_link_libraries(autochroma_color_learning_robot
   PUBLIC autochroma_color_learning autochroma_planning autochroma_learning autochroma_vision
          autochroma_perception autochroma_localization

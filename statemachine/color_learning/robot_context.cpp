@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "color_learning/candidate_pixels.hpp"
 #include "color_learning/occluders.hpp"
 #include "color_learning/refinement.hpp"
+#include "color_learning/valid_check.hpp"
 #include "planning/floor_geometry.hpp"
 #include "planning/occlusion.hpp"
 #include "vision/color_map_file.hpp"
@@ -132,11 +134,14 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   // Valid() looks where visual feedback last found the object, not where the
   // pose alone puts it: a few degrees of heading error move a band 0.7 m
   // away by more than its own width, and the model learnt there is right.
-  valid_ = colorShowsOnlyAt(
+  const auto label = static_cast<vision::Label>(color_);
+  valid_ = showsOnlyAt(
+               labels_, regions_, label,
                planning::innerBox(view, camera, feedback_dx_px_, feedback_dy_px_),
                planning::clippedBox(movedBy(view, feedback_dx_px_, feedback_dy_px_), camera, 2.0),
-               view, candidate.on_floor) &&
-           !paintsTheRoom();
+               view, candidate.on_floor, params_.region_check.size_tolerance, params_.valid) &&
+           !paintsTheRoom(labels_, world_, color_, pose_, camera, camera_.pose(), params_.valid,
+                          room_top_);
   if (!near_target || !at_station) return;
   // Visual feedback: the most uniform mostly-unlabelled placement of the box
   // near the prediction (candidate_search.hpp).
@@ -193,9 +198,14 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   const std::span<const planning::ColorIndex> needs =
       refining_ ? std::span<const planning::ColorIndex>{} : candidate.needs;
   for (planning::ColorIndex need : needs) {
-    if (countInBox(around, static_cast<vision::Label>(need)) < params_.min_neighbour_px) return;
+    if (countInBox(labels_, around, static_cast<vision::Label>(need)) < params_.min_neighbour_px)
+      return;
   }
-  gatherCandidatePixels(candidate);
+  const SampledFrame seen{frame_, labels_, search_labels_, pose_, camera, camera_.pose()};
+  gatherCandidatePixels(
+      candidate, box_, seen,
+      {world_, floor_paint_, occluders_, params_.floor_margin_m, params_.wall_sample_exclusion},
+      candidate_pixels_);
   // A sliver of floor at the image's corner, glimpsed while turning, would
   // hold the robot in Collecting without ever filling Observed.
   if (candidate.on_floor && candidate_pixels_.size() < params_.min_floor_px) return;
@@ -235,145 +245,6 @@ ImageOffset RobotContext::neighbourShift(const planning::CandidateRegion& candid
     }
   }
   return {};
-}
-
-void RobotContext::gatherCandidatePixels(const planning::CandidateRegion& candidate) {
-  // The still-unlabelled pixels of the sampled box. A floor's box is the
-  // bounding box of its image: only the pixels that geometry puts on the
-  // floor itself count.
-  const hal::CameraIntrinsics camera = camera_.intrinsics();
-  const hal::CameraPose lens = camera_.pose();
-  candidate_pixels_.clear();
-  for (int y = box_.y0; y < box_.y1; ++y) {
-    const uint8_t* px = frame_.pixel(box_.x0, y);
-    for (int x = box_.x0; x < box_.x1; ++x, px += 3) {
-      if (search_labels_.at(x, y) != vision::kUnlabeled) continue;
-      if (candidate.on_floor &&
-          !planning::showsFloorRegion(x, y, candidate, floor_paint_, occluders_, pose_, camera,
-                                      lens, params_.floor_margin_m)) {
-        continue;
-      }
-      candidate_pixels_.push_back({{px[0], px[1], px[2]}});
-    }
-  }
-  if (candidate.on_floor) gatherSameColorWalls(candidate);
-}
-
-void RobotContext::gatherSameColorWalls(const planning::CandidateRegion& floor) {
-  // A floor and walls of one colour (corridor 1: "wall and ground") are one
-  // colour under different light: the walls the floor's view shows are
-  // sampled with it, less whatever other standing object stands before them.
-  const hal::CameraIntrinsics camera = camera_.intrinsics();
-  const hal::CameraPose lens = camera_.pose();
-  std::vector<planning::ImageBox> walls;
-  std::vector<planning::ImageBox> others;
-  for (const planning::CandidateRegion& r : world_.regions) {
-    if (r.on_floor) continue;
-    const planning::ExpectedView v = planning::expectedView(r, pose_, camera, lens);
-    if (!v.visible) continue;
-    if (r.color == floor.color && r.face) {
-      walls.push_back(planning::clippedBox(v, camera));
-    } else if (r.color != floor.color) {
-      others.push_back(planning::clippedBox(v, camera, params_.wall_sample_exclusion));
-    }
-  }
-  const auto inside = [](const planning::ImageBox& b, int x, int y) {
-    return x >= b.x0 && x < b.x1 && y >= b.y0 && y < b.y1;
-  };
-  for (const planning::ImageBox& wall : walls) {
-    for (int y = wall.y0; y < wall.y1; ++y) {
-      // Floor pixels were taken above, where geometry allows. Whether a ray
-      // meets the floor depends on its row alone.
-      if (planning::floorPointAt(wall.x0, y, pose_, camera, lens)) continue;
-      const uint8_t* px = frame_.pixel(wall.x0, y);
-      for (int x = wall.x0; x < wall.x1; ++x, px += 3) {
-        if (labels_.at(x, y) != vision::kUnlabeled) continue;
-        if (std::any_of(others.begin(), others.end(),
-                        [&](const planning::ImageBox& b) { return inside(b, x, y); })) {
-          continue;
-        }
-        candidate_pixels_.push_back({{px[0], px[1], px[2]}});
-      }
-    }
-  }
-}
-
-bool RobotContext::colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown,
-                                    const planning::ExpectedView& view, bool on_floor) const {
-  const auto label = static_cast<vision::Label>(color_);
-  const int inside = countInBox(grown, label);
-  // "A suitable object is found": a connected region of the colour centred in
-  // the grown box (slippage puts the object off the prediction), about as
-  // large as the object should look.
-  int largest = 0;
-  for (const vision::Region& r : regions_.regions(label)) {
-    if (r.centroid_x >= grown.x0 && r.centroid_x < grown.x1 && r.centroid_y >= grown.y0 &&
-        r.centroid_y < grown.y1) {
-      // And shaped like the object (Regions[][]'s size from this pose): a
-      // model of the wall, or of a neighbour, makes a region of another size.
-      // A side cut by the image border, and floor footprints, are not checked.
-      if (!on_floor) {
-        const bool cut_x = r.x_min <= 0 || r.x_max >= labels_.width() - 1;
-        const bool cut_y = r.y_min <= 0 || r.y_max >= labels_.height() - 1;
-        const double tol = params_.region_check.size_tolerance;
-        // An elongated box's samples came from one face, which its model labels.
-        if (!cut_x && !planning::sizeFits(r.width(), view.sampleWidthPx(), tol)) continue;
-        if (!cut_y && !planning::sizeFits(r.height(), view.height_px, tol)) continue;
-        // However it is cut, it is no larger than the whole object could be.
-        if (r.area_px > tol * tol * view.width_px * view.height_px) continue;
-      }
-      largest = std::max(largest, static_cast<int>(r.area_px));
-    }
-  }
-  if (largest < params_.valid_min_fraction * box.area()) return false;
-  const int total = countInBox({0, 0, labels_.width(), labels_.height()}, label);
-  const int outside_px = labels_.width() * labels_.height() - grown.area();
-  return total - inside <=
-         params_.valid_max_spill_ratio * inside + params_.valid_max_spill_fraction * outside_px;
-}
-
-bool RobotContext::paintsTheRoom() const {
-  // A floor's colour may rightly cover the walls (corridor 1's "wall and
-  // ground"); an object's may not show above everything the world model has.
-  const auto color = static_cast<planning::ColorIndex>(color_);
-  if (std::any_of(
-          world_.regions.begin(), world_.regions.end(),
-          [color](const planning::CandidateRegion& r) { return r.on_floor && r.color == color; })) {
-    return false;
-  }
-  // Per column, the first row of any standing object in view, its box grown
-  // for the pose's error: above it is the room.
-  const hal::CameraIntrinsics camera = camera_.intrinsics();
-  const hal::CameraPose lens = camera_.pose();
-  std::vector<int>& top = room_top_;
-  top.assign(static_cast<size_t>(labels_.width()), labels_.height());
-  for (const planning::CandidateRegion& r : world_.regions) {
-    if (r.on_floor) continue;
-    const planning::ExpectedView v = planning::expectedView(r, pose_, camera, lens);
-    if (!v.visible) continue;
-    const planning::ImageBox b = planning::clippedBox(v, camera, params_.room_object_grow);
-    for (int x = b.x0; x < b.x1; ++x)
-      top[static_cast<size_t>(x)] = std::min(top[static_cast<size_t>(x)], b.y0);
-  }
-  const auto label = static_cast<vision::Label>(color_);
-  int room = 0;
-  int painted = 0;
-  for (int x = 0; x < labels_.width(); ++x) {
-    for (int y = 0; y < top[static_cast<size_t>(x)]; ++y) {
-      ++room;
-      painted += labels_.at(x, y) == label ? 1 : 0;
-    }
-  }
-  return painted > params_.valid_max_room_fraction * room + params_.valid_room_slack_px;
-}
-
-int RobotContext::countInBox(const planning::ImageBox& box, vision::Label label) const {
-  int n = 0;
-  for (int y = box.y0; y < box.y1; ++y) {
-    const vision::Label* row = labels_.row(y);
-    n += static_cast<int>(std::count(row + box.x0, row + box.x1, label));
-  }
-  return n;
 }
 
 void RobotContext::chooseNextColor() {

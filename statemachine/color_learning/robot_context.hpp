@@ -19,6 +19,7 @@
 #include "color_learning/color_learning_context.hpp"
 #include "color_learning/neighbour_anchor.hpp"
 #include "color_learning/relocalisation.hpp"
+#include "color_learning/valid_check.hpp"
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
 #include "hal/joints.hpp"
@@ -60,10 +61,6 @@ struct ColorLearningParams {
   int min_region_px = 30;  // a predicted box smaller than this is no candidate
   // TargetRegionFound: this share of the predicted box is still unlabelled.
   double min_unlabeled_fraction = 0.5;
-  // Valid(): a region of the colour near the prediction covers at least this
-  // share of the predicted box (a ball fills 79 % of its box; shading and
-  // the 3-sigma gate take some more).
-  double valid_min_fraction = 0.3;
   // A needed neighbour colour must cover this many pixels around the box.
   int min_neighbour_px = 10;
   // TargetRegionFound: the best placement near the prediction must be this
@@ -78,19 +75,8 @@ struct ColorLearningParams {
   double floor_margin_m = 0.15;
   // And a floor is a candidate only with this many such pixels in view.
   size_t min_floor_px = 150;
-  // Valid(): pixels of the colour outside the grown box may number at most
-  // this many times those inside, plus this share of the pixels outside: a
-  // model that labels the wall too is no model of the object.
-  double valid_max_spill_ratio = 2.0;
-  double valid_max_spill_fraction = 0.02;
-  // Valid(): an object's colour may cover at most this share of the room
-  // (the pixels above every standing object in view, boxes grown by
-  // room_object_grow for the pose's error), plus a few pixels. Blue learnt
-  // from the room wall beside the blue goal, after a 4 m walk with no
-  // landmark in view, showed the goal in every later frame.
-  double valid_max_room_fraction = 0.05;
-  int valid_room_slack_px = 50;
-  double room_object_grow = 2.0;
+  // Valid(): the colour segments its object and not the rest (valid_check.hpp).
+  ValidParams valid;
   // Collecting gives up and plans again after this many frames in a row
   // without the candidate.
   int max_frames_without_candidate = 10;
@@ -218,22 +204,11 @@ class RobotContext final : public ColorLearningContext {
   const std::string& lastError() const { return last_error_; }
 
  private:
-  // Pixels of `label` inside `box` of the last segmented frame.
-  int countInBox(const planning::ImageBox& box, vision::Label label) const;
-  // Valid(): the colour shows where the object should be, and not all over.
-  bool colorShowsOnlyAt(const planning::ImageBox& box, const planning::ImageBox& grown,
-                        const planning::ExpectedView& view, bool on_floor) const;
-  // Valid(): the colour being learnt paints the room (see the params).
-  bool paintsTheRoom() const;
   void walkTowardTarget();
   // Where a known neighbour stacked with the candidate shows, relative to its
   // prediction in the last frame; zero when none shows.
   ImageOffset neighbourShift(const planning::CandidateRegion& candidate,
                              const hal::CameraIntrinsics& camera) const;
-  // Fills candidate_pixels_ from box_ of the last frame.
-  void gatherCandidatePixels(const planning::CandidateRegion& candidate);
-  // Adds the pixels of walls of the floor's colour in view (see the .cpp).
-  void gatherSameColorWalls(const planning::CandidateRegion& floor);
   void noteLearnt();
   // TargetRegionFound: at the station being sampled, if the candidate has several.
   bool atStation(const planning::CandidateRegion& candidate) const;
@@ -304,7 +279,7 @@ class RobotContext final : public ColorLearningContext {
   bool valid_ = false;
 
   // paintsTheRoom()'s scratch, per column: kept so a frame allocates nothing.
-  mutable std::vector<int> room_top_;
+  std::vector<int> room_top_;
 
   std::vector<vision::Color3> observed_;
   int frames_collected_ = 0;

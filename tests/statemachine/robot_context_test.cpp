@@ -464,7 +464,7 @@ void paintBox(hal::Frame& frame, const planning::ImageBox& b, uint8_t y, uint8_t
 
 // Valid() for the yellow goal seen from 1.5 m: the goal's box painted in the
 // goal's colour, and with `room_patch` a 60 x 20 px patch of it high on the
-// room wall. `room_fraction` is valid_max_room_fraction.
+// room wall. `room_fraction` is valid.max_room_fraction.
 bool goalValid(bool room_patch, double room_fraction) {
   planning::WorldModel world;
   world.colors = {"yellow"};
@@ -476,7 +476,7 @@ bool goalValid(bool room_patch, double room_fraction) {
   vision::ColorMap map{vision::Quantizer{}, world.colors};
   ColorLearningParams params;
   params.localize = false;
-  params.valid_max_room_fraction = room_fraction;
+  params.valid.max_room_fraction = room_fraction;
   const hal::Pose2D at{-1.5, 0.0, std::numbers::pi};
   RobotContext ctx{world, {}, params, d.camera, d.legs, d.clock, map, at, 1};
 
