@@ -82,6 +82,9 @@ struct Row {
   size_t storage = 0;
   double sim_time_s = 0, wall_time_s = 0;
   LocalizationSummary loc;
+  // The same test with the ground-truth map (the paper's hand-labelled one):
+  // the baseline the learnt map's error is judged against.
+  LocalizationSummary baseline_loc;
 };
 
 Row runJob(const Job& job) {
@@ -111,6 +114,10 @@ Row runJob(const Job& job) {
   if (job.localize) {
     row.loc = localizationTest(world.value(), *run.map, run.true_pose, run.believed_pose,
                                job.seed + 3000);
+    // As `autochroma run` does: the same seeds, so the two differ by the map alone.
+    const auto baseline = groundTruthMap(world.value(), renderer, job.seed + 2000);
+    row.baseline_loc = localizationTest(world.value(), *baseline, run.true_pose, run.believed_pose,
+                                        job.seed + 3000);
   }
   row.sim_time_s = run.sim_time_s;
   row.wall_time_s = run.wall_time_s;
@@ -153,7 +160,8 @@ std::vector<Row> runAll(const std::vector<Job>& jobs, int threads) {
 std::string runsCsv(const std::vector<Row>& rows) {
   std::string csv =
       "world,model,seed,ok,finished,planning_success,accuracy,storage_bytes,sim_time_s,"
-      "wall_time_s,loc_x_cm,loc_y_cm,loc_theta_deg,error\n";
+      "wall_time_s,loc_x_cm,loc_y_cm,loc_theta_deg,gt_loc_x_cm,gt_loc_y_cm,gt_loc_theta_deg,"
+      "error\n";
   for (const Row& r : rows) {
     csv += r.job.label + "," + std::string(learning::modelPolicyName(r.job.policy)) + "," +
            std::to_string(r.job.seed) + "," + (r.ok ? "1" : "0") + "," + (r.finished ? "1" : "0") +
@@ -162,6 +170,10 @@ std::string runsCsv(const std::vector<Row>& rows) {
                r.wall_time_s) +
            "," +
            (r.loc.ran ? fmt("%.2f,%.2f,%.2f", r.loc.x_cm, r.loc.y_cm, r.loc.theta_deg) : ",,") +
+           "," +
+           (r.baseline_loc.ran ? fmt("%.2f,%.2f,%.2f", r.baseline_loc.x_cm, r.baseline_loc.y_cm,
+                                     r.baseline_loc.theta_deg)
+                               : ",,") +
            ",\"" + r.error + "\"\n";
   }
   return csv;
@@ -249,12 +261,13 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
     std::string name;
     double success = 0;
     Stat x, y, th;
+    Stat gx, gy, gth;  // with the ground-truth map
   };
   std::vector<PerConfig> per;
   for (const std::string& c : configs) {
     PerConfig pc;
     pc.name = std::filesystem::path(c).stem().string();
-    std::vector<double> x, y, th;
+    std::vector<double> x, y, th, gx, gy, gth;
     int n = 0, ok = 0;
     for (const Row& r : rows) {
       if (r.job.label != pc.name) continue;
@@ -265,11 +278,19 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
         y.push_back(r.loc.y_cm);
         th.push_back(r.loc.theta_deg);
       }
+      if (r.baseline_loc.ran) {
+        gx.push_back(r.baseline_loc.x_cm);
+        gy.push_back(r.baseline_loc.y_cm);
+        gth.push_back(r.baseline_loc.theta_deg);
+      }
     }
     pc.success = n > 0 ? 100.0 * ok / n : 0;
     pc.x = stat(x);
     pc.y = stat(y);
     pc.th = stat(th);
+    pc.gx = stat(gx);
+    pc.gy = stat(gy);
+    pc.gth = stat(gth);
     per.push_back(pc);
   }
   std::string md =
@@ -278,18 +299,25 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
       std::to_string(configs.size()) + " configurations x " + std::to_string(trials) +
       " trials. A trial succeeds when every colour localisation needs is learnt. Localisation "
       "error: mean absolute error at the world's test points, walking there with the learnt "
-      "map.\n\n| config | success (%) | X (cm) | Y (cm) | θ (deg) |\n|---|---|---|---|---|\n";
-  std::string csv = "config,success_pct,x_cm,y_cm,theta_deg\n";
-  std::vector<double> success, xs, ys, ths;
+      "map, and (GT) with the ground-truth map from the same pose and seed.\n\n"
+      "| config | success (%) | X (cm) | Y (cm) | θ (deg) | GT X (cm) | GT Y (cm) | GT θ (deg) |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  std::string csv = "config,success_pct,x_cm,y_cm,theta_deg,gt_x_cm,gt_y_cm,gt_theta_deg\n";
+  std::vector<double> success, xs, ys, ths, gxs, gys, gths;
   for (const PerConfig& pc : per) {
     md += "| " + pc.name + " | " +
-          fmt("%.0f | %.1f | %.1f | %.1f", pc.success, pc.x.mean, pc.y.mean, pc.th.mean) + " |\n";
+          fmt("%.0f | %.1f | %.1f | %.1f", pc.success, pc.x.mean, pc.y.mean, pc.th.mean) +
+          fmt(" | %.1f | %.1f | %.1f |\n", pc.gx.mean, pc.gy.mean, pc.gth.mean);
     csv += pc.name + "," +
-           fmt("%.1f,%.2f,%.2f,%.2f", pc.success, pc.x.mean, pc.y.mean, pc.th.mean) + "\n";
+           fmt("%.1f,%.2f,%.2f,%.2f", pc.success, pc.x.mean, pc.y.mean, pc.th.mean) +
+           fmt(",%.2f,%.2f,%.2f\n", pc.gx.mean, pc.gy.mean, pc.gth.mean);
     success.push_back(pc.success);
     xs.push_back(pc.x.mean);
     ys.push_back(pc.y.mean);
     ths.push_back(pc.th.mean);
+    gxs.push_back(pc.gx.mean);
+    gys.push_back(pc.gy.mean);
+    gths.push_back(pc.gth.mean);
   }
   const auto worst = std::min_element(per.begin(), per.end(), [](auto& a, auto& b) {
     return a.success < b.success ||
@@ -310,6 +338,14 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
         " |\n";
   md += "| avg | " + fmt("%.1f ± %.1f | ", s.mean, s.sd) + fmt("%.1f ± %.1f | ", x.mean, x.sd) +
         fmt("%.1f ± %.1f | ", y.mean, y.sd) + fmt("%.1f ± %.1f |\n", th.mean, th.sd);
+  const Stat gx = stat(gxs), gy = stat(gys), gth = stat(gths);
+  md += "| avg, ground-truth map | | " + fmt("%.1f ± %.1f | ", gx.mean, gx.sd) +
+        fmt("%.1f ± %.1f | ", gy.mean, gy.sd) + fmt("%.1f ± %.1f |\n", gth.mean, gth.sd);
+  const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+  md +=
+      fmt("\nLearnt map against ground-truth map, averages: %.2fx in X, %.2fx in Y, %.2fx in θ "
+          "(target: within 1.5x).\n",
+          ratio(x.mean, gx.mean), ratio(y.mean, gy.mean), ratio(th.mean, gth.mean));
   md +=
       "\nPaper: worst 70 %, 17/20 cm, 20°; best 100 %, 3/5 cm, 0°; avg 90 ± 10.7 %, "
       "8.6 ± 3.7, 13.1 ± 5.3 cm, 9 ± 7.7°.\n";
