@@ -42,7 +42,9 @@ std::array<LandmarkObservation, 3> observationsFromOrigin() {
 }
 
 void BM_ParticleFilterUpdate(benchmark::State& state) {
-  ParticleFilterParams params;
+  // The legged robot's filter (decorrelated frames, calibrated odometry):
+  // what runs on it, at 30 Hz frame times.
+  ParticleFilterParams params = localization::leggedFilterParams();
   params.count = static_cast<int>(state.range(0));
   params.seed = 7;
   ParticleFilter filter(params);
