@@ -41,6 +41,11 @@ autochroma_test(app_tests
   SOURCES app/cli_args_test.cpp app/json_writer_test.cpp
   LIBS autochroma_app_support)
 
+# The experiment tables' arithmetic, on made-up runs.
+autochroma_test(experiment_tables_tests
+  SOURCES app/experiment_tables_test.cpp
+  LIBS autochroma_run)
+
 # Runs the real `autochroma` executable; autochroma_vision writes the small
 # colour maps the error cases start from.
 autochroma_test(autochroma_cli_tests

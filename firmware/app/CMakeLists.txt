@@ -5,7 +5,7 @@ target_link_libraries(autochroma_app_support PUBLIC autochroma_util PRIVATE auto
 # A learning run in the simulator and its evaluation: what `run` and
 # `experiment` share, and what the integration tests drive.
 add_library(autochroma_run STATIC learning_run.cpp evaluation.cpp localization_test.cpp
-                                  run_report.cpp run_trace.cpp)
+                                  run_report.cpp run_trace.cpp experiment_tables.cpp)
 target_link_libraries(autochroma_run
   PUBLIC autochroma_app_support autochroma_color_learning_robot autochroma_sim
          autochroma_world_file autochroma_proto autochroma_perception

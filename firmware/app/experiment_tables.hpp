@@ -1,0 +1,66 @@
+// The tables `autochroma experiment table1|table2` writes, from the runs'
+// rows: kept apart from running them so that their arithmetic (means, worst
+// and best, the ground-truth baseline) is tested on rows made up for it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/localization_test.hpp"
+#include "learning/color_learner.hpp"
+
+namespace autochroma::app {
+
+// One learning run of an experiment.
+struct ExperimentJob {
+  std::string world_path;
+  std::string label;  // world or config name
+  learning::ModelPolicy policy = learning::ModelPolicy::kGaussHist;
+  uint64_t seed = 1;
+  bool localize = false;
+};
+
+// What came of it.
+struct ExperimentRow {
+  ExperimentJob job;
+  bool ok = false;
+  std::string error;
+  bool finished = false;
+  bool planning_success = false;
+  double accuracy = 0;  // fraction
+  size_t storage = 0;
+  double sim_time_s = 0, wall_time_s = 0;
+  LocalizationSummary loc;
+  // The same test with the ground-truth map (the paper's hand-labelled one):
+  // the baseline the learnt map's error is judged against.
+  LocalizationSummary baseline_loc;
+};
+
+struct Stat {
+  double mean = 0, sd = 0, min = 0, max = 0;  // sd: sample standard deviation
+};
+Stat stat(const std::vector<double>& v);
+
+struct ExperimentTables {
+  std::string markdown;
+  std::string csv;
+};
+
+// One row per run, every field.
+std::string runsCsv(const std::vector<ExperimentRow>& rows);
+
+// Accuracy (mean ± sd over the trials) and storage per world and model, in
+// the order given.
+ExperimentTables table1Tables(const std::vector<std::string>& worlds,
+                              const std::vector<learning::ModelPolicy>& policies,
+                              const std::vector<ExperimentRow>& rows, int trials);
+
+// Per configuration: planning success and the localisation error with the
+// learnt and the ground-truth map; then worst, best, the average and the
+// learnt-to-ground-truth ratio. A run that failed (not ok) counts as a
+// planning failure.
+ExperimentTables table2Tables(const std::vector<std::string>& configs,
+                              const std::vector<ExperimentRow>& rows, int trials);
+
+}  // namespace autochroma::app
