@@ -47,11 +47,8 @@ Writes DIR (default out/experiments)/table1.{md,csv}, table2.{md,csv} or
 freespace.{md,csv} and freespace-*.png, and runs.csv with one row per run.
 )";
 
-using Job = ExperimentJob;
-using Row = ExperimentRow;
-
-Row runJob(const Job& job) {
-  Row row;
+ExperimentRow runJob(const ExperimentJob& job) {
+  ExperimentRow row;
   row.job = job;
   const auto world = planning::loadWorldOrConfig(job.world_path);
   if (!world) {
@@ -88,15 +85,15 @@ Row runJob(const Job& job) {
   return row;
 }
 
-std::vector<Row> runAll(const std::vector<Job>& jobs, int threads) {
-  std::vector<Row> rows(jobs.size());
+std::vector<ExperimentRow> runAll(const std::vector<ExperimentJob>& jobs, int threads) {
+  std::vector<ExperimentRow> rows(jobs.size());
   std::atomic<size_t> next{0};
   std::mutex print;
   const auto worker = [&] {
     for (size_t i = next++; i < jobs.size(); i = next++) {
       rows[i] = runJob(jobs[i]);
       const std::lock_guard<std::mutex> lock(print);
-      const Row& r = rows[i];
+      const ExperimentRow& r = rows[i];
       std::string what = "error: " + r.error;
       if (r.ok) {
         what = fmt("accuracy %.2f %%, %.0f B, %.0f s robot, %.1f s wall", 100 * r.accuracy,
@@ -121,7 +118,7 @@ std::vector<Row> runAll(const std::vector<Job>& jobs, int threads) {
 }
 
 int table1(const std::string& worlds, const std::string& out, int trials, int jobs) {
-  std::vector<Job> list;
+  std::vector<ExperimentJob> list;
   const char* names[] = {"lab", "corridor1", "corridor2"};
   const learning::ModelPolicy policies[] = {learning::ModelPolicy::kAllGauss,
                                             learning::ModelPolicy::kAllHist,
@@ -132,7 +129,7 @@ int table1(const std::string& worlds, const std::string& out, int trials, int jo
         list.push_back({worlds + "/" + w + ".textproto", w, p, static_cast<uint64_t>(s), false});
     }
   }
-  const std::vector<Row> rows = runAll(list, jobs);
+  const std::vector<ExperimentRow> rows = runAll(list, jobs);
   const auto [md, csv] = table1Tables({std::begin(names), std::end(names)},
                                       {std::begin(policies), std::end(policies)}, rows, trials);
   for (const auto& [path, text] :
@@ -159,14 +156,14 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
     return 1;
   }
   std::sort(configs.begin(), configs.end());
-  std::vector<Job> list;
+  std::vector<ExperimentJob> list;
   for (const std::string& c : configs) {
     for (int s = 1; s <= trials; ++s) {
       list.push_back({c, std::filesystem::path(c).stem().string(),
                       learning::ModelPolicy::kGaussHist, static_cast<uint64_t>(s), true});
     }
   }
-  const std::vector<Row> rows = runAll(list, jobs);
+  const std::vector<ExperimentRow> rows = runAll(list, jobs);
   std::vector<std::string> names;
   for (const std::string& c : configs)
     names.push_back(std::filesystem::path(c).stem().string());

@@ -146,14 +146,13 @@ ExperimentTables table2Tables(const std::vector<std::string>& configs,
     gys.push_back(pc.gy.mean);
     gths.push_back(pc.gth.mean);
   }
-  const auto worst = std::min_element(per.begin(), per.end(), [](auto& a, auto& b) {
+  // Worse: less success, or as much with a larger position error.
+  const auto worse = [](const PerConfig& a, const PerConfig& b) {
     return a.success < b.success ||
            (a.success == b.success && a.x.mean + a.y.mean > b.x.mean + b.y.mean);
-  });
-  const auto best = std::max_element(per.begin(), per.end(), [](auto& a, auto& b) {
-    return a.success < b.success ||
-           (a.success == b.success && a.x.mean + a.y.mean > b.x.mean + b.y.mean);
-  });
+  };
+  const auto worst = std::min_element(per.begin(), per.end(), worse);
+  const auto best = std::max_element(per.begin(), per.end(), worse);
   const Stat s = stat(success), x = stat(xs), y = stat(ys), th = stat(ths);
   md += "\n| | success (%) | X (cm) | Y (cm) | θ (deg) |\n|---|---|---|---|---|\n";
   md += "| worst (" + worst->name + ") | " +
