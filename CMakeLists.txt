@@ -27,6 +27,7 @@ endif()
 
 include(cmake/warnings.cmake)
 
+add_subdirectory(base)
 add_subdirectory(proto)
 add_subdirectory(hal)
 add_subdirectory(firmware)

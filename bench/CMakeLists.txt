@@ -28,7 +28,7 @@ target_link_libraries(sim_bench PRIVATE autochroma_bench_support autochroma_sim
 add_executable(link_bench link_bench.cpp)
 target_include_directories(link_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(link_bench PRIVATE autochroma_bench_support autochroma_link
-                      autochroma_util benchmark::benchmark autochroma_options)
+                      autochroma_base benchmark::benchmark autochroma_options)
 
 # Seed 001's free-space classifiers: our EM beside cv::ml::EM, and the
 # lookup-table classification of a bird-eye image.

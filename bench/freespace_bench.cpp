@@ -11,13 +11,13 @@
 #include <opencv2/ml.hpp>
 #include <vector>
 
+#include "base/random.hpp"
 #include "bench_support.hpp"
 #include "freespace/bird_eye.hpp"
 #include "freespace/classifier/em_fit.hpp"
 #include "freespace/classifier/histogram_classifier.hpp"
 #include "freespace/classifier/lookup_table.hpp"
 #include "hal/ycbcr.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::bench {
 namespace {
@@ -41,7 +41,7 @@ SampleMatrix floorSamples() {
       {0.12, 0.40, 0.38, 0.36, 0.030, 0.60}, {0.18, 0.30, 0.25, 0.20, 0.035, 0.90},
       {0.10, 0.82, 0.78, 0.70, 0.030, 0.50},
   };
-  util::Random rng(2024);
+  base::Random rng(2024);
   SampleMatrix x(3, static_cast<Eigen::Index>(kSamples));
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     double u = rng.uniform();
@@ -156,7 +156,7 @@ void BM_OpenCvEm(benchmark::State& state) {
 BENCHMARK(BM_OpenCvEm)->Arg(1)->Arg(3)->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // A 500 x 500 bird-eye view: noisy floor with a few walls across it.
-std::vector<uint8_t> birdEyeImage(int w, int h, util::Random& rng) {
+std::vector<uint8_t> birdEyeImage(int w, int h, base::Random& rng) {
   std::vector<uint8_t> image(static_cast<size_t>(w) * static_cast<size_t>(h) * 3);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -176,7 +176,7 @@ std::vector<uint8_t> birdEyeImage(int w, int h, util::Random& rng) {
 }
 
 // A 12^3 RGB histogram of a brownish floor, compiled at Θ = 0.003.
-freespace::FreeSpaceTable floorTable(util::Random& rng) {
+freespace::FreeSpaceTable floorTable(base::Random& rng) {
   std::vector<freespace::Rgb> floor(20000);
   for (freespace::Rgb& p : floor) {
     auto channel = [&](double m) {
@@ -191,7 +191,7 @@ freespace::FreeSpaceTable floorTable(util::Random& rng) {
 
 void BM_ClassifyLut500(benchmark::State& state) {
   constexpr int kSize = 500;
-  util::Random rng(7);
+  base::Random rng(7);
   const freespace::FreeSpaceTable table = floorTable(rng);
   const std::vector<uint8_t> image = birdEyeImage(kSize, kSize, rng);
   std::vector<uint8_t> mask(static_cast<size_t>(kSize) * kSize);
@@ -212,7 +212,7 @@ BENCHMARK(BM_ClassifyLut500)->Unit(benchmark::kMicrosecond);
 void BM_BirdEyeRemapClassify500(benchmark::State& state) {
   const auto interpolation = state.range(0) == 0 ? freespace::BirdEyeView::Interpolation::kBilinear
                                                  : freespace::BirdEyeView::Interpolation::kNearest;
-  util::Random rng(11);
+  base::Random rng(11);
   const hal::OmniIntrinsics omni;
   const freespace::BirdEyeView view(omni, freespace::BirdEyeParams{});
   hal::Frame frame(omni.width_px, omni.height_px);

@@ -5,11 +5,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "base/random.hpp"
 #include "bench_support.hpp"
 #include "link/parser.hpp"
 #include "link/sender.hpp"
 #include "link/signing.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::bench {
 namespace {
@@ -19,7 +19,7 @@ constexpr size_t kReadChunk = 4096;  // what one serial or UDP read returns, rou
 constexpr double kValidTargetBytesPerS = 200e6;
 constexpr double kGarbageTargetBytesPerS = 50e6;
 
-link::Tunnel fullTunnel(util::Random& rng) {
+link::Tunnel fullTunnel(base::Random& rng) {
   link::Tunnel t;
   t.payload_type = 0xAC00;
   t.payload_length = 128;
@@ -32,7 +32,7 @@ link::Tunnel fullTunnel(util::Random& rng) {
 // TUNNEL chunks, with heartbeats, status text and acks between them.
 const std::vector<uint8_t>& validStream() {
   static const std::vector<uint8_t> stream = [] {
-    util::Random rng(1);
+    base::Random rng(1);
     link::Sender sender(1, 1);
     std::vector<uint8_t> out;
     for (uint32_t k = 0; out.size() < kStreamBytes; ++k) {
@@ -70,7 +70,7 @@ const std::vector<uint8_t>& validStream() {
 
 const std::vector<uint8_t>& garbageStream() {
   static const std::vector<uint8_t> stream = [] {
-    util::Random rng(2);
+    base::Random rng(2);
     std::vector<uint8_t> out(kStreamBytes);
     for (uint8_t& b : out)
       b = static_cast<uint8_t>(rng.next());
@@ -106,7 +106,7 @@ void BM_ParseGarbage(benchmark::State& state) {
 BENCHMARK(BM_ParseGarbage)->Unit(benchmark::kMicrosecond);
 
 void BM_EncodeSignTunnel128(benchmark::State& state) {
-  util::Random rng(3);
+  base::Random rng(3);
   const link::Tunnel tunnel = fullTunnel(rng);
   link::SecretKey key{};
   key[0] = 1;
@@ -123,7 +123,7 @@ void BM_EncodeSignTunnel128(benchmark::State& state) {
 BENCHMARK(BM_EncodeSignTunnel128);
 
 void BM_EncodeTunnel128_Unsigned(benchmark::State& state) {
-  util::Random rng(3);
+  base::Random rng(3);
   const link::Tunnel tunnel = fullTunnel(rng);
   link::Sender sender(1, 1);
   for (auto _ : state) {

@@ -46,7 +46,7 @@ void renderWorld(benchmark::State& state, const std::string& file) {
     const double y = 0.5 * (f.y_max_m() + f.y_min_m());
     views.push_back({x, y, height, k * std::numbers::pi / 4, -0.05});
   }
-  util::Random rng(3);
+  base::Random rng(3);
   sim::RenderedView out;
   size_t i = 0;
   for (auto _ : state) {
@@ -101,7 +101,7 @@ void omniRender(benchmark::State& state, const std::string& file) {
   sim::OmniRenderer renderer(scene.value(), planning::omniIntrinsics(w),
                              sim::omniBody(sim::wheeledParams(w)));
   const std::vector<hal::Pose2D> poses = routePoses(w, scene.value(), 16);
-  util::Random rng(3);
+  base::Random rng(3);
   sim::OmniView out;
   // The walls' light caches fill on first sight: warm them as a run would.
   for (const hal::Pose2D& p : poses)

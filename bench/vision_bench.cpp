@@ -144,7 +144,7 @@ void BM_SegmentAndRegions_Baseline(benchmark::State& state) {
 BENCHMARK(BM_SegmentAndRegions_Baseline)->Unit(benchmark::kMicrosecond);
 
 std::vector<Color3> gofSamples(size_t n) {
-  util::Random rng(9);
+  base::Random rng(9);
   std::vector<Color3> s(n);
   for (Color3& c : s) {
     for (size_t i = 0; i < 3; ++i) {
@@ -158,7 +158,7 @@ std::vector<Color3> gofSamples(size_t n) {
 void BM_GoodnessOfFit(benchmark::State& state) {
   const auto samples = gofSamples(static_cast<size_t>(state.range(0)));
   learning::GoodnessOfFit gof({.num_trials = static_cast<int>(state.range(1))});
-  util::Random rng(1);
+  base::Random rng(1);
   for (auto _ : state)
     benchmark::DoNotOptimize(gof.test(samples, rng).p_value);
 }

@@ -25,7 +25,7 @@ add_library(autochroma_gs_core STATIC
 target_include_directories(autochroma_gs_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(autochroma_gs_core
   PUBLIC autochroma_link autochroma_proto autochroma_telemetry autochroma_robot_params
-         autochroma_hal_linux autochroma_vision autochroma_image_io autochroma_util
+         autochroma_hal_linux autochroma_vision autochroma_image_io autochroma_base
   PRIVATE autochroma_options)
 
 add_executable(autochroma-gs main.cpp dashboard.cpp dashboard_panes.cpp canvas.cpp param_screen.cpp)

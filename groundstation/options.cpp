@@ -7,12 +7,12 @@
 namespace autochroma::groundstation {
 namespace {
 
-util::Expected<double> parseSeconds(std::string_view flag, const std::string& text, double min,
+base::Expected<double> parseSeconds(std::string_view flag, const std::string& text, double min,
                                     double max) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(v) || v < min || v > max) {
-    return util::Error{std::string(flag) + ": '" + text + "' is not a number in " +
+    return base::Error{std::string(flag) + ": '" + text + "' is not a number in " +
                        std::to_string(min).substr(0, 4) + ".." + std::to_string(max).substr(0, 6)};
   }
   return v;
@@ -56,15 +56,15 @@ replay: space pause, +/- speed, left/right seek 10 s.
 )";
 }
 
-util::Expected<Options> parseOptions(int argc, char** argv) {
+base::Expected<Options> parseOptions(int argc, char** argv) {
   Options o;
   bool have_url = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    auto value = [&](std::string& out) -> util::Status {
-      if (i + 1 >= argc) return util::Error{arg + " needs a value"};
+    auto value = [&](std::string& out) -> base::Status {
+      if (i + 1 >= argc) return base::Error{arg + " needs a value"};
       out = argv[++i];
-      return util::Ok{};
+      return base::Ok{};
     };
     std::string text;
     if (arg == "--help" || arg == "-h") {
@@ -72,32 +72,32 @@ util::Expected<Options> parseOptions(int argc, char** argv) {
     } else if (arg == "--headless") {
       o.headless = true;
     } else if (arg == "--record") {
-      if (auto ok = value(o.record_path); !ok) return util::Error{ok.error()};
+      if (auto ok = value(o.record_path); !ok) return base::Error{ok.error()};
     } else if (arg == "--export") {
-      if (auto ok = value(o.export_dir); !ok) return util::Error{ok.error()};
+      if (auto ok = value(o.export_dir); !ok) return base::Error{ok.error()};
     } else if (arg == "--key-file") {
-      if (auto ok = value(o.key_file); !ok) return util::Error{ok.error()};
+      if (auto ok = value(o.key_file); !ok) return base::Error{ok.error()};
     } else if (arg == "--speed" || arg == "--lost-after" || arg == "--exit-after" ||
                arg == "--exit-idle") {
-      if (auto ok = value(text); !ok) return util::Error{ok.error()};
+      if (auto ok = value(text); !ok) return base::Error{ok.error()};
       const bool speed = arg == "--speed";
       auto v = parseSeconds(arg, text, speed ? 0.5 : 0.1, speed ? 10.0 : 86400.0);
-      if (!v) return util::Error{v.error()};
+      if (!v) return base::Error{v.error()};
       if (speed) o.speed = v.value();
       if (arg == "--lost-after") o.lost_after_s = v.value();
       if (arg == "--exit-after") o.exit_after_s = v.value();
       if (arg == "--exit-idle") o.exit_idle_s = v.value();
     } else if (arg.rfind("--", 0) == 0) {
-      return util::Error{"unknown option '" + arg + "' (see --help)"};
+      return base::Error{"unknown option '" + arg + "' (see --help)"};
     } else if (have_url) {
-      return util::Error{"one URL only, got '" + o.url + "' and '" + arg + "'"};
+      return base::Error{"one URL only, got '" + o.url + "' and '" + arg + "'"};
     } else {
       o.url = arg;
       have_url = true;
     }
   }
-  if (o.replay() && o.replayPath().empty()) return util::Error{"replay: needs a FILE.tlog"};
-  if (!o.replay() && o.speed != 1.0) return util::Error{"--speed is for replay:FILE.tlog only"};
+  if (o.replay() && o.replayPath().empty()) return base::Error{"replay: needs a FILE.tlog"};
+  if (!o.replay() && o.speed != 1.0) return base::Error{"--speed is for replay:FILE.tlog only"};
   return o;
 }
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 
 namespace autochroma::groundstation {
 
@@ -28,7 +28,7 @@ struct Options {
 };
 
 // Errors are one line naming the argument.
-util::Expected<Options> parseOptions(int argc, char** argv);
+base::Expected<Options> parseOptions(int argc, char** argv);
 const char* helpText();
 
 }  // namespace autochroma::groundstation

@@ -27,20 +27,20 @@ const telemetry::ParamSpec* findParamSpec(std::string_view name) {
   return nullptr;
 }
 
-util::Status checkParamValue(std::string_view name, double value) {
+base::Status checkParamValue(std::string_view name, double value) {
   const telemetry::ParamSpec* spec = findParamSpec(name);
-  if (spec == nullptr) return util::Error{"unknown parameter '" + std::string(name) + "'"};
+  if (spec == nullptr) return base::Error{"unknown parameter '" + std::string(name) + "'"};
   const std::string shown = telemetry::formatParamValue(spec->type, value);
-  if (!std::isfinite(value)) return util::Error{spec->name + ": not a number"};
+  if (!std::isfinite(value)) return base::Error{spec->name + ": not a number"};
   if (spec->type == telemetry::ParamType::kInt32 && value != std::floor(value))
-    return util::Error{spec->name + " = " + std::to_string(value) + " is not a whole number"};
+    return base::Error{spec->name + " = " + std::to_string(value) + " is not a whole number"};
   if (value < spec->min || value > spec->max) {
-    return util::Error{spec->name + " = " + shown + " is outside " +
+    return base::Error{spec->name + " = " + shown + " is outside " +
                        telemetry::formatParamValue(spec->type, spec->min) + ".." +
                        telemetry::formatParamValue(spec->type, spec->max) +
                        (spec->unit.empty() ? "" : " " + spec->unit)};
   }
-  return util::Ok{};
+  return base::Ok{};
 }
 
 const char* paramPhaseName(ParamSetRecord::Phase phase) {
@@ -67,11 +67,11 @@ void ParamClient::requestRead(const std::string& name) {
       link::ParamRequestRead{config_.target_system, config_.target_component, name, -1}));
 }
 
-util::Status ParamClient::set(const std::string& name, double value, int64_t now_us) {
+base::Status ParamClient::set(const std::string& name, double value, int64_t now_us) {
   if (auto ok = checkParamValue(name, value); !ok) return ok;
   last_set_ = ParamSetRecord{name, value, value, ParamSetRecord::Phase::kPending, 0, 0};
   transmitSet(now_us);
-  return util::Ok{};
+  return base::Ok{};
 }
 
 void ParamClient::transmitSet(int64_t now_us) {

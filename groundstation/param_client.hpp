@@ -15,10 +15,10 @@
 #include <string_view>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "groundstation/decoder.hpp"
 #include "groundstation/frame_out.hpp"
 #include "telemetry/param_table.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::groundstation {
 
@@ -28,7 +28,7 @@ const telemetry::ParamSpec* findParamSpec(std::string_view name);
 
 // Checks `value` against the firmware's range and type; the error names the
 // parameter, the value and the range ("CL_TIME_COLOR = 900 is outside 1..600 s").
-util::Status checkParamValue(std::string_view name, double value);
+base::Status checkParamValue(std::string_view name, double value);
 
 struct ParamSetRecord {
   enum class Phase { kPending, kAccepted, kRefused, kTimedOut };
@@ -55,7 +55,7 @@ class ParamClient final : public DecodeListener {
   void requestList();
   void requestRead(const std::string& name);
   // Range-checked against firmwareParamSpecs() before anything is sent.
-  util::Status set(const std::string& name, double value, int64_t now_us);
+  base::Status set(const std::string& name, double value, int64_t now_us);
   void tick(int64_t now_us);
 
   void onDecoded(const Decoded& decoded) override;

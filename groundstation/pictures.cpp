@@ -90,27 +90,27 @@ std::optional<bool> mapMatchesRobot(const VehicleState& state, const vision::Col
   return telemetry::colorMapDigest(map, 0).crc32() == state.digest->crc32();
 }
 
-util::Expected<std::vector<std::string>> exportPictures(const VehicleState& state,
+base::Expected<std::vector<std::string>> exportPictures(const VehicleState& state,
                                                         const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return util::Error{"--export: " + dir + ": " + ec.message()};
+  if (ec) return base::Error{"--export: " + dir + ": " + ec.message()};
   std::vector<std::string> written;
-  auto write = [&](const vision::RgbImage& image, const std::string& name) -> util::Status {
+  auto write = [&](const vision::RgbImage& image, const std::string& name) -> base::Status {
     const std::string path = dir + "/" + name;
     if (auto ok = vision::writePng(image, path); !ok) return ok;
     written.push_back(path);
-    return util::Ok{};
+    return base::Ok{};
   };
   if (auto image = thumbnailImage(state)) {
-    if (auto ok = write(*image, "thumbnail.png"); !ok) return util::Error{ok.error()};
+    if (auto ok = write(*image, "thumbnail.png"); !ok) return base::Error{ok.error()};
   }
   if (auto map = rebuildColorMap(state)) {
     if (auto ok = write(vision::colorMapSlices(*map), "colormap-slices.png"); !ok)
-      return util::Error{ok.error()};
+      return base::Error{ok.error()};
   }
   if (auto image = freeSpaceImage(state)) {
-    if (auto ok = write(*image, "freespace.png"); !ok) return util::Error{ok.error()};
+    if (auto ok = write(*image, "freespace.png"); !ok) return base::Error{ok.error()};
   }
   return written;
 }

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "groundstation/vehicle_state.hpp"
-#include "util/expected.hpp"
 #include "vision/color_map.hpp"
 #include "vision/visualize.hpp"
 
@@ -27,7 +27,7 @@ std::optional<bool> mapMatchesRobot(const VehicleState& state, const vision::Col
 
 // Writes DIR/thumbnail.png, DIR/colormap-slices.png and DIR/freespace.png for
 // what exists; returns the paths written.
-util::Expected<std::vector<std::string>> exportPictures(const VehicleState& state,
+base::Expected<std::vector<std::string>> exportPictures(const VehicleState& state,
                                                         const std::string& dir);
 
 }  // namespace autochroma::groundstation

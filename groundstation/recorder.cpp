@@ -2,10 +2,10 @@
 
 namespace autochroma::groundstation {
 
-util::Expected<std::unique_ptr<TlogRecorder>> TlogRecorder::open(const std::string& path,
+base::Expected<std::unique_ptr<TlogRecorder>> TlogRecorder::open(const std::string& path,
                                                                  UnixNow now) {
   auto writer = link::TlogWriter::open(path);
-  if (!writer) return util::Error{"--record: " + writer.error()};
+  if (!writer) return base::Error{"--record: " + writer.error()};
   return std::unique_ptr<TlogRecorder>(new TlogRecorder(std::move(writer).value(), std::move(now)));
 }
 

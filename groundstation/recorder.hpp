@@ -14,10 +14,10 @@ namespace autochroma::groundstation {
 class TlogRecorder final : public DecodeListener {
  public:
   using UnixNow = std::function<int64_t()>;
-  static util::Expected<std::unique_ptr<TlogRecorder>> open(const std::string& path, UnixNow now);
+  static base::Expected<std::unique_ptr<TlogRecorder>> open(const std::string& path, UnixNow now);
 
   void onFrame(const link::FrameView& frame, int64_t received_us) override;
-  util::Status close() { return writer_.close(); }
+  base::Status close() { return writer_.close(); }
   uint64_t records() const { return records_; }
   // The first write error, if any (recording goes on without it).
   const std::string& error() const { return error_; }

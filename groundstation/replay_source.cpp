@@ -10,11 +10,11 @@ namespace {
 constexpr std::array<double, 5> kSpeedSteps{0.5, 1.0, 2.0, 5.0, 10.0};
 }
 
-util::Expected<std::unique_ptr<ReplaySource>> ReplaySource::open(const std::string& path,
+base::Expected<std::unique_ptr<ReplaySource>> ReplaySource::open(const std::string& path,
                                                                  const hal::Clock& wall) {
   auto contents = link::readTlogFile(path);
-  if (!contents) return util::Error{contents.error()};
-  if (contents.value().records.empty()) return util::Error{path + ": no MAVLink records"};
+  if (!contents) return base::Error{contents.error()};
+  if (contents.value().records.empty()) return base::Error{path + ": no MAVLink records"};
   return std::make_unique<ReplaySource>(std::move(contents).value(), path, wall);
 }
 

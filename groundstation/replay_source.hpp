@@ -26,7 +26,7 @@ class ReplaySource final : public Source {
   static constexpr double kMaxSpeed = 10.0;
 
   // `wall` must outlive the source.
-  static util::Expected<std::unique_ptr<ReplaySource>> open(const std::string& path,
+  static base::Expected<std::unique_ptr<ReplaySource>> open(const std::string& path,
                                                             const hal::Clock& wall);
   ReplaySource(link::TlogContents contents, std::string path, const hal::Clock& wall);
 

@@ -11,24 +11,24 @@ Session::Session(const Options& options, std::optional<link::SecretKey> key)
       commands_(identity_.sender(), out_),
       params_(identity_.sender(), out_) {}
 
-util::Expected<std::unique_ptr<Session>> Session::open(const Options& options,
+base::Expected<std::unique_ptr<Session>> Session::open(const Options& options,
                                                        const hal::Clock& wall) {
   std::optional<link::SecretKey> key;
   if (!options.key_file.empty()) {
     auto loaded = link::loadKeyFile(options.key_file);
-    if (!loaded) return util::Error{"--key-file: " + loaded.error()};
+    if (!loaded) return base::Error{"--key-file: " + loaded.error()};
     key = loaded.value();
   }
   std::unique_ptr<Session> s(new Session(options, key));
   if (options.replay()) {
     auto opened = ReplaySource::open(options.replayPath(), wall);
-    if (!opened) return util::Error{"replay: " + opened.error()};
+    if (!opened) return base::Error{"replay: " + opened.error()};
     s->replay_ = opened.value().get();
     s->replay_->setSpeed(options.speed);
     s->source_ = std::move(opened).value();
   } else {
     auto opened = openLiveSource(options.url, wall);
-    if (!opened) return util::Error{opened.error()};
+    if (!opened) return base::Error{opened.error()};
     s->live_ = opened.value().get();
     s->source_ = std::move(opened).value();
   }
@@ -36,7 +36,7 @@ util::Expected<std::unique_ptr<Session>> Session::open(const Options& options,
   if (!options.record_path.empty()) {
     Source* source = s->source_.get();
     auto recorder = TlogRecorder::open(options.record_path, [source] { return source->unixUs(); });
-    if (!recorder) return util::Error{recorder.error()};
+    if (!recorder) return base::Error{recorder.error()};
     s->recorder_ = std::move(recorder).value();
   }
   s->startDecoder();
@@ -81,9 +81,9 @@ void Session::send(Command command, int color) {
   commands_.send(command, source_->nowUs(), color);
 }
 
-util::Status Session::finish() {
+base::Status Session::finish() {
   if (recorder_) return recorder_->close();
-  return util::Ok{};
+  return base::Ok{};
 }
 
 }  // namespace autochroma::groundstation

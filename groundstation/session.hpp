@@ -22,7 +22,7 @@ namespace autochroma::groundstation {
 class Session {
  public:
   // `wall` must outlive the session.
-  static util::Expected<std::unique_ptr<Session>> open(const Options& options,
+  static base::Expected<std::unique_ptr<Session>> open(const Options& options,
                                                        const hal::Clock& wall);
 
   // Reads the source, advances retries and link health. Returns bytes or
@@ -43,7 +43,7 @@ class Session {
   // Listeners that must survive a replay's restart (headless JSON).
   void addListener(DecodeListener* listener);
   void send(Command command, int color = 0);
-  util::Status finish();
+  base::Status finish();
 
  private:
   Session(const Options& options, std::optional<link::SecretKey> key);

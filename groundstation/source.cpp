@@ -59,16 +59,16 @@ std::optional<std::string> LiveSource::ptyPath() const {
   return ll::ptySlavePath(*link_);
 }
 
-util::Expected<std::unique_ptr<LiveSource>> openLiveSource(const std::string& url,
+base::Expected<std::unique_ptr<LiveSource>> openLiveSource(const std::string& url,
                                                            const hal::Clock& clock) {
   auto parsed = ll::parseLinkUrl(url);
-  if (!parsed) return util::Error{parsed.error()};
+  if (!parsed) return base::Error{parsed.error()};
   if (parsed.value().kind == ll::LinkUrl::Kind::kFileCapture)
-    return util::Error{
+    return base::Error{
         "link URL '" + url +
         "': a capture file cannot be read; use replay:FILE.tlog or file:FILE?mode=read"};
   auto opened = ll::openByteLink(url);
-  if (!opened) return util::Error{opened.error()};
+  if (!opened) return base::Error{opened.error()};
   std::unique_ptr<hal::ByteLink> link = std::move(opened).value();
   std::string description = url;
   if (const auto pty = ll::ptySlavePath(*link)) description = "pty " + *pty;

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "groundstation/decoder.hpp"
 #include "groundstation/frame_out.hpp"
 #include "hal/byte_link.hpp"
 #include "hal/clock.hpp"
 #include "link/tlog.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::groundstation {
 
@@ -69,7 +69,7 @@ class LiveSource final : public Source {
 
 // Opens `url` (the forms of hal/linux openByteLink). A new pty pair's slave
 // path and a UDP listener's port go into the description.
-util::Expected<std::unique_ptr<LiveSource>> openLiveSource(const std::string& url,
+base::Expected<std::unique_ptr<LiveSource>> openLiveSource(const std::string& url,
                                                            const hal::Clock& clock);
 
 }  // namespace autochroma::groundstation

@@ -11,9 +11,9 @@ function(autochroma_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
 endfunction()
 
-autochroma_test(util_tests
-  SOURCES util/crc32_test.cpp util/atomic_file_test.cpp util/random_test.cpp
-  LIBS autochroma_util)
+autochroma_test(base_tests
+  SOURCES base/crc32_test.cpp base/atomic_file_test.cpp base/random_test.cpp
+  LIBS autochroma_base)
 
 autochroma_test(vision_tests
   SOURCES

@@ -1,6 +1,6 @@
 add_library(autochroma_app_support STATIC cli_args.cpp)
 target_include_directories(autochroma_app_support PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
-target_link_libraries(autochroma_app_support PUBLIC autochroma_util PRIVATE autochroma_options)
+target_link_libraries(autochroma_app_support PUBLIC autochroma_base PRIVATE autochroma_options)
 
 # A learning run in the simulator and its evaluation: what `run` and
 # `experiment` share, and what the integration tests drive.

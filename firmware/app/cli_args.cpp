@@ -12,19 +12,19 @@ std::string Args::get(const std::string& option, const std::string& fallback) co
   return it == options.end() ? fallback : it->second;
 }
 
-util::Expected<long long> Args::getInt(const std::string& option, long long fallback) const {
+base::Expected<long long> Args::getInt(const std::string& option, long long fallback) const {
   auto it = options.find(option);
   if (it == options.end()) return fallback;
   long long value = 0;
   const std::string& text = it->second;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc{} || end != text.data() + text.size()) {
-    return util::Error{"--" + option + ": '" + text + "' is not an integer"};
+    return base::Error{"--" + option + ": '" + text + "' is not an integer"};
   }
   return value;
 }
 
-util::Expected<std::vector<double>> Args::getSeconds(const std::string& option) const {
+base::Expected<std::vector<double>> Args::getSeconds(const std::string& option) const {
   const std::string list = get(option);
   std::vector<double> out;
   size_t at = 0;
@@ -34,14 +34,14 @@ util::Expected<std::vector<double>> Args::getSeconds(const std::string& option) 
     char* end = nullptr;
     const double t = std::strtod(item.c_str(), &end);
     if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(t) || t < 0)
-      return util::Error{"--" + option + ": '" + item + "' is not a time in seconds (>= 0)"};
+      return base::Error{"--" + option + ": '" + item + "' is not a time in seconds (>= 0)"};
     out.push_back(t);
     at = comma + 1;
   }
   return out;
 }
 
-util::Expected<Args> parseArgs(int argc, char** argv, int first, const ArgSpec& spec) {
+base::Expected<Args> parseArgs(int argc, char** argv, int first, const ArgSpec& spec) {
   Args args;
   bool options_done = false;  // after "--", everything is positional (POSIX)
   for (int i = first; i < argc; ++i) {
@@ -63,16 +63,16 @@ util::Expected<Args> parseArgs(int argc, char** argv, int first, const ArgSpec& 
       has_value = true;
     }
     if (name == "help" || spec.flags.count(name)) {
-      if (has_value) return util::Error{"--" + name + " takes no value"};
+      if (has_value) return base::Error{"--" + name + " takes no value"};
       args.flags.insert(name);
     } else if (spec.options.count(name)) {
       if (!has_value) {
-        if (i + 1 >= argc) return util::Error{"--" + name + " needs a value"};
+        if (i + 1 >= argc) return base::Error{"--" + name + " needs a value"};
         value = argv[++i];
       }
       args.options[name] = value;
     } else {
-      return util::Error{"unknown option --" + name + " (see --help)"};
+      return base::Error{"unknown option --" + name + " (see --help)"};
     }
   }
   return args;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 
 namespace autochroma::app {
 
@@ -25,13 +25,13 @@ struct Args {
   bool has(const std::string& flag) const { return flags.count(flag) != 0; }
   std::string get(const std::string& option, const std::string& fallback = "") const;
   // Parses an integer option; the error names the option and the bad text.
-  util::Expected<long long> getInt(const std::string& option, long long fallback) const;
+  base::Expected<long long> getInt(const std::string& option, long long fallback) const;
   // Parses a comma-separated list of times in seconds, each >= 0 ("12.5,40");
   // absent or empty gives none. The error names the option and the bad item.
-  util::Expected<std::vector<double>> getSeconds(const std::string& option) const;
+  base::Expected<std::vector<double>> getSeconds(const std::string& option) const;
 };
 
 // `argv[first]..argv[argc-1]`. "--help" is always accepted as a flag.
-util::Expected<Args> parseArgs(int argc, char** argv, int first, const ArgSpec& spec);
+base::Expected<Args> parseArgs(int argc, char** argv, int first, const ArgSpec& spec);
 
 }  // namespace autochroma::app

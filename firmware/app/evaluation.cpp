@@ -82,7 +82,7 @@ AccuracyResult segmentationAccuracy(const vision::ColorMap& map, sim::Renderer& 
   AccuracyResult r;
   const auto colors = static_cast<size_t>(map.colorCount());
   r.confusion.assign(colors, std::vector<int64_t>(colors + 1, 0));
-  util::Random rng(seed);
+  base::Random rng(seed);
   sim::RenderedView view;
   vision::LabelImage labels;
   for (const hal::Pose2D& p : views) {
@@ -123,7 +123,7 @@ std::unique_ptr<vision::ColorMap> groundTruthMap(const world::World& world, sim:
   const planning::WorldModel model = planning::toWorldModel(world);
   std::vector<vision::HistogramModel> hist(model.colors.size());
   const world::Field& f = world.field();
-  util::Random rng(seed);
+  base::Random rng(seed);
   sim::RenderedView view;
   // Training views: a 4 x 2 grid of places, four headings each, with the head
   // tilted a little down and up, so every object is seen from several sides.

@@ -56,27 +56,27 @@ int fail(const std::string& message, int code = 1) {
   return code;
 }
 
-util::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
+base::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
   freespace::TrainerSettings s;
   auto kind = freespace::parseClassifierKind(args.get("classifier", "gmm"));
-  if (!kind) return util::Error{"--" + kind.error()};
+  if (!kind) return base::Error{"--" + kind.error()};
   s.kind = kind.value();
   auto space = freespace::parseColorSpace(args.get("space", "nrgb"));
-  if (!space) return util::Error{"--space: " + space.error()};
+  if (!space) return base::Error{"--space: " + space.error()};
   s.space = space.value();
   auto bins = args.getInt("bins", 12);
-  if (!bins) return util::Error{bins.error()};
-  if (bins.value() < 1 || bins.value() > 256) return util::Error{"--bins must be in 1..256"};
+  if (!bins) return base::Error{bins.error()};
+  if (bins.value() < 1 || bins.value() > 256) return base::Error{"--bins must be in 1..256"};
   s.bins = static_cast<int>(bins.value());
   auto k = args.getInt("components", 1);
-  if (!k) return util::Error{k.error()};
-  if (k.value() < 0 || k.value() > 16) return util::Error{"--components must be in 0..16"};
+  if (!k) return base::Error{k.error()};
+  if (k.value() < 0 || k.value() > 16) return base::Error{"--components must be in 0..16"};
   s.components = static_cast<int>(k.value());
   const std::string theta = args.get("theta", "0");
   char* end = nullptr;
   s.theta = std::strtod(theta.c_str(), &end);
   if (end == theta.c_str() || *end != '\0' || !(s.theta >= 0.0 && s.theta <= 1.0))
-    return util::Error{"--theta: '" + theta + "' is not a number in [0, 1]"};
+    return base::Error{"--theta: '" + theta + "' is not a number in [0, 1]"};
   s.obstacle_model = args.has("obstacle-model");
   return s;
 }

@@ -12,9 +12,9 @@
 #include "app/freespace_plots.hpp"
 #include "app/freespace_run.hpp"
 #include "app/freespace_sweep.hpp"
+#include "base/atomic_file.hpp"
 #include "freespace/laser_labeler.hpp"
 #include "planning/world_file.hpp"
-#include "util/atomic_file.hpp"
 #include "vision/image_io.hpp"
 
 namespace autochroma::app {
@@ -183,8 +183,8 @@ std::string cell(const Best& b, bool histogram) {
   return s;
 }
 
-util::Status writeText(const std::string& path, const std::string& text) {
-  return util::writeFileAtomically(
+base::Status writeText(const std::string& path, const std::string& text) {
+  return base::writeFileAtomically(
       path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "app/json_writer.hpp"
-#include "util/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace autochroma::app {
 namespace {
@@ -23,8 +23,8 @@ std::string row(const char* what, const freespace::Confusion& c) {
   return line;
 }
 
-util::Status write(const std::string& path, const std::string& text) {
-  return util::writeFileAtomically(
+base::Status write(const std::string& path, const std::string& text) {
+  return base::writeFileAtomically(
       path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
@@ -105,7 +105,7 @@ std::string freeSpaceReportMarkdown(const FreeSpaceRun& run, const FreeSpaceRunO
   return md;
 }
 
-util::Status writeFreeSpaceReport(const FreeSpaceRun& run, const FreeSpaceRunOptions& options,
+base::Status writeFreeSpaceReport(const FreeSpaceRun& run, const FreeSpaceRunOptions& options,
                                   bool camera_only, const std::string& dir) {
   if (auto s = write(dir + "/report.json", freeSpaceReportJson(run, options, camera_only)); !s)
     return s;

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "app/freespace_run.hpp"
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 
 namespace autochroma::app {
 
@@ -15,7 +15,7 @@ std::string freeSpaceReportJson(const FreeSpaceRun& run, const FreeSpaceRunOptio
                                 bool camera_only);
 std::string freeSpaceReportMarkdown(const FreeSpaceRun& run, const FreeSpaceRunOptions& options,
                                     bool camera_only);
-util::Status writeFreeSpaceReport(const FreeSpaceRun& run, const FreeSpaceRunOptions& options,
+base::Status writeFreeSpaceReport(const FreeSpaceRun& run, const FreeSpaceRunOptions& options,
                                   bool camera_only, const std::string& dir);
 
 }  // namespace autochroma::app

@@ -79,15 +79,15 @@ class TransitionLog final : public hsm::Observer {
 
 }  // namespace
 
-util::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
+base::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
                                           const FreeSpaceRunOptions& options) {
   if (!world.has_wheeled())
-    return util::Error{world.name() + ": no `wheeled` section: not a free-space world"};
+    return base::Error{world.name() + ": no `wheeled` section: not a free-space world"};
   if (world.wheeled().route_size() == 0)
-    return util::Error{world.name() + ": wheeled.route is empty: the robot has nowhere to drive"};
+    return base::Error{world.name() + ": wheeled.route is empty: the robot has nowhere to drive"};
   const auto wall_start = std::chrono::steady_clock::now();
   auto scene = sim::buildScene(world);
-  if (!scene) return util::Error{world.name() + ": " + scene.error()};
+  if (!scene) return base::Error{world.name() + ": " + scene.error()};
   const sim::WheeledParams wheeled = sim::wheeledParams(world);
   const hal::OmniIntrinsics omni = planning::omniIntrinsics(world);
   const sim::LaserParams laser_params = sim::laserParams(world);
@@ -109,7 +109,7 @@ util::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
   free_space::FreeSpaceRobot context(camera, laser, robot, op, params);
   if (options.model) {
     auto model = freespace::FreeSpaceClassifier::fromMessage(*options.model);
-    if (!model) return util::Error{"the loaded model: " + model.error()};
+    if (!model) return base::Error{"the loaded model: " + model.error()};
     context.useModel(std::move(model).value());
   }
   context.setTruthSource([&camera](cv::Mat& truth) {

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "freespace/labelled_view.hpp"
 #include "freespace/trainer.hpp"
 #include "hal/clock.hpp"
 #include "hal/frame.hpp"
 #include "hsm/machine.hpp"
-#include "util/expected.hpp"
 #include "world.pb.h"
 
 namespace autochroma::app {
@@ -71,7 +71,7 @@ struct FreeSpaceRun {
   std::vector<std::string> transitions;
 };
 
-util::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
+base::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
                                           const FreeSpaceRunOptions& options);
 
 }  // namespace autochroma::app

@@ -43,7 +43,7 @@ freespace::LabelledPixels testPixels(const std::vector<freespace::LabelledView>&
   return out;
 }
 
-util::Expected<SweepGrid> sweep(const SweepSetting& setting,
+base::Expected<SweepGrid> sweep(const SweepSetting& setting,
                                 std::span<const freespace::Rgb> train_free,
                                 const freespace::LabelledPixels& test, uint64_t seed) {
   SweepGrid grid;
@@ -60,13 +60,13 @@ util::Expected<SweepGrid> sweep(const SweepSetting& setting,
     s.seed = seed;
     auto classifier = freespace::fitClassifier(s, train_free);
     if (!classifier)
-      return util::Error{std::string(freespace::name(setting.kind)) + " n=" + std::to_string(n) +
+      return base::Error{std::string(freespace::name(setting.kind)) + " n=" + std::to_string(n) +
                          ": " + classifier.error()};
     for (size_t i = 0; i < test.pixels.size(); ++i)
       probability[i] =
           static_cast<float>(freespace::probability(classifier.value(), test.pixels[i]));
     auto points = freespace::sweepThresholds(probability, test.free, {}, grid.thetas);
-    if (!points) return util::Error{points.error()};
+    if (!points) return base::Error{points.error()};
     std::vector<double> f;
     for (const auto& point : points.value())
       f.push_back(point.f());

@@ -45,7 +45,7 @@ freespace::LabelledPixels testPixels(const std::vector<freespace::LabelledView>&
 // the pixels directly rather than through its lookup table, which would cost
 // 2M cells per fit; the table agrees with it on >= 99 % of colours
 // (tests/freespace_classifier/lookup_table_test.cpp).
-util::Expected<SweepGrid> sweep(const SweepSetting& setting,
+base::Expected<SweepGrid> sweep(const SweepSetting& setting,
                                 std::span<const freespace::Rgb> train_free,
                                 const freespace::LabelledPixels& test, uint64_t seed);
 

@@ -10,10 +10,10 @@
 
 namespace autochroma::app {
 
-util::Expected<std::unique_ptr<FreeSpaceTelemetry>> FreeSpaceTelemetry::open(
+base::Expected<std::unique_ptr<FreeSpaceTelemetry>> FreeSpaceTelemetry::open(
     const std::string& url) {
   auto link = hal::linux_links::openByteLink(url);
-  if (!link) return util::Error{"--telemetry " + url + ": " + link.error()};
+  if (!link) return base::Error{"--telemetry " + url + ": " + link.error()};
   return std::make_unique<FreeSpaceTelemetry>(std::move(link).value());
 }
 

@@ -9,16 +9,16 @@
 #include <string>
 
 #include "app/freespace_run.hpp"
+#include "base/expected.hpp"
 #include "hal/byte_link.hpp"
 #include "telemetry/image_messages.hpp"
 #include "telemetry/streamer.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::app {
 
 class FreeSpaceTelemetry final : public FreeSpaceRunHook {
  public:
-  static util::Expected<std::unique_ptr<FreeSpaceTelemetry>> open(const std::string& url);
+  static base::Expected<std::unique_ptr<FreeSpaceTelemetry>> open(const std::string& url);
   explicit FreeSpaceTelemetry(std::unique_ptr<hal::ByteLink> link);
   ~FreeSpaceTelemetry() override;
 

@@ -107,7 +107,7 @@ int renderCommand(int argc, char** argv) {
     return 1;
   }
   sim::Renderer renderer(scene.value(), planning::cameraIntrinsics(world.value()));
-  util::Random rng(static_cast<uint64_t>(seed.value()));
+  base::Random rng(static_cast<uint64_t>(seed.value()));
   sim::RenderedView view;
   for (size_t i = 0; i < poses.size(); ++i) {
     renderer.render({poses[i].x_m, poses[i].y_m, planning::cameraHeight(world.value()),

@@ -75,7 +75,7 @@ std::string progressBar(int done, int total) {
 // Test views in rows, each original beside segmented.
 vision::RgbImage segmentedViews(const vision::ColorMap& map, sim::Renderer& renderer,
                                 const std::vector<hal::Pose2D>& views, double lens, size_t count) {
-  util::Random rng(99);
+  base::Random rng(99);
   sim::RenderedView view;
   vision::LabelImage labels;
   std::vector<vision::RgbImage> rows;

@@ -6,7 +6,7 @@
 #include <span>
 
 #include "app/json_writer.hpp"
-#include "util/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace autochroma::app {
 namespace {
@@ -226,8 +226,8 @@ std::string reportMarkdown(const RunReport& r) {
   return md;
 }
 
-util::Status writeText(const std::string& path, const std::string& text) {
-  return util::writeFileAtomically(
+base::Status writeText(const std::string& path, const std::string& text) {
+  return base::writeFileAtomically(
       path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 

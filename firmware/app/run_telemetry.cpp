@@ -58,35 +58,35 @@ RunTelemetry::RunTelemetry(RunTelemetrySettings settings)
 
 RunTelemetry::~RunTelemetry() = default;
 
-util::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::over(
+base::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::over(
     std::unique_ptr<hal::ByteLink> link, RunTelemetrySettings settings) {
   std::unique_ptr<RunTelemetry> t(new RunTelemetry(std::move(settings)));
-  if (auto ok = t->attach(std::move(link)); !ok) return util::Error{ok.error()};
+  if (auto ok = t->attach(std::move(link)); !ok) return base::Error{ok.error()};
   return t;
 }
 
-util::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::open(const std::string& url,
+base::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::open(const std::string& url,
                                                                  const std::string& baud_text,
                                                                  const std::string& key_file,
                                                                  const std::string& out_dir) {
   const auto parsed = hal::linux_links::parseLinkUrl(url);
-  if (!parsed) return util::Error{"--telemetry: " + parsed.error()};
+  if (!parsed) return base::Error{"--telemetry: " + parsed.error()};
   using Kind = hal::linux_links::LinkUrl::Kind;
   const Kind kind = parsed.value().kind;
-  if (kind == Kind::kFileRead) return util::Error{"--telemetry: '" + url + "' is for reading"};
+  if (kind == Kind::kFileRead) return base::Error{"--telemetry: '" + url + "' is for reading"};
   RunTelemetrySettings settings;
   if (!baud_text.empty()) {
     char* end = nullptr;
     const long baud = std::strtol(baud_text.c_str(), &end, 10);
     if (*end != '\0' || baud < 50 || baud > 4'000'000)
-      return util::Error{"--telemetry-baud: '" + baud_text + "' is not a baud rate (50-4000000)"};
+      return base::Error{"--telemetry-baud: '" + baud_text + "' is not a baud rate (50-4000000)"};
     settings.baud = static_cast<int>(baud);
   } else if (kind == Kind::kSerial || kind == Kind::kPtyPair || kind == Kind::kPtyPath) {
     settings.baud = kDefaultSerialBaud;
   }
   if (!key_file.empty()) {
     auto key = link::loadKeyFile(key_file);
-    if (!key) return util::Error{"--key-file: " + key.error()};
+    if (!key) return base::Error{"--key-file: " + key.error()};
     settings.key = key.value();
   }
   settings.out_dir = out_dir;
@@ -95,12 +95,12 @@ util::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::open(const std::stri
   // Tlog timestamps follow the run's clock, from the wall time now.
   auto opened = hal::linux_links::openByteLink(
       url, hal::linux_links::unixTimeFromClock(t->clock_, link::systemClockUnixUs()));
-  if (!opened) return util::Error{"--telemetry: " + opened.error()};
-  if (auto ok = t->attach(std::move(opened).value()); !ok) return util::Error{ok.error()};
+  if (!opened) return base::Error{"--telemetry: " + opened.error()};
+  if (auto ok = t->attach(std::move(opened).value()); !ok) return base::Error{ok.error()};
   return t;
 }
 
-util::Status RunTelemetry::attach(std::unique_ptr<hal::ByteLink> link) {
+base::Status RunTelemetry::attach(std::unique_ptr<hal::ByteLink> link) {
   if (!settings_.params_path.empty() && std::filesystem::exists(settings_.params_path)) {
     if (auto ok = telemetry::loadParamFile(params_, settings_.params_path); !ok) return ok;
   }
@@ -123,7 +123,7 @@ util::Status RunTelemetry::attach(std::unique_ptr<hal::ByteLink> link) {
   telemetry_ = std::make_unique<telemetry::Telemetry>(*outer_, clock_, config);
   telemetry_->setParams(&params_, settings_.params_path);
   telemetry_->setCommandSink(this);
-  return util::Ok{};
+  return base::Ok{};
 }
 
 std::string RunTelemetry::banner() const {

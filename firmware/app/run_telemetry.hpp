@@ -17,12 +17,12 @@
 #include <vector>
 
 #include "app/learning_run.hpp"
+#include "base/expected.hpp"
 #include "hal/byte_link.hpp"
 #include "hal/clock.hpp"
 #include "linux/throttled_link.hpp"
 #include "telemetry/robot_params.hpp"
 #include "telemetry/streamer.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::app {
 
@@ -40,12 +40,12 @@ struct RunTelemetrySettings {
 class RunTelemetry final : public RunHook, public telemetry::CommandSink {
  public:
   // Over a link the caller opened (tests hand in a pty or a loopback).
-  static util::Expected<std::unique_ptr<RunTelemetry>> over(std::unique_ptr<hal::ByteLink> link,
+  static base::Expected<std::unique_ptr<RunTelemetry>> over(std::unique_ptr<hal::ByteLink> link,
                                                             RunTelemetrySettings settings);
   // As the command line asks: `url` through openByteLink, `baud_text` from
   // --telemetry-baud ("" for the default: 921600 for pty and serial links,
   // none for UDP and files), a 32-byte --key-file ("" for none).
-  static util::Expected<std::unique_ptr<RunTelemetry>> open(const std::string& url,
+  static base::Expected<std::unique_ptr<RunTelemetry>> open(const std::string& url,
                                                             const std::string& baud_text,
                                                             const std::string& key_file,
                                                             const std::string& out_dir);
@@ -104,7 +104,7 @@ class RunTelemetry final : public RunHook, public telemetry::CommandSink {
   };
 
   explicit RunTelemetry(RunTelemetrySettings settings);
-  util::Status attach(std::unique_ptr<hal::ByteLink> link);
+  base::Status attach(std::unique_ptr<hal::ByteLink> link);
   void publishStatus();
   void publishModels(bool force);
   void publishDigest();

@@ -29,14 +29,14 @@ void drawBox(vision::RgbImage& image, const planning::ImageBox& box, vision::Col
 
 }  // namespace
 
-util::Expected<std::unique_ptr<RunTrace>> RunTrace::open(const std::string& dir,
+base::Expected<std::unique_ptr<RunTrace>> RunTrace::open(const std::string& dir,
                                                          const planning::WorldModel& world) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return util::Error{dir + ": " + ec.message()};
+  if (ec) return base::Error{dir + ": " + ec.message()};
   const std::string path = dir + "/trace.csv";
   std::FILE* csv = std::fopen(path.c_str(), "w");
-  if (!csv) return util::Error{path + ": cannot create"};
+  if (!csv) return base::Error{path + ": cannot create"};
   std::fputs(
       "t_s,state,color,believed_x_m,believed_y_m,believed_theta_rad,true_x_m,true_y_m,"
       "true_theta_rad,target_x_m,target_y_m,target_theta_rad,predicted_x0,predicted_y0,"

@@ -11,15 +11,15 @@
 #include <vector>
 
 #include "app/learning_run.hpp"
+#include "base/expected.hpp"
 #include "planning/world_model.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::app {
 
 class RunTrace {
  public:
   // Creates DIR and DIR/trace.csv.
-  static util::Expected<std::unique_ptr<RunTrace>> open(const std::string& dir,
+  static base::Expected<std::unique_ptr<RunTrace>> open(const std::string& dir,
                                                         const planning::WorldModel& world);
   ~RunTrace();
   RunTrace(const RunTrace&) = delete;

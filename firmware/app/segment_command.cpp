@@ -9,7 +9,7 @@
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
 #include "app/json_writer.hpp"
-#include "util/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "vision/color_map_file.hpp"
 #include "vision/image_io.hpp"
 #include "vision/regions.hpp"
@@ -133,7 +133,7 @@ int segmentCommand(int argc, char** argv) {
   json.endArray().field("failures", failures).endObject();
   for (const auto& [path, text] :
        {std::pair{out + "/report.json", json.str() + "\n"}, std::pair{out + "/report.md", md}}) {
-    const auto st = util::writeFileAtomically(
+    const auto st = base::writeFileAtomically(
         path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
     if (!st) {
       std::fprintf(stderr, "autochroma segment: %s\n", st.error().c_str());

@@ -15,9 +15,9 @@
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
 #include "app/json_writer.hpp"
+#include "base/atomic_file.hpp"
 #include "learning/color_learner.hpp"
 #include "sim/synthetic_field.hpp"
-#include "util/atomic_file.hpp"
 #include "vision/color_map_file.hpp"
 #include "vision/image_io.hpp"
 #include "vision/regions.hpp"
@@ -73,8 +73,8 @@ double recallOf(const vision::LabelImage& labels, const sim::SyntheticField& vie
   return total == 0 ? 0.0 : static_cast<double>(right) / static_cast<double>(total);
 }
 
-util::Status writeText(const std::string& path, const std::string& text) {
-  return util::writeFileAtomically(
+base::Status writeText(const std::string& path, const std::string& text) {
+  return base::writeFileAtomically(
       path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
@@ -92,7 +92,7 @@ int visionDemoCommand(int argc, char** argv) {
     return 0;
   }
   auto policy = learning::parseModelPolicy(args.get("model", "gausshist"));
-  if (!policy) policy = util::Error{"--model: " + policy.error()};
+  if (!policy) policy = base::Error{"--model: " + policy.error()};
   const auto seed = args.getInt("seed", 1);
   const auto gate = args.getInt("sigma-gate", 3);
   for (const std::string* error :
@@ -134,7 +134,7 @@ int visionDemoCommand(int argc, char** argv) {
   const vision::ColorMapParams map_params{.sigma_gate = static_cast<int>(gate.value())};
   learning::ColorLearnerParams learner;
   learner.policy = policy.value();
-  util::Random rng(s);
+  base::Random rng(s);
   std::vector<vision::ColorModel> models(names.size());
   std::vector<ColorRecord> records(names.size());
   vision::LabelImage labels;

@@ -3,7 +3,7 @@
 find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
 add_library(autochroma_freespace bird_eye.cpp occupancy_grid.cpp laser_labeler.cpp scan_history.cpp)
 target_include_directories(autochroma_freespace PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
-target_link_libraries(autochroma_freespace PUBLIC autochroma_hal autochroma_util OpenCV::core
+target_link_libraries(autochroma_freespace PUBLIC autochroma_hal autochroma_base OpenCV::core
                       PRIVATE OpenCV::imgproc autochroma_options)
 
 # Training and scoring the classifiers on labelled views, and their model message.

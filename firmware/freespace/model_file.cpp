@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 
-#include "util/atomic_file.hpp"
-#include "util/crc32.hpp"
+#include "base/atomic_file.hpp"
+#include "base/crc32.hpp"
 
 namespace autochroma::freespace {
 namespace {
@@ -34,14 +34,14 @@ std::vector<uint8_t> encodeModelFile(const models::FreeSpaceModel& model) {
   putU32(out, static_cast<uint32_t>(payload.size()));
   const std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(payload.data()),
                                        payload.size());
-  putU32(out, util::crc32(bytes));
+  putU32(out, base::crc32(bytes));
   out.insert(out.end(), bytes.begin(), bytes.end());
   return out;
 }
 
-util::Expected<models::FreeSpaceModel> decodeModelFile(std::span<const uint8_t> bytes,
+base::Expected<models::FreeSpaceModel> decodeModelFile(std::span<const uint8_t> bytes,
                                                        const std::string& source) {
-  const auto fail = [&](const std::string& why) { return util::Error{source + ": " + why}; };
+  const auto fail = [&](const std::string& why) { return base::Error{source + ": " + why}; };
   if (bytes.size() < kHeaderBytes)
     return fail("truncated header: " + std::to_string(bytes.size()) + " bytes, needs " +
                 std::to_string(kHeaderBytes));
@@ -58,7 +58,7 @@ util::Expected<models::FreeSpaceModel> decodeModelFile(std::span<const uint8_t> 
                 std::to_string(bytes.size() - kHeaderBytes) + " bytes follow the header");
   const auto payload = bytes.subspan(kHeaderBytes);
   const uint32_t crc = getU32(bytes, 16);
-  if (util::crc32(payload) != crc)
+  if (base::crc32(payload) != crc)
     return fail("checksum mismatch over bytes 20.." + std::to_string(bytes.size()) + ": corrupted");
   models::FreeSpaceModel model;
   if (!model.ParseFromArray(payload.data(), static_cast<int>(payload.size())))
@@ -66,19 +66,19 @@ util::Expected<models::FreeSpaceModel> decodeModelFile(std::span<const uint8_t> 
   return model;
 }
 
-util::Status saveModel(const models::FreeSpaceModel& model, const std::string& path) {
-  return util::writeFileAtomically(path, encodeModelFile(model));
+base::Status saveModel(const models::FreeSpaceModel& model, const std::string& path) {
+  return base::writeFileAtomically(path, encodeModelFile(model));
 }
 
-util::Expected<FreeSpaceClassifier> loadModel(const std::string& path) {
-  auto text = util::readFile(path);
-  if (!text) return util::Error{text.error()};
+base::Expected<FreeSpaceClassifier> loadModel(const std::string& path) {
+  auto text = base::readFile(path);
+  if (!text) return base::Error{text.error()};
   const std::string& s = text.value();
   auto message = decodeModelFile(
       std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(s.data()), s.size()), path);
-  if (!message) return util::Error{message.error()};
+  if (!message) return base::Error{message.error()};
   auto classifier = FreeSpaceClassifier::fromMessage(message.value());
-  if (!classifier) return util::Error{path + ": " + classifier.error()};
+  if (!classifier) return base::Error{path + ": " + classifier.error()};
   return classifier;
 }
 

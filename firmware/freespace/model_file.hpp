@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "freespace/trainer.hpp"
 #include "models.pb.h"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -23,10 +23,10 @@ inline constexpr uint32_t kModelFileVersion = 1;
 
 std::vector<uint8_t> encodeModelFile(const models::FreeSpaceModel& model);
 // `source` names the bytes in errors (a path).
-util::Expected<models::FreeSpaceModel> decodeModelFile(std::span<const uint8_t> bytes,
+base::Expected<models::FreeSpaceModel> decodeModelFile(std::span<const uint8_t> bytes,
                                                        const std::string& source);
 
-util::Status saveModel(const models::FreeSpaceModel& model, const std::string& path);
-util::Expected<FreeSpaceClassifier> loadModel(const std::string& path);
+base::Status saveModel(const models::FreeSpaceModel& model, const std::string& path);
+base::Expected<FreeSpaceClassifier> loadModel(const std::string& path);
 
 }  // namespace autochroma::freespace

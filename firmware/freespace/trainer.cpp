@@ -24,11 +24,11 @@ Rgb ycbcrPixelToRgb(const uint8_t* ycc) {
   return {byte(rgb[0]), byte(rgb[1]), byte(rgb[2])};
 }
 
-util::Expected<PixelClassifier> fitClassifier(const TrainerSettings& s,
+base::Expected<PixelClassifier> fitClassifier(const TrainerSettings& s,
                                               std::span<const Rgb> pixels) {
   if (s.kind == ClassifierKind::kHistogram) {
     auto h = HistogramClassifier::train(s.space, s.bins, pixels);
-    if (!h) return util::Error{h.error()};
+    if (!h) return base::Error{h.error()};
     return PixelClassifier(std::move(h).value());
   }
   EmOptions em;
@@ -37,7 +37,7 @@ util::Expected<PixelClassifier> fitClassifier(const TrainerSettings& s,
   em.seed = s.seed;
   auto g = s.components == 0 ? GmmClassifier::trainByBic(s.space, pixels, s.max_components, em)
                              : GmmClassifier::train(s.space, pixels, em);
-  if (!g) return util::Error{g.error()};
+  if (!g) return base::Error{g.error()};
   return PixelClassifier(std::move(g).value());
 }
 
@@ -61,7 +61,7 @@ models::FreeSpaceModel::Space spaceMessage(ColorSpace space) {
   return models::FreeSpaceModel::SPACE_UNSPECIFIED;
 }
 
-util::Expected<ColorSpace> spaceOf(models::FreeSpaceModel::Space space) {
+base::Expected<ColorSpace> spaceOf(models::FreeSpaceModel::Space space) {
   switch (space) {
     case models::FreeSpaceModel::RGB:
       return ColorSpace::kRgb;
@@ -70,7 +70,7 @@ util::Expected<ColorSpace> spaceOf(models::FreeSpaceModel::Space space) {
     case models::FreeSpaceModel::HUE_SATURATION:
       return ColorSpace::kHueSaturation;
     default:
-      return util::Error{"space: unknown colour space " + std::to_string(space)};
+      return base::Error{"space: unknown colour space " + std::to_string(space)};
   }
 }
 
@@ -107,18 +107,18 @@ models::FreeSpaceModel::Classifier classifierMessage(const PixelClassifier& c) {
   return out;
 }
 
-util::Expected<PixelClassifier> classifierOf(const models::FreeSpaceModel::Classifier& m,
+base::Expected<PixelClassifier> classifierOf(const models::FreeSpaceModel::Classifier& m,
                                              const std::string& field) {
   auto space = spaceOf(m.space());
-  if (!space) return util::Error{field + "." + space.error()};
+  if (!space) return base::Error{field + "." + space.error()};
   if (m.kind() == models::FreeSpaceModel::HISTOGRAM) {
     const auto& h = m.histogram();
     const int bins = static_cast<int>(h.bins_per_channel());
     if (bins < 1 || bins > HistogramClassifier::kMaxBinsPerChannel)
-      return util::Error{field + ".histogram.bins_per_channel: " + std::to_string(bins) +
+      return base::Error{field + ".histogram.bins_per_channel: " + std::to_string(bins) +
                          " is outside 1..256"};
     if (h.bin_index_size() != h.bin_count_size())
-      return util::Error{field + ".histogram: " + std::to_string(h.bin_index_size()) +
+      return base::Error{field + ".histogram: " + std::to_string(h.bin_index_size()) +
                          " bin_index but " + std::to_string(h.bin_count_size()) + " bin_count"};
     size_t cells = 1;
     for (int d = 0; d < histogramDims(space.value()); ++d)
@@ -126,13 +126,13 @@ util::Expected<PixelClassifier> classifierOf(const models::FreeSpaceModel::Class
     std::vector<uint32_t> counts(cells, 0);
     for (int i = 0; i < h.bin_index_size(); ++i) {
       if (h.bin_index(i) >= cells)
-        return util::Error{field + ".histogram.bin_index[" + std::to_string(i) +
+        return base::Error{field + ".histogram.bin_index[" + std::to_string(i) +
                            "]: " + std::to_string(h.bin_index(i)) + " beyond " +
                            std::to_string(cells) + " bins"};
       counts[h.bin_index(i)] = h.bin_count(i);
     }
     auto hist = HistogramClassifier::fromCounts(space.value(), bins, std::move(counts));
-    if (!hist) return util::Error{field + ".histogram: " + hist.error()};
+    if (!hist) return base::Error{field + ".histogram: " + hist.error()};
     return PixelClassifier(std::move(hist).value());
   }
   if (m.kind() == models::FreeSpaceModel::GMM) {
@@ -140,9 +140,9 @@ util::Expected<PixelClassifier> classifierOf(const models::FreeSpaceModel::Class
     const int d = static_cast<int>(mix.dims());
     const int k = mix.weights_size();
     if (d < 1 || d > GaussianMixture::kMaxDims)
-      return util::Error{field + ".mixture.dims: " + std::to_string(d) + " is outside 1..3"};
+      return base::Error{field + ".mixture.dims: " + std::to_string(d) + " is outside 1..3"};
     if (mix.means_size() != k * d || mix.covariances_size() != k * d * d)
-      return util::Error{field + ".mixture: " + std::to_string(k) + " weights need " +
+      return base::Error{field + ".mixture: " + std::to_string(k) + " weights need " +
                          std::to_string(k * d) + " means and " + std::to_string(k * d * d) +
                          " covariance entries, got " + std::to_string(mix.means_size()) + " and " +
                          std::to_string(mix.covariances_size())};
@@ -159,20 +159,20 @@ util::Expected<PixelClassifier> classifierOf(const models::FreeSpaceModel::Class
     }
     auto gm =
         GaussianMixture::fromParameters(std::move(weights), std::move(means), std::move(covs));
-    if (!gm) return util::Error{field + ".mixture." + gm.error()};
+    if (!gm) return base::Error{field + ".mixture." + gm.error()};
     auto g = GmmClassifier::fromMixture(space.value(), std::move(gm).value());
-    if (!g) return util::Error{field + ".mixture: " + g.error()};
+    if (!g) return base::Error{field + ".mixture: " + g.error()};
     return PixelClassifier(std::move(g).value());
   }
-  return util::Error{field + ".kind: unknown classifier kind " + std::to_string(m.kind())};
+  return base::Error{field + ".kind: unknown classifier kind " + std::to_string(m.kind())};
 }
 
 }  // namespace
 
-util::Expected<ClassifierKind> parseClassifierKind(std::string_view text) {
+base::Expected<ClassifierKind> parseClassifierKind(std::string_view text) {
   if (text == "hist") return ClassifierKind::kHistogram;
   if (text == "gmm") return ClassifierKind::kGmm;
-  return util::Error{"classifier: '" + std::string(text) + "' is not hist or gmm"};
+  return base::Error{"classifier: '" + std::string(text) + "' is not hist or gmm"};
 }
 
 const char* name(ClassifierKind kind) {
@@ -238,15 +238,15 @@ FreeSpaceClassifier::~FreeSpaceClassifier() = default;
 FreeSpaceClassifier::FreeSpaceClassifier(FreeSpaceClassifier&&) noexcept = default;
 FreeSpaceClassifier& FreeSpaceClassifier::operator=(FreeSpaceClassifier&&) noexcept = default;
 
-util::Status FreeSpaceClassifier::train(const std::vector<LabelledView>& train,
+base::Status FreeSpaceClassifier::train(const std::vector<LabelledView>& train,
                                         const std::vector<LabelledView>& held_out,
                                         const cv::Mat& valid, const TrainerSettings& settings) {
   Impl next;
   next.settings = settings;
   if (settings.theta < 0.0 || settings.theta > 1.0)
-    return util::Error{"theta: " + std::to_string(settings.theta) + " is outside [0, 1]"};
+    return base::Error{"theta: " + std::to_string(settings.theta) + " is outside [0, 1]"};
   const bool choose = settings.theta == 0.0;
-  if (choose && held_out.empty()) return util::Error{"theta: no held-out views to choose it on"};
+  if (choose && held_out.empty()) return base::Error{"theta: no held-out views to choose it on"};
   // Choosing Θ: fit on the training views, pick Θ on the held-out ones, then
   // fit again on both so the model sees every labelled view.
   std::vector<LabelledView> all = train;
@@ -254,7 +254,7 @@ util::Status FreeSpaceClassifier::train(const std::vector<LabelledView>& train,
   if (choose) {
     const std::vector<Rgb> pixels = pixelsLabelled(train, valid, kFree, settings.max_samples);
     auto first = fitClassifier(settings, pixels);
-    if (!first) return util::Error{"training: " + first.error()};
+    if (!first) return base::Error{"training: " + first.error()};
     LabelledPixels probe;
     for (uint8_t label : {kFree, kObstacle}) {
       for (const Rgb& p : pixelsLabelled(held_out, valid, label, settings.max_samples)) {
@@ -264,28 +264,28 @@ util::Status FreeSpaceClassifier::train(const std::vector<LabelledView>& train,
     }
     const std::vector<double> thetas = candidateThetas();
     auto chosen = chooseThreshold(first.value(), probe, thetas);
-    if (!chosen) return util::Error{"choosing theta: " + chosen.error()};
+    if (!chosen) return base::Error{"choosing theta: " + chosen.error()};
     next.theta = chosen.value().theta;
   } else {
     next.theta = settings.theta;
   }
   const std::vector<Rgb> pixels = pixelsLabelled(all, valid, kFree, settings.max_samples);
   auto model = fitClassifier(settings, pixels);
-  if (!model) return util::Error{"training: " + model.error()};
+  if (!model) return base::Error{"training: " + model.error()};
   next.training_pixels = pixels.size();
   next.free = std::move(model).value();
   if (settings.obstacle_model) {
     const std::vector<Rgb> obstacle = pixelsLabelled(all, valid, kObstacle, settings.max_samples);
     auto o = fitClassifier(settings, obstacle);
-    if (!o) return util::Error{"training the obstacle model: " + o.error()};
+    if (!o) return base::Error{"training the obstacle model: " + o.error()};
     auto both = FreeObstacleClassifier::make(*next.free, std::move(o).value(),
                                              Threshold::make(next.theta).value());
-    if (!both) return util::Error{"obstacle model: " + both.error()};
+    if (!both) return base::Error{"obstacle model: " + both.error()};
     next.with_obstacle = std::move(both).value();
   }
   next.compile();
   *impl_ = std::move(next);
-  return util::Ok{};
+  return base::Ok{};
 }
 
 bool FreeSpaceClassifier::trained() const {
@@ -378,12 +378,12 @@ models::FreeSpaceModel FreeSpaceClassifier::toMessage() const {
   return m;
 }
 
-util::Expected<FreeSpaceClassifier> FreeSpaceClassifier::fromMessage(
+base::Expected<FreeSpaceClassifier> FreeSpaceClassifier::fromMessage(
     const models::FreeSpaceModel& message) {
   auto free = classifierOf(message.free(), "free");
-  if (!free) return util::Error{free.error()};
+  if (!free) return base::Error{free.error()};
   auto theta = Threshold::make(message.theta(), "theta");
-  if (!theta) return util::Error{theta.error()};
+  if (!theta) return base::Error{theta.error()};
   FreeSpaceClassifier out;
   Impl& impl = *out.impl_;
   impl.theta = message.theta();
@@ -400,10 +400,10 @@ util::Expected<FreeSpaceClassifier> FreeSpaceClassifier::fromMessage(
   impl.free = std::move(free).value();
   if (message.has_obstacle()) {
     auto obstacle = classifierOf(message.obstacle(), "obstacle");
-    if (!obstacle) return util::Error{obstacle.error()};
+    if (!obstacle) return base::Error{obstacle.error()};
     auto both =
         FreeObstacleClassifier::make(*impl.free, std::move(obstacle).value(), theta.value());
-    if (!both) return util::Error{"obstacle: " + both.error()};
+    if (!both) return base::Error{"obstacle: " + both.error()};
     impl.with_obstacle = std::move(both).value();
     impl.settings.obstacle_model = true;
   }

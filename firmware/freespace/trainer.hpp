@@ -16,18 +16,18 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "freespace/classifier/color_space.hpp"
 #include "freespace/classifier/metrics.hpp"
 #include "freespace/classifier/pixel_classifier.hpp"
 #include "freespace/labelled_view.hpp"
 #include "models.pb.h"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
 enum class ClassifierKind : uint8_t { kHistogram, kGmm };
 
-util::Expected<ClassifierKind> parseClassifierKind(std::string_view text);
+base::Expected<ClassifierKind> parseClassifierKind(std::string_view text);
 const char* name(ClassifierKind kind);
 
 struct TrainerSettings {
@@ -52,7 +52,7 @@ struct Scores {
 Rgb ycbcrPixelToRgb(const uint8_t* ycbcr);
 
 // The histogram or mixture of `settings` fitted on free pixels (K = 0: by BIC).
-util::Expected<PixelClassifier> fitClassifier(const TrainerSettings& settings,
+base::Expected<PixelClassifier> fitClassifier(const TrainerSettings& settings,
                                               std::span<const Rgb> free_pixels);
 
 // The training pixels of a set of views: RGB of every pixel with `label`
@@ -73,7 +73,7 @@ class FreeSpaceClassifier {
   // Fits on `train`'s free pixels (and obstacle pixels for the obstacle
   // model); a threshold of 0 is chosen on `held_out`, after which the model
   // is refitted on both.
-  util::Status train(const std::vector<LabelledView>& train,
+  base::Status train(const std::vector<LabelledView>& train,
                      const std::vector<LabelledView>& held_out, const cv::Mat& valid,
                      const TrainerSettings& settings);
   bool trained() const;
@@ -93,7 +93,7 @@ class FreeSpaceClassifier {
 
   // The model as a camera-only robot loads it.
   models::FreeSpaceModel toMessage() const;
-  static util::Expected<FreeSpaceClassifier> fromMessage(const models::FreeSpaceModel& message);
+  static base::Expected<FreeSpaceClassifier> fromMessage(const models::FreeSpaceModel& message);
 
  private:
   struct Impl;

@@ -4,11 +4,11 @@
 
 namespace autochroma::learning {
 
-util::Expected<ModelPolicy> parseModelPolicy(std::string_view name) {
+base::Expected<ModelPolicy> parseModelPolicy(std::string_view name) {
   if (name == "gausshist") return ModelPolicy::kGaussHist;
   if (name == "allgauss") return ModelPolicy::kAllGauss;
   if (name == "allhist") return ModelPolicy::kAllHist;
-  return util::Error{"'" + std::string(name) + "' is not one of gausshist, allgauss, allhist"};
+  return base::Error{"'" + std::string(name) + "' is not one of gausshist, allgauss, allhist"};
 }
 
 std::string_view modelPolicyName(ModelPolicy policy) {
@@ -46,7 +46,7 @@ std::vector<vision::Color3> selectCandidatePixels(std::span<const vision::Color3
 }
 
 LearnedColor learnColor(std::span<const vision::Color3> samples, const ColorLearnerParams& params,
-                        util::Random& rng) {
+                        base::Random& rng) {
   LearnedColor learned;
   learned.samples = samples.size();
   if (samples.empty()) return learned;

@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
+#include "base/expected.hpp"
+#include "base/random.hpp"
 #include "learning/goodness_of_fit.hpp"
-#include "util/expected.hpp"
-#include "util/random.hpp"
 #include "vision/color_map.hpp"
 #include "vision/color_model.hpp"
 
@@ -22,7 +22,7 @@ enum class ModelPolicy : uint8_t { kGaussHist, kAllGauss, kAllHist };
 
 // "gausshist", "allgauss", "allhist": the names the command line and the
 // reports use.
-util::Expected<ModelPolicy> parseModelPolicy(std::string_view name);
+base::Expected<ModelPolicy> parseModelPolicy(std::string_view name);
 std::string_view modelPolicyName(ModelPolicy policy);
 
 struct ColorLearnerParams {
@@ -64,6 +64,6 @@ std::vector<vision::Color3> selectCandidatePixels(std::span<const vision::Color3
 // PossibleGaussianFit, then LearnGaussParams or LearnHistVals. With no samples
 // nothing is learnt: the model stays std::monostate.
 LearnedColor learnColor(std::span<const vision::Color3> samples, const ColorLearnerParams& params,
-                        util::Random& rng);
+                        base::Random& rng);
 
 }  // namespace autochroma::learning

@@ -112,7 +112,7 @@ double GoodnessOfFit::klDivergence(const uint32_t* a, const uint32_t* b, size_t 
   return sum / denominator;
 }
 
-GoodnessOfFitResult GoodnessOfFit::test(std::span<const Color3> observed, util::Random& rng) {
+GoodnessOfFitResult GoodnessOfFit::test(std::span<const Color3> observed, base::Random& rng) {
   GoodnessOfFitResult result;
   const size_t n = observed.size();
   if (n < 2) return result;

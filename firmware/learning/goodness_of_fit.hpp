@@ -56,7 +56,7 @@
 #include <span>
 #include <vector>
 
-#include "util/random.hpp"
+#include "base/random.hpp"
 #include "vision/color_space.hpp"
 #include "vision/gaussian_model.hpp"
 
@@ -86,7 +86,7 @@ class GoodnessOfFit {
 
   // Runs Algorithm 2 on `observed` with draws from `rng`. Needs at least 2
   // samples; fewer return p = 1 (nothing to reject). Reuses internal buffers.
-  GoodnessOfFitResult test(std::span<const vision::Color3> observed, util::Random& rng);
+  GoodnessOfFitResult test(std::span<const vision::Color3> observed, base::Random& rng);
 
   const GoodnessOfFitParams& params() const { return params_; }
   int binsPerChannel(size_t sample_count) const;

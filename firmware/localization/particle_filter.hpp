@@ -44,10 +44,10 @@
 #include <span>
 #include <vector>
 
+#include "base/random.hpp"
 #include "hal/pose.hpp"
 #include "localization/observation_model.hpp"
 #include "planning/world_model.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::localization {
 
@@ -190,7 +190,7 @@ class ParticleFilter {
   double observationWeight(int landmark, int64_t timestamp_us);
 
   ParticleFilterParams params_;
-  util::Random random_;
+  base::Random random_;
   std::vector<hal::Pose2D> poses_;
   std::vector<double> weights_;      // normalised: sum to 1
   std::vector<double> log_weights_;  // scratch for update()

@@ -6,4 +6,4 @@ target_link_libraries(autochroma_planning PUBLIC autochroma_hal PRIVATE autochro
 # World files in protobuf text format.
 add_library(autochroma_world_file world_file.cpp)
 target_link_libraries(autochroma_world_file PUBLIC autochroma_planning autochroma_proto
-                      autochroma_util PRIVATE autochroma_options)
+                      autochroma_base PRIVATE autochroma_options)

@@ -12,7 +12,7 @@
 #include <numbers>
 #include <set>
 
-#include "util/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace autochroma::planning {
 namespace {
@@ -573,41 +573,41 @@ void place(world::World& w, int i, const world::Placement& p) {
 
 }  // namespace
 
-util::Expected<world::World> parseWorld(std::string_view text, const std::string& source) {
+base::Expected<world::World> parseWorld(std::string_view text, const std::string& source) {
   world::World w;
   if (std::string error = parseText(text, source, &w); !error.empty()) {
-    return util::Error{std::move(error)};
+    return base::Error{std::move(error)};
   }
   if (const std::string problem = validate(w); !problem.empty()) {
-    return util::Error{source + ": " + problem};
+    return base::Error{source + ": " + problem};
   }
   return w;
 }
 
-util::Expected<world::World> loadWorld(const std::string& path) {
-  const auto text = util::readFile(path);
-  if (!text) return util::Error{text.error()};
+base::Expected<world::World> loadWorld(const std::string& path) {
+  const auto text = base::readFile(path);
+  if (!text) return base::Error{text.error()};
   return parseWorld(text.value(), path);
 }
 
-util::Expected<world::Config> parseConfig(std::string_view text, const std::string& source) {
+base::Expected<world::Config> parseConfig(std::string_view text, const std::string& source) {
   world::Config c;
   if (std::string error = parseText(text, source, &c); !error.empty()) {
-    return util::Error{std::move(error)};
+    return base::Error{std::move(error)};
   }
   if (!validName(c.name())) {
-    return util::Error{source + ": name \"" + c.name() + "\": not a name of [a-z0-9_-]"};
+    return base::Error{source + ": name \"" + c.name() + "\": not a name of [a-z0-9_-]"};
   }
-  if (c.base().empty()) return util::Error{source + ": base: the world file is missing"};
+  if (c.base().empty()) return base::Error{source + ": base: the world file is missing"};
   for (int i = 0; i < c.placements_size(); ++i) {
     if (c.placements(i).object().empty()) {
-      return util::Error{source + ": " + at("placements", i) + ": object is missing"};
+      return base::Error{source + ": " + at("placements", i) + ": object is missing"};
     }
   }
   return c;
 }
 
-util::Expected<world::World> applyConfig(world::World base, const world::Config& config,
+base::Expected<world::World> applyConfig(world::World base, const world::Config& config,
                                          const std::string& source) {
   std::map<std::string, int> index;
   for (int i = 0; i < base.objects_size(); ++i)
@@ -618,22 +618,22 @@ util::Expected<world::World> applyConfig(world::World base, const world::Config&
     const std::string field = source + ": " + at("placements", i);
     const auto object = index.find(p.object());
     if (object == index.end()) {
-      return util::Error{field + ": object \"" + p.object() + "\" is not in the base world"};
+      return base::Error{field + ": object \"" + p.object() + "\" is not in the base world"};
     }
     if (const auto [it, fresh] = placed.emplace(p.object(), i); !fresh) {
-      return util::Error{field + ": object \"" + p.object() + "\" is placed already by " +
+      return base::Error{field + ": object \"" + p.object() + "\" is placed already by " +
                          at("placements", it->second)};
     }
     Check check;
     check.vec(field + ".position", p.position());
     check.finite(field + ".yaw_deg", p.yaw_deg());
-    if (check.failed()) return util::Error{check.message()};
+    if (check.failed()) return base::Error{check.message()};
     place(base, object->second, p);
   }
   if (config.has_start()) *base.mutable_start() = config.start();
   base.set_name(config.name());
   if (const std::string problem = validate(base); !problem.empty()) {
-    return util::Error{source + ": with its placements, " + problem};
+    return base::Error{source + ": with its placements, " + problem};
   }
   return base;
 }
@@ -641,29 +641,29 @@ util::Expected<world::World> applyConfig(world::World base, const world::Config&
 namespace {
 
 // loadConfig() of text already read from `path`.
-util::Expected<world::World> configFromText(std::string_view text, const std::string& path) {
+base::Expected<world::World> configFromText(std::string_view text, const std::string& path) {
   const auto config = parseConfig(text, path);
-  if (!config) return util::Error{config.error()};
+  if (!config) return base::Error{config.error()};
   const std::filesystem::path base =
       (std::filesystem::path(path).parent_path() / config.value().base()).lexically_normal();
   auto world = loadWorld(base.string());
   if (!world) {
-    return util::Error{path + ": base \"" + config.value().base() + "\": " + world.error()};
+    return base::Error{path + ": base \"" + config.value().base() + "\": " + world.error()};
   }
   return applyConfig(std::move(world).value(), config.value(), path);
 }
 
 }  // namespace
 
-util::Expected<world::World> loadConfig(const std::string& path) {
-  const auto text = util::readFile(path);
-  if (!text) return util::Error{text.error()};
+base::Expected<world::World> loadConfig(const std::string& path) {
+  const auto text = base::readFile(path);
+  if (!text) return base::Error{text.error()};
   return configFromText(text.value(), path);
 }
 
-util::Expected<world::World> loadWorldOrConfig(const std::string& path) {
-  const auto text = util::readFile(path);
-  if (!text) return util::Error{text.error()};
+base::Expected<world::World> loadWorldOrConfig(const std::string& path) {
+  const auto text = base::readFile(path);
+  if (!text) return base::Error{text.error()};
   // A config names its base at the top level; a world has no such field.
   std::string_view rest = text.value();
   while (!rest.empty()) {

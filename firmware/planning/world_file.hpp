@@ -12,32 +12,32 @@
 #include <string>
 #include <string_view>
 
+#include "base/expected.hpp"
 #include "hal/camera.hpp"
 #include "hal/omni_camera.hpp"
 #include "hal/pose.hpp"
 #include "planning/world_model.hpp"
-#include "util/expected.hpp"
 #include "world.pb.h"
 
 namespace autochroma::planning {
 
 // Parses and validates; `source` names the text in errors.
-util::Expected<world::World> parseWorld(std::string_view text, const std::string& source);
-util::Expected<world::World> loadWorld(const std::string& path);
+base::Expected<world::World> parseWorld(std::string_view text, const std::string& source);
+base::Expected<world::World> loadWorld(const std::string& path);
 
 // A Config's own checks (name, base, placement labels present); `source`
 // names the text in errors.
-util::Expected<world::Config> parseConfig(std::string_view text, const std::string& source);
+base::Expected<world::Config> parseConfig(std::string_view text, const std::string& source);
 // `base` with the config's start and placements applied, re-validated and
 // named after the config. A placement moves an object and its parts
 // (Object.part_of) rigidly. Errors name `source` and the placement index.
-util::Expected<world::World> applyConfig(world::World base, const world::Config& config,
+base::Expected<world::World> applyConfig(world::World base, const world::Config& config,
                                          const std::string& source);
 // Parses the config at `path`, loads its base relative to the config's
 // directory and applies it.
-util::Expected<world::World> loadConfig(const std::string& path);
+base::Expected<world::World> loadConfig(const std::string& path);
 // A world file, or a config (one with a top-level `base:`) applied to its base.
-util::Expected<world::World> loadWorldOrConfig(const std::string& path);
+base::Expected<world::World> loadWorldOrConfig(const std::string& path);
 
 // What the robot is told: Colors[] and Regions[][] (objects that are
 // candidates), the field, as the planner takes them.

@@ -15,7 +15,7 @@ add_library(autochroma_telemetry STATIC
 target_include_directories(autochroma_telemetry PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_telemetry
   PUBLIC autochroma_link autochroma_proto autochroma_hal autochroma_hsm autochroma_vision
-         autochroma_util
+         autochroma_base
   PRIVATE autochroma_options)
 
 # The robot's tunables bound into a table: kept apart because it needs the

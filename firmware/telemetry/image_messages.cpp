@@ -19,11 +19,11 @@ std::string encodeLayer(const std::vector<float>& layer) {
   return encodeRle8(q);
 }
 
-util::Expected<std::vector<float>> decodeLayer(const std::string& coded, size_t cells,
+base::Expected<std::vector<float>> decodeLayer(const std::string& coded, size_t cells,
                                                const char* field) {
   if (coded.empty()) return std::vector<float>{};
   auto q = decodeRle8(bytesOf(coded), cells);
-  if (!q) return util::Error{std::string("FreeSpaceMap.") + field + ": " + q.error()};
+  if (!q) return base::Error{std::string("FreeSpaceMap.") + field + ": " + q.error()};
   std::vector<float> out(cells);
   std::transform(q.value().begin(), q.value().end(), out.begin(), dequantizeProbability);
   return out;
@@ -53,15 +53,15 @@ ImageThumbnail segmentedThumbnail(const vision::LabelImage& labels, int max_widt
   return t;
 }
 
-util::Expected<vision::LabelImage> labelsFromThumbnail(const ImageThumbnail& thumbnail) {
+base::Expected<vision::LabelImage> labelsFromThumbnail(const ImageThumbnail& thumbnail) {
   if (thumbnail.encoding() != ImageThumbnail::LABEL_RLE8)
-    return util::Error{"ImageThumbnail.encoding: not LABEL_RLE8"};
+    return base::Error{"ImageThumbnail.encoding: not LABEL_RLE8"};
   constexpr uint32_t kMaxSide = 4096;
   if (thumbnail.width() > kMaxSide || thumbnail.height() > kMaxSide)
-    return util::Error{"ImageThumbnail.width/height: larger than 4096"};
+    return base::Error{"ImageThumbnail.width/height: larger than 4096"};
   const size_t cells = static_cast<size_t>(thumbnail.width()) * thumbnail.height();
   auto raster = decodeRle8(bytesOf(thumbnail.data()), cells);
-  if (!raster) return util::Error{"ImageThumbnail.data: " + raster.error()};
+  if (!raster) return base::Error{"ImageThumbnail.data: " + raster.error()};
   vision::LabelImage out(static_cast<int>(thumbnail.width()), static_cast<int>(thumbnail.height()));
   std::copy(raster.value().begin(), raster.value().end(), out.data().begin());
   return out;
@@ -80,12 +80,12 @@ FreeSpaceMap freeSpaceMapMessage(const ProbabilityGrid& grid) {
   return m;
 }
 
-util::Expected<ProbabilityGrid> gridFromMessage(const FreeSpaceMap& message) {
+base::Expected<ProbabilityGrid> gridFromMessage(const FreeSpaceMap& message) {
   if (message.encoding() != FreeSpaceMap::QUANT8_RLE)
-    return util::Error{"FreeSpaceMap.encoding: not QUANT8_RLE"};
+    return base::Error{"FreeSpaceMap.encoding: not QUANT8_RLE"};
   constexpr uint32_t kMaxSide = 4096;
   if (message.width() > kMaxSide || message.height() > kMaxSide)
-    return util::Error{"FreeSpaceMap.width/height: larger than 4096"};
+    return base::Error{"FreeSpaceMap.width/height: larger than 4096"};
   ProbabilityGrid g;
   g.width = message.width();
   g.height = message.height();
@@ -94,9 +94,9 @@ util::Expected<ProbabilityGrid> gridFromMessage(const FreeSpaceMap& message) {
   g.origin_y_m = message.origin_y_m();
   const size_t cells = static_cast<size_t>(g.width) * g.height;
   auto free_layer = decodeLayer(message.free_probability(), cells, "free_probability");
-  if (!free_layer) return util::Error{free_layer.error()};
+  if (!free_layer) return base::Error{free_layer.error()};
   auto occupied = decodeLayer(message.occupancy_probability(), cells, "occupancy_probability");
-  if (!occupied) return util::Error{occupied.error()};
+  if (!occupied) return base::Error{occupied.error()};
   g.free_probability = std::move(free_layer).value();
   g.occupancy_probability = std::move(occupied).value();
   return g;

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "telemetry.pb.h"
-#include "util/expected.hpp"
 #include "vision/label_image.hpp"
 
 namespace autochroma::telemetry {
@@ -17,7 +17,7 @@ namespace autochroma::telemetry {
 // image must not be averaged), with step chosen so the width is at most
 // `max_width`.
 ImageThumbnail segmentedThumbnail(const vision::LabelImage& labels, int max_width);
-util::Expected<vision::LabelImage> labelsFromThumbnail(const ImageThumbnail& thumbnail);
+base::Expected<vision::LabelImage> labelsFromThumbnail(const ImageThumbnail& thumbnail);
 
 // A probability grid, row-major, width * height cells; NaN marks unknown.
 struct ProbabilityGrid {
@@ -32,6 +32,6 @@ struct ProbabilityGrid {
 
 FreeSpaceMap freeSpaceMapMessage(const ProbabilityGrid& grid);
 // Values come back quantised (steps of 1/254).
-util::Expected<ProbabilityGrid> gridFromMessage(const FreeSpaceMap& message);
+base::Expected<ProbabilityGrid> gridFromMessage(const FreeSpaceMap& message);
 
 }  // namespace autochroma::telemetry

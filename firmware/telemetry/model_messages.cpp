@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "util/crc32.hpp"
+#include "base/crc32.hpp"
 
 namespace autochroma::telemetry {
 
@@ -40,26 +40,26 @@ models::ColorModel colorModelMessage(const vision::ColorModel& model,
   return m;
 }
 
-util::Expected<vision::ColorModel> colorModelFromMessage(const models::ColorModel& message) {
+base::Expected<vision::ColorModel> colorModelFromMessage(const models::ColorModel& message) {
   const std::string where = "ColorModel '" + message.name() + "': ";
   switch (message.type()) {
     case models::GAUSSIAN: {
       const models::Gaussian& g = message.gaussian();
       if (g.mean_size() != 3 || g.variance_size() != 3)
-        return util::Error{where + "gaussian.mean and gaussian.variance need 3 values each"};
+        return base::Error{where + "gaussian.mean and gaussian.variance need 3 values each"};
       return vision::ColorModel{vision::GaussianModel::fromParameters(
           {g.mean(0), g.mean(1), g.mean(2)}, {g.variance(0), g.variance(1), g.variance(2)},
           message.samples())};
     }
     case models::HISTOGRAM: {
       const models::Histogram& h = message.histogram();
-      if (h.bins_size() != 3) return util::Error{where + "histogram.bins needs 3 values"};
+      if (h.bins_size() != 3) return base::Error{where + "histogram.bins needs 3 values"};
       if (h.bin_index_size() != h.bin_count_size())
-        return util::Error{where + "histogram.bin_index and bin_count differ in length"};
+        return base::Error{where + "histogram.bin_index and bin_count differ in length"};
       std::array<uint16_t, 3> bins{};
       for (int k = 0; k < 3; ++k) {
         if (h.bins(k) < 1 || h.bins(k) > 256)
-          return util::Error{where + "histogram.bins[" + std::to_string(k) + "] outside 1..256"};
+          return base::Error{where + "histogram.bins[" + std::to_string(k) + "] outside 1..256"};
         bins[static_cast<size_t>(k)] = static_cast<uint16_t>(h.bins(k));
       }
       std::vector<vision::HistogramModel::Bin> occupied;
@@ -70,7 +70,7 @@ util::Expected<vision::ColorModel> colorModelFromMessage(const models::ColorMode
           bins,
           h.smoothed() ? vision::HistogramSmoothing::kBinomial : vision::HistogramSmoothing::kNone,
           occupied);
-      if (!model) return util::Error{where + model.error()};
+      if (!model) return base::Error{where + model.error()};
       return vision::ColorModel{std::move(model).value()};
     }
     default:
@@ -82,7 +82,7 @@ ColorMapDigest colorMapDigest(const vision::ColorMap& map, uint32_t version) {
   ColorMapDigest d;
   d.set_version(version);
   const auto cells = map.cells();
-  d.set_crc32(util::crc32({cells.data(), cells.size()}));
+  d.set_crc32(base::crc32({cells.data(), cells.size()}));
   d.set_cell_count(static_cast<uint32_t>(cells.size()));
   std::vector<uint32_t> per_color(static_cast<size_t>(map.colorCount()), 0);
   uint32_t unlabeled = 0;

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <string>
 
+#include "base/expected.hpp"
 #include "models.pb.h"
 #include "telemetry.pb.h"
-#include "util/expected.hpp"
 #include "vision/color_map.hpp"
 #include "vision/color_model.hpp"
 
@@ -26,7 +26,7 @@ struct ColorModelFacts {
 
 models::ColorModel colorModelMessage(const vision::ColorModel& model, const ColorModelFacts& facts);
 // The inverse, for receivers: fails naming the field that does not fit.
-util::Expected<vision::ColorModel> colorModelFromMessage(const models::ColorModel& message);
+base::Expected<vision::ColorModel> colorModelFromMessage(const models::ColorModel& message);
 
 ColorMapDigest colorMapDigest(const vision::ColorMap& map, uint32_t version);
 

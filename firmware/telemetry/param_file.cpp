@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "util/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace autochroma::telemetry {
 namespace {
@@ -30,13 +30,13 @@ std::string formatParamFile(const ParamTable& table) {
   return out;
 }
 
-util::Status saveParamFile(const ParamTable& table, const std::string& path) {
+base::Status saveParamFile(const ParamTable& table, const std::string& path) {
   const std::string text = formatParamFile(table);
-  return util::writeFileAtomically(
+  return base::writeFileAtomically(
       path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
-util::Status applyParamText(ParamTable& table, const std::string& text, const std::string& source) {
+base::Status applyParamText(ParamTable& table, const std::string& text, const std::string& source) {
   std::vector<std::pair<size_t, double>> values;
   std::istringstream lines(text);
   std::string raw;
@@ -48,28 +48,28 @@ util::Status applyParamText(ParamTable& table, const std::string& text, const st
     const std::string where = source + ":" + std::to_string(line_no) + ": ";
     const auto eq = line.find('=');
     if (eq == std::string::npos)
-      return util::Error{where + "expected NAME=VALUE, got '" + line + "'"};
+      return base::Error{where + "expected NAME=VALUE, got '" + line + "'"};
     const std::string name = trim(line.substr(0, eq));
     const std::string value_text = trim(line.substr(eq + 1));
     const auto index = table.find(name);
-    if (!index) return util::Error{where + "unknown parameter '" + name + "'"};
+    if (!index) return base::Error{where + "unknown parameter '" + name + "'"};
     errno = 0;
     char* end = nullptr;
     const double value = std::strtod(value_text.c_str(), &end);
     if (value_text.empty() || *end != '\0' || errno == ERANGE)
-      return util::Error{where + name + ": '" + value_text + "' is not a number"};
-    if (auto ok = table.check(*index, value); !ok) return util::Error{where + ok.error()};
+      return base::Error{where + name + ": '" + value_text + "' is not a number"};
+    if (auto ok = table.check(*index, value); !ok) return base::Error{where + ok.error()};
     values.emplace_back(*index, value);
   }
   for (const auto& [index, value] : values) {
     if (auto ok = table.set(index, value); !ok) return ok;
   }
-  return util::Ok{};
+  return base::Ok{};
 }
 
-util::Status loadParamFile(ParamTable& table, const std::string& path) {
-  auto text = util::readFile(path);
-  if (!text) return util::Error{text.error()};
+base::Status loadParamFile(ParamTable& table, const std::string& path) {
+  auto text = base::readFile(path);
+  if (!text) return base::Error{text.error()};
   return applyParamText(table, text.value(), path);
 }
 

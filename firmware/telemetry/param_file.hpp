@@ -6,16 +6,16 @@
 
 #include <string>
 
+#include "base/expected.hpp"
 #include "telemetry/param_table.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::telemetry {
 
 std::string formatParamFile(const ParamTable& table);
-util::Status saveParamFile(const ParamTable& table, const std::string& path);
+base::Status saveParamFile(const ParamTable& table, const std::string& path);
 
 // `source` names the text in errors (the path).
-util::Status applyParamText(ParamTable& table, const std::string& text, const std::string& source);
-util::Status loadParamFile(ParamTable& table, const std::string& path);
+base::Status applyParamText(ParamTable& table, const std::string& text, const std::string& source);
+base::Status loadParamFile(ParamTable& table, const std::string& path);
 
 }  // namespace autochroma::telemetry

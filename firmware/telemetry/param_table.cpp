@@ -16,21 +16,21 @@ std::string formatParamValue(ParamType type, double value) {
   return text;
 }
 
-util::Status ParamTable::add(ParamSpec spec, ParamBinding binding) {
+base::Status ParamTable::add(ParamSpec spec, ParamBinding binding) {
   if (spec.name.empty() || spec.name.size() > kMaxParamNameLen) {
-    return util::Error{"parameter '" + spec.name + "': name must be 1-16 characters"};
+    return base::Error{"parameter '" + spec.name + "': name must be 1-16 characters"};
   }
-  if (find(spec.name)) return util::Error{"parameter '" + spec.name + "': defined twice"};
-  if (!(spec.min <= spec.max)) return util::Error{"parameter '" + spec.name + "': empty range"};
+  if (find(spec.name)) return base::Error{"parameter '" + spec.name + "': defined twice"};
+  if (!(spec.min <= spec.max)) return base::Error{"parameter '" + spec.name + "': empty range"};
   if (spec.default_value < spec.min || spec.default_value > spec.max)
-    return util::Error{"parameter '" + spec.name + "': default outside its range"};
+    return base::Error{"parameter '" + spec.name + "': default outside its range"};
   if (!binding.get || !binding.set)
-    return util::Error{"parameter '" + spec.name + "': not bound to a field"};
+    return base::Error{"parameter '" + spec.name + "': not bound to a field"};
   entries_.push_back({std::move(spec), std::move(binding)});
-  return util::Ok{};
+  return base::Ok{};
 }
 
-util::Status ParamTable::addStored(ParamSpec spec) {
+base::Status ParamTable::addStored(ParamSpec spec) {
   stored_.push_back(std::make_unique<double>(spec.default_value));
   return add(std::move(spec), bindField(*stored_.back()));
 }
@@ -42,32 +42,32 @@ std::optional<size_t> ParamTable::find(std::string_view name) const {
   return std::nullopt;
 }
 
-util::Status ParamTable::check(size_t index, double value) const {
+base::Status ParamTable::check(size_t index, double value) const {
   const ParamSpec& s = entries_[index].spec;
   if (!std::isfinite(value))
-    return util::Error{s.name + ": " + formatParamValue(ParamType::kReal32, value) +
+    return base::Error{s.name + ": " + formatParamValue(ParamType::kReal32, value) +
                        " is not a finite number"};
   if (s.type == ParamType::kInt32 && value != std::trunc(value)) {
-    return util::Error{s.name + ": " + formatParamValue(ParamType::kReal32, value) +
+    return base::Error{s.name + ": " + formatParamValue(ParamType::kReal32, value) +
                        " is not a whole number"};
   }
   if (value < s.min || value > s.max) {
-    return util::Error{s.name + ": " + formatParamValue(s.type, value) + " outside [" +
+    return base::Error{s.name + ": " + formatParamValue(s.type, value) + " outside [" +
                        formatParamValue(s.type, s.min) + ", " + formatParamValue(s.type, s.max) +
                        "]" + (s.unit.empty() ? "" : " " + s.unit)};
   }
-  return util::Ok{};
+  return base::Ok{};
 }
 
-util::Status ParamTable::set(size_t index, double value) {
+base::Status ParamTable::set(size_t index, double value) {
   if (auto ok = check(index, value); !ok) return ok;
   entries_[index].binding.set(value);
-  return util::Ok{};
+  return base::Ok{};
 }
 
-util::Status ParamTable::set(std::string_view name, double value) {
+base::Status ParamTable::set(std::string_view name, double value) {
   const auto index = find(name);
-  if (!index) return util::Error{"unknown parameter '" + std::string(name) + "'"};
+  if (!index) return base::Error{"unknown parameter '" + std::string(name) + "'"};
   return set(*index, value);
 }
 

@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 
 namespace autochroma::telemetry {
 
@@ -52,11 +52,11 @@ class ParamTable {
  public:
   // Fails for a name that is empty or too long, a duplicate, an empty range or
   // a default outside it.
-  util::Status add(ParamSpec spec, ParamBinding binding);
+  base::Status add(ParamSpec spec, ParamBinding binding);
   // A value the table keeps itself: for modules not written yet (the
   // free-space classifiers), so their parameters already have a name, a range
   // and persistence. It starts at the default.
-  util::Status addStored(ParamSpec spec);
+  base::Status addStored(ParamSpec spec);
 
   size_t size() const { return entries_.size(); }
   const ParamSpec& spec(size_t index) const { return entries_[index].spec; }
@@ -64,9 +64,9 @@ class ParamTable {
   double value(size_t index) const { return entries_[index].binding.get(); }
 
   // Whether `value` is acceptable for the parameter, without setting it.
-  util::Status check(size_t index, double value) const;
-  util::Status set(size_t index, double value);
-  util::Status set(std::string_view name, double value);
+  base::Status check(size_t index, double value) const;
+  base::Status set(size_t index, double value);
+  base::Status set(std::string_view name, double value);
   void resetToDefaults();
 
  private:

@@ -21,10 +21,10 @@ std::string encodeRle8(std::span<const uint8_t> raster) {
   return out;
 }
 
-util::Expected<std::vector<uint8_t>> decodeRle8(std::span<const uint8_t> coded,
+base::Expected<std::vector<uint8_t>> decodeRle8(std::span<const uint8_t> coded,
                                                 size_t expected_size) {
   if (coded.size() % 2 != 0) {
-    return util::Error{"RLE8: odd length " + std::to_string(coded.size()) +
+    return base::Error{"RLE8: odd length " + std::to_string(coded.size()) +
                        " (expected (run - 1, value) pairs)"};
   }
   std::vector<uint8_t> out;
@@ -32,14 +32,14 @@ util::Expected<std::vector<uint8_t>> decodeRle8(std::span<const uint8_t> coded,
   for (size_t at = 0; at < coded.size(); at += 2) {
     const size_t run = static_cast<size_t>(coded[at]) + 1;
     if (out.size() + run > expected_size) {
-      return util::Error{"RLE8: byte offset " + std::to_string(at) + ": run of " +
+      return base::Error{"RLE8: byte offset " + std::to_string(at) + ": run of " +
                          std::to_string(run) + " overflows the " + std::to_string(expected_size) +
                          "-byte raster"};
     }
     out.insert(out.end(), run, coded[at + 1]);
   }
   if (out.size() != expected_size) {
-    return util::Error{"RLE8: decodes to " + std::to_string(out.size()) + " bytes, expected " +
+    return base::Error{"RLE8: decodes to " + std::to_string(out.size()) + " bytes, expected " +
                        std::to_string(expected_size)};
   }
   return out;

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 
 namespace autochroma::telemetry {
 
@@ -18,7 +18,7 @@ std::string encodeRle8(std::span<const uint8_t> raster);
 
 // `expected_size` bounds the output: coded data that would expand past it, or
 // stop short of it, is an error naming the byte offset of the bad pair.
-util::Expected<std::vector<uint8_t>> decodeRle8(std::span<const uint8_t> coded,
+base::Expected<std::vector<uint8_t>> decodeRle8(std::span<const uint8_t> coded,
                                                 size_t expected_size);
 
 // Probabilities as bytes: round(p * 254) for p in [0, 1] (clamped), and

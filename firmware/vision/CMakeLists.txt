@@ -9,7 +9,7 @@ add_library(autochroma_vision
   regions.cpp
   visualize.cpp)
 target_include_directories(autochroma_vision PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
-target_link_libraries(autochroma_vision PUBLIC autochroma_hal autochroma_util
+target_link_libraries(autochroma_vision PUBLIC autochroma_hal autochroma_base
                       PRIVATE autochroma_options)
 
 # Image files in and out, through OpenCV's codecs; kept out of the core so the

@@ -9,8 +9,8 @@
 #include <string_view>
 #include <utility>
 
-#include "util/atomic_file.hpp"
-#include "util/crc32.hpp"
+#include "base/atomic_file.hpp"
+#include "base/crc32.hpp"
 
 namespace autochroma::vision {
 namespace {
@@ -166,13 +166,13 @@ std::vector<uint8_t> serializeColorMap(const ColorMap& map) {
   }
   out.u32(static_cast<uint32_t>(cells.size()));
   out.bytes(cells);
-  out.u32(util::crc32(std::span<const uint8_t>(out.data()).first(out.size())));
+  out.u32(base::crc32(std::span<const uint8_t>(out.data()).first(out.size())));
   return std::move(out).take();
 }
 
-util::Expected<ColorMap> parseColorMap(std::span<const uint8_t> bytes, const std::string& source) {
+base::Expected<ColorMap> parseColorMap(std::span<const uint8_t> bytes, const std::string& source) {
   const size_t size = bytes.size();
-  auto fail = [&source](const std::string& what) { return util::Error{source + ": " + what}; };
+  auto fail = [&source](const std::string& what) { return base::Error{source + ": " + what}; };
   auto at = [](size_t offset) { return " at byte offset " + std::to_string(offset); };
   auto truncated = [&](const std::string& what, size_t offset, size_t needed) {
     return fail("truncated: expected " + std::to_string(needed) +
@@ -267,7 +267,7 @@ util::Expected<ColorMap> parseColorMap(std::span<const uint8_t> bytes, const std
   // corrupt, rather than as whichever damaged label happens to come first; a
   // bad label under a good CRC means the writer was wrong, not the storage.
   const uint32_t stored = getU32(bytes, crc_offset);
-  const uint32_t computed = util::crc32(bytes.first(crc_offset));
+  const uint32_t computed = base::crc32(bytes.first(crc_offset));
   if (stored != computed) {
     return fail("CRC mismatch: stored " + hex(stored, 8) + ", computed " + hex(computed, 8) +
                 " (CRC" + at(crc_offset) + ")");
@@ -288,17 +288,17 @@ util::Expected<ColorMap> parseColorMap(std::span<const uint8_t> bytes, const std
   return map;
 }
 
-util::Status saveColorMap(const ColorMap& map, const std::string& path) {
+base::Status saveColorMap(const ColorMap& map, const std::string& path) {
   // Checked here as well as in serializeColorMap so that a bad map is an error
   // the caller can report, not an exception, and the old file stays.
-  if (auto problem = unsavable(map)) return util::Error{path + ": cannot save: " + *problem};
-  return util::writeFileAtomically(path, serializeColorMap(map));
+  if (auto problem = unsavable(map)) return base::Error{path + ": cannot save: " + *problem};
+  return base::writeFileAtomically(path, serializeColorMap(map));
 }
 
-util::Expected<ColorMap> loadColorMap(const std::string& path) {
-  util::Expected<std::string> content = util::readFile(path);
+base::Expected<ColorMap> loadColorMap(const std::string& path) {
+  base::Expected<std::string> content = base::readFile(path);
   // readFile's message already names the path and the OS reason.
-  if (!content) return util::Error{content.error()};
+  if (!content) return base::Error{content.error()};
   const std::string& data = content.value();
   return parseColorMap({reinterpret_cast<const uint8_t*>(data.data()), data.size()}, path);
 }

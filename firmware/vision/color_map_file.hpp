@@ -16,7 +16,7 @@
 // so the file does not depend on the host's layout. The smallest valid file is
 // 31 bytes (no colours, 1 bit a channel).
 //
-// Saving is atomic (util::writeFileAtomically). Parsing checks, in order: the
+// Saving is atomic (base::writeFileAtomically). Parsing checks, in order: the
 // minimum size; magic; version; colour space (a ColorSpace value), bits, colour
 // count and names; cell count against the bits ("wrong dimensions"); that the
 // labels and CRC end the file exactly (missing bytes are "truncated", extra ones
@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 #include "vision/color_map.hpp"
 
 namespace autochroma::vision {
@@ -43,11 +43,11 @@ inline constexpr uint16_t kColorMapFileVersion = 1;
 // label that is not a colour, so that everything written can be read back.
 std::vector<uint8_t> serializeColorMap(const ColorMap& map);
 // `source` names the data in error messages (a path, or "<memory>").
-util::Expected<ColorMap> parseColorMap(std::span<const uint8_t> bytes, const std::string& source);
+base::Expected<ColorMap> parseColorMap(std::span<const uint8_t> bytes, const std::string& source);
 
 // Returns (does not throw) the errors serializeColorMap would throw; the file at
 // `path` is then left as it was.
-util::Status saveColorMap(const ColorMap& map, const std::string& path);
-util::Expected<ColorMap> loadColorMap(const std::string& path);
+base::Status saveColorMap(const ColorMap& map, const std::string& path);
+base::Expected<ColorMap> loadColorMap(const std::string& path);
 
 }  // namespace autochroma::vision

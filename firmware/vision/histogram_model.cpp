@@ -17,17 +17,17 @@ HistogramModel::HistogramModel(std::array<uint16_t, 3> bins, HistogramSmoothing 
     b = std::clamp<uint16_t>(b, 1, 256);
 }
 
-util::Expected<HistogramModel> HistogramModel::fromBins(std::array<uint16_t, 3> bins,
+base::Expected<HistogramModel> HistogramModel::fromBins(std::array<uint16_t, 3> bins,
                                                         HistogramSmoothing smoothing,
                                                         std::span<const Bin> occupied) {
   for (size_t i = 0; i < 3; ++i) {
     if (bins[i] < 1 || bins[i] > 256) {
-      return util::Error{"histogram bins[" + std::to_string(i) + "] = " + std::to_string(bins[i]) +
+      return base::Error{"histogram bins[" + std::to_string(i) + "] = " + std::to_string(bins[i]) +
                          " is outside 1..256"};
     }
   }
   if (smoothing != HistogramSmoothing::kNone && smoothing != HistogramSmoothing::kBinomial) {
-    return util::Error{"histogram smoothing " + std::to_string(static_cast<int>(smoothing)) +
+    return base::Error{"histogram smoothing " + std::to_string(static_cast<int>(smoothing)) +
                        " is unknown"};
   }
   HistogramModel model(bins, smoothing);
@@ -35,14 +35,14 @@ util::Expected<HistogramModel> HistogramModel::fromBins(std::array<uint16_t, 3> 
   for (size_t i = 0; i < occupied.size(); ++i) {
     const Bin& b = occupied[i];
     if (b.index >= model.binCount()) {
-      return util::Error{"histogram bin " + std::to_string(i) + " has index " +
+      return base::Error{"histogram bin " + std::to_string(i) + " has index " +
                          std::to_string(b.index) + " beyond " + std::to_string(model.binCount())};
     }
     if (i > 0 && b.index <= previous) {
-      return util::Error{"histogram bin " + std::to_string(i) + " is not in increasing order"};
+      return base::Error{"histogram bin " + std::to_string(i) + " is not in increasing order"};
     }
     if (b.count == 0) {
-      return util::Error{"histogram bin " + std::to_string(i) + " has a zero count"};
+      return base::Error{"histogram bin " + std::to_string(i) + " has a zero count"};
     }
     previous = b.index;
     model.addToBin(b.index, b.count);

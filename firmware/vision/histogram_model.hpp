@@ -12,7 +12,7 @@
 #include <span>
 #include <vector>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 #include "vision/color_space.hpp"
 
 namespace autochroma::vision {
@@ -43,7 +43,7 @@ class HistogramModel {
 
   // Rebuilds a histogram from stored bins. Refuses bin counts outside 1..256,
   // indices out of range, and unsorted or duplicate indices.
-  static util::Expected<HistogramModel> fromBins(std::array<uint16_t, 3> bins,
+  static base::Expected<HistogramModel> fromBins(std::array<uint16_t, 3> bins,
                                                  HistogramSmoothing smoothing,
                                                  std::span<const Bin> occupied);
 

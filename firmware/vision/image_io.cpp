@@ -2,23 +2,23 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "util/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "vision/color_space.hpp"
 
 namespace autochroma::vision {
 
-util::Expected<hal::Frame> readImageAsFrame(const std::string& path) {
-  const auto bytes = util::readFile(path);
-  if (!bytes) return util::Error{bytes.error()};
+base::Expected<hal::Frame> readImageAsFrame(const std::string& path) {
+  const auto bytes = base::readFile(path);
+  if (!bytes) return base::Error{bytes.error()};
   const cv::Mat raw(1, static_cast<int>(bytes.value().size()), CV_8U,
                     const_cast<char*>(bytes.value().data()));
   cv::Mat bgr;
   try {
     bgr = cv::imdecode(raw, cv::IMREAD_COLOR);
   } catch (const cv::Exception& e) {
-    return util::Error{path + ": cannot decode image: " + e.what()};
+    return base::Error{path + ": cannot decode image: " + e.what()};
   }
-  if (bgr.empty()) return util::Error{path + ": not an image OpenCV can decode (or truncated)"};
+  if (bgr.empty()) return base::Error{path + ": not an image OpenCV can decode (or truncated)"};
   hal::Frame frame(bgr.cols, bgr.rows);
   for (int y = 0; y < bgr.rows; ++y) {
     const uint8_t* src = bgr.ptr<uint8_t>(y);
@@ -33,7 +33,7 @@ util::Expected<hal::Frame> readImageAsFrame(const std::string& path) {
   return frame;
 }
 
-util::Status writePng(const RgbImage& image, const std::string& path) {
+base::Status writePng(const RgbImage& image, const std::string& path) {
   cv::Mat bgr(image.height, image.width, CV_8UC3);
   for (int y = 0; y < image.height; ++y) {
     uint8_t* dst = bgr.ptr<uint8_t>(y);
@@ -46,11 +46,11 @@ util::Status writePng(const RgbImage& image, const std::string& path) {
   }
   std::vector<uint8_t> png;
   try {
-    if (!cv::imencode(".png", bgr, png)) return util::Error{path + ": PNG encoding failed"};
+    if (!cv::imencode(".png", bgr, png)) return base::Error{path + ": PNG encoding failed"};
   } catch (const cv::Exception& e) {
-    return util::Error{path + ": PNG encoding failed: " + e.what()};
+    return base::Error{path + ": PNG encoding failed: " + e.what()};
   }
-  return util::writeFileAtomically(path, png);
+  return base::writeFileAtomically(path, png);
 }
 
 }  // namespace autochroma::vision

@@ -4,16 +4,16 @@
 
 #include <string>
 
+#include "base/expected.hpp"
 #include "hal/frame.hpp"
-#include "util/expected.hpp"
 #include "vision/visualize.hpp"
 
 namespace autochroma::vision {
 
 // Any format OpenCV decodes (PNG, JPEG, PPM, ...), converted to a YCbCr frame.
-util::Expected<hal::Frame> readImageAsFrame(const std::string& path);
+base::Expected<hal::Frame> readImageAsFrame(const std::string& path);
 
 // Writes a PNG (atomically, like every file the robot writes).
-util::Status writePng(const RgbImage& image, const std::string& path);
+base::Status writePng(const RgbImage& image, const std::string& path);
 
 }  // namespace autochroma::vision

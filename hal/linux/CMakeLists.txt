@@ -21,5 +21,5 @@ add_library(autochroma_hal_linux STATIC
   open_byte_link.cpp)
 target_include_directories(autochroma_hal_linux PUBLIC ${PROJECT_SOURCE_DIR}/hal)
 target_link_libraries(autochroma_hal_linux
-  PUBLIC autochroma_hal autochroma_util
+  PUBLIC autochroma_hal autochroma_base
   PRIVATE autochroma_options PkgConfig::SERIALPORT)

@@ -36,14 +36,14 @@ FileCaptureLink::FileCaptureLink(UniqueFd fd, std::string path, CaptureFormat fo
       format_(format),
       unix_time_us_(std::move(unix_time_us)) {}
 
-util::Expected<std::unique_ptr<FileCaptureLink>> FileCaptureLink::create(const std::string& path,
+base::Expected<std::unique_ptr<FileCaptureLink>> FileCaptureLink::create(const std::string& path,
                                                                          CaptureFormat format,
                                                                          UnixTimeUs unix_time_us) {
   if (format == CaptureFormat::kTlog && !unix_time_us) {
-    return util::Error{"capture " + path + ": a tlog needs a clock"};
+    return base::Error{"capture " + path + ": a tlog needs a clock"};
   }
   UniqueFd fd(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
-  if (!fd.valid()) return util::Error{osErrorMessage("cannot create capture", path, errno)};
+  if (!fd.valid()) return base::Error{osErrorMessage("cannot create capture", path, errno)};
   return std::unique_ptr<FileCaptureLink>(
       new FileCaptureLink(std::move(fd), path, format, std::move(unix_time_us)));
 }
@@ -79,9 +79,9 @@ size_t FileCaptureLink::read(std::span<uint8_t> /*buffer*/) {
 FileReadLink::FileReadLink(UniqueFd fd, std::string path)
     : fd_(std::move(fd)), path_(std::move(path)) {}
 
-util::Expected<std::unique_ptr<FileReadLink>> FileReadLink::open(const std::string& path) {
+base::Expected<std::unique_ptr<FileReadLink>> FileReadLink::open(const std::string& path) {
   UniqueFd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-  if (!fd.valid()) return util::Error{osErrorMessage("cannot open capture", path, errno)};
+  if (!fd.valid()) return base::Error{osErrorMessage("cannot open capture", path, errno)};
   return std::unique_ptr<FileReadLink>(new FileReadLink(std::move(fd), path));
 }
 

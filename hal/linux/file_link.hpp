@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "hal/byte_link.hpp"
 #include "hal/clock.hpp"
 #include "linux/posix_fd.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::hal::linux_links {
 
@@ -44,7 +44,7 @@ class FileCaptureLink final : public hal::ByteLink {
  public:
   static constexpr size_t kTimestampBytes = 8;
 
-  static util::Expected<std::unique_ptr<FileCaptureLink>> create(
+  static base::Expected<std::unique_ptr<FileCaptureLink>> create(
       const std::string& path, CaptureFormat format, UnixTimeUs unix_time_us = systemUnixTime());
 
   // Writes all of `bytes` (in tlog format: one timestamp, then the frame) and
@@ -73,7 +73,7 @@ class FileCaptureLink final : public hal::ByteLink {
 // returns 0. isOpen() turns false at the end of the file.
 class FileReadLink final : public hal::ByteLink {
  public:
-  static util::Expected<std::unique_ptr<FileReadLink>> open(const std::string& path);
+  static base::Expected<std::unique_ptr<FileReadLink>> open(const std::string& path);
 
   size_t write(std::span<const uint8_t> bytes) override;
   size_t read(std::span<uint8_t> buffer) override;

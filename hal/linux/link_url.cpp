@@ -18,7 +18,7 @@ class UrlParser {
  public:
   explicit UrlParser(std::string_view url) : url_(url) {}
 
-  util::Expected<LinkUrl> parse() {
+  base::Expected<LinkUrl> parse() {
     if (url_.empty()) return fail("empty; expected udp://, udp-listen://, serial:, pty or file:");
     if (url_.starts_with(kUdpListenPrefix)) {
       return parseUdp(LinkUrl::Kind::kUdpListen, url_.substr(kUdpListenPrefix.size()));
@@ -41,12 +41,12 @@ class UrlParser {
   }
 
  private:
-  util::Error fail(const std::string& what) const {
-    return util::Error{"link URL '" + std::string(url_) + "': " + what};
+  base::Error fail(const std::string& what) const {
+    return base::Error{"link URL '" + std::string(url_) + "': " + what};
   }
 
   // [HOST][:PORT], nothing after.
-  util::Expected<LinkUrl> parseUdp(LinkUrl::Kind kind, std::string_view authority) {
+  base::Expected<LinkUrl> parseUdp(LinkUrl::Kind kind, std::string_view authority) {
     LinkUrl link{.kind = kind, .port = LinkUrl::kDefaultUdpPort};
     if (authority.starts_with('[')) return fail("IPv6 hosts are not supported");
     if (const size_t bad = authority.find_first_of("/?#"); bad != std::string_view::npos) {
@@ -73,13 +73,13 @@ class UrlParser {
   }
 
   // PATH[?baud=N]
-  util::Expected<LinkUrl> parseDevice(LinkUrl::Kind kind, std::string_view rest) {
+  base::Expected<LinkUrl> parseDevice(LinkUrl::Kind kind, std::string_view rest) {
     LinkUrl link{.kind = kind};
     const auto [path, query] = splitQuery(rest);
     if (path.empty()) return fail("missing device path");
     link.path = std::string(path);
     auto options = parseOptions(
-        query, [&](std::string_view key, std::string_view value) -> std::optional<util::Error> {
+        query, [&](std::string_view key, std::string_view value) -> std::optional<base::Error> {
           if (key != "baud")
             return fail("unknown option '" + std::string(key) + "' (expected baud)");
           const auto baud = parseNumber(value, kMinBaud, kMaxBaud);
@@ -90,19 +90,19 @@ class UrlParser {
           link.baud = *baud;
           return std::nullopt;
         });
-    if (!options) return util::Error{options.error()};
+    if (!options) return base::Error{options.error()};
     return link;
   }
 
   // PATH[?mode=read|write]
-  util::Expected<LinkUrl> parseFile(std::string_view rest) {
+  base::Expected<LinkUrl> parseFile(std::string_view rest) {
     LinkUrl link{.kind = LinkUrl::Kind::kFileCapture};
     const auto [path, query] = splitQuery(rest);
     if (path.empty()) return fail("missing file path");
     link.path = std::string(path);
     if (path.ends_with(".tlog")) link.capture_format = CaptureFormat::kTlog;
     auto options = parseOptions(
-        query, [&](std::string_view key, std::string_view value) -> std::optional<util::Error> {
+        query, [&](std::string_view key, std::string_view value) -> std::optional<base::Error> {
           if (key != "mode")
             return fail("unknown option '" + std::string(key) + "' (expected mode)");
           if (value == "read") {
@@ -112,7 +112,7 @@ class UrlParser {
           }
           return std::nullopt;
         });
-    if (!options) return util::Error{options.error()};
+    if (!options) return base::Error{options.error()};
     if (link.kind == LinkUrl::Kind::kFileRead && link.capture_format == CaptureFormat::kTlog) {
       return fail("mode=read plays raw captures only; a .tlog is replayed with replay:");
     }
@@ -127,7 +127,7 @@ class UrlParser {
 
   // key=value&key=value; `apply` checks one option and returns its error, if any.
   template <typename Apply>
-  util::Status parseOptions(std::string_view query, Apply apply) {
+  base::Status parseOptions(std::string_view query, Apply apply) {
     while (!query.empty()) {
       const size_t amp = query.find('&');
       const std::string_view option = query.substr(0, amp);
@@ -140,7 +140,7 @@ class UrlParser {
         return std::move(*error);
       }
     }
-    return util::Ok{};
+    return base::Ok{};
   }
 
   static std::optional<int> parseNumber(std::string_view text, int min, int max) {
@@ -158,7 +158,7 @@ class UrlParser {
 
 }  // namespace
 
-util::Expected<LinkUrl> parseLinkUrl(std::string_view url) {
+base::Expected<LinkUrl> parseLinkUrl(std::string_view url) {
   return UrlParser(url).parse();
 }
 

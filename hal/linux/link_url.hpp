@@ -22,9 +22,9 @@
 #include <string>
 #include <string_view>
 
+#include "base/expected.hpp"
 #include "hal/byte_link.hpp"
 #include "linux/file_link.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::hal::linux_links {
 
@@ -41,11 +41,11 @@ struct LinkUrl {
   CaptureFormat capture_format = CaptureFormat::kRaw;  // file capture
 };
 
-util::Expected<LinkUrl> parseLinkUrl(std::string_view url);
+base::Expected<LinkUrl> parseLinkUrl(std::string_view url);
 
 // Parses `url` and opens the link. A `file:` capture in tlog format takes its
 // timestamps from `unix_time_us`.
-util::Expected<std::unique_ptr<hal::ByteLink>> openByteLink(
+base::Expected<std::unique_ptr<hal::ByteLink>> openByteLink(
     const std::string& url, const UnixTimeUs& unix_time_us = systemUnixTime());
 
 // The slave path of a link opened from `pty` (what to tell the peer), or

@@ -8,12 +8,12 @@
 namespace autochroma::hal::linux_links {
 namespace {
 
-using LinkResult = util::Expected<std::unique_ptr<hal::ByteLink>>;
+using LinkResult = base::Expected<std::unique_ptr<hal::ByteLink>>;
 
 // Expected<unique_ptr<Concrete>> to Expected<unique_ptr<ByteLink>>.
 template <typename Link>
-LinkResult upcast(util::Expected<std::unique_ptr<Link>> opened) {
-  if (!opened) return util::Error{opened.error()};
+LinkResult upcast(base::Expected<std::unique_ptr<Link>> opened) {
+  if (!opened) return base::Error{opened.error()};
   return std::unique_ptr<hal::ByteLink>(std::move(opened).value());
 }
 
@@ -21,7 +21,7 @@ LinkResult upcast(util::Expected<std::unique_ptr<Link>> opened) {
 
 LinkResult openByteLink(const std::string& url, const UnixTimeUs& unix_time_us) {
   auto parsed = parseLinkUrl(url);
-  if (!parsed) return util::Error{parsed.error()};
+  if (!parsed) return base::Error{parsed.error()};
   const LinkUrl& link = parsed.value();
   switch (link.kind) {
     case LinkUrl::Kind::kUdp:
@@ -39,7 +39,7 @@ LinkResult openByteLink(const std::string& url, const UnixTimeUs& unix_time_us) 
     case LinkUrl::Kind::kFileRead:
       return upcast(FileReadLink::open(link.path));
   }
-  return util::Error{"link URL '" + url + "': unhandled kind"};
+  return base::Error{"link URL '" + url + "': unhandled kind"};
 }
 
 std::optional<std::string> ptySlavePath(const hal::ByteLink& link) {

@@ -14,8 +14,8 @@
 namespace autochroma::hal::linux_links {
 namespace {
 
-util::Error ptyError(const std::string& what, const std::string& path, int error) {
-  return util::Error{osErrorMessage(what, path, error)};
+base::Error ptyError(const std::string& what, const std::string& path, int error) {
+  return base::Error{osErrorMessage(what, path, error)};
 }
 
 }  // namespace
@@ -23,7 +23,7 @@ util::Error ptyError(const std::string& what, const std::string& path, int error
 PtyLink::PtyLink(UniqueFd fd, std::string path, bool is_master)
     : fd_(std::move(fd)), path_(std::move(path)), is_master_(is_master) {}
 
-util::Expected<std::unique_ptr<PtyLink>> PtyLink::openPair() {
+base::Expected<std::unique_ptr<PtyLink>> PtyLink::openPair() {
   const std::string ptmx = "/dev/ptmx";
   UniqueFd master(::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC));
   if (!master.valid()) return ptyError("cannot open pty master", ptmx, errno);
@@ -46,15 +46,15 @@ util::Expected<std::unique_ptr<PtyLink>> PtyLink::openPair() {
   return std::unique_ptr<PtyLink>(new PtyLink(std::move(master), std::move(slave_path), true));
 }
 
-util::Expected<std::unique_ptr<PtyLink>> PtyLink::openPath(const std::string& path, int baud) {
+base::Expected<std::unique_ptr<PtyLink>> PtyLink::openPath(const std::string& path, int baud) {
   const auto speed = termiosSpeed(baud);
   if (!speed) {
-    return util::Error{"tty " + path + ": baud " + std::to_string(baud) +
+    return base::Error{"tty " + path + ": baud " + std::to_string(baud) +
                        " has no termios speed (use a standard rate such as 57600 or 921600)"};
   }
   UniqueFd fd(::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC));
   if (!fd.valid()) return ptyError("cannot open tty", path, errno);
-  if (::isatty(fd.get()) == 0) return util::Error{"tty " + path + ": not a terminal"};
+  if (::isatty(fd.get()) == 0) return base::Error{"tty " + path + ": not a terminal"};
   if (const int error = configureRaw8N1(fd.get(), *speed); error != 0) {
     return ptyError("cannot configure tty", path, error);
   }

@@ -27,18 +27,18 @@
 #include <span>
 #include <string>
 
+#include "base/expected.hpp"
 #include "hal/byte_link.hpp"
 #include "linux/posix_fd.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::hal::linux_links {
 
 class PtyLink final : public hal::ByteLink {
  public:
   // A new pty pair; this link is its master, raw 8N1 and non-blocking.
-  static util::Expected<std::unique_ptr<PtyLink>> openPair();
+  static base::Expected<std::unique_ptr<PtyLink>> openPair();
   // An existing tty or pty (the slave of someone else's pair) by path.
-  static util::Expected<std::unique_ptr<PtyLink>> openPath(const std::string& path, int baud);
+  static base::Expected<std::unique_ptr<PtyLink>> openPath(const std::string& path, int baud);
 
   size_t write(std::span<const uint8_t> bytes) override;
   size_t read(std::span<uint8_t> buffer) override;

@@ -33,8 +33,8 @@ std::string describeFailure(int code) {
   }
 }
 
-util::Error serialError(const std::string& name, const std::string& what, int code) {
-  return util::Error{"serial port " + name + ": " + what + ": " + describeFailure(code)};
+base::Error serialError(const std::string& name, const std::string& what, int code) {
+  return base::Error{"serial port " + name + ": " + what + ": " + describeFailure(code)};
 }
 
 // Closes and frees a half-configured port on every early return of open().
@@ -50,10 +50,10 @@ struct PortCloser {
 
 }  // namespace
 
-util::Expected<std::vector<SerialPortInfo>> listSerialPorts() {
+base::Expected<std::vector<SerialPortInfo>> listSerialPorts() {
   sp_port** ports = nullptr;
   if (const sp_return result = sp_list_ports(&ports); result != SP_OK) {
-    return util::Error{"cannot list serial ports: " + describeFailure(result)};
+    return base::Error{"cannot list serial ports: " + describeFailure(result)};
   }
   std::vector<SerialPortInfo> infos;
   for (sp_port** port = ports; *port != nullptr; ++port) {
@@ -66,12 +66,12 @@ util::Expected<std::vector<SerialPortInfo>> listSerialPorts() {
   return infos;
 }
 
-util::Expected<std::unique_ptr<SerialLink>> SerialLink::open(const std::string& name, int baud) {
-  if (baud <= 0) return util::Error{"serial port " + name + ": bad baud " + std::to_string(baud)};
+base::Expected<std::unique_ptr<SerialLink>> SerialLink::open(const std::string& name, int baud) {
+  if (baud <= 0) return base::Error{"serial port " + name + ": bad baud " + std::to_string(baud)};
   // libserialport says only "invalid argument" for a missing device or a pty;
   // say which it is, since both are common mistakes.
   if (::access(name.c_str(), F_OK) != 0) {
-    return util::Error{"serial port " + name + ": " + std::strerror(errno)};
+    return base::Error{"serial port " + name + ": " + std::strerror(errno)};
   }
   PortCloser guard{.port = nullptr};
   if (const sp_return result = sp_get_port_by_name(name.c_str(), &guard.port); result != SP_OK) {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "hal/byte_link.hpp"
-#include "util/expected.hpp"
 
 struct sp_port;  // libserialport's handle; its header stays out of ours.
 
@@ -25,13 +25,13 @@ struct SerialPortInfo {
 // Every serial port libserialport can see. Beware: for ports of the 8250
 // driver (the fixed /dev/ttyS* set) libserialport opens each device to ask
 // whether a UART is really behind it.
-util::Expected<std::vector<SerialPortInfo>> listSerialPorts();
+base::Expected<std::vector<SerialPortInfo>> listSerialPorts();
 
 class SerialLink final : public hal::ByteLink {
  public:
   // Opens `name` read-write at `baud`, 8N1, no flow control. The error names
   // the port and says what libserialport reported.
-  static util::Expected<std::unique_ptr<SerialLink>> open(const std::string& name, int baud);
+  static base::Expected<std::unique_ptr<SerialLink>> open(const std::string& name, int baud);
   ~SerialLink() override;
   SerialLink(const SerialLink&) = delete;
   SerialLink& operator=(const SerialLink&) = delete;

@@ -18,7 +18,7 @@ std::string endpoint(const std::string& host, uint16_t port) {
 
 // HOST as an IPv4 address: dotted quad, or a name looked up with getaddrinfo.
 // An empty host is the wildcard address (bind to every interface).
-util::Expected<sockaddr_in> resolve(const std::string& host, uint16_t port) {
+base::Expected<sockaddr_in> resolve(const std::string& host, uint16_t port) {
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_port = htons(port);
@@ -32,7 +32,7 @@ util::Expected<sockaddr_in> resolve(const std::string& host, uint16_t port) {
   hints.ai_socktype = SOCK_DGRAM;
   addrinfo* found = nullptr;
   if (const int error = ::getaddrinfo(host.c_str(), nullptr, &hints, &found); error != 0) {
-    return util::Error{"udp " + endpoint(host, port) +
+    return base::Error{"udp " + endpoint(host, port) +
                        ": cannot resolve host: " + ::gai_strerror(error)};
   }
   address.sin_addr = reinterpret_cast<const sockaddr_in*>(found->ai_addr)->sin_addr;
@@ -40,11 +40,11 @@ util::Expected<sockaddr_in> resolve(const std::string& host, uint16_t port) {
   return address;
 }
 
-util::Expected<UniqueFd> boundSocket(const sockaddr_in& local, const std::string& shown) {
+base::Expected<UniqueFd> boundSocket(const sockaddr_in& local, const std::string& shown) {
   UniqueFd fd(::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
-  if (!fd.valid()) return util::Error{osErrorMessage("cannot create UDP socket for", shown, errno)};
+  if (!fd.valid()) return base::Error{osErrorMessage("cannot create UDP socket for", shown, errno)};
   if (::bind(fd.get(), reinterpret_cast<const sockaddr*>(&local), sizeof local) != 0) {
-    return util::Error{osErrorMessage("cannot bind UDP", shown, errno)};
+    return base::Error{osErrorMessage("cannot bind UDP", shown, errno)};
   }
   return fd;
 }
@@ -63,22 +63,22 @@ UdpLink::UdpLink(UniqueFd fd, std::optional<sockaddr_in> peer, bool reply_to_sen
       reply_to_sender_(reply_to_sender),
       receive_buffer_(kMaxDatagramBytes) {}
 
-util::Expected<std::unique_ptr<UdpLink>> UdpLink::sendTo(const std::string& host, uint16_t port) {
-  if (port == 0) return util::Error{"udp " + endpoint(host, port) + ": port 0 is not a target"};
+base::Expected<std::unique_ptr<UdpLink>> UdpLink::sendTo(const std::string& host, uint16_t port) {
+  if (port == 0) return base::Error{"udp " + endpoint(host, port) + ": port 0 is not a target"};
   auto target = resolve(host, port);
-  if (!target) return util::Error{target.error()};
+  if (!target) return base::Error{target.error()};
   // Bound explicitly (rather than on first send) so that the local port, and
   // so the way back, exists before anything has been sent.
   auto fd = boundSocket(resolve("", 0).value(), "ephemeral port for " + endpoint(host, port));
-  if (!fd) return util::Error{fd.error()};
+  if (!fd) return base::Error{fd.error()};
   return std::unique_ptr<UdpLink>(new UdpLink(std::move(fd).value(), target.value(), false));
 }
 
-util::Expected<std::unique_ptr<UdpLink>> UdpLink::listenOn(const std::string& host, uint16_t port) {
+base::Expected<std::unique_ptr<UdpLink>> UdpLink::listenOn(const std::string& host, uint16_t port) {
   auto local = resolve(host, port);
-  if (!local) return util::Error{local.error()};
+  if (!local) return base::Error{local.error()};
   auto fd = boundSocket(local.value(), endpoint(host.empty() ? "*" : host, port));
-  if (!fd) return util::Error{fd.error()};
+  if (!fd) return base::Error{fd.error()};
   return std::unique_ptr<UdpLink>(new UdpLink(std::move(fd).value(), std::nullopt, true));
 }
 

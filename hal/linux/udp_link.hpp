@@ -28,9 +28,9 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "hal/byte_link.hpp"
 #include "linux/posix_fd.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::hal::linux_links {
 
@@ -38,9 +38,9 @@ class UdpLink final : public hal::ByteLink {
  public:
   static constexpr size_t kMaxDatagramBytes = 65507;  // IPv4's UDP payload limit
 
-  static util::Expected<std::unique_ptr<UdpLink>> sendTo(const std::string& host, uint16_t port);
+  static base::Expected<std::unique_ptr<UdpLink>> sendTo(const std::string& host, uint16_t port);
   // Port 0 binds an ephemeral port; localPort() says which.
-  static util::Expected<std::unique_ptr<UdpLink>> listenOn(const std::string& host, uint16_t port);
+  static base::Expected<std::unique_ptr<UdpLink>> listenOn(const std::string& host, uint16_t port);
 
   size_t write(std::span<const uint8_t> bytes) override;
   size_t read(std::span<uint8_t> buffer) override;

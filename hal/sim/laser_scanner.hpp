@@ -14,13 +14,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "base/random.hpp"
 #include "hal/clock.hpp"
 #include "hal/frontends.hpp"
 #include "hal/pose.hpp"
 #include "hal/range_sensor.hpp"
 #include "sim/scene.hpp"
 #include "sim/wheeled_robot.hpp"
-#include "util/random.hpp"
 #include "world.pb.h"
 
 namespace autochroma::sim {
@@ -65,7 +65,7 @@ class SimLaser final : public hal::RangeSensor {
   LaserParams params_;
   const WheeledRobot& robot_;
   const hal::Clock& clock_;
-  util::Random rng_;
+  base::Random rng_;
   int64_t next_us_ = 0;
   bool started_ = false;
   bool failed_ = false;

@@ -17,7 +17,7 @@ constexpr float kTwoPi = 2.0F * std::numbers::pi_v<float>;
 // The pinhole renderer's sensor noise (renderer.cpp): a standard normal from
 // the sum of four uniform bytes, two per 64-bit draw.
 struct NoiseSource {
-  util::Random& rng;
+  base::Random& rng;
   uint64_t bits = 0;
   int left = 0;
   float next() {
@@ -209,7 +209,7 @@ uint8_t OmniRenderer::floorPatch(float x, float y) const {
   return 0xFF;
 }
 
-void OmniRenderer::render(const hal::Pose2D& robot, util::Random& noise_rng, OmniView& out) {
+void OmniRenderer::render(const hal::Pose2D& robot, base::Random& noise_rng, OmniView& out) {
   const int w = omni_.width_px;
   const int h = omni_.height_px;
   if (out.frame.width_px != w || out.frame.height_px != h) out.frame = hal::Frame(w, h);

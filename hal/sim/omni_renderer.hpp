@@ -30,6 +30,7 @@
 #include <optional>
 #include <vector>
 
+#include "base/random.hpp"
 #include "hal/clock.hpp"
 #include "hal/frame.hpp"
 #include "hal/omni_camera.hpp"
@@ -38,7 +39,6 @@
 #include "sim/lighting.hpp"
 #include "sim/scene.hpp"
 #include "sim/wheeled_robot.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::sim {
 
@@ -84,7 +84,7 @@ class OmniRenderer {
                float light_map_cell_m = 0.04F);
 
   // Renders the view of a robot at `robot`; `noise` supplies the sensor noise.
-  void render(const hal::Pose2D& robot, util::Random& noise, OmniView& out);
+  void render(const hal::Pose2D& robot, base::Random& noise, OmniView& out);
 
   // Where a floor point (robot frame) appears.
   OmniPixel projectGround(double x_robot_m, double y_robot_m) const {
@@ -143,7 +143,7 @@ class SimOmniCamera final : public hal::OmniCamera {
   OmniRenderer& renderer_;
   const WheeledRobot& robot_;
   const hal::Clock& clock_;
-  util::Random noise_;
+  base::Random noise_;
   OmniView view_;
   uint32_t sequence_ = 0;
   int64_t next_us_ = 0;

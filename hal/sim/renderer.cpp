@@ -12,7 +12,7 @@ namespace {
 // A standard normal approximated by the sum of four uniform bytes (Irwin-Hall):
 // one 64-bit draw gives two, and sensor noise needs 100k a frame.
 struct NoiseSource {
-  util::Random& rng;
+  base::Random& rng;
   uint64_t bits = 0;
   int left = 0;
   float next() {
@@ -115,7 +115,7 @@ uint8_t Renderer::floorPatch(float x, float y) const {
   return 0xFF;
 }
 
-void Renderer::render(const ViewPose& view, util::Random& noise_rng, RenderedView& out) {
+void Renderer::render(const ViewPose& view, base::Random& noise_rng, RenderedView& out) {
   const int w = camera_.width_px;
   const int h = camera_.height_px;
   if (out.frame.width_px != w || out.frame.height_px != h) out.frame = hal::Frame(w, h);

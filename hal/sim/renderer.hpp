@@ -14,12 +14,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "base/random.hpp"
 #include "hal/camera.hpp"
 #include "hal/frame.hpp"
 #include "sim/light_cache.hpp"
 #include "sim/lighting.hpp"
 #include "sim/scene.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::sim {
 
@@ -45,7 +45,7 @@ class Renderer {
 
   // Renders `view`; `noise` supplies the sensor noise (pass a generator with
   // noise_sigma 0 in the scene for a clean image).
-  void render(const ViewPose& view, util::Random& noise, RenderedView& out);
+  void render(const ViewPose& view, base::Random& noise, RenderedView& out);
 
   const Scene& scene() const { return scene_; }
   const hal::CameraIntrinsics& camera() const { return camera_; }

@@ -58,9 +58,9 @@ void computeBounds(Solid& s) {
 
 }  // namespace
 
-util::Expected<Scene> buildScene(const world::World& world) {
+base::Expected<Scene> buildScene(const world::World& world) {
   if (world.objects_size() >= kNoObject) {
-    return util::Error{"world \"" + world.name() + "\": at most 254 objects can be rendered"};
+    return base::Error{"world \"" + world.name() + "\": at most 254 objects can be rendered"};
   }
   Scene scene;
   scene.colors.assign(world.colors().begin(), world.colors().end());
@@ -118,7 +118,7 @@ util::Expected<Scene> buildScene(const world::World& world) {
         solid.half = {w / 2, w / 2, w / 2};
         break;
       default:
-        return util::Error{"world \"" + world.name() + "\": objects[" + std::to_string(i) +
+        return base::Error{"world \"" + world.name() + "\": objects[" + std::to_string(i) +
                            "] has no geometry"};
     }
     computeBounds(solid);

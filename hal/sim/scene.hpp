@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 #include "world.pb.h"
 
 namespace autochroma::sim {
@@ -99,6 +99,6 @@ inline constexpr uint16_t kFloorMaterial = 0;
 inline constexpr uint16_t kRoomMaterial = 1;
 
 // At most 254 objects (labels and object ids are bytes).
-util::Expected<Scene> buildScene(const world::World& world);
+base::Expected<Scene> buildScene(const world::World& world);
 
 }  // namespace autochroma::sim

@@ -14,12 +14,12 @@
 #include <cstdint>
 #include <optional>
 
+#include "base/random.hpp"
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
 #include "hal/joints.hpp"
 #include "sim/renderer.hpp"
 #include "sim/scene.hpp"
-#include "util/random.hpp"
 #include "world.pb.h"
 
 namespace autochroma::sim {
@@ -79,7 +79,7 @@ class SimRobot final : public hal::Locomotion {
   const Scene& scene_;
   SimRobotParams params_;
   double lens_height_m_;
-  util::Random rng_;
+  base::Random rng_;
   hal::Pose2D pose_;
   hal::WalkCommand command_;
   hal::HeadAngles head_;
@@ -109,7 +109,7 @@ class SimCamera final : public hal::Camera {
   Renderer& renderer_;
   const SimRobot& robot_;
   const hal::Clock& clock_;
-  util::Random noise_;
+  base::Random noise_;
   RenderedView view_;
   uint32_t sequence_ = 0;
   hal::CameraStatus failure_ = hal::CameraStatus::kOk;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "base/random.hpp"
 #include "hal/ycbcr.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::sim {
 namespace {
@@ -135,7 +135,7 @@ SyntheticField renderSyntheticField(const SyntheticFieldOptions& options) {
 
   SyntheticField out;
   out.frame = hal::Frame(w, h);
-  util::Random rng(options.seed);
+  base::Random rng(options.seed);
   for (int y = 0; y < h; ++y) {
     // Carpet brighter near the camera: a gradient a single Gaussian cannot fit.
     const double lighting =

@@ -18,10 +18,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "base/random.hpp"
 #include "hal/joints.hpp"
 #include "hal/pose.hpp"
 #include "sim/scene.hpp"
-#include "util/random.hpp"
 #include "world.pb.h"
 
 namespace autochroma::sim {
@@ -73,7 +73,7 @@ class WheeledRobot final : public hal::Locomotion {
   std::vector<Solid> obstacles_;  // the solids the body can touch
   float room_x_min_, room_x_max_, room_y_min_, room_y_max_;
   WheeledParams params_;
-  util::Random rng_;
+  base::Random rng_;
   hal::Pose2D pose_;
   hal::Pose2D odometry_;  // since the last read, in the frame at that read
   hal::WalkCommand command_;

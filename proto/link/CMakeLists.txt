@@ -13,6 +13,6 @@ add_library(autochroma_link STATIC
   tlog.cpp)
 # Users write #include "link/frame.hpp".
 target_include_directories(autochroma_link PUBLIC ${PROJECT_SOURCE_DIR}/proto)
-# util/expected.hpp appears in our public headers.
-target_link_libraries(autochroma_link PUBLIC autochroma_util PRIVATE OpenSSL::Crypto
+# base/expected.hpp appears in our public headers.
+target_link_libraries(autochroma_link PUBLIC autochroma_base PRIVATE OpenSSL::Crypto
                       autochroma_options)

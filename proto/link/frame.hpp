@@ -19,8 +19,8 @@
 #include <span>
 #include <string>
 
+#include "base/expected.hpp"
 #include "link/messages.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::link {
 
@@ -112,9 +112,9 @@ struct FrameBytes {
 
 // The message a frame carries, or an error naming both ids when it carries another.
 template <typename M>
-util::Expected<M> decodeMessage(const FrameView& frame) {
+base::Expected<M> decodeMessage(const FrameView& frame) {
   if (frame.msgid() != M::kId) {
-    return util::Error{"frame carries message id " + std::to_string(frame.msgid()) + ", expected " +
+    return base::Error{"frame carries message id " + std::to_string(frame.msgid()) + ", expected " +
                        std::to_string(M::kId)};
   }
   M message;

@@ -36,10 +36,10 @@ uint64_t signingTimestampFromUnixUs(int64_t unix_us) {
   return since_2015_us <= 0 ? 0 : static_cast<uint64_t>(since_2015_us / 10);
 }
 
-util::Expected<SecretKey> loadKeyFile(const std::string& path) {
+base::Expected<SecretKey> loadKeyFile(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) {
-    return util::Error{path + ": cannot open key file: " + std::strerror(errno)};
+    return base::Error{path + ": cannot open key file: " + std::strerror(errno)};
   }
   SecretKey key{};
   // One byte more than a key, to tell "too long" from "exactly 32".
@@ -47,12 +47,12 @@ util::Expected<SecretKey> loadKeyFile(const std::string& path) {
   const size_t n = std::fread(buf.data(), 1, buf.size(), f);
   const bool read_error = std::ferror(f) != 0;
   std::fclose(f);
-  if (read_error) return util::Error{path + ": cannot read key file"};
+  if (read_error) return base::Error{path + ": cannot read key file"};
   if (n != key.size()) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
     const std::string have = ec ? std::to_string(n) + "+" : std::to_string(size);
-    return util::Error{path + ": key file has " + have + " bytes, expected exactly 32"};
+    return base::Error{path + ": key file has " + have + " bytes, expected exactly 32"};
   }
   std::memcpy(key.data(), buf.data(), key.size());
   return key;

@@ -18,9 +18,9 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "base/expected.hpp"
 #include "link/frame.hpp"
 #include "link/sha256.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::link {
 
@@ -38,7 +38,7 @@ int64_t systemClockUnixUs();
 uint64_t signingTimestampFromUnixUs(int64_t unix_us);
 
 // A raw 32-byte key file (the format MAVProxy's and our --key-file read).
-util::Expected<SecretKey> loadKeyFile(const std::string& path);
+base::Expected<SecretKey> loadKeyFile(const std::string& path);
 // The key MAVLink tools derive from a passphrase: SHA-256 of its bytes.
 SecretKey keyFromPassphrase(std::string_view passphrase);
 

@@ -24,7 +24,7 @@ void appendTlogRecord(std::vector<uint8_t>& out, uint64_t unix_us, std::span<con
   out.insert(out.end(), frame.begin(), frame.end());
 }
 
-util::Expected<TlogContents> parseTlog(std::span<const uint8_t> bytes, std::string_view source,
+base::Expected<TlogContents> parseTlog(std::span<const uint8_t> bytes, std::string_view source,
                                        Verifier* verifier) {
   TlogContents contents;
   FrameParser parser(verifier);
@@ -32,20 +32,20 @@ util::Expected<TlogContents> parseTlog(std::span<const uint8_t> bytes, std::stri
   while (offset < bytes.size()) {
     const size_t remaining = bytes.size() - offset;
     if (remaining < kTlogTimestampLen) {
-      return util::Error{at(source, offset) + ": truncated record: timestamp needs 8 bytes, " +
+      return base::Error{at(source, offset) + ": truncated record: timestamp needs 8 bytes, " +
                          std::to_string(remaining) + " remain"};
     }
     const uint64_t unix_us = wire::getU64BigEndian(bytes.data() + offset);
     const size_t frame_at = offset + kTlogTimestampLen;
     const size_t left = bytes.size() - frame_at;
     if (left < 2) {
-      return util::Error{at(source, frame_at) + ": truncated record: frame header missing"};
+      return base::Error{at(source, frame_at) + ": truncated record: frame header missing"};
     }
     const uint8_t stx = bytes[frame_at];
     size_t frame_len = 0;
     if (stx == kStxV2) {
       if (left < 3) {
-        return util::Error{at(source, frame_at) + ": truncated record: frame header missing"};
+        return base::Error{at(source, frame_at) + ": truncated record: frame header missing"};
       }
       frame_len = frameLength(bytes[frame_at + 1], bytes[frame_at + 2]);
     } else if (stx == kStxV1) {
@@ -55,10 +55,10 @@ util::Expected<TlogContents> parseTlog(std::span<const uint8_t> bytes, std::stri
       // rather than guess.
       char hex[8];
       std::snprintf(hex, sizeof hex, "0x%02X", stx);
-      return util::Error{at(source, frame_at) + ": expected a MAVLink start byte, found " + hex};
+      return base::Error{at(source, frame_at) + ": expected a MAVLink start byte, found " + hex};
     }
     if (left < frame_len) {
-      return util::Error{at(source, frame_at) + ": truncated record: frame needs " +
+      return base::Error{at(source, frame_at) + ": truncated record: frame needs " +
                          std::to_string(frame_len) + " bytes, " + std::to_string(left) + " remain"};
     }
     const std::span<const uint8_t> frame = bytes.subspan(frame_at, frame_len);
@@ -81,9 +81,9 @@ util::Expected<TlogContents> parseTlog(std::span<const uint8_t> bytes, std::stri
   return contents;
 }
 
-util::Expected<TlogContents> readTlogFile(const std::string& path, Verifier* verifier) {
+base::Expected<TlogContents> readTlogFile(const std::string& path, Verifier* verifier) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) return util::Error{path + ": cannot open: " + std::strerror(errno)};
+  if (f == nullptr) return base::Error{path + ": cannot open: " + std::strerror(errno)};
   std::vector<uint8_t> bytes;
   uint8_t buf[1 << 16];
   size_t n = 0;
@@ -92,13 +92,13 @@ util::Expected<TlogContents> readTlogFile(const std::string& path, Verifier* ver
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
   if (failed)
-    return util::Error{path + ": read error at byte offset " + std::to_string(bytes.size())};
+    return base::Error{path + ": read error at byte offset " + std::to_string(bytes.size())};
   return parseTlog(bytes, path, verifier);
 }
 
-util::Expected<TlogWriter> TlogWriter::open(const std::string& path) {
+base::Expected<TlogWriter> TlogWriter::open(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "ab");
-  if (f == nullptr) return util::Error{path + ": cannot open for writing: " + std::strerror(errno)};
+  if (f == nullptr) return base::Error{path + ": cannot open for writing: " + std::strerror(errno)};
   return TlogWriter(f, path);
 }
 
@@ -118,25 +118,25 @@ TlogWriter::~TlogWriter() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
-util::Status TlogWriter::append(uint64_t unix_us, std::span<const uint8_t> frame) {
-  if (file_ == nullptr) return util::Error{path_ + ": tlog writer is closed"};
+base::Status TlogWriter::append(uint64_t unix_us, std::span<const uint8_t> frame) {
+  if (file_ == nullptr) return base::Error{path_ + ": tlog writer is closed"};
   uint8_t stamp[kTlogTimestampLen];
   wire::putU64BigEndian(stamp, unix_us);
   if (std::fwrite(stamp, 1, sizeof stamp, file_) != sizeof stamp ||
       std::fwrite(frame.data(), 1, frame.size(), file_) != frame.size()) {
-    return util::Error{path_ + ": write failed: " + std::strerror(errno)};
+    return base::Error{path_ + ": write failed: " + std::strerror(errno)};
   }
-  return util::Ok{};
+  return base::Ok{};
 }
 
-util::Status TlogWriter::close() {
-  if (file_ == nullptr) return util::Ok{};
+base::Status TlogWriter::close() {
+  if (file_ == nullptr) return base::Ok{};
   const bool ok = std::fflush(file_) == 0;
   const int err = errno;
   const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
-  if (!ok || !closed) return util::Error{path_ + ": write failed on close: " + std::strerror(err)};
-  return util::Ok{};
+  if (!ok || !closed) return base::Error{path_ + ": write failed on close: " + std::strerror(err)};
+  return base::Ok{};
 }
 
 }  // namespace autochroma::link

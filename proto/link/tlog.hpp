@@ -16,9 +16,9 @@
 #include <string_view>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "link/frame.hpp"
 #include "link/parser.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::link {
 
@@ -39,23 +39,23 @@ struct TlogContents {
 void appendTlogRecord(std::vector<uint8_t>& out, uint64_t unix_us, std::span<const uint8_t> frame);
 
 // `source` names the data in errors ("<source>: truncated ... at byte offset N").
-util::Expected<TlogContents> parseTlog(std::span<const uint8_t> bytes, std::string_view source,
+base::Expected<TlogContents> parseTlog(std::span<const uint8_t> bytes, std::string_view source,
                                        Verifier* verifier = nullptr);
-util::Expected<TlogContents> readTlogFile(const std::string& path, Verifier* verifier = nullptr);
+base::Expected<TlogContents> readTlogFile(const std::string& path, Verifier* verifier = nullptr);
 
 // Appends records to a file as they come (a ground station recording a link).
 class TlogWriter {
  public:
-  static util::Expected<TlogWriter> open(const std::string& path);
+  static base::Expected<TlogWriter> open(const std::string& path);
   TlogWriter(TlogWriter&& other) noexcept;
   TlogWriter& operator=(TlogWriter&& other) noexcept;
   TlogWriter(const TlogWriter&) = delete;
   TlogWriter& operator=(const TlogWriter&) = delete;
   ~TlogWriter();
 
-  util::Status append(uint64_t unix_us, std::span<const uint8_t> frame);
+  base::Status append(uint64_t unix_us, std::span<const uint8_t> frame);
   // Flushes and closes; reports a failed write that append() could not see.
-  util::Status close();
+  base::Status close();
 
  private:
   TlogWriter(std::FILE* file, std::string path) : file_(file), path_(std::move(path)) {}

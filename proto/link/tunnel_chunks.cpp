@@ -21,37 +21,37 @@ uint64_t envelopeKey(uint8_t sysid, uint8_t compid, uint16_t message_id) {
 
 }  // namespace
 
-util::Expected<ChunkHeader> parseChunkHeader(const Tunnel& t) {
+base::Expected<ChunkHeader> parseChunkHeader(const Tunnel& t) {
   if (t.payload_type != kTunnelTypeProtobufChunk) {
-    return util::Error{"TUNNEL payload_type " + std::to_string(t.payload_type) + " is not " +
+    return base::Error{"TUNNEL payload_type " + std::to_string(t.payload_type) + " is not " +
                        std::to_string(kTunnelTypeProtobufChunk)};
   }
   if (t.payload_length > Tunnel::kPayloadCapacity) {
-    return util::Error{"TUNNEL payload_length " + std::to_string(t.payload_length) +
+    return base::Error{"TUNNEL payload_length " + std::to_string(t.payload_length) +
                        " exceeds 128"};
   }
   if (t.payload_length < kChunkHeaderLen) {
-    return util::Error{"TUNNEL payload_length " + std::to_string(t.payload_length) +
+    return base::Error{"TUNNEL payload_length " + std::to_string(t.payload_length) +
                        " is shorter than the 10-byte chunk header"};
   }
   const uint8_t* p = t.payload.data();
   ChunkHeader h{wire::getU16(p, 0), wire::getU16(p, 2), wire::getU16(p, 4), wire::getU32(p, 6)};
-  if (h.chunk_count == 0) return util::Error{"chunk_count is 0"};
+  if (h.chunk_count == 0) return base::Error{"chunk_count is 0"};
   if (h.chunk_index >= h.chunk_count) {
-    return util::Error{"chunk_index " + std::to_string(h.chunk_index) +
+    return base::Error{"chunk_index " + std::to_string(h.chunk_index) +
                        " is not below chunk_count " + std::to_string(h.chunk_count)};
   }
   // chunk_count must be exactly what total_length needs (one chunk when empty).
   const size_t needed =
       h.total_length == 0 ? 1 : (h.total_length + kChunkDataCapacity - 1) / kChunkDataCapacity;
   if (needed != h.chunk_count) {
-    return util::Error{"total_length " + std::to_string(h.total_length) + " needs " +
+    return base::Error{"total_length " + std::to_string(h.total_length) + " needs " +
                        std::to_string(needed) + " chunks, chunk_count says " +
                        std::to_string(h.chunk_count)};
   }
   const size_t data_len = t.payload_length - kChunkHeaderLen;
   if (data_len != chunkDataLength(h, h.chunk_index)) {
-    return util::Error{"chunk " + std::to_string(h.chunk_index) + " of " +
+    return base::Error{"chunk " + std::to_string(h.chunk_index) + " of " +
                        std::to_string(h.chunk_count) + " carries " + std::to_string(data_len) +
                        " data bytes, expected " +
                        std::to_string(chunkDataLength(h, h.chunk_index))};
@@ -59,9 +59,9 @@ util::Expected<ChunkHeader> parseChunkHeader(const Tunnel& t) {
   return h;
 }
 
-util::Expected<std::vector<Tunnel>> ChunkSplitter::split(std::span<const uint8_t> envelope) {
+base::Expected<std::vector<Tunnel>> ChunkSplitter::split(std::span<const uint8_t> envelope) {
   if (envelope.size() > kMaxEnvelopeBytes) {
-    return util::Error{"envelope of " + std::to_string(envelope.size()) +
+    return base::Error{"envelope of " + std::to_string(envelope.size()) +
                        " bytes exceeds the TUNNEL chunking limit of " +
                        std::to_string(kMaxEnvelopeBytes)};
   }

@@ -25,8 +25,8 @@
 #include <span>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "link/messages.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::link {
 
@@ -44,7 +44,7 @@ struct ChunkHeader {
 };
 
 // Checks a TUNNEL against the layout above; the error names the field.
-util::Expected<ChunkHeader> parseChunkHeader(const Tunnel& tunnel);
+base::Expected<ChunkHeader> parseChunkHeader(const Tunnel& tunnel);
 
 class ChunkSplitter {
  public:
@@ -52,7 +52,7 @@ class ChunkSplitter {
       : target_system_(target_system), target_component_(target_component) {}
 
   // The TUNNELs for one envelope, in order; the next call uses the next id.
-  util::Expected<std::vector<Tunnel>> split(std::span<const uint8_t> envelope);
+  base::Expected<std::vector<Tunnel>> split(std::span<const uint8_t> envelope);
 
   uint16_t nextMessageId() const { return next_id_; }
 

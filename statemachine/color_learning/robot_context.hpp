@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "base/random.hpp"
 #include "color_learning/candidate_search.hpp"
 #include "color_learning/color_learning_context.hpp"
 #include "color_learning/neighbour_anchor.hpp"
@@ -30,7 +31,6 @@
 #include "planning/planner.hpp"
 #include "planning/stations.hpp"
 #include "planning/target_pose.hpp"
-#include "util/random.hpp"
 #include "vision/color_map.hpp"
 #include "vision/label_image.hpp"
 #include "vision/regions.hpp"
@@ -222,7 +222,7 @@ class RobotContext final : public ColorLearningContext {
   hal::Locomotion& legs_;
   const hal::Clock& clock_;
   vision::ColorMap& map_;
-  util::Random rng_;
+  base::Random rng_;
 
   hal::Pose2D pose_;
   std::vector<vision::ColorModel> models_;

@@ -162,7 +162,7 @@ void FreeSpaceRobot::train() {
   }
   freespace::TrainerSettings settings = params_.trainer;
   settings.seed = params_.seed + static_cast<uint64_t>(attempts_);
-  const util::Status status = classifier_.train(train_, held_out_, bird_eye_.validMask(), settings);
+  const base::Status status = classifier_.train(train_, held_out_, bird_eye_.validMask(), settings);
   trained_ = status.ok();
   train_error_ = trained_ ? "" : status.error();
 }

@@ -35,7 +35,7 @@ class Argv {
 
 const ArgSpec kSpec{{"out", "seed", "map"}, {"verbose"}};
 
-util::Expected<Args> parse(std::vector<std::string> args, const ArgSpec& spec = kSpec) {
+base::Expected<Args> parse(std::vector<std::string> args, const ArgSpec& spec = kSpec) {
   Argv argv(std::move(args));
   return parseArgs(argv.argc(), argv.argv(), 2, spec);
 }
@@ -218,7 +218,7 @@ TEST(ArgsGetInt, OverflowIsAnError) {
   EXPECT_THAT(intErrorOf("-99999999999999999999"), HasSubstr("--seed"));
 }
 
-util::Expected<std::vector<double>> secondsOf(const std::string& text) {
+base::Expected<std::vector<double>> secondsOf(const std::string& text) {
   const auto args = parse({"--at", text}, ArgSpec{{"at"}, {}});
   EXPECT_TRUE(args) << args.error();
   return args.value().getSeconds("at");

@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "base/crc32.hpp"
+#include "base/random.hpp"
 #include "freespace/laser_labeler.hpp"
 #include "hal/ycbcr.hpp"
 #include "support/two_region_views.hpp"
-#include "util/crc32.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::freespace {
 namespace {
@@ -64,7 +64,7 @@ std::vector<uint8_t> fileWithPayload(const std::string& payload, uint32_t versio
                                        payload.size());
   put(version);
   put(static_cast<uint32_t>(payload.size()));
-  put(util::crc32(bytes));
+  put(base::crc32(bytes));
   out.insert(out.end(), bytes.begin(), bytes.end());
   return out;
 }
@@ -154,12 +154,12 @@ TEST_P(ModelFileRoundTrip, ATrainedModelLoadsWithTheSameThetaAndClassifiesAlike)
   s.max_samples = 3000;
   s.restarts = 1;
   FreeSpaceClassifier trained;
-  const util::Status ok = trained.train(views(5, 1), views(2, 2), allValid(), s);
+  const base::Status ok = trained.train(views(5, 1), views(2, 2), allValid(), s);
   ASSERT_TRUE(ok.ok()) << ok.error();
   const Model message = trained.toMessage();
   EXPECT_EQ(message.has_obstacle(), p.obstacle_model);
 
-  const util::Status saved = saveModel(message, path("model.bin"));
+  const base::Status saved = saveModel(message, path("model.bin"));
   ASSERT_TRUE(saved.ok()) << saved.error();
   auto loaded = loadModel(path("model.bin"));
   ASSERT_TRUE(loaded.ok()) << loaded.error();
@@ -429,7 +429,7 @@ TEST_F(ModelFile, AMissingFileNamesItsPath) {
   EXPECT_NE(loaded.error().find(missing), std::string::npos) << loaded.error();
   // Saving where there is no directory names the path too, and writes nothing.
   const std::string nowhere = path("no-such-dir/model.bin");
-  const util::Status saved = saveModel(handHistogram(), nowhere);
+  const base::Status saved = saveModel(handHistogram(), nowhere);
   ASSERT_FALSE(saved.ok());
   EXPECT_NE(saved.error().find(nowhere), std::string::npos) << saved.error();
   EXPECT_FALSE(std::filesystem::exists(nowhere));

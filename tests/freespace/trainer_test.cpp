@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "base/random.hpp"
 #include "freespace/laser_labeler.hpp"
 #include "hal/ycbcr.hpp"
 #include "support/two_region_views.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::freespace {
 namespace {
@@ -62,7 +62,7 @@ TEST_P(TrainerOnSeparableColours, ScoresFAtLeast099OnTestViewsWithAThetaInZeroOn
   const std::vector<LabelledView> test = views(4, 3);
   FreeSpaceClassifier c;
   EXPECT_FALSE(c.trained());
-  const util::Status ok = c.train(train, held_out, allValid(), settings(GetParam()));
+  const base::Status ok = c.train(train, held_out, allValid(), settings(GetParam()));
   ASSERT_TRUE(ok.ok()) << ok.error();
   EXPECT_TRUE(c.trained());
   EXPECT_GT(c.theta(), 0.0);
@@ -91,7 +91,7 @@ TEST(Trainer, AFixedThetaIsKeptAndNeedsNoHeldOutViews) {
   FreeSpaceClassifier c;
   TrainerSettings s = settings(ClassifierKind::kHistogram);
   s.theta = 0.001;
-  const util::Status ok = c.train(views(4, 1), {}, allValid(), s);
+  const base::Status ok = c.train(views(4, 1), {}, allValid(), s);
   ASSERT_TRUE(ok.ok()) << ok.error();
   EXPECT_DOUBLE_EQ(c.theta(), 0.001);
   EXPECT_EQ(c.components(), 0);
@@ -100,7 +100,7 @@ TEST(Trainer, AFixedThetaIsKeptAndNeedsNoHeldOutViews) {
 
 TEST(Trainer, PixelsOutsideTheValidMaskAreNeitherClassifiedNorScored) {
   FreeSpaceClassifier c;
-  const util::Status ok =
+  const base::Status ok =
       c.train(views(4, 1), views(2, 2), allValid(), settings(ClassifierKind::kGmm));
   ASSERT_TRUE(ok.ok()) << ok.error();
   cv::Mat valid = allValid();
@@ -119,7 +119,7 @@ TEST(Trainer, ObstacleModelCallsAColourNeitherClassHasUnknown) {
     TrainerSettings s = settings(kind);
     s.obstacle_model = true;
     FreeSpaceClassifier c;
-    const util::Status ok = c.train(views(6, 1), views(2, 2), allValid(), s);
+    const base::Status ok = c.train(views(6, 1), views(2, 2), allValid(), s);
     ASSERT_TRUE(ok.ok()) << ok.error();
     EXPECT_TRUE(c.settings().obstacle_model);
     cv::Mat classes;
@@ -135,7 +135,7 @@ TEST(Trainer, ObstacleModelCallsAColourNeitherClassHasUnknown) {
 
 TEST(Trainer, WithoutAnObstacleModelAnUnseenColourIsNotFree) {
   FreeSpaceClassifier c;
-  const util::Status ok =
+  const base::Status ok =
       c.train(views(6, 1), views(2, 2), allValid(), settings(ClassifierKind::kGmm));
   ASSERT_TRUE(ok.ok()) << ok.error();
   cv::Mat classes;
@@ -153,7 +153,7 @@ TEST(Trainer, BadSettingsAreErrorsAndLeaveTheModelAsItWas) {
     TrainerSettings s = settings(kind);
 
     s.theta = -0.1;
-    util::Status st = fresh.train(train, held_out, allValid(), s);
+    base::Status st = fresh.train(train, held_out, allValid(), s);
     ASSERT_FALSE(st.ok());
     EXPECT_NE(st.error().find("theta"), std::string::npos) << st.error();
     s.theta = 1.5;
@@ -201,7 +201,7 @@ TEST(PixelsLabelled, TakesOnlyTheLabelInsideTheValidMask) {
   // outside the valid mask and painted grass there, so a pixel taken from them
   // would show.
   LabelledView v = twoRegionView(12, 1);
-  util::Random random(2);
+  base::Random random(2);
   for (int row = 0; row < kSize; ++row)
     for (int col = 0; col < 4; ++col)
       putJittered(v.view.ptr<uint8_t>(row) + 3 * col, kGrass, random);

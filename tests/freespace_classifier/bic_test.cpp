@@ -10,7 +10,7 @@ namespace autochroma::freespace {
 namespace {
 
 TEST(Bic, PicksTheTrueNumberOfComponents) {
-  util::Random rng(21);
+  base::Random rng(21);
   const SampleMatrix x = testing::sampleMixture(testing::threeFloorColours(), 6000, rng);
   auto choice = chooseComponentsByBic(x, 6, EmOptions{});
   ASSERT_TRUE(choice.ok()) << choice.error();
@@ -23,7 +23,7 @@ TEST(Bic, PicksTheTrueNumberOfComponents) {
 }
 
 TEST(Bic, IsMinusTwoLogLikelihoodPlusPenalty) {
-  util::Random rng(22);
+  base::Random rng(22);
   const SampleMatrix x = testing::sampleMixture(testing::threeFloorColours(), 2000, rng);
   EmOptions o;
   o.components = 2;
@@ -37,7 +37,7 @@ TEST(Bic, IsMinusTwoLogLikelihoodPlusPenalty) {
 }
 
 TEST(Bic, RefusesBadKMax) {
-  util::Random rng(23);
+  base::Random rng(23);
   const SampleMatrix x = testing::sampleMixture(testing::threeFloorColours(), 5, rng);
   auto zero = chooseComponentsByBic(x, 0, EmOptions{});
   ASSERT_FALSE(zero.ok());

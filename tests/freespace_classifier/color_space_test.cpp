@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "util/random.hpp"
+#include "base/random.hpp"
 
 namespace autochroma::freespace {
 namespace {
@@ -126,7 +126,7 @@ TEST(ColorSpace, HueSeamIsContinuousForTheGmmAndWrapsForTheHistogram) {
 }
 
 TEST(ColorSpace, EveryFeatureIsInTheUnitInterval) {
-  util::Random rng(3);
+  base::Random rng(3);
   for (int i = 0; i < 20000; ++i) {
     const Rgb p{static_cast<uint8_t>(rng.below(256)), static_cast<uint8_t>(rng.below(256)),
                 static_cast<uint8_t>(rng.below(256))};

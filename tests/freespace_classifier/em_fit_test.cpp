@@ -12,7 +12,7 @@ namespace autochroma::freespace {
 namespace {
 
 SampleMatrix floorSamples(size_t n, uint64_t seed) {
-  util::Random rng(seed);
+  base::Random rng(seed);
   return testing::sampleMixture(testing::threeFloorColours(), n, rng);
 }
 
@@ -162,7 +162,7 @@ TEST(EmFit, RefusesBadInput) {
 
 TEST(KMeansPlusPlus, SeparatesWellSeparatedClusters) {
   const SampleMatrix x = floorSamples(3000, 7);
-  util::Random rng(1);
+  base::Random rng(1);
   const KMeansResult r = kmeansPlusPlus(x, 3, 20, rng);
   ASSERT_EQ(r.labels.size(), 3000U);
   for (const auto& truth : testing::threeFloorColours()) {

@@ -37,7 +37,7 @@ OpenCvFit openCvEm(const SampleMatrix& x, int k) {
 }
 
 TEST(EmVersusOpenCv, SameOrBetterLikelihoodOnAKnownMixture) {
-  util::Random rng(11);
+  base::Random rng(11);
   const SampleMatrix x = testing::sampleMixture(testing::threeFloorColours(), 20000, rng);
   const OpenCvFit theirs = openCvEm(x, 3);
   EmOptions o;
@@ -63,7 +63,7 @@ TEST(EmVersusOpenCv, SameOrBetterLikelihoodOnAKnownMixture) {
 }
 
 TEST(EmVersusOpenCv, SameOrBetterWithMoreComponentsThanTheTruth) {
-  util::Random rng(12);
+  base::Random rng(12);
   // OpenCV needs about 2 s per 10^4 samples at K = 5: keep the set small.
   const SampleMatrix x = testing::sampleMixture(testing::threeFloorColours(), 4000, rng);
   for (int k : {1, 5}) {
@@ -83,7 +83,7 @@ TEST(EmVersusOpenCv, SameOrBetterWithMoreComponentsThanTheTruth) {
 }
 
 TEST(EmVersusOpenCv, SameOrBetterInTwoDimensions) {
-  util::Random rng(13);
+  base::Random rng(13);
   const SampleMatrix x3 = testing::sampleMixture(testing::threeFloorColours(), 10000, rng);
   const SampleMatrix x = x3.topRows(2);
   const OpenCvFit theirs = openCvEm(x, 3);

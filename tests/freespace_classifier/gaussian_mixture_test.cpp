@@ -7,8 +7,8 @@
 #include <limits>
 #include <numbers>
 
+#include "base/random.hpp"
 #include "freespace/classifier/log_sum_exp.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::freespace {
 namespace {
@@ -58,7 +58,7 @@ TEST(GaussianMixture, OneDimensionalDensityByHand) {
 
 TEST(GaussianMixture, MatchesTheTextbookDensity) {
   const GaussianMixture m = twoComponents2d();
-  util::Random rng(1);
+  base::Random rng(1);
   for (int i = 0; i < 200; ++i) {
     Eigen::VectorXd x(2);
     x << rng.uniform(), rng.uniform();
@@ -67,7 +67,7 @@ TEST(GaussianMixture, MatchesTheTextbookDensity) {
 }
 
 TEST(GaussianMixture, VectorisedPathsEqualThePerPointOne) {
-  util::Random rng(2);
+  base::Random rng(2);
   for (int d = 1; d <= 3; ++d) {
     const int k = 3;
     Eigen::VectorXd w = Eigen::VectorXd::Constant(k, 1.0 / k);
@@ -136,7 +136,7 @@ TEST(GaussianMixture, LogSumExpIsStableFarFromEveryComponent) {
 }
 
 TEST(LogSumExp, FastExpMatchesTheLibraryToAFewUlps) {
-  util::Random rng(3);
+  base::Random rng(3);
   std::vector<double> x;
   for (int i = 0; i < 100000; ++i)
     x.push_back(-rng.uniform() * (i % 2 ? 40.0 : 708.0));
@@ -156,7 +156,7 @@ TEST(LogSumExp, FastExpMatchesTheLibraryToAFewUlps) {
 }
 
 TEST(LogSumExp, TheEStepFormSumsTheColumnLogs) {
-  util::Random rng(4);
+  base::Random rng(4);
   for (int k : {1, 2, 7, 300}) {
     SampleMatrix l(k, 1000);
     for (Eigen::Index i = 0; i < l.size(); ++i)

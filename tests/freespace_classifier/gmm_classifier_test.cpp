@@ -20,7 +20,7 @@ Threshold theta(double t) {
 
 template <typename Classifier>
 double fMeasure(const Classifier& c, double t, uint64_t seed) {
-  util::Random rng(seed);
+  base::Random rng(seed);
   Confusion counts;
   for (const Rgb& p : testing::pixelCloud(kFloor, 10.0, 5000, rng))
     counts.add(c.isFree(p, theta(t)), true);
@@ -30,7 +30,7 @@ double fMeasure(const Classifier& c, double t, uint64_t seed) {
 }
 
 TEST(GmmClassifier, SeparatesTwoWellSeparatedClouds) {
-  util::Random rng(31);
+  base::Random rng(31);
   const auto train = testing::pixelCloud(kFloor, 10.0, 5000, rng);
   for (ColorSpace s : {ColorSpace::kRgb, ColorSpace::kNormalizedRgb, ColorSpace::kHueSaturation}) {
     EmOptions o;
@@ -49,7 +49,7 @@ TEST(GmmClassifier, SeparatesTwoWellSeparatedClouds) {
 }
 
 TEST(GmmClassifier, ProbabilityIsTheMassOfA64CellGrid) {
-  util::Random rng(33);
+  base::Random rng(33);
   auto gmm = GmmClassifier::train(ColorSpace::kRgb, testing::pixelCloud(kFloor, 20.0, 4000, rng),
                                   EmOptions{});
   ASSERT_TRUE(gmm.ok());
@@ -89,7 +89,7 @@ TEST(GmmClassifier, ProbabilityStaysAtMostOneForANarrowComponent) {
 }
 
 TEST(GmmClassifier, RoundTripsThroughItsParameters) {
-  util::Random rng(34);
+  base::Random rng(34);
   EmOptions o;
   o.components = 2;
   auto trained = GmmClassifier::train(ColorSpace::kHueSaturation,
@@ -125,7 +125,7 @@ TEST(GmmClassifier, RefusesBadInput) {
 }
 
 TEST(GmmClassifier, TrainsByBic) {
-  util::Random rng(35);
+  base::Random rng(35);
   auto pixels = testing::pixelCloud(kFloor, 6.0, 3000, rng);
   const auto second = testing::pixelCloud(Rgb{200, 190, 60}, 6.0, 3000, rng);
   pixels.insert(pixels.end(), second.begin(), second.end());

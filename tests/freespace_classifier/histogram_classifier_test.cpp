@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "base/random.hpp"
 #include "synthetic_pixels.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::freespace {
 namespace {
@@ -98,7 +98,7 @@ TEST(HistogramClassifier, HueSaturationHasTwoDimensions) {
 }
 
 TEST(HistogramClassifier, NormalizedRgbUsesOnlyPartOfItsBins) {
-  util::Random rng(5);
+  base::Random rng(5);
   std::vector<Rgb> pixels(20000);
   for (Rgb& p : pixels) {
     p = Rgb{static_cast<uint8_t>(rng.below(256)), static_cast<uint8_t>(rng.below(256)),
@@ -127,7 +127,7 @@ TEST(HistogramClassifier, RefusesBadInput) {
 }
 
 TEST(HistogramClassifier, RoundTripsThroughItsCounts) {
-  util::Random rng(7);
+  base::Random rng(7);
   const auto pixels = testing::pixelCloud({90, 120, 60}, 12.0, 3000, rng);
   auto trained = HistogramClassifier::train(ColorSpace::kNormalizedRgb, 7, pixels);
   ASSERT_TRUE(trained.ok());

@@ -34,7 +34,7 @@ std::array<uint8_t, 3> toYcbcr(Rgb p) {
 // Half the pixels from the floor's colours (so the Θ contour is exercised),
 // half uniform over all YCbCr bytes.
 std::vector<std::array<uint8_t, 3>> testPixels(size_t n, uint64_t seed) {
-  util::Random rng(seed);
+  base::Random rng(seed);
   std::vector<std::array<uint8_t, 3>> out;
   for (const Rgb& p : testing::pixelCloud(kFloor, 25.0, n / 2, rng))
     out.push_back(toYcbcr(p));
@@ -78,7 +78,7 @@ TEST(LookupTable, IndexesBySevenBitsOfYCbCr) {
 }
 
 TEST(LookupTable, AgreesWithTheDirectClassifiers) {
-  util::Random rng(42);
+  base::Random rng(42);
   const auto train = testing::pixelCloud(kFloor, 25.0, 20000, rng);
   EmOptions o;
   o.components = 2;
@@ -103,7 +103,7 @@ TEST(LookupTable, AgreesWithTheDirectClassifiers) {
 }
 
 TEST(LookupTable, ProbabilityTableHoldsTheClassifierAtCellCentres) {
-  util::Random rng(43);
+  base::Random rng(43);
   const PixelClassifier hist =
       HistogramClassifier::train(ColorSpace::kHueSaturation, 20,
                                  testing::pixelCloud(kFloor, 25.0, 5000, rng))
@@ -131,7 +131,7 @@ TEST(LookupTable, ClassifiesAStridedImage) {
   const int h = 7;
   const size_t stride = 3 * w + 5;  // padded rows
   std::vector<uint8_t> image(stride * h, 0xEE);
-  util::Random rng(44);
+  base::Random rng(44);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < 3 * w; ++x)
       image[static_cast<size_t>(y) * stride + static_cast<size_t>(x)] =
@@ -158,7 +158,7 @@ TEST(LookupTable, ClassifyImageRefusesBadArguments) {
   table.cells.resize(kLutCells);
   std::vector<uint8_t> image(30 * 10);
   std::vector<uint8_t> mask(100);
-  auto expectError = [](const util::Status& s, const char* field) {
+  auto expectError = [](const base::Status& s, const char* field) {
     ASSERT_FALSE(s.ok()) << field;
     EXPECT_NE(s.error().find(field), std::string::npos) << s.error();
   };

@@ -28,7 +28,7 @@ TEST(ObstacleModel, DecisionRuleByHand) {
   EXPECT_EQ(decideClass(0.0, 0.0, 0.0), PixelClass::kObstacle);  // a zero floor never says unknown
 }
 
-FreeObstacleClassifier gmmPair(util::Random& rng) {
+FreeObstacleClassifier gmmPair(base::Random& rng) {
   EmOptions o;
   o.components = 1;
   const PixelClassifier free_model =
@@ -41,7 +41,7 @@ FreeObstacleClassifier gmmPair(util::Random& rng) {
 }
 
 TEST(ObstacleModel, LabelsFreeObstacleAndUnknownColours) {
-  util::Random rng(71);
+  base::Random rng(71);
   const FreeObstacleClassifier c = gmmPair(rng);
   auto fraction = [&](Rgb mean, PixelClass want) {
     const auto pixels = testing::pixelCloud(mean, 12, 3000, rng);
@@ -55,7 +55,7 @@ TEST(ObstacleModel, LabelsFreeObstacleAndUnknownColours) {
 }
 
 TEST(ObstacleModel, HistogramPairAndItsTable) {
-  util::Random rng(72);
+  base::Random rng(72);
   const PixelClassifier free_model =
       HistogramClassifier::train(ColorSpace::kRgb, 16, testing::pixelCloud(kFloor, 12, 20000, rng))
           .value();
@@ -98,7 +98,7 @@ TEST(ObstacleModel, HistogramPairAndItsTable) {
 }
 
 TEST(ObstacleModel, RefusesModelsThatCannotBeCompared) {
-  util::Random rng(73);
+  base::Random rng(73);
   const auto pixels = testing::pixelCloud(kFloor, 12, 500, rng);
   const PixelClassifier h8 = HistogramClassifier::train(ColorSpace::kRgb, 8, pixels).value();
   const PixelClassifier h9 = HistogramClassifier::train(ColorSpace::kRgb, 9, pixels).value();

@@ -6,7 +6,7 @@
 
 namespace autochroma::freespace::testing {
 
-std::vector<Rgb> pixelCloud(Rgb mean, double sigma, size_t n, util::Random& rng) {
+std::vector<Rgb> pixelCloud(Rgb mean, double sigma, size_t n, base::Random& rng) {
   auto channel = [&](uint8_t m) {
     return static_cast<uint8_t>(std::clamp(std::lround(rng.normal(m, sigma)), 0L, 255L));
   };
@@ -16,7 +16,7 @@ std::vector<Rgb> pixelCloud(Rgb mean, double sigma, size_t n, util::Random& rng)
   return out;
 }
 
-SampleMatrix sampleMixture(const std::vector<TrueComponent>& mixture, size_t n, util::Random& rng) {
+SampleMatrix sampleMixture(const std::vector<TrueComponent>& mixture, size_t n, base::Random& rng) {
   std::vector<Eigen::Matrix3d> chol;
   for (const TrueComponent& c : mixture)
     chol.push_back(c.covariance.llt().matrixL());

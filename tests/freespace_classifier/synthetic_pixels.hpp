@@ -7,14 +7,14 @@
 #include <cstddef>
 #include <vector>
 
+#include "base/random.hpp"
 #include "freespace/classifier/color_space.hpp"
 #include "freespace/classifier/gaussian_mixture.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::freespace::testing {
 
 // n pixels, each channel N(mean, sigma) rounded and clamped to 0..255.
-std::vector<Rgb> pixelCloud(Rgb mean, double sigma, size_t n, util::Random& rng);
+std::vector<Rgb> pixelCloud(Rgb mean, double sigma, size_t n, base::Random& rng);
 
 struct TrueComponent {
   double weight;
@@ -23,7 +23,7 @@ struct TrueComponent {
 };
 
 // n samples (3 x n) from the mixture, component drawn by weight.
-SampleMatrix sampleMixture(const std::vector<TrueComponent>& mixture, size_t n, util::Random& rng);
+SampleMatrix sampleMixture(const std::vector<TrueComponent>& mixture, size_t n, base::Random& rng);
 
 // Three well-separated, correlated components in [0, 1]^3, like three floor
 // colours under one light.

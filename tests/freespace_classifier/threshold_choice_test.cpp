@@ -22,7 +22,7 @@ TEST(ThresholdChoice, TakesTheBestFAndTheSmallestThetaOnTies) {
 }
 
 LabelledPixels scene(size_t n, uint64_t seed) {
-  util::Random rng(seed);
+  base::Random rng(seed);
   LabelledPixels s;
   // Free floor and walls of nearby colours, overlapping a little (the
   // means are 3.75 sigma apart).

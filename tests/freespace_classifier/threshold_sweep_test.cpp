@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "util/random.hpp"
+#include "base/random.hpp"
 
 namespace autochroma::freespace {
 namespace {
@@ -31,7 +31,7 @@ TEST(ThresholdSweep, KnownSweepByHand) {
 }
 
 TEST(ThresholdSweep, EqualsRescanningPerTheta) {
-  util::Random rng(51);
+  base::Random rng(51);
   const size_t n = 20000;
   std::vector<float> p(n);
   std::vector<uint8_t> truth(n);

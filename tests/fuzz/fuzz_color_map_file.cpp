@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "util/crc32.hpp"
+#include "base/crc32.hpp"
 #include "vision/color_map_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
@@ -47,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // trip. Parsing a copy with the CRC recomputed explores what lies behind it.
   if (size >= 4) {
     std::vector<uint8_t> fixed(input.begin(), input.end());
-    const uint32_t crc = autochroma::util::crc32(input.first(size - 4));
+    const uint32_t crc = autochroma::base::crc32(input.first(size - 4));
     for (size_t k = 0; k < 4; ++k)
       fixed[size - 4 + k] = static_cast<uint8_t>(crc >> (8 * k));
     check(fixed);

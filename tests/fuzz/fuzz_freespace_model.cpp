@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "base/crc32.hpp"
 #include "freespace/model_file.hpp"
 #include "freespace/trainer.hpp"
-#include "util/crc32.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 
@@ -119,7 +119,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::vector<uint8_t> fixed(input.begin(), input.end());
     const auto payload = input.subspan(kHeaderBytes);
     const auto length = static_cast<uint32_t>(payload.size());
-    const uint32_t crc = autochroma::util::crc32(payload);
+    const uint32_t crc = autochroma::base::crc32(payload);
     for (size_t k = 0; k < 4; ++k) {
       fixed[12 + k] = static_cast<uint8_t>(length >> (8 * k));
       fixed[16 + k] = static_cast<uint8_t>(crc >> (8 * k));

@@ -13,12 +13,12 @@
 #include <span>
 #include <vector>
 
+#include "base/crc32.hpp"
+#include "base/random.hpp"
 #include "link/frame.hpp"
 #include "link/messages.hpp"
 #include "link/parser.hpp"
 #include "link/signing.hpp"
-#include "util/crc32.hpp"
-#include "util/random.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 
@@ -97,7 +97,7 @@ void checkAccounting(const FrameParser& parser) {
 
 std::vector<std::vector<uint8_t>> parseChunked(std::span<const uint8_t> input, uint64_t seed,
                                                Verifier* verifier) {
-  autochroma::util::Random rng(seed);
+  autochroma::base::Random rng(seed);
   FrameParser parser(verifier);
   std::vector<std::vector<uint8_t>> frames;
   auto keep = [&](const FrameView& frame) {
@@ -119,7 +119,7 @@ std::vector<std::vector<uint8_t>> parseChunked(std::span<const uint8_t> input, u
 
 void check(std::span<const uint8_t> input) {
   const auto whole = parseChunked(input, 0, nullptr);
-  const uint64_t seed = 1 + autochroma::util::crc32(input);
+  const uint64_t seed = 1 + autochroma::base::crc32(input);
   if (parseChunked(input, seed, nullptr) != whole) fail("chunking changed the frames");
   SecretKey key{};
   key[0] = 0x42;

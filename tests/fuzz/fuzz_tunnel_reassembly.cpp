@@ -16,10 +16,10 @@
 #include <span>
 #include <vector>
 
+#include "base/crc32.hpp"
+#include "base/random.hpp"
 #include "link/byte_order.hpp"
 #include "link/tunnel_chunks.hpp"
-#include "util/crc32.hpp"
-#include "util/random.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 
@@ -90,7 +90,7 @@ void roundTrip(std::span<const uint8_t> input) {
   ChunkSplitter splitter(1, 1);
   const auto chunks = splitter.split(input);
   if (!chunks.ok()) fail("splitting a fuzz input failed");
-  autochroma::util::Random rng(autochroma::util::crc32(input));
+  autochroma::base::Random rng(autochroma::base::crc32(input));
   std::vector<Tunnel> wire_order;
   bool dropped = false;
   for (const Tunnel& t : chunks.value()) {

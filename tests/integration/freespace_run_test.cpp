@@ -156,7 +156,7 @@ TEST(FreeSpaceRun, ACameraOnlyRobotScoresTheSavedModelIdentically) {
   const std::string path = (std::filesystem::path(::testing::TempDir()) /
                             ("freespace_run_test_" + std::to_string(::getpid()) + ".bin"))
                                .string();
-  const util::Status saved = freespace::saveModel(run.classifier.toMessage(), path);
+  const base::Status saved = freespace::saveModel(run.classifier.toMessage(), path);
   ASSERT_TRUE(saved.ok()) << saved.error();
   auto loaded = freespace::loadModel(path);
   std::filesystem::remove(path);

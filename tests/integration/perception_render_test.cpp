@@ -46,7 +46,7 @@ class LabPerception : public ::testing::Test {
 
   // What the detector makes of the frame from `pose` (lens level), per landmark.
   std::vector<std::pair<std::string, Seen>> look(const hal::Pose2D& pose) {
-    util::Random rng(3);
+    base::Random rng(3);
     const double lens = planning::cameraHeight(world_);
     renderer_->render({pose.x_m, pose.y_m, lens, pose.theta_rad, 0.0}, rng, view_);
     vision::segmentAndExtract(view_.frame.view(), *map_, labels_, regions_, {12, false});

@@ -24,7 +24,7 @@ uint8_t pixel(double v) {
   return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
 }
 
-std::vector<Color3> gaussianPixels(util::Random& rng, size_t n, std::array<double, 3> mean,
+std::vector<Color3> gaussianPixels(base::Random& rng, size_t n, std::array<double, 3> mean,
                                    double sigma) {
   std::vector<Color3> out(n);
   for (Color3& s : out) {
@@ -35,7 +35,7 @@ std::vector<Color3> gaussianPixels(util::Random& rng, size_t n, std::array<doubl
 }
 
 // Two equal modes 6 sigma apart along channel 0: a lit and a shadowed surface.
-std::vector<Color3> twoModePixels(util::Random& rng, size_t n, double sigma) {
+std::vector<Color3> twoModePixels(base::Random& rng, size_t n, double sigma) {
   std::vector<Color3> out(n);
   for (Color3& s : out) {
     const double y = rng.uniform() < 0.5 ? 90.0 : 90.0 + 6.0 * sigma;
@@ -46,15 +46,15 @@ std::vector<Color3> twoModePixels(util::Random& rng, size_t n, double sigma) {
 }
 
 // The generator's next output, without disturbing `rng`.
-uint64_t peek(const util::Random& rng) {
-  util::Random copy = rng;
+uint64_t peek(const base::Random& rng) {
+  base::Random copy = rng;
   return copy.next();
 }
 
 TEST(LearnColor, GaussianSamplesGiveAGaussian) {
-  util::Random data(11);
+  base::Random data(11);
   const auto samples = gaussianPixels(data, kN, {120, 100, 150}, 4.0);
-  util::Random rng(12);
+  base::Random rng(12);
   const LearnedColor learned = learnColor(samples, ColorLearnerParams{}, rng);
   EXPECT_TRUE(learned.gaussian_fit);
   EXPECT_GE(learned.fit.p_value, 0.05);
@@ -72,9 +72,9 @@ TEST(LearnColor, GaussianSamplesGiveAGaussian) {
 }
 
 TEST(LearnColor, TwoModeSamplesGiveAHistogram) {
-  util::Random data(21);
+  base::Random data(21);
   const auto samples = twoModePixels(data, kN, 4.0);
-  util::Random rng(22);
+  base::Random rng(22);
   ColorLearnerParams params;
   params.histogram_bins = {32, 32, 16};
   params.smoothing = vision::HistogramSmoothing::kNone;
@@ -90,22 +90,22 @@ TEST(LearnColor, TwoModeSamplesGiveAHistogram) {
 }
 
 TEST(LearnColor, PThresholdDecides) {
-  util::Random data(21);
+  base::Random data(21);
   const auto samples = twoModePixels(data, kN, 4.0);
   ColorLearnerParams params;
   params.p_threshold = 0.0;  // every p passes: always a Gaussian
-  util::Random rng(22);
+  base::Random rng(22);
   const LearnedColor learned = learnColor(samples, params, rng);
   EXPECT_TRUE(learned.gaussian_fit);
   EXPECT_TRUE(std::holds_alternative<vision::GaussianModel>(learned.model));
 }
 
 TEST(LearnColor, AllGaussSkipsTheTestAndLearnsAGaussian) {
-  util::Random data(21);
+  base::Random data(21);
   const auto samples = twoModePixels(data, kN, 4.0);  // the hybrid would pick a histogram
   ColorLearnerParams params;
   params.policy = ModelPolicy::kAllGauss;
-  util::Random rng(22);
+  base::Random rng(22);
   const uint64_t before = peek(rng);
   const LearnedColor learned = learnColor(samples, params, rng);
   EXPECT_EQ(peek(rng), before) << "the bootstrap drew random numbers";
@@ -119,11 +119,11 @@ TEST(LearnColor, AllGaussSkipsTheTestAndLearnsAGaussian) {
 }
 
 TEST(LearnColor, AllHistSkipsTheTestAndLearnsAHistogram) {
-  util::Random data(11);
+  base::Random data(11);
   const auto samples = gaussianPixels(data, kN, {120, 100, 150}, 4.0);  // a Gaussian fits
   ColorLearnerParams params;
   params.policy = ModelPolicy::kAllHist;
-  util::Random rng(12);
+  base::Random rng(12);
   const uint64_t before = peek(rng);
   const LearnedColor learned = learnColor(samples, params, rng);
   EXPECT_EQ(peek(rng), before) << "the bootstrap drew random numbers";
@@ -138,10 +138,10 @@ TEST(LearnColor, AllHistSkipsTheTestAndLearnsAHistogram) {
 }
 
 TEST(LearnColor, IsReproducibleForASeed) {
-  util::Random data(31);
+  base::Random data(31);
   const auto samples = gaussianPixels(data, kN, {60, 140, 90}, 3.0);
-  util::Random a(5);
-  util::Random b(5);
+  base::Random a(5);
+  base::Random b(5);
   const LearnedColor x = learnColor(samples, ColorLearnerParams{}, a);
   const LearnedColor y = learnColor(samples, ColorLearnerParams{}, b);
   EXPECT_EQ(x.fit.p_value, y.fit.p_value);

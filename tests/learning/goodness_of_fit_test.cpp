@@ -19,7 +19,7 @@ uint8_t pixel(double v) {
 }
 
 // N pixels of an independent-channel Gaussian, rounded as a camera rounds.
-std::vector<Color3> gaussianPixels(util::Random& rng, size_t n, std::array<double, 3> mean,
+std::vector<Color3> gaussianPixels(base::Random& rng, size_t n, std::array<double, 3> mean,
                                    std::array<double, 3> sigma) {
   std::vector<Color3> out(n);
   for (Color3& s : out) {
@@ -30,7 +30,7 @@ std::vector<Color3> gaussianPixels(util::Random& rng, size_t n, std::array<doubl
 }
 
 // Two equal modes `separation` sigmas apart along `channel`.
-std::vector<Color3> twoModePixels(util::Random& rng, size_t n, int channel, double separation,
+std::vector<Color3> twoModePixels(base::Random& rng, size_t n, int channel, double separation,
                                   double sigma) {
   std::vector<Color3> out(n);
   for (Color3& s : out) {
@@ -89,7 +89,7 @@ TEST(GoodnessOfFit, BadBinParametersStayInRange) {
 TEST(GoodnessOfFit, ReportsTheMaximumLikelihoodGaussian) {
   // Samples {10, 20, 30} on channel 0: mean 20, ML variance 200/3.
   std::vector<Color3> s{Color3{{10, 5, 7}}, Color3{{20, 5, 7}}, Color3{{30, 5, 7}}};
-  util::Random rng(1);
+  base::Random rng(1);
   GoodnessOfFit gof;
   const GoodnessOfFitResult r = gof.test(s, rng);
   EXPECT_DOUBLE_EQ(r.mean[0], 20.0);
@@ -99,7 +99,7 @@ TEST(GoodnessOfFit, ReportsTheMaximumLikelihoodGaussian) {
 
 TEST(GoodnessOfFit, ConstantColourIsAPerfectFit) {
   const std::vector<Color3> flat(400, Color3{{90, 100, 110}});
-  util::Random rng(3);
+  base::Random rng(3);
   GoodnessOfFit gof;
   const GoodnessOfFitResult r = gof.test(flat, rng);
   EXPECT_DOUBLE_EQ(r.distance, 0.0);
@@ -107,7 +107,7 @@ TEST(GoodnessOfFit, ConstantColourIsAPerfectFit) {
 }
 
 TEST(GoodnessOfFit, TooFewSamplesRejectNothing) {
-  util::Random rng(3);
+  base::Random rng(3);
   GoodnessOfFit gof;
   EXPECT_DOUBLE_EQ(gof.test({}, rng).p_value, 1.0);
   const std::vector<Color3> one(1, Color3{{1, 2, 3}});
@@ -115,11 +115,11 @@ TEST(GoodnessOfFit, TooFewSamplesRejectNothing) {
 }
 
 TEST(GoodnessOfFit, SameSeedSameResult) {
-  util::Random data_rng(11);
+  base::Random data_rng(11);
   const auto samples = twoModePixels(data_rng, 300, 1, 2.0, 5.0);
   GoodnessOfFit gof;
-  util::Random a(99);
-  util::Random b(99);
+  base::Random a(99);
+  base::Random b(99);
   const auto ra = gof.test(samples, a);
   const auto rb = gof.test(samples, b);
   EXPECT_EQ(ra.p_value, rb.p_value);
@@ -132,7 +132,7 @@ TEST(GoodnessOfFit, PValueCountsBootstrapDistancesAtLeastDist) {
   GoodnessOfFitParams params;
   params.num_trials = 19;
   GoodnessOfFit gof(params);
-  util::Random rng(5);
+  base::Random rng(5);
   for (int draw = 0; draw < 20; ++draw) {
     const auto samples = gaussianPixels(rng, 200, {100, 120, 140}, {4, 5, 6});
     const double p = gof.test(samples, rng).p_value;
@@ -150,7 +150,7 @@ TEST(GoodnessOfFit, PValueCountsBootstrapDistancesAtLeastDist) {
 // fraction (0.0035) small against the band [0.02, 0.10].
 TEST(GoodnessOfFit, CalibratedOnGaussianSamples) {
   GoodnessOfFit gof;
-  util::Random rng(20061);
+  base::Random rng(20061);
   const std::array<double, 4> sigmas{2.5, 5.0, 9.0, 15.0};
   constexpr int kDraws = 2000;
   int below_005 = 0;
@@ -175,7 +175,7 @@ TEST(GoodnessOfFit, CalibratedOnGaussianSamples) {
 // N = 2000 (B = 5); 1000 draws for the same reason as above.
 TEST(GoodnessOfFit, CalibratedAtLargeSampleCounts) {
   GoodnessOfFit gof;
-  util::Random rng(77);
+  base::Random rng(77);
   constexpr int kDraws = 1000;
   int below_005 = 0;
   for (int d = 0; d < kDraws; ++d) {
@@ -193,7 +193,7 @@ class TwoModes : public ::testing::TestWithParam<int> {};
 // whichever channel carries the second mode.
 TEST_P(TwoModes, RejectedAtN500) {
   GoodnessOfFit gof;
-  util::Random rng(4242 + static_cast<uint64_t>(GetParam()));
+  base::Random rng(4242 + static_cast<uint64_t>(GetParam()));
   constexpr int kDraws = 200;
   int rejected = 0;
   for (int d = 0; d < kDraws; ++d) {
@@ -210,7 +210,7 @@ INSTANTIATE_TEST_SUITE_P(EachChannel, TwoModes, ::testing::Values(0, 1, 2));
 // one Gaussian blob, and must not be rejected for it (see the header).
 TEST(GoodnessOfFit, CalibratedOnCorrelatedGaussianSamples) {
   GoodnessOfFit gof;
-  util::Random rng(8);
+  base::Random rng(8);
   constexpr int kDraws = 1000;
   int below_005 = 0;
   for (int d = 0; d < kDraws; ++d) {
@@ -232,7 +232,7 @@ TEST(GoodnessOfFit, CalibratedOnCorrelatedGaussianSamples) {
 TEST(GoodnessOfFit, ReportsTheCovariance) {
   // Channel 1 = channel 0 + 10: covariance equals the variance (200/3).
   std::vector<Color3> s{Color3{{10, 20, 7}}, Color3{{20, 30, 7}}, Color3{{30, 40, 7}}};
-  util::Random rng(1);
+  base::Random rng(1);
   GoodnessOfFit gof;
   const GoodnessOfFitResult r = gof.test(s, rng);
   EXPECT_DOUBLE_EQ(r.covariance[0][1], 200.0 / 3.0);

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "util/random.hpp"
+#include "base/random.hpp"
 
 namespace autochroma::link {
 namespace {
@@ -36,7 +36,7 @@ TEST(CrcX25, TableAgreesWithSpecificationFormulaForEveryByteAndState) {
 }
 
 TEST(CrcX25, BlocksAgreeWithBytewiseForAnyLengthAndAlignment) {
-  util::Random rng(17);
+  base::Random rng(17);
   std::vector<uint8_t> data(300);
   for (uint8_t& b : data)
     b = static_cast<uint8_t>(rng.next());

@@ -5,10 +5,10 @@
 #include <span>
 #include <vector>
 
+#include "base/random.hpp"
 #include "link/frame.hpp"
 #include "link/messages.hpp"
 #include "link/sender.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::link::testing {
 
@@ -29,7 +29,7 @@ inline Heartbeat sampleHeartbeat(uint32_t state = 5) {
           .mavlink_version = 3};
 }
 
-inline std::vector<uint8_t> randomBytes(util::Random& rng, size_t n) {
+inline std::vector<uint8_t> randomBytes(base::Random& rng, size_t n) {
   std::vector<uint8_t> out(n);
   for (uint8_t& b : out)
     b = static_cast<uint8_t>(rng.next());

@@ -4,9 +4,9 @@
 
 #include <vector>
 
+#include "base/random.hpp"
 #include "link/sender.hpp"
 #include "link_test_support.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::link {
 namespace {
@@ -43,7 +43,7 @@ TEST(FrameParser, ParsesBackToBackFrames) {
 }
 
 TEST(FrameParser, GarbageBeforeBetweenAndAfter) {
-  util::Random rng(11);
+  base::Random rng(11);
   Sender sender(1, 1);
   const auto frames = sampleFrames(sender, 30);
   std::vector<uint8_t> stream = randomBytes(rng, 500);
@@ -86,7 +86,7 @@ TEST(FrameParser, ValidFrameInsideABadCrcFrameIsFound) {
 }
 
 TEST(FrameParser, ByteByByteAndRandomChunksGiveTheSameFrames) {
-  util::Random rng(5);
+  base::Random rng(5);
   Sender sender(1, 1);
   const auto frames = sampleFrames(sender, 50);
   std::vector<uint8_t> stream;
@@ -262,7 +262,7 @@ TEST(FrameParser, VectorOutputCopiesFrames) {
 }
 
 TEST(FrameParser, RandomGarbageNeverYieldsAFrameAndStaysBounded) {
-  util::Random rng(1234);
+  base::Random rng(1234);
   FrameParser parser;
   size_t frames = 0;
   for (int k = 0; k < 200; ++k) {

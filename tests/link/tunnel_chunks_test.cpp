@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <vector>
 
+#include "base/random.hpp"
 #include "link/parser.hpp"
 #include "link/sender.hpp"
 #include "link_test_support.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::link {
 namespace {
@@ -32,7 +32,7 @@ std::vector<std::vector<uint8_t>> feed(Reassembler& r, const std::vector<Tunnel>
 
 TEST(TunnelChunks, HeaderLayoutAndPayloadLength) {
   ChunkSplitter splitter(1, 2);
-  util::Random rng(1);
+  base::Random rng(1);
   const auto envelope = randomBytes(rng, 200);
   const auto chunks = chunksOf(splitter, envelope);
   ASSERT_EQ(chunks.size(), 2u);
@@ -49,7 +49,7 @@ TEST(TunnelChunks, HeaderLayoutAndPayloadLength) {
 }
 
 TEST(TunnelChunks, SizesRoundTripInOrder) {
-  util::Random rng(2);
+  base::Random rng(2);
   ChunkSplitter splitter(1, 1);
   Reassembler r;
   for (const size_t size :
@@ -64,7 +64,7 @@ TEST(TunnelChunks, SizesRoundTripInOrder) {
 }
 
 TEST(TunnelChunks, ReorderingAndDuplicatesAreTolerated) {
-  util::Random rng(3);
+  base::Random rng(3);
   ChunkSplitter splitter(1, 1);
   Reassembler r;
   const auto envelope = randomBytes(rng, 3000);
@@ -83,7 +83,7 @@ TEST(TunnelChunks, ReorderingAndDuplicatesAreTolerated) {
 }
 
 TEST(TunnelChunks, ALostChunkDropsOnlyItsEnvelopeAfterTheTimeout) {
-  util::Random rng(4);
+  base::Random rng(4);
   ChunkSplitter splitter(1, 1);
   ReassemblerLimits limits;
   limits.timeout_us = 1'000'000;
@@ -107,7 +107,7 @@ TEST(TunnelChunks, ALostChunkDropsOnlyItsEnvelopeAfterTheTimeout) {
 }
 
 TEST(TunnelChunks, InterleavedSendersDoNotMix) {
-  util::Random rng(5);
+  base::Random rng(5);
   ChunkSplitter s1(0, 0);
   ChunkSplitter s2(0, 0);  // same message ids, different sysid
   Reassembler r;
@@ -126,7 +126,7 @@ TEST(TunnelChunks, InterleavedSendersDoNotMix) {
 }
 
 TEST(TunnelChunks, TooManyInFlightDropsTheOldest) {
-  util::Random rng(6);
+  base::Random rng(6);
   ChunkSplitter splitter(1, 1);
   ReassemblerLimits limits;
   limits.max_in_flight = 2;
@@ -150,7 +150,7 @@ TEST(TunnelChunks, TooManyInFlightDropsTheOldest) {
 }
 
 TEST(TunnelChunks, ByteBudgetIsRespected) {
-  util::Random rng(7);
+  base::Random rng(7);
   ChunkSplitter splitter(1, 1);
   ReassemblerLimits limits;
   limits.max_buffered_bytes = 2500;
@@ -172,7 +172,7 @@ TEST(TunnelChunks, ByteBudgetIsRespected) {
 
 TEST(TunnelChunks, MalformedChunksAreCountedAndIgnored) {
   ChunkSplitter splitter(1, 1);
-  util::Random rng(8);
+  base::Random rng(8);
   const auto good = chunksOf(splitter, randomBytes(rng, 300));  // 3 chunks
   Reassembler r;
 
@@ -238,7 +238,7 @@ TEST(TunnelChunks, ARestartedSenderReusingAnIdIsAcceptedAfterTheTimeout) {
 }
 
 TEST(TunnelChunks, ThroughFramesParserAndLossyLink) {
-  util::Random rng(9);
+  base::Random rng(9);
   Sender sender(1, 1);
   ChunkSplitter splitter(255, 190);
   std::vector<std::vector<uint8_t>> envelopes;

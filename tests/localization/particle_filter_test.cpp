@@ -95,7 +95,7 @@ class SimulatedRobot {
  private:
   hal::Pose2D truth_;
   int64_t now_us_ = 0;
-  util::Random random_;
+  base::Random random_;
   double odometry_noise_fraction_;
   std::vector<LandmarkObservation> observations_;
 };

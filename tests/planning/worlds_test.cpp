@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
+#include "base/atomic_file.hpp"
 #include "planning/planner.hpp"
 #include "planning/world_file.hpp"
 #include "support/default_field.hpp"
-#include "util/atomic_file.hpp"
 
 namespace autochroma::planning {
 namespace {
@@ -181,7 +181,7 @@ TEST(Worlds, EveryConfigLoadsAndSaysWhyItIsHard) {
     SCOPED_TRACE(file.string());
     const world::World w = loadOrFail(file);
     EXPECT_EQ(w.name(), file.stem().string());
-    const auto config = parseConfig(util::readFile(file.string()).value(), file.string());
+    const auto config = parseConfig(base::readFile(file.string()).value(), file.string());
     ASSERT_TRUE(config) << config.error();
     EXPECT_GT(config.value().why().size(), 40U);
     EXPECT_TRUE(config.value().has_start() || config.value().placements_size() > 0);
@@ -199,7 +199,7 @@ TEST(Worlds, WorldsAndConfigsLoadThroughOneCall) {
   EXPECT_EQ(lab.value().name(), "lab");
   const fs::path bad = fs::path(::testing::TempDir()) / "bad_config.textproto";
   const std::string text = "name: \"x\"\nwhy: \"a test\"\nbase: \"no_such_world.textproto\"\n";
-  ASSERT_TRUE(util::writeFileAtomically(
+  ASSERT_TRUE(base::writeFileAtomically(
       bad.string(), {reinterpret_cast<const uint8_t*>(text.data()), text.size()}));
   const auto missing = loadWorldOrConfig(bad.string());
   ASSERT_FALSE(missing);

@@ -67,7 +67,7 @@ TEST(FaceView, TheWallsBoxIsWhereTheRendererDrawsIt) {
                         Case{"oblique, head tilted down", {0.5, -1.2, -135 * kDeg}, -0.2},
                         Case{"close, one end behind the lens", {0.0, -1.7, -150 * kDeg}, 0.0}}) {
     SCOPED_TRACE(c.what);
-    util::Random noise(1);
+    base::Random noise(1);
     RenderedView out;
     renderer.render({c.robot.x_m, c.robot.y_m, 0.18, c.robot.theta_rad, c.tilt_rad}, noise, out);
     const PixelBox truth = truthBox(out, camera.width_px, camera.height_px);
@@ -96,7 +96,7 @@ TEST(FaceView, TheInnerBoxHoldsOnlyTheWallSeenAtASlant) {
        {hal::Pose2D{0.5, -1.2, -135 * kDeg}, hal::Pose2D{0.0, -1.7, -150 * kDeg},
         hal::Pose2D{-0.75, -1.25, -90 * kDeg}}) {
     SCOPED_TRACE(robot.theta_rad);
-    util::Random noise(1);
+    base::Random noise(1);
     RenderedView out;
     renderer.render({robot.x_m, robot.y_m, 0.18, robot.theta_rad, 0.0}, noise, out);
     const planning::ExpectedView view = planning::expectedView(border, robot, camera, {0.18, 0, 0});

@@ -7,8 +7,8 @@
 
 #include <cmath>
 
+#include "base/random.hpp"
 #include "sim/lighting.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::sim {
 namespace {
@@ -57,7 +57,7 @@ TEST(SolidLightCache, AWallsCachedLightIsWithinAPercentOfTheDirectSum) {
   const Solid& w = scene.solids[0];
   // The wall's face toward the corridor: local -y.
   const Vec3 n{w.sin_yaw, -w.cos_yaw, 0.0F};
-  util::Random rng(5);
+  base::Random rng(5);
   for (int i = 0; i < 2000; ++i) {
     const float u = static_cast<float>(rng.uniform() * 2 - 1) * w.half[0];
     const float z = static_cast<float>(rng.uniform()) * 2.5F;

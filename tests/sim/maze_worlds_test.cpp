@@ -13,12 +13,12 @@
 #include <utility>
 #include <vector>
 
+#include "base/atomic_file.hpp"
 #include "hal/ycbcr.hpp"
 #include "planning/world_file.hpp"
 #include "sim/laser_scanner.hpp"
 #include "sim/omni_renderer.hpp"
 #include "sim/wheeled_robot.hpp"
-#include "util/atomic_file.hpp"
 
 namespace autochroma::sim {
 namespace {
@@ -81,7 +81,7 @@ TEST(MazeWorlds, BothLoadRenderAndScanFromTheMiddle) {
     MazeRun run(name);
     EXPECT_NEAR(run.robot.truePose().x_m, 0.0, 0.5);
     EXPECT_NEAR(run.robot.truePose().y_m, 0.0, 0.5);
-    util::Random rng(1);
+    base::Random rng(1);
     OmniView v;
     run.renderer.render(run.robot.truePose(), rng, v);
     std::map<OmniClass, int> count;
@@ -132,7 +132,7 @@ struct Pixels {
 
 Pixels sample(MazeRun& run, double every_s) {
   Pixels out;
-  util::Random rng(5);
+  base::Random rng(5);
   OmniView v;
   run.tour(every_s, [&] {
     run.renderer.render(run.robot.truePose(), rng, v);
@@ -207,7 +207,7 @@ TEST(MazeWorlds, TheColoredMazesWallsMatchTheFloorInNormalisedRgbAndBracketItInR
 
 // The maze's text with `from` replaced by `to` (which must be there).
 std::string edited(const std::string& from, const std::string& to) {
-  std::string text = util::readFile(path("maze-normal")).value();
+  std::string text = base::readFile(path("maze-normal")).value();
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);

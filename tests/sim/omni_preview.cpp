@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
   }
   std::printf("%s: route of %zu steps (%.0f s), done %d\n", w.name().c_str(), poses.size(),
               poses.size() * 0.05, op.done() ? 1 : 0);
-  util::Random rng(7);
+  base::Random rng(7);
   sim::OmniView view;
   for (int k = 0; k < pictures; ++k) {
     const size_t i = poses.size() * static_cast<size_t>(k) / static_cast<size_t>(pictures);

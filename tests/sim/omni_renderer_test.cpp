@@ -68,7 +68,7 @@ struct Fixture {
         omni(planning::omniIntrinsics(w)),
         renderer(scene, omni, omniBody(wheeledParams(w))) {}
   OmniView render(const hal::Pose2D& pose, uint64_t seed = 1) {
-    util::Random rng(seed);
+    base::Random rng(seed);
     OmniView out;
     renderer.render(pose, rng, out);
     return out;

@@ -51,7 +51,7 @@ struct Fixture {
   explicit Fixture(const world::World& w)
       : scene(buildScene(w).value()), renderer(scene, hal::CameraIntrinsics{}) {}
   RenderedView render(const ViewPose& pose, uint64_t seed = 1) {
-    util::Random rng(seed);
+    base::Random rng(seed);
     RenderedView out;
     renderer.render(pose, rng, out);
     return out;

@@ -120,7 +120,7 @@ TEST(Texture, RenderedWallAndFloorShareTheirColoursUpToBrightness) {
   const Scene scene = buildScene(w).value();
   const Material& floor = scene.materials[kFloorMaterial];
   OmniRenderer renderer(scene, planning::omniIntrinsics(w), omniBody(wheeledParams(w)));
-  util::Random rng(1);
+  base::Random rng(1);
   OmniView v;
   renderer.render({0, 0, 0}, rng, v);
   // The nearest of the palette's colours times `k`, and how far it is.

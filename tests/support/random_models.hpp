@@ -6,17 +6,17 @@
 #include <cmath>
 #include <vector>
 
+#include "base/random.hpp"
 #include "hal/frame.hpp"
-#include "util/random.hpp"
 #include "vision/color_model.hpp"
 
 namespace autochroma::testing {
 
-inline uint8_t randomPixel(util::Random& rng, double mean, double sigma) {
+inline uint8_t randomPixel(base::Random& rng, double mean, double sigma) {
   return static_cast<uint8_t>(std::clamp(std::lround(rng.normal(mean, sigma)), 0L, 255L));
 }
 
-inline vision::GaussianModel randomGaussian(util::Random& rng) {
+inline vision::GaussianModel randomGaussian(base::Random& rng) {
   vision::Vec3 mean{};
   vision::Vec3 var{};
   for (size_t i = 0; i < 3; ++i) {
@@ -28,7 +28,7 @@ inline vision::GaussianModel randomGaussian(util::Random& rng) {
 }
 
 // A multi-modal histogram: a few clusters of samples, as a shadowed floor gives.
-inline vision::HistogramModel randomHistogram(util::Random& rng, std::array<uint16_t, 3> bins,
+inline vision::HistogramModel randomHistogram(base::Random& rng, std::array<uint16_t, 3> bins,
                                               vision::HistogramSmoothing smoothing) {
   vision::HistogramModel h(bins, smoothing);
   const int clusters = 1 + static_cast<int>(rng.below(3));
@@ -48,7 +48,7 @@ inline vision::HistogramModel randomHistogram(util::Random& rng, std::array<uint
 }
 
 // `colors` models, roughly 3 Gaussians to 1 histogram, some left unlearnt.
-inline std::vector<vision::ColorModel> randomModels(util::Random& rng, int colors) {
+inline std::vector<vision::ColorModel> randomModels(base::Random& rng, int colors) {
   std::vector<vision::ColorModel> models(static_cast<size_t>(colors));
   for (auto& m : models) {
     const uint32_t kind = rng.below(8);
@@ -65,7 +65,7 @@ inline std::vector<vision::ColorModel> randomModels(util::Random& rng, int color
   return models;
 }
 
-inline hal::Frame randomFrame(util::Random& rng, int width, int height) {
+inline hal::Frame randomFrame(base::Random& rng, int width, int height) {
   hal::Frame f(width, height);
   for (uint8_t& v : f.pixels)
     v = static_cast<uint8_t>(rng.below(256));

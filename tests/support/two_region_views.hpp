@@ -8,10 +8,10 @@
 #include <cmath>
 #include <cstdint>
 
+#include "base/random.hpp"
 #include "freespace/laser_labeler.hpp"
 #include "freespace/trainer.hpp"
 #include "hal/ycbcr.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::testing {
 
@@ -26,7 +26,7 @@ inline void putRgb(uint8_t* ycc, int r, int g, int b) {
     ycc[c] = static_cast<uint8_t>(std::clamp(std::lround(v[static_cast<size_t>(c)]), 0L, 255L));
 }
 
-inline void putJittered(uint8_t* ycc, freespace::Rgb rgb, util::Random& random) {
+inline void putJittered(uint8_t* ycc, freespace::Rgb rgb, base::Random& random) {
   const auto jitter = [&](uint8_t v) {
     return std::clamp(v + static_cast<int>(random.below(2 * kJitter + 1)) - kJitter, 0, 255);
   };
@@ -38,7 +38,7 @@ inline void putJittered(uint8_t* ycc, freespace::Rgb rgb, util::Random& random) 
 inline freespace::LabelledView twoRegionView(int split, uint64_t seed,
                                              freespace::Rgb floor = kFloorRgb,
                                              freespace::Rgb wall = kWallRgb) {
-  util::Random random(seed);
+  base::Random random(seed);
   freespace::LabelledView v;
   v.view.create(kViewSize, kViewSize, CV_8UC3);
   v.labels.create(kViewSize, kViewSize, CV_8UC1);

@@ -13,13 +13,13 @@
 
 #include "app/learning_run.hpp"
 #include "app/run_telemetry.hpp"
+#include "base/atomic_file.hpp"
 #include "link/tlog.hpp"
 #include "linux/pty_link.hpp"
 #include "planning/world_file.hpp"
 #include "support/small_world.hpp"
 #include "telemetry/mav_constants.hpp"
 #include "telemetry_test_support.hpp"
-#include "util/atomic_file.hpp"
 
 namespace autochroma::app {
 namespace {
@@ -183,7 +183,7 @@ TEST(EndToEnd, ARawCaptureDecodesCompletely) {
   options.max_sim_time_s = 20;
   options.hook = telemetry.value().get();
   const RunResult run = runLearning(smallWorld(), options);
-  const auto bytes = util::readFile(path);
+  const auto bytes = base::readFile(path);
   ASSERT_TRUE(bytes.ok()) << bytes.error();
   ASSERT_GT(bytes.value().size(), 10000U);
   Station station;

@@ -17,7 +17,7 @@
 namespace autochroma::telemetry {
 namespace {
 
-using google::protobuf::util::MessageDifferencer;
+using google::protobuf::base::MessageDifferencer;
 
 std::vector<Envelope> sampleBodies() {
   std::vector<Envelope> out(10);

@@ -7,12 +7,12 @@
 #include <bit>
 #include <filesystem>
 
+#include "base/atomic_file.hpp"
 #include "telemetry/mav_constants.hpp"
 #include "telemetry/param_file.hpp"
 #include "telemetry/robot_params.hpp"
 #include "telemetry/streamer.hpp"
 #include "telemetry_test_support.hpp"
-#include "util/atomic_file.hpp"
 
 namespace autochroma::telemetry {
 namespace {
@@ -83,7 +83,7 @@ TEST(ParamProtocol, SetChangesTheFieldPersistsAndEchoes) {
   ASSERT_EQ(values.size(), 2U);
   EXPECT_EQ(std::bit_cast<int32_t>(values[0].param_value), 250);
   EXPECT_EQ(values[1].param_value, 15.0f);
-  const auto text = util::readFile(path);
+  const auto text = base::readFile(path);
   ASSERT_TRUE(text.ok());
   EXPECT_NE(text.value().find("FIT_TRIALS=250\n"), std::string::npos) << text.value();
   EXPECT_EQ(f.robot.stats().params.sets_accepted, 2U);

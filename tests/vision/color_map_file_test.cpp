@@ -19,7 +19,7 @@
 #include <variant>
 #include <vector>
 
-#include "util/crc32.hpp"
+#include "base/crc32.hpp"
 
 namespace autochroma::vision {
 namespace {
@@ -86,7 +86,7 @@ void putU32(std::vector<uint8_t>& bytes, size_t offset, uint32_t value) {
 void fixCrc(std::vector<uint8_t>& bytes) {
   ASSERT_GE(bytes.size(), 4U);
   const size_t crc_at = bytes.size() - 4;
-  putU32(bytes, crc_at, util::crc32(std::span<const uint8_t>(bytes).first(crc_at)));
+  putU32(bytes, crc_at, base::crc32(std::span<const uint8_t>(bytes).first(crc_at)));
 }
 
 // A file described field by field, encoded by the test itself, so that it can
@@ -124,7 +124,7 @@ std::vector<uint8_t> encode(const RawFile& f) {
 // Parses `bytes` expecting a rejection, checks what every error must be (one
 // line, starting with the source) and returns the message for further checks.
 std::string parseError(std::span<const uint8_t> bytes, const std::string& source = kSource) {
-  util::Expected<ColorMap> result = parseColorMap(bytes, source);
+  base::Expected<ColorMap> result = parseColorMap(bytes, source);
   if (result.ok()) {
     ADD_FAILURE() << "parsed " << bytes.size() << " bytes that should have been rejected";
     return "";
@@ -136,7 +136,7 @@ std::string parseError(std::span<const uint8_t> bytes, const std::string& source
 }
 
 ColorMap parseOk(std::span<const uint8_t> bytes) {
-  util::Expected<ColorMap> result = parseColorMap(bytes, kSource);
+  base::Expected<ColorMap> result = parseColorMap(bytes, kSource);
   if (!result.ok()) throw std::runtime_error("unexpected parse failure: " + result.error());
   return std::move(result).value();
 }
@@ -247,7 +247,7 @@ TEST(ColorMapFile, MultiByteFieldsAreLittleEndian) {
   EXPECT_TRUE(std::equal(map.cells().begin(), map.cells().end(),
                          bytes.begin() + static_cast<ptrdiff_t>(labels_at)));
   const size_t crc_at = bytes.size() - 4;
-  EXPECT_EQ(getU32(bytes, crc_at), util::crc32(std::span<const uint8_t>(bytes).first(crc_at)));
+  EXPECT_EQ(getU32(bytes, crc_at), base::crc32(std::span<const uint8_t>(bytes).first(crc_at)));
 }
 
 TEST(ColorMapFile, RoundTripInMemory) {
@@ -302,10 +302,10 @@ TEST(ColorMapFile, RoundTripOnDisk) {
   for (const Quantizer q : {Quantizer{{7, 7, 7}}, Quantizer{{5, 6, 7}}}) {
     const std::string path = dir.file("map.acm");
     const ColorMap map = patternMap(q, someNames());
-    const util::Status saved = saveColorMap(map, path);
+    const base::Status saved = saveColorMap(map, path);
     ASSERT_TRUE(saved.ok()) << saved.error();
     EXPECT_EQ(readBytes(path), serializeColorMap(map));
-    util::Expected<ColorMap> loaded = loadColorMap(path);
+    base::Expected<ColorMap> loaded = loadColorMap(path);
     ASSERT_TRUE(loaded.ok()) << loaded.error();
     expectSameMap(map, loaded.value());
     expectNoModels(loaded.value());
@@ -409,7 +409,7 @@ TEST(ColorMapFile, CrcMismatchReportsStoredAndComputedValues) {
   bytes[crc_at - 3] ^= 0x10;
   char expected[96];
   std::snprintf(expected, sizeof(expected), "CRC mismatch: stored 0x%08X, computed 0x%08X",
-                getU32(bytes, crc_at), util::crc32(std::span<const uint8_t>(bytes).first(crc_at)));
+                getU32(bytes, crc_at), base::crc32(std::span<const uint8_t>(bytes).first(crc_at)));
   const std::string message = parseError(bytes);
   EXPECT_THAT(message, HasSubstr(expected));
   EXPECT_THAT(message, HasSubstr(at(crc_at)));
@@ -612,7 +612,7 @@ TEST(ColorMapFile, RefusesToWriteWhatItCouldNotRead) {
 
   const ColorMap bad_name(Quantizer{{1, 1, 1}}, {"red", "Dark Blue"});
   EXPECT_THROW(static_cast<void>(serializeColorMap(bad_name)), std::invalid_argument);
-  util::Status saved = saveColorMap(bad_name, path);
+  base::Status saved = saveColorMap(bad_name, path);
   ASSERT_FALSE(saved.ok());
   EXPECT_THAT(saved.error(), StartsWith(path + ": "));
   EXPECT_THAT(saved.error(), HasSubstr("name of colour 1 \"Dark Blue\" has invalid character"));
@@ -641,11 +641,11 @@ TEST(ColorMapFile, SaveReplacesAnExistingFileAtomically) {
   const ColorMap first = patternMap(Quantizer{{5, 6, 7}}, someNames());
   const ColorMap second = patternMap(Quantizer{{7, 7, 7}}, {"ball", "line"}, ColorSpace::kRgb);
   ASSERT_TRUE(saveColorMap(first, path).ok());
-  const util::Status saved = saveColorMap(second, path);
+  const base::Status saved = saveColorMap(second, path);
   ASSERT_TRUE(saved.ok()) << saved.error();
 
   EXPECT_EQ(readBytes(path), serializeColorMap(second));
-  util::Expected<ColorMap> loaded = loadColorMap(path);
+  base::Expected<ColorMap> loaded = loadColorMap(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error();
   expectSameMap(second, loaded.value());
   // No temporary files left over, only the target.
@@ -663,7 +663,7 @@ TEST(ColorMapFile, SaveReplacesAnExistingFileAtomically) {
 TEST(ColorMapFile, SaveIntoAMissingDirectoryFailsAndLeavesNothing) {
   ScratchDir dir;
   const std::string path = dir.file("missing/map.acm");
-  const util::Status saved = saveColorMap(patternMap(Quantizer{{2, 2, 3}}, someNames()), path);
+  const base::Status saved = saveColorMap(patternMap(Quantizer{{2, 2, 3}}, someNames()), path);
   ASSERT_FALSE(saved.ok());
   EXPECT_THAT(saved.error(), HasSubstr(path));
   EXPECT_EQ(saved.error().find('\n'), std::string::npos);
@@ -684,7 +684,7 @@ TEST(ColorMapFile, FailedLoadChangesNothing) {
 
   // The caller's map is only replaced on success.
   ColorMap current = parseOk(good_before);
-  util::Expected<ColorMap> loaded = loadColorMap(bad_path);
+  base::Expected<ColorMap> loaded = loadColorMap(bad_path);
   ASSERT_FALSE(loaded.ok());
   EXPECT_THAT(loaded.error(), StartsWith(bad_path + ": CRC mismatch"));
   if (loaded.ok()) current = std::move(loaded).value();
@@ -696,7 +696,7 @@ TEST(ColorMapFile, FailedLoadChangesNothing) {
 
   // A missing file is an error naming it, and is not created.
   const std::string missing = dir.file("none.acm");
-  util::Expected<ColorMap> none = loadColorMap(missing);
+  base::Expected<ColorMap> none = loadColorMap(missing);
   ASSERT_FALSE(none.ok());
   EXPECT_THAT(none.error(), HasSubstr(missing));
   EXPECT_EQ(dir.entries(), entries_before);

@@ -164,7 +164,7 @@ class MatchesReference : public ::testing::TestWithParam<ReferenceCase> {};
 // evaluation, for random mixtures of Gaussians and histograms.
 TEST_P(MatchesReference, CellForCell) {
   const ReferenceCase& rc = GetParam();
-  util::Random rng(rc.seed);
+  base::Random rng(rc.seed);
   const auto models = autochroma::testing::randomModels(rng, 9);
   std::vector<std::string> names;
   for (int i = 0; i < 9; ++i)
@@ -188,7 +188,7 @@ INSTANTIATE_TEST_SUITE_P(
                       ReferenceCase{Quantizer{{6, 6, 6}}, 4, 5}, ReferenceCase{Quantizer{}, 3, 6}));
 
 TEST(ColorMap, RemoveRebuildsWithoutTheColour) {
-  util::Random rng(17);
+  base::Random rng(17);
   std::vector<ColorModel> models{
       gaussian({100, 100, 100}, {16, 16, 16}), gaussian({106, 100, 100}, {25, 25, 25}),
       autochroma::testing::randomHistogram(rng, HistogramModel::kDefaultBins,

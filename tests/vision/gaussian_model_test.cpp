@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "util/random.hpp"
+#include "base/random.hpp"
 
 namespace autochroma::vision {
 namespace {
@@ -22,7 +22,7 @@ uint8_t clampToByte(double v) {
 }
 
 std::vector<Color3> gaussianSamples(uint64_t seed, size_t n, const Vec3& mean, const Vec3& sigma) {
-  util::Random random(seed);
+  base::Random random(seed);
   std::vector<Color3> out;
   out.reserve(n);
   for (size_t i = 0; i < n; ++i) {

@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-#include "util/random.hpp"
+#include "base/random.hpp"
 
 namespace autochroma::vision {
 namespace {
@@ -50,7 +50,7 @@ double sumOf(const std::vector<float>& v) {
 // Random colours spread over the whole cube, plus every corner of it (bin 0 and last bin
 // on each channel), so edge renormalisation is exercised.
 std::vector<Color3> spreadSamples(uint64_t seed, size_t n) {
-  util::Random random(seed);
+  base::Random random(seed);
   std::vector<Color3> out;
   for (int corner = 0; corner < 8; ++corner) {
     out.push_back(rgb((corner & 1) ? 255 : 0, (corner & 2) ? 255 : 0, (corner & 4) ? 255 : 0));
@@ -64,7 +64,7 @@ std::vector<Color3> spreadSamples(uint64_t seed, size_t n) {
 }
 
 std::vector<Color3> regionSamples(uint64_t seed, size_t n, double sigma) {
-  util::Random random(seed);
+  base::Random random(seed);
   std::vector<Color3> out;
   for (size_t i = 0; i < n; ++i) {
     out.push_back(

@@ -13,7 +13,7 @@
 #include <iterator>
 #include <string>
 
-#include "util/random.hpp"
+#include "base/random.hpp"
 #include "vision/color_space.hpp"
 
 namespace autochroma::vision {
@@ -36,7 +36,7 @@ void writeBytes(const fs::path& path, const std::string& bytes) {
 // Random colours, plus the corners of the RGB cube where clamping matters.
 RgbImage testImage(int w, int h, uint64_t seed) {
   RgbImage image(w, h);
-  util::Random rng(seed);
+  base::Random rng(seed);
   for (uint8_t& v : image.rgb)
     v = static_cast<uint8_t>(rng.below(256));
   const Color3 corners[] = {{{0, 0, 0}},   {{255, 255, 255}}, {{255, 0, 0}},   {{0, 255, 0}},

@@ -16,7 +16,7 @@ std::vector<std::string> names(int n) {
 }
 
 // Pixels drawn near the models' means, so that most of them are labelled.
-hal::Frame framePlausibleFor(util::Random& rng, std::span<const ColorModel> models, int w, int h) {
+hal::Frame framePlausibleFor(base::Random& rng, std::span<const ColorModel> models, int w, int h) {
   hal::Frame f(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -39,7 +39,7 @@ hal::Frame framePlausibleFor(util::Random& rng, std::span<const ColorModel> mode
 class SegmentMatchesModels : public ::testing::TestWithParam<Quantizer> {};
 
 TEST_P(SegmentMatchesModels, OnRandomFrames) {
-  util::Random rng(31);
+  base::Random rng(31);
   for (int trial = 0; trial < 4; ++trial) {
     const auto models = autochroma::testing::randomModels(rng, 8);
     ColorMap map(GetParam(), names(8));
@@ -95,7 +95,7 @@ TEST(Segmentation, EmptyAndSinglePixelFrames) {
 
 TEST(Segmentation, ReusesTheLabelBuffer) {
   ColorMap map(Quantizer{}, {"x"});
-  util::Random rng(2);
+  base::Random rng(2);
   LabelImage out;
   segment(autochroma::testing::randomFrame(rng, 208, 160).view(), map, out);
   const Label* buffer = out.data().data();
@@ -110,7 +110,7 @@ namespace autochroma::vision {
 namespace {
 
 TEST(Segmentation, FusedSegmentAndExtractEqualsTheTwoSteps) {
-  util::Random rng(77);
+  base::Random rng(77);
   for (const Quantizer q : {Quantizer{}, Quantizer{{6, 6, 6}}}) {
     const auto models = autochroma::testing::randomModels(rng, 6);
     ColorMap map(q, names(6));

@@ -22,5 +22,5 @@ add_library(autochroma_freespace_classifier STATIC
   obstacle_model.cpp)
 target_include_directories(autochroma_freespace_classifier PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_freespace_classifier
-  PUBLIC autochroma_hal autochroma_util Eigen3::Eigen
+  PUBLIC autochroma_hal autochroma_base Eigen3::Eigen
   PRIVATE autochroma_options)

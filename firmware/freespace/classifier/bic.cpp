@@ -18,11 +18,11 @@ double bic(const GaussianMixture& mixture, const SampleMatrix& samples) {
          static_cast<double>(mixture.freeParameterCount()) * std::log(n);
 }
 
-util::Expected<BicChoice> chooseComponentsByBic(const SampleMatrix& samples, int k_max,
+base::Expected<BicChoice> chooseComponentsByBic(const SampleMatrix& samples, int k_max,
                                                 const EmOptions& options) {
-  if (k_max < 1) return util::Error{"k_max: " + std::to_string(k_max) + ", must be at least 1"};
+  if (k_max < 1) return base::Error{"k_max: " + std::to_string(k_max) + ", must be at least 1"};
   if (k_max > samples.cols()) {
-    return util::Error{"k_max: " + std::to_string(k_max) + " exceeds the " +
+    return base::Error{"k_max: " + std::to_string(k_max) + " exceeds the " +
                        std::to_string(samples.cols()) + " samples"};
   }
   std::vector<double> scores;
@@ -32,7 +32,7 @@ util::Expected<BicChoice> chooseComponentsByBic(const SampleMatrix& samples, int
     EmOptions o = options;
     o.components = k;
     auto fit = fitGaussianMixture(samples, o);
-    if (!fit) return util::Error{fit.error()};
+    if (!fit) return base::Error{fit.error()};
     const double score = bic(fit.value(), samples.cols());
     scores.push_back(score);
     if (!best || score < scores[static_cast<size_t>(best_k - 1)]) {

@@ -8,9 +8,9 @@
 
 #include <vector>
 
+#include "base/expected.hpp"
 #include "freespace/classifier/em_fit.hpp"
 #include "freespace/classifier/gaussian_mixture.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -27,7 +27,7 @@ struct BicChoice {
 // Fits K = 1..k_max with `options` (its `components` ignored) and keeps the
 // lowest BIC; ties go to the smaller K. Errors: k_max < 1 or more than the
 // samples, and whatever fitGaussianMixture refuses.
-util::Expected<BicChoice> chooseComponentsByBic(const SampleMatrix& samples, int k_max,
+base::Expected<BicChoice> chooseComponentsByBic(const SampleMatrix& samples, int k_max,
                                                 const EmOptions& options);
 
 }  // namespace autochroma::freespace

@@ -7,11 +7,11 @@
 
 namespace autochroma::freespace {
 
-util::Expected<ColorSpace> parseColorSpace(std::string_view text) {
+base::Expected<ColorSpace> parseColorSpace(std::string_view text) {
   if (text == "rgb") return ColorSpace::kRgb;
   if (text == "nrgb") return ColorSpace::kNormalizedRgb;
   if (text == "hs") return ColorSpace::kHueSaturation;
-  return util::Error{"color space: '" + std::string(text) + "' is not one of rgb, nrgb, hs"};
+  return base::Error{"color space: '" + std::string(text) + "' is not one of rgb, nrgb, hs"};
 }
 
 std::string_view name(ColorSpace space) {

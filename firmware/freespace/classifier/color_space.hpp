@@ -31,7 +31,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -50,7 +50,7 @@ enum class ColorSpace : uint8_t {
 };
 
 // "rgb", "nrgb" or "hs"; anything else is an error naming the value.
-util::Expected<ColorSpace> parseColorSpace(std::string_view text);
+base::Expected<ColorSpace> parseColorSpace(std::string_view text);
 // The inverse of parseColorSpace.
 std::string_view name(ColorSpace space);
 

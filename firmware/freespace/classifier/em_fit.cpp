@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
+#include "base/random.hpp"
 #include "freespace/classifier/kmeans_init.hpp"
 #include "freespace/classifier/log_sum_exp.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::freespace {
 namespace {
@@ -125,46 +125,46 @@ double eStepSums(const GaussianMixture& model, const SampleMatrix& x, const Samp
   return ll / static_cast<double>(n);
 }
 
-util::Status validate(const SampleMatrix& samples, const EmOptions& o) {
-  if (samples.cols() == 0) return util::Error{"samples: no samples to fit"};
+base::Status validate(const SampleMatrix& samples, const EmOptions& o) {
+  if (samples.cols() == 0) return base::Error{"samples: no samples to fit"};
   if (samples.rows() < 1 || samples.rows() > GaussianMixture::kMaxDims) {
-    return util::Error{"samples: " + std::to_string(samples.rows()) +
+    return base::Error{"samples: " + std::to_string(samples.rows()) +
                        " rows (dimensions), must be 1..3"};
   }
   if (samples.cols() > std::numeric_limits<uint32_t>::max()) {
-    return util::Error{"samples: more than 2^32 - 1 samples"};
+    return base::Error{"samples: more than 2^32 - 1 samples"};
   }
-  if (!samples.allFinite()) return util::Error{"samples: not all finite"};
+  if (!samples.allFinite()) return base::Error{"samples: not all finite"};
   if (o.components < 1) {
-    return util::Error{"components: " + std::to_string(o.components) + ", must be at least 1"};
+    return base::Error{"components: " + std::to_string(o.components) + ", must be at least 1"};
   }
   if (o.components > samples.cols()) {
-    return util::Error{"components: " + std::to_string(o.components) + " exceeds the " +
+    return base::Error{"components: " + std::to_string(o.components) + " exceeds the " +
                        std::to_string(samples.cols()) + " samples"};
   }
-  if (o.restarts < 1) return util::Error{"restarts: must be at least 1"};
-  if (o.max_iterations < 1) return util::Error{"max_iterations: must be at least 1"};
-  if (o.kmeans_iterations < 0) return util::Error{"kmeans_iterations: must not be negative"};
+  if (o.restarts < 1) return base::Error{"restarts: must be at least 1"};
+  if (o.max_iterations < 1) return base::Error{"max_iterations: must be at least 1"};
+  if (o.kmeans_iterations < 0) return base::Error{"kmeans_iterations: must not be negative"};
   if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance)) {
-    return util::Error{"tolerance: must be a finite number >= 0"};
+    return base::Error{"tolerance: must be a finite number >= 0"};
   }
   if (!(o.covariance_floor > 0.0) || !std::isfinite(o.covariance_floor)) {
-    return util::Error{"covariance_floor: must be a finite number > 0"};
+    return base::Error{"covariance_floor: must be a finite number > 0"};
   }
-  return util::Ok{};
+  return base::Ok{};
 }
 
 }  // namespace
 
-util::Expected<EmFit> fitGaussianMixture(const SampleMatrix& samples, const EmOptions& options) {
-  if (auto ok = validate(samples, options); !ok) return util::Error{ok.error()};
+base::Expected<EmFit> fitGaussianMixture(const SampleMatrix& samples, const EmOptions& options) {
+  if (auto ok = validate(samples, options); !ok) return base::Error{ok.error()};
   const Eigen::Index n = samples.cols();
   const int k = options.components;
 
   const Global global = globalMoments(samples);
   const SampleMatrix z = momentFeatures(samples, global.mean);
 
-  util::Random rng(options.seed);
+  base::Random rng(options.seed);
   const int restarts = k == 1 ? 1 : options.restarts;
   SampleMatrix block_buffer(k, std::min(n, kSampleBlock));
   Eigen::MatrixXd sums;
@@ -180,10 +180,10 @@ util::Expected<EmFit> fitGaussianMixture(const SampleMatrix& samples, const EmOp
     for (int it = 0;; ++it) {
       auto model =
           GaussianMixture::fromParameters(params.weights, params.means, params.covariances);
-      if (!model) return util::Error{"EM: iteration " + std::to_string(it) + ": " + model.error()};
+      if (!model) return base::Error{"EM: iteration " + std::to_string(it) + ": " + model.error()};
       const double ll = eStepSums(model.value(), samples, z, block_buffer, sums);
       if (!std::isfinite(ll)) {
-        return util::Error{"EM: the log-likelihood is not finite at iteration " +
+        return base::Error{"EM: the log-likelihood is not finite at iteration " +
                            std::to_string(it)};
       }
       // EM never lowers the likelihood (the floor aside), so a gain below the

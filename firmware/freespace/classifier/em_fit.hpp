@@ -35,8 +35,8 @@
 
 #include <cstdint>
 
+#include "base/expected.hpp"
 #include "freespace/classifier/gaussian_mixture.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -62,6 +62,6 @@ struct EmFit {
 // samples (no samples, bad dimensions, non-finite values), components (< 1 or
 // more than N), restarts, max_iterations, tolerance, covariance_floor (must be
 // positive: it is what keeps identical pixels finite).
-util::Expected<EmFit> fitGaussianMixture(const SampleMatrix& samples, const EmOptions& options);
+base::Expected<EmFit> fitGaussianMixture(const SampleMatrix& samples, const EmOptions& options);
 
 }  // namespace autochroma::freespace

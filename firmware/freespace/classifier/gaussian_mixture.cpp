@@ -21,34 +21,34 @@ std::string indexed(const char* field, size_t i) {
 
 }  // namespace
 
-util::Expected<GaussianMixture> GaussianMixture::fromParameters(
+base::Expected<GaussianMixture> GaussianMixture::fromParameters(
     Eigen::VectorXd weights, Eigen::MatrixXd means, std::vector<Eigen::MatrixXd> covariances) {
   const Eigen::Index k = weights.size();
-  if (k == 0) return util::Error{"weights: empty, a mixture needs at least one component"};
+  if (k == 0) return base::Error{"weights: empty, a mixture needs at least one component"};
   if (means.rows() < 1 || means.rows() > kMaxDims) {
-    return util::Error{"means: " + std::to_string(means.rows()) +
+    return base::Error{"means: " + std::to_string(means.rows()) +
                        " rows (dimensions), must be 1..3"};
   }
   if (means.cols() != k) {
-    return util::Error{"means: " + std::to_string(means.cols()) + " columns, expected one per " +
+    return base::Error{"means: " + std::to_string(means.cols()) + " columns, expected one per " +
                        "weight (" + std::to_string(k) + ")"};
   }
   if (static_cast<Eigen::Index>(covariances.size()) != k) {
-    return util::Error{"covariances: " + std::to_string(covariances.size()) +
+    return base::Error{"covariances: " + std::to_string(covariances.size()) +
                        " matrices, expected one per weight (" + std::to_string(k) + ")"};
   }
   double sum = 0.0;
   for (Eigen::Index i = 0; i < k; ++i) {
     if (!std::isfinite(weights[i]) || weights[i] < 0.0) {
-      return util::Error{indexed("weights", static_cast<size_t>(i)) + ": " +
+      return base::Error{indexed("weights", static_cast<size_t>(i)) + ": " +
                          std::to_string(weights[i]) + " is not a finite non-negative number"};
     }
     sum += weights[i];
   }
   if (std::abs(sum - 1.0) > kWeightSumTolerance) {
-    return util::Error{"weights: sum to " + std::to_string(sum) + ", must be 1"};
+    return base::Error{"weights: sum to " + std::to_string(sum) + ", must be 1"};
   }
-  if (!means.allFinite()) return util::Error{"means: not all finite"};
+  if (!means.allFinite()) return base::Error{"means: not all finite"};
 
   const Eigen::Index d = means.rows();
   GaussianMixture m;
@@ -58,19 +58,19 @@ util::Expected<GaussianMixture> GaussianMixture::fromParameters(
     const Eigen::MatrixXd& cov = covariances[ci];
     const std::string field = indexed("covariances", ci);
     if (cov.rows() != d || cov.cols() != d) {
-      return util::Error{field + ": " + std::to_string(cov.rows()) + "x" +
+      return base::Error{field + ": " + std::to_string(cov.rows()) + "x" +
                          std::to_string(cov.cols()) + ", expected " + std::to_string(d) + "x" +
                          std::to_string(d)};
     }
-    if (!cov.allFinite()) return util::Error{field + ": not all finite"};
+    if (!cov.allFinite()) return base::Error{field + ": not all finite"};
     const double scale = std::max(1.0, cov.cwiseAbs().maxCoeff());
     if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > kSymmetryTolerance * scale) {
-      return util::Error{field + ": not symmetric"};
+      return base::Error{field + ": not symmetric"};
     }
     const Eigen::LLT<Eigen::MatrixXd> llt(cov);
     const Eigen::MatrixXd l = llt.matrixL();
     if (llt.info() != Eigen::Success || !(l.diagonal().array() > 0.0).all() || !l.allFinite()) {
-      return util::Error{field + ": not positive definite"};
+      return base::Error{field + ": not positive definite"};
     }
     const Eigen::MatrixXd inv =
         l.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(d, d));

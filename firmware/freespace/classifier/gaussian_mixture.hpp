@@ -15,8 +15,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "freespace/classifier/sample_matrix.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -29,7 +29,7 @@ class GaussianMixture {
   // not finite), covariances (count, size, not finite, not symmetric, not
   // positive definite). Weights may be 0 (a component that lost all its
   // samples); at least one is then positive because they sum to 1.
-  static util::Expected<GaussianMixture> fromParameters(Eigen::VectorXd weights,
+  static base::Expected<GaussianMixture> fromParameters(Eigen::VectorXd weights,
                                                         Eigen::MatrixXd means,
                                                         std::vector<Eigen::MatrixXd> covariances);
 

@@ -24,30 +24,30 @@ GmmClassifier::GmmClassifier(ColorSpace space, GaussianMixture mixture)
       mixture_(std::move(mixture)),
       cell_volume_(std::pow(static_cast<double>(kGmmGridCellsPerDim), -mixture_.dims())) {}
 
-util::Expected<GmmClassifier> GmmClassifier::fromMixture(ColorSpace space,
+base::Expected<GmmClassifier> GmmClassifier::fromMixture(ColorSpace space,
                                                          GaussianMixture mixture) {
   if (mixture.dims() != gmmDims(space)) {
-    return util::Error{"mixture: " + std::to_string(mixture.dims()) + " dimensions, the " +
+    return base::Error{"mixture: " + std::to_string(mixture.dims()) + " dimensions, the " +
                        std::string(name(space)) + " space needs " + std::to_string(gmmDims(space))};
   }
   return GmmClassifier(space, std::move(mixture));
 }
 
-util::Expected<GmmClassifier> GmmClassifier::train(ColorSpace space,
+base::Expected<GmmClassifier> GmmClassifier::train(ColorSpace space,
                                                    std::span<const Rgb> free_pixels,
                                                    const EmOptions& options) {
-  if (free_pixels.empty()) return util::Error{"free_pixels: the training set is empty"};
+  if (free_pixels.empty()) return base::Error{"free_pixels: the training set is empty"};
   auto fit = fitGaussianMixture(gmmSamples(space, free_pixels), options);
-  if (!fit) return util::Error{fit.error()};
+  if (!fit) return base::Error{fit.error()};
   return GmmClassifier(space, std::move(fit.value().mixture));
 }
 
-util::Expected<GmmClassifier> GmmClassifier::trainByBic(ColorSpace space,
+base::Expected<GmmClassifier> GmmClassifier::trainByBic(ColorSpace space,
                                                         std::span<const Rgb> free_pixels, int k_max,
                                                         const EmOptions& options) {
-  if (free_pixels.empty()) return util::Error{"free_pixels: the training set is empty"};
+  if (free_pixels.empty()) return base::Error{"free_pixels: the training set is empty"};
   auto choice = chooseComponentsByBic(gmmSamples(space, free_pixels), k_max, options);
-  if (!choice) return util::Error{choice.error()};
+  if (!choice) return base::Error{choice.error()};
   return GmmClassifier(space, std::move(choice.value().fit.mixture));
 }
 

@@ -21,11 +21,11 @@
 #include <cstddef>
 #include <span>
 
+#include "base/expected.hpp"
 #include "freespace/classifier/color_space.hpp"
 #include "freespace/classifier/em_fit.hpp"
 #include "freespace/classifier/gaussian_mixture.hpp"
 #include "freespace/classifier/threshold.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -37,14 +37,14 @@ SampleMatrix gmmSamples(ColorSpace space, std::span<const Rgb> pixels);
 class GmmClassifier {
  public:
   // EM on the features of `free_pixels` (em_fit.hpp for the options and errors).
-  static util::Expected<GmmClassifier> train(ColorSpace space, std::span<const Rgb> free_pixels,
+  static base::Expected<GmmClassifier> train(ColorSpace space, std::span<const Rgb> free_pixels,
                                              const EmOptions& options);
   // The same, with the number of components chosen by BIC among 1..k_max.
-  static util::Expected<GmmClassifier> trainByBic(ColorSpace space,
+  static base::Expected<GmmClassifier> trainByBic(ColorSpace space,
                                                   std::span<const Rgb> free_pixels, int k_max,
                                                   const EmOptions& options);
   // A saved mixture: its dimensions must be gmmDims(space).
-  static util::Expected<GmmClassifier> fromMixture(ColorSpace space, GaussianMixture mixture);
+  static base::Expected<GmmClassifier> fromMixture(ColorSpace space, GaussianMixture mixture);
 
   ColorSpace space() const { return space_; }
   int dims() const { return mixture_.dims(); }

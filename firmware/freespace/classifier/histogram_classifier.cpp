@@ -8,11 +8,11 @@
 namespace autochroma::freespace {
 namespace {
 
-util::Status checkBins(int bins) {
+base::Status checkBins(int bins) {
   if (bins < 1 || bins > HistogramClassifier::kMaxBinsPerChannel) {
-    return util::Error{"bins_per_channel: " + std::to_string(bins) + " is outside 1..256"};
+    return base::Error{"bins_per_channel: " + std::to_string(bins) + " is outside 1..256"};
   }
-  return util::Ok{};
+  return base::Ok{};
 }
 
 size_t binCount(ColorSpace space, int bins) {
@@ -46,13 +46,13 @@ uint32_t HistogramClassifier::binIndex(Rgb rgb) const {
   return index;
 }
 
-util::Expected<HistogramClassifier> HistogramClassifier::train(ColorSpace space,
+base::Expected<HistogramClassifier> HistogramClassifier::train(ColorSpace space,
                                                                int bins_per_channel,
                                                                std::span<const Rgb> free_pixels) {
-  if (auto ok = checkBins(bins_per_channel); !ok) return util::Error{ok.error()};
-  if (free_pixels.empty()) return util::Error{"free_pixels: the training set is empty"};
+  if (auto ok = checkBins(bins_per_channel); !ok) return base::Error{ok.error()};
+  if (free_pixels.empty()) return base::Error{"free_pixels: the training set is empty"};
   if (free_pixels.size() > std::numeric_limits<uint32_t>::max()) {
-    return util::Error{"free_pixels: more than 2^32 - 1 pixels overflow a bin count"};
+    return base::Error{"free_pixels: more than 2^32 - 1 pixels overflow a bin count"};
   }
   // Counts start at zero and are filled through binIndex, so the trained
   // histogram and the classifier can never disagree on binning.
@@ -64,18 +64,18 @@ util::Expected<HistogramClassifier> HistogramClassifier::train(ColorSpace space,
   return h;
 }
 
-util::Expected<HistogramClassifier> HistogramClassifier::fromCounts(ColorSpace space,
+base::Expected<HistogramClassifier> HistogramClassifier::fromCounts(ColorSpace space,
                                                                     int bins_per_channel,
                                                                     std::vector<uint32_t> counts) {
-  if (auto ok = checkBins(bins_per_channel); !ok) return util::Error{ok.error()};
+  if (auto ok = checkBins(bins_per_channel); !ok) return base::Error{ok.error()};
   const size_t expected = binCount(space, bins_per_channel);
   if (counts.size() != expected) {
-    return util::Error{"counts: " + std::to_string(counts.size()) + " entries, expected " +
+    return base::Error{"counts: " + std::to_string(counts.size()) + " entries, expected " +
                        std::to_string(expected) + " (" + std::to_string(bins_per_channel) + "^" +
                        std::to_string(histogramDims(space)) + ")"};
   }
   const uint64_t total = std::accumulate(counts.begin(), counts.end(), uint64_t{0});
-  if (total == 0) return util::Error{"counts: all zero (T_c of eq. 4 would be 0)"};
+  if (total == 0) return base::Error{"counts: all zero (T_c of eq. 4 would be 0)"};
   return HistogramClassifier(space, bins_per_channel, std::move(counts), total);
 }
 

@@ -15,9 +15,9 @@
 #include <span>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "freespace/classifier/color_space.hpp"
 #include "freespace/classifier/threshold.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -27,12 +27,12 @@ class HistogramClassifier {
 
   // Counts the features of `free_pixels`. Errors: bins outside 1..256, an
   // empty training set, or more pixels than a 32-bit count holds.
-  static util::Expected<HistogramClassifier> train(ColorSpace space, int bins_per_channel,
+  static base::Expected<HistogramClassifier> train(ColorSpace space, int bins_per_channel,
                                                    std::span<const Rgb> free_pixels);
 
   // Rebuilds a saved histogram: `counts` has bins_per_channel^histogramDims(space)
   // entries, channel 0 the slowest axis, and must not all be zero.
-  static util::Expected<HistogramClassifier> fromCounts(ColorSpace space, int bins_per_channel,
+  static base::Expected<HistogramClassifier> fromCounts(ColorSpace space, int bins_per_channel,
                                                         std::vector<uint32_t> counts);
 
   ColorSpace space() const { return space_; }

@@ -14,7 +14,7 @@ void squaredDistances(const SampleMatrix& x, const Eigen::VectorXd& centre, Eige
     d2 += (x.row(i).array() - centre[i]).square().transpose();
 }
 
-Eigen::Index drawProportional(const Eigen::ArrayXd& weights, util::Random& rng) {
+Eigen::Index drawProportional(const Eigen::ArrayXd& weights, base::Random& rng) {
   const Eigen::Index n = weights.size();
   const double total = weights.sum();
   if (!(total > 0.0)) return static_cast<Eigen::Index>(rng.below(static_cast<uint32_t>(n)));
@@ -34,7 +34,7 @@ Eigen::Index drawProportional(const Eigen::ArrayXd& weights, util::Random& rng) 
 }  // namespace
 
 KMeansResult kmeansPlusPlus(const SampleMatrix& samples, int k, int lloyd_iterations,
-                            util::Random& rng) {
+                            base::Random& rng) {
   const Eigen::Index n = samples.cols();
   const Eigen::Index d = samples.rows();
   KMeansResult result;

@@ -1,15 +1,15 @@
 // The "K-Mean algorithm" the paper starts EM from (section 2.2.2): k-means++
 // seeding (Arthur and Vassilvitskii, 2007: each new centre is a sample drawn
 // with probability proportional to its squared distance to the nearest centre
-// so far) followed by a few Lloyd iterations. Seeded through util::Random, so
+// so far) followed by a few Lloyd iterations. Seeded through base::Random, so
 // a seed gives the same centres on every machine.
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
 
+#include "base/random.hpp"
 #include "freespace/classifier/gaussian_mixture.hpp"
-#include "util/random.hpp"
 
 namespace autochroma::freespace {
 
@@ -24,6 +24,6 @@ struct KMeansResult {
 // empties keeps its previous centre. If every sample coincides with a chosen
 // centre (identical pixels), further centres are drawn uniformly.
 KMeansResult kmeansPlusPlus(const SampleMatrix& samples, int k, int lloyd_iterations,
-                            util::Random& rng);
+                            base::Random& rng);
 
 }  // namespace autochroma::freespace

@@ -69,26 +69,26 @@ FreeSpaceTable thresholdTable(const ProbabilityTable& table, Threshold theta) {
   return out;
 }
 
-util::Status lookupImage(std::span<const uint8_t> table, const uint8_t* ycbcr, int width,
+base::Status lookupImage(std::span<const uint8_t> table, const uint8_t* ycbcr, int width,
                          int height, size_t stride_bytes, std::span<uint8_t> out) {
   if (table.size() != kLutCells) {
-    return util::Error{"table: " + std::to_string(table.size()) + " cells, expected " +
+    return base::Error{"table: " + std::to_string(table.size()) + " cells, expected " +
                        std::to_string(kLutCells)};
   }
   if (width < 0 || height < 0) {
-    return util::Error{"width, height: " + std::to_string(width) + "x" + std::to_string(height) +
+    return base::Error{"width, height: " + std::to_string(width) + "x" + std::to_string(height) +
                        " is negative"};
   }
   const auto w = static_cast<size_t>(width);
   const auto h = static_cast<size_t>(height);
-  if (w * h == 0) return util::Ok{};
-  if (ycbcr == nullptr) return util::Error{"ycbcr: null image"};
+  if (w * h == 0) return base::Ok{};
+  if (ycbcr == nullptr) return base::Error{"ycbcr: null image"};
   if (stride_bytes < 3 * w) {
-    return util::Error{"stride_bytes: " + std::to_string(stride_bytes) + " is below 3 * width (" +
+    return base::Error{"stride_bytes: " + std::to_string(stride_bytes) + " is below 3 * width (" +
                        std::to_string(3 * w) + ")"};
   }
   if (out.size() < w * h) {
-    return util::Error{"mask: " + std::to_string(out.size()) + " bytes, need width * height (" +
+    return base::Error{"mask: " + std::to_string(out.size()) + " bytes, need width * height (" +
                        std::to_string(w * h) + ")"};
   }
   const uint8_t* const cells = table.data();
@@ -98,15 +98,15 @@ util::Status lookupImage(std::span<const uint8_t> table, const uint8_t* ycbcr, i
     for (size_t x = 0; x < w; ++x, p += 3)
       o[x] = cells[lutIndex(p[0], p[1], p[2])];
   }
-  return util::Ok{};
+  return base::Ok{};
 }
 
-util::Status classifyImage(const FreeSpaceTable& table, const uint8_t* ycbcr, int width, int height,
+base::Status classifyImage(const FreeSpaceTable& table, const uint8_t* ycbcr, int width, int height,
                            size_t stride_bytes, std::span<uint8_t> mask) {
   return lookupImage(table.cells, ycbcr, width, height, stride_bytes, mask);
 }
 
-util::Status classifyImage(const FreeSpaceTable& table, const hal::FrameView& frame,
+base::Status classifyImage(const FreeSpaceTable& table, const hal::FrameView& frame,
                            std::span<uint8_t> mask) {
   return lookupImage(table.cells, frame.data, frame.width_px, frame.height_px, frame.stride_bytes,
                      mask);

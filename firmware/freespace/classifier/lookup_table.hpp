@@ -22,11 +22,11 @@
 #include <span>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "freespace/classifier/color_space.hpp"
 #include "freespace/classifier/pixel_classifier.hpp"
 #include "freespace/classifier/threshold.hpp"
 #include "hal/frame.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -69,13 +69,13 @@ FreeSpaceTable thresholdTable(const ProbabilityTable& table, Threshold theta);
 // (row-major, `stride_bytes` from row to row) into `out`, packed
 // width x height. Errors: a table of the wrong size, a null image, a size below
 // 0, a stride below 3 * width, `out` smaller than width * height.
-util::Status lookupImage(std::span<const uint8_t> table, const uint8_t* ycbcr, int width,
+base::Status lookupImage(std::span<const uint8_t> table, const uint8_t* ycbcr, int width,
                          int height, size_t stride_bytes, std::span<uint8_t> out);
 
 // The free-space mask (kTableFree / kTableNotFree per pixel) of an image.
-util::Status classifyImage(const FreeSpaceTable& table, const uint8_t* ycbcr, int width, int height,
+base::Status classifyImage(const FreeSpaceTable& table, const uint8_t* ycbcr, int width, int height,
                            size_t stride_bytes, std::span<uint8_t> mask);
-util::Status classifyImage(const FreeSpaceTable& table, const hal::FrameView& frame,
+base::Status classifyImage(const FreeSpaceTable& table, const hal::FrameView& frame,
                            std::span<uint8_t> mask);
 
 }  // namespace autochroma::freespace

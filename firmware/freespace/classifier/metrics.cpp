@@ -21,15 +21,15 @@ double Confusion::f() const {
   return 2.0 * p * r / (p + r);
 }
 
-util::Expected<Confusion> countConfusion(std::span<const uint8_t> predicted,
+base::Expected<Confusion> countConfusion(std::span<const uint8_t> predicted,
                                          std::span<const uint8_t> truth,
                                          std::span<const uint8_t> dont_care) {
   if (predicted.size() != truth.size()) {
-    return util::Error{"truth: " + std::to_string(truth.size()) + " pixels, predicted has " +
+    return base::Error{"truth: " + std::to_string(truth.size()) + " pixels, predicted has " +
                        std::to_string(predicted.size())};
   }
   if (!dont_care.empty() && dont_care.size() != truth.size()) {
-    return util::Error{"dont_care: " + std::to_string(dont_care.size()) + " pixels, truth has " +
+    return base::Error{"dont_care: " + std::to_string(dont_care.size()) + " pixels, truth has " +
                        std::to_string(truth.size())};
   }
   Confusion c;

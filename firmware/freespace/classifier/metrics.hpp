@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <span>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -44,7 +44,7 @@ struct Confusion {
 // Counts over two masks (non-zero = free); pixels where `dont_care` is
 // non-zero are skipped (the robot's body, pixels the laser never saw). An
 // empty `dont_care` skips nothing. Errors: sizes differ.
-util::Expected<Confusion> countConfusion(std::span<const uint8_t> predicted,
+base::Expected<Confusion> countConfusion(std::span<const uint8_t> predicted,
                                          std::span<const uint8_t> truth,
                                          std::span<const uint8_t> dont_care = {});
 

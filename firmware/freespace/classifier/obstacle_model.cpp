@@ -13,21 +13,21 @@ FreeObstacleClassifier::FreeObstacleClassifier(PixelClassifier free_model,
                                                PixelClassifier obstacle_model, Threshold floor)
     : free_(std::move(free_model)), obstacle_(std::move(obstacle_model)), floor_(floor) {}
 
-util::Expected<FreeObstacleClassifier> FreeObstacleClassifier::make(PixelClassifier free_model,
+base::Expected<FreeObstacleClassifier> FreeObstacleClassifier::make(PixelClassifier free_model,
                                                                     PixelClassifier obstacle_model,
                                                                     Threshold unknown_floor) {
   if (free_model.index() != obstacle_model.index()) {
-    return util::Error{"obstacle_model: a " + std::string(kindName(obstacle_model)) +
+    return base::Error{"obstacle_model: a " + std::string(kindName(obstacle_model)) +
                        " classifier, the free model is " + std::string(kindName(free_model))};
   }
   if (space(free_model) != space(obstacle_model)) {
-    return util::Error{"obstacle_model: colour space " + std::string(name(space(obstacle_model))) +
+    return base::Error{"obstacle_model: colour space " + std::string(name(space(obstacle_model))) +
                        ", the free model's is " + std::string(name(space(free_model)))};
   }
   const auto* hf = std::get_if<HistogramClassifier>(&free_model);
   const auto* ho = std::get_if<HistogramClassifier>(&obstacle_model);
   if (hf != nullptr && ho != nullptr && hf->binsPerChannel() != ho->binsPerChannel()) {
-    return util::Error{"obstacle_model: " + std::to_string(ho->binsPerChannel()) +
+    return base::Error{"obstacle_model: " + std::to_string(ho->binsPerChannel()) +
                        " bins a channel, the free model has " +
                        std::to_string(hf->binsPerChannel())};
   }
@@ -46,12 +46,12 @@ ClassTable compileClassTable(const FreeObstacleClassifier& classifier) {
   return table;
 }
 
-util::Status classifyImage(const ClassTable& table, const uint8_t* ycbcr, int width, int height,
+base::Status classifyImage(const ClassTable& table, const uint8_t* ycbcr, int width, int height,
                            size_t stride_bytes, std::span<uint8_t> classes) {
   return lookupImage(table.cells, ycbcr, width, height, stride_bytes, classes);
 }
 
-util::Status classifyImage(const ClassTable& table, const hal::FrameView& frame,
+base::Status classifyImage(const ClassTable& table, const hal::FrameView& frame,
                            std::span<uint8_t> classes) {
   return lookupImage(table.cells, frame.data, frame.width_px, frame.height_px, frame.stride_bytes,
                      classes);

@@ -18,11 +18,11 @@
 #include <span>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "freespace/classifier/lookup_table.hpp"
 #include "freespace/classifier/pixel_classifier.hpp"
 #include "freespace/classifier/threshold.hpp"
 #include "hal/frame.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -34,7 +34,7 @@ class FreeObstacleClassifier {
   // The two models must be of one kind and one colour space, and histograms
   // must have the same bins, so that p_f and p_o are masses of the same cells
   // and comparable. Errors name the model that does not match.
-  static util::Expected<FreeObstacleClassifier> make(PixelClassifier free_model,
+  static base::Expected<FreeObstacleClassifier> make(PixelClassifier free_model,
                                                      PixelClassifier obstacle_model,
                                                      Threshold unknown_floor);
 
@@ -67,9 +67,9 @@ struct ClassTable {
 ClassTable compileClassTable(const FreeObstacleClassifier& classifier);
 
 // PixelClass bytes per pixel, packed width x height (lookupImage's errors).
-util::Status classifyImage(const ClassTable& table, const uint8_t* ycbcr, int width, int height,
+base::Status classifyImage(const ClassTable& table, const uint8_t* ycbcr, int width, int height,
                            size_t stride_bytes, std::span<uint8_t> classes);
-util::Status classifyImage(const ClassTable& table, const hal::FrameView& frame,
+base::Status classifyImage(const ClassTable& table, const hal::FrameView& frame,
                            std::span<uint8_t> classes);
 
 }  // namespace autochroma::freespace

@@ -4,10 +4,10 @@
 
 namespace autochroma::freespace {
 
-util::Expected<Threshold> Threshold::make(double theta, std::string_view field) {
+base::Expected<Threshold> Threshold::make(double theta, std::string_view field) {
   // Written so that NaN fails too.
   if (!(theta >= 0.0 && theta <= 1.0)) {
-    return util::Error{std::string(field) + ": " + std::to_string(theta) + " is outside [0, 1]"};
+    return base::Error{std::string(field) + ": " + std::to_string(theta) + " is outside [0, 1]"};
   }
   return Threshold(theta);
 }

@@ -7,14 +7,14 @@
 
 #include <string_view>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 
 namespace autochroma::freespace {
 
 class Threshold {
  public:
   // Refuses NaN and values outside [0, 1]; the message names `field`.
-  static util::Expected<Threshold> make(double theta, std::string_view field = "theta");
+  static base::Expected<Threshold> make(double theta, std::string_view field = "theta");
 
   double value() const { return theta_; }
 

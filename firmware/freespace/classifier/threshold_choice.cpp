@@ -2,17 +2,17 @@
 
 #include <string>
 
-#include "util/random.hpp"
+#include "base/random.hpp"
 
 namespace autochroma::freespace {
 namespace {
 
-util::Status checkSizes(const LabelledPixels& p, const char* what) {
+base::Status checkSizes(const LabelledPixels& p, const char* what) {
   if (p.pixels.size() != p.free.size()) {
-    return util::Error{std::string(what) + ".free: " + std::to_string(p.free.size()) +
+    return base::Error{std::string(what) + ".free: " + std::to_string(p.free.size()) +
                        " labels for " + std::to_string(p.pixels.size()) + " pixels"};
   }
-  return util::Ok{};
+  return base::Ok{};
 }
 
 }  // namespace
@@ -25,14 +25,14 @@ std::vector<Rgb> LabelledPixels::freePixels() const {
   return out;
 }
 
-util::Expected<HeldOutSplit> splitHeldOut(const LabelledPixels& all, double held_out_fraction,
+base::Expected<HeldOutSplit> splitHeldOut(const LabelledPixels& all, double held_out_fraction,
                                           uint64_t seed) {
-  if (auto ok = checkSizes(all, "all"); !ok) return util::Error{ok.error()};
+  if (auto ok = checkSizes(all, "all"); !ok) return base::Error{ok.error()};
   if (!(held_out_fraction > 0.0 && held_out_fraction < 1.0)) {
-    return util::Error{"held_out_fraction: " + std::to_string(held_out_fraction) +
+    return base::Error{"held_out_fraction: " + std::to_string(held_out_fraction) +
                        " is outside (0, 1)"};
   }
-  util::Random rng(seed);
+  base::Random rng(seed);
   HeldOutSplit split;
   for (size_t i = 0; i < all.pixels.size(); ++i) {
     LabelledPixels& part = rng.uniform() < held_out_fraction ? split.held_out : split.train;
@@ -40,17 +40,17 @@ util::Expected<HeldOutSplit> splitHeldOut(const LabelledPixels& all, double held
     part.free.push_back(all.free[i]);
   }
   if (split.train.pixels.empty() || split.held_out.pixels.empty()) {
-    return util::Error{"all: " + std::to_string(all.pixels.size()) +
+    return base::Error{"all: " + std::to_string(all.pixels.size()) +
                        " pixels are too few to hold some out"};
   }
   return split;
 }
 
-util::Expected<ThresholdChoice> chooseThreshold(std::span<const float> probability,
+base::Expected<ThresholdChoice> chooseThreshold(std::span<const float> probability,
                                                 std::span<const uint8_t> truth,
                                                 std::span<const double> thetas) {
   auto sweep = sweepThresholds(probability, truth, {}, thetas);
-  if (!sweep) return util::Error{sweep.error()};
+  if (!sweep) return base::Error{sweep.error()};
   const std::vector<SweepPoint>& points = sweep.value();
   size_t best = 0;
   for (size_t i = 1; i < points.size(); ++i) {
@@ -65,10 +65,10 @@ util::Expected<ThresholdChoice> chooseThreshold(std::span<const float> probabili
   return choice;
 }
 
-util::Expected<ThresholdChoice> chooseThreshold(const PixelClassifier& classifier,
+base::Expected<ThresholdChoice> chooseThreshold(const PixelClassifier& classifier,
                                                 const LabelledPixels& held_out,
                                                 std::span<const double> thetas) {
-  if (auto ok = checkSizes(held_out, "held_out"); !ok) return util::Error{ok.error()};
+  if (auto ok = checkSizes(held_out, "held_out"); !ok) return base::Error{ok.error()};
   std::vector<float> p(held_out.pixels.size());
   for (size_t i = 0; i < p.size(); ++i)
     p[i] = static_cast<float>(probability(classifier, held_out.pixels[i]));

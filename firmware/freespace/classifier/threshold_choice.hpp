@@ -8,10 +8,10 @@
 #include <span>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "freespace/classifier/color_space.hpp"
 #include "freespace/classifier/pixel_classifier.hpp"
 #include "freespace/classifier/threshold_sweep.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -29,9 +29,9 @@ struct HeldOutSplit {
 };
 
 // Puts each pixel in `held_out` with probability `held_out_fraction`, from a
-// seeded util::Random: the same split on every machine. Errors: sizes differ,
+// seeded base::Random: the same split on every machine. Errors: sizes differ,
 // the fraction outside (0, 1), or either part empty.
-util::Expected<HeldOutSplit> splitHeldOut(const LabelledPixels& all, double held_out_fraction,
+base::Expected<HeldOutSplit> splitHeldOut(const LabelledPixels& all, double held_out_fraction,
                                           uint64_t seed);
 
 struct ThresholdChoice {
@@ -42,11 +42,11 @@ struct ThresholdChoice {
 };
 
 // The Θ of highest F; ties go to the smallest such Θ (keeping recall).
-util::Expected<ThresholdChoice> chooseThreshold(std::span<const float> probability,
+base::Expected<ThresholdChoice> chooseThreshold(std::span<const float> probability,
                                                 std::span<const uint8_t> truth,
                                                 std::span<const double> thetas);
 // The same on the classifier's probabilities of labelled held-out pixels.
-util::Expected<ThresholdChoice> chooseThreshold(const PixelClassifier& classifier,
+base::Expected<ThresholdChoice> chooseThreshold(const PixelClassifier& classifier,
                                                 const LabelledPixels& held_out,
                                                 std::span<const double> thetas);
 

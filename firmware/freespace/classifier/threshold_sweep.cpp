@@ -9,22 +9,22 @@
 
 namespace autochroma::freespace {
 
-util::Expected<std::vector<SweepPoint>> sweepThresholds(std::span<const float> probability,
+base::Expected<std::vector<SweepPoint>> sweepThresholds(std::span<const float> probability,
                                                         std::span<const uint8_t> truth,
                                                         std::span<const uint8_t> dont_care,
                                                         std::span<const double> thetas) {
   if (probability.size() != truth.size()) {
-    return util::Error{"truth: " + std::to_string(truth.size()) + " pixels, probability has " +
+    return base::Error{"truth: " + std::to_string(truth.size()) + " pixels, probability has " +
                        std::to_string(probability.size())};
   }
   if (!dont_care.empty() && dont_care.size() != truth.size()) {
-    return util::Error{"dont_care: " + std::to_string(dont_care.size()) + " pixels, truth has " +
+    return base::Error{"dont_care: " + std::to_string(dont_care.size()) + " pixels, truth has " +
                        std::to_string(truth.size())};
   }
-  if (thetas.empty()) return util::Error{"thetas: empty"};
+  if (thetas.empty()) return base::Error{"thetas: empty"};
   for (size_t i = 0; i < thetas.size(); ++i) {
     auto ok = Threshold::make(thetas[i], "thetas[" + std::to_string(i) + "]");
-    if (!ok) return util::Error{ok.error()};
+    if (!ok) return base::Error{ok.error()};
   }
 
   // Θs ascending, remembering where each came from.
@@ -67,10 +67,10 @@ util::Expected<std::vector<SweepPoint>> sweepThresholds(std::span<const float> p
   return out;
 }
 
-util::Expected<std::vector<double>> logSpace(double lo, double hi, size_t count) {
-  if (!(lo > 0.0) || !std::isfinite(lo)) return util::Error{"lo: must be positive and finite"};
-  if (!(hi > 0.0) || !std::isfinite(hi)) return util::Error{"hi: must be positive and finite"};
-  if (count == 0) return util::Error{"count: must be at least 1"};
+base::Expected<std::vector<double>> logSpace(double lo, double hi, size_t count) {
+  if (!(lo > 0.0) || !std::isfinite(lo)) return base::Error{"lo: must be positive and finite"};
+  if (!(hi > 0.0) || !std::isfinite(hi)) return base::Error{"hi: must be positive and finite"};
+  if (count == 0) return base::Error{"count: must be at least 1"};
   std::vector<double> out(count);
   if (count == 1) {
     out[0] = lo;

@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "freespace/classifier/metrics.hpp"
-#include "util/expected.hpp"
 
 namespace autochroma::freespace {
 
@@ -25,7 +25,7 @@ struct SweepPoint {
 // One point per Θ, in the order given. `truth` is non-zero for free pixels;
 // pixels where `dont_care` is non-zero are skipped (empty: none). Errors name
 // the argument: sizes differ, a Θ outside [0, 1] (thetas[i]), no Θ.
-util::Expected<std::vector<SweepPoint>> sweepThresholds(std::span<const float> probability,
+base::Expected<std::vector<SweepPoint>> sweepThresholds(std::span<const float> probability,
                                                         std::span<const uint8_t> truth,
                                                         std::span<const uint8_t> dont_care,
                                                         std::span<const double> thetas);
@@ -33,6 +33,6 @@ util::Expected<std::vector<SweepPoint>> sweepThresholds(std::span<const float> p
 // `count` values from lo to hi (both included) evenly spaced in log: the
 // paper's log Θ axis. Errors: lo or hi not positive and finite, count 0.
 // count 1 gives {lo}.
-util::Expected<std::vector<double>> logSpace(double lo, double hi, size_t count);
+base::Expected<std::vector<double>> logSpace(double lo, double hi, size_t count);
 
 }  // namespace autochroma::freespace

@@ -1,4 +1,4 @@
-#include "util/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace autochroma::util {
+namespace autochroma::base {
 namespace {
 
 Error osError(const std::string& what, const std::string& path) {
@@ -80,4 +80,4 @@ Expected<std::string> readFile(const std::string& path) {
   return content.str();
 }
 
-}  // namespace autochroma::util
+}  // namespace autochroma::base

@@ -1,4 +1,4 @@
-#include "util/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 #include <dirent.h>
 #include <gmock/gmock.h>
@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-namespace autochroma::util {
+namespace autochroma::base {
 namespace {
 
 using ::testing::HasSubstr;
@@ -139,4 +139,4 @@ TEST_F(AtomicFile, RelativePathInCurrentDirectory) {
 }
 
 }  // namespace
-}  // namespace autochroma::util
+}  // namespace autochroma::base

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <numbers>
 
-namespace autochroma::util {
+namespace autochroma::base {
 
 class Random {
  public:
@@ -80,4 +80,4 @@ class Random {
   bool has_spare_normal_ = false;
 };
 
-}  // namespace autochroma::util
+}  // namespace autochroma::base

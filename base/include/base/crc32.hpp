@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <span>
 
-namespace autochroma::util {
+namespace autochroma::base {
 
 // Continues a running CRC: pass the previous result as `crc` (0 to start).
 uint32_t crc32(std::span<const uint8_t> data, uint32_t crc = 0);
 
-}  // namespace autochroma::util
+}  // namespace autochroma::base

@@ -10,7 +10,7 @@
 #include <utility>
 #include <variant>
 
-namespace autochroma::util {
+namespace autochroma::base {
 
 struct Error {
   std::string message;
@@ -50,4 +50,4 @@ class [[nodiscard]] Expected {
 struct Ok {};
 using Status = Expected<Ok>;
 
-}  // namespace autochroma::util
+}  // namespace autochroma::base

@@ -8,13 +8,13 @@
 #include <span>
 #include <string>
 
-#include "util/expected.hpp"
+#include "base/expected.hpp"
 
-namespace autochroma::util {
+namespace autochroma::base {
 
 Status writeFileAtomically(const std::string& path, std::span<const uint8_t> bytes);
 
 // Reads a whole file. The error names the path and the OS reason.
 Expected<std::string> readFile(const std::string& path);
 
-}  // namespace autochroma::util
+}  // namespace autochroma::base

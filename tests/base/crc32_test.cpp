@@ -1,4 +1,4 @@
-#include "util/crc32.hpp"
+#include "base/crc32.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 #include <string_view>
 #include <vector>
 
-#include "util/random.hpp"
+#include "base/random.hpp"
 
-namespace autochroma::util {
+namespace autochroma::base {
 namespace {
 
 std::span<const uint8_t> bytesOf(std::string_view s) {
@@ -106,4 +106,4 @@ TEST(Crc32, DetectsSingleBitFlips) {
 }
 
 }  // namespace
-}  // namespace autochroma::util
+}  // namespace autochroma::base

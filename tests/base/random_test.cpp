@@ -1,4 +1,4 @@
-#include "util/random.hpp"
+#include "base/random.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-namespace autochroma::util {
+namespace autochroma::base {
 namespace {
 
 std::vector<uint64_t> firstWords(uint64_t seed, size_t n) {
@@ -191,4 +191,4 @@ TEST(Random, NormalWithMeanAndSigma) {
 }
 
 }  // namespace
-}  // namespace autochroma::util
+}  // namespace autochroma::base

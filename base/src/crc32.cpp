@@ -1,8 +1,8 @@
-#include "util/crc32.hpp"
+#include "base/crc32.hpp"
 
 #include <array>
 
-namespace autochroma::util {
+namespace autochroma::base {
 namespace {
 
 // Slicing-by-4 tables: a 2 MiB colour map is checksummed on every save and load,
@@ -43,4 +43,4 @@ uint32_t crc32(std::span<const uint8_t> data, uint32_t crc) {
   return ~c;
 }
 
-}  // namespace autochroma::util
+}  // namespace autochroma::base
