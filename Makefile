@@ -40,9 +40,9 @@ bench: build
 	scripts/run-benchmarks build/release/bench
 
 experiments: build
-	build/release/firmware/app/autochroma experiment table1 --trials 5 --jobs $(JOBS) --out $(OUT)/experiments
-	build/release/firmware/app/autochroma experiment table2 --trials 10 --jobs $(JOBS) --out $(OUT)/experiments
-	build/release/firmware/app/autochroma experiment freespace --trials 20 --jobs $(JOBS) --out $(OUT)/experiments
+	build/release/firmware/app/autochroma-lab experiment table1 --trials 5 --jobs $(JOBS) --out $(OUT)/experiments
+	build/release/firmware/app/autochroma-lab experiment table2 --trials 10 --jobs $(JOBS) --out $(OUT)/experiments
+	build/release/firmware/app/autochroma-lab experiment freespace --trials 20 --jobs $(JOBS) --out $(OUT)/experiments
 
 # Regenerates the state diagrams in docs/ from the machines themselves.
 diagrams: build

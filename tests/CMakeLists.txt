@@ -44,16 +44,28 @@ autochroma_test(app_tests
 # The experiment tables' arithmetic, on made-up runs.
 autochroma_test(experiment_tables_tests
   SOURCES app/experiment_tables_test.cpp
-  LIBS autochroma_run)
+  LIBS autochroma_experiment_tables)
 
-# Runs the real `autochroma` executable; autochroma_vision writes the small
+# Runs the real `autochroma` and `autochroma-lab` executables (and the
+# firmware built without the simulator); autochroma_vision writes the small
 # colour maps the error cases start from.
 autochroma_test(autochroma_cli_tests
-  SOURCES app/autochroma_cli_test.cpp
-  LIBS autochroma_vision)
-target_compile_definitions(autochroma_cli_tests
-  PRIVATE AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>")
-add_dependencies(autochroma_cli_tests autochroma)
+  SOURCES app/autochroma_cli_test.cpp app/data_path_test.cpp
+  LIBS autochroma_vision autochroma_app_support)
+target_compile_definitions(autochroma_cli_tests PRIVATE
+  AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>"
+  AUTOCHROMA_LAB_BINARY="$<TARGET_FILE:autochroma-lab>"
+  AUTOCHROMA_NOSIM_BINARY="$<TARGET_FILE:autochroma-firmware-nosim>"
+  AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(autochroma_cli_tests autochroma autochroma-lab autochroma-firmware-nosim)
+
+# The firmware built without the simulator links no simulator code: no symbol
+# of namespace autochroma::sim, and none of the renderer's or the evaluation's.
+add_test(NAME firmware_without_sim_links_no_sim_code
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:autochroma-firmware-nosim>
+          -DWITH_SIM=$<TARGET_FILE:autochroma>
+          -P ${PROJECT_SOURCE_DIR}/tests/layering/check_no_sim_symbols.cmake)
+set_tests_properties(firmware_without_sim_links_no_sim_code PROPERTIES LABELS "unit;layering")
 
 add_subdirectory(statemachine)
 add_subdirectory(planning)

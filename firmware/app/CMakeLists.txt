@@ -1,15 +1,26 @@
-add_library(autochroma_app_support STATIC cli_args.cpp)
+# The two binaries and what they share.
+#   autochroma      the firmware a robot is flashed with: run, segment, and the
+#                   commands of the HAL backends it is linked with
+#   autochroma-lab  the research tools on the simulator: experiment, render,
+#                   vision-demo, the evaluation walk and the plots
+# AUTOCHROMA_WITH_SIM=OFF builds `autochroma` with no simulator (for packages);
+# autochroma-firmware-nosim is that build of it, made in every test build so
+# that a test can prove it links no simulator code.
+include(GNUInstallDirs)
+option(AUTOCHROMA_WITH_SIM "Link the simulator into autochroma as its default backend" ON)
+
+# --- Firmware: no simulator type below this line until the sim-side section.
+add_library(autochroma_app_support STATIC cli_args.cpp data_path.cpp dispatch.cpp)
 target_include_directories(autochroma_app_support PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
+target_compile_definitions(autochroma_app_support
+  PRIVATE AUTOCHROMA_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/autochroma")
 target_link_libraries(autochroma_app_support PUBLIC autochroma_base PRIVATE autochroma_options)
 
-# A learning run in the simulator and its evaluation: what `run` and
-# `experiment` share, and what the integration tests drive.
-add_library(autochroma_run STATIC learning_run.cpp evaluation.cpp localization_test.cpp
-                                  run_report.cpp run_trace.cpp experiment_tables.cpp)
+# A learning run on any RobotHal, and what it leaves on disk.
+add_library(autochroma_run STATIC learning_run.cpp run_output.cpp)
 target_link_libraries(autochroma_run
-  PUBLIC autochroma_app_support autochroma_color_learning_robot autochroma_sim
-         autochroma_world_file autochroma_proto autochroma_perception
-         autochroma_image_io
+  PUBLIC autochroma_app_support autochroma_color_learning_robot autochroma_world_file
+         autochroma_proto autochroma_image_io
   PRIVATE autochroma_options)
 
 # `run --telemetry URL`: the run streamed over a byte link (issue 5).
@@ -18,27 +29,70 @@ target_link_libraries(autochroma_run_telemetry
   PUBLIC autochroma_run autochroma_telemetry autochroma_robot_params autochroma_hal_linux
   PRIVATE autochroma_options)
 
-# `freespace` and `experiment freespace`: seed 001 in the simulator (issue 7).
-find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
-add_library(autochroma_freespace_run STATIC freespace_run.cpp freespace_report.cpp
-                                            freespace_pictures.cpp freespace_sweep.cpp
-                                            freespace_plots.cpp freespace_experiment.cpp)
-target_link_libraries(autochroma_freespace_run
-  PUBLIC autochroma_app_support autochroma_free_space_robot autochroma_sim
-         autochroma_world_file autochroma_image_io
-  PRIVATE OpenCV::imgproc autochroma_options)
-
-# `freespace --telemetry URL`.
-add_library(autochroma_freespace_telemetry STATIC freespace_telemetry.cpp)
-target_link_libraries(autochroma_freespace_telemetry
-  PUBLIC autochroma_freespace_run autochroma_telemetry autochroma_hal_linux
+# The firmware's commands; the backends come from one of the two libraries below.
+add_library(autochroma_firmware_commands STATIC run_command.cpp segment_command.cpp)
+target_link_libraries(autochroma_firmware_commands
+  PUBLIC autochroma_run autochroma_run_telemetry autochroma_learning autochroma_image_io
   PRIVATE autochroma_options)
 
-find_package(Threads REQUIRED)  # experiment --jobs
-add_executable(autochroma main.cpp vision_demo.cpp segment_command.cpp render_command.cpp
-                          run_command.cpp experiment_command.cpp freespace_command.cpp)
-target_link_libraries(autochroma PRIVATE autochroma_app_support autochroma_run
-                      autochroma_freespace_run autochroma_freespace_telemetry
-                      autochroma_run_telemetry autochroma_learning
-                      autochroma_image_io autochroma_sim autochroma_world_file
-                      Threads::Threads autochroma_options)
+add_library(autochroma_backends_none STATIC no_backends.cpp)
+target_link_libraries(autochroma_backends_none PRIVATE autochroma_app_support autochroma_proto
+                      autochroma_options)
+
+# --- The simulator side: the sim HAL's runs, their ground truth and judging.
+if(AUTOCHROMA_WITH_SIM OR AUTOCHROMA_BUILD_TESTS OR AUTOCHROMA_BUILD_BENCH)
+  add_library(autochroma_sim_run STATIC sim_learning_run.cpp sim_run_backend.cpp evaluation.cpp
+                                        localization_test.cpp run_report.cpp run_trace.cpp)
+  target_link_libraries(autochroma_sim_run
+    PUBLIC autochroma_run autochroma_sim autochroma_perception autochroma_image_io
+    PRIVATE autochroma_options)
+
+  # `freespace` and `experiment freespace`: seed 001 in the simulator (issue 7).
+  find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
+  add_library(autochroma_freespace_run STATIC freespace_run.cpp freespace_report.cpp
+                                              freespace_pictures.cpp freespace_sweep.cpp
+                                              freespace_plots.cpp freespace_experiment.cpp)
+  target_link_libraries(autochroma_freespace_run
+    PUBLIC autochroma_app_support autochroma_free_space_robot autochroma_sim
+           autochroma_world_file autochroma_image_io autochroma_run
+    PRIVATE OpenCV::imgproc autochroma_options)
+
+  # `freespace --telemetry URL`.
+  add_library(autochroma_freespace_telemetry STATIC freespace_telemetry.cpp)
+  target_link_libraries(autochroma_freespace_telemetry
+    PUBLIC autochroma_freespace_run autochroma_telemetry autochroma_hal_linux
+    PRIVATE autochroma_options)
+
+  add_library(autochroma_backends_sim STATIC sim_backends.cpp freespace_command.cpp)
+  target_link_libraries(autochroma_backends_sim
+    PUBLIC autochroma_sim_run autochroma_freespace_run autochroma_freespace_telemetry
+    PRIVATE autochroma_options)
+
+  # The experiments' tables, apart so that tests check their arithmetic.
+  add_library(autochroma_experiment_tables STATIC experiment_tables.cpp)
+  target_link_libraries(autochroma_experiment_tables PUBLIC autochroma_sim_run
+                        PRIVATE autochroma_options)
+
+  find_package(Threads REQUIRED)  # experiment --jobs
+  add_executable(autochroma-lab lab_main.cpp experiment_command.cpp render_command.cpp
+                                vision_demo.cpp)
+  target_link_libraries(autochroma-lab PRIVATE autochroma_app_support autochroma_sim_run
+                        autochroma_experiment_tables autochroma_freespace_run
+                        autochroma_learning autochroma_image_io autochroma_sim
+                        autochroma_world_file Threads::Threads autochroma_options)
+endif()
+
+add_executable(autochroma main.cpp)
+if(AUTOCHROMA_WITH_SIM)
+  target_link_libraries(autochroma PRIVATE autochroma_firmware_commands autochroma_backends_sim
+                        autochroma_options)
+else()
+  target_link_libraries(autochroma PRIVATE autochroma_firmware_commands autochroma_backends_none
+                        autochroma_options)
+endif()
+
+if(AUTOCHROMA_BUILD_TESTS)
+  add_executable(autochroma-firmware-nosim main.cpp)
+  target_link_libraries(autochroma-firmware-nosim PRIVATE autochroma_firmware_commands
+                        autochroma_backends_none autochroma_options)
+endif()

@@ -19,10 +19,11 @@
 
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
+#include "app/data_path.hpp"
 #include "app/evaluation.hpp"
 #include "app/experiment_tables.hpp"
 #include "app/freespace_experiment.hpp"
-#include "app/learning_run.hpp"
+#include "app/sim_learning_run.hpp"
 #include "app/localization_test.hpp"
 #include "app/run_report.hpp"
 #include "planning/world_file.hpp"
@@ -31,8 +32,8 @@ namespace autochroma::app {
 namespace {
 
 constexpr const char* kHelp =
-    R"(usage: autochroma experiment table1|table2|freespace [--out DIR] [--trials N]
-                             [--jobs N] [--worlds DIR]
+    R"(usage: autochroma-lab experiment table1|table2|freespace [--out DIR] [--trials N]
+                                 [--jobs N] [--worlds DIR]
 
 table1  AllGauss, AllHist and GaussHist in lab, corridor1 and corridor2:
         accuracy as mean ± sd over N seeds (default 5), and storage.
@@ -58,7 +59,12 @@ ExperimentRow runJob(const ExperimentJob& job) {
   RunOptions options;
   options.policy = job.policy;
   options.seed = job.seed;
-  const RunResult run = runLearning(world.value(), options);
+  auto ran = runLearningInSim(world.value(), options);
+  if (!ran) {
+    row.error = ran.error();
+    return row;
+  }
+  const SimRunResult& run = ran.value();
   const auto scene = sim::buildScene(world.value());
   if (!scene) {
     row.error = scene.error();
@@ -117,6 +123,27 @@ std::vector<ExperimentRow> runAll(const std::vector<ExperimentJob>& jobs, int th
   return rows;
 }
 
+// A trial that failed (a world that does not load, a scene that does not
+// build) is no result: the tables are written only when some trial ran, and
+// any failure makes the command fail, naming the first.
+bool reportFailures(const std::vector<ExperimentRow>& rows) {
+  size_t failed = 0;
+  const ExperimentRow* first = nullptr;
+  for (const ExperimentRow& r : rows) {
+    if (r.ok) continue;
+    ++failed;
+    if (first == nullptr) first = &r;
+  }
+  if (failed == 0) return false;
+  std::fprintf(stderr, "autochroma-lab experiment: %zu of %zu trials failed; the first: %s: %s\n",
+               failed, rows.size(), first->job.world_path.c_str(), first->error.c_str());
+  return true;
+}
+
+bool allFailed(const std::vector<ExperimentRow>& rows) {
+  return std::none_of(rows.begin(), rows.end(), [](const ExperimentRow& r) { return r.ok; });
+}
+
 int table1(const std::string& worlds, const std::string& out, int trials, int jobs) {
   std::vector<ExperimentJob> list;
   const char* names[] = {"lab", "corridor1", "corridor2"};
@@ -130,18 +157,20 @@ int table1(const std::string& worlds, const std::string& out, int trials, int jo
     }
   }
   const std::vector<ExperimentRow> rows = runAll(list, jobs);
+  const bool failures = reportFailures(rows);
+  if (allFailed(rows)) return 1;
   const auto [md, csv] = table1Tables({std::begin(names), std::end(names)},
                                       {std::begin(policies), std::end(policies)}, rows, trials);
   for (const auto& [path, text] :
        {std::pair{out + "/table1.md", md}, std::pair{out + "/table1.csv", csv},
         std::pair{out + "/table1-runs.csv", runsCsv(rows)}}) {
     if (const auto st = writeText(path, text); !st) {
-      std::fprintf(stderr, "autochroma experiment: %s\n", st.error().c_str());
+      std::fprintf(stderr, "autochroma-lab experiment: %s\n", st.error().c_str());
       return 1;
     }
   }
   std::fputs(md.c_str(), stdout);
-  return 0;
+  return failures ? 1 : 0;
 }
 
 int table2(const std::string& worlds, const std::string& out, int trials, int jobs) {
@@ -151,7 +180,7 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
     if (e.path().extension() == ".textproto") configs.push_back(e.path().string());
   }
   if (ec || configs.empty()) {
-    std::fprintf(stderr, "autochroma experiment: %s/configs: no configurations found\n",
+    std::fprintf(stderr, "autochroma-lab experiment: %s/configs: no configurations found\n",
                  worlds.c_str());
     return 1;
   }
@@ -164,6 +193,8 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
     }
   }
   const std::vector<ExperimentRow> rows = runAll(list, jobs);
+  const bool failures = reportFailures(rows);
+  if (allFailed(rows)) return 1;
   std::vector<std::string> names;
   for (const std::string& c : configs)
     names.push_back(std::filesystem::path(c).stem().string());
@@ -172,12 +203,12 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
        {std::pair{out + "/table2.md", md}, std::pair{out + "/table2.csv", csv},
         std::pair{out + "/table2-runs.csv", runsCsv(rows)}}) {
     if (const auto st = writeText(path, text); !st) {
-      std::fprintf(stderr, "autochroma experiment: %s\n", st.error().c_str());
+      std::fprintf(stderr, "autochroma-lab experiment: %s\n", st.error().c_str());
       return 1;
     }
   }
   std::fputs(md.c_str(), stdout);
-  return 0;
+  return failures ? 1 : 0;
 }
 
 }  // namespace
@@ -185,7 +216,7 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
 int experimentCommand(int argc, char** argv) {
   const auto parsed = parseArgs(argc, argv, 2, {{"out", "trials", "jobs", "worlds"}, {}});
   if (!parsed) {
-    std::fprintf(stderr, "autochroma experiment: %s\n", parsed.error().c_str());
+    std::fprintf(stderr, "autochroma-lab experiment: %s\n", parsed.error().c_str());
     return 2;
   }
   const Args& args = parsed.value();
@@ -195,7 +226,7 @@ int experimentCommand(int argc, char** argv) {
   }
   const std::string table = args.positional[0];
   if (table != "table1" && table != "table2" && table != "freespace") {
-    std::fprintf(stderr, "autochroma experiment: '%s' is not table1, table2 or freespace\n",
+    std::fprintf(stderr, "autochroma-lab experiment: '%s' is not table1, table2 or freespace\n",
                  table.c_str());
     return 2;
   }
@@ -204,17 +235,17 @@ int experimentCommand(int argc, char** argv) {
   const auto jobs = args.getInt("jobs", 1);
   if (!trials || !jobs || trials.value() < 1 || trials.value() > 1000 || jobs.value() < 1 ||
       jobs.value() > 64) {
-    std::fprintf(stderr, "autochroma experiment: --trials must be 1..1000 and --jobs 1..64\n");
+    std::fprintf(stderr, "autochroma-lab experiment: --trials must be 1..1000 and --jobs 1..64\n");
     return 2;
   }
   const std::string out = args.get("out", "out/experiments");
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) {
-    std::fprintf(stderr, "autochroma experiment: %s: %s\n", out.c_str(), ec.message().c_str());
+    std::fprintf(stderr, "autochroma-lab experiment: %s: %s\n", out.c_str(), ec.message().c_str());
     return 1;
   }
-  const std::string worlds = args.get("worlds", "worlds");
+  const std::string worlds = findDataFile(args.get("worlds", "worlds"));
   const int n = static_cast<int>(trials.value());
   const int j = static_cast<int>(jobs.value());
   if (table == "freespace") return freeSpaceExperiment(worlds, out, n, j);

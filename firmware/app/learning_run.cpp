@@ -1,7 +1,6 @@
 #include "app/learning_run.hpp"
 
 #include <chrono>
-#include <stdexcept>
 
 #include "color_learning/color_learning_machine.hpp"
 #include "color_learning/runner.hpp"
@@ -84,26 +83,20 @@ color_learning::ColorLearningParams learningParams(const world::World& world,
   return params;
 }
 
-RunResult runLearning(const world::World& world, const RunOptions& options) {
+RunResult runLearning(hal::RobotHal& robot, const planning::WorldModel& model,
+                      const hal::Pose2D& start, const color_learning::ColorLearningParams& base,
+                      const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const auto scene = sim::buildScene(world);
-  if (!scene) throw std::invalid_argument(scene.error());
-  const hal::CameraIntrinsics intrinsics = planning::cameraIntrinsics(world);
-  sim::Renderer renderer(scene.value(), intrinsics);
-  const planning::WorldModel model = planning::toWorldModel(world);
-  const hal::Pose2D start = planning::startPose(world);
-
-  hal::ManualClock clock;
-  sim::SimRobot robot(scene.value(), sim::simRobotParams(world), start,
-                      planning::cameraHeight(world), options.seed * 3 + 1);
-  sim::SimCamera camera(renderer, robot, clock, options.seed * 3 + 2);
+  hal::Camera& camera = robot.camera();
+  hal::Locomotion& legs = robot.locomotion();
+  const hal::Clock& clock = robot.clock();
 
   RunResult result;
   result.map = std::make_unique<vision::ColorMap>(vision::Quantizer{}, model.colors);
-  color_learning::ColorLearningParams params = learningParams(world, options.policy);
+  color_learning::ColorLearningParams params = base;
   planning::PlannerWeights weights;
   if (options.hook != nullptr) options.hook->configure(params, weights);
-  color_learning::RobotContext ctx(model, weights, params, camera, robot, clock, *result.map, start,
+  color_learning::RobotContext ctx(model, weights, params, camera, legs, clock, *result.map, start,
                                    options.seed * 3 + 3);
   color_learning::Machine machine(color_learning::states(), color_learning::transitions(),
                                   color_learning::eventNames(), color_learning::kIdle, ctx, clock);
@@ -114,21 +107,19 @@ RunResult runLearning(const world::World& world, const RunOptions& options) {
     options.hook->onRunStart(RunScope{machine, ctx, clock, *result.map, model});
   machine.start();
   machine.dispatch(hsm::Event::of(color_learning::kStart));
-  color_learning::Runner runner(machine, ctx, camera, robot);
+  color_learning::Runner runner(machine, ctx, camera, legs);
 
-  const double dt = 1.0 / intrinsics.frame_rate_hz;
-  const auto dt_us = static_cast<int64_t>(dt * 1e6);
+  const double period_s = 1.0 / camera.intrinsics().frame_rate_hz;
   while (runner.step()) {
     ++result.frames;
     if (options.on_frame) {
       const std::string path = machine.activePath();
-      options.on_frame(FrameTrace{static_cast<double>(clock.nowUs()) * 1e-6, path, ctx, robot,
-                                  camera.lastView(), *result.map});
+      options.on_frame(
+          FrameTrace{static_cast<double>(clock.nowUs()) * 1e-6, path, ctx, *result.map});
     }
     if (options.hook != nullptr) options.hook->onStep();
     if (static_cast<double>(clock.nowUs()) * 1e-6 >= options.max_sim_time_s) break;
-    clock.advanceUs(dt_us);
-    robot.advance(dt);
+    robot.endCycle(period_s);
   }
   machine.setObserver(nullptr);
 
@@ -149,7 +140,6 @@ RunResult runLearning(const world::World& world, const RunOptions& options) {
     o.learnt_at_s = r.learnt_at_s;
     result.colors.push_back(o);
   }
-  result.true_pose = robot.truePose();
   result.believed_pose = ctx.pose();
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -1,7 +1,9 @@
-// One autonomous learning run in the simulator: Algorithm 1 on the sim HAL,
-// from the world's start pose to Done, with a manual clock stepped a camera
-// frame at a time, so a run takes as long as the computer needs and not as
-// long as the robot would.
+// One autonomous learning run: Algorithm 1 on a robot's HAL, from the start
+// pose to Done, a camera frame per control cycle. The loop knows the robot
+// only as a hal::RobotHal: the simulator's (whose cycles end when the world
+// has moved on, so a run takes as long as the computer needs) or a real one's.
+// What only a simulator knows (the true pose, ground truth) reaches its
+// observers on the simulator side (sim_learning_run.hpp), never this loop.
 #pragma once
 
 #include <cstdint>
@@ -13,8 +15,7 @@
 #include "color_learning/color_learning_machine.hpp"
 #include "color_learning/robot_context.hpp"
 #include "learning/color_learner.hpp"
-#include "sim/renderer.hpp"
-#include "sim/sim_robot.hpp"
+#include "hal/robot.hpp"
 #include "vision/color_map.hpp"
 #include "world.pb.h"
 
@@ -31,12 +32,10 @@ struct StateChange {
 
 // One camera frame of a run, as the machine saw it: what `run --trace` logs.
 struct FrameTrace {
-  double sim_time_s = 0.0;
+  double sim_time_s = 0.0;  // the robot's clock
   const std::string& path;  // the machine's active state path
   const color_learning::RobotContext& context;
-  const sim::SimRobot& robot;
-  const sim::RenderedView& view;  // the frame and its ground truth
-  const vision::ColorMap& map;    // as the frame was segmented with it
+  const vision::ColorMap& map;  // as the frame was segmented with it
 };
 
 struct RunResult;
@@ -94,15 +93,18 @@ struct RunResult {
   std::vector<ColorOutcome> colors;
   std::vector<vision::ColorModel> models;
   std::unique_ptr<vision::ColorMap> map;
-  hal::Pose2D true_pose;      // where the robot ended
-  hal::Pose2D believed_pose;  // where it thinks it is
+  hal::Pose2D believed_pose;  // where it thinks it ended
 };
 
 // The colour-learning parameters for a world: its camera and policy.
 color_learning::ColorLearningParams learningParams(const world::World& world,
                                                    learning::ModelPolicy policy);
 
-RunResult runLearning(const world::World& world, const RunOptions& options);
+// Runs on `robot` from `start`, which the robot is told (a known start pose)
+// until Done, Aborted or max_sim_time_s on the robot's clock.
+RunResult runLearning(hal::RobotHal& robot, const planning::WorldModel& world,
+                      const hal::Pose2D& start, const color_learning::ColorLearningParams& params,
+                      const RunOptions& options);
 
 // Seed 000's planning success: the run finished and every colour the world
 // says localisation needs was learnt and validated.

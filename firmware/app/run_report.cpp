@@ -1,6 +1,5 @@
 #include "app/run_report.hpp"
 
-#include <google/protobuf/text_format.h>
 
 #include <cstdio>
 #include <span>
@@ -10,30 +9,6 @@
 
 namespace autochroma::app {
 namespace {
-
-void fillModel(const vision::ColorModel& m, models::ColorModel& out) {
-  if (const auto* g = std::get_if<vision::GaussianModel>(&m)) {
-    out.set_type(models::GAUSSIAN);
-    const vision::Vec3 var = g->variance();
-    for (int c = 0; c < 3; ++c) {
-      out.mutable_gaussian()->add_mean(g->mean()[c]);
-      out.mutable_gaussian()->add_variance(var[c]);
-    }
-  } else if (const auto* h = std::get_if<vision::HistogramModel>(&m)) {
-    out.set_type(models::HISTOGRAM);
-    models::Histogram& hist = *out.mutable_histogram();
-    for (uint16_t b : h->bins())
-      hist.add_bins(b);
-    hist.set_total(h->total());
-    hist.set_smoothed(h->smoothing() != vision::HistogramSmoothing::kNone);
-    h->forEachBin([&](const vision::HistogramModel::Bin& bin) {
-      hist.add_bin_index(bin.index);
-      hist.add_bin_count(bin.count);
-    });
-  } else {
-    out.set_type(models::NONE);
-  }
-}
 
 void localizationJson(JsonWriter& json, const LocalizationSummary& s) {
   json.beginObject()
@@ -69,26 +44,6 @@ size_t totalStorage(const RunResult& run) {
   for (const ColorOutcome& c : run.colors)
     total += c.storage_bytes;
   return total;
-}
-
-models::ColorModels modelsMessage(const RunReport& r) {
-  models::ColorModels msg;
-  msg.set_world(r.world);
-  msg.set_policy(r.model);
-  msg.set_seed(r.seed);
-  for (size_t c = 0; c < r.run->colors.size(); ++c) {
-    const ColorOutcome& o = r.run->colors[c];
-    models::ColorModel& m = *msg.add_colors();
-    m.set_name(o.name);
-    fillModel(r.run->models[c], m);
-    m.set_samples(o.samples);
-    m.set_p_value(o.p_value);
-    m.set_storage_bytes(o.storage_bytes);
-    m.set_valid(o.valid);
-    m.set_attempts(o.attempts);
-    m.set_learnt_at_s(o.learnt_at_s);
-  }
-  return msg;
 }
 
 std::string reportJson(const RunReport& r) {
@@ -226,9 +181,5 @@ std::string reportMarkdown(const RunReport& r) {
   return md;
 }
 
-base::Status writeText(const std::string& path, const std::string& text) {
-  return base::writeFileAtomically(
-      path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
-}
 
 }  // namespace autochroma::app

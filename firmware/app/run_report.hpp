@@ -10,8 +10,8 @@
 #include "app/evaluation.hpp"
 #include "app/learning_run.hpp"
 #include "app/localization_test.hpp"
+#include "app/run_output.hpp"
 #include "base/expected.hpp"
-#include "models.pb.h"
 
 namespace autochroma::app {
 
@@ -31,10 +31,8 @@ struct RunReport {
 };
 
 size_t totalStorage(const RunResult& run);
-models::ColorModels modelsMessage(const RunReport& report);
 std::string reportJson(const RunReport& report);
 std::string reportMarkdown(const RunReport& report);
-base::Status writeText(const std::string& path, const std::string& text);
 // printf of up to four numbers into a string, for the tables and reports.
 std::string fmt(const char* format, double a, double b = 0, double c = 0, double d = 0);
 

@@ -53,12 +53,13 @@ RunTrace::~RunTrace() {
   std::fclose(csv_);
 }
 
-void RunTrace::onFrame(const FrameTrace& f) {
+void RunTrace::onFrame(const SimFrame& sf) {
+  const FrameTrace& f = sf.frame;
   const color_learning::RobotContext& c = f.context;
   const int color = c.currentColor();
   const std::string name = color >= 0 ? world_.colors[static_cast<size_t>(color)] : "";
   const hal::Pose2D& b = c.pose();
-  const hal::Pose2D& t = f.robot.truePose();
+  const hal::Pose2D& t = sf.robot.robot().truePose();
   const hal::Pose2D& g = c.targetPose();
   const planning::ImageBox& p = c.predictedBox();
   const planning::ImageBox& s = c.sampleBox();
@@ -92,17 +93,17 @@ void RunTrace::onFrame(const FrameTrace& f) {
   std::fputc('\n', csv_);
   const bool validating = f.path.find("Validating") != std::string::npos &&
                           last_path_.find("Validating") == std::string::npos;
-  if (validating) snapshot(f, "valid-check");
+  if (validating) snapshot(sf, "valid-check");
   if (next_snapshot_ < snapshot_times_s_.size() &&
       f.sim_time_s >= snapshot_times_s_[next_snapshot_]) {
-    snapshot(f, "at");
+    snapshot(sf, "at");
     while (next_snapshot_ < snapshot_times_s_.size() &&
            f.sim_time_s >= snapshot_times_s_[next_snapshot_])
       ++next_snapshot_;
   }
   // The colour changed without this one being learnt: it was given up.
   if (last_color_ >= 0 && color != last_color_ && !c.learnt(last_color_))
-    snapshot(f, "gave-up-" + world_.colors[static_cast<size_t>(last_color_)]);
+    snapshot(sf, "gave-up-" + world_.colors[static_cast<size_t>(last_color_)]);
   last_path_ = f.path;
   last_color_ = color;
 }
@@ -113,9 +114,10 @@ void RunTrace::snapshotAt(std::vector<double> times_s) {
   next_snapshot_ = 0;
 }
 
-void RunTrace::snapshot(const FrameTrace& f, const std::string& why) {
+void RunTrace::snapshot(const SimFrame& sf, const std::string& why) {
+  const FrameTrace& f = sf.frame;
   const color_learning::RobotContext& c = f.context;
-  vision::RgbImage frame = vision::frameToRgb(f.view.frame.view());
+  vision::RgbImage frame = vision::frameToRgb(sf.robot.lastView().frame.view());
   drawBox(frame, c.predictedBox(), {{255, 255, 0}});
   drawBox(frame, c.sampleBox(), {{0, 255, 255}});
   const vision::RgbImage labels = vision::labelsToRgb(c.labels(), f.map);

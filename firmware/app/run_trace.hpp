@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/learning_run.hpp"
+#include "app/sim_learning_run.hpp"
 #include "base/expected.hpp"
 #include "planning/world_model.hpp"
 
@@ -25,14 +25,14 @@ class RunTrace {
   RunTrace(const RunTrace&) = delete;
   RunTrace& operator=(const RunTrace&) = delete;
 
-  void onFrame(const FrameTrace& frame);
+  void onFrame(const SimFrame& frame);
   // Also a picture at the first frame at or after each of these simulated
   // times (seconds).
   void snapshotAt(std::vector<double> times_s);
 
  private:
   RunTrace(std::string dir, std::FILE* csv, const planning::WorldModel& world);
-  void snapshot(const FrameTrace& frame, const std::string& why);
+  void snapshot(const SimFrame& frame, const std::string& why);
 
   std::string dir_;
   std::FILE* csv_;

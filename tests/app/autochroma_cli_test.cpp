@@ -122,8 +122,18 @@ class AutochromaCli : public ::testing::Test {
   // Runs `autochroma ARGS` in the temporary directory (so default output
   // directories land there too), capturing stdout and stderr in files.
   RunResult run(const std::vector<std::string>& args) const {
+    return runBinary(binaryFor(args), args);
+  }
+  // The research tools are in autochroma-lab, the rest in the firmware.
+  static const char* binaryFor(const std::vector<std::string>& args) {
+    if (!args.empty() &&
+        (args[0] == "vision-demo" || args[0] == "render" || args[0] == "experiment"))
+      return AUTOCHROMA_LAB_BINARY;
+    return AUTOCHROMA_BINARY;
+  }
+  RunResult runBinary(const char* binary, const std::vector<std::string>& args) const {
     std::string command = std::string("cd ").append(quote(dir_.string())).append(" && ");
-    command.append(quote(AUTOCHROMA_BINARY));
+    command.append(quote(binary));
     for (const std::string& a : args)
       command.append(" ").append(quote(a));
     command.append(" >").append(quote(path("stdout.txt").string()));
@@ -245,8 +255,12 @@ TEST_F(AutochromaCli, HelpForEveryCommandExits0WithUsage) {
     std::vector<std::string> args;
     std::string mentions;
   };
-  const std::vector<Case> cases{{{"--help"}, "vision-demo"},
+  const std::vector<Case> cases{{{"--help"}, "run"},
                                 {{"-h"}, "segment"},
+                                {{"run", "--help"}, "--hal NAME"},
+                                {{"freespace", "--help"}, "--world"},
+                                {{"experiment", "--help"}, "table2"},
+                                {{"render", "--help"}, "--world"},
                                 {{"vision-demo", "--help"}, "--model gausshist|allgauss|allhist"},
                                 {{"segment", "--help"}, "--map FILE IMAGE..."}};
   for (const Case& c : cases) {
@@ -346,6 +360,53 @@ TEST_F(AutochromaCli, SegmentRejectsBadMinArea) {
     EXPECT_THAT(r.err, HasSubstr("--min-area")) << area;
     EXPECT_THAT(r.err, Not(HasSubstr("a.png"))) << area;
   }
+}
+
+TEST_F(AutochromaCli, TheLabHoldsTheResearchToolsAndTheFirmwareDoesNot) {
+  const RunResult lab = runBinary(AUTOCHROMA_LAB_BINARY, {"--help"});
+  EXPECT_EQ(lab.exit_code, 0) << describe(lab);
+  EXPECT_THAT(lab.out, StartsWith("usage: autochroma-lab"));
+  for (const char* tool : {"experiment", "render", "vision-demo"}) {
+    EXPECT_THAT(lab.out, HasSubstr(tool));
+    const RunResult r = runBinary(AUTOCHROMA_BINARY, {tool, "--help"});
+    EXPECT_EQ(r.exit_code, 2) << tool << "\n" << describe(r);
+    EXPECT_THAT(r.err, HasSubstr(std::string("unknown command '") + tool + "'"));
+  }
+}
+
+TEST_F(AutochromaCli, AnExperimentWhoseTrialsAllFailExitsNonZeroAndWritesNoTable) {
+  fs::create_directories(path("worlds"));
+  const RunResult r = run({"experiment", "table1", "--trials", "1", "--worlds",
+                           path("worlds").string(), "--out", path("x").string()});
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("9 of 9 trials failed"));
+  EXPECT_THAT(r.err, HasSubstr("lab.textproto"));
+  EXPECT_FALSE(fs::exists(path("x/table1.md")));
+  EXPECT_FALSE(fs::exists(path("x/table1.csv")));
+}
+
+TEST_F(AutochromaCli, RunFindsTheWorldFromAnotherDirectory) {
+  // The temporary directory has no worlds/; the run must still find the
+  // repository's (here: above the build tree the binary is in).
+  const RunResult r = run({"run", "--world", "worlds/lab.textproto", "--max-time", "1",
+                           "--skip-localization", "--out", path("o").string()});
+  EXPECT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_TRUE(fs::is_regular_file(path("o/colormap.bin")));
+  EXPECT_TRUE(fs::is_regular_file(path("o/report.json")));
+}
+
+TEST_F(AutochromaCli, TheFirmwareWithoutTheSimulatorSaysItHasNoBackend) {
+  const RunResult help = runBinary(AUTOCHROMA_NOSIM_BINARY, {"--help"});
+  EXPECT_EQ(help.exit_code, 0) << describe(help);
+  EXPECT_THAT(help.out, Not(HasSubstr("freespace")));
+  const RunResult r =
+      runBinary(AUTOCHROMA_NOSIM_BINARY,
+                {"run", "--world", std::string(AUTOCHROMA_SOURCE_DIR) + "/worlds/lab.textproto"});
+  EXPECT_EQ(r.exit_code, 2) << describe(r);
+  EXPECT_THAT(r.err, HasSubstr("no HAL backend"));
+  const RunResult sim =
+      runBinary(AUTOCHROMA_NOSIM_BINARY, {"run", "--hal", "sim", "--world", "w.textproto"});
+  EXPECT_EQ(sim.exit_code, 2) << describe(sim);
 }
 
 }  // namespace

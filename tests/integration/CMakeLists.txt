@@ -1,7 +1,7 @@
 # Short end-to-end runs of Algorithm 1 in the simulator, on a small world, and
 # perception on rendered frames of the lab.
 autochroma_test(integration_tests SOURCES learning_run_test.cpp perception_render_test.cpp
-                LIBS autochroma_run)
+                LIBS autochroma_sim_run)
 target_compile_definitions(integration_tests
   PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 

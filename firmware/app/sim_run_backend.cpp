@@ -1,0 +1,162 @@
+#include "app/sim_run_backend.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "app/evaluation.hpp"
+#include "app/localization_test.hpp"
+#include "app/run_report.hpp"
+#include "app/run_trace.hpp"
+#include "app/sim_learning_run.hpp"
+#include "planning/world_file.hpp"
+#include "vision/image_io.hpp"
+#include "vision/segmentation.hpp"
+#include "vision/visualize.hpp"
+
+namespace autochroma::app {
+namespace {
+
+constexpr const char* kSimHelp =
+    R"(  --skip-localization  sim: leave out the localisation test (faster)
+  --trace DIR   sim: write DIR/trace.csv (state, believed and true poses and boxes
+                every frame) and a PNG at every Valid() check and every colour given up
+  --trace-at S,...  sim: and a PNG at each of these simulated times (seconds)
+)";
+
+// Test views in rows, each original beside segmented.
+vision::RgbImage segmentedViews(const vision::ColorMap& map, sim::Renderer& renderer,
+                                const std::vector<hal::Pose2D>& views, double lens, size_t count) {
+  base::Random rng(99);
+  sim::RenderedView view;
+  vision::LabelImage labels;
+  std::vector<vision::RgbImage> rows;
+  for (size_t i = 0; i < std::min(count, views.size()); ++i) {
+    renderer.render({views[i].x_m, views[i].y_m, lens, views[i].theta_rad, 0.0}, rng, view);
+    vision::segment(view.frame.view(), map, labels);
+    const vision::RgbImage a = vision::frameToRgb(view.frame.view());
+    const vision::RgbImage b = vision::labelsToRgb(labels, map);
+    rows.push_back(vision::sideBySide({&a, &b}));
+  }
+  if (rows.empty()) return {};
+  constexpr int kGap = 4;
+  vision::RgbImage out(rows[0].width, static_cast<int>(rows.size()) * (rows[0].height + kGap));
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const int y0 = static_cast<int>(r) * (rows[0].height + kGap);
+    for (int y = 0; y < rows[r].height; ++y)
+      std::copy_n(rows[r].at(0, y), rows[r].width * 3, out.at(0, y0 + y));
+  }
+  return out;
+}
+
+class SimRunSession final : public RunSession {
+ public:
+  SimRunSession(const RunRequest& request, std::unique_ptr<sim::LeggedRobotHal> robot)
+      : request_(request), model_(planning::toWorldModel(request.world)), robot_(std::move(robot)) {}
+
+  // --trace DIR [--trace-at S,...], when asked.
+  base::Status openTrace() {
+    if (request_.args.get("trace").empty()) return base::Ok{};
+    auto opened = RunTrace::open(request_.args.get("trace"), model_);
+    if (!opened) return base::Error{opened.error()};
+    trace_ = std::move(opened).value();
+    const auto times = request_.args.getSeconds("trace-at");
+    if (!times) return base::Error{times.error()};
+    trace_->snapshotAt(times.value());
+    return base::Ok{};
+  }
+
+  hal::RobotHal& robot() override { return *robot_; }
+  hal::Pose2D start() const override { return planning::startPose(request_.world); }
+  void observe(RunOptions& options) override {
+    if (!trace_) return;
+    options.on_frame = [this](const FrameTrace& f) { trace_->onFrame(SimFrame{f, *robot_}); };
+  }
+  base::Expected<std::vector<std::string>> finish(const RunResult& run) override;
+
+ private:
+  const RunRequest& request_;
+  const planning::WorldModel model_;  // the trace's
+  std::unique_ptr<sim::LeggedRobotHal> robot_;
+  std::unique_ptr<RunTrace> trace_;
+};
+
+base::Expected<std::vector<std::string>> SimRunSession::finish(const RunResult& run) {
+  const world::World& world = request_.world;
+  const hal::Pose2D true_pose = robot_->robot().truePose();
+  sim::Renderer renderer(robot_->scene(), planning::cameraIntrinsics(world));
+  const double lens = planning::cameraHeight(world);
+  const std::vector<hal::Pose2D> views = testViews(world);
+  const uint64_t seed = request_.seed;
+  RunReport report;
+  report.world = world.name();
+  report.model = request_.model_name;
+  report.seed = seed;
+  report.run = &run;
+  report.accuracy = segmentationAccuracy(*run.map, renderer, views, lens, seed + 1000);
+  const auto baseline = groundTruthMap(world, renderer, seed + 2000);
+  report.baseline_accuracy = segmentationAccuracy(*baseline, renderer, views, lens, seed + 1000);
+  report.localization_colors.assign(world.localization_colors().begin(),
+                                    world.localization_colors().end());
+  report.planning_success = planningSuccess(world, run);
+  if (!request_.args.has("skip-localization")) {
+    report.localization =
+        localizationTest(world, *run.map, true_pose, run.believed_pose, seed + 3000);
+    report.baseline_localization =
+        localizationTest(world, *baseline, true_pose, run.believed_pose, seed + 3000);
+  }
+
+  const std::string& out = request_.out_dir;
+  const vision::RgbImage segmented = segmentedViews(*run.map, renderer, views, lens, 4);
+  if (const auto st = vision::writePng(segmented, out + "/segmented.png"); !st)
+    return base::Error{st.error()};
+  report.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - request_.started).count();
+  if (const auto st = writeText(out + "/report.json", reportJson(report)); !st)
+    return base::Error{st.error()};
+  if (const auto st = writeText(out + "/report.md", reportMarkdown(report)); !st)
+    return base::Error{st.error()};
+
+  int learnt = 0;
+  for (const ColorOutcome& c : run.colors)
+    learnt += c.valid ? 1 : 0;
+  std::printf(
+      "autochroma run: %s %d/%zu colours in %.1f s robot time (%.1f s wall, %.0fx real time); "
+      "accuracy %.2f %% (ground-truth map %.2f %%); models %zu B; planning %s\n",
+      run.finished ? "learnt" : "stopped at", learnt, run.colors.size(), run.sim_time_s,
+      run.wall_time_s, run.sim_time_s / std::max(run.wall_time_s, 1e-9),
+      100 * report.accuracy.accuracy, 100 * report.baseline_accuracy.accuracy, totalStorage(run),
+      report.planning_success ? "success" : "failure");
+  if (report.localization.ran) {
+    std::printf(
+        "autochroma run: localisation error %.1f cm, %.1f cm, %.1f deg (ground-truth map "
+        "%.1f cm, %.1f cm, %.1f deg)\n",
+        report.localization.x_cm, report.localization.y_cm, report.localization.theta_deg,
+        report.baseline_localization.x_cm, report.baseline_localization.y_cm,
+        report.baseline_localization.theta_deg);
+  }
+  return std::vector<std::string>{"report.json", "report.md", "segmented.png"};
+}
+
+class SimRunBackend final : public RunBackend {
+ public:
+  std::string name() const override { return "sim"; }
+  std::string help() const override { return kSimHelp; }
+  ArgSpec options() const override { return {{"trace", "trace-at"}, {"skip-localization"}}; }
+  base::Expected<std::unique_ptr<RunSession>> open(const RunRequest& request) override {
+    auto robot = buildSimRobot(request.world, request.seed);
+    if (!robot) return base::Error{robot.error()};
+    auto session = std::make_unique<SimRunSession>(request, std::move(robot).value());
+    if (const auto st = session->openTrace(); !st) return base::Error{st.error()};
+    return std::unique_ptr<RunSession>(std::move(session));
+  }
+};
+
+}  // namespace
+
+RunBackend& simRunBackend() {
+  static SimRunBackend backend;
+  return backend;
+}
+
+}  // namespace autochroma::app

@@ -1,0 +1,59 @@
+// The simulated legged robot as a hal::RobotHal: the world's scene, the
+// ray-cast renderer, the ERS-7-like legs and head, and the camera, on a
+// manual clock that each control cycle moves on by its period.
+//
+// What only the simulator knows (the true pose, the last frame's ground
+// truth) is here for the observers the simulator side attaches: traces and
+// scoring. The firmware sees the RobotHal part alone.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "base/expected.hpp"
+#include "hal/robot.hpp"
+#include "sim/renderer.hpp"
+#include "sim/scene.hpp"
+#include "sim/sim_robot.hpp"
+#include "world.pb.h"
+
+namespace autochroma::sim {
+
+// Where and what the robot is, as the world file says: the caller reads
+// these from the world (the world module's conversions), so hal/sim does not
+// depend on it.
+struct LeggedRobotSetup {
+  hal::CameraIntrinsics camera;
+  hal::Pose2D start;
+  double lens_height_m = 0.0;
+  uint64_t seed = 1;  // the legs draw from seed * 3 + 1, the camera's noise from seed * 3 + 2
+};
+
+class LeggedRobotHal final : public hal::RobotHal {
+ public:
+  static base::Expected<std::unique_ptr<LeggedRobotHal>> build(const world::World& world,
+                                                               const LeggedRobotSetup& setup);
+
+  hal::Camera& camera() override { return camera_; }
+  hal::Locomotion& locomotion() override { return robot_; }
+  const hal::Clock& clock() const override { return clock_; }
+  void endCycle(double period_s) override;
+
+  // The simulator's side.
+  const Scene& scene() const { return scene_; }
+  SimRobot& robot() { return robot_; }
+  const SimRobot& robot() const { return robot_; }
+  SimCamera& simCamera() { return camera_; }
+  const RenderedView& lastView() const { return camera_.lastView(); }
+
+ private:
+  LeggedRobotHal(Scene scene, const world::World& world, const LeggedRobotSetup& setup);
+
+  Scene scene_;  // the robot walks into its solids; declared before what uses it
+  Renderer renderer_;
+  hal::ManualClock clock_;
+  SimRobot robot_;
+  SimCamera camera_;
+};
+
+}  // namespace autochroma::sim
