@@ -44,10 +44,13 @@ experiments: build
 	build/release/firmware/app/autochroma-lab experiment table2 --trials 10 --jobs $(JOBS) --out $(OUT)/experiments
 	build/release/firmware/app/autochroma-lab experiment freespace --trials 20 --jobs $(JOBS) --out $(OUT)/experiments
 
-# Regenerates the state diagrams in docs/ from the machines themselves.
+# Regenerates the state diagrams in docs/ from the machines themselves, and
+# the target graph in docs/architecture.md from `cmake --graphviz`.
 diagrams: build
 	AUTOCHROMA_WRITE_DIAGRAMS=1 build/release/tests/statemachine/color_learning_tests \
 	  --gtest_filter='*Diagram*'
+	cmake -DSOURCE_DIR=$(CURDIR) -DWORK_DIR=$(CURDIR)/build/graph -DMODE=diagram \
+	  -P tests/layering/check_layers.cmake
 
 format:
 	find firmware hal tests bench statemachine groundstation proto -name '*.[ch]pp' \

@@ -80,3 +80,20 @@ add_subdirectory(telemetry)
 add_subdirectory(groundstation)
 add_subdirectory(freespace)
 add_subdirectory(freespace_classifier)
+
+# Dependencies point one way (app -> statemachine -> firmware -> hal/proto ->
+# base) and includes match links: read off a fresh configure's
+# `cmake --graphviz` (tests/layering/check_layers.cmake). The second test
+# injects an upward edge and must fail, so the check is known to bite.
+add_test(NAME layering_dependencies_point_down
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering/graph
+          -P ${PROJECT_SOURCE_DIR}/tests/layering/check_layers.cmake)
+add_test(NAME layering_check_rejects_an_upward_edge
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering/injected
+          -DINJECT=autochroma_base->autochroma_vision
+          -P ${PROJECT_SOURCE_DIR}/tests/layering/check_layers.cmake)
+set_tests_properties(layering_check_rejects_an_upward_edge PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(layering_dependencies_point_down layering_check_rejects_an_upward_edge
+  PROPERTIES LABELS "layering")

@@ -36,7 +36,7 @@ target_link_libraries(autochroma_firmware_commands
   PRIVATE autochroma_options)
 
 add_library(autochroma_backends_none STATIC no_backends.cpp)
-target_link_libraries(autochroma_backends_none PRIVATE autochroma_app_support autochroma_proto
+target_link_libraries(autochroma_backends_none PRIVATE autochroma_run
                       autochroma_options)
 
 # --- The simulator side: the sim HAL's runs, their ground truth and judging.

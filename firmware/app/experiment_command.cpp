@@ -1,4 +1,4 @@
-// `autochroma experiment table1|table2`: the paper's two tables, reproduced in
+// `autochroma-lab experiment table1|table2`: the paper's two tables, reproduced in
 // the simulator (seed 000, Experimental Setup and Results).
 //   table1: accuracy (mean ± sd over seeds) and storage of AllGauss, AllHist
 //           and GaussHist in the lab and the two corridors.

@@ -10,6 +10,7 @@
 
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
+#include "app/data_path.hpp"
 #include "app/freespace_pictures.hpp"
 #include "app/freespace_report.hpp"
 #include "app/freespace_run.hpp"
@@ -102,7 +103,7 @@ int freespaceCommand(int argc, char** argv) {
   const auto max_time = args.getInt("max-time", 900);
   if (!max_time || max_time.value() < 1)
     return fail(max_time ? "--max-time must be >= 1" : max_time.error(), 2);
-  const auto world = planning::loadWorld(args.get("world"));
+  const auto world = planning::loadWorld(findDataFile(args.get("world")));
   if (!world) return fail(world.error());
   std::optional<models::FreeSpaceModel> loaded;
   if (!args.get("load-model").empty()) {

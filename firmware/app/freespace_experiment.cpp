@@ -196,7 +196,7 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
   for (const char* maze : kMazes) {
     auto w = planning::loadWorld(worlds_dir + "/" + maze + ".textproto");
     if (!w) {
-      std::fprintf(stderr, "autochroma experiment: %s\n", w.error().c_str());
+      std::fprintf(stderr, "autochroma-lab experiment: %s\n", w.error().c_str());
       return 1;
     }
     worlds.push_back(std::move(w).value());
@@ -336,13 +336,13 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
       const std::string path =
           out + "/freespace-" + kMazes[m] + "-" + (table == 1 ? "hist" : "gmm") + ".png";
       if (auto s = vision::writePng(panelRow(panels), path); !s)
-        std::fprintf(stderr, "autochroma experiment: %s\n", s.error().c_str());
+        std::fprintf(stderr, "autochroma-lab experiment: %s\n", s.error().c_str());
     }
   }
   for (const auto& [path, text] :
        {std::pair{out + "/freespace.md", md}, std::pair{out + "/freespace.csv", csv}}) {
     if (auto s = writeText(path, text); !s) {
-      std::fprintf(stderr, "autochroma experiment: %s\n", s.error().c_str());
+      std::fprintf(stderr, "autochroma-lab experiment: %s\n", s.error().c_str());
       return 1;
     }
   }

@@ -1,4 +1,4 @@
-// `autochroma render --world W --out DIR`: what the simulator's camera sees, and
+// `autochroma-lab render --world W --out DIR`: what the simulator's camera sees, and
 // the ground truth behind it, for looking at a world before learning in it.
 #include <cmath>
 #include <cstdio>
@@ -9,6 +9,7 @@
 
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
+#include "app/data_path.hpp"
 #include "planning/world_file.hpp"
 #include "sim/renderer.hpp"
 #include "vision/image_io.hpp"
@@ -18,7 +19,7 @@ namespace autochroma::app {
 namespace {
 
 constexpr const char* kHelp =
-    R"(usage: autochroma render --world FILE [--pose X,Y,THETA_DEG] [--tilt DEG] [--seed N]
+    R"(usage: autochroma-lab render --world FILE [--pose X,Y,THETA_DEG] [--tilt DEG] [--seed N]
                          [--out DIR]
 
 Renders the simulator's camera view from each of the world's test views (or
@@ -52,7 +53,7 @@ vision::RgbImage truthImage(const sim::RenderedView& view, const std::vector<std
 int renderCommand(int argc, char** argv) {
   const auto parsed = parseArgs(argc, argv, 2, {{"world", "pose", "tilt", "seed", "out"}, {}});
   if (!parsed) {
-    std::fprintf(stderr, "autochroma render: %s\n", parsed.error().c_str());
+    std::fprintf(stderr, "autochroma-lab render: %s\n", parsed.error().c_str());
     return 2;
   }
   const Args& args = parsed.value();
@@ -61,30 +62,30 @@ int renderCommand(int argc, char** argv) {
     return 0;
   }
   if (args.get("world").empty()) {
-    std::fprintf(stderr, "autochroma render: needs --world FILE (see --help)\n");
+    std::fprintf(stderr, "autochroma-lab render: needs --world FILE (see --help)\n");
     return 2;
   }
   const auto seed = args.getInt("seed", 1);
   if (!seed) {
-    std::fprintf(stderr, "autochroma render: %s\n", seed.error().c_str());
+    std::fprintf(stderr, "autochroma-lab render: %s\n", seed.error().c_str());
     return 2;
   }
-  const auto world = planning::loadWorldOrConfig(args.get("world"));
+  const auto world = planning::loadWorldOrConfig(findDataFile(args.get("world")));
   if (!world) {
-    std::fprintf(stderr, "autochroma render: %s\n", world.error().c_str());
+    std::fprintf(stderr, "autochroma-lab render: %s\n", world.error().c_str());
     return 1;
   }
   constexpr double kDeg = std::numbers::pi / 180.0;
   double tilt_deg = 0.0;
   if (!args.get("tilt").empty() && std::sscanf(args.get("tilt").c_str(), "%lf", &tilt_deg) != 1) {
-    std::fprintf(stderr, "autochroma render: --tilt: not a number: %s\n", args.get("tilt").c_str());
+    std::fprintf(stderr, "autochroma-lab render: --tilt: not a number: %s\n", args.get("tilt").c_str());
     return 2;
   }
   std::vector<hal::Pose2D> poses;
   if (!args.get("pose").empty()) {
     double x = 0, y = 0, th = 0;
     if (std::sscanf(args.get("pose").c_str(), "%lf,%lf,%lf", &x, &y, &th) != 3) {
-      std::fprintf(stderr, "autochroma render: --pose: want X,Y,THETA_DEG, got %s\n",
+      std::fprintf(stderr, "autochroma-lab render: --pose: want X,Y,THETA_DEG, got %s\n",
                    args.get("pose").c_str());
       return 2;
     }
@@ -96,14 +97,14 @@ int renderCommand(int argc, char** argv) {
   }
   const auto scene = sim::buildScene(world.value());
   if (!scene) {
-    std::fprintf(stderr, "autochroma render: %s\n", scene.error().c_str());
+    std::fprintf(stderr, "autochroma-lab render: %s\n", scene.error().c_str());
     return 1;
   }
   const std::string out = args.get("out", "out/render");
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) {
-    std::fprintf(stderr, "autochroma render: %s: %s\n", out.c_str(), ec.message().c_str());
+    std::fprintf(stderr, "autochroma-lab render: %s: %s\n", out.c_str(), ec.message().c_str());
     return 1;
   }
   sim::Renderer renderer(scene.value(), planning::cameraIntrinsics(world.value()));
@@ -118,7 +119,7 @@ int renderCommand(int argc, char** argv) {
     const std::string path = out + "/view-" + std::to_string(i) + ".png";
     if (const auto written = vision::writePng(vision::sideBySide({&frame, &truth}), path);
         !written) {
-      std::fprintf(stderr, "autochroma render: %s\n", written.error().c_str());
+      std::fprintf(stderr, "autochroma-lab render: %s\n", written.error().c_str());
       return 1;
     }
     std::printf("%s  pose (%.2f, %.2f, %.0f deg)\n", path.c_str(), poses[i].x_m, poses[i].y_m,

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
@@ -159,10 +160,11 @@ int runCommand(int argc, char** argv) {
   if (!written) return fail(written.error());
   const auto judged = session.value()->finish(run);
   if (!judged) return fail(judged.error());
+  std::vector<std::string> files = std::move(written).value();
+  files.insert(files.end(), judged.value().begin(), judged.value().end());
   std::string names;
-  for (const auto* list : {&written.value(), &judged.value()})
-    for (const std::string& n : *list)
-      names += (names.empty() ? "" : ",") + n;
+  for (const std::string& n : files)
+    names += (names.empty() ? "" : ",") + n;
   std::printf("wrote %s/{%s}\n", out.c_str(), names.c_str());
   return 0;
 }

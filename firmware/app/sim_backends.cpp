@@ -14,8 +14,7 @@ std::span<RunBackend* const> builtInBackends() {
 std::span<const Command> backendCommands() {
   static const Command commands[] = {
       {"freespace",
-       "learn free space in a bird-eye view from the laser (seed 001) on the
-"
+       "learn free space in a bird-eye view from the laser (seed 001) on the\n"
        "                simulated wheeled robot in a maze, and score it",
        freespaceCommand}};
   return commands;

@@ -1,4 +1,4 @@
-// `autochroma vision-demo`: the vision core end to end on the synthetic field.
+// `autochroma-lab vision-demo`: the vision core end to end on the synthetic field.
 // For each of the nine colours, in the paper's order: take the colour's pixels
 // in the training view (the candidate region Algorithm 1 will plan for), keep
 // those the map does not explain yet, choose a Gaussian or a histogram by
@@ -27,7 +27,7 @@ namespace autochroma::app {
 namespace {
 
 constexpr const char* kHelp =
-    R"(usage: autochroma vision-demo [--out DIR] [--model gausshist|allgauss|allhist]
+    R"(usage: autochroma-lab vision-demo [--out DIR] [--model gausshist|allgauss|allhist]
                               [--seed N] [--sigma-gate K]
 
 Learns the nine colours of a synthetic RoboCup field view, builds the colour map,
@@ -83,7 +83,7 @@ base::Status writeText(const std::string& path, const std::string& text) {
 int visionDemoCommand(int argc, char** argv) {
   const auto parsed = parseArgs(argc, argv, 2, {{"out", "model", "seed", "sigma-gate"}, {}});
   if (!parsed) {
-    std::fprintf(stderr, "autochroma vision-demo: %s\n", parsed.error().c_str());
+    std::fprintf(stderr, "autochroma-lab vision-demo: %s\n", parsed.error().c_str());
     return 2;
   }
   const Args& args = parsed.value();
@@ -99,17 +99,17 @@ int visionDemoCommand(int argc, char** argv) {
        {policy ? nullptr : &policy.error(), seed ? nullptr : &seed.error(),
         gate ? nullptr : &gate.error()}) {
     if (error != nullptr) {
-      std::fprintf(stderr, "autochroma vision-demo: %s\n", error->c_str());
+      std::fprintf(stderr, "autochroma-lab vision-demo: %s\n", error->c_str());
       return 2;
     }
   }
   if (gate.value() < 1 || gate.value() > 10) {
-    std::fprintf(stderr, "autochroma vision-demo: --sigma-gate: %lld is outside 1..10\n",
+    std::fprintf(stderr, "autochroma-lab vision-demo: --sigma-gate: %lld is outside 1..10\n",
                  gate.value());
     return 2;
   }
   if (!args.positional.empty()) {
-    std::fprintf(stderr, "autochroma vision-demo: unexpected argument '%s'\n",
+    std::fprintf(stderr, "autochroma-lab vision-demo: unexpected argument '%s'\n",
                  args.positional[0].c_str());
     return 2;
   }
@@ -117,7 +117,7 @@ int visionDemoCommand(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) {
-    std::fprintf(stderr, "autochroma vision-demo: cannot create %s: %s\n", out.c_str(),
+    std::fprintf(stderr, "autochroma-lab vision-demo: cannot create %s: %s\n", out.c_str(),
                  ec.message().c_str());
     return 1;
   }
@@ -168,12 +168,12 @@ int visionDemoCommand(int argc, char** argv) {
 
   const std::string map_path = out + "/colormap.bin";
   if (const auto saved = vision::saveColorMap(map, map_path); !saved) {
-    std::fprintf(stderr, "autochroma vision-demo: %s\n", saved.error().c_str());
+    std::fprintf(stderr, "autochroma-lab vision-demo: %s\n", saved.error().c_str());
     return 1;
   }
   const auto loaded = vision::loadColorMap(map_path);
   if (!loaded) {
-    std::fprintf(stderr, "autochroma vision-demo: %s\n", loaded.error().c_str());
+    std::fprintf(stderr, "autochroma-lab vision-demo: %s\n", loaded.error().c_str());
     return 1;
   }
   const bool round_trip =
@@ -215,7 +215,7 @@ int visionDemoCommand(int argc, char** argv) {
        {std::pair{vision::sideBySide({&original, &segmented}), "segmented.png"},
         std::pair{vision::colorMapSlices(loaded.value()), "colormap-slices.png"}}) {
     if (const auto st = vision::writePng(image, out + "/" + name); !st) {
-      std::fprintf(stderr, "autochroma vision-demo: %s\n", st.error().c_str());
+      std::fprintf(stderr, "autochroma-lab vision-demo: %s\n", st.error().c_str());
       return 1;
     }
   }
@@ -278,7 +278,7 @@ int visionDemoCommand(int argc, char** argv) {
   for (const auto& [path, text] :
        {std::pair{out + "/report.json", json.str() + "\n"}, std::pair{out + "/report.md", md}}) {
     if (const auto st = writeText(path, text); !st) {
-      std::fprintf(stderr, "autochroma vision-demo: %s\n", st.error().c_str());
+      std::fprintf(stderr, "autochroma-lab vision-demo: %s\n", st.error().c_str());
       return 1;
     }
   }
