@@ -97,3 +97,8 @@ add_test(NAME layering_check_rejects_an_upward_edge
 set_tests_properties(layering_check_rejects_an_upward_edge PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(layering_dependencies_point_down layering_check_rejects_an_upward_edge
   PROPERTIES LABELS "layering")
+
+# The learning loop on a HAL double: no simulator linked.
+autochroma_test(run_loop_tests
+  SOURCES app/learning_run_hal_test.cpp
+  LIBS autochroma_run)

@@ -1,7 +1,7 @@
 // Algorithm 1 end to end on the simulator HAL, in a small world: a green mat,
 // a yellow box and a blue box under two lamps. Short enough for CI, and
 // judged against the renderer's ground truth, not against itself.
-#include "app/learning_run.hpp"
+#include "app/sim_learning_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,7 +31,7 @@ TEST(LearningRun, LearnsEveryColourOfASmallWorldAndSegmentsItWell) {
   options.max_sim_time_s = 120;
   int changes = 0;
   options.on_state_change = [&](const StateChange&) { ++changes; };
-  const RunResult r = runLearning(w, options);
+  const SimRunResult r = runLearningInSim(w, options).value();
   EXPECT_TRUE(r.finished);
   EXPECT_GT(changes, 10);
   ASSERT_EQ(r.colors.size(), 3U);
@@ -58,8 +58,8 @@ TEST(LearningRun, IsDeterministicUnderASeed) {
   RunOptions options;
   options.max_sim_time_s = 60;
   options.seed = 3;
-  const RunResult a = runLearning(w, options);
-  const RunResult b = runLearning(w, options);
+  const SimRunResult a = runLearningInSim(w, options).value();
+  const SimRunResult b = runLearningInSim(w, options).value();
   EXPECT_EQ(a.frames, b.frames);
   EXPECT_EQ(a.true_pose.x_m, b.true_pose.x_m);
   const auto ca = a.map->cells();

@@ -11,5 +11,5 @@ autochroma_test(telemetry_tests
     command_handler_test.cpp
     scheduler_test.cpp
     end_to_end_test.cpp
-  LIBS autochroma_run_telemetry)
+  LIBS autochroma_run_telemetry autochroma_sim_run)
 target_compile_definitions(telemetry_tests PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")

@@ -11,7 +11,7 @@
 #include <set>
 #include <thread>
 
-#include "app/learning_run.hpp"
+#include "app/sim_learning_run.hpp"
 #include "app/run_telemetry.hpp"
 #include "base/atomic_file.hpp"
 #include "link/tlog.hpp"
@@ -117,7 +117,7 @@ TEST(EndToEnd, ASimRunOverAPtyArrivesWhole) {
   RunResult run;
   std::atomic<bool> done{false};
   std::thread runner([&] {
-    run = runLearning(w, options);
+    run = runLearningInSim(w, options).value();
     done = true;
   });
   Station station;
@@ -182,7 +182,7 @@ TEST(EndToEnd, ARawCaptureDecodesCompletely) {
   RunOptions options;
   options.max_sim_time_s = 20;
   options.hook = telemetry.value().get();
-  const RunResult run = runLearning(smallWorld(), options);
+  const RunResult run = runLearningInSim(smallWorld(), options).value();
   const auto bytes = base::readFile(path);
   ASSERT_TRUE(bytes.ok()) << bytes.error();
   ASSERT_GT(bytes.value().size(), 10000U);
@@ -206,7 +206,7 @@ TEST(EndToEnd, AThrottledTlogCaptureHasOneWholeFramePerRecord) {
   RunOptions options;
   options.max_sim_time_s = 20;
   options.hook = telemetry.value().get();
-  const RunResult run = runLearning(smallWorld(), options);
+  const RunResult run = runLearningInSim(smallWorld(), options).value();
   const auto log = link::readTlogFile(path);
   ASSERT_TRUE(log.ok()) << log.error();
   EXPECT_EQ(log.value().skipped_records, 0U);
@@ -265,7 +265,7 @@ TEST(EndToEnd, CommandsFromTheLinkActOnTheMachine) {
     if (frame == 110) station.send(pair.station(), command(telemetry::kCmdSaveMap));
     if (frame == 120) station.send(pair.station(), command(telemetry::kCmdAbort));
   };
-  const RunResult run = runLearning(smallWorld(), options);
+  const RunResult run = runLearningInSim(smallWorld(), options).value();
   station.drain(pair.station());
   EXPECT_FALSE(run.finished);
   const auto acks = station.messages<link::CommandAck>();

@@ -1,0 +1,115 @@
+// The firmware's learning loop on a HAL that is not the simulator: a camera
+// that shows a grey wall, legs that go nowhere, and a clock only the loop's
+// endCycle moves. The loop must pace itself by endCycle alone, read the
+// camera once a cycle, and stop at the time limit without a simulator type
+// anywhere (this binary links no autochroma_sim).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "app/learning_run.hpp"
+#include "hal/robot.hpp"
+#include "planning/world_file.hpp"
+#include "support/small_world.hpp"
+
+namespace autochroma::app {
+namespace {
+
+class GreyCamera final : public hal::Camera {
+ public:
+  explicit GreyCamera(const hal::Clock& clock) : clock_(clock) {}
+  hal::CameraIntrinsics intrinsics() const override { return {}; }
+  std::optional<hal::Frame> grab(hal::CameraStatus* status) override {
+    hal::Frame f(intrinsics().width_px, intrinsics().height_px);
+    for (size_t i = 0; i < f.pixels.size(); i += 3) {
+      f.pixels[i] = 128;
+      f.pixels[i + 1] = 128;
+      f.pixels[i + 2] = 128;
+    }
+    f.timestamp_us = clock_.nowUs();
+    f.sequence = grabs++;
+    if (status != nullptr) *status = hal::CameraStatus::kOk;
+    return f;
+  }
+  hal::CameraPose pose() const override { return {0.2, 0.0, 0.0}; }
+  uint32_t grabs = 0;
+
+ private:
+  const hal::Clock& clock_;
+};
+
+class StillLegs final : public hal::Locomotion {
+ public:
+  hal::HeadLimits headLimits() const override { return {}; }
+  hal::HeadAngles head() const override { return head_; }
+  void setHead(const hal::HeadAngles& a) override { head_ = a; }
+  void walk(const hal::WalkCommand& c) override {
+    last_walk = c;
+    ++walks;
+  }
+  hal::Odometry readOdometry() override { return {}; }
+  hal::JointStatus status() const override { return hal::JointStatus::kOk; }
+  void stop() override { ++stops; }
+  hal::WalkCommand last_walk;
+  int walks = 0;
+  int stops = 0;
+
+ private:
+  hal::HeadAngles head_;
+};
+
+class FakeRobot final : public hal::RobotHal {
+ public:
+  hal::Camera& camera() override { return camera_; }
+  hal::Locomotion& locomotion() override { return legs; }
+  const hal::Clock& clock() const override { return clock_; }
+  void endCycle(double period_s) override {
+    periods_s.push_back(period_s);
+    clock_.advanceUs(static_cast<int64_t>(period_s * 1e6));
+  }
+  StillLegs legs;
+  std::vector<double> periods_s;
+  const GreyCamera& greyCamera() const { return camera_; }
+
+ private:
+  hal::ManualClock clock_;
+  GreyCamera camera_{clock_};
+};
+
+TEST(LearningRunOnAHal, PacesByEndCycleAndStopsAtTheTimeLimit) {
+  const auto world = planning::parseWorld(testing::kSmallWorld, "small");
+  ASSERT_TRUE(world) << world.error();
+  FakeRobot robot;
+  RunOptions options;
+  options.max_sim_time_s = 2.0;
+  std::vector<double> frame_times_s;
+  options.on_frame = [&](const FrameTrace& f) { frame_times_s.push_back(f.sim_time_s); };
+  const RunResult run =
+      runLearning(robot, planning::toWorldModel(world.value()), planning::startPose(world.value()),
+                  learningParams(world.value(), options.policy), options);
+
+  // 30 Hz for 2 s: the clock moves 33 333 us a cycle, so 60 cycles end just
+  // short of 2 s and the 62nd frame is the first at or past it; the loop
+  // ends after it without ending another cycle.
+  EXPECT_FALSE(run.finished);
+  ASSERT_EQ(run.frames, 62);
+  EXPECT_EQ(robot.periods_s.size(), 61U);
+  for (double p : robot.periods_s)
+    EXPECT_DOUBLE_EQ(p, 1.0 / 30.0);
+  EXPECT_EQ(robot.greyCamera().grabs, 62U);
+  ASSERT_EQ(frame_times_s.size(), 62U);
+  EXPECT_DOUBLE_EQ(frame_times_s.front(), 0.0);
+  EXPECT_LT(frame_times_s[60], 2.0);
+  EXPECT_GE(frame_times_s.back(), 2.0);
+  EXPECT_NEAR(run.sim_time_s, 2.0, 1.0 / 30.0);
+  // A grey wall is no colour: nothing is learnt, and the robot moved (it
+  // walks toward its first target), so the loop drove the legs.
+  ASSERT_EQ(run.colors.size(), 3U);
+  for (const ColorOutcome& c : run.colors)
+    EXPECT_FALSE(c.valid) << c.name;
+  EXPECT_GT(robot.legs.walks, 0);
+}
+
+}  // namespace
+}  // namespace autochroma::app
