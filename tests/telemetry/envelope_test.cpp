@@ -17,7 +17,7 @@
 namespace autochroma::telemetry {
 namespace {
 
-using google::protobuf::base::MessageDifferencer;
+using google::protobuf::util::MessageDifferencer;
 
 std::vector<Envelope> sampleBodies() {
   std::vector<Envelope> out(10);
