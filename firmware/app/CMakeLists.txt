@@ -35,6 +35,17 @@ target_link_libraries(autochroma_firmware_commands
   PUBLIC autochroma_run autochroma_run_telemetry autochroma_learning autochroma_image_io
   PRIVATE autochroma_options)
 
+# Seed 001's free-space run on any RobotHal with an omni camera and a laser,
+# and `freespace --telemetry URL`.
+add_library(autochroma_freespace_run STATIC freespace_run.cpp)
+target_link_libraries(autochroma_freespace_run
+  PUBLIC autochroma_app_support autochroma_free_space_robot autochroma_proto
+  PRIVATE autochroma_options)
+add_library(autochroma_freespace_telemetry STATIC freespace_telemetry.cpp)
+target_link_libraries(autochroma_freespace_telemetry
+  PUBLIC autochroma_freespace_run autochroma_telemetry autochroma_hal_linux
+  PRIVATE autochroma_options)
+
 add_library(autochroma_backends_none STATIC no_backends.cpp)
 target_link_libraries(autochroma_backends_none PRIVATE autochroma_run
                       autochroma_options)
@@ -49,23 +60,17 @@ if(AUTOCHROMA_WITH_SIM OR AUTOCHROMA_BUILD_TESTS OR AUTOCHROMA_BUILD_BENCH)
 
   # `freespace` and `experiment freespace`: seed 001 in the simulator (issue 7).
   find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
-  add_library(autochroma_freespace_run STATIC freespace_run.cpp freespace_report.cpp
+  add_library(autochroma_sim_freespace STATIC sim_freespace_run.cpp freespace_report.cpp
                                               freespace_pictures.cpp freespace_sweep.cpp
                                               freespace_plots.cpp freespace_experiment.cpp)
-  target_link_libraries(autochroma_freespace_run
-    PUBLIC autochroma_app_support autochroma_free_space_robot autochroma_sim
-           autochroma_world_file autochroma_image_io autochroma_run
+  target_link_libraries(autochroma_sim_freespace
+    PUBLIC autochroma_freespace_run autochroma_sim autochroma_world_file autochroma_image_io
+           autochroma_run
     PRIVATE OpenCV::imgproc autochroma_options)
-
-  # `freespace --telemetry URL`.
-  add_library(autochroma_freespace_telemetry STATIC freespace_telemetry.cpp)
-  target_link_libraries(autochroma_freespace_telemetry
-    PUBLIC autochroma_freespace_run autochroma_telemetry autochroma_hal_linux
-    PRIVATE autochroma_options)
 
   add_library(autochroma_backends_sim STATIC sim_backends.cpp freespace_command.cpp)
   target_link_libraries(autochroma_backends_sim
-    PUBLIC autochroma_sim_run autochroma_freespace_run autochroma_freespace_telemetry
+    PUBLIC autochroma_sim_run autochroma_sim_freespace autochroma_freespace_telemetry
     PRIVATE autochroma_options)
 
   # The experiments' tables, apart so that tests check their arithmetic.
@@ -77,7 +82,7 @@ if(AUTOCHROMA_WITH_SIM OR AUTOCHROMA_BUILD_TESTS OR AUTOCHROMA_BUILD_BENCH)
   add_executable(autochroma-lab lab_main.cpp experiment_command.cpp render_command.cpp
                                 vision_demo.cpp)
   target_link_libraries(autochroma-lab PRIVATE autochroma_app_support autochroma_sim_run
-                        autochroma_experiment_tables autochroma_freespace_run
+                        autochroma_experiment_tables autochroma_sim_freespace
                         autochroma_learning autochroma_image_io autochroma_sim
                         autochroma_world_file Threads::Threads autochroma_options)
 endif()

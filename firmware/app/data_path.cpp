@@ -1,6 +1,5 @@
 #include "app/data_path.hpp"
 
-
 #include <filesystem>
 #include <system_error>
 

@@ -10,8 +10,8 @@ namespace autochroma::app {
 namespace {
 
 std::string usage(const char* binary, const char* about, std::span<const Command> commands) {
-  std::string text = std::string("usage: ") + binary + " <command> [options]\n\n" + about +
-                     "\n\ncommands:\n";
+  std::string text =
+      std::string("usage: ") + binary + " <command> [options]\n\n" + about + "\n\ncommands:\n";
   for (const Command& c : commands) {
     char line[64];
     std::snprintf(line, sizeof line, "  %-13s ", c.name);

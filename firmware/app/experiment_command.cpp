@@ -23,9 +23,9 @@
 #include "app/evaluation.hpp"
 #include "app/experiment_tables.hpp"
 #include "app/freespace_experiment.hpp"
-#include "app/sim_learning_run.hpp"
 #include "app/localization_test.hpp"
 #include "app/run_report.hpp"
+#include "app/sim_learning_run.hpp"
 #include "planning/world_file.hpp"
 
 namespace autochroma::app {

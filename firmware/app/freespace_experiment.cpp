@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "app/freespace_plots.hpp"
-#include "app/freespace_run.hpp"
 #include "app/freespace_sweep.hpp"
+#include "app/sim_freespace_run.hpp"
 #include "base/atomic_file.hpp"
 #include "freespace/laser_labeler.hpp"
 #include "planning/world_file.hpp"

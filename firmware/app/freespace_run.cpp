@@ -1,58 +1,16 @@
 #include "app/freespace_run.hpp"
 
 #include <chrono>
-#include <cmath>
-#include <memory>
 
 #include "free_space/free_space_machine.hpp"
 #include "free_space/free_space_robot.hpp"
 #include "freespace/laser_labeler.hpp"
 #include "hal/clock.hpp"
-#include "planning/world_file.hpp"
-#include "sim/laser_scanner.hpp"
-#include "sim/omni_renderer.hpp"
-#include "sim/scene.hpp"
-#include "sim/wheeled_robot.hpp"
 
 namespace autochroma::app {
 namespace {
 
 constexpr double kControlPeriodS = 0.05;
-
-// The route's operator as the machine sees it: it can start over, and it
-// says how long the drive is so frames can be spaced along it.
-class SimOperator final : public free_space::Operator {
- public:
-  SimOperator(const world::World& world, const sim::WheeledParams& params,
-              const sim::WheeledRobot& robot)
-      : robot_(robot),
-        speed_mps_(world.wheeled().route_speed_mps() > 0 ? world.wheeled().route_speed_mps()
-                                                         : 0.35),
-        turn_radps_(params.max_turn_radps),
-        route_(sim::routeOperator(world, params)) {
-    forward_.push_back({world.start().x_m(), world.start().y_m(), 0.0});
-    for (const auto& p : world.wheeled().route()) {
-      length_ += std::hypot(p.x_m() - forward_.back().x_m, p.y_m() - forward_.back().y_m);
-      forward_.push_back({p.x_m(), p.y_m(), 0.0});
-    }
-  }
-  void restart(bool reversed) override {
-    std::vector<hal::Pose2D> way(forward_.begin() + 1, forward_.end());
-    if (reversed) way.assign(forward_.rbegin() + 1, forward_.rend());
-    route_ = sim::RouteOperator(way, speed_mps_, turn_radps_);
-  }
-  hal::WalkCommand command() override { return route_.command(robot_.truePose()); }
-  bool finished() const override { return route_.done(); }
-  double routeLength() const override { return length_; }
-
- private:
-  const sim::WheeledRobot& robot_;
-  double speed_mps_;
-  double turn_radps_;
-  std::vector<hal::Pose2D> forward_;  // start, then the route's waypoints
-  sim::RouteOperator route_;
-  double length_ = 0.0;
-};
 
 class TransitionLog final : public hsm::Observer {
  public:
@@ -79,51 +37,31 @@ class TransitionLog final : public hsm::Observer {
 
 }  // namespace
 
-base::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
+base::Expected<FreeSpaceRun> runFreeSpace(hal::RobotHal& robot, free_space::Operator& op,
+                                          const hal::Pose2D& laser_mount,
                                           const FreeSpaceRunOptions& options) {
-  if (!world.has_wheeled())
-    return base::Error{world.name() + ": no `wheeled` section: not a free-space world"};
-  if (world.wheeled().route_size() == 0)
-    return base::Error{world.name() + ": wheeled.route is empty: the robot has nowhere to drive"};
+  if (robot.omniCamera() == nullptr || robot.rangeSensor() == nullptr)
+    return base::Error{
+        "free space is learnt with an omnidirectional camera and a laser: "
+        "this robot lacks one"};
   const auto wall_start = std::chrono::steady_clock::now();
-  auto scene = sim::buildScene(world);
-  if (!scene) return base::Error{world.name() + ": " + scene.error()};
-  const sim::WheeledParams wheeled = sim::wheeledParams(world);
-  const hal::OmniIntrinsics omni = planning::omniIntrinsics(world);
-  const sim::LaserParams laser_params = sim::laserParams(world);
-
-  hal::ManualClock clock;
-  const hal::Pose2D start{world.start().x_m(), world.start().y_m(),
-                          world.start().theta_deg() * M_PI / 180.0};
-  sim::WheeledRobot robot(scene.value(), wheeled, start, options.seed * 7919 + 1);
-  sim::OmniRenderer renderer(scene.value(), omni, sim::omniBody(wheeled));
-  sim::SimOmniCamera camera(renderer, robot, clock, options.seed * 104729 + 2);
-  sim::SimLaser laser(scene.value(), laser_params, robot, clock, options.seed * 1299709 + 3);
-  SimOperator op(world, wheeled, robot);
+  hal::OmniCamera& camera = *robot.omniCamera();
+  hal::RangeSensor& laser = *robot.rangeSensor();
+  const hal::Clock& clock = robot.clock();
 
   free_space::FreeSpaceRobotParams params;
-  params.laser_mount = {laser_params.mount_x_m, 0.0, 0.0};
+  params.laser_mount = laser_mount;
   params.seed = options.seed;
   params.max_attempts = options.max_attempts;
   params.trainer = options.trainer;
-  free_space::FreeSpaceRobot context(camera, laser, robot, op, params);
+  free_space::FreeSpaceRobot context(camera, laser, robot.locomotion(), op, params);
   if (options.model) {
     auto model = freespace::FreeSpaceClassifier::fromMessage(*options.model);
     if (!model) return base::Error{"the loaded model: " + model.error()};
     context.useModel(std::move(model).value());
   }
-  context.setTruthSource([&camera](cv::Mat& truth) {
-    const sim::OmniView& view = camera.lastView();
-    truth.create(view.frame.height_px, view.frame.width_px, CV_8UC1);
-    for (size_t i = 0; i < view.truth.size(); ++i) {
-      const auto c = static_cast<sim::OmniClass>(view.truth[i]);
-      truth.data[i] = c == sim::OmniClass::kFloor      ? freespace::kFree
-                      : c == sim::OmniClass::kObstacle ? freespace::kObstacle
-                                                       : freespace::kUnknown;
-    }
-  });
+  if (options.truth) context.setTruthSource(options.truth);
   FreeSpaceRun run;
-  run.world = world.name();
   context.setPublisher([&](const freespace::FreeSpaceClassifier& c, const auto& test) {
     if (options.hook != nullptr)
       options.hook->onPublish(c, test, context.birdEye().validMask(),
@@ -145,9 +83,7 @@ base::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
     return s == free_space::kDone || s == free_space::kFailed || s == free_space::kAborted;
   };
   while (!finished() && clock.nowUs() * 1e-6 < options.max_time_s) {
-    robot.advance(kControlPeriodS);
-    if (robot.stalled()) run.stalled_s += kControlPeriodS;
-    clock.advanceSeconds(kControlPeriodS);
+    robot.endCycle(kControlPeriodS);
     const bool frame = context.sense();
     if (context.laserFault() != faulted) {
       faulted = context.laserFault();
@@ -176,7 +112,6 @@ base::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
   run.test = context.testViews();
   run.test_scores = context.testScores();
   run.label_quality = context.labelQuality();
-  run.last_omni = camera.lastView().frame;
   run.classifier = context.takeClassifier();
   run.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -1,7 +1,10 @@
-// A free-space learning run in the simulator (seed 001): the wheeled robot
-// with its omnidirectional camera and laser drives a maze world's route, and
-// the free-space machine collects, labels, trains, validates and publishes.
-// What `autochroma freespace` and `experiment freespace` share.
+// A free-space learning run (seed 001) on a robot's HAL: the wheeled robot
+// with its omnidirectional camera and laser drives where its operator says,
+// and the free-space machine collects, labels, trains, validates and
+// publishes. The loop knows the robot only as a hal::RobotHal; the simulated
+// robot in a maze world, its scripted operator and its ground truth are
+// sim_freespace_run.hpp's. What `autochroma freespace` and
+// `experiment freespace` share.
 #pragma once
 
 #include <functional>
@@ -11,10 +14,12 @@
 #include <vector>
 
 #include "base/expected.hpp"
+#include "free_space/free_space_robot.hpp"
 #include "freespace/labelled_view.hpp"
 #include "freespace/trainer.hpp"
 #include "hal/clock.hpp"
 #include "hal/frame.hpp"
+#include "hal/robot.hpp"
 #include "hsm/machine.hpp"
 #include "world.pb.h"
 
@@ -49,6 +54,9 @@ struct FreeSpaceRunOptions {
   FreeSpaceRunHook* hook = nullptr;  // not owned
   // A camera-only robot's model: used as it is, nothing is trained.
   std::optional<models::FreeSpaceModel> model;
+  // The true class of each pixel of the last omni frame, where a simulator
+  // knows it: the labels are then scored against it (label_quality).
+  free_space::TruthSource truth;
 };
 
 struct FreeSpaceRun {
@@ -71,7 +79,12 @@ struct FreeSpaceRun {
   std::vector<std::string> transitions;
 };
 
-base::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
+// Runs on `robot` (which needs an omni camera and a range sensor) until Done,
+// Failed, Aborted or max_time_s on its clock; `laser_mount` is where the laser
+// sits on the robot. The caller fills `world`, `stalled_s` and `last_omni`,
+// which only it knows.
+base::Expected<FreeSpaceRun> runFreeSpace(hal::RobotHal& robot, free_space::Operator& op,
+                                          const hal::Pose2D& laser_mount,
                                           const FreeSpaceRunOptions& options);
 
 }  // namespace autochroma::app

@@ -10,8 +10,7 @@ int main(int argc, char** argv) {
        "reproduce the papers' tables: table1 (representations x worlds),\n"
        "                table2 (planning configurations), freespace (seed 001)",
        experimentCommand},
-      {"render", "render the simulator's camera view of a world, with ground truth",
-       renderCommand},
+      {"render", "render the simulator's camera view of a world, with ground truth", renderCommand},
       {"vision-demo",
        "learn the nine field colours of a synthetic view with Algorithm 2,\n"
        "                build the colour map, segment a second view and report accuracy",

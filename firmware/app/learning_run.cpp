@@ -83,17 +83,20 @@ color_learning::ColorLearningParams learningParams(const world::World& world,
   return params;
 }
 
-RunResult runLearning(hal::RobotHal& robot, const planning::WorldModel& model,
-                      const hal::Pose2D& start, const color_learning::ColorLearningParams& base,
-                      const RunOptions& options) {
+base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::WorldModel& model,
+                                      const hal::Pose2D& start,
+                                      const color_learning::ColorLearningParams& defaults,
+                                      const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  hal::Camera& camera = robot.camera();
+  if (robot.camera() == nullptr)
+    return base::Error{"this robot has no camera to learn colours with"};
+  hal::Camera& camera = *robot.camera();
   hal::Locomotion& legs = robot.locomotion();
   const hal::Clock& clock = robot.clock();
 
   RunResult result;
   result.map = std::make_unique<vision::ColorMap>(vision::Quantizer{}, model.colors);
-  color_learning::ColorLearningParams params = base;
+  color_learning::ColorLearningParams params = defaults;
   planning::PlannerWeights weights;
   if (options.hook != nullptr) options.hook->configure(params, weights);
   color_learning::RobotContext ctx(model, weights, params, camera, legs, clock, *result.map, start,

@@ -12,10 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "color_learning/color_learning_machine.hpp"
 #include "color_learning/robot_context.hpp"
-#include "learning/color_learner.hpp"
 #include "hal/robot.hpp"
+#include "learning/color_learner.hpp"
 #include "vision/color_map.hpp"
 #include "world.pb.h"
 
@@ -101,10 +102,12 @@ color_learning::ColorLearningParams learningParams(const world::World& world,
                                                    learning::ModelPolicy policy);
 
 // Runs on `robot` from `start`, which the robot is told (a known start pose)
-// until Done, Aborted or max_sim_time_s on the robot's clock.
-RunResult runLearning(hal::RobotHal& robot, const planning::WorldModel& world,
-                      const hal::Pose2D& start, const color_learning::ColorLearningParams& params,
-                      const RunOptions& options);
+// until Done, Aborted or max_sim_time_s on the robot's clock. A robot with no
+// camera is an error.
+base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::WorldModel& world,
+                                      const hal::Pose2D& start,
+                                      const color_learning::ColorLearningParams& params,
+                                      const RunOptions& options);
 
 // Seed 000's planning success: the run finished and every colour the world
 // says localisation needs was learnt and validated.

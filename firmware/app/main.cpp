@@ -9,8 +9,9 @@
 int main(int argc, char** argv) {
   using namespace autochroma::app;
   std::vector<Command> commands{
-      {"run", "learn the colours of a world autonomously (Algorithm 1) on a robot's HAL:\n"
-              "                the simulator by default, judged against its ground truth",
+      {"run",
+       "learn the colours of a world autonomously (Algorithm 1) on a robot's HAL:\n"
+       "                the simulator by default, judged against its ground truth",
        runCommand},
       {"segment", "segment images with a saved colour map", segmentCommand}};
   for (const Command& c : backendCommands())

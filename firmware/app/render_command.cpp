@@ -78,7 +78,8 @@ int renderCommand(int argc, char** argv) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   double tilt_deg = 0.0;
   if (!args.get("tilt").empty() && std::sscanf(args.get("tilt").c_str(), "%lf", &tilt_deg) != 1) {
-    std::fprintf(stderr, "autochroma-lab render: --tilt: not a number: %s\n", args.get("tilt").c_str());
+    std::fprintf(stderr, "autochroma-lab render: --tilt: not a number: %s\n",
+                 args.get("tilt").c_str());
     return 2;
   }
   std::vector<hal::Pose2D> poses;

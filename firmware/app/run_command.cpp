@@ -72,9 +72,8 @@ std::string backendNames() {
   std::string names;
   for (const RunBackend* b : builtInBackends())
     names += (names.empty() ? "" : ", ") + b->name();
-  return names.empty() ? std::string("none in this build") : names + " (default " +
-                                                                 builtInBackends()[0]->name() +
-                                                                 ")";
+  return names.empty() ? std::string("none in this build")
+                       : names + " (default " + builtInBackends()[0]->name() + ")";
 }
 
 void printHelp() {
@@ -152,8 +151,10 @@ int runCommand(int argc, char** argv) {
   std::printf("autochroma run: world %s, model %s, seed %lld\n", world.value().name().c_str(),
               model_name.c_str(), seed.value());
   const planning::WorldModel world_model = planning::toWorldModel(world.value());
-  const RunResult run = runLearning(session.value()->robot(), world_model, session.value()->start(),
-                                    learningParams(world.value(), options.policy), options);
+  const auto ran = runLearning(session.value()->robot(), world_model, session.value()->start(),
+                               learningParams(world.value(), options.policy), options);
+  if (!ran) return fail(ran.error());
+  const RunResult& run = ran.value();
   if (telemetry) std::printf("%s\n", telemetry->summary().c_str());
 
   auto written = writeRunOutputs(out, world.value().name(), model_name, options.seed, run);

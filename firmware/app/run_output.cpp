@@ -61,8 +61,8 @@ models::ColorModels modelsMessage(const std::string& world, const std::string& p
 
 base::Expected<std::vector<std::string>> writeRunOutputs(const std::string& out_dir,
                                                          const std::string& world,
-                                                         const std::string& policy,
-                                                         uint64_t seed, const RunResult& run) {
+                                                         const std::string& policy, uint64_t seed,
+                                                         const RunResult& run) {
   if (const auto saved = vision::saveColorMap(*run.map, out_dir + "/colormap.bin"); !saved)
     return base::Error{saved.error()};
   std::string models_text;

@@ -20,8 +20,8 @@ models::ColorModels modelsMessage(const std::string& world, const std::string& p
 // out_dir; returns their names.
 base::Expected<std::vector<std::string>> writeRunOutputs(const std::string& out_dir,
                                                          const std::string& world,
-                                                         const std::string& policy,
-                                                         uint64_t seed, const RunResult& run);
+                                                         const std::string& policy, uint64_t seed,
+                                                         const RunResult& run);
 
 // Atomically (temp file, fsync, rename).
 base::Status writeText(const std::string& path, const std::string& text);

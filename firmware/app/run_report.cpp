@@ -1,6 +1,5 @@
 #include "app/run_report.hpp"
 
-
 #include <cstdio>
 #include <span>
 
@@ -180,6 +179,5 @@ std::string reportMarkdown(const RunReport& r) {
   md += "![colour map slices](colormap-slices.png)\n";
   return md;
 }
-
 
 }  // namespace autochroma::app

@@ -32,10 +32,11 @@ base::Expected<SimRunResult> runLearningInSim(
       on_sim_frame(SimFrame{f, robot});
     };
   }
+  auto ran = app::runLearning(robot, planning::toWorldModel(world), planning::startPose(world),
+                              learningParams(world, options.policy), with_truth);
+  if (!ran) return base::Error{ran.error()};
   SimRunResult result;
-  static_cast<RunResult&>(result) =
-      app::runLearning(robot, planning::toWorldModel(world), planning::startPose(world),
-                       learningParams(world, options.policy), with_truth);
+  static_cast<RunResult&>(result) = std::move(ran).value();
   result.true_pose = robot.robot().truePose();
   return result;
 }

@@ -52,7 +52,9 @@ vision::RgbImage segmentedViews(const vision::ColorMap& map, sim::Renderer& rend
 class SimRunSession final : public RunSession {
  public:
   SimRunSession(const RunRequest& request, std::unique_ptr<sim::LeggedRobotHal> robot)
-      : request_(request), model_(planning::toWorldModel(request.world)), robot_(std::move(robot)) {}
+      : request_(request),
+        model_(planning::toWorldModel(request.world)),
+        robot_(std::move(robot)) {}
 
   // --trace DIR [--trace-at S,...], when asked.
   base::Status openTrace() {

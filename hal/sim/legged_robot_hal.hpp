@@ -34,7 +34,7 @@ class LeggedRobotHal final : public hal::RobotHal {
   static base::Expected<std::unique_ptr<LeggedRobotHal>> build(const world::World& world,
                                                                const LeggedRobotSetup& setup);
 
-  hal::Camera& camera() override { return camera_; }
+  hal::Camera* camera() override { return &camera_; }
   hal::Locomotion& locomotion() override { return robot_; }
   const hal::Clock& clock() const override { return clock_; }
   void endCycle(double period_s) override;

@@ -61,7 +61,7 @@ class StillLegs final : public hal::Locomotion {
 
 class FakeRobot final : public hal::RobotHal {
  public:
-  hal::Camera& camera() override { return camera_; }
+  hal::Camera* camera() override { return &camera_; }
   hal::Locomotion& locomotion() override { return legs; }
   const hal::Clock& clock() const override { return clock_; }
   void endCycle(double period_s) override {
@@ -85,9 +85,11 @@ TEST(LearningRunOnAHal, PacesByEndCycleAndStopsAtTheTimeLimit) {
   options.max_sim_time_s = 2.0;
   std::vector<double> frame_times_s;
   options.on_frame = [&](const FrameTrace& f) { frame_times_s.push_back(f.sim_time_s); };
-  const RunResult run =
+  const auto ran =
       runLearning(robot, planning::toWorldModel(world.value()), planning::startPose(world.value()),
                   learningParams(world.value(), options.policy), options);
+  ASSERT_TRUE(ran) << ran.error();
+  const RunResult& run = ran.value();
 
   // 30 Hz for 2 s: the clock moves 33 333 us a cycle, so 60 cycles end just
   // short of 2 s and the 62nd frame is the first at or past it; the loop
@@ -109,6 +111,27 @@ TEST(LearningRunOnAHal, PacesByEndCycleAndStopsAtTheTimeLimit) {
   for (const ColorOutcome& c : run.colors)
     EXPECT_FALSE(c.valid) << c.name;
   EXPECT_GT(robot.legs.walks, 0);
+}
+
+// Colour learning needs a camera: a robot without one is told so, not run.
+TEST(LearningRunOnAHal, ARobotWithoutACameraIsAnError) {
+  class Blind final : public hal::RobotHal {
+   public:
+    hal::Locomotion& locomotion() override { return legs_; }
+    const hal::Clock& clock() const override { return clock_; }
+    void endCycle(double) override {}
+
+   private:
+    StillLegs legs_;
+    hal::ManualClock clock_;
+  } robot;
+  const auto world = planning::parseWorld(testing::kSmallWorld, "small");
+  ASSERT_TRUE(world) << world.error();
+  const auto ran =
+      runLearning(robot, planning::toWorldModel(world.value()), planning::startPose(world.value()),
+                  learningParams(world.value(), learning::ModelPolicy::kGaussHist), {});
+  ASSERT_FALSE(ran);
+  EXPECT_NE(ran.error().find("no camera"), std::string::npos) << ran.error();
 }
 
 }  // namespace

@@ -33,6 +33,7 @@ set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color
 set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app_support
     autochroma_run autochroma_run_telemetry autochroma_firmware_commands
     autochroma_backends_none autochroma_backends_sim autochroma_sim_run autochroma_freespace_run
+    autochroma_sim_freespace
     autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_binding)
 set(layer_groundstation autochroma-gs autochroma_gs_core)
 # Build settings, not code.

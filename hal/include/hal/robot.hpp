@@ -18,10 +18,12 @@ class RobotHal {
  public:
   virtual ~RobotHal() = default;
 
-  virtual Camera& camera() = 0;
   virtual Locomotion& locomotion() = 0;
   virtual const Clock& clock() const = 0;
-  // Devices not every robot has: nullptr when this one has none.
+  // Devices not every robot has: nullptr when this one has none. The legged
+  // robot of seed 000 has a camera; the wheeled one of seed 001 an
+  // omnidirectional camera and a laser.
+  virtual Camera* camera() { return nullptr; }
   virtual RangeSensor* rangeSensor() { return nullptr; }
   virtual OmniCamera* omniCamera() { return nullptr; }
 

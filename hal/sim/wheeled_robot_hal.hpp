@@ -1,0 +1,62 @@
+// The simulated wheeled robot of seed 001 as a hal::RobotHal: the maze's
+// scene, a P2DX-like base, the catadioptric omnidirectional camera and the
+// SICK-like laser, on a manual clock that each control cycle moves on.
+//
+// The simulator's side (true pose, each omni frame's ground truth, the time
+// the body spent blocked) is here for the observers that judge a run; the
+// firmware sees the RobotHal part alone.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "base/expected.hpp"
+#include "hal/robot.hpp"
+#include "sim/laser_scanner.hpp"
+#include "sim/omni_renderer.hpp"
+#include "sim/scene.hpp"
+#include "sim/wheeled_robot.hpp"
+#include "world.pb.h"
+
+namespace autochroma::sim {
+
+struct WheeledRobotSetup {
+  hal::OmniIntrinsics omni;  // the world's (the world module's omniIntrinsics)
+  uint64_t seed = 1;         // the wheels, the camera's noise and the laser's draw from it
+};
+
+class WheeledRobotHal final : public hal::RobotHal {
+ public:
+  static base::Expected<std::unique_ptr<WheeledRobotHal>> build(const world::World& world,
+                                                                const WheeledRobotSetup& setup);
+
+  hal::Locomotion& locomotion() override { return robot_; }
+  const hal::Clock& clock() const override { return clock_; }
+  hal::OmniCamera* omniCamera() override { return &camera_; }
+  hal::RangeSensor* rangeSensor() override { return &laser_; }
+  // Moves the body by the period, then the clock.
+  void endCycle(double period_s) override;
+
+  // The simulator's side.
+  const WheeledRobot& robot() const { return robot_; }
+  const WheeledParams& wheeledParams() const { return wheeled_; }
+  const LaserParams& laserParams() const { return laser_params_; }
+  const SimOmniCamera& omni() const { return camera_; }
+  // Simulated seconds the body was blocked while the wheels turned.
+  double stalledSeconds() const { return stalled_s_; }
+
+ private:
+  WheeledRobotHal(Scene scene, const world::World& world, const WheeledRobotSetup& setup);
+
+  Scene scene_;
+  WheeledParams wheeled_;
+  LaserParams laser_params_;
+  hal::ManualClock clock_;
+  WheeledRobot robot_;
+  OmniRenderer renderer_;
+  SimOmniCamera camera_;
+  SimLaser laser_;
+  double stalled_s_ = 0.0;
+};
+
+}  // namespace autochroma::sim
