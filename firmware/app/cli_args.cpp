@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <limits>
 
 namespace autochroma::app {
 
@@ -76,6 +79,47 @@ base::Expected<Args> parseArgs(int argc, char** argv, int first, const ArgSpec& 
     }
   }
   return args;
+}
+
+std::optional<Args> CommandLine::parse(int argc, char** argv, const ArgSpec& spec,
+                                       int* exit_code) const {
+  auto parsed = parseArgs(argc, argv, 2, spec);
+  if (!parsed) {
+    *exit_code = fail(parsed.error(), 2);
+    return std::nullopt;
+  }
+  if (parsed.value().has("help")) {
+    std::fputs(help_.c_str(), stdout);
+    *exit_code = 0;
+    return std::nullopt;
+  }
+  return std::move(parsed).value();
+}
+
+int CommandLine::fail(const std::string& message, int code) const {
+  std::fprintf(stderr, "%s: %s\n", name_.c_str(), message.c_str());
+  return code;
+}
+
+base::Expected<long long> CommandLine::intIn(const Args& args, const std::string& option,
+                                             long long fallback, long long min,
+                                             long long max) const {
+  const auto value = args.getInt(option, fallback);
+  if (!value) return value;
+  if (value.value() >= min && value.value() <= max) return value;
+  if (max == std::numeric_limits<long long>::max())
+    return base::Error{"--" + option + " must be >= " + std::to_string(min)};
+  return base::Error{"--" + option + " must be " + std::to_string(min) + ".." +
+                     std::to_string(max)};
+}
+
+base::Expected<std::string> CommandLine::outDir(const Args& args,
+                                                const std::string& fallback) const {
+  const std::string out = args.get("out", fallback);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) return base::Error{out + ": " + ec.message()};
+  return out;
 }
 
 }  // namespace autochroma::app

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "base/expected.hpp"
@@ -33,5 +35,31 @@ struct Args {
 
 // `argv[first]..argv[argc-1]`. "--help" is always accepted as a flag.
 base::Expected<Args> parseArgs(int argc, char** argv, int first, const ArgSpec& spec);
+
+// What every subcommand's main does the same way, so each says it alike:
+// --help, one-line errors that name the command, integers in a range, the
+// output directory, and data files found from anywhere (data_path.hpp).
+class CommandLine {
+ public:
+  // `name` as errors begin ("autochroma run"); `help` printed for --help.
+  CommandLine(std::string name, std::string help)
+      : name_(std::move(name)), help_(std::move(help)) {}
+
+  // Parses argv[2..]. Nothing when the command is to end at once: after
+  // printing --help (*exit_code 0) or a bad option (*exit_code 2).
+  std::optional<Args> parse(int argc, char** argv, const ArgSpec& spec, int* exit_code) const;
+  // Prints "NAME: message" to stderr and returns `code`.
+  int fail(const std::string& message, int code = 1) const;
+  // An integer option in [min, max]; the error names the option and the range.
+  base::Expected<long long> intIn(const Args& args, const std::string& option, long long fallback,
+                                  long long min, long long max) const;
+  // --out, or `fallback`, created if it is not there.
+  base::Expected<std::string> outDir(const Args& args, const std::string& fallback) const;
+  const std::string& help() const { return help_; }
+
+ private:
+  std::string name_;
+  std::string help_;
+};
 
 }  // namespace autochroma::app

@@ -214,15 +214,14 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
 }  // namespace
 
 int experimentCommand(int argc, char** argv) {
-  const auto parsed = parseArgs(argc, argv, 2, {{"out", "trials", "jobs", "worlds"}, {}});
-  if (!parsed) {
-    std::fprintf(stderr, "autochroma-lab experiment: %s\n", parsed.error().c_str());
+  const CommandLine cli("autochroma-lab experiment", kHelp);
+  int exit_code = 0;
+  const auto parsed = cli.parse(argc, argv, {{"out", "trials", "jobs", "worlds"}, {}}, &exit_code);
+  if (!parsed) return exit_code;
+  const Args& args = *parsed;
+  if (args.positional.empty()) {
+    std::fputs(kHelp, stderr);
     return 2;
-  }
-  const Args& args = parsed.value();
-  if (args.has("help") || args.positional.empty()) {
-    std::fputs(kHelp, args.has("help") ? stdout : stderr);
-    return args.has("help") ? 0 : 2;
   }
   const std::string table = args.positional[0];
   if (table != "table1" && table != "table2" && table != "freespace") {
@@ -238,13 +237,9 @@ int experimentCommand(int argc, char** argv) {
     std::fprintf(stderr, "autochroma-lab experiment: --trials must be 1..1000 and --jobs 1..64\n");
     return 2;
   }
-  const std::string out = args.get("out", "out/experiments");
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) {
-    std::fprintf(stderr, "autochroma-lab experiment: %s: %s\n", out.c_str(), ec.message().c_str());
-    return 1;
-  }
+  const auto out_dir = cli.outDir(args, "out/experiments");
+  if (!out_dir) return cli.fail(out_dir.error());
+  const std::string& out = out_dir.value();
   const std::string worlds = findDataFile(args.get("worlds", "worlds"));
   const int n = static_cast<int>(trials.value());
   const int j = static_cast<int>(jobs.value());

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "app/cli_args.hpp"
@@ -52,11 +53,6 @@ omni frame), and views.png (test views: bird-eye | laser labels | classified
 | ground truth).
 )";
 
-int fail(const std::string& message, int code = 1) {
-  std::fprintf(stderr, "autochroma freespace: %s\n", message.c_str());
-  return code;
-}
-
 base::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
   freespace::TrainerSettings s;
   auto kind = freespace::parseClassifierKind(args.get("classifier", "gmm"));
@@ -85,24 +81,26 @@ base::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
 }  // namespace
 
 int freespaceCommand(int argc, char** argv) {
-  const auto parsed = parseArgs(argc, argv, 2,
+  const CommandLine cli("autochroma freespace", kHelp);
+  const auto fail = [&cli](const std::string& message, int code = 1) {
+    return cli.fail(message, code);
+  };
+  int exit_code = 0;
+  const auto parsed = cli.parse(argc, argv,
                                 {{"world", "classifier", "space", "bins", "components", "theta",
                                   "seed", "out", "load-model", "max-time", "telemetry"},
-                                 {"obstacle-model"}});
-  if (!parsed) return fail(parsed.error(), 2);
-  const Args& args = parsed.value();
-  if (args.has("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+                                 {"obstacle-model"}},
+                                &exit_code);
+  if (!parsed) return exit_code;
+  const Args& args = *parsed;
   if (args.get("world").empty()) return fail("needs --world FILE (see --help)", 2);
   const auto settings = trainerSettings(args);
   if (!settings) return fail(settings.error(), 2);
-  const auto seed = args.getInt("seed", 1);
-  if (!seed || seed.value() < 0) return fail(seed ? "--seed must be >= 0" : seed.error(), 2);
-  const auto max_time = args.getInt("max-time", 900);
-  if (!max_time || max_time.value() < 1)
-    return fail(max_time ? "--max-time must be >= 1" : max_time.error(), 2);
+  constexpr long long kNoLimit = std::numeric_limits<long long>::max();
+  const auto seed = cli.intIn(args, "seed", 1, 0, kNoLimit);
+  if (!seed) return fail(seed.error(), 2);
+  const auto max_time = cli.intIn(args, "max-time", 900, 1, kNoLimit);
+  if (!max_time) return fail(max_time.error(), 2);
   const auto world = planning::loadWorld(findDataFile(args.get("world")));
   if (!world) return fail(world.error());
   std::optional<models::FreeSpaceModel> loaded;
@@ -112,10 +110,9 @@ int freespaceCommand(int argc, char** argv) {
     if (!model) return fail(model.error());
     loaded = model.value().toMessage();
   }
-  const std::string out = args.get("out", "out/freespace");
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) return fail(out + ": " + ec.message());
+  const auto out_dir = cli.outDir(args, "out/freespace");
+  if (!out_dir) return fail(out_dir.error());
+  const std::string& out = out_dir.value();
 
   FreeSpaceRunOptions options;
   options.model = loaded;

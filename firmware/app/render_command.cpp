@@ -51,44 +51,27 @@ vision::RgbImage truthImage(const sim::RenderedView& view, const std::vector<std
 }  // namespace
 
 int renderCommand(int argc, char** argv) {
-  const auto parsed = parseArgs(argc, argv, 2, {{"world", "pose", "tilt", "seed", "out"}, {}});
-  if (!parsed) {
-    std::fprintf(stderr, "autochroma-lab render: %s\n", parsed.error().c_str());
-    return 2;
-  }
-  const Args& args = parsed.value();
-  if (args.has("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (args.get("world").empty()) {
-    std::fprintf(stderr, "autochroma-lab render: needs --world FILE (see --help)\n");
-    return 2;
-  }
+  const CommandLine cli("autochroma-lab render", kHelp);
+  int exit_code = 0;
+  const auto parsed =
+      cli.parse(argc, argv, {{"world", "pose", "tilt", "seed", "out"}, {}}, &exit_code);
+  if (!parsed) return exit_code;
+  const Args& args = *parsed;
+  if (args.get("world").empty()) return cli.fail("needs --world FILE (see --help)", 2);
   const auto seed = args.getInt("seed", 1);
-  if (!seed) {
-    std::fprintf(stderr, "autochroma-lab render: %s\n", seed.error().c_str());
-    return 2;
-  }
+  if (!seed) return cli.fail(seed.error(), 2);
   const auto world = planning::loadWorldOrConfig(findDataFile(args.get("world")));
-  if (!world) {
-    std::fprintf(stderr, "autochroma-lab render: %s\n", world.error().c_str());
-    return 1;
-  }
+  if (!world) return cli.fail(world.error(), 1);
   constexpr double kDeg = std::numbers::pi / 180.0;
   double tilt_deg = 0.0;
   if (!args.get("tilt").empty() && std::sscanf(args.get("tilt").c_str(), "%lf", &tilt_deg) != 1) {
-    std::fprintf(stderr, "autochroma-lab render: --tilt: not a number: %s\n",
-                 args.get("tilt").c_str());
-    return 2;
+    return cli.fail("--tilt: not a number: " + args.get("tilt"), 2);
   }
   std::vector<hal::Pose2D> poses;
   if (!args.get("pose").empty()) {
     double x = 0, y = 0, th = 0;
     if (std::sscanf(args.get("pose").c_str(), "%lf,%lf,%lf", &x, &y, &th) != 3) {
-      std::fprintf(stderr, "autochroma-lab render: --pose: want X,Y,THETA_DEG, got %s\n",
-                   args.get("pose").c_str());
-      return 2;
+      return cli.fail("--pose: want X,Y,THETA_DEG, got " + args.get("pose"), 2);
     }
     poses.push_back({x, y, th * kDeg});
   } else {
@@ -97,17 +80,10 @@ int renderCommand(int argc, char** argv) {
     if (poses.empty()) poses.push_back(planning::startPose(world.value()));
   }
   const auto scene = sim::buildScene(world.value());
-  if (!scene) {
-    std::fprintf(stderr, "autochroma-lab render: %s\n", scene.error().c_str());
-    return 1;
-  }
-  const std::string out = args.get("out", "out/render");
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) {
-    std::fprintf(stderr, "autochroma-lab render: %s: %s\n", out.c_str(), ec.message().c_str());
-    return 1;
-  }
+  if (!scene) return cli.fail(scene.error(), 1);
+  const auto out_dir = cli.outDir(args, "out/render");
+  if (!out_dir) return cli.fail(out_dir.error());
+  const std::string& out = out_dir.value();
   sim::Renderer renderer(scene.value(), planning::cameraIntrinsics(world.value()));
   base::Random rng(static_cast<uint64_t>(seed.value()));
   sim::RenderedView view;
@@ -118,11 +94,8 @@ int renderCommand(int argc, char** argv) {
     const vision::RgbImage frame = vision::frameToRgb(view.frame.view());
     const vision::RgbImage truth = truthImage(view, scene.value().colors);
     const std::string path = out + "/view-" + std::to_string(i) + ".png";
-    if (const auto written = vision::writePng(vision::sideBySide({&frame, &truth}), path);
-        !written) {
-      std::fprintf(stderr, "autochroma-lab render: %s\n", written.error().c_str());
-      return 1;
-    }
+    if (const auto written = vision::writePng(vision::sideBySide({&frame, &truth}), path); !written)
+      return cli.fail(written.error());
     std::printf("%s  pose (%.2f, %.2f, %.0f deg)\n", path.c_str(), poses[i].x_m, poses[i].y_m,
                 poses[i].theta_rad / kDeg);
   }

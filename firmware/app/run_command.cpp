@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -63,11 +63,6 @@ std::string progressBar(int done, int total) {
   return bar + "] " + std::to_string(done) + "/" + std::to_string(total);
 }
 
-int fail(const std::string& message, int code = 1) {
-  std::fprintf(stderr, "autochroma run: %s\n", message.c_str());
-  return code;
-}
-
 std::string backendNames() {
   std::string names;
   for (const RunBackend* b : builtInBackends())
@@ -76,11 +71,16 @@ std::string backendNames() {
                        : names + " (default " + builtInBackends()[0]->name() + ")";
 }
 
-void printHelp() {
+std::string helpText() {
   std::string backend_help;
   for (const RunBackend* b : builtInBackends())
     backend_help += b->help();
-  std::printf(kHelp, backendNames().c_str(), backend_help.c_str());
+  const std::string names = backendNames();
+  const int size = std::snprintf(nullptr, 0, kHelp, names.c_str(), backend_help.c_str());
+  std::string text(static_cast<size_t>(size) + 1, '\0');
+  std::snprintf(text.data(), text.size(), kHelp, names.c_str(), backend_help.c_str());
+  text.pop_back();
+  return text;
 }
 
 }  // namespace
@@ -95,13 +95,14 @@ int runCommand(int argc, char** argv) {
     spec.options.insert(own.options.begin(), own.options.end());
     spec.flags.insert(own.flags.begin(), own.flags.end());
   }
-  const auto parsed = parseArgs(argc, argv, 2, spec);
-  if (!parsed) return fail(parsed.error(), 2);
-  const Args& args = parsed.value();
-  if (args.has("help")) {
-    printHelp();
-    return 0;
-  }
+  const CommandLine cli("autochroma run", helpText());
+  const auto fail = [&cli](const std::string& message, int code = 1) {
+    return cli.fail(message, code);
+  };
+  int exit_code = 0;
+  const auto parsed = cli.parse(argc, argv, spec, &exit_code);
+  if (!parsed) return exit_code;
+  const Args& args = *parsed;
   if (args.get("world").empty()) return fail("needs --world FILE (see --help)", 2);
   const auto backends = builtInBackends();
   if (backends.empty()) return fail("this build has no HAL backend to run on", 2);
@@ -114,17 +115,16 @@ int runCommand(int argc, char** argv) {
   const std::string model_name = args.get("model", "gausshist");
   const auto policy = learning::parseModelPolicy(model_name);
   if (!policy) return fail("--model: " + policy.error(), 2);
-  const auto seed = args.getInt("seed", 1);
-  if (!seed || seed.value() < 0) return fail(seed ? "--seed must be >= 0" : seed.error(), 2);
-  const auto max_time = args.getInt("max-time", 900);
-  if (!max_time || max_time.value() < 1)
-    return fail(max_time ? "--max-time must be >= 1" : max_time.error(), 2);
+  constexpr long long kNoLimit = std::numeric_limits<long long>::max();
+  const auto seed = cli.intIn(args, "seed", 1, 0, kNoLimit);
+  if (!seed) return fail(seed.error(), 2);
+  const auto max_time = cli.intIn(args, "max-time", 900, 1, kNoLimit);
+  if (!max_time) return fail(max_time.error(), 2);
   const auto world = planning::loadWorldOrConfig(findDataFile(args.get("world")));
   if (!world) return fail(world.error());
-  const std::string out = args.get("out", "out/run");
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) return fail(out + ": " + ec.message());
+  const auto out_dir = cli.outDir(args, "out/run");
+  if (!out_dir) return fail(out_dir.error());
+  const std::string& out = out_dir.value();
 
   RunOptions options;
   options.policy = policy.value();

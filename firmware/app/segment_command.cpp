@@ -30,48 +30,26 @@ report.md with the share of pixels of each colour and the regions found.
 }  // namespace
 
 int segmentCommand(int argc, char** argv) {
-  const auto parsed = parseArgs(argc, argv, 2, {{"map", "out", "min-area"}, {}});
-  if (!parsed) {
-    std::fprintf(stderr, "autochroma segment: %s\n", parsed.error().c_str());
-    return 2;
-  }
-  const Args& args = parsed.value();
-  if (args.has("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const auto min_area = args.getInt("min-area", 10);
-  if (!min_area || min_area.value() < 1 || min_area.value() > 1'000'000'000) {
-    std::fprintf(stderr, "autochroma segment: %s\n",
-                 min_area ? "--min-area must be 1..1000000000" : min_area.error().c_str());
-    return 2;
-  }
-  if (args.get("map").empty() || args.positional.empty()) {
-    std::fprintf(stderr,
-                 "autochroma segment: needs --map FILE and at least one IMAGE (see --help)\n");
-    return 2;
-  }
+  const CommandLine cli("autochroma segment", kHelp);
+  int exit_code = 0;
+  const auto parsed = cli.parse(argc, argv, {{"map", "out", "min-area"}, {}}, &exit_code);
+  if (!parsed) return exit_code;
+  const Args& args = *parsed;
+  const auto min_area = cli.intIn(args, "min-area", 10, 1, 1'000'000'000);
+  if (!min_area) return cli.fail(min_area.error(), 2);
+  if (args.get("map").empty() || args.positional.empty())
+    return cli.fail("needs --map FILE and at least one IMAGE (see --help)", 2);
   const auto map = vision::loadColorMap(args.get("map"));
-  if (!map) {
-    std::fprintf(stderr, "autochroma segment: %s\n", map.error().c_str());
-    return 1;
-  }
+  if (!map) return cli.fail(map.error());
   // Images are converted to YCbCr, as the camera delivers them; a map indexed
   // by another space would silently mislabel every pixel.
   if (map.value().space() != vision::ColorSpace::kYCbCr) {
-    std::fprintf(stderr, "autochroma segment: %s: the map is indexed by %s, not ycbcr\n",
-                 args.get("map").c_str(),
-                 std::string(vision::toString(map.value().space())).c_str());
-    return 1;
+    return cli.fail(args.get("map") + ": the map is indexed by " +
+                    std::string(vision::toString(map.value().space())) + ", not ycbcr");
   }
-  const std::string out = args.get("out", "out/segment");
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) {
-    std::fprintf(stderr, "autochroma segment: cannot create %s: %s\n", out.c_str(),
-                 ec.message().c_str());
-    return 1;
-  }
+  const auto out_dir = cli.outDir(args, "out/segment");
+  if (!out_dir) return cli.fail("cannot create " + out_dir.error());
+  const std::string& out = out_dir.value();
 
   JsonWriter json;
   json.beginObject().field("command", "segment").field("map", args.get("map"));
@@ -98,8 +76,7 @@ int segmentCommand(int argc, char** argv) {
     const vision::RgbImage segmented = vision::labelsToRgb(labels, map.value());
     const std::string png = out + "/" + stem + "-segmented.png";
     if (const auto st = vision::writePng(vision::sideBySide({&original, &segmented}), png); !st) {
-      std::fprintf(stderr, "autochroma segment: %s\n", st.error().c_str());
-      return 1;
+      return cli.fail(st.error());
     }
     const double pixels = static_cast<double>(labels.data().size());
     json.beginObject()
@@ -136,8 +113,7 @@ int segmentCommand(int argc, char** argv) {
     const auto st = base::writeFileAtomically(
         path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
     if (!st) {
-      std::fprintf(stderr, "autochroma segment: %s\n", st.error().c_str());
-      return 1;
+      return cli.fail(st.error());
     }
   }
   return failures == 0 ? 0 : 1;

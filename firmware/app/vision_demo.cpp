@@ -81,46 +81,23 @@ base::Status writeText(const std::string& path, const std::string& text) {
 }  // namespace
 
 int visionDemoCommand(int argc, char** argv) {
-  const auto parsed = parseArgs(argc, argv, 2, {{"out", "model", "seed", "sigma-gate"}, {}});
-  if (!parsed) {
-    std::fprintf(stderr, "autochroma-lab vision-demo: %s\n", parsed.error().c_str());
-    return 2;
-  }
-  const Args& args = parsed.value();
-  if (args.has("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+  const CommandLine cli("autochroma-lab vision-demo", kHelp);
+  int exit_code = 0;
+  const auto parsed =
+      cli.parse(argc, argv, {{"out", "model", "seed", "sigma-gate"}, {}}, &exit_code);
+  if (!parsed) return exit_code;
+  const Args& args = *parsed;
   auto policy = learning::parseModelPolicy(args.get("model", "gausshist"));
-  if (!policy) policy = base::Error{"--model: " + policy.error()};
+  if (!policy) return cli.fail("--model: " + policy.error(), 2);
   const auto seed = args.getInt("seed", 1);
-  const auto gate = args.getInt("sigma-gate", 3);
-  for (const std::string* error :
-       {policy ? nullptr : &policy.error(), seed ? nullptr : &seed.error(),
-        gate ? nullptr : &gate.error()}) {
-    if (error != nullptr) {
-      std::fprintf(stderr, "autochroma-lab vision-demo: %s\n", error->c_str());
-      return 2;
-    }
-  }
-  if (gate.value() < 1 || gate.value() > 10) {
-    std::fprintf(stderr, "autochroma-lab vision-demo: --sigma-gate: %lld is outside 1..10\n",
-                 gate.value());
-    return 2;
-  }
-  if (!args.positional.empty()) {
-    std::fprintf(stderr, "autochroma-lab vision-demo: unexpected argument '%s'\n",
-                 args.positional[0].c_str());
-    return 2;
-  }
-  const std::string out = args.get("out", "out/vision-demo");
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) {
-    std::fprintf(stderr, "autochroma-lab vision-demo: cannot create %s: %s\n", out.c_str(),
-                 ec.message().c_str());
-    return 1;
-  }
+  if (!seed) return cli.fail(seed.error(), 2);
+  const auto gate = cli.intIn(args, "sigma-gate", 3, 1, 10);
+  if (!gate) return cli.fail(gate.error(), 2);
+  if (!args.positional.empty())
+    return cli.fail("unexpected argument '" + args.positional[0] + "'", 2);
+  const auto out_dir = cli.outDir(args, "out/vision-demo");
+  if (!out_dir) return cli.fail("cannot create " + out_dir.error());
+  const std::string& out = out_dir.value();
 
   const auto wall0 = Clock::now();
   const auto s = static_cast<uint64_t>(seed.value());

@@ -5,6 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -241,6 +244,56 @@ TEST(ArgsGetSeconds, ABadItemIsAnErrorNamingOptionAndItem) {
   EXPECT_THAT(secondsOf("1,,2").error(), HasSubstr("''"));
   EXPECT_THAT(secondsOf("inf").error(), HasSubstr("'inf'"));
   EXPECT_THAT(secondsOf("4s").error(), HasSubstr("'4s'"));
+}
+
+// The helpers every command shares: one behaviour for --help, bad options,
+// ranges and the output directory.
+TEST(CommandLine, HelpEndsTheCommandWithExitZeroAndABadOptionWithTwo) {
+  const CommandLine cli("autochroma thing", "usage: autochroma thing\n");
+  int code = -1;
+  Argv help({"--help"});
+  EXPECT_FALSE(cli.parse(help.argc(), help.argv(), kSpec, &code));
+  EXPECT_EQ(code, 0);
+  Argv bad({"--nope"});
+  EXPECT_FALSE(cli.parse(bad.argc(), bad.argv(), kSpec, &code));
+  EXPECT_EQ(code, 2);
+  Argv good({"--out", "x"});
+  const auto args = cli.parse(good.argc(), good.argv(), kSpec, &code);
+  ASSERT_TRUE(args);
+  EXPECT_EQ(args->get("out"), "x");
+  EXPECT_EQ(cli.fail("boom", 7), 7);
+}
+
+TEST(CommandLine, IntegersOutsideTheirRangeNameTheOptionAndTheRange) {
+  const CommandLine cli("autochroma thing", "");
+  const auto args = parse({"--seed", "12"}).value();
+  EXPECT_EQ(cli.intIn(args, "seed", 1, 0, 20).value(), 12);
+  EXPECT_EQ(cli.intIn(args, "seed", 1, 13, 20).error(), "--seed must be 13..20");
+  EXPECT_EQ(cli.intIn(args, "seed", 1, 13, std::numeric_limits<long long>::max()).error(),
+            "--seed must be >= 13");
+  EXPECT_EQ(cli.intIn(args, "absent", 5, 0, 9).value(), 5);
+  const auto text = parse({"--seed", "1x"}).value();
+  EXPECT_THAT(cli.intIn(text, "seed", 1, 0, 9).error(), HasSubstr("'1x' is not an integer"));
+}
+
+TEST(CommandLine, TheOutputDirectoryIsCreatedOrTheErrorNamesIt) {
+  const CommandLine cli("autochroma thing", "");
+  const std::string dir = ::testing::TempDir() + "cli-out-test/a/b";
+  std::filesystem::remove_all(::testing::TempDir() + "cli-out-test");
+  const auto made = cli.outDir(parse({"--out", dir}).value(), "unused");
+  ASSERT_TRUE(made) << made.error();
+  EXPECT_TRUE(std::filesystem::is_directory(dir));
+  // A file where a directory should be.
+  const std::string file = ::testing::TempDir() + "cli-out-test/file";
+  {
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fclose(f);
+  }
+  const auto blocked = cli.outDir(parse({"--out", file + "/sub"}).value(), "unused");
+  ASSERT_FALSE(blocked);
+  EXPECT_THAT(blocked.error(), HasSubstr(file));
+  std::filesystem::remove_all(::testing::TempDir() + "cli-out-test");
 }
 
 }  // namespace
