@@ -49,3 +49,13 @@ endif()
 if(AUTOCHROMA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# What an install holds: the binaries, and the worlds where the firmware looks
+# for a relative --world when it is not found from the working directory
+# (firmware/app/data_path.cpp: share/autochroma/).
+include(GNUInstallDirs)
+install(TARGETS autochroma autochroma-gs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET autochroma-lab)
+  install(TARGETS autochroma-lab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(DIRECTORY worlds DESTINATION ${CMAKE_INSTALL_DATADIR}/autochroma)

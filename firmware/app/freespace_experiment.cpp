@@ -232,6 +232,15 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
   for (std::thread& t : pool)
     t.join();
 
+  // No trial ran: there is no result to tabulate, only the reason.
+  const auto first_failure =
+      std::find_if(results.begin(), results.end(), [](const TrialResult& r) { return !r.ok; });
+  if (std::none_of(results.begin(), results.end(), [](const TrialResult& r) { return r.ok; })) {
+    std::fprintf(stderr, "autochroma-lab experiment: %zu of %zu trials failed; the first: %s\n",
+                 results.size(), results.size(),
+                 first_failure != results.end() ? first_failure->error.c_str() : "none ran");
+    return 1;
+  }
   const std::vector<SweepSetting> settings = sweepSettings();
   std::string md = "# Free space in a bird-eye view (seed 001), reproduced\n\n";
   md += "Best mean F (eq. 11) over " + std::to_string(trials) +
@@ -348,6 +357,9 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
   }
   std::fputs(md.c_str(), stdout);
   std::printf("wrote %s/freespace.md, freespace.csv and freespace-*.png\n", out.c_str());
+  if (failed > 0)
+    std::fprintf(stderr, "autochroma-lab experiment: %d of %zu trials failed; the first: %s\n",
+                 failed, results.size(), first_failure->error.c_str());
   return failed == 0 ? 0 : 1;
 }
 
