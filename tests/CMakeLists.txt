@@ -102,3 +102,10 @@ set_tests_properties(layering_dependencies_point_down layering_check_rejects_an_
 autochroma_test(run_loop_tests
   SOURCES app/learning_run_hal_test.cpp
   LIBS autochroma_run)
+
+# An installed firmware finds its worlds from anywhere (share/autochroma/).
+add_test(NAME installed_firmware_finds_its_worlds
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check
+          -P ${PROJECT_SOURCE_DIR}/tests/app/check_install.cmake)
+set_tests_properties(installed_firmware_finds_its_worlds PROPERTIES LABELS "integration")
