@@ -19,9 +19,9 @@ std::string number(double v) {
 
 std::string protoJson(const google::protobuf::Message& message) {
   std::string out;
-  google::protobuf::base::JsonPrintOptions options;
+  google::protobuf::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;
-  if (!google::protobuf::base::MessageToJsonString(message, &out, options).ok()) return "null";
+  if (!google::protobuf::util::MessageToJsonString(message, &out, options).ok()) return "null";
   return out;
 }
 
