@@ -1,4 +1,5 @@
 add_subdirectory(vision)
+add_subdirectory(vision/wire)
 add_subdirectory(learning)
 add_subdirectory(planning)
 add_subdirectory(localization)

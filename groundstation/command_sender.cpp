@@ -1,10 +1,8 @@
 #include "groundstation/command_sender.hpp"
 
-#include "telemetry/command_handler.hpp"
+#include "wire/commands.hpp"
 
 namespace autochroma::groundstation {
-
-namespace tel = telemetry;
 
 const char* commandName(Command command) {
   switch (command) {
@@ -26,17 +24,17 @@ const char* commandName(Command command) {
 
 const char* commandNameById(uint16_t id) {
   switch (id) {
-    case tel::kCmdStart:
+    case wire::kCmdStart:
       return "start";
-    case tel::kCmdPauseResume:
+    case wire::kCmdPauseResume:
       return "pause/resume";
-    case tel::kCmdAbort:
+    case wire::kCmdAbort:
       return "abort";
-    case tel::kCmdRelearnColor:
+    case wire::kCmdRelearnColor:
       return "relearn";
-    case tel::kCmdSaveMap:
+    case wire::kCmdSaveMap:
       return "save map";
-    case tel::kCmdDoPauseContinue:
+    case wire::kCmdDoPauseContinue:
       return "pause/continue";
     default:
       return "command";
@@ -44,16 +42,16 @@ const char* commandNameById(uint16_t id) {
 }
 
 const char* mavResultName(uint8_t result) {
-  switch (static_cast<tel::CommandResult>(result)) {
-    case tel::CommandResult::kAccepted:
+  switch (static_cast<wire::CommandResult>(result)) {
+    case wire::CommandResult::kAccepted:
       return "ACCEPTED";
-    case tel::CommandResult::kTemporarilyRejected:
+    case wire::CommandResult::kTemporarilyRejected:
       return "TEMPORARILY_REJECTED";
-    case tel::CommandResult::kDenied:
+    case wire::CommandResult::kDenied:
       return "DENIED";
-    case tel::CommandResult::kUnsupported:
+    case wire::CommandResult::kUnsupported:
       return "UNSUPPORTED";
-    case tel::CommandResult::kFailed:
+    case wire::CommandResult::kFailed:
       return "FAILED";
   }
   return "UNKNOWN";
@@ -64,26 +62,26 @@ void CommandSender::send(Command command, int64_t now_us, int color) {
   record.label = commandName(command);
   switch (command) {
     case Command::kStart:
-      record.id = tel::kCmdStart;
+      record.id = wire::kCmdStart;
       break;
     case Command::kPause:
-      record.id = tel::kCmdPauseResume;
+      record.id = wire::kCmdPauseResume;
       record.params[0] = 0.0f;
       break;
     case Command::kResume:
-      record.id = tel::kCmdPauseResume;
+      record.id = wire::kCmdPauseResume;
       record.params[0] = 1.0f;
       break;
     case Command::kAbort:
-      record.id = tel::kCmdAbort;
+      record.id = wire::kCmdAbort;
       break;
     case Command::kRelearnColor:
-      record.id = tel::kCmdRelearnColor;
+      record.id = wire::kCmdRelearnColor;
       record.params[0] = static_cast<float>(color);
       record.label += " " + std::to_string(color);
       break;
     case Command::kSaveMap:
-      record.id = tel::kCmdSaveMap;
+      record.id = wire::kCmdSaveMap;
       break;
   }
   for (CommandRecord& old : history_) {

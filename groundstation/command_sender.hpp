@@ -15,7 +15,7 @@
 
 namespace autochroma::groundstation {
 
-// Our MAV_CMD_USER_* commands (firmware/telemetry/command_handler.hpp).
+// Our MAV_CMD_USER_* commands (proto/wire/commands.hpp).
 enum class Command { kStart, kPause, kResume, kAbort, kRelearnColor, kSaveMap };
 const char* commandName(Command command);
 const char* commandNameById(uint16_t id);

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "telemetry/image_messages.hpp"
-#include "telemetry/mav_constants.hpp"
-#include "telemetry/param_protocol.hpp"
+#include "vision/wire/thumbnail.hpp"
+#include "wire/mav_constants.hpp"
+#include "wire/param_spec.hpp"
 
 namespace autochroma::groundstation {
 namespace {
@@ -46,13 +46,13 @@ void reindexColors(VehicleState& state) {
 uint8_t mavSeverity(telemetry::EventLog::Severity severity) {
   switch (severity) {
     case telemetry::EventLog::ERROR:
-      return telemetry::mav::kSeverityError;
+      return wire::mav::kSeverityError;
     case telemetry::EventLog::WARNING:
-      return telemetry::mav::kSeverityWarning;
+      return wire::mav::kSeverityWarning;
     case telemetry::EventLog::DEBUG:
       return 7;  // MAV_SEVERITY_DEBUG
     default:
-      return telemetry::mav::kSeverityInfo;
+      return wire::mav::kSeverityInfo;
   }
 }
 
@@ -113,8 +113,8 @@ void TelemetryDecoder::onFrame(const link::FrameView& frame, int64_t now_us) {
     case link::ParamValue::kId: {
       const auto pv = link::decodeMessage<link::ParamValue>(frame).value();
       ParamRow row{pv.param_id, pv.param_value, pv.param_type, pv.param_index, pv.param_count};
-      if (pv.param_type == telemetry::mav::kParamTypeInt32)
-        row.value = telemetry::decodeParamValue(telemetry::ParamType::kInt32, pv.param_value);
+      if (pv.param_type == wire::mav::kParamTypeInt32)
+        row.value = wire::decodeParamValue(wire::ParamType::kInt32, pv.param_value);
       state_.params[row.name] = row;
       emit(frame, now_us, pv);
       break;
@@ -173,10 +173,10 @@ void TelemetryDecoder::onEnvelope(const telemetry::Envelope& e, int64_t now_us) 
       state_.pose = e.pose();
       break;
     case telemetry::Envelope::kThumbnail:
-      if (auto labels = telemetry::labelsFromThumbnail(e.thumbnail())) {
+      if (auto labels = vision::labelsFromThumbnail(e.thumbnail())) {
         state_.thumbnail = std::move(labels).value();
       } else {
-        addLog(now_us, telemetry::mav::kSeverityWarning, "bad thumbnail: " + labels.error());
+        addLog(now_us, wire::mav::kSeverityWarning, "bad thumbnail: " + labels.error());
       }
       break;
     case telemetry::Envelope::kFreeSpaceMap:

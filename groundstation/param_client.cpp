@@ -3,41 +3,19 @@
 #include <cmath>
 #include <cstdio>
 
-#include "telemetry/param_protocol.hpp"
-#include "telemetry/robot_params.hpp"
-
 namespace autochroma::groundstation {
 
-const std::vector<telemetry::ParamSpec>& firmwareParamSpecs() {
-  static const std::vector<telemetry::ParamSpec> specs = [] {
-    telemetry::RobotTunables tunables;  // only to bind the table; values unused
-    const telemetry::ParamTable table = telemetry::robotParamTable(tunables);
-    std::vector<telemetry::ParamSpec> out;
-    for (size_t i = 0; i < table.size(); ++i)
-      out.push_back(table.spec(i));
-    return out;
-  }();
-  return specs;
-}
-
-const telemetry::ParamSpec* findParamSpec(std::string_view name) {
-  for (const telemetry::ParamSpec& s : firmwareParamSpecs()) {
-    if (s.name == name) return &s;
-  }
-  return nullptr;
-}
-
 base::Status checkParamValue(std::string_view name, double value) {
-  const telemetry::ParamSpec* spec = findParamSpec(name);
+  const wire::ParamSpec* spec = findParamSpec(name);
   if (spec == nullptr) return base::Error{"unknown parameter '" + std::string(name) + "'"};
-  const std::string shown = telemetry::formatParamValue(spec->type, value);
+  const std::string shown = wire::formatParamValue(spec->type, value);
   if (!std::isfinite(value)) return base::Error{spec->name + ": not a number"};
-  if (spec->type == telemetry::ParamType::kInt32 && value != std::floor(value))
+  if (spec->type == wire::ParamType::kInt32 && value != std::floor(value))
     return base::Error{spec->name + " = " + std::to_string(value) + " is not a whole number"};
   if (value < spec->min || value > spec->max) {
     return base::Error{spec->name + " = " + shown + " is outside " +
-                       telemetry::formatParamValue(spec->type, spec->min) + ".." +
-                       telemetry::formatParamValue(spec->type, spec->max) +
+                       wire::formatParamValue(spec->type, spec->min) + ".." +
+                       wire::formatParamValue(spec->type, spec->max) +
                        (spec->unit.empty() ? "" : " " + spec->unit)};
   }
   return base::Ok{};
@@ -75,13 +53,13 @@ base::Status ParamClient::set(const std::string& name, double value, int64_t now
 }
 
 void ParamClient::transmitSet(int64_t now_us) {
-  const telemetry::ParamSpec* spec = findParamSpec(last_set_->name);
+  const wire::ParamSpec* spec = findParamSpec(last_set_->name);
   link::ParamSet message;
   message.target_system = config_.target_system;
   message.target_component = config_.target_component;
   message.param_id = last_set_->name;
-  message.param_value = telemetry::encodeParamValue(spec->type, last_set_->requested);
-  message.param_type = telemetry::mavParamType(spec->type);
+  message.param_value = wire::encodeParamValue(spec->type, last_set_->requested);
+  message.param_type = wire::mavParamType(spec->type);
   out_.send(sender_.encode(message));
   ++last_set_->attempts;
   last_set_->last_sent_us = now_us;
@@ -101,8 +79,8 @@ void ParamClient::onDecoded(const Decoded& decoded) {
   const auto* pv = std::get_if<link::ParamValue>(&decoded.message);
   if (pv == nullptr || !last_set_ || last_set_->phase != ParamSetRecord::Phase::kPending) return;
   if (pv->param_id != last_set_->name) return;
-  const telemetry::ParamSpec* spec = findParamSpec(pv->param_id);
-  const double value = telemetry::decodeParamValue(spec->type, pv->param_value);
+  const wire::ParamSpec* spec = findParamSpec(pv->param_id);
+  const double value = wire::decodeParamValue(spec->type, pv->param_value);
   last_set_->in_force = value;
   // REAL32 travels as a float: compare at float precision.
   const bool same = static_cast<float>(value) == static_cast<float>(last_set_->requested);

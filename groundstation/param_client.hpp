@@ -3,14 +3,15 @@
 // is out of range instead of after a round trip.
 //
 // The ranges are not on the wire (PARAM_VALUE carries no bounds), so they come
-// from the firmware's own table (firmwareParamSpecs(), built by the same
-// robotParamTable() the robot runs): one table, no copied numbers. A set is
+// from the specs the firmware binds (wire::robotParamSpecs(), in proto/): one
+// table, no copied numbers. A set is
 // retried until a PARAM_VALUE for that name arrives; the vehicle answers a
 // refused set with the value still in force, which is how a refusal shows.
 #pragma once
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,13 +19,18 @@
 #include "base/expected.hpp"
 #include "groundstation/decoder.hpp"
 #include "groundstation/frame_out.hpp"
-#include "telemetry/param_table.hpp"
+#include "wire/param_spec.hpp"
+#include "wire/robot_param_specs.hpp"
 
 namespace autochroma::groundstation {
 
 // Every parameter the robot's firmware defines, with unit, type and range.
-const std::vector<telemetry::ParamSpec>& firmwareParamSpecs();
-const telemetry::ParamSpec* findParamSpec(std::string_view name);
+inline std::span<const wire::ParamSpec> firmwareParamSpecs() {
+  return wire::robotParamSpecs();
+}
+inline const wire::ParamSpec* findParamSpec(std::string_view name) {
+  return wire::findRobotParamSpec(name);
+}
 
 // Checks `value` against the firmware's range and type; the error names the
 // parameter, the value and the range ("CL_TIME_COLOR = 900 is outside 1..600 s").

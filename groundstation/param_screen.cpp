@@ -7,7 +7,7 @@
 
 #include "groundstation/param_client.hpp"
 #include "groundstation/text_layout.hpp"
-#include "telemetry/param_table.hpp"
+#include "wire/param_spec.hpp"
 
 namespace autochroma::groundstation {
 
@@ -82,17 +82,16 @@ void ParamScreen::draw(Canvas& c, Session& session) {
   const int rows = c.height() - 5;
   const int first = std::max(0, selected_ - rows + 1);
   for (int i = first; i < static_cast<int>(specs.size()) && i - first < rows; ++i) {
-    const telemetry::ParamSpec& s = specs[static_cast<size_t>(i)];
+    const wire::ParamSpec& s = specs[static_cast<size_t>(i)];
     const auto got = v.params.find(s.name);
     // REAL32 values arrive as floats: show them at float precision.
     std::string value = "?";
     if (got != v.params.end()) {
-      value = s.type == telemetry::ParamType::kInt32
-                  ? telemetry::formatParamValue(s.type, got->second.value)
-                  : format("%.7g", got->second.value);
+      value = s.type == wire::ParamType::kInt32 ? wire::formatParamValue(s.type, got->second.value)
+                                                : format("%.7g", got->second.value);
     }
-    const std::string range = telemetry::formatParamValue(s.type, s.min) + ".." +
-                              telemetry::formatParamValue(s.type, s.max);
+    const std::string range =
+        wire::formatParamValue(s.type, s.min) + ".." + wire::formatParamValue(s.type, s.max);
     c.text(2 + i - first, 0,
            format("%s %-16s %12s  %-7s %-21s %s", i == selected_ ? ">" : " ", s.name.c_str(),
                   value.c_str(), s.unit.c_str(), range.c_str(), s.description.c_str()),

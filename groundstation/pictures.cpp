@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "groundstation/param_client.hpp"
-#include "telemetry/image_messages.hpp"
-#include "telemetry/model_messages.hpp"
 #include "vision/image_io.hpp"
+#include "vision/wire/model_messages.hpp"
+#include "wire/image_messages.hpp"
 
 namespace autochroma::groundstation {
 
@@ -29,9 +29,9 @@ std::optional<vision::RgbImage> thumbnailImage(const VehicleState& state) {
 
 std::optional<vision::RgbImage> freeSpaceImage(const VehicleState& state) {
   if (!state.free_space) return std::nullopt;
-  auto grid = telemetry::gridFromMessage(*state.free_space);
+  auto grid = wire::gridFromMessage(*state.free_space);
   if (!grid) return std::nullopt;
-  const telemetry::ProbabilityGrid& g = grid.value();
+  const wire::ProbabilityGrid& g = grid.value();
   vision::RgbImage image(static_cast<int>(g.width), static_cast<int>(g.height));
   for (uint32_t y = 0; y < g.height; ++y) {
     for (uint32_t x = 0; x < g.width; ++x) {
@@ -68,7 +68,7 @@ std::optional<vision::ColorMap> rebuildColorMap(const VehicleState& state) {
     if (row.index < 0 || static_cast<size_t>(row.index) >= models.size()) continue;
     // The robot's map holds only valid colours (Valid() removes the others).
     if (!row.model.valid()) continue;
-    if (auto m = telemetry::colorModelFromMessage(row.model)) {
+    if (auto m = vision::colorModelFromMessage(row.model)) {
       models[static_cast<size_t>(row.index)] = std::move(m).value();
       any = true;
     }
@@ -87,7 +87,7 @@ std::optional<vision::ColorMap> rebuildColorMap(const VehicleState& state) {
 
 std::optional<bool> mapMatchesRobot(const VehicleState& state, const vision::ColorMap& map) {
   if (!state.digest) return std::nullopt;
-  return telemetry::colorMapDigest(map, 0).crc32() == state.digest->crc32();
+  return vision::colorMapDigest(map, 0).crc32() == state.digest->crc32();
 }
 
 base::Expected<std::vector<std::string>> exportPictures(const VehicleState& state,

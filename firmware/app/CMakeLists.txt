@@ -12,10 +12,19 @@ target_link_libraries(autochroma_run
          autochroma_image_io
   PRIVATE autochroma_options)
 
+# The robot's parameters: the wire's specs bound by name to the fields of
+# both runs (colour learning and free space), which is why it is app-level.
+add_library(autochroma_robot_params STATIC robot_params.cpp)
+target_link_libraries(autochroma_robot_params
+  PUBLIC autochroma_telemetry autochroma_wire autochroma_color_learning_robot
+         autochroma_freespace_trainer
+  PRIVATE autochroma_options)
+
 # `run --telemetry URL`: the run streamed over a byte link (issue 5).
 add_library(autochroma_run_telemetry STATIC run_telemetry.cpp)
 target_link_libraries(autochroma_run_telemetry
-  PUBLIC autochroma_run autochroma_telemetry autochroma_robot_params autochroma_hal_linux
+  PUBLIC autochroma_run autochroma_telemetry autochroma_robot_params autochroma_vision_wire
+         autochroma_hal_linux
   PRIVATE autochroma_options)
 
 # `freespace` and `experiment freespace`: seed 001 in the simulator (issue 7).
@@ -31,7 +40,8 @@ target_link_libraries(autochroma_freespace_run
 # `freespace --telemetry URL`.
 add_library(autochroma_freespace_telemetry STATIC freespace_telemetry.cpp)
 target_link_libraries(autochroma_freespace_telemetry
-  PUBLIC autochroma_freespace_run autochroma_telemetry autochroma_hal_linux
+  PUBLIC autochroma_freespace_run autochroma_telemetry autochroma_robot_params autochroma_wire
+         autochroma_hal_linux
   PRIVATE autochroma_options)
 
 find_package(Threads REQUIRED)  # experiment --jobs

@@ -127,7 +127,7 @@ int freespaceCommand(int argc, char** argv) {
   };
   std::unique_ptr<FreeSpaceTelemetry> telemetry;
   if (!args.get("telemetry").empty()) {
-    auto opened = FreeSpaceTelemetry::open(args.get("telemetry"));
+    auto opened = FreeSpaceTelemetry::open(args.get("telemetry"), out);
     if (!opened) return fail(opened.error());
     telemetry = std::move(opened).value();
     options.hook = telemetry.get();

@@ -106,6 +106,7 @@ base::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
   params.seed = options.seed;
   params.max_attempts = options.max_attempts;
   params.trainer = options.trainer;
+  if (options.hook != nullptr) options.hook->configure(params.trainer);
   free_space::FreeSpaceRobot context(camera, laser, robot, op, params);
   if (options.model) {
     auto model = freespace::FreeSpaceClassifier::fromMessage(*options.model);

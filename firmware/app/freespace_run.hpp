@@ -26,6 +26,9 @@ struct FreeSpaceRun;
 class FreeSpaceRunHook {
  public:
   virtual ~FreeSpaceRunHook() = default;
+  // Before the run is built: may change the trainer's settings (telemetry's
+  // FS_* parameters). The run trains with what this leaves.
+  virtual void configure(freespace::TrainerSettings& /*settings*/) {}
   // Before the machine starts; `clock` is the run's simulated clock.
   virtual void onStart(const hal::Clock& clock) = 0;
   // Receives every transition (nullptr: none).

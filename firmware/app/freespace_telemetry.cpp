@@ -2,49 +2,79 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 
 #include "free_space/free_space_machine.hpp"
 #include "linux/link_url.hpp"
-#include "telemetry/image_messages.hpp"
+#include "telemetry/param_file.hpp"
 
 namespace autochroma::app {
 
 base::Expected<std::unique_ptr<FreeSpaceTelemetry>> FreeSpaceTelemetry::open(
-    const std::string& url) {
+    const std::string& url, const std::string& out_dir) {
   auto link = hal::linux_links::openByteLink(url);
   if (!link) return base::Error{"--telemetry " + url + ": " + link.error()};
-  return std::make_unique<FreeSpaceTelemetry>(std::move(link).value());
+  auto t = std::make_unique<FreeSpaceTelemetry>(std::move(link).value(),
+                                                out_dir.empty() ? "" : out_dir + "/params.txt");
+  if (auto ok = t->loadParams(); !ok) return base::Error{ok.error()};
+  return t;
 }
 
-FreeSpaceTelemetry::FreeSpaceTelemetry(std::unique_ptr<hal::ByteLink> link)
-    : link_(std::move(link)) {}
+FreeSpaceTelemetry::FreeSpaceTelemetry(std::unique_ptr<hal::ByteLink> link, std::string params_path)
+    : link_(std::move(link)),
+      params_path_(std::move(params_path)),
+      params_(robotParamTable(tunables_)) {}
+
+base::Status FreeSpaceTelemetry::loadParams() {
+  if (params_path_.empty() || !std::filesystem::exists(params_path_)) return base::Ok{};
+  if (auto ok = telemetry::loadParamFile(params_, params_path_); !ok) return ok;
+  params_loaded_ = true;
+  return base::Ok{};
+}
+
+void FreeSpaceTelemetry::configure(freespace::TrainerSettings& settings) {
+  if (params_loaded_) {
+    applyFreeSpaceTunables(tunables_, settings);
+  } else {
+    // The table shows (and a PARAM_SET saves) the values this run trains with.
+    tunables_.free_space = settings;
+  }
+}
 
 FreeSpaceTelemetry::~FreeSpaceTelemetry() = default;
 
 void FreeSpaceTelemetry::onStart(const hal::Clock& clock) {
   clock_ = &clock;
   telemetry_ = std::make_unique<telemetry::Telemetry>(*link_, clock, telemetry::TelemetryConfig{});
-  telemetry_->setTransitionDescriber([](telemetry::Transition& t) {
-    const auto states = free_space::states();
-    if (t.from_state() < states.size()) t.set_from_name(states[t.from_state()].name);
-    if (t.to_state() < states.size()) {
-      t.set_to_name(states[t.to_state()].name);
-      // The active path, root first, as Status carries it.
-      std::string path = states[t.to_state()].name;
-      for (hsm::StateId p = states[t.to_state()].parent; p != hsm::kNoState && p < states.size();
-           p = states[p].parent)
-        path = std::string(states[p].name) + " > " + path;
-      t.set_to_path(path);
-    }
-    if (t.event() < free_space::eventNames().size())
-      t.set_event_name(free_space::eventNames()[t.event()]);
-  });
+  telemetry_->setParams(&params_, params_path_);
   telemetry_->publishEvent(telemetry::EventLog::INFO, "free-space run started");
 }
 
 hsm::Observer* FreeSpaceTelemetry::observer() {
-  return telemetry_ ? &telemetry_->observer() : nullptr;
+  return telemetry_ ? &transitions_ : nullptr;
+}
+
+void FreeSpaceTelemetry::TransitionAdapter::onTransition(hsm::StateId from, hsm::StateId to,
+                                                         hsm::EventId event) {
+  if (!owner_.telemetry_) return;
+  telemetry::StateTransition t;
+  t.from_state = from;
+  t.to_state = to;
+  t.event = event;
+  const auto states = free_space::states();
+  if (from < states.size()) t.from_name = states[from].name;
+  if (to < states.size()) {
+    t.to_name = states[to].name;
+    // The active path, root first, as Status carries it.
+    std::string path = states[to].name;
+    for (hsm::StateId p = states[to].parent; p != hsm::kNoState && p < states.size();
+         p = states[p].parent)
+      path = std::string(states[p].name) + " > " + path;
+    t.to_path = path;
+  }
+  if (event < free_space::eventNames().size()) t.event_name = free_space::eventNames()[event];
+  owner_.telemetry_->transitions().onTransition(t);
 }
 
 void FreeSpaceTelemetry::onStep(const std::string& state_path, uint32_t state_id) {
@@ -64,9 +94,9 @@ void FreeSpaceTelemetry::onStep(const std::string& state_path, uint32_t state_id
   telemetry_->poll();
 }
 
-telemetry::ProbabilityGrid freeSpaceGrid(const cv::Mat& probability, const cv::Mat& valid,
-                                         double metres_per_px, int step) {
-  telemetry::ProbabilityGrid g;
+wire::ProbabilityGrid freeSpaceGrid(const cv::Mat& probability, const cv::Mat& valid,
+                                    double metres_per_px, int step) {
+  wire::ProbabilityGrid g;
   g.width = static_cast<uint32_t>(probability.cols / step);
   g.height = static_cast<uint32_t>(probability.rows / step);
   g.resolution_m = static_cast<float>(metres_per_px * step);
@@ -107,7 +137,7 @@ void FreeSpaceTelemetry::onPublish(const freespace::FreeSpaceClassifier& classif
     for (int i = 0; i < classes.rows * classes.cols; ++i)
       p.ptr<float>()[i] = classes.data[i] == 1 ? 1.0F : 0.0F;
     telemetry_->publishFreeSpaceMap(
-        telemetry::freeSpaceMapMessage(freeSpaceGrid(p, valid, metres_per_px, 5)));
+        wire::freeSpaceMapMessage(freeSpaceGrid(p, valid, metres_per_px, 5)));
   }
   telemetry_->publishEvent(telemetry::EventLog::INFO, "free-space model published");
 }

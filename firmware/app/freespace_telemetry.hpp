@@ -3,25 +3,42 @@
 // Transition, and when the model is published the FreeSpaceModel (what a
 // camera-only robot loads) and a FreeSpaceMap: P(free) over the first test
 // view, in the robot's frame (row 0 farthest ahead, column 0 farthest left).
+//
+// It serves the robot's parameter table (app/robot_params.hpp) and persists it
+// in OUT/params.txt; FS_HIST_BINS, FS_GMM_COMP and FS_THETA are the trainer's
+// bins, components and Theta. They start at the command line's values; a
+// params.txt, when there is one, overrides those, and a PARAM_SET is saved at
+// once and trains the next run (this one is built already).
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "app/freespace_run.hpp"
+#include "app/robot_params.hpp"
 #include "base/expected.hpp"
 #include "hal/byte_link.hpp"
-#include "telemetry/image_messages.hpp"
+#include "hsm/machine.hpp"
+#include "telemetry/param_table.hpp"
 #include "telemetry/streamer.hpp"
+#include "wire/image_messages.hpp"
 
 namespace autochroma::app {
 
 class FreeSpaceTelemetry final : public FreeSpaceRunHook {
  public:
-  static base::Expected<std::unique_ptr<FreeSpaceTelemetry>> open(const std::string& url);
-  explicit FreeSpaceTelemetry(std::unique_ptr<hal::ByteLink> link);
+  // `out_dir` holds params.txt ("" for no parameter file); a malformed one
+  // is an error naming file:line.
+  static base::Expected<std::unique_ptr<FreeSpaceTelemetry>> open(const std::string& url,
+                                                                  const std::string& out_dir = "");
+  // `params_path` as for open(); it is loaded by loadParams().
+  explicit FreeSpaceTelemetry(std::unique_ptr<hal::ByteLink> link, std::string params_path = "");
   ~FreeSpaceTelemetry() override;
 
+  base::Status loadParams();
+  telemetry::ParamTable& params() { return params_; }
+
+  void configure(freespace::TrainerSettings& settings) override;
   void onStart(const hal::Clock& clock) override;
   hsm::Observer* observer() override;
   void onStep(const std::string& state_path, uint32_t state_id) override;
@@ -34,16 +51,32 @@ class FreeSpaceTelemetry final : public FreeSpaceRunHook {
   std::string summary() const;
 
  private:
+  // The machine's transitions, named from free_space::states(), for
+  // telemetry's TransitionSink: what observer() hands the run.
+  class TransitionAdapter final : public hsm::Observer {
+   public:
+    explicit TransitionAdapter(FreeSpaceTelemetry& owner) : owner_(owner) {}
+    void onTransition(hsm::StateId from, hsm::StateId to, hsm::EventId event) override;
+
+   private:
+    FreeSpaceTelemetry& owner_;
+  };
+
   std::unique_ptr<hal::ByteLink> link_;
+  std::string params_path_;
+  bool params_loaded_ = false;  // from params_path_, which then overrides the command line
+  RobotTunables tunables_;
+  telemetry::ParamTable params_;
   const hal::Clock* clock_ = nullptr;
   std::unique_ptr<telemetry::Telemetry> telemetry_;
+  TransitionAdapter transitions_{*this};
   uint32_t last_state_ = 0xFFFFFFFF;
   int64_t state_since_us_ = 0;
 };
 
 // The cells of a P(free) grid from a classifier's view: `step` bird-eye
 // pixels a cell, NaN where the mirror does not see the floor.
-telemetry::ProbabilityGrid freeSpaceGrid(const cv::Mat& probability, const cv::Mat& valid,
-                                         double metres_per_px, int step);
+wire::ProbabilityGrid freeSpaceGrid(const cv::Mat& probability, const cv::Mat& valid,
+                                    double metres_per_px, int step);
 
 }  // namespace autochroma::app

@@ -8,16 +8,16 @@
 #include "link/parser.hpp"
 #include "link/signing.hpp"
 #include "linux/link_url.hpp"
-#include "telemetry/image_messages.hpp"
-#include "telemetry/mav_constants.hpp"
-#include "telemetry/model_messages.hpp"
 #include "telemetry/param_file.hpp"
 #include "vision/color_map_file.hpp"
+#include "vision/wire/model_messages.hpp"
+#include "vision/wire/thumbnail.hpp"
+#include "wire/mav_constants.hpp"
 
 namespace autochroma::app {
 namespace {
 
-using telemetry::CommandResult;
+using wire::CommandResult;
 namespace cl = color_learning;
 
 constexpr int kDefaultSerialBaud = 921600;
@@ -54,7 +54,7 @@ std::string percent(double fraction) {
 }  // namespace
 
 RunTelemetry::RunTelemetry(RunTelemetrySettings settings)
-    : settings_(std::move(settings)), params_(telemetry::robotParamTable(tunables_)) {}
+    : settings_(std::move(settings)), params_(robotParamTable(tunables_)) {}
 
 RunTelemetry::~RunTelemetry() = default;
 
@@ -159,7 +159,7 @@ std::string RunTelemetry::summary() const {
 }
 
 void RunTelemetry::configure(cl::ColorLearningParams& params, planning::PlannerWeights& weights) {
-  telemetry::applyTunables(tunables_, params, weights);
+  applyTunables(tunables_, params, weights);
 }
 
 void RunTelemetry::onRunStart(const RunScope& scope) {
@@ -170,13 +170,6 @@ void RunTelemetry::onRunStart(const RunScope& scope) {
   map_dirty_ = true;
   window_start_us_ = scope.clock.nowUs();
   last_step_wall_ = std::chrono::steady_clock::now();
-  telemetry_->setTransitionDescriber([this](telemetry::Transition& t) {
-    const cl::Machine& m = scope_->machine;
-    t.set_from_name(m.state(static_cast<hsm::StateId>(t.from_state())).name);
-    t.set_to_name(m.state(static_cast<hsm::StateId>(t.to_state())).name);
-    t.set_event_name(m.eventName(static_cast<hsm::EventId>(t.event())));
-    t.set_to_path(m.activePath());
-  });
   telemetry_->publishEvent(telemetry::EventLog::INFO, "run started");
 }
 
@@ -192,7 +185,18 @@ void RunTelemetry::RunObserver::onTransition(hsm::StateId from, hsm::StateId to,
   // UpdatingMap changes the map; Validating may take a colour out again.
   if (from == cl::kUpdatingMap || from == cl::kValidating) owner_.map_dirty_ = true;
   owner_.telemetry_->setStateId(to, to != cl::kIdle && to != cl::kDone && to != cl::kAborted);
-  owner_.telemetry_->observer().onTransition(from, to, event);
+  telemetry::StateTransition t;
+  t.from_state = from;
+  t.to_state = to;
+  t.event = event;
+  if (owner_.scope_) {
+    const cl::Machine& m = owner_.scope_->machine;
+    t.from_name = m.state(from).name;
+    t.to_name = m.state(to).name;
+    t.event_name = m.eventName(event);
+    t.to_path = m.activePath();
+  }
+  owner_.telemetry_->transitions().onTransition(t);
 }
 
 void RunTelemetry::publishStatus() {
@@ -235,15 +239,15 @@ void RunTelemetry::publishModels(bool force) {
           "learnt " + colors[c] + " (" + std::string(vision::kindName(model)) + ")");
     }
     sent_models_[c] = mark;
-    telemetry::ColorModelFacts facts{colors[c],   r.p_value,  r.samples,
-                                     mark.learnt, r.attempts, r.learnt_at_s};
-    telemetry_->publishColorModel(i, telemetry::colorModelMessage(model, facts));
+    vision::ColorModelFacts facts{colors[c],   r.p_value,  r.samples,
+                                  mark.learnt, r.attempts, r.learnt_at_s};
+    telemetry_->publishColorModel(i, vision::colorModelMessage(model, facts));
   }
 }
 
 void RunTelemetry::publishDigest() {
   map_dirty_ = false;
-  telemetry_->publishColorMapDigest(telemetry::colorMapDigest(scope_->map, map_version_++));
+  telemetry_->publishColorMapDigest(vision::colorMapDigest(scope_->map, map_version_++));
 }
 
 void RunTelemetry::onStep() {
@@ -306,7 +310,7 @@ void RunTelemetry::onStep() {
   if (map_dirty_) publishDigest();
   if (ctx.labels().width() > 0 && telemetry_->due(TrafficKind::kThumbnail)) {
     telemetry_->publishThumbnail(
-        telemetry::segmentedThumbnail(ctx.labels(), telemetry_->config().thumbnail_max_width));
+        vision::segmentedThumbnail(ctx.labels(), telemetry_->config().thumbnail_max_width));
   }
   telemetry_->poll();
 }
@@ -373,7 +377,7 @@ CommandResult RunTelemetry::saveMap() {
   const std::string path =
       (settings_.out_dir.empty() ? std::string(".") : settings_.out_dir) + "/colormap.bin";
   if (auto saved = vision::saveColorMap(scope_->map, path); !saved) {
-    telemetry_->publishStatusText(telemetry::mav::kSeverityError, saved.error());
+    telemetry_->publishStatusText(wire::mav::kSeverityError, saved.error());
     return CommandResult::kFailed;
   }
   telemetry_->publishEvent(telemetry::EventLog::INFO, "saved " + path);

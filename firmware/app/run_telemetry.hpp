@@ -17,12 +17,13 @@
 #include <vector>
 
 #include "app/learning_run.hpp"
+#include "app/robot_params.hpp"
 #include "base/expected.hpp"
 #include "hal/byte_link.hpp"
 #include "hal/clock.hpp"
 #include "linux/throttled_link.hpp"
-#include "telemetry/robot_params.hpp"
 #include "telemetry/streamer.hpp"
+#include "wire/commands.hpp"
 
 namespace autochroma::app {
 
@@ -60,12 +61,12 @@ class RunTelemetry final : public RunHook, public telemetry::CommandSink {
   void onRunEnd(const RunResult& result) override;
 
   // CommandSink.
-  telemetry::CommandResult start() override;
-  telemetry::CommandResult pause() override;
-  telemetry::CommandResult resume() override;
-  telemetry::CommandResult abort() override;
-  telemetry::CommandResult relearnColor(int color) override;
-  telemetry::CommandResult saveMap() override;
+  wire::CommandResult start() override;
+  wire::CommandResult pause() override;
+  wire::CommandResult resume() override;
+  wire::CommandResult abort() override;
+  wire::CommandResult relearnColor(int color) override;
+  wire::CommandResult saveMap() override;
 
   telemetry::Telemetry& telemetry() { return *telemetry_; }
   const hal::Clock& clock() const { return clock_; }
@@ -91,8 +92,9 @@ class RunTelemetry final : public RunHook, public telemetry::CommandSink {
     hal::ManualClock own_;
   };
 
-  // Follows the machine for telemetry: transitions, the search's rotation,
-  // and when the map changes.
+  // Follows the machine for telemetry: transitions (described with the
+  // machine's names, for telemetry's TransitionSink), the search's rotation,
+  // and when the map changes. What RunHook::observer() hands the run.
   class RunObserver final : public hsm::Observer {
    public:
     explicit RunObserver(RunTelemetry& owner) : owner_(owner) {}
@@ -108,8 +110,8 @@ class RunTelemetry final : public RunHook, public telemetry::CommandSink {
   void publishStatus();
   void publishModels(bool force);
   void publishDigest();
-  telemetry::CommandResult post(color_learning::EventKind event,
-                                bool (*took)(const color_learning::Machine&));
+  wire::CommandResult post(color_learning::EventKind event,
+                           bool (*took)(const color_learning::Machine&));
 
   RunTelemetrySettings settings_;
   RunClock clock_;
@@ -117,7 +119,7 @@ class RunTelemetry final : public RunHook, public telemetry::CommandSink {
   hal::ByteLink* outer_ = nullptr;
   hal::linux_links::ThrottledLink* throttle_ = nullptr;
   std::unique_ptr<telemetry::Telemetry> telemetry_;
-  telemetry::RobotTunables tunables_;
+  RobotTunables tunables_;
   telemetry::ParamTable params_;
   RunObserver observer_{*this};
   std::optional<RunScope> scope_;

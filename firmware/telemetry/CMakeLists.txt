@@ -1,11 +1,10 @@
 # Telemetry on the robot (issue 5): the parameter table and protocol, operator
 # commands, the rate-fitting scheduler and the streaming facade. It speaks
-# MAVLink through autochroma_link and knows the state machine only through the
-# generic hsm::Observer hook.
+# MAVLink through autochroma_link and the wire vocabulary (autochroma_wire:
+# parameter specs, command ids, codecs), and hears of state changes through
+# its own TransitionSink: it links no state machine and no firmware module.
+# The robot's parameters are bound in the app (firmware/app/robot_params.cpp).
 add_library(autochroma_telemetry STATIC
-  rle_codec.cpp
-  model_messages.cpp
-  image_messages.cpp
   param_table.cpp
   param_file.cpp
   param_protocol.cpp
@@ -14,13 +13,5 @@ add_library(autochroma_telemetry STATIC
   streamer.cpp)
 target_include_directories(autochroma_telemetry PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_telemetry
-  PUBLIC autochroma_link autochroma_proto autochroma_hal autochroma_hsm autochroma_vision
-         autochroma_base
-  PRIVATE autochroma_options)
-
-# The robot's tunables bound into a table: kept apart because it needs the
-# colour-learning and planning structs, which the generic part does not.
-add_library(autochroma_robot_params STATIC robot_params.cpp)
-target_link_libraries(autochroma_robot_params
-  PUBLIC autochroma_telemetry autochroma_color_learning_robot
+  PUBLIC autochroma_link autochroma_wire autochroma_proto autochroma_hal autochroma_base
   PRIVATE autochroma_options)

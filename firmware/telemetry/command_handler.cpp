@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "telemetry/mav_constants.hpp"
+#include "wire/mav_constants.hpp"
 
 namespace autochroma::telemetry {
 
@@ -10,18 +10,18 @@ std::optional<link::CommandAck> CommandHandler::handle(const link::FrameView& fr
   if (frame.msgid() != link::CommandLong::kId) return std::nullopt;
   const auto command = link::decodeMessage<link::CommandLong>(frame).value();
   const bool for_us =
-      (command.target_system == sysid_ || command.target_system == mav::kBroadcast) &&
-      (command.target_component == compid_ || command.target_component == mav::kBroadcast);
+      (command.target_system == sysid_ || command.target_system == wire::mav::kBroadcast) &&
+      (command.target_component == compid_ || command.target_component == wire::mav::kBroadcast);
   if (!for_us) return std::nullopt;
   ++stats_.received;
-  CommandResult result;
+  wire::CommandResult result;
   if (require_signed_ && !frame.authenticated()) {
     ++stats_.unsigned_refused;
-    result = CommandResult::kDenied;
+    result = wire::CommandResult::kDenied;
   } else {
     result = execute(command);
   }
-  if (result == CommandResult::kAccepted) {
+  if (result == wire::CommandResult::kAccepted) {
     ++stats_.accepted;
   } else {
     ++stats_.refused;
@@ -34,27 +34,27 @@ std::optional<link::CommandAck> CommandHandler::handle(const link::FrameView& fr
                           .target_component = frame.compid()};
 }
 
-CommandResult CommandHandler::execute(const link::CommandLong& command) {
-  if (sink_ == nullptr) return CommandResult::kTemporarilyRejected;
+wire::CommandResult CommandHandler::execute(const link::CommandLong& command) {
+  if (sink_ == nullptr) return wire::CommandResult::kTemporarilyRejected;
   const float p1 = command.param[0];
   switch (command.command) {
-    case kCmdStart:
+    case wire::kCmdStart:
       return sink_->start();
-    case kCmdPauseResume:
-    case kCmdDoPauseContinue:
+    case wire::kCmdPauseResume:
+    case wire::kCmdDoPauseContinue:
       if (p1 == 0.0f) return sink_->pause();
       if (p1 == 1.0f) return sink_->resume();
-      return CommandResult::kDenied;  // param1 must be 0 or 1
-    case kCmdAbort:
+      return wire::CommandResult::kDenied;  // param1 must be 0 or 1
+    case wire::kCmdAbort:
       return sink_->abort();
-    case kCmdRelearnColor:
+    case wire::kCmdRelearnColor:
       if (!std::isfinite(p1) || p1 < 0.0f || p1 != std::trunc(p1) || p1 > 1e6f)
-        return CommandResult::kDenied;
+        return wire::CommandResult::kDenied;
       return sink_->relearnColor(static_cast<int>(p1));
-    case kCmdSaveMap:
+    case wire::kCmdSaveMap:
       return sink_->saveMap();
     default:
-      return CommandResult::kUnsupported;
+      return wire::CommandResult::kUnsupported;
   }
 }
 

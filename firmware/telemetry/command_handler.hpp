@@ -1,13 +1,7 @@
 // Operator commands over COMMAND_LONG, answered with COMMAND_ACK. The handler
 // decodes and checks; what a command does is the app's business, behind
-// CommandSink, so this file knows nothing of the state machine.
-//
-//   MAV_CMD_USER_1 (31010)  start
-//   MAV_CMD_USER_2 (31011)  pause (param1 = 0) or resume (param1 = 1), as
-//                           MAV_CMD_DO_PAUSE_CONTINUE (193), also accepted
-//   MAV_CMD_USER_3 (31012)  abort
-//   MAV_CMD_USER_4 (31013)  relearn colour param1 (its index, a whole number)
-//   MAV_CMD_USER_5 (31014)  save the colour map
+// CommandSink, so this file knows nothing of the state machine. The ids and
+// results are the wire's (proto/wire/commands.hpp).
 //
 // Any other command is UNSUPPORTED. Commands for another system or component
 // get no answer (a MAVLink router may deliver them to us). With signing
@@ -19,34 +13,19 @@
 
 #include "link/frame.hpp"
 #include "link/messages.hpp"
+#include "wire/commands.hpp"
 
 namespace autochroma::telemetry {
-
-// MAV_RESULT.
-enum class CommandResult : uint8_t {
-  kAccepted = 0,
-  kTemporarilyRejected = 1,
-  kDenied = 2,
-  kUnsupported = 3,
-  kFailed = 4,
-};
-
-inline constexpr uint16_t kCmdStart = 31010;
-inline constexpr uint16_t kCmdPauseResume = 31011;
-inline constexpr uint16_t kCmdAbort = 31012;
-inline constexpr uint16_t kCmdRelearnColor = 31013;
-inline constexpr uint16_t kCmdSaveMap = 31014;
-inline constexpr uint16_t kCmdDoPauseContinue = 193;
 
 class CommandSink {
  public:
   virtual ~CommandSink() = default;
-  virtual CommandResult start() = 0;
-  virtual CommandResult pause() = 0;
-  virtual CommandResult resume() = 0;
-  virtual CommandResult abort() = 0;
-  virtual CommandResult relearnColor(int color) = 0;
-  virtual CommandResult saveMap() = 0;
+  virtual wire::CommandResult start() = 0;
+  virtual wire::CommandResult pause() = 0;
+  virtual wire::CommandResult resume() = 0;
+  virtual wire::CommandResult abort() = 0;
+  virtual wire::CommandResult relearnColor(int color) = 0;
+  virtual wire::CommandResult saveMap() = 0;
 };
 
 struct CommandStats {
@@ -70,7 +49,7 @@ class CommandHandler {
   const CommandStats& stats() const { return stats_; }
 
  private:
-  CommandResult execute(const link::CommandLong& command);
+  wire::CommandResult execute(const link::CommandLong& command);
 
   uint8_t sysid_;
   uint8_t compid_;

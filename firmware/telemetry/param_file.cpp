@@ -24,8 +24,8 @@ std::string trim(const std::string& s) {
 std::string formatParamFile(const ParamTable& table) {
   std::string out = "# autochroma parameters: NAME=VALUE, one a line\n";
   for (size_t i = 0; i < table.size(); ++i) {
-    const ParamSpec& s = table.spec(i);
-    out += s.name + "=" + formatParamValue(s.type, table.value(i)) + "\n";
+    const wire::ParamSpec& s = table.spec(i);
+    out += s.name + "=" + wire::formatParamValue(s.type, table.value(i)) + "\n";
   }
   return out;
 }

@@ -1,45 +1,27 @@
 #include "telemetry/param_protocol.hpp"
 
-#include <bit>
-#include <cmath>
-
-#include "telemetry/mav_constants.hpp"
 #include "telemetry/param_file.hpp"
+#include "wire/mav_constants.hpp"
 
 namespace autochroma::telemetry {
 namespace {
 
 link::StatusText errorText(const std::string& text) {
-  return {.severity = mav::kSeverityError, .text = text, .id = 0, .chunk_seq = 0};
+  return {.severity = wire::mav::kSeverityError, .text = text, .id = 0, .chunk_seq = 0};
 }
 
 }  // namespace
 
-float encodeParamValue(ParamType type, double value) {
-  if (type == ParamType::kInt32)
-    return std::bit_cast<float>(static_cast<int32_t>(std::llround(value)));
-  return static_cast<float>(value);
-}
-
-double decodeParamValue(ParamType type, float wire) {
-  if (type == ParamType::kInt32) return static_cast<double>(std::bit_cast<int32_t>(wire));
-  return static_cast<double>(wire);
-}
-
-uint8_t mavParamType(ParamType type) {
-  return type == ParamType::kInt32 ? mav::kParamTypeInt32 : mav::kParamTypeReal32;
-}
-
 bool ParamProtocol::addressedToUs(uint8_t target_system, uint8_t target_component) const {
-  return (target_system == sysid_ || target_system == mav::kBroadcast) &&
-         (target_component == compid_ || target_component == mav::kBroadcast);
+  return (target_system == sysid_ || target_system == wire::mav::kBroadcast) &&
+         (target_component == compid_ || target_component == wire::mav::kBroadcast);
 }
 
 link::ParamValue ParamProtocol::valueMessage(size_t index) const {
-  const ParamSpec& s = table_.spec(index);
+  const wire::ParamSpec& s = table_.spec(index);
   return {.param_id = s.name,
-          .param_value = encodeParamValue(s.type, table_.value(index)),
-          .param_type = mavParamType(s.type),
+          .param_value = wire::encodeParamValue(s.type, table_.value(index)),
+          .param_type = wire::mavParamType(s.type),
           .param_count = static_cast<uint16_t>(table_.size()),
           .param_index = static_cast<uint16_t>(index)};
 }
@@ -96,13 +78,14 @@ void ParamProtocol::handleSet(const link::ParamSet& set, bool authenticated, Par
     out.texts.push_back(errorText("PARAM_SET: unknown " + set.param_id));
     return;
   }
-  const ParamSpec& spec = table_.spec(*index);
-  if (set.param_type != mavParamType(spec.type)) {
+  const wire::ParamSpec& spec = table_.spec(*index);
+  if (set.param_type != wire::mavParamType(spec.type)) {
     ++stats_.sets_rejected;
     out.texts.push_back(errorText("PARAM_SET " + spec.name + ": type " +
                                   std::to_string(set.param_type) + ", expected " +
-                                  std::to_string(mavParamType(spec.type))));
-  } else if (auto ok = table_.set(*index, decodeParamValue(spec.type, set.param_value)); !ok) {
+                                  std::to_string(wire::mavParamType(spec.type))));
+  } else if (auto ok = table_.set(*index, wire::decodeParamValue(spec.type, set.param_value));
+             !ok) {
     ++stats_.sets_rejected;
     out.texts.push_back(errorText(ok.error()));
   } else {

@@ -3,11 +3,9 @@
 // with PARAM_VALUE, PARAM_SET sets (range-checked), persists, and answers with
 // the value now in force, which after a refusal is the old one.
 //
-// Value encoding: MAV_PARAM_TYPE_REAL32 parameters travel as the float itself.
-// MAV_PARAM_TYPE_INT32 parameters travel bytewise: the int32's four bytes are
-// copied into the float field (the convention PX4 and QGroundControl use,
-// MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_BYTEWISE), so every int32 is exact; a
-// PARAM_SET must name the parameter's own type.
+// Value encoding (wire::encodeParamValue): MAV_PARAM_TYPE_REAL32 parameters
+// travel as the float itself, MAV_PARAM_TYPE_INT32 parameters bytewise, so
+// every int32 is exact; a PARAM_SET must name the parameter's own type.
 //
 // With signing required (a key is configured), an unsigned or unverified
 // PARAM_SET is refused and counted; the requests may come unsigned.
@@ -35,10 +33,6 @@ struct ParamReplies {
   std::vector<link::ParamValue> values;
   std::vector<link::StatusText> texts;  // why a request failed
 };
-
-float encodeParamValue(ParamType type, double value);
-double decodeParamValue(ParamType type, float wire);
-uint8_t mavParamType(ParamType type);
 
 class ParamProtocol {
  public:

@@ -1,38 +1,21 @@
 #include "telemetry/param_table.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace autochroma::telemetry {
 
-std::string formatParamValue(ParamType type, double value) {
-  char text[40];
-  if (type == ParamType::kInt32) {
-    std::snprintf(text, sizeof text, "%lld", static_cast<long long>(std::llround(value)));
-  } else {
-    // 9 significant digits: a float (the wire type) survives the round trip.
-    std::snprintf(text, sizeof text, "%.9g", value);
-  }
-  return text;
-}
+using wire::formatParamValue;
+using wire::ParamSpec;
+using wire::ParamType;
 
 base::Status ParamTable::add(ParamSpec spec, ParamBinding binding) {
-  if (spec.name.empty() || spec.name.size() > kMaxParamNameLen) {
-    return base::Error{"parameter '" + spec.name + "': name must be 1-16 characters"};
-  }
+  if (auto valid = wire::validateParamSpec(spec); !valid) return valid;
   if (find(spec.name)) return base::Error{"parameter '" + spec.name + "': defined twice"};
-  if (!(spec.min <= spec.max)) return base::Error{"parameter '" + spec.name + "': empty range"};
-  if (spec.default_value < spec.min || spec.default_value > spec.max)
-    return base::Error{"parameter '" + spec.name + "': default outside its range"};
   if (!binding.get || !binding.set)
     return base::Error{"parameter '" + spec.name + "': not bound to a field"};
   entries_.push_back({std::move(spec), std::move(binding)});
   return base::Ok{};
-}
-
-base::Status ParamTable::addStored(ParamSpec spec) {
-  stored_.push_back(std::make_unique<double>(spec.default_value));
-  return add(std::move(spec), bindField(*stored_.back()));
 }
 
 std::optional<size_t> ParamTable::find(std::string_view name) const {
@@ -74,6 +57,25 @@ base::Status ParamTable::set(std::string_view name, double value) {
 void ParamTable::resetToDefaults() {
   for (Entry& e : entries_)
     e.binding.set(e.spec.default_value);
+}
+
+base::Expected<ParamTable> bindParamTable(std::span<const ParamSpec> specs,
+                                          std::vector<NamedBinding> bindings) {
+  ParamTable table;
+  for (const ParamSpec& spec : specs) {
+    auto bound = std::find_if(bindings.begin(), bindings.end(),
+                              [&](const NamedBinding& b) { return b.name == spec.name; });
+    if (bound == bindings.end())
+      return base::Error{"parameter '" + spec.name + "': not bound to a field"};
+    if (auto ok = table.add(spec, std::move(bound->binding)); !ok) return base::Error{ok.error()};
+    bindings.erase(bound);
+  }
+  if (!bindings.empty()) {
+    const std::string& name = bindings.front().name;
+    return base::Error{"binding '" + name +
+                       "': " + (table.find(name) ? "bound twice" : "no parameter of that name")};
+  }
+  return table;
 }
 
 }  // namespace autochroma::telemetry

@@ -2,38 +2,25 @@
 // a name, unit, range and default), bound to the fields the code really reads,
 // so a set is seen by the next reader of that field without a second copy.
 //
-// Names are MAVLink param_ids: at most 16 characters. Values travel as doubles
-// inside the table; kInt32 parameters hold whole numbers only. Every set is
-// range-checked and refused with an error that names the parameter, the value
-// and the range; a refused set leaves the field as it was.
+// The specs are the wire's (proto/wire/param_spec.hpp): the ground station
+// knows the same names, units and ranges. This side adds the bindings. Values
+// travel as doubles inside the table; kInt32 parameters hold whole numbers
+// only. Every set is range-checked and refused with an error that names the
+// parameter, the value and the range; a refused set leaves the field as it was.
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <functional>
-#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "base/expected.hpp"
+#include "wire/param_spec.hpp"
 
 namespace autochroma::telemetry {
-
-inline constexpr size_t kMaxParamNameLen = 16;  // MAVLink param_id
-
-enum class ParamType : uint8_t { kReal32, kInt32 };
-
-struct ParamSpec {
-  std::string name;
-  std::string unit;
-  ParamType type = ParamType::kReal32;
-  double min = 0.0;
-  double max = 0.0;
-  double default_value = 0.0;
-  std::string description;
-};
 
 // How a parameter reaches the field it stands for.
 struct ParamBinding {
@@ -48,18 +35,20 @@ ParamBinding bindField(T& field) {
           [&field](double v) { field = static_cast<T>(v); }};
 }
 
+// A binding for the spec of this name.
+struct NamedBinding {
+  std::string name;
+  ParamBinding binding;
+};
+
 class ParamTable {
  public:
   // Fails for a name that is empty or too long, a duplicate, an empty range or
   // a default outside it.
-  base::Status add(ParamSpec spec, ParamBinding binding);
-  // A value the table keeps itself: for modules not written yet (the
-  // free-space classifiers), so their parameters already have a name, a range
-  // and persistence. It starts at the default.
-  base::Status addStored(ParamSpec spec);
+  base::Status add(wire::ParamSpec spec, ParamBinding binding);
 
   size_t size() const { return entries_.size(); }
-  const ParamSpec& spec(size_t index) const { return entries_[index].spec; }
+  const wire::ParamSpec& spec(size_t index) const { return entries_[index].spec; }
   std::optional<size_t> find(std::string_view name) const;
   double value(size_t index) const { return entries_[index].binding.get(); }
 
@@ -71,15 +60,15 @@ class ParamTable {
 
  private:
   struct Entry {
-    ParamSpec spec;
+    wire::ParamSpec spec;
     ParamBinding binding;
   };
   std::vector<Entry> entries_;
-  // Storage for addStored() values; stable addresses (bindings point into it).
-  std::vector<std::unique_ptr<double>> stored_;
 };
 
-// "1.5" or "12": how the file and the messages print a value of this type.
-std::string formatParamValue(ParamType type, double value);
+// Every spec bound by name, in the specs' order. Fails naming the first spec
+// without a binding, binding without a spec, or spec add() refuses.
+base::Expected<ParamTable> bindParamTable(std::span<const wire::ParamSpec> specs,
+                                          std::vector<NamedBinding> bindings);
 
 }  // namespace autochroma::telemetry

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "telemetry/mav_constants.hpp"
+#include "wire/mav_constants.hpp"
 
 namespace autochroma::telemetry {
 namespace {
@@ -174,15 +174,17 @@ void Telemetry::publishStatusText(uint8_t severity, const std::string& text) {
       link::Sender::Signing::kNever);
 }
 
-void Telemetry::TransitionObserver::onTransition(hsm::StateId from, hsm::StateId to,
-                                                 hsm::EventId event) {
+void Telemetry::TransitionPublisher::onTransition(const StateTransition& transition) {
   Transition t;
-  t.set_from_state(from);
-  t.set_to_state(to);
-  t.set_event(event);
+  t.set_from_state(transition.from_state);
+  t.set_to_state(transition.to_state);
+  t.set_event(transition.event);
   t.set_time_s(static_cast<double>(telemetry.clock_.nowUs()) * 1e-6);
-  if (describe) describe(t);
-  telemetry.setStateId(to, telemetry.active_);
+  t.set_from_name(transition.from_name);
+  t.set_to_name(transition.to_name);
+  t.set_event_name(transition.event_name);
+  t.set_to_path(transition.to_path);
+  telemetry.setStateId(transition.to_state, telemetry.active_);
   telemetry.publishTransition(t);
 }
 
@@ -212,12 +214,13 @@ void Telemetry::readIncoming() {
 }
 
 void Telemetry::sendHeartbeatNow() {
-  const link::Heartbeat hb{.type = mav::kTypeGroundRover,
-                           .autopilot = mav::kAutopilotInvalid,
-                           .base_mode = mav::kModeFlagCustomModeEnabled,
-                           .custom_mode = state_id_,
-                           .system_status = active_ ? mav::kStateActive : mav::kStateStandby,
-                           .mavlink_version = 3};
+  const link::Heartbeat hb{
+      .type = wire::mav::kTypeGroundRover,
+      .autopilot = wire::mav::kAutopilotInvalid,
+      .base_mode = wire::mav::kModeFlagCustomModeEnabled,
+      .custom_mode = state_id_,
+      .system_status = active_ ? wire::mav::kStateActive : wire::mav::kStateStandby,
+      .mavlink_version = 3};
   scheduler_.enqueueMessage(TrafficKind::kHeartbeat, hb, link::Sender::Signing::kNever, 0);
   markSent(TrafficKind::kHeartbeat);
 }

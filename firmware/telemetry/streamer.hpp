@@ -12,13 +12,11 @@
 
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 
 #include "hal/byte_link.hpp"
 #include "hal/clock.hpp"
-#include "hsm/machine.hpp"
 #include "link/parser.hpp"
 #include "link/sender.hpp"
 #include "link/signing.hpp"
@@ -28,6 +26,7 @@
 #include "telemetry/param_protocol.hpp"
 #include "telemetry/param_table.hpp"
 #include "telemetry/scheduler.hpp"
+#include "telemetry/transition_sink.hpp"
 
 namespace autochroma::telemetry {
 
@@ -86,12 +85,9 @@ class Telemetry {
   void publishEvent(EventLog::Severity severity, const std::string& text);
   void publishStatusText(uint8_t severity, const std::string& text);
 
-  // An hsm::Observer that publishes every transition and follows the state
-  // id. `describe` fills names and the path (the machine knows them).
-  hsm::Observer& observer() { return observer_; }
-  void setTransitionDescriber(std::function<void(Transition&)> describe) {
-    observer_.describe = std::move(describe);
-  }
+  // Publishes every transition it is told of and follows the state id
+  // (keeping active/standby as setStateId last said).
+  TransitionSink& transitions() { return transitions_; }
 
   void poll();
   // A HEARTBEAT now, out of its rhythm: after the last state of a run.
@@ -102,11 +98,10 @@ class Telemetry {
   const TelemetryConfig& config() const { return config_; }
 
  private:
-  struct TransitionObserver final : hsm::Observer {
-    explicit TransitionObserver(Telemetry& t) : telemetry(t) {}
-    void onTransition(hsm::StateId from, hsm::StateId to, hsm::EventId event) override;
+  struct TransitionPublisher final : TransitionSink {
+    explicit TransitionPublisher(Telemetry& t) : telemetry(t) {}
+    void onTransition(const StateTransition& transition) override;
     Telemetry& telemetry;
-    std::function<void(Transition&)> describe;
   };
 
   void publish(TrafficKind kind, Envelope& envelope, std::optional<uint32_t> replace);
@@ -125,7 +120,7 @@ class Telemetry {
   Scheduler scheduler_;
   CommandHandler commands_;
   std::optional<ParamProtocol> params_;
-  TransitionObserver observer_{*this};
+  TransitionPublisher transitions_{*this};
   std::array<std::optional<int64_t>, kTrafficKinds> last_us_{};
   uint32_t state_id_ = 0;
   bool active_ = false;

@@ -10,8 +10,8 @@
 namespace autochroma::groundstation {
 namespace {
 
-using telemetry::CommandResult;
 using telemetry::testing::LoopbackPair;
+using wire::CommandResult;
 
 struct PausingSink final : telemetry::CommandSink {
   CommandResult start() override { return CommandResult::kDenied; }

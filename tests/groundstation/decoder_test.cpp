@@ -7,9 +7,9 @@
 
 #include "link/sender.hpp"
 #include "link/tunnel_chunks.hpp"
-#include "telemetry/image_messages.hpp"
-#include "telemetry/mav_constants.hpp"
-#include "telemetry/param_protocol.hpp"
+#include "vision/wire/thumbnail.hpp"
+#include "wire/mav_constants.hpp"
+#include "wire/param_spec.hpp"
 
 namespace autochroma::groundstation {
 namespace {
@@ -96,7 +96,7 @@ TEST(Decoder, ReassembledEnvelopesFillStatusColoursTransitionsPoseAndThumbnail) 
     for (int x = 0; x < 320; ++x)
       labels.at(x, y) = static_cast<vision::Label>((x * 7 + y * 13) % 3);
   telemetry::Envelope thumb;
-  *thumb.mutable_thumbnail() = telemetry::segmentedThumbnail(labels, 80);
+  *thumb.mutable_thumbnail() = vision::segmentedThumbnail(labels, 80);
   ASSERT_GT(robot.envelope(thumb).size(), 1u);
   send(thumb);
 
@@ -169,8 +169,8 @@ TEST(Decoder, Int32ParametersAreDecodedBytewise) {
   TelemetryDecoder decoder(state);
   Robot robot;
   link::ParamValue pv{.param_id = "FIT_TRIALS",
-                      .param_value = telemetry::encodeParamValue(telemetry::ParamType::kInt32, 250),
-                      .param_type = telemetry::mav::kParamTypeInt32,
+                      .param_value = wire::encodeParamValue(wire::ParamType::kInt32, 250),
+                      .param_type = wire::mav::kParamTypeInt32,
                       .param_count = 18,
                       .param_index = 6};
   feed(decoder, robot.frame(pv), 0);

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "app/robot_params.hpp"
 #include "telemetry/param_protocol.hpp"
-#include "telemetry/robot_params.hpp"
 #include "telemetry_test_support.hpp"
 
 namespace autochroma::groundstation {
@@ -14,12 +14,12 @@ namespace {
 using telemetry::testing::LoopbackPair;
 
 TEST(ParamRanges, ComeFromTheFirmwareTable) {
-  telemetry::RobotTunables tunables;
-  const telemetry::ParamTable table = telemetry::robotParamTable(tunables);
+  app::RobotTunables tunables;
+  const telemetry::ParamTable table = app::robotParamTable(tunables);
   ASSERT_EQ(firmwareParamSpecs().size(), table.size());
-  const telemetry::ParamSpec* spec = findParamSpec("CL_TIME_COLOR");
+  const wire::ParamSpec* spec = findParamSpec("CL_TIME_COLOR");
   ASSERT_NE(spec, nullptr);
-  const telemetry::ParamSpec& robot = table.spec(*table.find("CL_TIME_COLOR"));
+  const wire::ParamSpec& robot = table.spec(*table.find("CL_TIME_COLOR"));
   EXPECT_EQ(spec->min, robot.min);
   EXPECT_EQ(spec->max, robot.max);
 }
@@ -55,8 +55,8 @@ struct Loop {
       decoder.feed(std::span<const uint8_t>(buf.data(), n), now);
   }
   LoopbackPair pair;
-  telemetry::RobotTunables tunables;
-  telemetry::ParamTable table = telemetry::robotParamTable(tunables);
+  app::RobotTunables tunables;
+  telemetry::ParamTable table = app::robotParamTable(tunables);
   telemetry::ParamProtocol protocol{table, 1, 1};
   link::FrameParser parser;
   link::Sender robot_sender{1, 1};

@@ -5,13 +5,18 @@
 
 #include <gtest/gtest.h>
 
-#include "telemetry/mav_constants.hpp"
-#include "telemetry/robot_params.hpp"
+#include "app/robot_params.hpp"
 #include "telemetry/streamer.hpp"
 #include "telemetry_test_support.hpp"
+#include "wire/commands.hpp"
+#include "wire/mav_constants.hpp"
 
 namespace autochroma::telemetry {
 namespace {
+
+using namespace wire;  // NOLINT(google-build-using-namespace): command ids and results
+using app::robotParamTable;
+using app::RobotTunables;
 
 class RecordingSink final : public CommandSink {
  public:

@@ -18,8 +18,9 @@
 #include "linux/pty_link.hpp"
 #include "planning/world_file.hpp"
 #include "support/small_world.hpp"
-#include "telemetry/mav_constants.hpp"
 #include "telemetry_test_support.hpp"
+#include "wire/commands.hpp"
+#include "wire/mav_constants.hpp"
 
 namespace autochroma::app {
 namespace {
@@ -251,26 +252,26 @@ TEST(EndToEnd, CommandsFromTheLinkActOnTheMachine) {
   options.on_frame = [&](const FrameTrace& f) {
     station.drain(pair.station());
     ++frame;
-    if (frame == 30) station.send(pair.station(), command(telemetry::kCmdStart));
-    if (frame == 60) station.send(pair.station(), command(telemetry::kCmdPauseResume, 0));
-    if (frame == 90) station.send(pair.station(), command(telemetry::kCmdPauseResume, 1));
+    if (frame == 30) station.send(pair.station(), command(wire::kCmdStart));
+    if (frame == 60) station.send(pair.station(), command(wire::kCmdPauseResume, 0));
+    if (frame == 90) station.send(pair.station(), command(wire::kCmdPauseResume, 1));
     if (frame == 100) {
       // A colour other than the one being learnt, which can be relearnt.
       relearnt = (std::max(f.context.currentColor(), 0) + 1) % 3;
-      station.send(pair.station(), command(telemetry::kCmdRelearnColor, relearnt));
+      station.send(pair.station(), command(wire::kCmdRelearnColor, relearnt));
     }
     if (frame == 101) {
       EXPECT_FALSE(f.context.learnt(relearnt)) << "forgotten, queued again";
     }
-    if (frame == 110) station.send(pair.station(), command(telemetry::kCmdSaveMap));
-    if (frame == 120) station.send(pair.station(), command(telemetry::kCmdAbort));
+    if (frame == 110) station.send(pair.station(), command(wire::kCmdSaveMap));
+    if (frame == 120) station.send(pair.station(), command(wire::kCmdAbort));
   };
   const RunResult run = runLearning(smallWorld(), options);
   station.drain(pair.station());
   EXPECT_FALSE(run.finished);
   const auto acks = station.messages<link::CommandAck>();
   ASSERT_EQ(acks.size(), 6U);
-  using telemetry::CommandResult;
+  using wire::CommandResult;
   EXPECT_EQ(acks[0].result, static_cast<uint8_t>(CommandResult::kDenied));  // already running
   EXPECT_EQ(acks[1].result, static_cast<uint8_t>(CommandResult::kAccepted));
   EXPECT_EQ(acks[2].result, static_cast<uint8_t>(CommandResult::kAccepted));
@@ -288,7 +289,7 @@ TEST(EndToEnd, CommandsFromTheLinkActOnTheMachine) {
   const auto hbs = station.messages<link::Heartbeat>();
   ASSERT_FALSE(hbs.empty());
   EXPECT_EQ(hbs.back().custom_mode, static_cast<uint32_t>(color_learning::kAborted));
-  EXPECT_EQ(hbs.back().type, telemetry::mav::kTypeGroundRover);
+  EXPECT_EQ(hbs.back().type, wire::mav::kTypeGroundRover);
 }
 
 }  // namespace

@@ -8,16 +8,23 @@
 #include <cmath>
 #include <limits>
 
-#include "telemetry/image_messages.hpp"
-#include "telemetry/model_messages.hpp"
-#include "telemetry/rle_codec.hpp"
 #include "telemetry/streamer.hpp"
 #include "telemetry_test_support.hpp"
+#include "vision/wire/model_messages.hpp"
+#include "vision/wire/thumbnail.hpp"
+#include "wire/image_messages.hpp"
+#include "wire/rle_codec.hpp"
 
 namespace autochroma::telemetry {
 namespace {
 
-using google::protobuf::base::MessageDifferencer;
+using google::protobuf::util::MessageDifferencer;
+using namespace wire;  // NOLINT(google-build-using-namespace): the codecs under test
+using vision::colorMapDigest;
+using vision::colorModelFromMessage;
+using vision::colorModelMessage;
+using vision::labelsFromThumbnail;
+using vision::segmentedThumbnail;
 
 std::vector<Envelope> sampleBodies() {
   std::vector<Envelope> out(10);

@@ -7,15 +7,20 @@
 #include <bit>
 #include <filesystem>
 
+#include "app/robot_params.hpp"
 #include "base/atomic_file.hpp"
-#include "telemetry/mav_constants.hpp"
 #include "telemetry/param_file.hpp"
-#include "telemetry/robot_params.hpp"
 #include "telemetry/streamer.hpp"
 #include "telemetry_test_support.hpp"
+#include "wire/mav_constants.hpp"
+#include "wire/param_spec.hpp"
 
 namespace autochroma::telemetry {
 namespace {
+
+using namespace wire;  // NOLINT(google-build-using-namespace): the value encoding
+using app::robotParamTable;
+using app::RobotTunables;
 
 struct Fixture {
   testing::LoopbackPair pair;

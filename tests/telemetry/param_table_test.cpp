@@ -7,11 +7,18 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/robot_params.hpp"
 #include "telemetry/param_file.hpp"
-#include "telemetry/robot_params.hpp"
 
 namespace autochroma::telemetry {
 namespace {
+
+using app::applyTunables;
+using app::robotParamTable;
+using app::RobotTunables;
+using wire::kMaxParamNameLen;
+using wire::ParamSpec;
+using wire::ParamType;
 
 std::string tempPath(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /

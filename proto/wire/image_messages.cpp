@@ -1,13 +1,17 @@
-#include "telemetry/image_messages.hpp"
+#include "wire/image_messages.hpp"
 
 #include <algorithm>
-#include <span>
 #include <string>
 
-#include "telemetry/rle_codec.hpp"
+#include "wire/rle_codec.hpp"
 
-namespace autochroma::telemetry {
+namespace autochroma::wire {
 namespace {
+
+using telemetry::FreeSpaceMap;
+using telemetry::ImageThumbnail;
+
+constexpr uint32_t kMaxSide = 4096;
 
 std::span<const uint8_t> bytesOf(const std::string& s) {
   return {reinterpret_cast<const uint8_t*>(s.data()), s.size()};
@@ -31,21 +35,23 @@ base::Expected<std::vector<float>> decodeLayer(const std::string& coded, size_t 
 
 }  // namespace
 
-ImageThumbnail segmentedThumbnail(const vision::LabelImage& labels, int max_width) {
+ImageThumbnail segmentedThumbnail(int width, int height, std::span<const uint8_t> labels,
+                                  int max_width) {
   ImageThumbnail t;
   t.set_kind(ImageThumbnail::SEGMENTED);
   t.set_encoding(ImageThumbnail::LABEL_RLE8);
-  t.set_source_width(static_cast<uint32_t>(labels.width()));
-  t.set_source_height(static_cast<uint32_t>(labels.height()));
-  if (labels.width() <= 0 || labels.height() <= 0 || max_width <= 0) return t;
-  const int step = (labels.width() + max_width - 1) / max_width;
-  const int w = (labels.width() + step - 1) / step;
-  const int h = (labels.height() + step - 1) / step;
+  t.set_source_width(static_cast<uint32_t>(width));
+  t.set_source_height(static_cast<uint32_t>(height));
+  if (width <= 0 || height <= 0 || max_width <= 0) return t;
+  const int step = (width + max_width - 1) / max_width;
+  const int w = (width + step - 1) / step;
+  const int h = (height + step - 1) / step;
   std::vector<uint8_t> raster;
   raster.reserve(static_cast<size_t>(w) * static_cast<size_t>(h));
-  for (int y = 0; y < labels.height(); y += step) {
-    for (int x = 0; x < labels.width(); x += step)
-      raster.push_back(labels.at(x, y));
+  for (int y = 0; y < height; y += step) {
+    const size_t row = static_cast<size_t>(y) * static_cast<size_t>(width);
+    for (int x = 0; x < width; x += step)
+      raster.push_back(labels[row + static_cast<size_t>(x)]);
   }
   t.set_width(static_cast<uint32_t>(w));
   t.set_height(static_cast<uint32_t>(h));
@@ -53,18 +59,15 @@ ImageThumbnail segmentedThumbnail(const vision::LabelImage& labels, int max_widt
   return t;
 }
 
-base::Expected<vision::LabelImage> labelsFromThumbnail(const ImageThumbnail& thumbnail) {
+base::Expected<LabelRaster> rasterFromThumbnail(const ImageThumbnail& thumbnail) {
   if (thumbnail.encoding() != ImageThumbnail::LABEL_RLE8)
     return base::Error{"ImageThumbnail.encoding: not LABEL_RLE8"};
-  constexpr uint32_t kMaxSide = 4096;
   if (thumbnail.width() > kMaxSide || thumbnail.height() > kMaxSide)
     return base::Error{"ImageThumbnail.width/height: larger than 4096"};
   const size_t cells = static_cast<size_t>(thumbnail.width()) * thumbnail.height();
   auto raster = decodeRle8(bytesOf(thumbnail.data()), cells);
   if (!raster) return base::Error{"ImageThumbnail.data: " + raster.error()};
-  vision::LabelImage out(static_cast<int>(thumbnail.width()), static_cast<int>(thumbnail.height()));
-  std::copy(raster.value().begin(), raster.value().end(), out.data().begin());
-  return out;
+  return LabelRaster{thumbnail.width(), thumbnail.height(), std::move(raster).value()};
 }
 
 FreeSpaceMap freeSpaceMapMessage(const ProbabilityGrid& grid) {
@@ -83,7 +86,6 @@ FreeSpaceMap freeSpaceMapMessage(const ProbabilityGrid& grid) {
 base::Expected<ProbabilityGrid> gridFromMessage(const FreeSpaceMap& message) {
   if (message.encoding() != FreeSpaceMap::QUANT8_RLE)
     return base::Error{"FreeSpaceMap.encoding: not QUANT8_RLE"};
-  constexpr uint32_t kMaxSide = 4096;
   if (message.width() > kMaxSide || message.height() > kMaxSide)
     return base::Error{"FreeSpaceMap.width/height: larger than 4096"};
   ProbabilityGrid g;
@@ -102,4 +104,4 @@ base::Expected<ProbabilityGrid> gridFromMessage(const FreeSpaceMap& message) {
   return g;
 }
 
-}  // namespace autochroma::telemetry
+}  // namespace autochroma::wire

@@ -2,6 +2,10 @@
 // (the message models.textproto holds), and a colour map as a digest: enough
 // for the ground station to tell whether the map it rebuilt from the streamed
 // models is the robot's, without sending 2^21 cells over a radio.
+//
+// Both ends use it: the firmware to stream, the ground station to rebuild the
+// map. It lives beside vision because it needs vision's types, which the
+// wire vocabulary in proto/ may not depend on.
 #pragma once
 
 #include <cstdint>
@@ -13,7 +17,7 @@
 #include "vision/color_map.hpp"
 #include "vision/color_model.hpp"
 
-namespace autochroma::telemetry {
+namespace autochroma::vision {
 
 struct ColorModelFacts {
   std::string name;
@@ -24,10 +28,10 @@ struct ColorModelFacts {
   double learnt_at_s = -1.0;
 };
 
-models::ColorModel colorModelMessage(const vision::ColorModel& model, const ColorModelFacts& facts);
+models::ColorModel colorModelMessage(const ColorModel& model, const ColorModelFacts& facts);
 // The inverse, for receivers: fails naming the field that does not fit.
-base::Expected<vision::ColorModel> colorModelFromMessage(const models::ColorModel& message);
+base::Expected<ColorModel> colorModelFromMessage(const models::ColorModel& message);
 
-ColorMapDigest colorMapDigest(const vision::ColorMap& map, uint32_t version);
+telemetry::ColorMapDigest colorMapDigest(const ColorMap& map, uint32_t version);
 
-}  // namespace autochroma::telemetry
+}  // namespace autochroma::vision

@@ -1,13 +1,12 @@
-#include "telemetry/model_messages.hpp"
+#include "vision/wire/model_messages.hpp"
 
 #include <vector>
 
 #include "base/crc32.hpp"
 
-namespace autochroma::telemetry {
+namespace autochroma::vision {
 
-models::ColorModel colorModelMessage(const vision::ColorModel& model,
-                                     const ColorModelFacts& facts) {
+models::ColorModel colorModelMessage(const ColorModel& model, const ColorModelFacts& facts) {
   models::ColorModel m;
   m.set_name(facts.name);
   m.set_samples(facts.samples);
@@ -15,22 +14,22 @@ models::ColorModel colorModelMessage(const vision::ColorModel& model,
   m.set_valid(facts.valid);
   m.set_attempts(facts.attempts);
   m.set_learnt_at_s(facts.learnt_at_s);
-  m.set_storage_bytes(vision::storageBytes(model));
-  if (const auto* g = std::get_if<vision::GaussianModel>(&model)) {
+  m.set_storage_bytes(storageBytes(model));
+  if (const auto* g = std::get_if<GaussianModel>(&model)) {
     m.set_type(models::GAUSSIAN);
-    const vision::Vec3 variance = g->variance();
+    const Vec3 variance = g->variance();
     for (size_t k = 0; k < 3; ++k) {
       m.mutable_gaussian()->add_mean(g->mean()[k]);
       m.mutable_gaussian()->add_variance(variance[k]);
     }
-  } else if (const auto* h = std::get_if<vision::HistogramModel>(&model)) {
+  } else if (const auto* h = std::get_if<HistogramModel>(&model)) {
     m.set_type(models::HISTOGRAM);
     models::Histogram* out = m.mutable_histogram();
     for (uint16_t b : h->bins())
       out->add_bins(b);
     out->set_total(h->total());
-    out->set_smoothed(h->smoothing() != vision::HistogramSmoothing::kNone);
-    h->forEachBin([out](const vision::HistogramModel::Bin& bin) {
+    out->set_smoothed(h->smoothing() != HistogramSmoothing::kNone);
+    h->forEachBin([out](const HistogramModel::Bin& bin) {
       out->add_bin_index(bin.index);
       out->add_bin_count(bin.count);
     });
@@ -40,16 +39,16 @@ models::ColorModel colorModelMessage(const vision::ColorModel& model,
   return m;
 }
 
-base::Expected<vision::ColorModel> colorModelFromMessage(const models::ColorModel& message) {
+base::Expected<ColorModel> colorModelFromMessage(const models::ColorModel& message) {
   const std::string where = "ColorModel '" + message.name() + "': ";
   switch (message.type()) {
     case models::GAUSSIAN: {
       const models::Gaussian& g = message.gaussian();
       if (g.mean_size() != 3 || g.variance_size() != 3)
         return base::Error{where + "gaussian.mean and gaussian.variance need 3 values each"};
-      return vision::ColorModel{vision::GaussianModel::fromParameters(
-          {g.mean(0), g.mean(1), g.mean(2)}, {g.variance(0), g.variance(1), g.variance(2)},
-          message.samples())};
+      return ColorModel{GaussianModel::fromParameters({g.mean(0), g.mean(1), g.mean(2)},
+                                                      {g.variance(0), g.variance(1), g.variance(2)},
+                                                      message.samples())};
     }
     case models::HISTOGRAM: {
       const models::Histogram& h = message.histogram();
@@ -62,31 +61,29 @@ base::Expected<vision::ColorModel> colorModelFromMessage(const models::ColorMode
           return base::Error{where + "histogram.bins[" + std::to_string(k) + "] outside 1..256"};
         bins[static_cast<size_t>(k)] = static_cast<uint16_t>(h.bins(k));
       }
-      std::vector<vision::HistogramModel::Bin> occupied;
+      std::vector<HistogramModel::Bin> occupied;
       occupied.reserve(static_cast<size_t>(h.bin_index_size()));
       for (int i = 0; i < h.bin_index_size(); ++i)
         occupied.push_back({h.bin_index(i), h.bin_count(i)});
-      auto model = vision::HistogramModel::fromBins(
-          bins,
-          h.smoothed() ? vision::HistogramSmoothing::kBinomial : vision::HistogramSmoothing::kNone,
-          occupied);
+      auto model = HistogramModel::fromBins(
+          bins, h.smoothed() ? HistogramSmoothing::kBinomial : HistogramSmoothing::kNone, occupied);
       if (!model) return base::Error{where + model.error()};
-      return vision::ColorModel{std::move(model).value()};
+      return ColorModel{std::move(model).value()};
     }
     default:
-      return vision::ColorModel{};
+      return ColorModel{};
   }
 }
 
-ColorMapDigest colorMapDigest(const vision::ColorMap& map, uint32_t version) {
-  ColorMapDigest d;
+telemetry::ColorMapDigest colorMapDigest(const ColorMap& map, uint32_t version) {
+  telemetry::ColorMapDigest d;
   d.set_version(version);
   const auto cells = map.cells();
   d.set_crc32(base::crc32({cells.data(), cells.size()}));
   d.set_cell_count(static_cast<uint32_t>(cells.size()));
   std::vector<uint32_t> per_color(static_cast<size_t>(map.colorCount()), 0);
   uint32_t unlabeled = 0;
-  for (const vision::Label label : cells) {
+  for (const Label label : cells) {
     if (label < per_color.size()) {
       ++per_color[label];
     } else {
@@ -101,4 +98,4 @@ ColorMapDigest colorMapDigest(const vision::ColorMap& map, uint32_t version) {
   return d;
 }
 
-}  // namespace autochroma::telemetry
+}  // namespace autochroma::vision

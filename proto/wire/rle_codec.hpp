@@ -12,7 +12,7 @@
 
 #include "base/expected.hpp"
 
-namespace autochroma::telemetry {
+namespace autochroma::wire {
 
 std::string encodeRle8(std::span<const uint8_t> raster);
 
@@ -28,4 +28,4 @@ uint8_t quantizeProbability(float p);
 // NaN for kUnknownCell.
 float dequantizeProbability(uint8_t q);
 
-}  // namespace autochroma::telemetry
+}  // namespace autochroma::wire

@@ -1,9 +1,11 @@
-// The few common-dialect enum values we use (mavlink common.xml / minimal.xml).
+// The few common-dialect enum values both ends use (mavlink common.xml /
+// minimal.xml): vehicle type and state in HEARTBEAT, parameter types, STATUSTEXT
+// severities and the broadcast address.
 #pragma once
 
 #include <cstdint>
 
-namespace autochroma::telemetry::mav {
+namespace autochroma::wire::mav {
 
 // MAV_TYPE, MAV_AUTOPILOT, MAV_MODE_FLAG, MAV_STATE.
 inline constexpr uint8_t kTypeGroundRover = 10;
@@ -24,4 +26,4 @@ inline constexpr uint8_t kSeverityInfo = 6;
 // MAV_COMP_ID_ALL / a broadcast target system.
 inline constexpr uint8_t kBroadcast = 0;
 
-}  // namespace autochroma::telemetry::mav
+}  // namespace autochroma::wire::mav

@@ -1,10 +1,10 @@
-#include "telemetry/rle_codec.hpp"
+#include "wire/rle_codec.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace autochroma::telemetry {
+namespace autochroma::wire {
 
 std::string encodeRle8(std::span<const uint8_t> raster) {
   std::string out;
@@ -56,4 +56,4 @@ float dequantizeProbability(uint8_t q) {
   return static_cast<float>(q) / 254.0f;
 }
 
-}  // namespace autochroma::telemetry
+}  // namespace autochroma::wire
