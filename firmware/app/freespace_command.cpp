@@ -43,7 +43,10 @@ drive and scores it on views from the second half (precision, recall, F).
   --seed N      (default 1)
   --telemetry URL  stream the run as MAVLink v2 (udp://HOST:PORT, pty, file:PATH[.tlog],
                 serial:PATH?baud=N): state, transitions, and the model and a
-                free-space map when they are published
+                free-space map when they are published. It serves the robot's
+                parameters, saved in DIR/params.txt: FS_HIST_BINS, FS_GMM_COMP
+                and FS_THETA are --bins, --components and --theta, which a
+                params.txt overrides; a PARAM_SET trains the next run
 
 Writes into DIR (default out/freespace): report.json, report.md,
 freespace_model.bin (what a camera-only robot loads), omni.png (the last
