@@ -54,6 +54,7 @@ base::Expected<FreeSpaceRun> runFreeSpace(hal::RobotHal& robot, free_space::Oper
   params.seed = options.seed;
   params.max_attempts = options.max_attempts;
   params.trainer = options.trainer;
+  if (options.hook != nullptr) options.hook->configure(params.trainer);
   free_space::FreeSpaceRobot context(camera, laser, robot.locomotion(), op, params);
   if (options.model) {
     auto model = freespace::FreeSpaceClassifier::fromMessage(*options.model);

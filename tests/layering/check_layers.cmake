@@ -26,7 +26,7 @@ set(layer_halproto autochroma_hal autochroma_proto autochroma_link autochroma_wi
     autochroma_sim autochroma_hal_linux)
 set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning autochroma_planning
     autochroma_world_file autochroma_world autochroma_localization autochroma_perception
-    autochroma_telemetry autochroma_robot_params autochroma_freespace
+    autochroma_vision_wire autochroma_telemetry autochroma_freespace
     autochroma_freespace_trainer autochroma_freespace_classifier)
 set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color_learning_robot
     autochroma_free_space autochroma_free_space_robot)
@@ -34,7 +34,7 @@ set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app
     autochroma_run autochroma_run_telemetry autochroma_firmware_commands
     autochroma_backends_none autochroma_backends_sim autochroma_sim_run autochroma_freespace_run
     autochroma_sim_freespace
-    autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_binding)
+    autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_params)
 set(layer_groundstation autochroma-gs autochroma_gs_core)
 # Build settings, not code.
 set(ignored autochroma_options autochroma_warnings)
@@ -42,7 +42,7 @@ set(ignored autochroma_options autochroma_warnings)
 set(backends autochroma_sim autochroma_hal_linux)
 # What the ground station may link besides itself.
 set(gs_allowed autochroma_base autochroma_hal autochroma_proto autochroma_link autochroma_wire
-    autochroma_hal_linux autochroma_vision autochroma_image_io)
+    autochroma_hal_linux autochroma_vision autochroma_vision_wire autochroma_image_io)
 
 set(rank_names base halproto firmware statemachine app groundstation)
 set(index 0)
@@ -174,13 +174,13 @@ set(module_sim autochroma_sim)
 set(module_linux autochroma_hal_linux)
 set(module_link autochroma_link)
 set(module_wire autochroma_wire)
-set(module_vision autochroma_vision autochroma_image_io)
+set(module_vision autochroma_vision autochroma_image_io autochroma_vision_wire)
 set(module_learning autochroma_learning)
 set(module_planning autochroma_planning autochroma_world_file)
 set(module_world autochroma_world autochroma_world_file)
 set(module_localization autochroma_localization)
 set(module_perception autochroma_perception)
-set(module_telemetry autochroma_telemetry autochroma_robot_params)
+set(module_telemetry autochroma_telemetry)
 set(module_freespace autochroma_freespace autochroma_freespace_trainer
     autochroma_freespace_classifier)
 set(module_hsm autochroma_hsm)
