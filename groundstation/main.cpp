@@ -3,6 +3,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <exception>
 
 #include "groundstation/dashboard.hpp"
 #include "groundstation/json_output.hpp"
@@ -63,7 +64,9 @@ int runHeadless(gs::Session& session, const gs::Options& options,
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int runGroundStation(int argc, char** argv) {
   auto parsed = gs::parseOptions(argc, argv);
   if (!parsed) return fail(parsed.error(), 2);
   const gs::Options& options = parsed.value();
@@ -90,4 +93,18 @@ int main(int argc, char** argv) {
   if (session.recorder() && !session.recorder()->error().empty())
     code = fail(session.recorder()->error(), 1);
   return code;
+}
+
+}  // namespace
+
+// What still throws (a library's bad_alloc, a logic error) ends the console
+// with one line and exit code 1, never a core dump.
+int main(int argc, char** argv) {
+  try {
+    return runGroundStation(argc, argv);
+  } catch (const std::exception& e) {
+    return fail(std::string("internal error: ") + e.what(), 1);
+  } catch (...) {
+    return fail("internal error (unknown exception)", 1);
+  }
 }
