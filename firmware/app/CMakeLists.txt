@@ -21,7 +21,7 @@ add_library(autochroma_run STATIC learning_run.cpp run_output.cpp)
 target_link_libraries(autochroma_run
   PUBLIC autochroma_app_support autochroma_color_learning_robot autochroma_world_file
          autochroma_proto autochroma_image_io
-  PRIVATE autochroma_options)
+  PRIVATE autochroma_vision_wire autochroma_options)
 
 # The robot's parameters: the wire's specs bound by name to the fields of
 # both runs (colour learning and free space), which is why it is app-level.

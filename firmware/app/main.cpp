@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   std::vector<Command> commands{
       {"run",
        "learn the colours of a world autonomously (Algorithm 1) on a robot's HAL:\n"
-       "                the simulator by default, judged against its ground truth",
+       "                on the simulator (where built in) judged against its ground truth",
        runCommand},
       {"segment", "segment images with a saved colour map", segmentCommand}};
   for (const Command& c : backendCommands())

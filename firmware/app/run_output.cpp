@@ -8,35 +8,9 @@
 #include "vision/color_map_file.hpp"
 #include "vision/image_io.hpp"
 #include "vision/visualize.hpp"
+#include "vision/wire/model_messages.hpp"
 
 namespace autochroma::app {
-namespace {
-
-void fillModel(const vision::ColorModel& m, models::ColorModel& out) {
-  if (const auto* g = std::get_if<vision::GaussianModel>(&m)) {
-    out.set_type(models::GAUSSIAN);
-    const vision::Vec3 var = g->variance();
-    for (int c = 0; c < 3; ++c) {
-      out.mutable_gaussian()->add_mean(g->mean()[c]);
-      out.mutable_gaussian()->add_variance(var[c]);
-    }
-  } else if (const auto* h = std::get_if<vision::HistogramModel>(&m)) {
-    out.set_type(models::HISTOGRAM);
-    models::Histogram& hist = *out.mutable_histogram();
-    for (uint16_t b : h->bins())
-      hist.add_bins(b);
-    hist.set_total(h->total());
-    hist.set_smoothed(h->smoothing() != vision::HistogramSmoothing::kNone);
-    h->forEachBin([&](const vision::HistogramModel::Bin& bin) {
-      hist.add_bin_index(bin.index);
-      hist.add_bin_count(bin.count);
-    });
-  } else {
-    out.set_type(models::NONE);
-  }
-}
-
-}  // namespace
 
 models::ColorModels modelsMessage(const std::string& world, const std::string& policy,
                                   uint64_t seed, const RunResult& run) {
@@ -47,14 +21,10 @@ models::ColorModels modelsMessage(const std::string& world, const std::string& p
   for (size_t c = 0; c < run.colors.size(); ++c) {
     const ColorOutcome& o = run.colors[c];
     models::ColorModel& m = *msg.add_colors();
-    m.set_name(o.name);
-    fillModel(run.models[c], m);
-    m.set_samples(o.samples);
-    m.set_p_value(o.p_value);
+    m = vision::colorModelMessage(
+        run.models[c], {o.name, o.p_value, o.samples, o.valid, o.attempts, o.learnt_at_s});
+    // What the colour costs in the map: nothing unless it is valid.
     m.set_storage_bytes(o.storage_bytes);
-    m.set_valid(o.valid);
-    m.set_attempts(o.attempts);
-    m.set_learnt_at_s(o.learnt_at_s);
   }
   return msg;
 }
