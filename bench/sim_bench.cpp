@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "bench_support.hpp"
-#include "planning/world_file.hpp"
 #include "sim/laser_scanner.hpp"
 #include "sim/omni_renderer.hpp"
 #include "sim/renderer.hpp"
 #include "sim/wheeled_robot.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::bench {
 namespace {

@@ -1,6 +1,7 @@
 add_subdirectory(vision)
 add_subdirectory(learning)
 add_subdirectory(planning)
+add_subdirectory(world)
 add_subdirectory(localization)
 add_subdirectory(perception)
 add_subdirectory(telemetry)

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "planning/world_file.hpp"
 #include "vision/histogram_model.hpp"
 #include "vision/label_image.hpp"
 #include "vision/segmentation.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

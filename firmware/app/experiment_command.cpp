@@ -25,7 +25,7 @@
 #include "app/learning_run.hpp"
 #include "app/localization_test.hpp"
 #include "app/run_report.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

@@ -15,8 +15,8 @@
 #include "app/freespace_run.hpp"
 #include "app/freespace_telemetry.hpp"
 #include "freespace/model_file.hpp"
-#include "planning/world_file.hpp"
 #include "vision/image_io.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

@@ -14,8 +14,8 @@
 #include "app/freespace_sweep.hpp"
 #include "base/atomic_file.hpp"
 #include "freespace/laser_labeler.hpp"
-#include "planning/world_file.hpp"
 #include "vision/image_io.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

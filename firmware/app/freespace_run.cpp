@@ -8,11 +8,11 @@
 #include "free_space/free_space_robot.hpp"
 #include "freespace/laser_labeler.hpp"
 #include "hal/clock.hpp"
-#include "planning/world_file.hpp"
 #include "sim/laser_scanner.hpp"
 #include "sim/omni_renderer.hpp"
 #include "sim/scene.hpp"
 #include "sim/wheeled_robot.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

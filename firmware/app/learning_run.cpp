@@ -6,7 +6,7 @@
 #include "color_learning/color_learning_machine.hpp"
 #include "color_learning/runner.hpp"
 #include "hal/clock.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

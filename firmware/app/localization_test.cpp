@@ -9,11 +9,11 @@
 #include "perception/landmarks.hpp"
 #include "perception/object_detector.hpp"
 #include "planning/navigation.hpp"
-#include "planning/world_file.hpp"
 #include "sim/renderer.hpp"
 #include "sim/sim_robot.hpp"
 #include "vision/regions.hpp"
 #include "vision/segmentation.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

@@ -9,10 +9,10 @@
 
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
-#include "planning/world_file.hpp"
 #include "sim/renderer.hpp"
 #include "vision/image_io.hpp"
 #include "vision/visualize.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

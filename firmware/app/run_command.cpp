@@ -21,11 +21,11 @@
 #include "app/run_report.hpp"
 #include "app/run_telemetry.hpp"
 #include "app/run_trace.hpp"
-#include "planning/world_file.hpp"
 #include "vision/color_map_file.hpp"
 #include "vision/image_io.hpp"
 #include "vision/segmentation.hpp"
 #include "vision/visualize.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

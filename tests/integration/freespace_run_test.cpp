@@ -14,7 +14,7 @@
 
 #include "freespace/laser_labeler.hpp"
 #include "freespace/model_file.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

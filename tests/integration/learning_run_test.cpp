@@ -9,8 +9,8 @@
 #include <string>
 
 #include "app/evaluation.hpp"
-#include "planning/world_file.hpp"
 #include "support/small_world.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

@@ -10,10 +10,10 @@
 #include "app/evaluation.hpp"
 #include "perception/landmarks.hpp"
 #include "perception/object_detector.hpp"
-#include "planning/world_file.hpp"
 #include "sim/renderer.hpp"
 #include "vision/regions.hpp"
 #include "vision/segmentation.hpp"
+#include "world/world_file.hpp"
 
 #ifndef AUTOCHROMA_WORLDS_DIR
 #error "AUTOCHROMA_WORLDS_DIR must name the worlds/ directory"

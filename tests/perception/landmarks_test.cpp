@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <string>
 
-#include "planning/world_file.hpp"
 #include "support/default_field.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::perception {
 namespace {

@@ -1,7 +1,7 @@
 // World and config files: bad files are refused with one-line errors that say
 // where (file:line:column, or the field and object), and configs move objects
 // with their parts. The shipped worlds are tested in worlds_test.cpp.
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -18,8 +18,8 @@
 
 #include "base/atomic_file.hpp"
 #include "planning/planner.hpp"
-#include "planning/world_file.hpp"
 #include "support/default_field.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::planning {
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "planning/target_pose.hpp"
-#include "planning/world_file.hpp"
 #include "sim/renderer.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::sim {
 namespace {

@@ -10,7 +10,7 @@
 #include <numbers>
 
 #include "hal/frontends.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::sim {
 namespace {

@@ -15,10 +15,10 @@
 
 #include "base/atomic_file.hpp"
 #include "hal/ycbcr.hpp"
-#include "planning/world_file.hpp"
 #include "sim/laser_scanner.hpp"
 #include "sim/omni_renderer.hpp"
 #include "sim/wheeled_robot.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::sim {
 namespace {

@@ -21,11 +21,11 @@
 #include <vector>
 
 #include "hal/ycbcr.hpp"
-#include "planning/world_file.hpp"
 #include "sim/omni_renderer.hpp"
 #include "sim/wheeled_robot.hpp"
 #include "vision/image_io.hpp"
 #include "vision/visualize.hpp"
+#include "world/world_file.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "hal/ycbcr.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::sim {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "hal/ycbcr.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::sim {
 namespace {

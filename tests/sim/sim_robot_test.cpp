@@ -6,7 +6,7 @@
 
 #include <numbers>
 
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::sim {
 namespace {

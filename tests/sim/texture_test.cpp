@@ -13,8 +13,8 @@
 #include <utility>
 
 #include "hal/ycbcr.hpp"
-#include "planning/world_file.hpp"
 #include "sim/omni_renderer.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::sim {
 namespace {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::sim {
 namespace {

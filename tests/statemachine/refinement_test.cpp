@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::color_learning {
 namespace {

@@ -16,10 +16,10 @@
 #include "base/atomic_file.hpp"
 #include "link/tlog.hpp"
 #include "linux/pty_link.hpp"
-#include "planning/world_file.hpp"
 #include "support/small_world.hpp"
 #include "telemetry/mav_constants.hpp"
 #include "telemetry_test_support.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {
