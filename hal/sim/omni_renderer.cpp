@@ -5,47 +5,14 @@
 #include <numbers>
 #include <numeric>
 
-#include "hal/ycbcr.hpp"
+#include "sim/pixel_encoding.hpp"
 #include "sim/ray.hpp"
-#include "sim/texture.hpp"
+#include "sim/sensor_noise.hpp"
 
 namespace autochroma::sim {
 namespace {
 
 constexpr float kTwoPi = 2.0F * std::numbers::pi_v<float>;
-
-// The pinhole renderer's sensor noise (renderer.cpp): a standard normal from
-// the sum of four uniform bytes, two per 64-bit draw.
-struct NoiseSource {
-  base::Random& rng;
-  uint64_t bits = 0;
-  int left = 0;
-  float next() {
-    if (left == 0) {
-      bits = rng.next();
-      left = 2;
-    }
-    const uint32_t w = static_cast<uint32_t>(bits);
-    bits >>= 32;
-    --left;
-    const int sum =
-        static_cast<int>((w & 0xFF) + ((w >> 8) & 0xFF) + ((w >> 16) & 0xFF) + (w >> 24));
-    constexpr float kInvSigma = 1.0F / 147.80F;  // sqrt(4 * (256^2 - 1) / 12)
-    return static_cast<float>(sum - 510) * kInvSigma;
-  }
-};
-
-uint8_t toByte(float v) {
-  return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
-}
-
-void encode(float r, float g, float b, uint8_t* px) {
-  const auto ycc = hal::rgbToYcbcrExact(std::clamp(r, 0.0F, 255.0F), std::clamp(g, 0.0F, 255.0F),
-                                        std::clamp(b, 0.0F, 255.0F));
-  px[0] = toByte(static_cast<float>(ycc[0]));
-  px[1] = toByte(static_cast<float>(ycc[1]));
-  px[2] = toByte(static_cast<float>(ycc[2]));
-}
 
 // Sector of a robot-frame azimuth (any real angle).
 int sectorOf(float azimuth, int sectors) {
@@ -80,14 +47,7 @@ OmniPixel projectPoint(const hal::OmniIntrinsics& omni, double x_m, double y_m, 
 
 OmniRenderer::OmniRenderer(const Scene& scene, const hal::OmniIntrinsics& omni,
                            const OmniBody& body, float light_map_cell_m)
-    : scene_(scene),
-      omni_(omni),
-      body_(body),
-      floor_light_(scene_, light_map_cell_m),
-      solid_light_(scene_) {
-  lobes_.reserve(scene_.materials.size());
-  for (const Material& m : scene_.materials)
-    lobes_.emplace_back(m.specular > 0 ? SpecularLobe(m.shininess) : SpecularLobe());
+    : scene_(scene), omni_(omni), body_(body), shader_(scene_, light_map_cell_m) {
   const int w = omni_.width_px;
   const int h = omni_.height_px;
   rays_.resize(static_cast<size_t>(w) * static_cast<size_t>(h));
@@ -197,18 +157,6 @@ void OmniRenderer::cull(float ox, float oy, float yaw) {
   }
 }
 
-uint8_t OmniRenderer::floorPatch(float x, float y) const {
-  for (size_t i = 0; i < scene_.patches.size(); ++i) {
-    const FloorPatch& p = scene_.patches[i];
-    const float dx = x - p.cx;
-    const float dy = y - p.cy;
-    const float lx = p.cos_yaw * dx + p.sin_yaw * dy;
-    const float ly = -p.sin_yaw * dx + p.cos_yaw * dy;
-    if (std::abs(lx) <= p.half_x && std::abs(ly) <= p.half_y) return static_cast<uint8_t>(i);
-  }
-  return 0xFF;
-}
-
 void OmniRenderer::render(const hal::Pose2D& robot, base::Random& noise_rng, OmniView& out) {
   const int w = omni_.width_px;
   const int h = omni_.height_px;
@@ -224,11 +172,9 @@ void OmniRenderer::render(const hal::Pose2D& robot, base::Random& noise_rng, Omn
   const float sy = std::sin(yaw);
   cull(o.x, o.y, yaw);
 
-  NoiseSource noise{noise_rng};
+  SensorNoise noise(noise_rng);
   const float sigma = scene_.noise_sigma;
   const float gain = scene_.exposure;
-  const Material& floor_material = scene_.materials[kFloorMaterial];
-  const Material& room_material = scene_.materials[kRoomMaterial];
   // The plate is lit as one: it is small, and the robot carries it.
   const float plate_e =
       irradiance(scene_, {o.x, o.y, static_cast<float>(body_.height_m)}, {0, 0, 1}, 4) * gain;
@@ -247,98 +193,34 @@ void OmniRenderer::render(const hal::Pose2D& robot, base::Random& noise_rng, Omn
     if (ray.kind != PixelKind::kScene) {
       const std::array<float, 3>& a =
           ray.kind == PixelKind::kPlate ? body_.plate_albedo : body_.post_albedo;
-      const float r = a[0] * plate_e + sigma * noise.next();
-      const float g = a[1] * plate_e + sigma * noise.next();
-      const float b = a[2] * plate_e + sigma * noise.next();
-      encode(r, g, b, px);
+      // No highlight: adding 0 to the non-negative light changes no bit.
+      exposePixel(a, plate_e, 0.0F, sigma, noise, px);
       out.truth[i] = static_cast<uint8_t>(OmniClass::kBody);
       continue;
     }
     const Vec3 d{cy * ray.x - sy * ray.y, sy * ray.x + cy * ray.y, ray.z};
 
-    // The room's walls and ceiling close every ray.
-    float t = 1e9F;
-    Vec3 normal{0, 0, -1};
-    if (d.x > 0) {
-      t = (scene_.room_x_max - o.x) / d.x;
-      normal = {-1, 0, 0};
-    } else if (d.x < 0) {
-      t = (scene_.room_x_min - o.x) / d.x;
-      normal = {1, 0, 0};
-    }
-    if (d.y > 0 && (scene_.room_y_max - o.y) / d.y < t) {
-      t = (scene_.room_y_max - o.y) / d.y;
-      normal = {0, -1, 0};
-    } else if (d.y < 0 && (scene_.room_y_min - o.y) / d.y < t) {
-      t = (scene_.room_y_min - o.y) / d.y;
-      normal = {0, 1, 0};
-    }
-    if (d.z > 0 && (scene_.room_height_m - o.z) / d.z < t) {
-      t = (scene_.room_height_m - o.z) / d.z;
-      normal = {0, 0, -1};
-    }
-    enum class Kind : uint8_t { kRoom, kFloor, kSolid } kind = Kind::kRoom;
-    if (d.z < 0 && -o.z / d.z < t) {
-      t = -o.z / d.z;
-      kind = Kind::kFloor;
-      normal = {0, 0, 1};
-    }
-    int solid = -1;
+    RayEnd end = closeInRoom(scene_, o, d);
     Hit hit;
-    const uint32_t end = sector_begin_[static_cast<size_t>(ray.sector) + 1];
-    for (uint32_t k = sector_begin_[ray.sector]; k < end; ++k) {
+    const uint32_t last = sector_begin_[static_cast<size_t>(ray.sector) + 1];
+    for (uint32_t k = sector_begin_[ray.sector]; k < last; ++k) {
       const uint16_t s = sector_items_[k];
-      if (t * ray.horizontal < near_[s]) break;  // the rest are farther still
-      if (intersect(scene_.solids[s], o, d, 1e-4F, t, hit)) {
-        t = hit.t;
-        normal = hit.normal;
-        solid = s;
-        kind = Kind::kSolid;
+      if (end.t * ray.horizontal < near_[s]) break;  // the rest are farther still
+      if (intersect(scene_.solids[s], o, d, 1e-4F, end.t, hit)) {
+        end.t = hit.t;
+        end.normal = hit.normal;
+        end.solid = s;
+        end.kind = SurfaceKind::kSolid;
       }
     }
-    const Vec3 p = o + t * d;
-
-    const Material* m = &room_material;
-    float e = 0;
-    std::array<float, 3> albedo{};
-    OmniClass truth = OmniClass::kObstacle;
-    switch (kind) {
-      case Kind::kFloor: {
-        const uint8_t patch = floorPatch(p.x, p.y);
-        m = &floor_material;
-        if (patch != 0xFF) {
-          const FloorPatch& fp = scene_.patches[patch];
-          m = &scene_.materials[fp.material];
-          out.object[i] = fp.object;
-        }
-        e = floor_light_.at(p.x, p.y);
-        albedo = albedoAt(*m, p.x, p.y);
-        truth = OmniClass::kFloor;
-        break;
-      }
-      case Kind::kSolid: {
-        const Solid& s = scene_.solids[static_cast<size_t>(solid)];
-        m = &scene_.materials[s.material];
-        out.object[i] = s.object;
-        e = solid_light_.at(scene_, solid, p, normal, 2);
-        albedo = albedoAt(*m, p.x + p.y, p.z);
-        break;
-      }
-      case Kind::kRoom:
-        e = irradiance(scene_, p, normal, 1);
-        albedo = albedoAt(*m, p.x + p.y, p.z);
-        break;
-    }
-    float spec = 0;
-    if (m->specular > 0) {
-      spec = specularHighlight(scene_, *m, lobes_[static_cast<size_t>(m - scene_.materials.data())],
-                               p, normal, -1.0F * d);
-    }
-    const float k = e * gain;
-    const float r = albedo[0] * k + spec + sigma * noise.next();
-    const float g = albedo[1] * k + spec + sigma * noise.next();
-    const float b = albedo[2] * k + spec + sigma * noise.next();
-    encode(r, g, b, px);
+    const Vec3 p = o + end.t * d;
+    const SurfacePoint surface = shader_.shade(scene_, end, p);
+    out.object[i] = surface.object;
+    const float spec =
+        surface.glossy() ? shader_.highlight(scene_, surface, p, end.normal, -1.0F * d) : 0.0F;
+    exposePixel(surface.albedo, surface.irradiance * gain, spec, sigma, noise, px);
+    const OmniClass truth =
+        end.kind == SurfaceKind::kFloor ? OmniClass::kFloor : OmniClass::kObstacle;
     out.truth[i] = static_cast<uint8_t>(truth);
   }
 }

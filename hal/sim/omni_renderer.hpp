@@ -5,9 +5,10 @@
 // centre sees at theta = 2 atan(r / h) from the downward vertical, at the
 // azimuth phi the convention gives it; pixels beyond the rim are black.
 //
-// Shading is the pinhole renderer's (renderer.hpp): ambient, lamps with
-// falloff, the floor's light map with shadows, walls' cached irradiance,
-// Phong highlights, textures (PALETTE too), exposure, sensor noise, YCbCr.
+// Shading is the pinhole renderer's, from the same code (surface_shading.hpp,
+// pixel_encoding.hpp): ambient, lamps with falloff, the floor's light map
+// with shadows, walls' cached irradiance, Phong highlights, textures (PALETTE
+// too), exposure, sensor noise, YCbCr.
 // No vignetting. The robot's own top fills the centre: a P2DX-red plate (a
 // disc of the body's radius at its height) with the camera's dark post in the
 // middle.
@@ -35,9 +36,8 @@
 #include "hal/frame.hpp"
 #include "hal/omni_camera.hpp"
 #include "hal/pose.hpp"
-#include "sim/light_cache.hpp"
-#include "sim/lighting.hpp"
 #include "sim/scene.hpp"
+#include "sim/surface_shading.hpp"
 #include "sim/wheeled_robot.hpp"
 
 namespace autochroma::sim {
@@ -103,15 +103,12 @@ class OmniRenderer {
     PixelKind kind;
   };
   void cull(float ox, float oy, float yaw);
-  uint8_t floorPatch(float x, float y) const;
 
   static constexpr int kSectors = 720;
   Scene scene_;
   hal::OmniIntrinsics omni_;
   OmniBody body_;
-  FloorLightMap floor_light_;
-  SolidLightCache solid_light_;
-  std::vector<SpecularLobe> lobes_;
+  SurfaceShader shader_;
   std::vector<Ray> rays_;
   // This frame's culling: per solid its nearest horizontal distance, and per
   // sector the solids covering it, nearest first (begin/end into items).

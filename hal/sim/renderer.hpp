@@ -1,7 +1,8 @@
 // The simulator's camera image: one ray per pixel through a pinhole camera
 // into the scene, shaded with ambient light, lamps with falloff, floor shadows,
-// Phong highlights, textures and vignetting, then sensor noise, and encoded as
-// YCbCr (BT.601, what the ERS-7 delivers). Every pixel comes with the ground
+// Phong highlights, textures (surface_shading.hpp, shared with the omni
+// renderer) and vignetting, then sensor noise, and encoded as YCbCr (BT.601,
+// what the ERS-7 delivers; pixel_encoding.hpp). Every pixel comes with the ground
 // truth the robot never sees: the colour label and object it shows, and whether
 // it is scored (labelled and below the horizon height).
 //
@@ -17,9 +18,8 @@
 #include "base/random.hpp"
 #include "hal/camera.hpp"
 #include "hal/frame.hpp"
-#include "sim/light_cache.hpp"
-#include "sim/lighting.hpp"
 #include "sim/scene.hpp"
+#include "sim/surface_shading.hpp"
 
 namespace autochroma::sim {
 
@@ -55,13 +55,10 @@ class Renderer {
     int x0, y0, x1, y1;  // inclusive-exclusive
   };
   void cull(const Vec3& origin, const Vec3& f, const Vec3& l, const Vec3& u);
-  uint8_t floorPatch(float x, float y) const;  // index into patches, or 0xFF
 
   Scene scene_;  // a copy: small, and the renderer outlives whatever built it
   hal::CameraIntrinsics camera_;
-  FloorLightMap floor_light_;
-  SolidLightCache solid_light_;
-  std::vector<SpecularLobe> lobes_;  // per material
+  SurfaceShader shader_;
   float fx_ = 1, fy_ = 1, cx_ = 0, cy_ = 0;
   std::vector<Vec3> rays_;       // camera-frame ray per pixel (forward, left, up)
   std::vector<float> vignette_;  // brightness factor per pixel
