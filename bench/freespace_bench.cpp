@@ -185,7 +185,7 @@ freespace::FreeSpaceTable floorTable(base::Random& rng) {
     p = {channel(120), channel(100), channel(70)};
   }
   const freespace::PixelClassifier hist =
-      freespace::HistogramClassifier::train(freespace::ColorSpace::kRgb, 12, floor).value();
+      freespace::HistogramClassifier::train(freespace::FeatureSpace::kRgb, 12, floor).value();
   return freespace::compileFreeSpaceTable(hist, freespace::Threshold::make(0.003).value());
 }
 

@@ -61,7 +61,7 @@ base::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
   auto kind = freespace::parseClassifierKind(args.get("classifier", "gmm"));
   if (!kind) return base::Error{"--" + kind.error()};
   s.kind = kind.value();
-  auto space = freespace::parseColorSpace(args.get("space", "nrgb"));
+  auto space = freespace::parseFeatureSpace(args.get("space", "nrgb"));
   if (!space) return base::Error{"--space: " + space.error()};
   s.space = space.value();
   auto bins = args.getInt("bins", 12);

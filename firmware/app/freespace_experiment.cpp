@@ -52,21 +52,21 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 // training views, K by BIC for the GMM, and the obstacle model.
 std::vector<Auto> automatic(const FreeSpaceRun& run, uint64_t seed) {
   using freespace::ClassifierKind;
-  using freespace::ColorSpace;
+  using freespace::FeatureSpace;
   struct Choice {
     const char* what;
     ClassifierKind kind;
-    ColorSpace space;
+    FeatureSpace space;
     int n;
     bool obstacle;
   };
   const Choice choices[] = {
-      {"gmm-nrgb-bic", ClassifierKind::kGmm, ColorSpace::kNormalizedRgb, 0, false},
-      {"gmm-rgb-bic", ClassifierKind::kGmm, ColorSpace::kRgb, 0, false},
-      {"hist-nrgb-12", ClassifierKind::kHistogram, ColorSpace::kNormalizedRgb, 12, false},
-      {"hist-rgb-16", ClassifierKind::kHistogram, ColorSpace::kRgb, 16, false},
-      {"hist-rgb-16-obstacle", ClassifierKind::kHistogram, ColorSpace::kRgb, 16, true},
-      {"gmm-rgb-3-obstacle", ClassifierKind::kGmm, ColorSpace::kRgb, 3, true},
+      {"gmm-nrgb-bic", ClassifierKind::kGmm, FeatureSpace::kNormalizedRgb, 0, false},
+      {"gmm-rgb-bic", ClassifierKind::kGmm, FeatureSpace::kRgb, 0, false},
+      {"hist-nrgb-12", ClassifierKind::kHistogram, FeatureSpace::kNormalizedRgb, 12, false},
+      {"hist-rgb-16", ClassifierKind::kHistogram, FeatureSpace::kRgb, 16, false},
+      {"hist-rgb-16-obstacle", ClassifierKind::kHistogram, FeatureSpace::kRgb, 16, true},
+      {"gmm-rgb-3-obstacle", ClassifierKind::kGmm, FeatureSpace::kRgb, 3, true},
   };
   std::vector<Auto> out;
   for (const Choice& c : choices) {

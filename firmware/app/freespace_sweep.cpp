@@ -8,10 +8,11 @@ namespace autochroma::app {
 
 std::vector<SweepSetting> sweepSettings() {
   using freespace::ClassifierKind;
-  using freespace::ColorSpace;
+  using freespace::FeatureSpace;
   std::vector<SweepSetting> out;
   for (ClassifierKind k : {ClassifierKind::kGmm, ClassifierKind::kHistogram})
-    for (ColorSpace s : {ColorSpace::kRgb, ColorSpace::kNormalizedRgb, ColorSpace::kHueSaturation})
+    for (FeatureSpace s :
+         {FeatureSpace::kRgb, FeatureSpace::kNormalizedRgb, FeatureSpace::kHueSaturation})
       out.push_back({k, s});
   return out;
 }

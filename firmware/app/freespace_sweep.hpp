@@ -18,7 +18,7 @@ namespace autochroma::app {
 
 struct SweepSetting {
   freespace::ClassifierKind kind;
-  freespace::ColorSpace space;
+  freespace::FeatureSpace space;
 };
 
 // The grid of one setting on one run: f[i][j] at n = ns[i], Θ = thetas[j].

@@ -49,26 +49,26 @@ std::vector<double> candidateThetas() {
   return logSpace(1e-8, 1.0, 41).value();
 }
 
-models::FreeSpaceModel::Space spaceMessage(ColorSpace space) {
+models::FreeSpaceModel::Space spaceMessage(FeatureSpace space) {
   switch (space) {
-    case ColorSpace::kRgb:
+    case FeatureSpace::kRgb:
       return models::FreeSpaceModel::RGB;
-    case ColorSpace::kNormalizedRgb:
+    case FeatureSpace::kNormalizedRgb:
       return models::FreeSpaceModel::NORMALIZED_RGB;
-    case ColorSpace::kHueSaturation:
+    case FeatureSpace::kHueSaturation:
       return models::FreeSpaceModel::HUE_SATURATION;
   }
   return models::FreeSpaceModel::SPACE_UNSPECIFIED;
 }
 
-base::Expected<ColorSpace> spaceOf(models::FreeSpaceModel::Space space) {
+base::Expected<FeatureSpace> spaceOf(models::FreeSpaceModel::Space space) {
   switch (space) {
     case models::FreeSpaceModel::RGB:
-      return ColorSpace::kRgb;
+      return FeatureSpace::kRgb;
     case models::FreeSpaceModel::NORMALIZED_RGB:
-      return ColorSpace::kNormalizedRgb;
+      return FeatureSpace::kNormalizedRgb;
     case models::FreeSpaceModel::HUE_SATURATION:
-      return ColorSpace::kHueSaturation;
+      return FeatureSpace::kHueSaturation;
     default:
       return base::Error{"space: unknown colour space " + std::to_string(space)};
   }

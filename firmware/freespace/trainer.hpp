@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "base/expected.hpp"
-#include "freespace/classifier/color_space.hpp"
+#include "freespace/classifier/feature_space.hpp"
 #include "freespace/classifier/metrics.hpp"
 #include "freespace/classifier/pixel_classifier.hpp"
 #include "freespace/labelled_view.hpp"
@@ -32,7 +32,7 @@ const char* name(ClassifierKind kind);
 
 struct TrainerSettings {
   ClassifierKind kind = ClassifierKind::kGmm;
-  ColorSpace space = ColorSpace::kNormalizedRgb;
+  FeatureSpace space = FeatureSpace::kNormalizedRgb;
   int bins = 12;       // histogram: per channel
   int components = 1;  // GMM; 0: chosen by BIC up to max_components
   int max_components = 8;

@@ -20,6 +20,8 @@ struct Color3 {
   friend constexpr bool operator==(const Color3&, const Color3&) = default;
 };
 
+// How a Color3's three bytes are encoded. The free-space classifiers' feature
+// spaces are another thing, freespace::FeatureSpace.
 enum class ColorSpace : uint8_t {
   kYCbCr = 0,          // BT.601 full range (JFIF): Y, Cb, Cr all in 0..255, chroma zero at 128
   kRgb = 1,            // gamma-encoded sRGB-like R, G, B in 0..255

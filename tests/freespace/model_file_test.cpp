@@ -136,7 +136,7 @@ class ModelFile : public ::testing::Test {
 struct RoundTripCase {
   const char* name;
   ClassifierKind kind;
-  ColorSpace space;
+  FeatureSpace space;
   int components;
   bool obstacle_model;
 };
@@ -197,13 +197,13 @@ TEST_P(ModelFileRoundTrip, ATrainedModelLoadsWithTheSameThetaAndClassifiesAlike)
 INSTANTIATE_TEST_SUITE_P(
     Kinds, ModelFileRoundTrip,
     ::testing::Values(RoundTripCase{"HistogramNrgb", ClassifierKind::kHistogram,
-                                    ColorSpace::kNormalizedRgb, 1, false},
+                                    FeatureSpace::kNormalizedRgb, 1, false},
                       RoundTripCase{"GmmNrgbTwoComponents", ClassifierKind::kGmm,
-                                    ColorSpace::kNormalizedRgb, 2, false},
+                                    FeatureSpace::kNormalizedRgb, 2, false},
                       RoundTripCase{"HistogramRgbWithObstacles", ClassifierKind::kHistogram,
-                                    ColorSpace::kRgb, 1, true},
+                                    FeatureSpace::kRgb, 1, true},
                       RoundTripCase{"GmmHsWithObstacles", ClassifierKind::kGmm,
-                                    ColorSpace::kHueSaturation, 1, true}),
+                                    FeatureSpace::kHueSaturation, 1, true}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST_F(ModelFile, DecodesWhatItEncodes) {

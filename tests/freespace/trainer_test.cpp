@@ -45,7 +45,7 @@ std::vector<LabelledView> views(int count, uint64_t seed) {
 TrainerSettings settings(ClassifierKind kind) {
   TrainerSettings s;
   s.kind = kind;
-  s.space = ColorSpace::kNormalizedRgb;
+  s.space = FeatureSpace::kNormalizedRgb;
   s.bins = 12;
   s.components = 1;
   s.theta = 0.0;

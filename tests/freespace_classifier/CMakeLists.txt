@@ -2,7 +2,7 @@
 find_package(OpenCVModules REQUIRED COMPONENTS core ml)
 autochroma_test(freespace_classifier_tests
   SOURCES
-    color_space_test.cpp
+    feature_space_test.cpp
     histogram_classifier_test.cpp
     gaussian_mixture_test.cpp
     em_fit_test.cpp

@@ -32,7 +32,8 @@ double fMeasure(const Classifier& c, double t, uint64_t seed) {
 TEST(GmmClassifier, SeparatesTwoWellSeparatedClouds) {
   base::Random rng(31);
   const auto train = testing::pixelCloud(kFloor, 10.0, 5000, rng);
-  for (ColorSpace s : {ColorSpace::kRgb, ColorSpace::kNormalizedRgb, ColorSpace::kHueSaturation}) {
+  for (FeatureSpace s :
+       {FeatureSpace::kRgb, FeatureSpace::kNormalizedRgb, FeatureSpace::kHueSaturation}) {
     EmOptions o;
     o.components = 1;
     auto gmm = GmmClassifier::train(s, train, o);
@@ -50,7 +51,7 @@ TEST(GmmClassifier, SeparatesTwoWellSeparatedClouds) {
 
 TEST(GmmClassifier, ProbabilityIsTheMassOfA64CellGrid) {
   base::Random rng(33);
-  auto gmm = GmmClassifier::train(ColorSpace::kRgb, testing::pixelCloud(kFloor, 20.0, 4000, rng),
+  auto gmm = GmmClassifier::train(FeatureSpace::kRgb, testing::pixelCloud(kFloor, 20.0, 4000, rng),
                                   EmOptions{});
   ASSERT_TRUE(gmm.ok());
   EXPECT_DOUBLE_EQ(gmm.value().cellVolume(), 1.0 / (64.0 * 64.0 * 64.0));
@@ -68,20 +69,20 @@ TEST(GmmClassifier, ProbabilityIsTheMassOfA64CellGrid) {
   EXPECT_NEAR(mass, 1.0, 3e-3);  // less the little outside the cube
   // So its Θ means what the histogram's does: at 64 bins a channel the two
   // give the same order of probability at the floor colour.
-  auto hist = HistogramClassifier::train(ColorSpace::kRgb, 64,
+  auto hist = HistogramClassifier::train(FeatureSpace::kRgb, 64,
                                          testing::pixelCloud(kFloor, 20.0, 200000, rng));
   const double ratio = gmm.value().probability(kFloor) / hist.value().probability(kFloor);
   EXPECT_GT(ratio, 0.7);
   EXPECT_LT(ratio, 1.4);
   // Two-dimensional spaces have 64^2 cells.
-  auto nrgb = GmmClassifier::train(ColorSpace::kNormalizedRgb,
+  auto nrgb = GmmClassifier::train(FeatureSpace::kNormalizedRgb,
                                    testing::pixelCloud(kFloor, 20.0, 1000, rng), EmOptions{});
   EXPECT_DOUBLE_EQ(nrgb.value().cellVolume(), 1.0 / (64.0 * 64.0));
 }
 
 TEST(GmmClassifier, ProbabilityStaysAtMostOneForANarrowComponent) {
   const std::vector<Rgb> flat(1000, kFloor);
-  auto gmm = GmmClassifier::train(ColorSpace::kRgb, flat, EmOptions{});
+  auto gmm = GmmClassifier::train(FeatureSpace::kRgb, flat, EmOptions{});
   ASSERT_TRUE(gmm.ok()) << gmm.error();
   EXPECT_EQ(gmm.value().probability(kFloor), 1.0);
   EXPECT_TRUE(gmm.value().isFree(kFloor, theta(1.0)));
@@ -92,7 +93,7 @@ TEST(GmmClassifier, RoundTripsThroughItsParameters) {
   base::Random rng(34);
   EmOptions o;
   o.components = 2;
-  auto trained = GmmClassifier::train(ColorSpace::kHueSaturation,
+  auto trained = GmmClassifier::train(FeatureSpace::kHueSaturation,
                                       testing::pixelCloud(kFloor, 15, 3000, rng), o);
   ASSERT_TRUE(trained.ok());
   const GaussianMixture& m = trained.value().mixture();
@@ -106,12 +107,12 @@ TEST(GmmClassifier, RoundTripsThroughItsParameters) {
 }
 
 TEST(GmmClassifier, RefusesBadInput) {
-  auto empty = GmmClassifier::train(ColorSpace::kRgb, std::vector<Rgb>{}, EmOptions{});
+  auto empty = GmmClassifier::train(FeatureSpace::kRgb, std::vector<Rgb>{}, EmOptions{});
   ASSERT_FALSE(empty.ok());
   EXPECT_NE(empty.error().find("free_pixels"), std::string::npos);
   EmOptions o;
   o.components = 4;
-  auto few = GmmClassifier::train(ColorSpace::kRgb, std::vector<Rgb>(3, kFloor), o);
+  auto few = GmmClassifier::train(FeatureSpace::kRgb, std::vector<Rgb>(3, kFloor), o);
   ASSERT_FALSE(few.ok());
   EXPECT_NE(few.error().find("components"), std::string::npos) << few.error();
   // A 3-D mixture cannot serve the 2-D nrgb space.
@@ -119,7 +120,7 @@ TEST(GmmClassifier, RefusesBadInput) {
   w << 1.0;
   auto m3 = GaussianMixture::fromParameters(w, Eigen::MatrixXd::Zero(3, 1),
                                             {Eigen::MatrixXd::Identity(3, 3)});
-  auto wrong = GmmClassifier::fromMixture(ColorSpace::kNormalizedRgb, std::move(m3).value());
+  auto wrong = GmmClassifier::fromMixture(FeatureSpace::kNormalizedRgb, std::move(m3).value());
   ASSERT_FALSE(wrong.ok());
   EXPECT_NE(wrong.error().find("mixture"), std::string::npos);
 }
@@ -129,7 +130,7 @@ TEST(GmmClassifier, TrainsByBic) {
   auto pixels = testing::pixelCloud(kFloor, 6.0, 3000, rng);
   const auto second = testing::pixelCloud(Rgb{200, 190, 60}, 6.0, 3000, rng);
   pixels.insert(pixels.end(), second.begin(), second.end());
-  auto gmm = GmmClassifier::trainByBic(ColorSpace::kRgb, pixels, 4, EmOptions{});
+  auto gmm = GmmClassifier::trainByBic(FeatureSpace::kRgb, pixels, 4, EmOptions{});
   ASSERT_TRUE(gmm.ok()) << gmm.error();
   EXPECT_EQ(gmm.value().mixture().components(), 2);
 }

@@ -19,7 +19,7 @@ Threshold theta(double t) {
 TEST(HistogramClassifier, ProbabilitiesByHandOnATinySet) {
   // Two bins a channel: a channel value v goes to bin floor(v / 255 * 2).
   const Rgb pixels[] = {{0, 0, 0}, {10, 10, 10}, {200, 200, 200}, {255, 0, 0}};
-  auto h = HistogramClassifier::train(ColorSpace::kRgb, 2, pixels);
+  auto h = HistogramClassifier::train(FeatureSpace::kRgb, 2, pixels);
   ASSERT_TRUE(h.ok()) << h.error();
   EXPECT_EQ(h.value().total(), 4U);
   EXPECT_EQ(h.value().parameterCount(), 8U);
@@ -43,7 +43,7 @@ TEST(HistogramClassifier, ProbabilitiesByHandOnATinySet) {
 TEST(HistogramClassifier, BinsNeedNotBePowersOfTwo) {
   // n = 3: floor(v / 255 * 3); 84 -> 0.988, 86 -> 1.01, 171 -> 2.01, 255 -> 3 -> last bin.
   const Rgb pixels[] = {{84, 86, 171}, {255, 255, 255}, {84, 86, 171}};
-  auto h = HistogramClassifier::train(ColorSpace::kRgb, 3, pixels);
+  auto h = HistogramClassifier::train(FeatureSpace::kRgb, 3, pixels);
   ASSERT_TRUE(h.ok());
   EXPECT_EQ(h.value().counts().size(), 27U);
   EXPECT_EQ(h.value().binIndex({84, 86, 171}), (0U * 3 + 1) * 3 + 2);
@@ -56,7 +56,7 @@ TEST(HistogramClassifier, BinsNeedNotBePowersOfTwo) {
     std::vector<Rgb> ramp;
     for (int v = 0; v < 256; ++v)
       ramp.push_back(Rgb{static_cast<uint8_t>(v), 0, 0});
-    auto r = HistogramClassifier::train(ColorSpace::kRgb, n, ramp);
+    auto r = HistogramClassifier::train(FeatureSpace::kRgb, n, ramp);
     ASSERT_TRUE(r.ok());
     const auto nn = static_cast<size_t>(n);
     EXPECT_EQ(r.value().counts().size(), nn * nn * nn);
@@ -74,20 +74,20 @@ TEST(HistogramClassifier, BinsNeedNotBePowersOfTwo) {
     EXPECT_LE(largest - smallest, 2U) << n;
   }
   // n = 256: every byte value its own bin.
-  auto fine = HistogramClassifier::train(ColorSpace::kRgb, 256, std::vector<Rgb>{{1, 2, 3}});
+  auto fine = HistogramClassifier::train(FeatureSpace::kRgb, 256, std::vector<Rgb>{{1, 2, 3}});
   ASSERT_TRUE(fine.ok());
   EXPECT_EQ(fine.value().binIndex({1, 2, 3}), (1U * 256 + 2) * 256 + 3);
   EXPECT_DOUBLE_EQ(fine.value().probability({1, 2, 3}), 1.0);
   EXPECT_DOUBLE_EQ(fine.value().probability({1, 2, 4}), 0.0);
   // n = 1: a single bin holding everything.
-  auto one = HistogramClassifier::train(ColorSpace::kRgb, 1, std::vector<Rgb>{{9, 9, 9}});
+  auto one = HistogramClassifier::train(FeatureSpace::kRgb, 1, std::vector<Rgb>{{9, 9, 9}});
   ASSERT_TRUE(one.ok());
   EXPECT_DOUBLE_EQ(one.value().probability({200, 0, 90}), 1.0);
 }
 
 TEST(HistogramClassifier, HueSaturationHasTwoDimensions) {
   // (200, 100, 150): hue 5.5 / 6 -> bin 4 of 5, saturation 0.5 -> bin 2.
-  auto h = HistogramClassifier::train(ColorSpace::kHueSaturation, 5,
+  auto h = HistogramClassifier::train(FeatureSpace::kHueSaturation, 5,
                                       std::vector<Rgb>{{200, 100, 150}, {100, 50, 75}});
   ASSERT_TRUE(h.ok());
   EXPECT_EQ(h.value().dims(), 2);
@@ -104,24 +104,24 @@ TEST(HistogramClassifier, NormalizedRgbUsesOnlyPartOfItsBins) {
     p = Rgb{static_cast<uint8_t>(rng.below(256)), static_cast<uint8_t>(rng.below(256)),
             static_cast<uint8_t>(rng.below(256))};
   }
-  auto occupied = [&](ColorSpace s) {
+  auto occupied = [&](FeatureSpace s) {
     auto h = HistogramClassifier::train(s, 12, pixels);
     return std::count_if(h.value().counts().begin(), h.value().counts().end(),
                          [](uint32_t c) { return c > 0; });
   };
   // Uniform pixels fill the RGB cube but only the r + g + b = 1 plane of nrgb.
-  EXPECT_EQ(occupied(ColorSpace::kRgb), 12 * 12 * 12);
-  EXPECT_LT(occupied(ColorSpace::kNormalizedRgb), 12 * 12 * 12 / 4);
+  EXPECT_EQ(occupied(FeatureSpace::kRgb), 12 * 12 * 12);
+  EXPECT_LT(occupied(FeatureSpace::kNormalizedRgb), 12 * 12 * 12 / 4);
 }
 
 TEST(HistogramClassifier, RefusesBadInput) {
   const std::vector<Rgb> one{{1, 2, 3}};
   for (int bins : {0, -1, 257}) {
-    auto h = HistogramClassifier::train(ColorSpace::kRgb, bins, one);
+    auto h = HistogramClassifier::train(FeatureSpace::kRgb, bins, one);
     ASSERT_FALSE(h.ok());
     EXPECT_NE(h.error().find("bins_per_channel"), std::string::npos) << h.error();
   }
-  auto empty = HistogramClassifier::train(ColorSpace::kRgb, 8, std::vector<Rgb>{});
+  auto empty = HistogramClassifier::train(FeatureSpace::kRgb, 8, std::vector<Rgb>{});
   ASSERT_FALSE(empty.ok());
   EXPECT_NE(empty.error().find("free_pixels"), std::string::npos);
 }
@@ -129,7 +129,7 @@ TEST(HistogramClassifier, RefusesBadInput) {
 TEST(HistogramClassifier, RoundTripsThroughItsCounts) {
   base::Random rng(7);
   const auto pixels = testing::pixelCloud({90, 120, 60}, 12.0, 3000, rng);
-  auto trained = HistogramClassifier::train(ColorSpace::kNormalizedRgb, 7, pixels);
+  auto trained = HistogramClassifier::train(FeatureSpace::kNormalizedRgb, 7, pixels);
   ASSERT_TRUE(trained.ok());
   const HistogramClassifier& h = trained.value();
   auto reloaded = HistogramClassifier::fromCounts(h.space(), h.binsPerChannel(), h.counts());
@@ -140,17 +140,17 @@ TEST(HistogramClassifier, RoundTripsThroughItsCounts) {
 }
 
 TEST(HistogramClassifier, FromCountsRefusesMalformedParameters) {
-  auto size = HistogramClassifier::fromCounts(ColorSpace::kRgb, 4, std::vector<uint32_t>(63, 1));
+  auto size = HistogramClassifier::fromCounts(FeatureSpace::kRgb, 4, std::vector<uint32_t>(63, 1));
   ASSERT_FALSE(size.ok());
   EXPECT_NE(size.error().find("counts"), std::string::npos) << size.error();
   // hs is two-dimensional: 4^2 counts, not 4^3.
   EXPECT_TRUE(
-      HistogramClassifier::fromCounts(ColorSpace::kHueSaturation, 4, std::vector<uint32_t>(16, 1))
+      HistogramClassifier::fromCounts(FeatureSpace::kHueSaturation, 4, std::vector<uint32_t>(16, 1))
           .ok());
-  auto zero = HistogramClassifier::fromCounts(ColorSpace::kRgb, 2, std::vector<uint32_t>(8, 0));
+  auto zero = HistogramClassifier::fromCounts(FeatureSpace::kRgb, 2, std::vector<uint32_t>(8, 0));
   ASSERT_FALSE(zero.ok());
   EXPECT_NE(zero.error().find("counts"), std::string::npos);
-  auto bins = HistogramClassifier::fromCounts(ColorSpace::kRgb, 0, {});
+  auto bins = HistogramClassifier::fromCounts(FeatureSpace::kRgb, 0, {});
   ASSERT_FALSE(bins.ok());
   EXPECT_NE(bins.error().find("bins_per_channel"), std::string::npos);
 }

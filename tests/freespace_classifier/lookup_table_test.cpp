@@ -82,10 +82,10 @@ TEST(LookupTable, AgreesWithTheDirectClassifiers) {
   const auto train = testing::pixelCloud(kFloor, 25.0, 20000, rng);
   EmOptions o;
   o.components = 2;
-  const PixelClassifier gmm = GmmClassifier::train(ColorSpace::kRgb, train, o).value();
-  const PixelClassifier hist = HistogramClassifier::train(ColorSpace::kRgb, 12, train).value();
+  const PixelClassifier gmm = GmmClassifier::train(FeatureSpace::kRgb, train, o).value();
+  const PixelClassifier hist = HistogramClassifier::train(FeatureSpace::kRgb, 12, train).value();
   const PixelClassifier nhist =
-      HistogramClassifier::train(ColorSpace::kNormalizedRgb, 7, train).value();
+      HistogramClassifier::train(FeatureSpace::kNormalizedRgb, 7, train).value();
   struct Case {
     const char* what;
     const PixelClassifier* c;
@@ -105,7 +105,7 @@ TEST(LookupTable, AgreesWithTheDirectClassifiers) {
 TEST(LookupTable, ProbabilityTableHoldsTheClassifierAtCellCentres) {
   base::Random rng(43);
   const PixelClassifier hist =
-      HistogramClassifier::train(ColorSpace::kHueSaturation, 20,
+      HistogramClassifier::train(FeatureSpace::kHueSaturation, 20,
                                  testing::pixelCloud(kFloor, 25.0, 5000, rng))
           .value();
   const ProbabilityTable p = compileProbabilityTable(hist);

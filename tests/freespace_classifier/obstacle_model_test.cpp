@@ -32,9 +32,11 @@ FreeObstacleClassifier gmmPair(base::Random& rng) {
   EmOptions o;
   o.components = 1;
   const PixelClassifier free_model =
-      GmmClassifier::train(ColorSpace::kRgb, testing::pixelCloud(kFloor, 12, 5000, rng), o).value();
+      GmmClassifier::train(FeatureSpace::kRgb, testing::pixelCloud(kFloor, 12, 5000, rng), o)
+          .value();
   const PixelClassifier obstacle_model =
-      GmmClassifier::train(ColorSpace::kRgb, testing::pixelCloud(kWall, 12, 5000, rng), o).value();
+      GmmClassifier::train(FeatureSpace::kRgb, testing::pixelCloud(kWall, 12, 5000, rng), o)
+          .value();
   auto c = FreeObstacleClassifier::make(free_model, obstacle_model, floorOf(1e-6));
   EXPECT_TRUE(c.ok());
   return std::move(c).value();
@@ -57,10 +59,11 @@ TEST(ObstacleModel, LabelsFreeObstacleAndUnknownColours) {
 TEST(ObstacleModel, HistogramPairAndItsTable) {
   base::Random rng(72);
   const PixelClassifier free_model =
-      HistogramClassifier::train(ColorSpace::kRgb, 16, testing::pixelCloud(kFloor, 12, 20000, rng))
+      HistogramClassifier::train(FeatureSpace::kRgb, 16,
+                                 testing::pixelCloud(kFloor, 12, 20000, rng))
           .value();
   const PixelClassifier obstacle_model =
-      HistogramClassifier::train(ColorSpace::kRgb, 16, testing::pixelCloud(kWall, 12, 20000, rng))
+      HistogramClassifier::train(FeatureSpace::kRgb, 16, testing::pixelCloud(kWall, 12, 20000, rng))
           .value();
   auto c = FreeObstacleClassifier::make(free_model, obstacle_model, floorOf(1e-4));
   ASSERT_TRUE(c.ok()) << c.error();
@@ -100,11 +103,11 @@ TEST(ObstacleModel, HistogramPairAndItsTable) {
 TEST(ObstacleModel, RefusesModelsThatCannotBeCompared) {
   base::Random rng(73);
   const auto pixels = testing::pixelCloud(kFloor, 12, 500, rng);
-  const PixelClassifier h8 = HistogramClassifier::train(ColorSpace::kRgb, 8, pixels).value();
-  const PixelClassifier h9 = HistogramClassifier::train(ColorSpace::kRgb, 9, pixels).value();
+  const PixelClassifier h8 = HistogramClassifier::train(FeatureSpace::kRgb, 8, pixels).value();
+  const PixelClassifier h9 = HistogramClassifier::train(FeatureSpace::kRgb, 9, pixels).value();
   const PixelClassifier hs =
-      HistogramClassifier::train(ColorSpace::kHueSaturation, 8, pixels).value();
-  const PixelClassifier g = GmmClassifier::train(ColorSpace::kRgb, pixels, EmOptions{}).value();
+      HistogramClassifier::train(FeatureSpace::kHueSaturation, 8, pixels).value();
+  const PixelClassifier g = GmmClassifier::train(FeatureSpace::kRgb, pixels, EmOptions{}).value();
   for (const auto& [a, b] : {std::pair{&h8, &g}, std::pair{&h8, &h9}, std::pair{&h8, &hs}}) {
     auto c = FreeObstacleClassifier::make(*a, *b, floorOf(0.001));
     ASSERT_FALSE(c.ok());

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "base/random.hpp"
-#include "freespace/classifier/color_space.hpp"
+#include "freespace/classifier/feature_space.hpp"
 #include "freespace/classifier/gaussian_mixture.hpp"
 
 namespace autochroma::freespace::testing {

@@ -41,7 +41,8 @@ TEST(ThresholdChoice, HeldOutThetaWorksOnUnseenPixels) {
   auto split = splitHeldOut(scene(20000, 61), 0.3, 1);
   ASSERT_TRUE(split.ok()) << split.error();
   const auto free_train = split.value().train.freePixels();
-  const PixelClassifier hist = HistogramClassifier::train(ColorSpace::kRgb, 16, free_train).value();
+  const PixelClassifier hist =
+      HistogramClassifier::train(FeatureSpace::kRgb, 16, free_train).value();
   const auto thetas = logSpace(1e-5, 0.1, 41).value();
   auto choice = chooseThreshold(hist, split.value().held_out, thetas);
   ASSERT_TRUE(choice.ok()) << choice.error();

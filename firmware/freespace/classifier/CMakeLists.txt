@@ -5,7 +5,7 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(autochroma_freespace_classifier STATIC
-  color_space.cpp
+  feature_space.cpp
   threshold.cpp
   histogram_classifier.cpp
   gaussian_mixture.cpp

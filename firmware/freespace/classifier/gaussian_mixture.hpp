@@ -1,7 +1,7 @@
 // A mixture of full-covariance Gaussians over colour features (seed 001 eq. 6):
 //   p(x) = Σ_i w_i N(x; μ_i, Σ_i),  Σ_i w_i = 1.
 //
-// Colour features have one to three dimensions (color_space.hpp), so a mixture
+// Colour features have one to three dimensions (feature_space.hpp), so a mixture
 // has at most kMaxDims: the per-point path then needs no heap and the
 // vectorised path unrolls over the dimensions.
 //

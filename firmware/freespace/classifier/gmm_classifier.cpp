@@ -8,7 +8,7 @@
 
 namespace autochroma::freespace {
 
-SampleMatrix gmmSamples(ColorSpace space, std::span<const Rgb> pixels) {
+SampleMatrix gmmSamples(FeatureSpace space, std::span<const Rgb> pixels) {
   const int d = gmmDims(space);
   SampleMatrix x(d, static_cast<Eigen::Index>(pixels.size()));
   for (size_t i = 0; i < pixels.size(); ++i) {
@@ -19,12 +19,12 @@ SampleMatrix gmmSamples(ColorSpace space, std::span<const Rgb> pixels) {
   return x;
 }
 
-GmmClassifier::GmmClassifier(ColorSpace space, GaussianMixture mixture)
+GmmClassifier::GmmClassifier(FeatureSpace space, GaussianMixture mixture)
     : space_(space),
       mixture_(std::move(mixture)),
       cell_volume_(std::pow(static_cast<double>(kGmmGridCellsPerDim), -mixture_.dims())) {}
 
-base::Expected<GmmClassifier> GmmClassifier::fromMixture(ColorSpace space,
+base::Expected<GmmClassifier> GmmClassifier::fromMixture(FeatureSpace space,
                                                          GaussianMixture mixture) {
   if (mixture.dims() != gmmDims(space)) {
     return base::Error{"mixture: " + std::to_string(mixture.dims()) + " dimensions, the " +
@@ -33,7 +33,7 @@ base::Expected<GmmClassifier> GmmClassifier::fromMixture(ColorSpace space,
   return GmmClassifier(space, std::move(mixture));
 }
 
-base::Expected<GmmClassifier> GmmClassifier::train(ColorSpace space,
+base::Expected<GmmClassifier> GmmClassifier::train(FeatureSpace space,
                                                    std::span<const Rgb> free_pixels,
                                                    const EmOptions& options) {
   if (free_pixels.empty()) return base::Error{"free_pixels: the training set is empty"};
@@ -42,7 +42,7 @@ base::Expected<GmmClassifier> GmmClassifier::train(ColorSpace space,
   return GmmClassifier(space, std::move(fit.value().mixture));
 }
 
-base::Expected<GmmClassifier> GmmClassifier::trainByBic(ColorSpace space,
+base::Expected<GmmClassifier> GmmClassifier::trainByBic(FeatureSpace space,
                                                         std::span<const Rgb> free_pixels, int k_max,
                                                         const EmOptions& options) {
   if (free_pixels.empty()) return base::Error{"free_pixels: the training set is empty"};

@@ -22,8 +22,8 @@
 #include <span>
 
 #include "base/expected.hpp"
-#include "freespace/classifier/color_space.hpp"
 #include "freespace/classifier/em_fit.hpp"
+#include "freespace/classifier/feature_space.hpp"
 #include "freespace/classifier/gaussian_mixture.hpp"
 #include "freespace/classifier/threshold.hpp"
 
@@ -32,21 +32,21 @@ namespace autochroma::freespace {
 inline constexpr int kGmmGridCellsPerDim = 64;
 
 // The GMM features (gmmFeature) of the pixels, gmmDims(space) x N.
-SampleMatrix gmmSamples(ColorSpace space, std::span<const Rgb> pixels);
+SampleMatrix gmmSamples(FeatureSpace space, std::span<const Rgb> pixels);
 
 class GmmClassifier {
  public:
   // EM on the features of `free_pixels` (em_fit.hpp for the options and errors).
-  static base::Expected<GmmClassifier> train(ColorSpace space, std::span<const Rgb> free_pixels,
+  static base::Expected<GmmClassifier> train(FeatureSpace space, std::span<const Rgb> free_pixels,
                                              const EmOptions& options);
   // The same, with the number of components chosen by BIC among 1..k_max.
-  static base::Expected<GmmClassifier> trainByBic(ColorSpace space,
+  static base::Expected<GmmClassifier> trainByBic(FeatureSpace space,
                                                   std::span<const Rgb> free_pixels, int k_max,
                                                   const EmOptions& options);
   // A saved mixture: its dimensions must be gmmDims(space).
-  static base::Expected<GmmClassifier> fromMixture(ColorSpace space, GaussianMixture mixture);
+  static base::Expected<GmmClassifier> fromMixture(FeatureSpace space, GaussianMixture mixture);
 
-  ColorSpace space() const { return space_; }
+  FeatureSpace space() const { return space_; }
   int dims() const { return mixture_.dims(); }
   const GaussianMixture& mixture() const { return mixture_; }
   size_t parameterCount() const { return mixture_.parameterCount(); }
@@ -59,9 +59,9 @@ class GmmClassifier {
   bool isFree(Rgb rgb, Threshold theta) const { return probability(rgb) >= theta.value(); }
 
  private:
-  GmmClassifier(ColorSpace space, GaussianMixture mixture);
+  GmmClassifier(FeatureSpace space, GaussianMixture mixture);
 
-  ColorSpace space_;
+  FeatureSpace space_;
   GaussianMixture mixture_;
   double cell_volume_;
 };

@@ -15,7 +15,7 @@ base::Status checkBins(int bins) {
   return base::Ok{};
 }
 
-size_t binCount(ColorSpace space, int bins) {
+size_t binCount(FeatureSpace space, int bins) {
   size_t n = 1;
   for (int d = 0; d < histogramDims(space); ++d)
     n *= static_cast<size_t>(bins);
@@ -29,7 +29,7 @@ uint32_t binOf(double feature, int bins) {
 
 }  // namespace
 
-HistogramClassifier::HistogramClassifier(ColorSpace space, int bins, std::vector<uint32_t> counts,
+HistogramClassifier::HistogramClassifier(FeatureSpace space, int bins, std::vector<uint32_t> counts,
                                          uint64_t total)
     : space_(space),
       bins_(bins),
@@ -46,7 +46,7 @@ uint32_t HistogramClassifier::binIndex(Rgb rgb) const {
   return index;
 }
 
-base::Expected<HistogramClassifier> HistogramClassifier::train(ColorSpace space,
+base::Expected<HistogramClassifier> HistogramClassifier::train(FeatureSpace space,
                                                                int bins_per_channel,
                                                                std::span<const Rgb> free_pixels) {
   if (auto ok = checkBins(bins_per_channel); !ok) return base::Error{ok.error()};
@@ -64,7 +64,7 @@ base::Expected<HistogramClassifier> HistogramClassifier::train(ColorSpace space,
   return h;
 }
 
-base::Expected<HistogramClassifier> HistogramClassifier::fromCounts(ColorSpace space,
+base::Expected<HistogramClassifier> HistogramClassifier::fromCounts(FeatureSpace space,
                                                                     int bins_per_channel,
                                                                     std::vector<uint32_t> counts) {
   if (auto ok = checkBins(bins_per_channel); !ok) return base::Error{ok.error()};

@@ -5,7 +5,7 @@
 //
 // Bins: n per feature dimension, any n in 1..256 (the paper's best rgb and nrgb
 // settings are 12 and 7 bins a channel, not powers of two). Features are in
-// [0, 1] (color_space.hpp), and the bin of a feature f is floor(f * n), with the
+// [0, 1] (feature_space.hpp), and the bin of a feature f is floor(f * n), with the
 // last bin closed so f = 1 falls in bin n - 1. Counts are dense: n^d 32-bit
 // words, the paper's "as many parameters as bins".
 #pragma once
@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "base/expected.hpp"
-#include "freespace/classifier/color_space.hpp"
+#include "freespace/classifier/feature_space.hpp"
 #include "freespace/classifier/threshold.hpp"
 
 namespace autochroma::freespace {
@@ -27,15 +27,15 @@ class HistogramClassifier {
 
   // Counts the features of `free_pixels`. Errors: bins outside 1..256, an
   // empty training set, or more pixels than a 32-bit count holds.
-  static base::Expected<HistogramClassifier> train(ColorSpace space, int bins_per_channel,
+  static base::Expected<HistogramClassifier> train(FeatureSpace space, int bins_per_channel,
                                                    std::span<const Rgb> free_pixels);
 
   // Rebuilds a saved histogram: `counts` has bins_per_channel^histogramDims(space)
   // entries, channel 0 the slowest axis, and must not all be zero.
-  static base::Expected<HistogramClassifier> fromCounts(ColorSpace space, int bins_per_channel,
+  static base::Expected<HistogramClassifier> fromCounts(FeatureSpace space, int bins_per_channel,
                                                         std::vector<uint32_t> counts);
 
-  ColorSpace space() const { return space_; }
+  FeatureSpace space() const { return space_; }
   int binsPerChannel() const { return bins_; }
   int dims() const { return histogramDims(space_); }
   const std::vector<uint32_t>& counts() const { return counts_; }
@@ -50,9 +50,9 @@ class HistogramClassifier {
   bool isFree(Rgb rgb, Threshold theta) const { return probability(rgb) >= theta.value(); }
 
  private:
-  HistogramClassifier(ColorSpace space, int bins, std::vector<uint32_t> counts, uint64_t total);
+  HistogramClassifier(FeatureSpace space, int bins, std::vector<uint32_t> counts, uint64_t total);
 
-  ColorSpace space_;
+  FeatureSpace space_;
   int bins_;
   std::vector<uint32_t> counts_;
   uint64_t total_;

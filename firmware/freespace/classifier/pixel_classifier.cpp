@@ -6,7 +6,7 @@ double probability(const PixelClassifier& classifier, Rgb rgb) {
   return std::visit([rgb](const auto& c) { return c.probability(rgb); }, classifier);
 }
 
-ColorSpace space(const PixelClassifier& classifier) {
+FeatureSpace space(const PixelClassifier& classifier) {
   return std::visit([](const auto& c) { return c.space(); }, classifier);
 }
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "base/expected.hpp"
-#include "freespace/classifier/color_space.hpp"
+#include "freespace/classifier/feature_space.hpp"
 #include "freespace/classifier/pixel_classifier.hpp"
 #include "freespace/classifier/threshold_sweep.hpp"
 

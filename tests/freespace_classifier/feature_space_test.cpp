@@ -1,4 +1,4 @@
-#include "freespace/classifier/color_space.hpp"
+#include "freespace/classifier/feature_space.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,25 +10,26 @@
 namespace autochroma::freespace {
 namespace {
 
-TEST(ColorSpace, ParsesAndNamesEverySpace) {
-  for (ColorSpace s : {ColorSpace::kRgb, ColorSpace::kNormalizedRgb, ColorSpace::kHueSaturation}) {
-    auto parsed = parseColorSpace(name(s));
+TEST(FeatureSpace, ParsesAndNamesEverySpace) {
+  for (FeatureSpace s :
+       {FeatureSpace::kRgb, FeatureSpace::kNormalizedRgb, FeatureSpace::kHueSaturation}) {
+    auto parsed = parseFeatureSpace(name(s));
     ASSERT_TRUE(parsed.ok()) << name(s);
     EXPECT_EQ(parsed.value(), s);
   }
-  EXPECT_EQ(name(ColorSpace::kNormalizedRgb), "nrgb");
-  EXPECT_EQ(name(ColorSpace::kHueSaturation), "hs");
+  EXPECT_EQ(name(FeatureSpace::kNormalizedRgb), "nrgb");
+  EXPECT_EQ(name(FeatureSpace::kHueSaturation), "hs");
 }
 
-TEST(ColorSpace, ParseErrorNamesTheBadValue) {
-  auto parsed = parseColorSpace("hsv");
+TEST(FeatureSpace, ParseErrorNamesTheBadValue) {
+  auto parsed = parseFeatureSpace("hsv");
   ASSERT_FALSE(parsed.ok());
   EXPECT_NE(parsed.error().find("'hsv'"), std::string::npos) << parsed.error();
-  EXPECT_FALSE(parseColorSpace("").ok());
-  EXPECT_FALSE(parseColorSpace("RGB").ok());
+  EXPECT_FALSE(parseFeatureSpace("").ok());
+  EXPECT_FALSE(parseFeatureSpace("RGB").ok());
 }
 
-TEST(ColorSpace, NormalizedRgbIsEquation8ByHand) {
+TEST(FeatureSpace, NormalizedRgbIsEquation8ByHand) {
   // {10, 20, 30} * 255 / 60.
   const auto n = normalizedRgb({10, 20, 30});
   EXPECT_DOUBLE_EQ(n[0], 42.5);
@@ -50,7 +51,7 @@ TEST(ColorSpace, NormalizedRgbIsEquation8ByHand) {
   EXPECT_DOUBLE_EQ(pure[2], 255.0);
 }
 
-TEST(ColorSpace, HueSaturationByHand) {
+TEST(FeatureSpace, HueSaturationByHand) {
   struct Case {
     Rgb rgb;
     double hue;
@@ -78,60 +79,60 @@ TEST(ColorSpace, HueSaturationByHand) {
   }
 }
 
-TEST(ColorSpace, DimensionsFollowThePaper) {
-  EXPECT_EQ(histogramDims(ColorSpace::kRgb), 3);
-  EXPECT_EQ(histogramDims(ColorSpace::kNormalizedRgb), 3);  // keeps three, uses a plane
-  EXPECT_EQ(histogramDims(ColorSpace::kHueSaturation), 2);
-  EXPECT_EQ(gmmDims(ColorSpace::kRgb), 3);
-  EXPECT_EQ(gmmDims(ColorSpace::kNormalizedRgb), 2);  // r_norm, g_norm
-  EXPECT_EQ(gmmDims(ColorSpace::kHueSaturation), 2);
+TEST(FeatureSpace, DimensionsFollowThePaper) {
+  EXPECT_EQ(histogramDims(FeatureSpace::kRgb), 3);
+  EXPECT_EQ(histogramDims(FeatureSpace::kNormalizedRgb), 3);  // keeps three, uses a plane
+  EXPECT_EQ(histogramDims(FeatureSpace::kHueSaturation), 2);
+  EXPECT_EQ(gmmDims(FeatureSpace::kRgb), 3);
+  EXPECT_EQ(gmmDims(FeatureSpace::kNormalizedRgb), 2);  // r_norm, g_norm
+  EXPECT_EQ(gmmDims(FeatureSpace::kHueSaturation), 2);
 }
 
-TEST(ColorSpace, FeaturesByHand) {
-  const Feature rgb = histogramFeature(ColorSpace::kRgb, {51, 102, 255});
+TEST(FeatureSpace, FeaturesByHand) {
+  const Feature rgb = histogramFeature(FeatureSpace::kRgb, {51, 102, 255});
   EXPECT_DOUBLE_EQ(rgb[0], 0.2);
   EXPECT_DOUBLE_EQ(rgb[1], 0.4);
   EXPECT_DOUBLE_EQ(rgb[2], 1.0);
-  const Feature nh = histogramFeature(ColorSpace::kNormalizedRgb, {10, 20, 30});
+  const Feature nh = histogramFeature(FeatureSpace::kNormalizedRgb, {10, 20, 30});
   EXPECT_DOUBLE_EQ(nh[0], 1.0 / 6.0);
   EXPECT_DOUBLE_EQ(nh[1], 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(nh[2], 0.5);
-  const Feature ng = gmmFeature(ColorSpace::kNormalizedRgb, {10, 20, 30});
+  const Feature ng = gmmFeature(FeatureSpace::kNormalizedRgb, {10, 20, 30});
   EXPECT_DOUBLE_EQ(ng[0], 1.0 / 6.0);
   EXPECT_DOUBLE_EQ(ng[1], 1.0 / 3.0);
-  const Feature hh = histogramFeature(ColorSpace::kHueSaturation, {200, 100, 150});
+  const Feature hh = histogramFeature(FeatureSpace::kHueSaturation, {200, 100, 150});
   EXPECT_NEAR(hh[0], 5.5 / 6.0, 1e-12);
   EXPECT_NEAR(hh[1], 0.5, 1e-12);
   // The GMM's disc: red at angle 0, green at 120 degrees, greys at the centre.
-  const Feature red = gmmFeature(ColorSpace::kHueSaturation, {255, 0, 0});
+  const Feature red = gmmFeature(FeatureSpace::kHueSaturation, {255, 0, 0});
   EXPECT_NEAR(red[0], 1.0, 1e-12);
   EXPECT_NEAR(red[1], 0.5, 1e-12);
-  const Feature green = gmmFeature(ColorSpace::kHueSaturation, {0, 255, 0});
+  const Feature green = gmmFeature(FeatureSpace::kHueSaturation, {0, 255, 0});
   EXPECT_NEAR(green[0], 0.25, 1e-12);
   EXPECT_NEAR(green[1], 0.5 + 0.5 * std::sin(2.0 * std::numbers::pi / 3.0), 1e-12);
-  const Feature grey = gmmFeature(ColorSpace::kHueSaturation, {90, 90, 90});
+  const Feature grey = gmmFeature(FeatureSpace::kHueSaturation, {90, 90, 90});
   EXPECT_DOUBLE_EQ(grey[0], 0.5);
   EXPECT_DOUBLE_EQ(grey[1], 0.5);
 }
 
-TEST(ColorSpace, HueSeamIsContinuousForTheGmmAndWrapsForTheHistogram) {
+TEST(FeatureSpace, HueSeamIsContinuousForTheGmmAndWrapsForTheHistogram) {
   // Just below and just above red's hue 0: far apart as hue, close on the disc.
   const Rgb below{255, 0, 3};
   const Rgb above{255, 3, 0};
   EXPECT_GT(hueSaturation(below).hue, 0.99);
   EXPECT_LT(hueSaturation(above).hue, 0.01);
-  const Feature a = gmmFeature(ColorSpace::kHueSaturation, below);
-  const Feature b = gmmFeature(ColorSpace::kHueSaturation, above);
+  const Feature a = gmmFeature(FeatureSpace::kHueSaturation, below);
+  const Feature b = gmmFeature(FeatureSpace::kHueSaturation, above);
   EXPECT_LT(std::hypot(a[0] - b[0], a[1] - b[1]), 0.02);
 }
 
-TEST(ColorSpace, EveryFeatureIsInTheUnitInterval) {
+TEST(FeatureSpace, EveryFeatureIsInTheUnitInterval) {
   base::Random rng(3);
   for (int i = 0; i < 20000; ++i) {
     const Rgb p{static_cast<uint8_t>(rng.below(256)), static_cast<uint8_t>(rng.below(256)),
                 static_cast<uint8_t>(rng.below(256))};
-    for (ColorSpace s :
-         {ColorSpace::kRgb, ColorSpace::kNormalizedRgb, ColorSpace::kHueSaturation}) {
+    for (FeatureSpace s :
+         {FeatureSpace::kRgb, FeatureSpace::kNormalizedRgb, FeatureSpace::kHueSaturation}) {
       const Feature h = histogramFeature(s, p);
       const Feature g = gmmFeature(s, p);
       for (size_t d = 0; d < 3; ++d) {

@@ -43,16 +43,22 @@ struct Rgb {
   friend constexpr bool operator==(const Rgb&, const Rgb&) = default;
 };
 
-enum class ColorSpace : uint8_t {
+// The space a classifier learns in: which features of an RGB pixel, scaled to
+// [0, 1]. Not vision::ColorSpace, which says how a pixel's three bytes are
+// encoded (YCbCr, RGB, rounded normalised RGB): hue-saturation is no pixel
+// encoding, YCbCr is no feature space here, the nrgb features are unrounded
+// and the GMM's have two dimensions; and both reach files with their own
+// numbers (the colour map file's space byte; models.FreeSpaceModel.Space).
+enum class FeatureSpace : uint8_t {
   kRgb = 0,
   kNormalizedRgb = 1,  // eq. 8
   kHueSaturation = 2,  // HSV hue and saturation
 };
 
 // "rgb", "nrgb" or "hs"; anything else is an error naming the value.
-base::Expected<ColorSpace> parseColorSpace(std::string_view text);
-// The inverse of parseColorSpace.
-std::string_view name(ColorSpace space);
+base::Expected<FeatureSpace> parseFeatureSpace(std::string_view text);
+// The inverse of parseFeatureSpace.
+std::string_view name(FeatureSpace space);
 
 // Eq. 8: {r, g, b} * 255 / (r + g + b), unrounded, each in [0, 255]. The
 // equation is undefined for black. Black has no chromaticity; it is the limit
@@ -72,9 +78,9 @@ HueSaturation hueSaturation(Rgb rgb);
 // Up to three features in [0, 1]; only the first histogramDims / gmmDims are used.
 using Feature = std::array<double, 3>;
 
-int histogramDims(ColorSpace space);
-int gmmDims(ColorSpace space);
-Feature histogramFeature(ColorSpace space, Rgb rgb);
-Feature gmmFeature(ColorSpace space, Rgb rgb);
+int histogramDims(FeatureSpace space);
+int gmmDims(FeatureSpace space);
+Feature histogramFeature(FeatureSpace space, Rgb rgb);
+Feature gmmFeature(FeatureSpace space, Rgb rgb);
 
 }  // namespace autochroma::freespace

@@ -1,4 +1,4 @@
-#include "freespace/classifier/color_space.hpp"
+#include "freespace/classifier/feature_space.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,20 +7,20 @@
 
 namespace autochroma::freespace {
 
-base::Expected<ColorSpace> parseColorSpace(std::string_view text) {
-  if (text == "rgb") return ColorSpace::kRgb;
-  if (text == "nrgb") return ColorSpace::kNormalizedRgb;
-  if (text == "hs") return ColorSpace::kHueSaturation;
+base::Expected<FeatureSpace> parseFeatureSpace(std::string_view text) {
+  if (text == "rgb") return FeatureSpace::kRgb;
+  if (text == "nrgb") return FeatureSpace::kNormalizedRgb;
+  if (text == "hs") return FeatureSpace::kHueSaturation;
   return base::Error{"color space: '" + std::string(text) + "' is not one of rgb, nrgb, hs"};
 }
 
-std::string_view name(ColorSpace space) {
+std::string_view name(FeatureSpace space) {
   switch (space) {
-    case ColorSpace::kRgb:
+    case FeatureSpace::kRgb:
       return "rgb";
-    case ColorSpace::kNormalizedRgb:
+    case FeatureSpace::kNormalizedRgb:
       return "nrgb";
-    case ColorSpace::kHueSaturation:
+    case FeatureSpace::kHueSaturation:
       return "hs";
   }
   return "unknown";
@@ -56,23 +56,23 @@ HueSaturation hueSaturation(Rgb rgb) {
   return {hue, static_cast<double>(chroma) / max};
 }
 
-int histogramDims(ColorSpace space) {
-  return space == ColorSpace::kHueSaturation ? 2 : 3;
+int histogramDims(FeatureSpace space) {
+  return space == FeatureSpace::kHueSaturation ? 2 : 3;
 }
 
-int gmmDims(ColorSpace space) {
-  return space == ColorSpace::kRgb ? 3 : 2;
+int gmmDims(FeatureSpace space) {
+  return space == FeatureSpace::kRgb ? 3 : 2;
 }
 
-Feature histogramFeature(ColorSpace space, Rgb rgb) {
+Feature histogramFeature(FeatureSpace space, Rgb rgb) {
   switch (space) {
-    case ColorSpace::kRgb:
+    case FeatureSpace::kRgb:
       return {rgb.r / 255.0, rgb.g / 255.0, rgb.b / 255.0};
-    case ColorSpace::kNormalizedRgb: {
+    case FeatureSpace::kNormalizedRgb: {
       const auto n = normalizedRgb(rgb);
       return {n[0] / 255.0, n[1] / 255.0, n[2] / 255.0};
     }
-    case ColorSpace::kHueSaturation: {
+    case FeatureSpace::kHueSaturation: {
       const HueSaturation hs = hueSaturation(rgb);
       return {hs.hue, hs.saturation, 0.0};
     }
@@ -80,15 +80,15 @@ Feature histogramFeature(ColorSpace space, Rgb rgb) {
   return {};
 }
 
-Feature gmmFeature(ColorSpace space, Rgb rgb) {
+Feature gmmFeature(FeatureSpace space, Rgb rgb) {
   switch (space) {
-    case ColorSpace::kRgb:
+    case FeatureSpace::kRgb:
       return {rgb.r / 255.0, rgb.g / 255.0, rgb.b / 255.0};
-    case ColorSpace::kNormalizedRgb: {
+    case FeatureSpace::kNormalizedRgb: {
       const auto n = normalizedRgb(rgb);
       return {n[0] / 255.0, n[1] / 255.0, 0.0};
     }
-    case ColorSpace::kHueSaturation: {
+    case FeatureSpace::kHueSaturation: {
       const HueSaturation hs = hueSaturation(rgb);
       const double angle = 2.0 * std::numbers::pi * hs.hue;
       return {0.5 + 0.5 * hs.saturation * std::cos(angle),
