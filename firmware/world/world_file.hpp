@@ -9,8 +9,8 @@
 //   wheeled_checks.hpp the wheeled robot's checks (omni camera, laser, route)
 //   configs.hpp      planning configurations applied to a base world
 //   conversion.hpp   what the robot is told: WorldModel, start pose, intrinsics
-// The checks are internal (namespace planning::detail); callers use the
-// functions below.
+// The checks, and check.hpp and geometry.hpp they share, are internal
+// (namespace planning::detail); callers use the three headers below.
 //
 // The functions keep namespace autochroma::planning, where they lived when
 // this was firmware/planning/world_file.hpp, so that callers changed only
