@@ -26,7 +26,7 @@
 #include "app/localization_test.hpp"
 #include "app/run_report.hpp"
 #include "app/sim_learning_run.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

@@ -17,7 +17,7 @@
 #include "app/run_backend.hpp"
 #include "app/run_output.hpp"
 #include "app/run_telemetry.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

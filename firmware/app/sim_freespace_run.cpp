@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "freespace/laser_labeler.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 #include "sim/wheeled_robot_hal.hpp"
 
 namespace autochroma::app {

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 

@@ -9,7 +9,7 @@
 #include "app/run_report.hpp"
 #include "app/run_trace.hpp"
 #include "app/sim_learning_run.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 #include "vision/image_io.hpp"
 #include "vision/segmentation.hpp"
 #include "vision/visualize.hpp"

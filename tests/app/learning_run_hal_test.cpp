@@ -10,7 +10,7 @@
 
 #include "app/learning_run.hpp"
 #include "hal/robot.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 #include "support/small_world.hpp"
 
 namespace autochroma::app {

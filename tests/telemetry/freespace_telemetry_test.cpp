@@ -12,7 +12,7 @@
 
 #include "app/sim_freespace_run.hpp"
 #include "free_space/free_space_machine.hpp"
-#include "planning/world_file.hpp"
+#include "world/world_file.hpp"
 #include "telemetry_test_support.hpp"
 #include "wire/mav_constants.hpp"
 #include "wire/param_spec.hpp"
