@@ -6,14 +6,12 @@
 
 #include "app/evaluation.hpp"
 #include "localization/particle_filter.hpp"
+#include "perception/landmark_localiser.hpp"
 #include "perception/landmarks.hpp"
-#include "perception/object_detector.hpp"
 #include "planning/navigation.hpp"
 #include "planning/world_file.hpp"
 #include "sim/renderer.hpp"
 #include "sim/sim_robot.hpp"
-#include "vision/regions.hpp"
-#include "vision/segmentation.hpp"
 
 namespace autochroma::app {
 namespace {
@@ -36,17 +34,26 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
   sim::SimRobot robot(scene.value(), sim::simRobotParams(world), start,
                       planning::cameraHeight(world), seed);
   sim::SimCamera camera(renderer, robot, clock, seed + 1);
-  perception::ObjectDetector detector(perception::buildLandmarkTable(model), intrinsics);
-
   localization::ParticleFilterParams params = localization::leggedFilterParams();
   params.count = 500;
   params.seed = seed + 2;
   params.bounds = model.bounds;
-  localization::ParticleFilter filter(params);
+  // Regions from 20 px: the walk looks for landmarks only, not for a colour's
+  // candidate among small regions.
+  auto made = perception::LandmarkLocaliser::create(perception::buildLandmarkTable(model),
+                                                    intrinsics, params, {20, {}});
+  if (!made) {
+    summary.error = made.error();
+    return summary;
+  }
+  perception::LandmarkLocaliser& localiser = made.value();
   // Where learning left it believing it is, about as sure as its own filter
   // was: a wider prior lets the first bearing alone (which fixes a family of
   // poses, not one) pull the estimate metres away.
-  filter.initialize(believed, {0.15, 0.15, 0.1});
+  if (!localiser.start(believed, {0.15, 0.15, 0.1})) {
+    summary.error = "localisation test: the pose learning ended with is not finite";
+    return summary;
+  }
 
   const std::vector<planning::Obstacle> obstacles = planning::obstaclesOf(model);
   planning::WalkParams walk_params;
@@ -54,10 +61,6 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
   walk_params.heading_tolerance_rad = 0.15;
   walk_params.turn_gain = 1.5;
   walk_params.walk_max_turn_rad = 0.4;
-  vision::LabelImage labels;
-  vision::RegionExtractor regions;
-  std::vector<perception::Detection> detections;
-  std::vector<localization::LandmarkObservation> observations;
   const double dt = 1.0 / intrinsics.frame_rate_hz;
   const auto dt_us = static_cast<int64_t>(dt * 1e6);
   double t = 0.0;
@@ -68,18 +71,14 @@ LocalizationSummary localizationTest(const world::World& world, const vision::Co
     // The head sweeps from side to side to see more landmarks.
     robot.setHead({0.9 * std::sin(2 * std::numbers::pi * 0.2 * t), -0.05});
     const auto frame = camera.grab();
-    filter.predict(robot.readOdometry());
+    localiser.predict(robot.readOdometry());
     if (frame) {
-      vision::segmentAndExtract(frame->view(), map, labels, regions, {20, false});
-      detector.detect(regions, camera.pose(), detections);
-      observations.clear();
-      perception::appendObservations(detections, observations);
-      seen += static_cast<double>(observations.size());
+      localiser.segment(frame->view(), map);
+      localiser.correct(camera.pose(), frame->timestamp_us);
+      seen += static_cast<double>(localiser.observations().size());
       ++frames;
-      filter.update(observations, detector.landmarks(), frame->timestamp_us);
-      filter.resample();
     }
-    const hal::Pose2D est = filter.estimate().pose;
+    const hal::Pose2D est = localiser.estimate().pose;
     robot.walk(walk ? planning::steer(est, target, obstacles, walk_params) : hal::WalkCommand{});
     clock.advanceUs(dt_us);
     robot.advance(dt);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "hal/pose.hpp"
@@ -28,6 +29,8 @@ struct LocalizationSummary {
   double y_cm = 0.0;
   double theta_deg = 0.0;
   double observations_per_frame = 0.0;  // landmarks the detector reported
+  // Why it did not run, when the world's camera or field cannot localise.
+  std::string error;
 };
 
 // Starts at `start` (true pose) with the belief `believed`, and visits the

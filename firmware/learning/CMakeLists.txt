@@ -1,3 +1,5 @@
-add_library(autochroma_learning goodness_of_fit.cpp color_learner.cpp)
+# Learning one colour (Algorithm 2, the Gaussian or histogram of lines 10-16)
+# and the ledger of every colour's model and record while Algorithm 1 runs.
+add_library(autochroma_learning goodness_of_fit.cpp color_learner.cpp color_ledger.cpp)
 target_include_directories(autochroma_learning PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_learning PUBLIC autochroma_vision PRIVATE autochroma_options)

@@ -45,26 +45,66 @@ std::vector<vision::Color3> selectCandidatePixels(std::span<const vision::Color3
   return out;
 }
 
+GoodnessOfFitResult possibleGaussianFit(std::span<const vision::Color3> samples,
+                                        const ColorLearnerParams& params, base::Random& rng) {
+  GoodnessOfFitResult forced;
+  switch (params.policy) {
+    case ModelPolicy::kGaussHist:
+      return GoodnessOfFit(params.fit).test(samples, rng);
+    case ModelPolicy::kAllGauss:
+      forced.p_value = 1.0;
+      return forced;
+    case ModelPolicy::kAllHist:
+      forced.p_value = 0.0;
+      return forced;
+  }
+  return forced;
+}
+
+bool gaussianFits(const GoodnessOfFitResult& fit, const ColorLearnerParams& params) {
+  switch (params.policy) {
+    case ModelPolicy::kGaussHist:
+      return fit.p_value >= params.p_threshold;
+    case ModelPolicy::kAllGauss:
+      return true;
+    case ModelPolicy::kAllHist:
+      return false;
+  }
+  return false;
+}
+
+double recordedPValue(const GoodnessOfFitResult& fit, const ColorLearnerParams& params) {
+  return params.policy == ModelPolicy::kGaussHist ? fit.p_value : -1.0;
+}
+
+vision::GaussianModel learnGaussParams(std::span<const vision::Color3> samples) {
+  vision::GaussianModel g;
+  g.add(samples);
+  return g;
+}
+
+vision::HistogramModel learnHistVals(std::span<const vision::Color3> samples,
+                                     const ColorLearnerParams& params) {
+  vision::HistogramModel h(params.histogram_bins, params.smoothing);
+  addHistVals(h, samples);
+  return h;
+}
+
+void addHistVals(vision::HistogramModel& histogram, std::span<const vision::Color3> samples) {
+  histogram.add(samples);
+}
+
 LearnedColor learnColor(std::span<const vision::Color3> samples, const ColorLearnerParams& params,
                         base::Random& rng) {
   LearnedColor learned;
   learned.samples = samples.size();
   if (samples.empty()) return learned;
-  if (params.policy == ModelPolicy::kGaussHist) {
-    GoodnessOfFit gof(params.fit);
-    learned.fit = gof.test(samples, rng);
-    learned.gaussian_fit = learned.fit.p_value >= params.p_threshold;
-  } else {
-    learned.gaussian_fit = params.policy == ModelPolicy::kAllGauss;
-  }
+  learned.fit = possibleGaussianFit(samples, params, rng);
+  learned.gaussian_fit = gaussianFits(learned.fit, params);
   if (learned.gaussian_fit) {
-    vision::GaussianModel g;
-    g.add(samples);
-    learned.model = g;
+    learned.model = learnGaussParams(samples);
   } else {
-    vision::HistogramModel h(params.histogram_bins, params.smoothing);
-    h.add(samples);
-    learned.model = std::move(h);
+    learned.model = learnHistVals(samples, params);
   }
   return learned;
 }

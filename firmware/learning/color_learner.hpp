@@ -61,6 +61,30 @@ std::vector<vision::Color3> selectCandidatePixels(std::span<const vision::Color3
                                                   std::span<const vision::ColorModel> known,
                                                   const ColorLearnerParams& params);
 
+// The steps of lines 10-15, one by one, for a caller that takes them one at a
+// time (the Algorithm 1 machine has a state for each); learnColor() below
+// takes them in one go.
+//
+// PossibleGaussianFit (line 10) under params.policy: Algorithm 2 for the
+// hybrid. The baselines run no test and answer through a p-value that forces
+// their choice: 1 for AllGauss, 0 for AllHist.
+GoodnessOfFitResult possibleGaussianFit(std::span<const vision::Color3> samples,
+                                        const ColorLearnerParams& params, base::Random& rng);
+// Whether that answer is a Gaussian: p >= p_threshold for the hybrid; the
+// baselines' by their policy, whatever the threshold.
+bool gaussianFits(const GoodnessOfFitResult& fit, const ColorLearnerParams& params);
+// The p-value a colour's record shows: the test's, or -1 for the baselines,
+// which run none.
+double recordedPValue(const GoodnessOfFitResult& fit, const ColorLearnerParams& params);
+// LearnGaussParams (lines 11-12): the mean and variance of the samples.
+vision::GaussianModel learnGaussParams(std::span<const vision::Color3> samples);
+// LearnHistVals (lines 14-15): the colour's 3-D histogram of the samples.
+vision::HistogramModel learnHistVals(std::span<const vision::Color3> samples,
+                                     const ColorLearnerParams& params);
+// Line 15 again, "update the color's 3D histogram using the samples" of
+// another object of the colour.
+void addHistVals(vision::HistogramModel& histogram, std::span<const vision::Color3> samples);
+
 // PossibleGaussianFit, then LearnGaussParams or LearnHistVals. With no samples
 // nothing is learnt: the model stays std::monostate.
 LearnedColor learnColor(std::span<const vision::Color3> samples, const ColorLearnerParams& params,

@@ -1,10 +1,10 @@
 #include "localization/particle_filter.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 
 namespace autochroma::localization {
@@ -14,23 +14,27 @@ namespace {
 // particle it would already be tens of megabytes on the robot.
 constexpr int kMaxParticles = 1'000'000;
 
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("ParticleFilterParams: ") + what);
-}
-
 bool finiteNonNegative(double v) {
   return std::isfinite(v) && v >= 0.0;
 }
 
-void requireBounds(const planning::FieldBounds& b, const char* who) {
-  const bool ok = std::isfinite(b.x_min_m) && std::isfinite(b.x_max_m) &&
-                  std::isfinite(b.y_min_m) && std::isfinite(b.y_max_m) && b.x_min_m < b.x_max_m &&
-                  b.y_min_m < b.y_max_m;
-  if (!ok)
-    throw std::invalid_argument(std::string(who) + ": field bounds must be finite, min < max");
+bool validBounds(const planning::FieldBounds& b) {
+  return std::isfinite(b.x_min_m) && std::isfinite(b.x_max_m) && std::isfinite(b.y_min_m) &&
+         std::isfinite(b.y_max_m) && b.x_min_m < b.x_max_m && b.y_min_m < b.y_max_m;
 }
 
-void validate(const ParticleFilterParams& p) {
+bool inside(const hal::Pose2D& pose, const planning::FieldBounds& b) {
+  return pose.x_m >= b.x_min_m && pose.x_m <= b.x_max_m && pose.y_m >= b.y_min_m &&
+         pose.y_m <= b.y_max_m;
+}
+
+}  // namespace
+
+base::Status checkFilterParams(const ParticleFilterParams& p) {
+  std::string error;  // the first check that fails
+  const auto require = [&error](bool ok, const char* what) {
+    if (!ok && error.empty()) error = std::string("ParticleFilterParams: ") + what;
+  };
   require(p.count > 0 && p.count <= kMaxParticles, "count must be in [1, 1000000]");
   require(finiteNonNegative(p.motion.translation_fraction), "motion.translation_fraction >= 0");
   require(finiteNonNegative(p.motion.rotation_fraction), "motion.rotation_fraction >= 0");
@@ -51,19 +55,19 @@ void validate(const ParticleFilterParams& p) {
   require(std::isfinite(p.injected_log_weight) && p.injected_log_weight <= 0.0,
           "injected_log_weight must be finite and <= 0");
   require(finiteNonNegative(p.decorrelation_time_s), "decorrelation_time_s must be finite, >= 0");
-  requireBounds(p.bounds, "ParticleFilterParams");
+  require(validBounds(p.bounds), "field bounds must be finite, min < max");
+  if (!error.empty()) return base::Error{error};
+  return base::Ok{};
 }
 
-bool inside(const hal::Pose2D& pose, const planning::FieldBounds& b) {
-  return pose.x_m >= b.x_min_m && pose.x_m <= b.x_max_m && pose.y_m >= b.y_min_m &&
-         pose.y_m <= b.y_max_m;
+base::Expected<ParticleFilter> ParticleFilter::create(const ParticleFilterParams& params) {
+  if (const base::Status ok = checkFilterParams(params); !ok) return base::Error{ok.error()};
+  return ParticleFilter(params);
 }
-
-}  // namespace
 
 ParticleFilter::ParticleFilter(const ParticleFilterParams& params)
     : params_(params), random_(params.seed) {
-  validate(params_);
+  assert(checkFilterParams(params_).ok());
   const auto n = static_cast<std::size_t>(params_.count);
   poses_.resize(n);
   weights_.resize(n);
@@ -72,11 +76,11 @@ ParticleFilter::ParticleFilter(const ParticleFilterParams& params)
   initializeUniform(params_.bounds);
 }
 
-void ParticleFilter::initialize(const hal::Pose2D& pose, const PoseSigma& sigma) {
+bool ParticleFilter::initialize(const hal::Pose2D& pose, const PoseSigma& sigma) {
   if (!std::isfinite(pose.x_m) || !std::isfinite(pose.y_m) || !std::isfinite(pose.theta_rad) ||
       !finiteNonNegative(sigma.x_m) || !finiteNonNegative(sigma.y_m) ||
       !finiteNonNegative(sigma.theta_rad)) {
-    throw std::invalid_argument("ParticleFilter::initialize: pose must be finite, sigmas >= 0");
+    return false;
   }
   for (hal::Pose2D& p : poses_) {
     p.x_m = random_.normal(pose.x_m, sigma.x_m);
@@ -85,14 +89,16 @@ void ParticleFilter::initialize(const hal::Pose2D& pose, const PoseSigma& sigma)
   }
   setUniformWeights();
   forgetHistory();
+  return true;
 }
 
-void ParticleFilter::initializeUniform(const planning::FieldBounds& bounds) {
-  requireBounds(bounds, "ParticleFilter::initializeUniform");
+bool ParticleFilter::initializeUniform(const planning::FieldBounds& bounds) {
+  if (!validBounds(bounds)) return false;
   for (hal::Pose2D& p : poses_)
     p = uniformPose(bounds);
   setUniformWeights();
   forgetHistory();
+  return true;
 }
 
 bool ParticleFilter::predict(const hal::Odometry& odometry) {

@@ -44,6 +44,7 @@
 #include <span>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "base/random.hpp"
 #include "hal/pose.hpp"
 #include "localization/observation_model.hpp"
@@ -135,15 +136,25 @@ struct PoseEstimate {
   double effective_sample_size = 0.0;
 };
 
+// Whether `params` can make a filter: the error names the parameter out of range.
+base::Status checkFilterParams(const ParticleFilterParams& params);
+
 class ParticleFilter {
  public:
-  // Throws std::invalid_argument naming the parameter that is out of range.
+  // For params from outside the code (a file, an operator): the error of
+  // checkFilterParams(), or the filter.
+  static base::Expected<ParticleFilter> create(const ParticleFilterParams& params);
+  // Requires checkFilterParams(params) to pass (asserted): for params the code sets.
   explicit ParticleFilter(const ParticleFilterParams& params);
 
   // Particles drawn around `pose` with independent Gaussian noise of `sigma`.
-  void initialize(const hal::Pose2D& pose, const PoseSigma& sigma);
+  // A non-finite pose or a sigma that is negative or not finite is refused:
+  // the particles stay as they were (returns false), as predict() refuses
+  // non-finite odometry.
+  bool initialize(const hal::Pose2D& pose, const PoseSigma& sigma);
   // Particles uniform over `bounds` with uniform headings: the robot is lost.
-  void initializeUniform(const planning::FieldBounds& bounds);
+  // Bounds that are not finite with min < max are refused (returns false).
+  bool initializeUniform(const planning::FieldBounds& bounds);
 
   // Moves every particle by `odometry` with sampled noise. Non-finite odometry
   // is ignored (returns false), as a glitch from the joints must not move us.

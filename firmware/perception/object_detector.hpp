@@ -19,10 +19,12 @@
 // beacon's foot). A region as wide as the object meeting it, such as a beacon's
 // white pole under its bands, is taken as part of it, not as an occluder.
 //
-// Projection conventions are planning::expectedView's: the column depends only
-// on the bearing (x = W/2 - f_h tan(bearing - pan)), the row only on the
-// elevation from the lens (y = H/2 - f_v tan(elevation - tilt)); pixel i spans
-// [i, i + 1).
+// The projection is planning::PinholeCamera's, which expectedView() uses too:
+// the column depends only on the bearing (x = W/2 - f_h tan(bearing - pan)),
+// the row only on the elevation from the lens (y = H/2 - f_v tan(elevation -
+// tilt)); pixel i spans [i, i + 1). The beacon, goal and ball tests each have
+// a file of their own (beacon_detection.cpp, goal_detection.cpp,
+// ball_detection.cpp); object_detector.cpp holds what they share.
 //
 // detect() allocates nothing: its scratch is sized by the constructor, and the
 // caller's output keeps its capacity from frame to frame.
@@ -34,9 +36,11 @@
 #include <span>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "hal/camera.hpp"
 #include "localization/observation_model.hpp"
 #include "perception/landmarks.hpp"
+#include "planning/pinhole.hpp"
 #include "planning/target_pose.hpp"
 #include "vision/regions.hpp"
 
@@ -98,51 +102,21 @@ struct DetectorParams {
   double max_goal_hidden_width_factor = 4.0;
 };
 
-// The camera's projection, shared by the detector and whoever draws what it
-// should see. x and y are continuous image coordinates (pixel i spans [i, i+1)).
-class CameraGeometry {
- public:
-  explicit CameraGeometry(const hal::CameraIntrinsics& camera);
-
-  double focalHorizontalPx() const { return focal_h_px_; }
-  double focalVerticalPx() const { return focal_v_px_; }
-  int width() const { return width_px_; }
-  int height() const { return height_px_; }
-
-  // Bearing in the camera frame (left positive) of column x, and back.
-  double bearingOfColumn(double x_px) const;
-  double columnOfBearing(double camera_bearing_rad) const;
-  // Elevation from the lens (up positive) of row y with the head tilted, and back.
-  double elevationOfRow(double y_px, double tilt_rad) const;
-  double rowOfElevation(double elevation_rad, double tilt_rad) const;
-  // The row of the lens height: what lies above the lens is above it.
-  double horizonRow(double tilt_rad) const { return rowOfElevation(0.0, tilt_rad); }
-
-  // Horizontal distance at which a vertical segment from z_bottom_m to z_top_m
-  // spans rows y_top_px to y_bottom_px: (z_top - z_bottom) / (tan e_top -
-  // tan e_bottom). Negative when the rows cannot show the segment.
-  double distanceFromRows(double y_top_px, double y_bottom_px, double z_top_m, double z_bottom_m,
-                          double tilt_rad) const;
-  // Horizontal distance at which a point z_m above the floor shows at row
-  // y_px, seen from a lens lens_height_m high: negative when it cannot.
-  double distanceFromRow(double y_px, double z_m, double lens_height_m, double tilt_rad) const;
-  // The columns an object width_m wide spans at distance_m and bearing
-  // camera_bearing_rad (camera frame): negative when it would reach past the
-  // lens's side.
-  double widthInImagePx(double width_m, double distance_m, double camera_bearing_rad) const;
-
- private:
-  int width_px_;
-  int height_px_;
-  double focal_h_px_;
-  double focal_v_px_;
-};
+// Whether a detector can be built: intrinsics that can be a camera
+// (planning::checkIntrinsics), params in range, and a table whose entries are
+// labels and sizes. The error names what is wrong.
+base::Status checkDetector(const LandmarkTable& table, const hal::CameraIntrinsics& camera,
+                           const DetectorParams& params = {});
 
 class ObjectDetector {
  public:
-  // Throws std::invalid_argument naming what is wrong: intrinsics that cannot
-  // be a camera, a parameter out of range, or a table entry that is no label or
-  // size.
+  // For a table, intrinsics or params from outside the code: the error of
+  // checkDetector(), or the detector.
+  static base::Expected<ObjectDetector> create(LandmarkTable table,
+                                               const hal::CameraIntrinsics& camera,
+                                               const DetectorParams& params = {});
+  // Requires checkDetector() to pass (asserted): for a table built from a
+  // checked world (buildLandmarkTable) and intrinsics a world file gave.
   ObjectDetector(LandmarkTable table, const hal::CameraIntrinsics& camera,
                  const DetectorParams& params = {});
 
@@ -154,7 +128,7 @@ class ObjectDetector {
 
   const LandmarkTable& table() const { return table_; }
   std::span<const localization::Landmark> landmarks() const { return table_.landmarks; }
-  const CameraGeometry& geometry() const { return geometry_; }
+  const planning::PinholeCamera& geometry() const { return geometry_; }
   const DetectorParams& params() const { return params_; }
 
  private:
@@ -194,7 +168,7 @@ class ObjectDetector {
   void setDistance(double distance_m, double extent_px, Detection& out) const;
 
   LandmarkTable table_;
-  CameraGeometry geometry_;
+  planning::PinholeCamera geometry_;
   DetectorParams params_;
   std::array<bool, 256> floor_color_{};      // by label: the table's floor_colors
   std::vector<BandPair> pairs_;              // scratch, reserved by the constructor

@@ -42,17 +42,8 @@ bool rayMeetsObject(const FloorPoint& a, const FloorPoint& b, double lens_height
 std::optional<FloorPoint> floorPointAt(int x, int y, const hal::Pose2D& robot,
                                        const hal::CameraIntrinsics& camera,
                                        const hal::CameraPose& lens) {
-  // The inverse of floorView() in target_pose.cpp: column to bearing, row to
-  // the ray's elevation below the horizontal.
-  const double fx = (camera.width_px / 2.0) / std::tan(camera.fov_horizontal_rad / 2);
-  const double fy = (camera.height_px / 2.0) / std::tan(camera.fov_vertical_rad / 2);
-  const double bearing = std::atan((camera.width_px / 2.0 - (x + 0.5)) / fx);
-  const double elevation = std::atan((camera.height_px / 2.0 - (y + 0.5)) / fy) + lens.tilt_rad;
-  if (elevation >= -1e-6 || lens.height_m <= 0) return std::nullopt;
-  const double forward = lens.height_m / std::tan(-elevation);  // along the bearing's axis
-  const double dist = forward / std::cos(bearing);
-  const double heading = robot.theta_rad + lens.pan_rad + bearing;
-  return FloorPoint{robot.x_m + dist * std::cos(heading), robot.y_m + dist * std::sin(heading)};
+  // The inverse of floorView() in target_pose.cpp, through the pixel's centre.
+  return PinholeCamera(camera).floorPointAt(x + 0.5, y + 0.5, robot, lens);
 }
 
 bool showsFloorRegion(int x, int y, const CandidateRegion& floor,

@@ -1,5 +1,5 @@
-// Which pixels of a frame show a given floor rectangle: the pinhole model of
-// target_pose.cpp run backwards, from pixel to the point of the floor plane
+// Which pixels of a frame show a given floor rectangle: the pinhole model
+// (pinhole.hpp) run backwards, from pixel to the point of the floor plane
 // its ray meets.
 //
 // A floor's predicted box is the bounding box of its image, so its corners
@@ -17,14 +17,10 @@
 #include "hal/camera.hpp"
 #include "hal/pose.hpp"
 #include "planning/navigation.hpp"
+#include "planning/pinhole.hpp"
 #include "planning/world_model.hpp"
 
 namespace autochroma::planning {
-
-struct FloorPoint {
-  double x_m = 0.0;  // field frame
-  double y_m = 0.0;
-};
 
 // Where the ray through the centre of pixel (x, y) meets the floor; nothing for
 // a pixel at or above the horizon.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planning/occlusion.hpp"
+#include "planning/pinhole.hpp"
 
 namespace autochroma::planning {
 
@@ -133,8 +134,7 @@ ExpectedView floorView(const CandidateRegion& region, const hal::Pose2D& robot,
   constexpr int kGrid = 24;
   constexpr double kMaxRange = 3.0;
   ExpectedView v;
-  const double fx = (camera.width_px / 2.0) / std::tan(camera.fov_horizontal_rad / 2);
-  const double fy = (camera.height_px / 2.0) / std::tan(camera.fov_vertical_rad / 2);
+  const PinholeCamera pinhole(camera);
   const double c = std::cos(region.yaw_rad);
   const double s = std::sin(region.yaw_rad);
   double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
@@ -151,9 +151,9 @@ ExpectedView floorView(const CandidateRegion& region, const hal::Pose2D& robot,
       if (dist > kMaxRange || dist < 0.05) continue;
       const double bearing = hal::wrapAngle(std::atan2(dy, dx) - robot.theta_rad - lens.pan_rad);
       if (std::abs(bearing) >= camera.fov_horizontal_rad / 2) continue;
-      const double ix = camera.width_px / 2.0 - fx * std::tan(bearing);
+      const double ix = pinhole.columnOfBearing(bearing);
       const double elevation = std::atan2(-lens.height_m, dist * std::cos(bearing));
-      const double iy = camera.height_px / 2.0 - fy * std::tan(elevation - lens.tilt_rad);
+      const double iy = pinhole.rowOfElevation(elevation, lens.tilt_rad);
       if (iy < 0 || iy > camera.height_px) continue;
       x0 = std::min(x0, ix);
       x1 = std::max(x1, ix);
@@ -253,10 +253,7 @@ ExpectedView faceView(const CandidateRegion& region, const hal::Pose2D& robot,
     t1 = std::min(t1, (kNearM - f0) / fw);
   }
   if (t0 >= t1) return v;
-  const double focal_px = (camera.width_px / 2.0) / std::tan(camera.fov_horizontal_rad / 2);
-  const double focal_v_px = (camera.height_px / 2.0) / std::tan(camera.fov_vertical_rad / 2);
-  const double ct = std::cos(lens.tilt_rad);
-  const double st = std::sin(lens.tilt_rad);
+  const PinholeCamera pinhole(camera);
   double x0 = 1e18, x1 = -1e18, y0 = 1e18, y1 = -1e18;
   // Corners by end (t0, t1) and edge (foot, top), for the inner box.
   double cx_px[2][2], cy_px[2][2];
@@ -264,13 +261,10 @@ ExpectedView faceView(const CandidateRegion& region, const hal::Pose2D& robot,
     const double t = end == 0 ? t0 : t1;
     for (int edge = 0; edge < 2; ++edge) {
       const double z = region.z_m + (edge == 0 ? -0.5 : 0.5) * region.height_m;
-      const double ahead = f0 + t * fw;
-      const double up = z - lens.height_m;
-      // Tilted: the optical axis leans up by the tilt.
-      const double depth = std::max(kNearM, ahead * ct + up * st);
-      const double raised = -ahead * st + up * ct;
-      const double x = camera.width_px / 2.0 - focal_px * (l0 + t * lw) / depth;
-      const double y = camera.height_px / 2.0 - focal_v_px * raised / depth;
+      const ImagePoint p = pinhole.projectLensPoint(f0 + t * fw, l0 + t * lw, z - lens.height_m,
+                                                    lens.tilt_rad, kNearM);
+      const double x = p.x_px;
+      const double y = p.y_px;
       cx_px[end][edge] = x;
       cy_px[end][edge] = y;
       x0 = std::min(x0, x);
@@ -312,10 +306,10 @@ ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robo
   const double reach = std::atan2(0.5 * std::max(region.width_m, region.depth_m), v.distance_m);
   constexpr double kMaxPartlySeenBearingRad = 1.4;
   if (std::abs(v.bearing_rad) >= std::min(half_fov + reach, kMaxPartlySeenBearingRad)) return v;
-  // Pinhole: focal length in pixels from the horizontal FOV.
-  const double focal_px = (camera.width_px / 2.0) / std::tan(half_fov);
+  const PinholeCamera pinhole(camera);
+  const double focal_px = pinhole.focalHorizontalPx();
   v.visible = true;
-  v.center_x_px = camera.width_px / 2.0 - focal_px * std::tan(v.bearing_rad);
+  v.center_x_px = pinhole.columnOfBearing(v.bearing_rad);
   v.width_px = focal_px * region.width_m / v.distance_m;
   v.height_px = focal_px * region.height_m / v.distance_m;
   v.face_width_px = v.width_px;
@@ -334,9 +328,8 @@ ExpectedView expectedView(const CandidateRegion& region, const hal::Pose2D& robo
                                region.depth_m * std::abs(ux * s - uy * c)) /
                       v.distance_m;
   }
-  const double focal_v_px = (camera.height_px / 2.0) / std::tan(camera.fov_vertical_rad / 2);
   const double elevation = std::atan2(region.z_m - lens.height_m, v.distance_m);
-  v.center_y_px = camera.height_px / 2.0 - focal_v_px * std::tan(elevation - lens.tilt_rad);
+  v.center_y_px = pinhole.rowOfElevation(elevation, lens.tilt_rad);
   return v;
 }
 

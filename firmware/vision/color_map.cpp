@@ -1,6 +1,7 @@
 #include "vision/color_map.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -35,12 +36,21 @@ void ColorMap::clear() {
   models_.assign(color_names_.size(), std::monostate{});
 }
 
-void ColorMap::update(std::span<const ColorModel> models, const ColorMapParams& params) {
+base::Status ColorMap::checkUpdate(std::span<const ColorModel> models,
+                                   const ColorMapParams& params) const {
   if (models.size() != color_names_.size()) {
-    throw std::invalid_argument("ColorMap::update: one model per colour is required");
+    return base::Error{"ColorMap::update: one model per colour is required (" +
+                       std::to_string(color_names_.size()) + " colours, " +
+                       std::to_string(models.size()) + " models)"};
   }
-  if (params.sigma_gate < 1)
-    throw std::invalid_argument("ColorMap::update: sigma_gate must be >= 1");
+  if (params.sigma_gate < 1) return base::Error{"ColorMap::update: sigma_gate must be >= 1"};
+  return base::Ok{};
+}
+
+void ColorMap::update(std::span<const ColorModel> models, const ColorMapParams& params) {
+  const bool may_run = checkUpdate(models, params).ok();
+  assert(may_run);
+  if (!may_run) return;
   models_.assign(models.begin(), models.end());
   params_ = params;
 

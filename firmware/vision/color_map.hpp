@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "vision/color_model.hpp"
 #include "vision/color_space.hpp"
 
@@ -56,7 +57,16 @@ class ColorMap {
   // densities per unit of colour space. models[i] is colour i; monostate entries
   // take part in nothing. Ties go to the lower colour index. The models are kept,
   // so remove() can rebuild without the removed colour.
+  //
+  // Requires checkUpdate(models, params) to pass. Callers make it so by
+  // construction (one model per colour of the map they built; the gate from
+  // a bounded parameter), and it is asserted; a call that breaks it anyway
+  // leaves the map as it was. Where the count or the gate comes from outside
+  // (a link, a file), ask checkUpdate() first.
   void update(std::span<const ColorModel> models, const ColorMapParams& params);
+  // Whether update(models, params) may run: one model per colour, and a gate
+  // of at least one sigma. The error says which is wrong.
+  base::Status checkUpdate(std::span<const ColorModel> models, const ColorMapParams& params) const;
 
   // RemoveFromMap (Algorithm 1 line 19): drops the colour's model and rebuilds,
   // so the cells it held go to the next most probable colour. A map loaded from

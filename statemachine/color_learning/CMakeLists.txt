@@ -3,11 +3,10 @@ add_library(autochroma_color_learning color_learning_machine.cpp)
 target_include_directories(autochroma_color_learning PUBLIC ${PROJECT_SOURCE_DIR}/statemachine)
 target_link_libraries(autochroma_color_learning PUBLIC autochroma_hsm PRIVATE autochroma_options)
 
-# Its context on the robot: HAL, planner, learner and colour map.
-add_library(autochroma_color_learning_robot robot_context.cpp runner.cpp candidate_search.cpp
-            neighbour_anchor.cpp refinement.cpp relocalisation.cpp
-            occluders.cpp valid_check.cpp candidate_pixels.cpp)
+# Its context on the robot: a thin adapter from the machine to the firmware
+# modules (localiser, candidate tracker, learner and ledger, planner).
+add_library(autochroma_color_learning_robot robot_context.cpp runner.cpp)
 target_link_libraries(autochroma_color_learning_robot
   PUBLIC autochroma_color_learning autochroma_planning autochroma_learning autochroma_vision
-         autochroma_perception autochroma_localization
+         autochroma_perception autochroma_candidate_tracking autochroma_localization
   PRIVATE autochroma_options)

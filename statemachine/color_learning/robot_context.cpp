@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "color_learning/candidate_pixels.hpp"
-#include "color_learning/occluders.hpp"
-#include "color_learning/refinement.hpp"
-#include "color_learning/valid_check.hpp"
-#include "planning/floor_geometry.hpp"
-#include "planning/occlusion.hpp"
+#include "learning/color_learner.hpp"
+#include "perception/landmarks.hpp"
+#include "perception/refinement_targets.hpp"
+#include "planning/navigation.hpp"
+#include "planning/stations.hpp"
 #include "vision/color_map_file.hpp"
-#include "vision/segmentation.hpp"
 
 namespace autochroma::color_learning {
 namespace {
@@ -22,22 +20,6 @@ localization::ParticleFilterParams onField(localization::ParticleFilterParams p,
                                            const planning::FieldBounds& field) {
   p.bounds = field;
   return p;
-}
-
-std::vector<planning::CandidateRegion> floorPaintOf(const planning::WorldModel& world) {
-  std::vector<planning::CandidateRegion> paint = world.markings;
-  for (const planning::CandidateRegion& r : world.regions) {
-    if (r.on_floor) paint.push_back(r);
-  }
-  return paint;
-}
-
-// The view with its centre moved by (dx, dy) pixels: where visual feedback
-// found the object rather than where the pose puts it.
-planning::ExpectedView movedBy(planning::ExpectedView view, double dx_px, double dy_px) {
-  view.center_x_px += dx_px;
-  view.center_y_px += dy_px;
-  return view;
 }
 
 }  // namespace
@@ -53,18 +35,15 @@ RobotContext::RobotContext(const planning::WorldModel& world,
       camera_(camera),
       legs_(legs),
       clock_(clock),
-      map_(map),
       rng_(seed),
-      pose_(start),
-      models_(world.colors.size()),
+      localiser_(perception::buildLandmarkTable(world), camera.intrinsics(),
+                 onField(params.filter, world.bounds), {params.min_landmark_region_px, {}}),
+      tracker_(world, params.candidate, params.view),
+      ledger_(world.colors.size(), map, params.map),
+      relocaliser_(params.relocalise),
       obstacles_(planning::obstaclesOf(world)),
-      occluders_(planning::occludersOf(world)),
-      floor_paint_(floorPaintOf(world)),
-      detector_(perception::buildLandmarkTable(world), camera.intrinsics()),
-      filter_(onField(params.filter, world.bounds)),
-      relocaliser_(params.relocalise) {
-  std::fill_n(pending_.begin(), std::min(world.colors.size(), pending_.size()), true);
-  filter_.initialize(start, params_.start_sigma);
+      pose_(start) {
+  localiser_.start(start, params_.start_sigma);
 }
 
 void RobotContext::onFrame(const hal::Frame& frame) {
@@ -72,146 +51,27 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   if (rotating_) rotation_rad_ += std::abs(odo.dtheta_rad);
 
   frame_ = frame;
-  vision::segmentAndExtract(frame_.view(), map_, labels_, regions_,
-                            {params_.min_landmark_region_px, false});
+  localiser_.segment(frame_.view(), ledger_.map());
   if (params_.localize) {
     // The landmarks the colours learnt so far show correct the odometry.
-    filter_.predict(odo);
-    detector_.detect(regions_, camera_.pose(), detections_);
-    observations_.clear();
-    perception::appendObservations(detections_, observations_);
-    filter_.update(observations_, detector_.landmarks(), frame.timestamp_us);
-    filter_.resample();
-    estimate_ = filter_.estimate();
+    localiser_.predict(odo);
+    localiser_.correct(camera_.pose(), frame.timestamp_us);
+    estimate_ = localiser_.estimate();
     pose_ = estimate_.pose;
   } else {
     pose_ = hal::compose(pose_, params_.filter.motion.calibrated(odo));
   }
-  found_ = false;
-  valid_ = false;
-  box_ = {};
-  predicted_ = {};
-  if (color_ < 0 || region_ < 0) return;
-  // Where the candidate object should be in this frame. Before its colour is
-  // learnt it shows as unlabelled pixels there; once learnt (Valid()), as its
-  // label. With an empty map the whole frame is one unlabelled region, so the
-  // prediction, not connectivity, is what picks the candidate's pixels out.
-  const planning::CandidateRegion& candidate = world_.regions[static_cast<size_t>(region_)];
-  const hal::CameraIntrinsics camera = camera_.intrinsics();
-  const planning::ExpectedView view =
-      planning::expectedView(candidate, pose_, camera, camera_.pose());
-  predicted_ = planning::innerBox(view, camera);
-  // A known neighbour in view (the yellow band under a pink one) shows how
-  // far the pose's error has moved the prediction.
-  const ImageOffset anchor = neighbourShift(candidate, camera);
-  box_ = planning::innerBox(view, camera, anchor.dx_px, anchor.dy_px);
-  const int area = box_.area();
-  if (area < params_.min_region_px) return;
-  // Near enough that the object looks about as large as from the target pose;
-  // a floor the robot stands on is as near as it gets, however far its
-  // centre (a corridor's 11 m floor).
-  const bool near_target =
-      (candidate.on_floor && planning::onFloorRegion(candidate, pose_)) ||
-      view.distance_m <= params_.search_distance_factor *
-                                 planning::viewingDistance(candidate, camera, params_.view) +
-                             params_.search_distance_margin_m;
-  const bool at_station = atStation(candidate);
-  const double full_area = view.width_px * view.height_px;
-  // Mostly in view, along each axis; or filling half the image along it: a
-  // corridor's wall from 2 m is taller than the image and, above the
-  // horizon, out of its top.
-  if (!candidate.on_floor) {
-    const auto in_view = [f = params_.min_in_view_fraction](int seen, double full, int image) {
-      return seen >= f * std::min<double>(full, image) || 2 * seen >= image;
-    };
-    // A face's box is the part of it that shows whole from foot to top.
-    const double full_height = view.has_inner ? view.inner_full_height_px : view.height_px;
-    if (!in_view(box_.x1 - box_.x0, view.sampleWidthPx(), camera.width_px) ||
-        !in_view(box_.y1 - box_.y0, full_height, camera.height_px)) {
-      return;
-    }
+  perception::CandidateTarget target;
+  if (color_ >= 0 && region_ >= 0) {
+    target.region = region_;
+    target.color = color_;
+    target.known = ledger_.known();
+    target.at_station = atStation(world_.regions[static_cast<size_t>(region_)]);
+    if (refining_) target.refine_reference = ledger_.learntMean(color_);
   }
-  // Valid() looks where visual feedback last found the object, not where the
-  // pose alone puts it: a few degrees of heading error move a band 0.7 m
-  // away by more than its own width, and the model learnt there is right.
-  const auto label = static_cast<vision::Label>(color_);
-  valid_ = showsOnlyAt(
-               labels_, regions_, label,
-               planning::innerBox(view, camera, feedback_dx_px_, feedback_dy_px_),
-               planning::clippedBox(movedBy(view, feedback_dx_px_, feedback_dy_px_), camera, 2.0),
-               view, candidate.on_floor, params_.region_check.size_tolerance, params_.valid) &&
-           !paintsTheRoom(labels_, world_, color_, pose_, camera, camera_.pose(), params_.valid,
-                          room_top_);
-  if (!near_target || !at_station) return;
-  // Visual feedback: the most uniform mostly-unlabelled placement of the box
-  // near the prediction (candidate_search.hpp).
-  search_labels_ = labels_;
-  hideObjectsBefore(world_, candidate, view, pose_, camera, camera_.pose(),
-                    params_.occluder_margin_m, params_.occluder_grow, search_labels_);
-  search_.prepare(frame_.view(), search_labels_);
-  CandidateSearchParams search = params_.search;
-  search.min_unlabeled_fraction = params_.min_unlabeled_fraction;
-  search.open_ends = candidate.face;
-  if (refining_) {
-    search.use_reference = true;
-    search.reference = learnt_mean_[static_cast<size_t>(color_)];
-    search.reference_distance = params_.refine_max_chroma_distance;
-  }
-  CandidateMatch match;
-  if (candidate.on_floor) {
-    // The floor does not move when the legs slip, and sliding toward the most
-    // uniform placement would climb from a patterned carpet onto the plainer
-    // wall: the prediction is sampled as it is, if still mostly unlabelled.
-    match = search_.inPlace(box_, params_.min_unlabeled_fraction);
-  } else {
-    match = search_.refine(box_, search);
-  }
-  // A carpet's pattern is its colour, not a sign of straddling two things;
-  // nor is the spread of a wall that fills the view under uneven light.
-  const bool fills_view =
-      full_area >= params_.search.fills_view_fraction * camera.width_px * camera.height_px;
-  if (!match.found ||
-      (!candidate.on_floor && !fills_view && match.sigma > params_.max_region_sigma)) {
-    return;
-  }
-  const auto center = [](int a, int b) { return 0.5 * (a + b); };
-  const double dx = center(match.box.x0, match.box.x1) - center(predicted_.x0, predicted_.x1);
-  const double dy = center(match.box.y0, match.box.y1) - center(predicted_.y0, predicted_.y1);
-  // An object's box is shrunk to keep its edges (and what is behind them) out.
-  // A floor's pixels are picked by geometry with a margin instead, and its
-  // box is the whole of its image: shrunk, it left out the corners the lens
-  // darkens, and a Gaussian of the middle missed 8 % of the lab's carpet. A
-  // face's box lies inside it from end to end: only its foot and top, where
-  // the pose's error shows, are kept out (across, a fifth of the lab's blue
-  // goal and white border were missed).
-  const double kept_down = candidate.on_floor ? 1.0 : params_.sample_shrink;
-  const double kept_across = candidate.on_floor || candidate.face ? 1.0 : params_.sample_shrink;
-  const int shrink_x = static_cast<int>((1.0 - kept_across) / 2 * (match.box.x1 - match.box.x0));
-  const int shrink_y = static_cast<int>((1.0 - kept_down) / 2 * (match.box.y1 - match.box.y0));
-  box_ = {match.box.x0 + shrink_x, match.box.y0 + shrink_y, match.box.x1 - shrink_x,
-          match.box.y1 - shrink_y};
-  if (box_.area() < params_.min_region_px) return;
-  // A region that needs another colour is told apart by it: that colour must
-  // show around the box where it was found (a pink band next to the yellow one).
-  // Refining a known colour, its chroma told the region apart instead.
-  const planning::ImageBox around = planning::clippedBox(movedBy(view, dx, dy), camera, 3.0);
-  const std::span<const planning::ColorIndex> needs =
-      refining_ ? std::span<const planning::ColorIndex>{} : candidate.needs;
-  for (planning::ColorIndex need : needs) {
-    if (countInBox(labels_, around, static_cast<vision::Label>(need)) < params_.min_neighbour_px)
-      return;
-  }
-  const SampledFrame seen{frame_, labels_, search_labels_, pose_, camera, camera_.pose()};
-  gatherCandidatePixels(
-      candidate, box_, seen,
-      {world_, floor_paint_, occluders_, params_.floor_margin_m, params_.wall_sample_exclusion},
-      candidate_pixels_);
-  // A sliver of floor at the image's corner, glimpsed while turning, would
-  // hold the robot in Collecting without ever filling Observed.
-  if (candidate.on_floor && candidate_pixels_.size() < params_.min_floor_px) return;
-  found_ = true;
-  feedback_dx_px_ = dx;
-  feedback_dy_px_ = dy;
+  tracker_.track({frame_, localiser_.labels(), localiser_.regions(), pose_, camera_.intrinsics(),
+                  camera_.pose()},
+                 target);
 }
 
 bool RobotContext::atStation(const planning::CandidateRegion& candidate) const {
@@ -228,27 +88,8 @@ bool RobotContext::atStation(const planning::CandidateRegion& candidate) const {
   return std::hypot(pose_.x_m - target_.x_m, pose_.y_m - target_.y_m) <= params_.stations.reach_m;
 }
 
-ImageOffset RobotContext::neighbourShift(const planning::CandidateRegion& candidate,
-                                         const hal::CameraIntrinsics& camera) const {
-  if (candidate.on_floor) return {};
-  for (const planning::CandidateRegion& n : world_.regions) {
-    if (&n == &candidate || !known_[static_cast<size_t>(n.color)] ||
-        std::find(candidate.needs.begin(), candidate.needs.end(), n.color) ==
-            candidate.needs.end() ||
-        !planning::stackedTogether(candidate, n)) {
-      continue;
-    }
-    const planning::ExpectedView seen = planning::expectedView(n, pose_, camera, camera_.pose());
-    if (const auto shift = neighbourOffset(regions_, static_cast<vision::Label>(n.color), seen,
-                                           camera, params_.anchor)) {
-      return *shift;
-    }
-  }
-  return {};
-}
-
 void RobotContext::chooseNextColor() {
-  const auto choice = planner_.bestColorToLearn(pose_, known(), pending());
+  const auto choice = planner_.bestColorToLearn(pose_, ledger_.known(), ledger_.pending());
   color_ = choice ? choice->color : -1;
   region_ = choice ? choice->region : -1;
 }
@@ -262,7 +103,6 @@ void RobotContext::beginColor() {
     walk_allowance_s_ = -1.0;
     rotation_rad_ = 0.0;
     refining_ = false;
-    refinement_unvalidated_ = false;
     refined_regions_.clear();
   }
   rotating_ = false;
@@ -282,7 +122,7 @@ void RobotContext::planTarget() {
   // candidate afresh.
   if (station_ == 0) {
     // Refining, the target is the candidate refine() chose.
-    const int best = refining_ ? -1 : planner_.bestRegion(color_, pose_, known());
+    const int best = refining_ ? -1 : planner_.bestRegion(color_, pose_, ledger_.known());
     if (best >= 0) region_ = best;
     stations_ = planning::samplingStations(world_.regions[static_cast<size_t>(region_)], pose_,
                                            camera_.intrinsics(), world_.bounds, params_.view,
@@ -317,7 +157,7 @@ void RobotContext::planTarget() {
   refinement_walk_ = false;
   frames_collected_ = 0;
   frames_without_candidate_ = 0;
-  feedback_dx_px_ = feedback_dy_px_ = 0.0;
+  tracker_.forgetFeedback();
   walkTowardTarget();
 }
 
@@ -326,7 +166,8 @@ void RobotContext::walkTowardTarget() {
   // landmark the colours learnt so far show, and the time that takes is
   // added to Time[Color], as a walk's is.
   hal::WalkCommand turn;
-  if (params_.localize) knownLandmarks(detector_.table(), known(), known_landmarks_);
+  if (params_.localize)
+    perception::knownLandmarks(localiser_.table(), ledger_.known(), known_landmarks_);
   if (params_.localize && relocaliser_.update(estimate_, known_landmarks_, clock_.nowUs(), &turn)) {
     legs_.walk(turn);
     return;
@@ -351,25 +192,20 @@ void RobotContext::stopMotion() {
 }
 
 void RobotContext::collectSamples() {
-  if (!found_) {
+  if (!tracker_.found()) {
     ++frames_without_candidate_;
     return;
   }
   frames_without_candidate_ = 0;
-  // The candidate's pixels (onFrame), less those near the means of colours
-  // already known.
-  const auto kept =
-      learning::selectCandidatePixels(candidate_pixels_, map_, models_, params_.learner);
+  // The candidate's pixels, less those near the means of colours already known.
+  const auto kept = learning::selectCandidatePixels(tracker_.pixels(), ledger_.map(),
+                                                    ledger_.models(), params_.learner);
   observed_.insert(observed_.end(), kept.begin(), kept.end());
   ++frames_collected_;
 }
 
 bool RobotContext::stationSampled() const {
   return station_ + 1 < stations_.size() && frames_collected_ >= params_.frames_per_pose;
-}
-
-void RobotContext::nextStation() {
-  ++station_;
 }
 
 bool RobotContext::stationMissed() const {
@@ -381,81 +217,40 @@ bool RobotContext::enoughSamples() const {
 }
 
 void RobotContext::runFitTest() {
-  switch (params_.learner.policy) {
-    case learning::ModelPolicy::kGaussHist:
-      fit_ = learning::GoodnessOfFit(params_.learner.fit).test(observed_, rng_);
-      break;
-    // The baselines without the test answer through a p-value that forces
-    // their choice.
-    case learning::ModelPolicy::kAllGauss:
-      fit_ = {};
-      fit_.p_value = 1.0;
-      break;
-    case learning::ModelPolicy::kAllHist:
-      fit_ = {};
-      fit_.p_value = 0.0;
-      break;
-  }
+  fit_ = learning::possibleGaussianFit(observed_, params_.learner, rng_);
 }
 
 void RobotContext::learnGaussian() {
-  vision::GaussianModel g;
-  g.add(observed_);
-  models_[static_cast<size_t>(color_)] = g;
-  noteLearnt();
+  ledger_.learnt(color_, learning::learnGaussParams(observed_), observed_,
+                 learning::recordedPValue(fit_, params_.learner));
 }
 
 void RobotContext::learnHistogram() {
-  const auto c = static_cast<size_t>(color_);
   if (refining_) {
     // Line 15: the validated histogram, updated with this object's samples.
-    if (const auto* valid = std::get_if<vision::HistogramModel>(&validated_model_)) {
-      vision::HistogramModel h = *valid;
-      h.add(observed_);
-      models_[c] = std::move(h);
-      refinement_unvalidated_ = true;
-      records_[c].samples += observed_.size();
-      ++records_[c].refinements;
-    }
+    ledger_.refined(color_, observed_);
     return;
   }
-  vision::HistogramModel h(params_.learner.histogram_bins, params_.learner.smoothing);
-  h.add(observed_);
-  models_[c] = std::move(h);
-  noteLearnt();
-}
-
-void RobotContext::noteLearnt() {
-  vision::GaussianModel moments;
-  moments.add(observed_);
-  learnt_mean_[static_cast<size_t>(color_)] = moments.mean();
-  ColorRecord& r = records_[static_cast<size_t>(color_)];
-  // The baselines without a test report no p-value.
-  r.p_value = params_.learner.policy == learning::ModelPolicy::kGaussHist ? fit_.p_value : -1.0;
-  r.samples = observed_.size();
-  ++r.attempts;
-}
-
-void RobotContext::updateColorMap() {
-  map_.update(models_, params_.map);
+  ledger_.learnt(color_, learning::learnHistVals(observed_, params_.learner), observed_,
+                 learning::recordedPValue(fit_, params_.learner));
 }
 
 void RobotContext::removeColorFromMap() {
   station_ = 0;  // the retry samples every station again
-  models_[static_cast<size_t>(color_)] = std::monostate{};
-  map_.remove(static_cast<vision::Label>(color_));
+  ledger_.forget(color_);
 }
 
 std::vector<int> RobotContext::refinementTargets() const {
   if (color_ < 0) return {};
   std::vector<int> tried = refined_regions_;
   tried.push_back(region_);
-  return refinementCandidates(world_, static_cast<planning::ColorIndex>(color_), tried, pose_);
+  return perception::refinementCandidates(world_, static_cast<planning::ColorIndex>(color_), tried,
+                                          pose_);
 }
 
 bool RobotContext::refinable() const {
-  if (!valid_ || color_ < 0 ||
-      !std::holds_alternative<vision::HistogramModel>(models_[static_cast<size_t>(color_)])) {
+  if (color_ < 0 || !tracker_.valid() ||
+      !std::holds_alternative<vision::HistogramModel>(ledger_.model(color_))) {
     return false;
   }
   // Refining, the candidates before this one are in refined_regions_, the
@@ -466,18 +261,14 @@ bool RobotContext::refinable() const {
 }
 
 void RobotContext::refine() {
-  const auto c = static_cast<size_t>(color_);
   const std::vector<int> next = refinementTargets();
   if (!refining_) {
     // The colour is valid: known from now on, whatever the refinement does.
-    known_[c] = true;
-    records_[c].learnt_at_s = static_cast<double>(clock_.nowUs()) * 1e-6;
+    ledger_.validate(color_, nowS());
     refining_ = true;
   }
   refined_regions_.push_back(region_);
-  validated_model_ = models_[c];
-  validated_record_ = records_[c];
-  refinement_unvalidated_ = false;
+  ledger_.checkpoint(color_);
   if (next.empty()) return;  // refinable() said otherwise; nothing to target
   region_ = next.front();
   station_ = 0;
@@ -485,33 +276,19 @@ void RobotContext::refine() {
 }
 
 void RobotContext::revertRefinement() {
-  const auto c = static_cast<size_t>(color_);
-  if (refinement_unvalidated_) {
-    models_[c] = validated_model_;
-    records_[c] = validated_record_;
-    map_.update(models_, params_.map);
-    refinement_unvalidated_ = false;
-  }
+  ledger_.rollback(color_);
 }
 
 void RobotContext::nextColor() {
   if (color_ >= 0 && refining_) {
     // Valid before it was refined: known, with the last model that passed.
-    revertRefinement();
-    pending_[static_cast<size_t>(color_)] = false;
+    ledger_.closeRefined(color_);
     refining_ = false;
     refined_regions_.clear();
   } else if (color_ >= 0) {
-    const auto c = static_cast<size_t>(color_);
-    pending_[c] = false;
     // Only a validated colour counts as known. One whose time ran out between
     // learning and validation is taken out again rather than trusted.
-    known_[c] = valid_ && vision::isLearnt(models_[c]);
-    if (known_[c]) records_[c].learnt_at_s = static_cast<double>(clock_.nowUs()) * 1e-6;
-    if (!known_[c] && vision::isLearnt(models_[c])) {
-      models_[c] = std::monostate{};
-      map_.remove(static_cast<vision::Label>(color_));
-    }
+    ledger_.close(color_, tracker_.valid(), nowS());
   }
   color_ = -1;
   region_ = -1;
@@ -520,19 +297,14 @@ void RobotContext::nextColor() {
 bool RobotContext::requestRelearn(int color) {
   if (color < 0 || static_cast<size_t>(color) >= world_.colors.size() || color == color_)
     return false;
-  const auto c = static_cast<size_t>(color);
-  models_[c] = std::monostate{};
-  map_.remove(static_cast<vision::Label>(color));
-  known_[c] = false;
-  pending_[c] = true;
-  records_[c].learnt_at_s = -1.0;
+  ledger_.reopen(color);
   if (timed_color_ == color) timed_color_ = -1;  // Time[Color] starts afresh
   return true;
 }
 
 void RobotContext::writeResults() {
   if (output_path_.empty()) return;
-  if (const auto saved = vision::saveColorMap(map_, output_path_); !saved)
+  if (const auto saved = vision::saveColorMap(ledger_.map(), output_path_); !saved)
     last_error_ = saved.error();
 }
 

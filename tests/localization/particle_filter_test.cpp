@@ -12,7 +12,7 @@
 #include <initializer_list>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "localization/observation_model.hpp"
@@ -464,31 +464,61 @@ TEST(Decorrelation, OneBiasedViewStaredAtLeavesTheFilterUnsureNotWrong) {
 }
 
 TEST(Degenerate, InvalidParamsAreRejected) {
-  const auto rejects = [](auto mutate) {
+  const auto rejects = [](auto mutate, const std::string& naming) {
     ParticleFilterParams p;
     mutate(p);
-    EXPECT_THROW(ParticleFilter{p}, std::invalid_argument);
+    const base::Expected<ParticleFilter> filter = ParticleFilter::create(p);
+    ASSERT_FALSE(filter.ok()) << naming;
+    EXPECT_NE(filter.error().find(naming), std::string::npos) << filter.error();
+    EXPECT_FALSE(checkFilterParams(p).ok()) << naming;
   };
-  rejects([](ParticleFilterParams& p) { p.count = 0; });
-  rejects([](ParticleFilterParams& p) { p.count = -5; });
-  rejects([](ParticleFilterParams& p) { p.motion.translation_fraction = -0.1; });
-  rejects([](ParticleFilterParams& p) {
-    p.motion.rotation_floor_rad = std::numeric_limits<double>::quiet_NaN();
-  });
-  rejects([](ParticleFilterParams& p) { p.resample_threshold = 1.5; });
-  rejects([](ParticleFilterParams& p) { p.alpha_slow = 0.5, p.alpha_fast = 0.1; });
-  rejects([](ParticleFilterParams& p) { p.max_injection_fraction = -0.1; });
-  rejects([](ParticleFilterParams& p) { p.observation_floor_log = 0.0; });
-  rejects([](ParticleFilterParams& p) { p.decorrelation_time_s = -0.1; });
-  rejects([](ParticleFilterParams& p) {
-    p.decorrelation_time_s = std::numeric_limits<double>::infinity();
-  });
-  rejects([](ParticleFilterParams& p) { p.bounds.x_min_m = 4.0; });
-  EXPECT_NO_THROW(ParticleFilter{ParticleFilterParams{}});
+  rejects([](ParticleFilterParams& p) { p.count = 0; }, "count");
+  rejects([](ParticleFilterParams& p) { p.count = -5; }, "count");
+  rejects([](ParticleFilterParams& p) { p.motion.translation_fraction = -0.1; },
+          "translation_fraction");
+  rejects(
+      [](ParticleFilterParams& p) {
+        p.motion.rotation_floor_rad = std::numeric_limits<double>::quiet_NaN();
+      },
+      "rotation_floor_rad");
+  rejects([](ParticleFilterParams& p) { p.resample_threshold = 1.5; }, "resample_threshold");
+  rejects([](ParticleFilterParams& p) { p.alpha_slow = 0.5, p.alpha_fast = 0.1; }, "alpha_slow");
+  rejects([](ParticleFilterParams& p) { p.max_injection_fraction = -0.1; },
+          "max_injection_fraction");
+  rejects([](ParticleFilterParams& p) { p.observation_floor_log = 0.0; }, "observation_floor_log");
+  rejects([](ParticleFilterParams& p) { p.decorrelation_time_s = -0.1; }, "decorrelation_time_s");
+  rejects(
+      [](ParticleFilterParams& p) {
+        p.decorrelation_time_s = std::numeric_limits<double>::infinity();
+      },
+      "decorrelation_time_s");
+  rejects([](ParticleFilterParams& p) { p.bounds.x_min_m = 4.0; }, "bounds");
+  const base::Expected<ParticleFilter> fine = ParticleFilter::create(ParticleFilterParams{});
+  ASSERT_TRUE(fine.ok());
+  EXPECT_EQ(fine.value().particles().size(), 1000u);
+  EXPECT_TRUE(checkFilterParams(ParticleFilterParams{}).ok());
+}
 
+TEST(Degenerate, ABadStartIsRefusedAndChangesNothing) {
   ParticleFilter filter(defaultParams(10, 1));
-  EXPECT_THROW(filter.initialize({0.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}), std::invalid_argument);
-  EXPECT_THROW(filter.initializeUniform({1.0, -1.0, -2.0, 2.0}), std::invalid_argument);
+  ASSERT_TRUE(filter.initialize({1.0, 0.5, 0.2}, {0.1, 0.1, 0.1}));
+  const std::vector<hal::Pose2D> started(filter.particles().begin(), filter.particles().end());
+  const auto unchanged = [&] {
+    for (size_t i = 0; i < started.size(); ++i) {
+      const hal::Pose2D& p = filter.particles()[i];
+      if (p.x_m != started[i].x_m || p.y_m != started[i].y_m || p.theta_rad != started[i].theta_rad)
+        return false;
+    }
+    return true;
+  };
+  EXPECT_FALSE(filter.initialize({0.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}));
+  EXPECT_FALSE(filter.initialize({std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0}, {}));
+  EXPECT_FALSE(filter.initializeUniform({1.0, -1.0, -2.0, 2.0}));
+  EXPECT_FALSE(
+      filter.initializeUniform({-1.0, std::numeric_limits<double>::infinity(), -2.0, 2.0}));
+  EXPECT_TRUE(unchanged());
+  EXPECT_TRUE(filter.initializeUniform({-1.0, 1.0, -2.0, 2.0}));
+  EXPECT_FALSE(unchanged());
 }
 
 TEST(Degenerate, NoObservationsLeavesWeightsUnchanged) {

@@ -10,7 +10,6 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -566,7 +565,7 @@ TEST_F(DetectorTest, ProjectionAgreesWithExpectedView) {
   const hal::CameraPose lens{0.18, 0.0, 0.12};
   const planning::ExpectedView view = planning::expectedView(goal, robot, camera_, lens);
   ASSERT_TRUE(view.visible);
-  const CameraGeometry& g = detector_.geometry();
+  const planning::PinholeCamera& g = detector_.geometry();
   EXPECT_NEAR(g.columnOfBearing(view.bearing_rad), view.center_x_px, 1e-9);
   EXPECT_NEAR(
       g.rowOfElevation(std::atan2(goal.z_m - lens.height_m, view.distance_m), lens.tilt_rad),
@@ -600,15 +599,36 @@ TEST_F(DetectorTest, DetectAllocatesNothing) {
 }
 
 TEST(ObjectDetector, RejectsImpossibleCameras) {
+  const auto refused = [](const hal::CameraIntrinsics& camera, const DetectorParams& params,
+                          const std::string& naming) {
+    const base::Expected<ObjectDetector> d =
+        ObjectDetector::create(LandmarkTable{}, camera, params);
+    ASSERT_FALSE(d.ok()) << naming;
+    EXPECT_NE(d.error().find(naming), std::string::npos) << d.error();
+  };
   hal::CameraIntrinsics camera;
   camera.width_px = 0;
-  EXPECT_THROW(ObjectDetector(LandmarkTable{}, camera), std::invalid_argument);
+  refused(camera, {}, "width_px");
   camera = {};
   camera.fov_vertical_rad = 0.0;
-  EXPECT_THROW(ObjectDetector(LandmarkTable{}, camera), std::invalid_argument);
+  refused(camera, {}, "fields of view");
   DetectorParams params;
   params.size_tolerance = 0.5;
-  EXPECT_THROW(ObjectDetector(LandmarkTable{}, {}, params), std::invalid_argument);
+  refused({}, params, "size_tolerance");
+  EXPECT_TRUE(ObjectDetector::create(LandmarkTable{}, {}).ok());
+}
+
+TEST(ObjectDetector, RejectsATableThatNamesNoLabel) {
+  LandmarkTable table;
+  table.landmarks.push_back({"goal_x", 3.0, 0.0});
+  table.goals.push_back({0, 300, 0.15, 0.8, 0.3});  // colour 300: no label
+  EXPECT_FALSE(checkDetector(table, {}).ok());
+  table.goals.back().color = 2;
+  EXPECT_TRUE(checkDetector(table, {}).ok());
+  table.floor_colors.push_back(-1);
+  const base::Expected<ObjectDetector> d = ObjectDetector::create(table, {});
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().find("floor colour"), std::string::npos) << d.error();
 }
 
 }  // namespace

@@ -14,11 +14,10 @@ autochroma_test(hsm_allocation_tests
   LIBS autochroma_hsm)
 
 # Algorithm 1: the transition table on a mocked context, and the robot context
-# and runner on mocked HAL devices.
+# and runner on mocked HAL devices. (The modules the context adapts are tested
+# with theirs: tests/perception, tests/learning, tests/localization.)
 autochroma_test(color_learning_tests
   SOURCES color_learning_test.cpp robot_context_test.cpp color_learning_diagram_test.cpp
-          candidate_search_test.cpp neighbour_anchor_test.cpp refinement_test.cpp
-          relocalisation_test.cpp valid_check_test.cpp
   LIBS autochroma_color_learning_robot autochroma_world_file)
 target_compile_definitions(color_learning_tests PRIVATE AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -476,7 +476,7 @@ bool goalValid(bool room_patch, double room_fraction) {
   vision::ColorMap map{vision::Quantizer{}, world.colors};
   ColorLearningParams params;
   params.localize = false;
-  params.valid.max_room_fraction = room_fraction;
+  params.candidate.valid.max_room_fraction = room_fraction;
   const hal::Pose2D at{-1.5, 0.0, std::numbers::pi};
   RobotContext ctx{world, {}, params, d.camera, d.legs, d.clock, map, at, 1};
 
@@ -532,7 +532,7 @@ BehindRobot learnGoalBehindRobot(double grow) {
   vision::ColorMap map{vision::Quantizer{}, world.colors};
   ColorLearningParams params;
   params.localize = false;
-  params.occluder_grow = grow;
+  params.candidate.occluder_grow = grow;
   const hal::Pose2D at{-2.0, 0.0, std::numbers::pi};
   RobotContext ctx{world, {}, params, d.camera, d.legs, d.clock, map, at, 1};
 
@@ -566,7 +566,7 @@ TEST_F(RobotContextTest, AnObjectBeforeTheCandidateIsNotSampled) {
   // was learnt from it.
   // The robot hides the goal: too little of it shows to be learnt
   // from this pose, and nothing of the robot is.
-  const BehindRobot hidden = learnGoalBehindRobot(ColorLearningParams{}.occluder_grow);
+  const BehindRobot hidden = learnGoalBehindRobot(ColorLearningParams{}.candidate.occluder_grow);
   EXPECT_EQ(hidden.robot_probability, 0.0);
   EXPECT_FALSE(hidden.found);
   // The control: with nothing hidden, the same frame teaches yellow the robot.

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "support/random_models.hpp"
 
@@ -146,9 +148,16 @@ TEST(ColorMap, UnlearntColoursTakeNoCells) {
 TEST(ColorMap, RejectsMismatchedModelCountAndBadGate) {
   ColorMap map(Quantizer{}, {"a", "b"});
   std::vector<ColorModel> one{gaussian({1, 2, 3}, {1, 1, 1})};
-  EXPECT_THROW(map.update(one, ColorMapParams{}), std::invalid_argument);
+  const base::Status too_few = map.checkUpdate(one, ColorMapParams{});
+  ASSERT_FALSE(too_few.ok());
+  EXPECT_NE(too_few.error().find("one model per colour"), std::string::npos) << too_few.error();
+  std::vector<ColorModel> three(3);
+  EXPECT_FALSE(map.checkUpdate(three, ColorMapParams{}).ok());
   std::vector<ColorModel> two(2);
-  EXPECT_THROW(map.update(two, ColorMapParams{.sigma_gate = 0}), std::invalid_argument);
+  const base::Status no_gate = map.checkUpdate(two, ColorMapParams{.sigma_gate = 0});
+  ASSERT_FALSE(no_gate.ok());
+  EXPECT_NE(no_gate.error().find("sigma_gate"), std::string::npos) << no_gate.error();
+  EXPECT_TRUE(map.checkUpdate(two, ColorMapParams{.sigma_gate = 1}).ok());
   EXPECT_THROW(ColorMap(Quantizer{{9, 7, 7}}, {}), std::invalid_argument);
 }
 

@@ -1,6 +1,6 @@
 // A walk that has lost its pose turns to look at two known landmarks in turn
 // (Algorithm 1 line 7, "monitored using visual input and localization").
-#include "color_learning/relocalisation.hpp"
+#include "perception/relocalisation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "support/default_field.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 namespace {
 
 using autochroma::testing::kBlue;
@@ -97,4 +97,4 @@ TEST(Relocalisation, NoLandmarkInReachMeansWalkingOn) {
 }
 
 }  // namespace
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

@@ -1,8 +1,8 @@
-#include "color_learning/neighbour_anchor.hpp"
+#include "perception/neighbour_anchor.hpp"
 
 #include <cmath>
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 std::optional<ImageOffset> neighbourOffset(const vision::RegionExtractor& regions,
                                            vision::Label color,
@@ -37,4 +37,4 @@ std::optional<ImageOffset> neighbourOffset(const vision::RegionExtractor& region
   return best;
 }
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

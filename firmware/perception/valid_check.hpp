@@ -17,7 +17,7 @@
 #include "vision/label_image.hpp"
 #include "vision/regions.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 struct ValidParams {
   // A region of the colour near the prediction covers at least this share of
@@ -61,4 +61,4 @@ bool paintsTheRoom(const vision::LabelImage& labels, const planning::WorldModel&
                    const hal::CameraIntrinsics& camera, const hal::CameraPose& lens,
                    const ValidParams& params, std::vector<int>& top);
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

@@ -20,7 +20,7 @@
 #include "vision/color_space.hpp"
 #include "vision/label_image.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 // One segmented frame and where the robot believes it was taken from.
 struct SampledFrame {
@@ -46,4 +46,4 @@ void gatherCandidatePixels(const planning::CandidateRegion& candidate,
                            const planning::ImageBox& box, const SampledFrame& seen,
                            const FloorSampling& floor, std::vector<vision::Color3>& out);
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

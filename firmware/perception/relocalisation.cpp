@@ -1,4 +1,4 @@
-#include "color_learning/relocalisation.hpp"
+#include "perception/relocalisation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "hal/pose.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 void knownLandmarks(const perception::LandmarkTable& table, std::span<const bool> known,
                     std::vector<localization::Landmark>& out) {
@@ -89,4 +89,4 @@ double Relocaliser::takeSpentS() {
   return s;
 }
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

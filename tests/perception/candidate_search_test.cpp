@@ -1,13 +1,13 @@
 // TargetRegionFound's visual feedback on synthetic frames: the search finds a
 // uniform object beside a wrong prediction, and finds nothing in a uniform
 // wall, however still its pixels are.
-#include "color_learning/candidate_search.hpp"
+#include "perception/candidate_search.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 namespace {
 
 hal::Frame wall(uint8_t y) {
@@ -220,4 +220,4 @@ TEST(CandidateSearch, AnObjectCutByTheImageSideLeavesTheWallBeyondItsEndOut) {
 }
 
 }  // namespace
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

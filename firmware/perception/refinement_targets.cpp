@@ -1,11 +1,11 @@
-#include "color_learning/refinement.hpp"
+#include "perception/refinement_targets.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "planning/occlusion.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 std::vector<int> refinementCandidates(const planning::WorldModel& world, planning::ColorIndex color,
                                       std::span<const int> tried, const hal::Pose2D& robot) {
@@ -34,4 +34,4 @@ std::vector<int> refinementCandidates(const planning::WorldModel& world, plannin
   return out;
 }
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

@@ -19,7 +19,7 @@
 #include "planning/target_pose.hpp"
 #include "vision/label_image.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 struct CandidateSearchParams {
   // The window reaches this many box widths either side: a beacon's band 0.7 m
@@ -126,4 +126,4 @@ class CandidateSearch {
   std::vector<double> unl_;
 };
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

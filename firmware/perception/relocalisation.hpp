@@ -21,7 +21,7 @@
 #include "localization/particle_filter.hpp"
 #include "perception/landmarks.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 struct RelocaliseParams {
   double lost_spread_m = 0.3;    // a walk turns to a landmark beyond this spread
@@ -71,4 +71,4 @@ class Relocaliser {
   double spent_s_ = 0.0;
 };
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

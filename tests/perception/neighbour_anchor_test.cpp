@@ -1,13 +1,13 @@
 // The known neighbour that anchors a candidate's prediction: found where the
 // pose's error moved it, of its size, within reach.
-#include "color_learning/neighbour_anchor.hpp"
+#include "perception/neighbour_anchor.hpp"
 
 #include <gtest/gtest.h>
 
 #include "vision/label_image.hpp"
 #include "vision/regions.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 namespace {
 
 constexpr vision::Label kYellow = 1;
@@ -88,4 +88,4 @@ TEST_F(NeighbourAnchorTest, ABandCutByTheBorderIsCentredOnWhatShows) {
 }
 
 }  // namespace
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

@@ -1,9 +1,9 @@
-#include "color_learning/valid_check.hpp"
+#include "perception/valid_check.hpp"
 
 #include <algorithm>
 #include <cstddef>
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 int countInBox(const vision::LabelImage& labels, const planning::ImageBox& box,
                vision::Label label) {
@@ -79,4 +79,4 @@ bool paintsTheRoom(const vision::LabelImage& labels, const planning::WorldModel&
   return painted > params.max_room_fraction * room + params.room_slack_px;
 }
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

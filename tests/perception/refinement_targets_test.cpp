@@ -1,6 +1,6 @@
 // Which objects a valid histogram is refined from (Algorithm 1 line 15 over
 // more than one object), on corridor 1's world model.
-#include "color_learning/refinement.hpp"
+#include "perception/refinement_targets.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "planning/world_file.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 namespace {
 
 class RefinementTest : public ::testing::Test {
@@ -78,4 +78,4 @@ TEST_F(RefinementTest, PinkGoesOnToTheOtherBeaconsPinkBands) {
 }
 
 }  // namespace
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

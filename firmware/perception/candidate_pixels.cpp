@@ -1,4 +1,4 @@
-#include "color_learning/candidate_pixels.hpp"
+#include "perception/candidate_pixels.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -6,7 +6,7 @@
 #include "planning/floor_geometry.hpp"
 #include "vision/color_map.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 namespace {
 
 bool inside(const planning::ImageBox& b, int x, int y) {
@@ -67,4 +67,4 @@ void gatherCandidatePixels(const planning::CandidateRegion& candidate,
   if (candidate.on_floor) gatherSameColorWalls(candidate, seen, floor, out);
 }
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

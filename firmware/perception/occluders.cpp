@@ -1,10 +1,10 @@
-#include "color_learning/occluders.hpp"
+#include "perception/occluders.hpp"
 
 #include <algorithm>
 
 #include "planning/occlusion.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 void hideObjectsBefore(const planning::WorldModel& world,
                        const planning::CandidateRegion& candidate,
@@ -28,4 +28,4 @@ void hideObjectsBefore(const planning::WorldModel& world,
   }
 }
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

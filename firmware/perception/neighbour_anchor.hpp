@@ -17,7 +17,7 @@
 #include "planning/target_pose.hpp"
 #include "vision/regions.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 struct AnchorParams {
   // The neighbour is looked for this share of the image width either side of
@@ -44,4 +44,4 @@ std::optional<ImageOffset> neighbourOffset(const vision::RegionExtractor& region
                                            const hal::CameraIntrinsics& camera,
                                            const AnchorParams& params = {});
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

@@ -1,9 +1,9 @@
-#include "color_learning/candidate_search.hpp"
+#include "perception/candidate_search.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 void CandidateSearch::prepare(const hal::FrameView& frame, const vision::LabelImage& labels) {
   w_ = frame.width_px;
@@ -198,4 +198,4 @@ CandidateMatch CandidateSearch::refine(const planning::ImageBox& predicted,
   return best;
 }
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

@@ -16,7 +16,7 @@
 #include "hal/pose.hpp"
 #include "planning/world_model.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 // The regions of `color` that another region stacked with them needs, other
 // than those in `tried`, nearest to `robot` first. Floors and faces are
@@ -24,4 +24,4 @@ namespace autochroma::color_learning {
 std::vector<int> refinementCandidates(const planning::WorldModel& world, planning::ColorIndex color,
                                       std::span<const int> tried, const hal::Pose2D& robot);
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

@@ -14,7 +14,7 @@
 #include "vision/color_map.hpp"
 #include "vision/label_image.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 
 // The label hidden pixels get: no colour has it.
 inline constexpr vision::Label kHidden = vision::kMaxColors;
@@ -31,4 +31,4 @@ void hideObjectsBefore(const planning::WorldModel& world,
                        const hal::CameraIntrinsics& camera, const hal::CameraPose& lens,
                        double margin_m, double grow, vision::LabelImage& labels);
 
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception

@@ -1,6 +1,6 @@
 // Valid() on hand-drawn label images: a region shaped like the object passes;
 // a model that also labels the wall, or the room, does not.
-#include "color_learning/valid_check.hpp"
+#include "perception/valid_check.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include "vision/color_map.hpp"
 #include "vision/regions.hpp"
 
-namespace autochroma::color_learning {
+namespace autochroma::perception {
 namespace {
 
 constexpr int kWidth = 208;
@@ -140,4 +140,4 @@ TEST(ValidCheck, AnObjectsColourOverTheRoomPaintsIt) {
 }
 
 }  // namespace
-}  // namespace autochroma::color_learning
+}  // namespace autochroma::perception
