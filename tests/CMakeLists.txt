@@ -35,6 +35,7 @@ autochroma_test(regions_allocation_tests
 
 autochroma_test(learning_tests
   SOURCES learning/goodness_of_fit_test.cpp learning/color_learner_test.cpp
+          learning/color_ledger_test.cpp
   LIBS autochroma_learning)
 
 autochroma_test(app_tests

@@ -1,6 +1,6 @@
 // learnColor (Algorithm 1 lines 10-16: PossibleGaussianFit, then a Gaussian or
-// a histogram) and selectCandidatePixels (which region pixels are worth
-// learning from).
+// a histogram), the same steps one at a time as the robot takes them, and
+// selectCandidatePixels (which region pixels are worth learning from).
 #include "learning/color_learner.hpp"
 
 #include <gmock/gmock.h>
@@ -147,6 +147,71 @@ TEST(LearnColor, IsReproducibleForASeed) {
   EXPECT_EQ(x.fit.p_value, y.fit.p_value);
   EXPECT_EQ(x.fit.distance, y.fit.distance);
   EXPECT_EQ(x.model.index(), y.model.index());
+}
+
+// The Algorithm 1 machine takes the steps one state at a time (FitTest,
+// LearnGaussian or LearnHistogram): taken so, they learn what learnColor does.
+TEST(LearnerSteps, OneAtATimeTheyLearnWhatLearnColorLearns) {
+  base::Random data(41);
+  for (const auto& samples :
+       {gaussianPixels(data, kN, {120, 100, 150}, 4.0), twoModePixels(data, kN, 4.0)}) {
+    base::Random a(7);
+    base::Random b(7);
+    const ColorLearnerParams params;
+    const LearnedColor whole = learnColor(samples, params, a);
+    const GoodnessOfFitResult fit = possibleGaussianFit(samples, params, b);
+    EXPECT_EQ(fit.p_value, whole.fit.p_value);
+    ASSERT_EQ(gaussianFits(fit, params), whole.gaussian_fit);
+    if (whole.gaussian_fit) {
+      const vision::GaussianModel g = learnGaussParams(samples);
+      const auto& w = std::get<vision::GaussianModel>(whole.model);
+      EXPECT_EQ(g.mean(), w.mean());
+      EXPECT_EQ(g.count(), w.count());
+    } else {
+      const vision::HistogramModel h = learnHistVals(samples, params);
+      const auto& w = std::get<vision::HistogramModel>(whole.model);
+      EXPECT_EQ(h.total(), w.total());
+      EXPECT_EQ(h.probability(samples[0]), w.probability(samples[0]));
+    }
+    EXPECT_EQ(peek(a), peek(b)) << "the same draws";
+  }
+}
+
+TEST(LearnerSteps, TheBaselinesAnswerByTheirPolicyWhateverTheThreshold) {
+  base::Random data(21);
+  const auto samples = twoModePixels(data, kN, 4.0);
+  base::Random rng(22);
+  ColorLearnerParams params;
+  params.p_threshold = 0.0;  // the hybrid would now take anything for a Gaussian
+  params.policy = ModelPolicy::kAllHist;
+  const GoodnessOfFitResult hist = possibleGaussianFit(samples, params, rng);
+  EXPECT_EQ(hist.p_value, 0.0);
+  EXPECT_FALSE(gaussianFits(hist, params));
+  EXPECT_EQ(recordedPValue(hist, params), -1.0) << "no test, no p-value on record";
+  params.policy = ModelPolicy::kAllGauss;
+  params.p_threshold = 1.0;
+  const GoodnessOfFitResult gauss = possibleGaussianFit(samples, params, rng);
+  EXPECT_EQ(gauss.p_value, 1.0);
+  EXPECT_TRUE(gaussianFits(gauss, params));
+  EXPECT_EQ(recordedPValue(gauss, params), -1.0);
+  params.policy = ModelPolicy::kGaussHist;
+  params.p_threshold = 0.05;
+  const GoodnessOfFitResult tested = possibleGaussianFit(samples, params, rng);
+  EXPECT_LT(tested.p_value, 0.05) << "two modes";
+  EXPECT_FALSE(gaussianFits(tested, params));
+  EXPECT_EQ(recordedPValue(tested, params), tested.p_value);
+}
+
+TEST(LearnerSteps, AddHistValsUpdatesTheHistogramItIsGiven) {
+  base::Random data(51);
+  const auto first = gaussianPixels(data, kN, {120, 100, 150}, 3.0);
+  const auto second = gaussianPixels(data, kN, {60, 140, 90}, 3.0);
+  vision::HistogramModel h = learnHistVals(first, ColorLearnerParams{});
+  ASSERT_EQ(h.probability(second[0]), 0.0);
+  addHistVals(h, second);
+  EXPECT_EQ(h.total(), 2 * kN);
+  EXPECT_GT(h.probability(second[0]), 0.0);
+  EXPECT_GT(h.probability(first[0]), 0.0);
 }
 
 // A map of the default 7-bit quantiser with two colours, and one known Gaussian
