@@ -47,18 +47,8 @@ std::vector<vision::Color3> selectCandidatePixels(std::span<const vision::Color3
 
 GoodnessOfFitResult possibleGaussianFit(std::span<const vision::Color3> samples,
                                         const ColorLearnerParams& params, base::Random& rng) {
-  GoodnessOfFitResult forced;
-  switch (params.policy) {
-    case ModelPolicy::kGaussHist:
-      return GoodnessOfFit(params.fit).test(samples, rng);
-    case ModelPolicy::kAllGauss:
-      forced.p_value = 1.0;
-      return forced;
-    case ModelPolicy::kAllHist:
-      forced.p_value = 0.0;
-      return forced;
-  }
-  return forced;
+  if (params.policy != ModelPolicy::kGaussHist) return {};
+  return GoodnessOfFit(params.fit).test(samples, rng);
 }
 
 bool gaussianFits(const GoodnessOfFitResult& fit, const ColorLearnerParams& params) {

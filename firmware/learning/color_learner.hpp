@@ -66,12 +66,12 @@ std::vector<vision::Color3> selectCandidatePixels(std::span<const vision::Color3
 // takes them in one go.
 //
 // PossibleGaussianFit (line 10) under params.policy: Algorithm 2 for the
-// hybrid. The baselines run no test and answer through a p-value that forces
-// their choice: 1 for AllGauss, 0 for AllHist.
+// hybrid. The baselines run no test (and draw nothing from `rng`): their
+// result is an untouched GoodnessOfFitResult.
 GoodnessOfFitResult possibleGaussianFit(std::span<const vision::Color3> samples,
                                         const ColorLearnerParams& params, base::Random& rng);
-// Whether that answer is a Gaussian: p >= p_threshold for the hybrid; the
-// baselines' by their policy, whatever the threshold.
+// Whether the answer is a Gaussian: p >= p_threshold for the hybrid; for the
+// baselines their policy, whatever the result and the threshold.
 bool gaussianFits(const GoodnessOfFitResult& fit, const ColorLearnerParams& params);
 // The p-value a colour's record shows: the test's, or -1 for the baselines,
 // which run none.

@@ -37,8 +37,8 @@ struct FloorSampling {
   const planning::WorldModel& world;
   std::span<const planning::CandidateRegion> floor_paint;  // floors and markings
   std::span<const planning::Obstacle> occluders;           // standing objects
-  double margin_m = 0.15;                                  // ColorLearningParams::floor_margin_m
-  double wall_exclusion_grow = 1.5;  // ColorLearningParams::wall_sample_exclusion
+  double margin_m = 0.15;                                  // CandidateTrackerParams::floor_margin_m
+  double wall_exclusion_grow = 1.5;  // CandidateTrackerParams::wall_sample_exclusion
 };
 
 // Replaces `out` with the candidate's pixels inside `box` of `seen`.

@@ -16,9 +16,11 @@
 // Valid() (valid_check.hpp) looks where visual feedback last found the object,
 // not where the pose alone puts it: a few degrees of heading error move a band
 // 0.7 m away by more than its own width, and the model learnt there is right.
-// It is evaluated when asked, on the frame track() was last given, and once
-// per frame: the machine asks only in Validating (and, refining, while it
-// walks), not every frame.
+// It is evaluated when asked, of the frame track() was last given, with the
+// feedback of the frames before it, and at most once a frame: the machine
+// asks on its first frame in Validating, while it walks to a candidate of a
+// colour it is refining, and when Time[Color] ends a colour between learning
+// and validation; not every frame.
 #pragma once
 
 #include <cstddef>

@@ -122,6 +122,7 @@ class RobotContext final : public ColorLearningContext {
   size_t station() const { return station_; }
   size_t observedCount() const { return observed_.size(); }
   const std::vector<vision::ColorModel>& models() const { return ledger_.models(); }
+  // The last Algorithm 2 result; the baselines run none (it is left untouched).
   const learning::GoodnessOfFitResult& lastFit() const { return fit_; }
   const ColorRecord& record(int color) const { return ledger_.record(color); }
   bool learnt(int color) const { return ledger_.isKnown(color); }

@@ -184,14 +184,17 @@ TEST(LearnerSteps, TheBaselinesAnswerByTheirPolicyWhateverTheThreshold) {
   ColorLearnerParams params;
   params.p_threshold = 0.0;  // the hybrid would now take anything for a Gaussian
   params.policy = ModelPolicy::kAllHist;
+  const uint64_t before = peek(rng);
   const GoodnessOfFitResult hist = possibleGaussianFit(samples, params, rng);
-  EXPECT_EQ(hist.p_value, 0.0);
+  EXPECT_EQ(peek(rng), before) << "no test: no draws";
+  EXPECT_EQ(hist.bins_per_channel, 0) << "untouched";
   EXPECT_FALSE(gaussianFits(hist, params));
   EXPECT_EQ(recordedPValue(hist, params), -1.0) << "no test, no p-value on record";
   params.policy = ModelPolicy::kAllGauss;
   params.p_threshold = 1.0;
-  const GoodnessOfFitResult gauss = possibleGaussianFit(samples, params, rng);
-  EXPECT_EQ(gauss.p_value, 1.0);
+  GoodnessOfFitResult gauss = possibleGaussianFit(samples, params, rng);
+  EXPECT_EQ(gauss.bins_per_channel, 0);
+  gauss.p_value = 0.0;  // whatever it says
   EXPECT_TRUE(gaussianFits(gauss, params));
   EXPECT_EQ(recordedPValue(gauss, params), -1.0);
   params.policy = ModelPolicy::kGaussHist;
