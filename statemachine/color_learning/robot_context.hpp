@@ -30,6 +30,7 @@
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
 #include "hal/joints.hpp"
+#include "learning/color_learner.hpp"
 #include "learning/color_ledger.hpp"
 #include "learning/goodness_of_fit.hpp"
 #include "localization/particle_filter.hpp"
