@@ -1,4 +1,4 @@
-// The command line of autochroma-gs (ARCHITECTURE.md):
+// The command line of autochroma-gs (docs/architecture.md):
 //   autochroma-gs [URL] [--headless] [--record FILE.tlog] [--export DIR] [--key-file F]
 //                 [--speed X] [--lost-after S] [--exit-after S] [--exit-idle S]
 // URL defaults to udp-listen://:14550; replay:FILE.tlog replays a capture.

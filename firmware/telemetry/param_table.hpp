@@ -1,4 +1,4 @@
-// One table of every tunable (STYLE.md: parameters live in one table, each with
+// One table of every tunable (parameters live in one table, each with
 // a name, unit, range and default), bound to the fields the code really reads,
 // so a set is seen by the next reader of that field without a second copy.
 //

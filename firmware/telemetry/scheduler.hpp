@@ -1,5 +1,5 @@
 // Fits telemetry into a link of a given rate without ever blocking the control
-// loop (ARCHITECTURE.md, reliability rules).
+// loop (docs/architecture.md).
 //
 // Messages wait in one queue per priority (traffic_kind.hpp). poll() writes
 // frames, highest priority first, while the link takes them and a token bucket

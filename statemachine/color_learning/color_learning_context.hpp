@@ -1,6 +1,6 @@
 // What the Algorithm 1 machine asks of the robot: one abstract interface, so
 // that tests mock it, force a state, send one event and assert the next state
-// and the calls (STYLE.md). The robot's implementation (over the HAL, the
+// and the calls. The robot's implementation (over the HAL, the
 // planner, the learner and the colour map) lives beside the application.
 #pragma once
 

@@ -1,4 +1,4 @@
-// A hierarchical state machine engine with QP semantics (see ARCHITECTURE.md,
+// A hierarchical state machine engine with QP semantics (see docs/architecture.md,
 // "The HSM engine is our own"):
 //   - states with a parent, entry and exit actions and an initial child;
 //   - a transition table of {source, event, guard, action, target}; an event the

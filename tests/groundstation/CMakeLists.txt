@@ -20,7 +20,7 @@ target_compile_definitions(groundstation_tests PRIVATE
 add_dependencies(groundstation_tests autochroma autochroma-gs)
 
 # The ground station depends on the wire, the links and vision only
-# (ARCHITECTURE.md): gs_link_deps fails when autochroma-gs reaches any other
+# (docs/architecture.md): gs_link_deps fails when autochroma-gs reaches any other
 # of our targets through its link dependencies, naming the target and who
 # links it. gs_link_deps_catches_forbidden proves the check can fail.
 include(${CMAKE_CURRENT_SOURCE_DIR}/link_deps.cmake)

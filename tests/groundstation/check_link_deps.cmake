@@ -23,7 +23,7 @@ foreach(target IN LISTS REQUIRED)
 endforeach()
 if(forbidden)
   message(FATAL_ERROR "${ROOT} may link only proto/, hal/linux and vision targets "
-                      "(ARCHITECTURE.md), but reaches:${forbidden}")
+                      "(docs/architecture.md), but reaches:${forbidden}")
 endif()
 list(LENGTH reached count)
 message(STATUS "${ROOT}: ${count} link dependencies, all allowed")

@@ -1,4 +1,4 @@
-// "Classifiers end as lookup tables" (docs: ARCHITECTURE.md): at run time a
+// "Classifiers end as lookup tables" (docs/architecture.md): at run time a
 // free-space classifier is a table indexed directly by the camera's YCbCr
 // bytes, so a pixel costs one load and no colour conversion.
 //

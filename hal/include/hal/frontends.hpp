@@ -1,5 +1,5 @@
 // Front-ends own the checks on what devices report and accept, once, for every
-// backend (STYLE.md: ArduPilot's sensor front-ends). Backends only fill data.
+// backend (as ArduPilot's sensor front-ends do). Backends only fill data.
 #pragma once
 
 #include <algorithm>
