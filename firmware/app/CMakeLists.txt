@@ -60,41 +60,10 @@ add_library(autochroma_backends_none STATIC no_backends.cpp)
 target_link_libraries(autochroma_backends_none PRIVATE autochroma_run
                       autochroma_options)
 
-# --- The simulator side: the sim HAL's runs, their ground truth and judging.
+# --- The simulator side (sim/): the sim HAL's runs, their ground truth and
+# judging, and the lab's commands. Nothing above includes a header from it.
 if(AUTOCHROMA_WITH_SIM OR AUTOCHROMA_BUILD_TESTS OR AUTOCHROMA_BUILD_BENCH)
-  add_library(autochroma_sim_run STATIC sim_learning_run.cpp sim_run_backend.cpp evaluation.cpp
-                                        localization_test.cpp run_report.cpp run_trace.cpp)
-  target_link_libraries(autochroma_sim_run
-    PUBLIC autochroma_run autochroma_sim autochroma_perception autochroma_image_io
-    PRIVATE autochroma_options)
-
-  # `freespace` and `experiment freespace`: seed 001 in the simulator (issue 7).
-  find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
-  add_library(autochroma_sim_freespace STATIC sim_freespace_run.cpp freespace_report.cpp
-                                              freespace_pictures.cpp freespace_sweep.cpp
-                                              freespace_plots.cpp freespace_experiment.cpp)
-  target_link_libraries(autochroma_sim_freespace
-    PUBLIC autochroma_freespace_run autochroma_sim autochroma_world_file autochroma_image_io
-           autochroma_run
-    PRIVATE OpenCV::imgproc autochroma_options)
-
-  add_library(autochroma_backends_sim STATIC sim_backends.cpp freespace_command.cpp)
-  target_link_libraries(autochroma_backends_sim
-    PUBLIC autochroma_sim_run autochroma_sim_freespace autochroma_freespace_telemetry
-    PRIVATE autochroma_options)
-
-  # The experiments' tables, apart so that tests check their arithmetic.
-  add_library(autochroma_experiment_tables STATIC experiment_tables.cpp)
-  target_link_libraries(autochroma_experiment_tables PUBLIC autochroma_sim_run
-                        PRIVATE autochroma_options)
-
-  find_package(Threads REQUIRED)  # experiment --jobs
-  add_executable(autochroma-lab lab_main.cpp experiment_command.cpp render_command.cpp
-                                vision_demo.cpp)
-  target_link_libraries(autochroma-lab PRIVATE autochroma_app_support autochroma_sim_run
-                        autochroma_experiment_tables autochroma_sim_freespace
-                        autochroma_learning autochroma_image_io autochroma_sim
-                        autochroma_world_file Threads::Threads autochroma_options)
+  add_subdirectory(sim)
 endif()
 
 add_executable(autochroma main.cpp)

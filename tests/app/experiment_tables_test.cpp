@@ -1,6 +1,6 @@
 // The experiment tables' arithmetic on made-up runs: success rates, means and
 // standard deviations, worst and best, and the ground-truth baseline.
-#include "app/experiment_tables.hpp"
+#include "app/sim/experiment_tables.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // free-space machine collects, labels, trains, validates and publishes. Judged
 // against the laser's labels (the paper's measure) and the renderer's ground
 // truth, and then as a camera-only robot that loads the saved model.
-#include "app/sim_freespace_run.hpp"
+#include "app/sim/sim_freespace_run.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

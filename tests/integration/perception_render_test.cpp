@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "app/evaluation.hpp"
+#include "app/sim/evaluation.hpp"
 #include "perception/landmarks.hpp"
 #include "perception/object_detector.hpp"
 #include "sim/renderer.hpp"

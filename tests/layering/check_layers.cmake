@@ -260,6 +260,17 @@ foreach(folder IN LISTS folders)
   endforeach()
 endforeach()
 
+# --- Check 3: the firmware side of the app layer (firmware/app, not its sim/)
+# includes nothing of the simulator's: the run loop takes a RobotHal.
+file(GLOB firmware_app ${SOURCE_DIR}/firmware/app/*.cpp ${SOURCE_DIR}/firmware/app/*.hpp)
+foreach(src IN LISTS firmware_app)
+  file(STRINGS ${src} includes REGEX "^#include \"(sim|app/sim)/")
+  foreach(inc IN LISTS includes)
+    file(RELATIVE_PATH rel ${SOURCE_DIR} ${src})
+    list(APPEND problems "${rel}: ${inc}: the firmware side includes the simulator's")
+  endforeach()
+endforeach()
+
 list(REMOVE_DUPLICATES problems)
 list(LENGTH problems count)
 if(count GREATER 0)

@@ -11,7 +11,7 @@
 #include <set>
 #include <thread>
 
-#include "app/sim_learning_run.hpp"
+#include "app/sim/sim_learning_run.hpp"
 #include "app/run_telemetry.hpp"
 #include "base/atomic_file.hpp"
 #include "link/tlog.hpp"

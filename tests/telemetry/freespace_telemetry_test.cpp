@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/sim_freespace_run.hpp"
+#include "app/sim/sim_freespace_run.hpp"
 #include "free_space/free_space_machine.hpp"
 #include "world/world_file.hpp"
 #include "telemetry_test_support.hpp"

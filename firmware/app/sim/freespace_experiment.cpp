@@ -1,4 +1,4 @@
-#include "app/freespace_experiment.hpp"
+#include "app/sim/freespace_experiment.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,9 +9,9 @@
 #include <thread>
 #include <vector>
 
-#include "app/freespace_plots.hpp"
-#include "app/freespace_sweep.hpp"
-#include "app/sim_freespace_run.hpp"
+#include "app/sim/freespace_plots.hpp"
+#include "app/sim/freespace_sweep.hpp"
+#include "app/sim/sim_freespace_run.hpp"
 #include "base/atomic_file.hpp"
 #include "freespace/laser_labeler.hpp"
 #include "vision/image_io.hpp"

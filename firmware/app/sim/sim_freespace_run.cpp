@@ -1,11 +1,11 @@
-#include "app/sim_freespace_run.hpp"
+#include "app/sim/sim_freespace_run.hpp"
 
 #include <cmath>
 #include <vector>
 
 #include "freespace/laser_labeler.hpp"
-#include "world/world_file.hpp"
 #include "sim/wheeled_robot_hal.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

@@ -1,4 +1,4 @@
-#include "app/sim_learning_run.hpp"
+#include "app/sim/sim_learning_run.hpp"
 
 #include <utility>
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/localization_test.hpp"
+#include "app/sim/localization_test.hpp"
 #include "learning/color_learner.hpp"
 
 namespace autochroma::app {

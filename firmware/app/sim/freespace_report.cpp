@@ -1,4 +1,4 @@
-#include "app/freespace_report.hpp"
+#include "app/sim/freespace_report.hpp"
 
 #include <cstdio>
 

@@ -20,12 +20,12 @@
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
 #include "app/data_path.hpp"
-#include "app/evaluation.hpp"
-#include "app/experiment_tables.hpp"
-#include "app/freespace_experiment.hpp"
-#include "app/localization_test.hpp"
-#include "app/run_report.hpp"
-#include "app/sim_learning_run.hpp"
+#include "app/sim/evaluation.hpp"
+#include "app/sim/experiment_tables.hpp"
+#include "app/sim/freespace_experiment.hpp"
+#include "app/sim/localization_test.hpp"
+#include "app/sim/run_report.hpp"
+#include "app/sim/sim_learning_run.hpp"
 #include "world/world_file.hpp"
 
 namespace autochroma::app {

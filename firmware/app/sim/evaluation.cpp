@@ -1,4 +1,4 @@
-#include "app/evaluation.hpp"
+#include "app/sim/evaluation.hpp"
 
 #include <algorithm>
 #include <cmath>

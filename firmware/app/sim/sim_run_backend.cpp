@@ -1,18 +1,18 @@
-#include "app/sim_run_backend.hpp"
+#include "app/sim/sim_run_backend.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 
-#include "app/evaluation.hpp"
-#include "app/localization_test.hpp"
-#include "app/run_report.hpp"
-#include "app/run_trace.hpp"
-#include "app/sim_learning_run.hpp"
-#include "world/world_file.hpp"
+#include "app/sim/evaluation.hpp"
+#include "app/sim/localization_test.hpp"
+#include "app/sim/run_report.hpp"
+#include "app/sim/run_trace.hpp"
+#include "app/sim/sim_learning_run.hpp"
 #include "vision/image_io.hpp"
 #include "vision/segmentation.hpp"
 #include "vision/visualize.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

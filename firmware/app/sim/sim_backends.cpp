@@ -2,7 +2,7 @@
 // default): `run` runs on the simulated robot unless told otherwise.
 #include "app/commands.hpp"
 #include "app/run_backend.hpp"
-#include "app/sim_run_backend.hpp"
+#include "app/sim/sim_run_backend.hpp"
 
 namespace autochroma::app {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "app/evaluation.hpp"
 #include "app/learning_run.hpp"
-#include "app/localization_test.hpp"
 #include "app/run_output.hpp"
+#include "app/sim/evaluation.hpp"
+#include "app/sim/localization_test.hpp"
 #include "base/expected.hpp"
 
 namespace autochroma::app {

@@ -1,9 +1,9 @@
-#include "app/experiment_tables.hpp"
+#include "app/sim/experiment_tables.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "app/run_report.hpp"
+#include "app/sim/run_report.hpp"
 
 namespace autochroma::app {
 

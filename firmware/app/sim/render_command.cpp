@@ -10,7 +10,6 @@
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
 #include "app/data_path.hpp"
-#include "world/world_file.hpp"
 #include "sim/renderer.hpp"
 #include "vision/image_io.hpp"
 #include "vision/visualize.hpp"

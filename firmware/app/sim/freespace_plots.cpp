@@ -1,4 +1,4 @@
-#include "app/freespace_plots.hpp"
+#include "app/sim/freespace_plots.hpp"
 
 #include <algorithm>
 #include <cmath>

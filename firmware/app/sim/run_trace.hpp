@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/sim_learning_run.hpp"
+#include "app/sim/sim_learning_run.hpp"
 #include "base/expected.hpp"
 #include "planning/world_model.hpp"
 

@@ -1,10 +1,10 @@
-#include "app/localization_test.hpp"
+#include "app/sim/localization_test.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "app/evaluation.hpp"
+#include "app/sim/evaluation.hpp"
 #include "localization/particle_filter.hpp"
 #include "perception/landmark_localiser.hpp"
 #include "perception/landmarks.hpp"

@@ -1,4 +1,4 @@
-#include "app/freespace_pictures.hpp"
+#include "app/sim/freespace_pictures.hpp"
 
 #include <algorithm>
 

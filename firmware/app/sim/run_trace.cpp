@@ -1,4 +1,4 @@
-#include "app/run_trace.hpp"
+#include "app/sim/run_trace.hpp"
 
 #include <algorithm>
 #include <cmath>

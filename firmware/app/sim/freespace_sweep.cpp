@@ -1,4 +1,4 @@
-#include "app/freespace_sweep.hpp"
+#include "app/sim/freespace_sweep.hpp"
 
 #include "freespace/classifier/pixel_classifier.hpp"
 #include "freespace/classifier/threshold_sweep.hpp"

@@ -1,4 +1,4 @@
-#include "app/run_report.hpp"
+#include "app/sim/run_report.hpp"
 
 #include <cstdio>
 #include <span>
