@@ -1,5 +1,6 @@
 // The firmware built without the simulator (AUTOCHROMA_WITH_SIM=OFF, for
-// packages): no backend yet until a robot's devices are described (issue 24).
+// packages): no backend until a robot description can name its devices
+// (issue 24), so `run` says there is none and exits 2.
 #include "app/commands.hpp"
 #include "app/run_backend.hpp"
 

@@ -125,8 +125,9 @@ std::vector<ExperimentRow> runAll(const std::vector<ExperimentJob>& jobs, int th
 
 // A trial that failed (a world that does not load, a scene that does not
 // build) is no result: the tables are written only when some trial ran, and
-// any failure makes the command fail, naming the first.
-bool reportFailures(const std::vector<ExperimentRow>& rows) {
+// any failure makes the command fail. Prints how many failed and the first
+// one's reason; returns how many.
+size_t reportFailures(const std::vector<ExperimentRow>& rows) {
   size_t failed = 0;
   const ExperimentRow* first = nullptr;
   for (const ExperimentRow& r : rows) {
@@ -134,14 +135,10 @@ bool reportFailures(const std::vector<ExperimentRow>& rows) {
     ++failed;
     if (first == nullptr) first = &r;
   }
-  if (failed == 0) return false;
-  std::fprintf(stderr, "autochroma-lab experiment: %zu of %zu trials failed; the first: %s: %s\n",
-               failed, rows.size(), first->job.world_path.c_str(), first->error.c_str());
-  return true;
-}
-
-bool allFailed(const std::vector<ExperimentRow>& rows) {
-  return std::none_of(rows.begin(), rows.end(), [](const ExperimentRow& r) { return r.ok; });
+  if (failed > 0)
+    std::fprintf(stderr, "autochroma-lab experiment: %zu of %zu trials failed; the first: %s: %s\n",
+                 failed, rows.size(), first->job.world_path.c_str(), first->error.c_str());
+  return failed;
 }
 
 int table1(const std::string& worlds, const std::string& out, int trials, int jobs) {
@@ -157,8 +154,8 @@ int table1(const std::string& worlds, const std::string& out, int trials, int jo
     }
   }
   const std::vector<ExperimentRow> rows = runAll(list, jobs);
-  const bool failures = reportFailures(rows);
-  if (allFailed(rows)) return 1;
+  const size_t failed = reportFailures(rows);
+  if (failed == rows.size()) return 1;
   const auto [md, csv] = table1Tables({std::begin(names), std::end(names)},
                                       {std::begin(policies), std::end(policies)}, rows, trials);
   for (const auto& [path, text] :
@@ -170,7 +167,7 @@ int table1(const std::string& worlds, const std::string& out, int trials, int jo
     }
   }
   std::fputs(md.c_str(), stdout);
-  return failures ? 1 : 0;
+  return failed > 0 ? 1 : 0;
 }
 
 int table2(const std::string& worlds, const std::string& out, int trials, int jobs) {
@@ -193,8 +190,8 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
     }
   }
   const std::vector<ExperimentRow> rows = runAll(list, jobs);
-  const bool failures = reportFailures(rows);
-  if (allFailed(rows)) return 1;
+  const size_t failed = reportFailures(rows);
+  if (failed == rows.size()) return 1;
   std::vector<std::string> names;
   for (const std::string& c : configs)
     names.push_back(std::filesystem::path(c).stem().string());
@@ -208,7 +205,7 @@ int table2(const std::string& worlds, const std::string& out, int trials, int jo
     }
   }
   std::fputs(md.c_str(), stdout);
-  return failures ? 1 : 0;
+  return failed > 0 ? 1 : 0;
 }
 
 }  // namespace
