@@ -26,7 +26,7 @@ set(layer_halproto autochroma_hal autochroma_proto autochroma_link autochroma_wi
     autochroma_sim autochroma_hal_linux)
 set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning autochroma_planning
     autochroma_world_model autochroma_candidate_tracking autochroma_geometric_recovery
-    autochroma_world_file autochroma_world autochroma_localization autochroma_perception
+    autochroma_world_file autochroma_world autochroma_robot_file autochroma_localization autochroma_perception
     autochroma_vision_wire autochroma_telemetry autochroma_freespace
     autochroma_freespace_trainer autochroma_freespace_classifier)
 set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color_learning_robot
@@ -179,6 +179,7 @@ set(module_vision autochroma_vision autochroma_image_io autochroma_vision_wire)
 set(module_learning autochroma_learning)
 set(module_planning autochroma_planning autochroma_world_model)
 set(module_world autochroma_world autochroma_world_file)
+set(module_robot autochroma_robot_file)
 set(module_localization autochroma_localization)
 set(module_perception autochroma_perception autochroma_candidate_tracking autochroma_geometric_recovery)
 set(module_telemetry autochroma_telemetry)
@@ -206,7 +207,7 @@ set(owners_statemachine/hsm ${module_hsm})
 set(owners_statemachine/color_learning ${module_color_learning})
 set(owners_statemachine/free_space ${module_free_space})
 set(owners_groundstation autochroma_gs_core autochroma-gs)
-foreach(extra IN ITEMS world)
+foreach(extra IN ITEMS world robot)
   if(IS_DIRECTORY ${SOURCE_DIR}/firmware/${extra})
     list(APPEND folders firmware/${extra})
     set(owners_firmware/${extra} ${module_${extra}})
