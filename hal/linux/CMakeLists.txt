@@ -23,3 +23,25 @@ target_include_directories(autochroma_hal_linux PUBLIC ${PROJECT_SOURCE_DIR}/hal
 target_link_libraries(autochroma_hal_linux
   PUBLIC autochroma_hal autochroma_base
   PRIVATE autochroma_options PkgConfig::SERIALPORT)
+
+# The real cameras (docs/cameras.md): YUYV to YCbCr, a V4L2 camera through
+# OpenCV's videoio (behind the CaptureDevice seam tests fake), a video or
+# image sequence played as a camera, and the factory a robot description's
+# camera goes through. A library of its own so that the ground station, which
+# links the byte links above, does not pull in videoio.
+find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs videoio)
+add_library(autochroma_hal_linux_camera STATIC
+  yuyv.cpp
+  capture_device.cpp
+  camera_settings.cpp
+  real_camera.cpp
+  opencv_capture_device.cpp
+  v4l2_camera.cpp
+  image_list.cpp
+  frame_source.cpp
+  video_camera.cpp
+  open_camera.cpp)
+target_include_directories(autochroma_hal_linux_camera PUBLIC ${PROJECT_SOURCE_DIR}/hal)
+target_link_libraries(autochroma_hal_linux_camera
+  PUBLIC autochroma_hal autochroma_base autochroma_proto
+  PRIVATE autochroma_options OpenCV::core OpenCV::imgcodecs OpenCV::videoio)
