@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
 #include <system_error>
 #include <utility>
 
@@ -70,13 +71,24 @@ class VideoFileSource final : public FrameSource {
  public:
   explicit VideoFileSource(std::string path) : path_(std::move(path)) {}
 
+  // FFmpeg (it reads most files), then OpenCV's own MJPG AVI reader; not
+  // CAP_ANY, whose GStreamer and image-sequence tries print warnings for
+  // every file they do not take. Image sequences are ours (image_list.hpp).
   bool open() {
-    try {
-      capture_.release();
-      return capture_.open(path_, cv::CAP_ANY) && capture_.isOpened();
-    } catch (const cv::Exception&) {
-      return false;
+    for (const cv::VideoCaptureAPIs api : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG}) {
+      if (backend_ != cv::CAP_ANY && api != backend_) continue;
+      if (!cv::videoio_registry::hasBackend(api)) continue;
+      try {
+        capture_.release();
+        if (capture_.open(path_, api) && capture_.isOpened()) {
+          backend_ = api;
+          return true;
+        }
+      } catch (const cv::Exception&) {
+        // That backend cannot read it; the next may.
+      }
     }
+    return false;
   }
   SourceStep next(hal::Frame* out, std::string* problem) override {
     cv::Mat bgr;
@@ -114,6 +126,7 @@ class VideoFileSource final : public FrameSource {
  private:
   std::string path_;
   cv::VideoCapture capture_;
+  cv::VideoCaptureAPIs backend_ = cv::CAP_ANY;  // the one that opened it
 };
 
 }  // namespace

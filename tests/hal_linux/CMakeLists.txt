@@ -10,3 +10,15 @@ autochroma_test(hal_linux_tests
     throttled_link_test.cpp
     serial_link_test.cpp
   LIBS autochroma_hal_linux)
+
+# The cameras of hal/linux: YUYV golden bytes, the V4L2 camera through a fake
+# capture device, the video camera on image sequences and a small video
+# written here, and the factory. None opens /dev/video*, and none sleeps.
+find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs videoio)
+autochroma_test(hal_linux_camera_tests
+  SOURCES
+    yuyv_test.cpp
+    v4l2_camera_test.cpp
+    video_camera_test.cpp
+    open_camera_test.cpp
+  LIBS autochroma_hal_linux_camera OpenCV::core OpenCV::imgcodecs OpenCV::videoio)
