@@ -57,6 +57,10 @@ target_link_libraries(autochroma_freespace_telemetry
          autochroma_hal_linux
   PRIVATE autochroma_options)
 
+# `calibrate`: the camera's lens from chessboard photographs (firmware/calibration).
+target_sources(autochroma_firmware_commands PRIVATE calibrate_command.cpp)
+target_link_libraries(autochroma_firmware_commands PRIVATE autochroma_calibration)
+
 add_library(autochroma_backends_none STATIC no_backends.cpp)
 target_link_libraries(autochroma_backends_none PRIVATE autochroma_run
                       autochroma_options)

@@ -28,6 +28,7 @@ int dispatch(const char* binary, const char* about, std::span<const Command> com
 int visionDemoCommand(int argc, char** argv);
 int segmentCommand(int argc, char** argv);
 int learnCommand(int argc, char** argv);
+int calibrateCommand(int argc, char** argv);
 int renderCommand(int argc, char** argv);
 int runCommand(int argc, char** argv);
 int experimentCommand(int argc, char** argv);

@@ -18,7 +18,10 @@ int main(int argc, char** argv) {
        "                or score one leave-one-image-out",
        learnCommand},
       {"segment", "segment images with a saved colour map; score it against label masks",
-       segmentCommand}};
+       segmentCommand},
+      {"calibrate",
+       "the camera's lens from chessboard photographs, written into a robot description",
+       calibrateCommand}};
   for (const Command& c : backendCommands())
     commands.push_back(c);
   return dispatch("autochroma",

@@ -28,7 +28,7 @@ set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning aut
     autochroma_world_model autochroma_candidate_tracking autochroma_geometric_recovery
     autochroma_world_file autochroma_world autochroma_robot_file autochroma_localization autochroma_perception
     autochroma_vision_wire autochroma_telemetry autochroma_freespace
-    autochroma_freespace_trainer autochroma_freespace_classifier)
+    autochroma_freespace_trainer autochroma_freespace_classifier autochroma_calibration)
 set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color_learning_robot
     autochroma_free_space autochroma_free_space_robot)
 set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app_support
@@ -180,6 +180,7 @@ set(module_learning autochroma_learning)
 set(module_planning autochroma_planning autochroma_world_model)
 set(module_world autochroma_world autochroma_world_file)
 set(module_robot autochroma_robot_file)
+set(module_calibration autochroma_calibration)
 set(module_localization autochroma_localization)
 set(module_perception autochroma_perception autochroma_candidate_tracking autochroma_geometric_recovery)
 set(module_telemetry autochroma_telemetry)
@@ -207,7 +208,7 @@ set(owners_statemachine/hsm ${module_hsm})
 set(owners_statemachine/color_learning ${module_color_learning})
 set(owners_statemachine/free_space ${module_free_space})
 set(owners_groundstation autochroma_gs_core autochroma-gs)
-foreach(extra IN ITEMS world robot)
+foreach(extra IN ITEMS world robot calibration)
   if(IS_DIRECTORY ${SOURCE_DIR}/firmware/${extra})
     list(APPEND folders firmware/${extra})
     set(owners_firmware/${extra} ${module_${extra}})
