@@ -179,7 +179,7 @@ int calibrateCommand(int argc, char** argv) {
   const std::string robot = args.get("robot");
   if (!robot.empty()) {
     // Before minutes of corner search, not after.
-    if (const auto text = base::readFile(robot); !text) return cli.fail("--robot " + text.error());
+    if (const auto text = base::readFile(robot); !text) return cli.fail("--robot: " + text.error());
   }
 
   const std::string images = args.get("images");

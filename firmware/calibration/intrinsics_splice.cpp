@@ -214,7 +214,7 @@ base::Expected<std::string> spliceIntrinsics(std::string_view text, const std::s
 base::Status writeIntrinsicsInto(const std::string& robot_path, const CameraCalibration& c,
                                  const std::string& note) {
   const auto text = base::readFile(robot_path);
-  if (!text) return base::Error{"--robot " + text.error()};
+  if (!text) return base::Error{"--robot: " + text.error()};
   const auto spliced = spliceIntrinsics(text.value(), robot_path, intrinsicsFields(c, note));
   if (!spliced) return base::Error{spliced.error()};
   const auto parsed = robot_file::parseRobot(spliced.value(), robot_path);
