@@ -61,6 +61,15 @@ autochroma_test(labelled_cli_tests
 target_compile_definitions(labelled_cli_tests PRIVATE AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>")
 add_dependencies(labelled_cli_tests autochroma)
 
+# `calibrate` through the real executable, on rendered chessboard views.
+find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs)
+autochroma_test(calibrate_cli_tests
+  SOURCES app/calibrate_cli_test.cpp
+  LIBS autochroma_robot_file autochroma_hal OpenCV::core OpenCV::imgcodecs)
+target_compile_definitions(calibrate_cli_tests PRIVATE
+  AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>" AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(calibrate_cli_tests autochroma)
+
 autochroma_test(app_tests
   SOURCES app/cli_args_test.cpp app/json_writer_test.cpp
   LIBS autochroma_app_support)
