@@ -148,7 +148,7 @@ bool V4l2Camera::tryReopen(int64_t now_us) {
   // The frames the outage cost, so that the sequence shows the gap.
   const double missed =
       std::round(static_cast<double>(now_us - lost_at_us_) * config_.frame_rate_hz / 1e6);
-  next_sequence_ += static_cast<uint32_t>(std::max(1.0, missed));
+  next_sequence_ += static_cast<uint32_t>(std::clamp(missed, 1.0, 1e9));
   logLine(log_, config_.device + ": reopened after " + secondsText(now_us - lost_at_us_));
   return true;
 }
