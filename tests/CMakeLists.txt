@@ -103,6 +103,7 @@ set_tests_properties(firmware_without_sim_links_no_sim_code PROPERTIES LABELS "u
 
 add_subdirectory(statemachine)
 add_subdirectory(planning)
+add_subdirectory(robot)
 add_subdirectory(hal)
 add_subdirectory(localization)
 add_subdirectory(perception)
