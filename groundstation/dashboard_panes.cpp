@@ -45,6 +45,11 @@ void drawStateLine(Canvas& c, const VehicleState& v, int64_t now_us, Rect r) {
     rest += format("  colours %u/%u", v.status.colors_learnt(), v.status.color_count());
     if (!v.status.color().empty()) rest += "  learning " + v.status.color();
   }
+  // The loop's budget: work per frame and the frames it overran.
+  if (v.status.work_max_ms() > 0) {
+    rest += format("  work p50 %.1f p99 %.1f ms", v.status.work_p50_ms(), v.status.work_p99_ms());
+    if (v.status.overruns() > 0) rest += format("  %u overruns", v.status.overruns());
+  }
   c.text(r.y, r.x + 7 + displayWidth(path), rest, r.w - 7 - displayWidth(path));
 }
 

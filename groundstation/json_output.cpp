@@ -118,6 +118,13 @@ std::string vehicleJson(const VehicleState& s) {
   out += ",\"state_id\":" + std::to_string(s.state_id);
   out += ",\"state_path\":" + jsonString(s.state_path);
   out += ",\"colors_learnt\":" + std::to_string(s.status.colors_learnt());
+  // The robot's loop, as report.json's "loop" gives it at the end.
+  out += ",\"loop\":{\"work_p50_ms\":" + number(s.status.work_p50_ms()) +
+         ",\"work_p99_ms\":" + number(s.status.work_p99_ms()) +
+         ",\"work_max_ms\":" + number(s.status.work_max_ms()) +
+         ",\"overruns\":" + std::to_string(s.status.overruns()) +
+         ",\"frames_dropped\":" + std::to_string(s.status.frames_dropped()) +
+         ",\"peak_rss_kib\":" + std::to_string(s.status.peak_rss_kib()) + "}";
   out += ",\"colors\":[";
   for (size_t i = 0; i < s.colors.size(); ++i) {
     const models::ColorModel& m = s.colors[i].model;

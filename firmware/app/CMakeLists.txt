@@ -17,7 +17,7 @@ target_compile_definitions(autochroma_app_support
 target_link_libraries(autochroma_app_support PUBLIC autochroma_base PRIVATE autochroma_options)
 
 # A learning run on any RobotHal, and what it leaves on disk.
-add_library(autochroma_run STATIC learning_run.cpp run_output.cpp)
+add_library(autochroma_run STATIC learning_run.cpp run_output.cpp cycle_timing.cpp stop_signal.cpp)
 target_link_libraries(autochroma_run
   PUBLIC autochroma_app_support autochroma_color_learning_robot autochroma_world_file
          autochroma_proto autochroma_image_io
@@ -43,6 +43,7 @@ add_library(autochroma_firmware_commands STATIC run_command.cpp segment_command.
   learn_command.cpp labelled_report.cpp)
 target_link_libraries(autochroma_firmware_commands
   PUBLIC autochroma_run autochroma_run_telemetry autochroma_learning autochroma_image_io
+         autochroma_robot_file
   PRIVATE autochroma_vision_wire autochroma_proto autochroma_options)
 
 # Seed 001's free-space run on any RobotHal with an omni camera and a laser,

@@ -1,5 +1,8 @@
 #include "app/learning_run.hpp"
 
+#include "app/timed_camera.hpp"
+#include <sys/resource.h>
+
 #include <chrono>
 
 #include "color_learning/color_learning_machine.hpp"
@@ -90,7 +93,7 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
   const auto wall_start = std::chrono::steady_clock::now();
   if (robot.camera() == nullptr)
     return base::Error{"this robot has no camera to learn colours with"};
-  hal::Camera& camera = *robot.camera();
+  TimedCamera camera(*robot.camera());
   hal::Locomotion& legs = robot.locomotion();
   const hal::Clock& clock = robot.clock();
 
@@ -106,14 +109,20 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
   StatePrinter printer(machine, ctx, model, clock, options.on_state_change);
   ObserverFanOut observers(&printer, options.hook ? options.hook->observer() : nullptr);
   machine.setObserver(&observers);
+  const double period_s = 1.0 / camera.intrinsics().frame_rate_hz;
+  WorkHistogram timing(period_s);
   if (options.hook != nullptr)
-    options.hook->onRunStart(RunScope{machine, ctx, clock, *result.map, model});
+    options.hook->onRunStart(RunScope{machine, ctx, clock, *result.map, model, timing});
   machine.start();
   machine.dispatch(hsm::Event::of(color_learning::kStart));
   color_learning::Runner runner(machine, ctx, camera, legs);
 
-  const double period_s = 1.0 / camera.intrinsics().frame_rate_hz;
-  while (runner.step()) {
+  const auto stopRequested = [&options] {
+    return options.stop != nullptr && options.stop->load(std::memory_order_relaxed);
+  };
+  while (!stopRequested()) {
+    const auto cycle_start = std::chrono::steady_clock::now();
+    if (!runner.step()) break;
     ++result.frames;
     if (options.on_frame) {
       const std::string path = machine.activePath();
@@ -121,8 +130,19 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
           FrameTrace{static_cast<double>(clock.nowUs()) * 1e-6, path, ctx, *result.map});
     }
     if (options.hook != nullptr) options.hook->onStep();
+    const double cycle_us = std::chrono::duration<double, std::micro>(
+                                std::chrono::steady_clock::now() - cycle_start)
+                                .count();
+    timing.add(cycle_us - camera.takeGrabUs());
+    timing.dropped(camera.takeMissing());
+    if (options.watchdog) options.watchdog();
     if (static_cast<double>(clock.nowUs()) * 1e-6 >= options.max_sim_time_s) break;
     robot.endCycle(period_s);
+  }
+  if (stopRequested()) {
+    // Motion first: nothing may keep walking while the state is saved.
+    legs.stop();
+    result.interrupted = true;
   }
   machine.setObserver(nullptr);
 
@@ -144,10 +164,18 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
     result.colors.push_back(o);
   }
   result.believed_pose = ctx.pose();
+  result.timing = timing.summary();
+  result.peak_rss_kib = peakRssKib();
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (options.hook != nullptr) options.hook->onRunEnd(result);
   return result;
+}
+
+int64_t peakRssKib() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return static_cast<int64_t>(usage.ru_maxrss);  // KiB on Linux
 }
 
 bool planningSuccess(const world::World& world, const RunResult& run) {

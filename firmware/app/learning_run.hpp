@@ -6,12 +6,14 @@
 // observers on the simulator side (sim_learning_run.hpp), never this loop.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "app/cycle_timing.hpp"
 #include "base/expected.hpp"
 #include "color_learning/color_learning_machine.hpp"
 #include "color_learning/robot_context.hpp"
@@ -49,6 +51,7 @@ struct RunScope {
   const hal::Clock& clock;
   const vision::ColorMap& map;
   const planning::WorldModel& world;
+  const WorkHistogram& timing;  // each cycle's work so far
 };
 
 // A participant inside the run's loop, such as telemetry: it may adjust the
@@ -73,6 +76,12 @@ struct RunOptions {
   std::function<void(const StateChange&)> on_state_change;
   std::function<void(const FrameTrace&)> on_frame;  // after each frame's events
   RunHook* hook = nullptr;                          // not owned
+  // Polled once per cycle: set, the loop stops all motion and ends the run
+  // (RunResult::interrupted) so that its state is saved (stop_signal.hpp).
+  const std::atomic<bool>* stop = nullptr;
+  // Called once per control cycle after its work: a watchdog's ping, so that
+  // a hung loop is restarted (the service's WatchdogSec; issue 26).
+  std::function<void()> watchdog;
 };
 
 struct ColorOutcome {
@@ -88,6 +97,7 @@ struct ColorOutcome {
 
 struct RunResult {
   bool finished = false;  // reached Done before max_sim_time_s
+  bool interrupted = false;  // ended early by RunOptions::stop
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   int64_t frames = 0;
@@ -95,7 +105,12 @@ struct RunResult {
   std::vector<vision::ColorModel> models;
   std::unique_ptr<vision::ColorMap> map;
   hal::Pose2D believed_pose;  // where it thinks it ended
+  CycleTiming timing;         // the loop's work per cycle, and overruns
+  int64_t peak_rss_kib = 0;   // the process's peak resident set so far
 };
+
+// The process's peak resident set size in KiB (getrusage), 0 if unknown.
+int64_t peakRssKib();
 
 // The colour-learning parameters for a world: its camera and policy.
 color_learning::ColorLearningParams learningParams(const world::World& world,

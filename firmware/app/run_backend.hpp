@@ -18,6 +18,7 @@
 #include "app/learning_run.hpp"
 #include "base/expected.hpp"
 #include "hal/robot.hpp"
+#include "robot.pb.h"
 #include "world.pb.h"
 
 namespace autochroma::app {
@@ -29,6 +30,10 @@ struct RunRequest {
   uint64_t seed = 1;
   std::string out_dir;
   std::chrono::steady_clock::time_point started;  // when the command began
+  // The robot description (`--robot FILE`), or nullptr for the default robot.
+  const robot::Robot* robot = nullptr;
+  // Pace the run by the wall clock (`--realtime`, or loop.realtime).
+  bool realtime = false;
 };
 
 // One run on one backend, from open() to finish().

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,14 +18,17 @@
 #include "app/run_backend.hpp"
 #include "app/run_output.hpp"
 #include "app/run_telemetry.hpp"
+#include "app/stop_signal.hpp"
+#include "robot/robot_file.hpp"
 #include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {
 
 constexpr const char* kHelp =
-    R"(usage: autochroma run --world FILE [--hal NAME] [--model gausshist|allgauss|allhist]
-                      [--seed N] [--out DIR] [--max-time S] [backend options]
+    R"(usage: autochroma run --world FILE [--robot FILE] [--hal NAME]
+                      [--model gausshist|allgauss|allhist] [--seed N] [--out DIR]
+                      [--max-time S] [--realtime] [backend options]
                       [--telemetry URL [--telemetry-baud N] [--key-file F]]
 
 Runs Algorithm 1 (planned colour learning) on a robot's HAL in the world FILE
@@ -44,7 +48,12 @@ Writes into DIR (default out/run): colormap.bin, models.textproto and
 colormap-slices.png; on the simulator also report.json, report.md and
 segmented.png (test views, original beside segmented).
 
-  --hal NAME    the backend: %s
+  --robot FILE  a robot description (robots/*.textproto, docs/robot.md): its devices,
+                telemetry and state directory; robots/sim-ers7.textproto is the simulated
+                Aibo. Without it the robot is the simulator's
+  --hal NAME    the backend: %s; --robot chooses it
+  --realtime    pace the loop by the wall clock, as a real robot is paced by its camera
+                (a real robot always is)
   --model       gausshist (default): Algorithm 2 picks Gaussian or histogram;
                 allgauss / allhist: the paper's baselines
   --max-time S  stop learning after S seconds of robot time (default 900)
@@ -87,9 +96,9 @@ std::string helpText() {
 
 int runCommand(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
-  ArgSpec spec{{"world", "hal", "model", "seed", "out", "max-time", "telemetry", "telemetry-baud",
-                "key-file"},
-               {}};
+  ArgSpec spec{{"world", "robot", "hal", "model", "seed", "out", "max-time", "telemetry",
+                "telemetry-baud", "key-file"},
+               {"realtime"}};
   for (const RunBackend* b : builtInBackends()) {
     const ArgSpec own = b->options();
     spec.options.insert(own.options.begin(), own.options.end());
@@ -106,8 +115,19 @@ int runCommand(int argc, char** argv) {
   if (args.get("world").empty()) return fail("needs --world FILE (see --help)", 2);
   const auto backends = builtInBackends();
   if (backends.empty()) return fail("this build has no HAL backend to run on", 2);
+  // A description chooses the backend: the simulator plays it, or it is real.
+  std::optional<robot::Robot> description;
+  std::string default_hal = backends[0]->name();
+  if (!args.get("robot").empty()) {
+    auto loaded = robot_file::loadRobot(findDataFile(args.get("robot")));
+    if (!loaded) return fail(loaded.error());
+    description = std::move(loaded).value();
+    default_hal = robot_file::simulated(*description) ? "sim" : "robot";
+    if (!args.get("hal").empty() && args.get("hal") != default_hal)
+      return fail("--hal " + args.get("hal") + ": the robot description says " + default_hal, 2);
+  }
   RunBackend* backend = nullptr;
-  const std::string hal_name = args.get("hal", backends[0]->name());
+  const std::string hal_name = args.get("hal", default_hal);
   for (RunBackend* b : backends)
     if (b->name() == hal_name) backend = b;
   if (backend == nullptr)
@@ -135,14 +155,21 @@ int runCommand(int argc, char** argv) {
                 progressBar(s.learnt, s.total).c_str());
     std::fflush(stdout);
   };
-  const RunRequest request{world.value(), args, model_name, options.seed, out, started};
+  RunRequest request{world.value(), args, model_name, options.seed, out, started};
+  request.robot = description ? &*description : nullptr;
+  request.realtime = args.has("realtime") || (description && description->loop().realtime());
   auto session = backend->open(request);
   if (!session) return fail(session.error());
   session.value()->observe(options);
   std::unique_ptr<RunTelemetry> telemetry;
-  if (!args.get("telemetry").empty()) {
-    auto opened = RunTelemetry::open(args.get("telemetry"), args.get("telemetry-baud"),
-                                     args.get("key-file"), out);
+  // The command line overrides the description's telemetry.
+  const robot::Telemetry from_robot = description ? description->telemetry() : robot::Telemetry{};
+  const std::string url = args.get("telemetry", from_robot.url());
+  if (!url.empty()) {
+    const std::string baud = from_robot.baud() > 0 ? std::to_string(from_robot.baud()) : "";
+    auto opened = RunTelemetry::open(url, args.get("telemetry-baud", baud),
+                                     args.get("key-file", from_robot.key_file()), out,
+                                     description ? robot_file::systemId(*description) : 1);
     if (!opened) return fail(opened.error(), 2);
     telemetry = std::move(opened).value();
     options.hook = telemetry.get();
@@ -151,6 +178,9 @@ int runCommand(int argc, char** argv) {
   std::printf("autochroma run: world %s, model %s, seed %lld\n", world.value().name().c_str(),
               model_name.c_str(), seed.value());
   const planning::WorldModel world_model = planning::toWorldModel(world.value());
+  // SIGINT and SIGTERM end the loop; the run then stops, saves and exits 0.
+  StopSignal::install();
+  options.stop = &StopSignal::flag();
   const auto ran = runLearning(session.value()->robot(), world_model, session.value()->start(),
                                learningParams(world.value(), options.policy), options);
   if (!ran) return fail(ran.error());
@@ -167,6 +197,11 @@ int runCommand(int argc, char** argv) {
   for (const std::string& n : files)
     names += (names.empty() ? "" : ",") + n;
   std::printf("wrote %s/{%s}\n", out.c_str(), names.c_str());
+  if (run.interrupted) {
+    const double stop_ms = StopSignal::msSinceRequest();
+    std::printf("autochroma run: stopped by signal %d; motion stopped and state saved in %.1f ms\n",
+                StopSignal::signalNumber(), stop_ms);
+  }
   return 0;
 }
 

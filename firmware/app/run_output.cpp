@@ -4,6 +4,7 @@
 
 #include <span>
 
+#include "app/json_writer.hpp"
 #include "base/atomic_file.hpp"
 #include "vision/color_map_file.hpp"
 #include "vision/image_io.hpp"
@@ -46,6 +47,51 @@ base::Expected<std::vector<std::string>> writeRunOutputs(const std::string& out_
       !st)
     return base::Error{st.error()};
   return std::vector<std::string>{"colormap.bin", "models.textproto", "colormap-slices.png"};
+}
+
+void firmwareJsonFields(JsonWriter& json, const RunResult& run) {
+  const CycleTiming& t = run.timing;
+  json.field("interrupted", run.interrupted)
+      .field("peak_rss_kib", static_cast<long long>(run.peak_rss_kib));
+  json.key("loop")
+      .beginObject()
+      .field("cycles", static_cast<long long>(t.cycles))
+      .field("period_ms", t.period_ms)
+      .field("work_p50_ms", t.work_p50_ms)
+      .field("work_p99_ms", t.work_p99_ms)
+      .field("work_max_ms", t.work_max_ms)
+      .field("overruns", static_cast<long long>(t.overruns))
+      .field("frames_dropped", static_cast<long long>(t.frames_dropped))
+      .endObject();
+}
+
+std::string firmwareReportJson(const std::string& world, const std::string& policy, uint64_t seed,
+                               const RunResult& run) {
+  JsonWriter json;
+  json.beginObject()
+      .field("world", world)
+      .field("model", policy)
+      .field("seed", static_cast<long long>(seed))
+      .field("finished", run.finished)
+      .field("robot_time_s", run.sim_time_s)
+      .field("wall_time_s", run.wall_time_s)
+      .field("frames", static_cast<long long>(run.frames));
+  firmwareJsonFields(json, run);
+  json.key("colors").beginArray();
+  for (const ColorOutcome& c : run.colors) {
+    json.beginObject()
+        .field("name", c.name)
+        .field("model", c.model)
+        .field("p_value", c.p_value)
+        .field("valid", c.valid)
+        .field("samples", c.samples)
+        .field("attempts", c.attempts)
+        .field("storage_bytes", c.storage_bytes)
+        .field("learnt_at_s", c.learnt_at_s)
+        .endObject();
+  }
+  json.endArray().endObject();
+  return json.str() + "\n";
 }
 
 base::Status writeText(const std::string& path, const std::string& text) {

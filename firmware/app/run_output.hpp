@@ -23,6 +23,15 @@ base::Expected<std::vector<std::string>> writeRunOutputs(const std::string& out_
                                                          const std::string& policy, uint64_t seed,
                                                          const RunResult& run);
 
+class JsonWriter;
+// The firmware's own figures of a run, as fields of the object `json` is
+// in: "interrupted", "peak_rss_kib" and "loop" (the work per cycle).
+void firmwareJsonFields(JsonWriter& json, const RunResult& run);
+// report.json where no simulator judges the map: the run, its colours and
+// the firmware's figures.
+std::string firmwareReportJson(const std::string& world, const std::string& policy, uint64_t seed,
+                               const RunResult& run);
+
 // Atomically (temp file, fsync, rename).
 base::Status writeText(const std::string& path, const std::string& text);
 

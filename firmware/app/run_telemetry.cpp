@@ -68,7 +68,8 @@ base::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::over(
 base::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::open(const std::string& url,
                                                                  const std::string& baud_text,
                                                                  const std::string& key_file,
-                                                                 const std::string& out_dir) {
+                                                                 const std::string& out_dir,
+                                                                 uint8_t sysid) {
   const auto parsed = hal::linux_links::parseLinkUrl(url);
   if (!parsed) return base::Error{"--telemetry: " + parsed.error()};
   using Kind = hal::linux_links::LinkUrl::Kind;
@@ -90,6 +91,7 @@ base::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::open(const std::stri
     settings.key = key.value();
   }
   settings.out_dir = out_dir;
+  settings.telemetry.sysid = sysid;
   settings.params_path = out_dir.empty() ? "" : out_dir + "/params.txt";
   std::unique_ptr<RunTelemetry> t(new RunTelemetry(std::move(settings)));
   // Tlog timestamps follow the run's clock, from the wall time now.
@@ -218,6 +220,13 @@ void RunTelemetry::publishStatus() {
   s.set_rotation_rad(m.isIn(cl::kSearching) ? rotation_rad_ : 0.0);
   s.set_cpu_load(cpu_load_);
   s.set_frame_rate_hz(frame_rate_hz_);
+  const CycleTiming timing = scope_->timing.summary();
+  s.set_work_p50_ms(static_cast<float>(timing.work_p50_ms));
+  s.set_work_p99_ms(static_cast<float>(timing.work_p99_ms));
+  s.set_work_max_ms(static_cast<float>(timing.work_max_ms));
+  s.set_overruns(static_cast<uint32_t>(timing.overruns));
+  s.set_frames_dropped(static_cast<uint32_t>(timing.frames_dropped));
+  s.set_peak_rss_kib(static_cast<uint32_t>(peakRssKib()));
   telemetry_->publishStatus(s);
 }
 

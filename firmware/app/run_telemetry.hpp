@@ -49,7 +49,8 @@ class RunTelemetry final : public RunHook, public telemetry::CommandSink {
   static base::Expected<std::unique_ptr<RunTelemetry>> open(const std::string& url,
                                                             const std::string& baud_text,
                                                             const std::string& key_file,
-                                                            const std::string& out_dir);
+                                                            const std::string& out_dir,
+                                                            uint8_t sysid = 1);
   ~RunTelemetry() override;
 
   // RunHook.

@@ -18,7 +18,8 @@ add_library(autochroma_hal_linux STATIC
   file_link.cpp
   throttled_link.cpp
   link_url.cpp
-  open_byte_link.cpp)
+  open_byte_link.cpp
+  monotonic_clock.cpp)
 target_include_directories(autochroma_hal_linux PUBLIC ${PROJECT_SOURCE_DIR}/hal)
 target_link_libraries(autochroma_hal_linux
   PUBLIC autochroma_hal autochroma_base

@@ -5,7 +5,7 @@
 add_library(autochroma_sim_run STATIC sim_learning_run.cpp sim_run_backend.cpp evaluation.cpp
                                       localization_test.cpp run_report.cpp run_trace.cpp)
 target_link_libraries(autochroma_sim_run
-  PUBLIC autochroma_run autochroma_sim autochroma_perception autochroma_image_io
+  PUBLIC autochroma_run autochroma_sim autochroma_perception autochroma_image_io autochroma_hal_linux
   PRIVATE autochroma_options)
 
 # `freespace` and `experiment freespace`: seed 001 in the simulator (issue 7).

@@ -4,6 +4,7 @@
 #include <span>
 
 #include "app/json_writer.hpp"
+#include "app/run_output.hpp"
 #include "base/atomic_file.hpp"
 
 namespace autochroma::app {
@@ -63,6 +64,7 @@ std::string reportJson(const RunReport& r) {
       .field("scored_pixels", static_cast<long long>(r.accuracy.scored))
       .field("storage_bytes", totalStorage(*r.run))
       .field("planning_success", r.planning_success);
+  firmwareJsonFields(json, *r.run);
   json.key("localization_colors").beginArray();
   for (const std::string& c : r.localization_colors)
     json.value(c);

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 
+#include "app/paced_robot.hpp"
+#include "app/run_output.hpp"
 #include "app/sim/evaluation.hpp"
 #include "app/sim/localization_test.hpp"
 #include "app/sim/run_report.hpp"
@@ -12,6 +14,7 @@
 #include "vision/image_io.hpp"
 #include "vision/segmentation.hpp"
 #include "vision/visualize.hpp"
+#include "linux/monotonic_clock.hpp"
 #include "world/world_file.hpp"
 
 namespace autochroma::app {
@@ -54,7 +57,10 @@ class SimRunSession final : public RunSession {
   SimRunSession(const RunRequest& request, std::unique_ptr<sim::LeggedRobotHal> robot)
       : request_(request),
         model_(planning::toWorldModel(request.world)),
-        robot_(std::move(robot)) {}
+        robot_(std::move(robot)) {
+    if (request.realtime)
+      paced_ = std::make_unique<PacedRobot>(*robot_, wall_clock_, hal::linux_hal::sleepUntilUs);
+  }
 
   // --trace DIR [--trace-at S,...], when asked.
   base::Status openTrace() {
@@ -68,7 +74,9 @@ class SimRunSession final : public RunSession {
     return base::Ok{};
   }
 
-  hal::RobotHal& robot() override { return *robot_; }
+  hal::RobotHal& robot() override {
+    return paced_ ? static_cast<hal::RobotHal&>(*paced_) : *robot_;
+  }
   hal::Pose2D start() const override { return planning::startPose(request_.world); }
   void observe(RunOptions& options) override {
     if (!trace_) return;
@@ -80,11 +88,23 @@ class SimRunSession final : public RunSession {
   const RunRequest& request_;
   const planning::WorldModel model_;  // the trace's
   std::unique_ptr<sim::LeggedRobotHal> robot_;
+  hal::linux_hal::MonotonicClock wall_clock_;
+  std::unique_ptr<PacedRobot> paced_;  // with --realtime
   std::unique_ptr<RunTrace> trace_;
 };
 
 base::Expected<std::vector<std::string>> SimRunSession::finish(const RunResult& run) {
   const world::World& world = request_.world;
+  // A run stopped by a signal must exit at once: the judging (rendering
+  // and walking the test views) is left out, and report.json says so.
+  if (run.interrupted) {
+    if (const auto st = writeText(request_.out_dir + "/report.json",
+                                  firmwareReportJson(world.name(), request_.model_name,
+                                                     request_.seed, run));
+        !st)
+      return base::Error{st.error()};
+    return std::vector<std::string>{"report.json"};
+  }
   const hal::Pose2D true_pose = robot_->robot().truePose();
   sim::Renderer renderer(robot_->scene(), planning::cameraIntrinsics(world));
   const double lens = planning::cameraHeight(world);
