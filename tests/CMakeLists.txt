@@ -135,7 +135,7 @@ set_tests_properties(layering_dependencies_point_down layering_check_rejects_an_
 
 # The learning loop on a HAL double: no simulator linked.
 autochroma_test(run_loop_tests
-  SOURCES app/learning_run_hal_test.cpp
+  SOURCES app/learning_run_hal_test.cpp app/cycle_timing_test.cpp
   LIBS autochroma_run)
 
 # An installed firmware finds its worlds from anywhere (share/autochroma/).

@@ -5,6 +5,7 @@
 // anywhere (this binary links no autochroma_sim).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -28,12 +29,15 @@ class GreyCamera final : public hal::Camera {
       f.pixels[i + 2] = 128;
     }
     f.timestamp_us = clock_.nowUs();
-    f.sequence = grabs++;
+    f.sequence = grabs++ + skipped;
+    if (grabs == skip_after) skipped += 3;  // the driver lost three frames
     if (status != nullptr) *status = hal::CameraStatus::kOk;
     return f;
   }
   hal::CameraPose pose() const override { return {0.2, 0.0, 0.0}; }
   uint32_t grabs = 0;
+  uint32_t skip_after = 0;  // 0: never
+  uint32_t skipped = 0;
 
  private:
   const hal::Clock& clock_;
@@ -70,7 +74,7 @@ class FakeRobot final : public hal::RobotHal {
   }
   StillLegs legs;
   std::vector<double> periods_s;
-  const GreyCamera& greyCamera() const { return camera_; }
+  GreyCamera& greyCamera() { return camera_; }
 
  private:
   hal::ManualClock clock_;
@@ -111,6 +115,60 @@ TEST(LearningRunOnAHal, PacesByEndCycleAndStopsAtTheTimeLimit) {
   for (const ColorOutcome& c : run.colors)
     EXPECT_FALSE(c.valid) << c.name;
   EXPECT_GT(robot.legs.walks, 0);
+}
+
+// A stop request (SIGINT/SIGTERM's flag) ends the run at the next cycle with
+// the legs stopped; the watchdog is pinged once per cycle, and the loop's
+// timing counts every cycle and the frames the sequence numbers skipped.
+TEST(LearningRunOnAHal, StopsOnRequestAndReportsItsCycles) {
+  const auto world = planning::parseWorld(testing::kSmallWorld, "small");
+  ASSERT_TRUE(world) << world.error();
+  FakeRobot robot;
+  robot.greyCamera().skip_after = 5;
+  std::atomic<bool> stop{false};
+  int pings = 0;
+  RunOptions options;
+  options.stop = &stop;
+  options.watchdog = [&] {
+    if (++pings == 20) stop = true;
+  };
+  const auto ran =
+      runLearning(robot, planning::toWorldModel(world.value()), planning::startPose(world.value()),
+                  learningParams(world.value(), options.policy), options);
+  ASSERT_TRUE(ran) << ran.error();
+  const RunResult& run = ran.value();
+  EXPECT_TRUE(run.interrupted);
+  EXPECT_FALSE(run.finished);
+  EXPECT_EQ(run.frames, 20);
+  EXPECT_EQ(pings, 20);
+  // Stopped after the 20th cycle's work and before any further frame.
+  EXPECT_EQ(robot.greyCamera().grabs, 20U);
+  EXPECT_GE(robot.legs.stops, 1);
+  EXPECT_EQ(run.timing.cycles, 20);
+  EXPECT_EQ(run.timing.frames_dropped, 3);
+  EXPECT_DOUBLE_EQ(run.timing.period_ms, 1000.0 / 30.0);
+  EXPECT_LE(run.timing.work_p50_ms, run.timing.work_p99_ms);
+  EXPECT_LE(run.timing.work_p99_ms, run.timing.work_max_ms);
+  EXPECT_GT(run.timing.work_max_ms, 0.0);
+  EXPECT_GT(run.peak_rss_kib, 0);
+}
+
+// A request already set before the run: not one frame is taken.
+TEST(LearningRunOnAHal, AStopRequestedBeforeTheRunTakesNoFrame) {
+  const auto world = planning::parseWorld(testing::kSmallWorld, "small");
+  ASSERT_TRUE(world) << world.error();
+  FakeRobot robot;
+  std::atomic<bool> stop{true};
+  RunOptions options;
+  options.stop = &stop;
+  const auto ran =
+      runLearning(robot, planning::toWorldModel(world.value()), planning::startPose(world.value()),
+                  learningParams(world.value(), options.policy), options);
+  ASSERT_TRUE(ran) << ran.error();
+  EXPECT_TRUE(ran.value().interrupted);
+  EXPECT_EQ(ran.value().frames, 0);
+  EXPECT_EQ(robot.greyCamera().grabs, 0U);
+  EXPECT_GE(robot.legs.stops, 1);
 }
 
 // Colour learning needs a camera: a robot without one is told so, not run.

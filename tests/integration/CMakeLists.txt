@@ -12,3 +12,10 @@ autochroma_test(freespace_run_tests SOURCES freespace_run_test.cpp
                 LIBS autochroma_sim_freespace)
 target_compile_definitions(freespace_run_tests
   PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+
+# The real `autochroma run` as a process: stopped by SIGTERM and SIGINT, and
+# run from a robot description.
+autochroma_test(run_process_tests SOURCES run_signal_test.cpp LIBS autochroma_vision)
+target_compile_definitions(run_process_tests PRIVATE AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>"
+                           AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(run_process_tests autochroma)

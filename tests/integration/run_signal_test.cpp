@@ -1,0 +1,94 @@
+// `autochroma run` stopped by SIGTERM or SIGINT in the middle of learning:
+// it stops, writes its map and a report that says it was interrupted, and
+// exits 0, as a service manager expects of a clean stop. The run is paced by
+// the wall clock (--realtime) as on a robot, so the signal lands mid-run.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support/child_process.hpp"
+#include "vision/color_map_file.hpp"
+
+namespace autochroma {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void stopsCleanlyOn(int signo, const std::string& name) {
+  const fs::path out = fs::path(::testing::TempDir()) / ("run-signal-" + name);
+  fs::remove_all(out);
+  testing::ChildProcess child({AUTOCHROMA_BINARY, "run", "--world",
+                               AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--realtime",
+                               "--skip-localization", "--out", out.string()});
+  ASSERT_TRUE(child.started());
+  // Once it is moving toward its first colour, it is mid-run.
+  ASSERT_TRUE(child.waitForLine("LearningColor > Moving", 30s)) << child.output();
+  child.signal(signo);
+  const int status = child.wait();
+  ASSERT_TRUE(WIFEXITED(status)) << child.output();
+  EXPECT_EQ(WEXITSTATUS(status), 0) << child.output();
+  EXPECT_NE(child.output().find("stopped by signal " + std::to_string(signo)), std::string::npos)
+      << child.output();
+  const std::string report = readText(out / "report.json");
+  EXPECT_NE(report.find("\"interrupted\":true"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"finished\":false"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"loop\":{"), std::string::npos) << report;
+  const auto map = vision::loadColorMap((out / "colormap.bin").string());
+  EXPECT_TRUE(map) << map.error();
+}
+
+TEST(RunSignals, SigtermStopsSavesAndExitsZero) {
+  stopsCleanlyOn(SIGTERM, "term");
+}
+
+TEST(RunSignals, SigintStopsSavesAndExitsZero) {
+  stopsCleanlyOn(SIGINT, "int");
+}
+
+// The simulated Aibo's description runs the same learning run as the
+// default robot, with the state directory it names.
+TEST(RunRobotDescription, TheSimulatedAiboRunsFromItsDescription) {
+  const fs::path out = fs::path(::testing::TempDir()) / "run-robot-sim";
+  fs::remove_all(out);
+  testing::ChildProcess child({AUTOCHROMA_BINARY, "run", "--robot",
+                               AUTOCHROMA_SOURCE_DIR "/robots/sim-ers7.textproto", "--world",
+                               AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--max-time", "5",
+                               "--skip-localization", "--out", out.string()});
+  ASSERT_TRUE(child.started());
+  const int status = child.wait();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << child.output();
+  EXPECT_TRUE(fs::exists(out / "report.json"));
+}
+
+TEST(RunRobotDescription, ABrokenDescriptionIsNamedAndNothingRuns) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "run-robot-bad";
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.textproto") << "name: \"x\"\ncamera { sim {} }\njoints { sim {} }\n"
+                                          "system_id: 999\n";
+  testing::ChildProcess child({AUTOCHROMA_BINARY, "run", "--robot",
+                               (dir / "bad.textproto").string(), "--world",
+                               AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--out",
+                               (dir / "out").string()});
+  const int status = child.wait();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_NE(child.output().find("bad.textproto: system_id: must be in [0, 255]"),
+            std::string::npos)
+      << child.output();
+  EXPECT_FALSE(fs::exists(dir / "out" / "colormap.bin"));
+}
+
+}  // namespace
+}  // namespace autochroma
