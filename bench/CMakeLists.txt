@@ -38,3 +38,19 @@ target_include_directories(freespace_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(freespace_bench PRIVATE autochroma_bench_support
                       autochroma_freespace_classifier autochroma_freespace OpenCV::core OpenCV::ml
                       benchmark::benchmark autochroma_options)
+
+# One frame of the firmware's work without rendering, at 208x160 and 640x480
+# (issue 24's embedded budget).
+add_executable(frame_work_bench frame_work_bench.cpp)
+target_include_directories(frame_work_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(frame_work_bench PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+target_link_libraries(frame_work_bench PRIVATE autochroma_bench_support autochroma_sim_run
+                      benchmark::benchmark autochroma_options)
+
+# SIGTERM to exit of a running `autochroma run` (the stop target: 200 ms).
+add_executable(signal_stop_bench signal_stop_bench.cpp)
+target_include_directories(signal_stop_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(signal_stop_bench PRIVATE AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>"
+                           AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+target_link_libraries(signal_stop_bench PRIVATE benchmark::benchmark autochroma_options)
+add_dependencies(signal_stop_bench autochroma)
