@@ -65,6 +65,10 @@ std::string reportJson(const RunReport& r) {
       .field("storage_bytes", totalStorage(*r.run))
       .field("planning_success", r.planning_success);
   firmwareJsonFields(json, *r.run);
+  // peak_rss_kib is the learning run's, with the simulator in the process;
+  // this is the whole process's, the judging (ground-truth maps, test views,
+  // the localisation walk: simulator only) included.
+  json.field("process_peak_rss_kib", static_cast<long long>(peakRssKib()));
   json.key("localization_colors").beginArray();
   for (const std::string& c : r.localization_colors)
     json.value(c);
