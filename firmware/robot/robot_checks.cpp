@@ -166,7 +166,7 @@ std::string firstProblem(const robot::Robot& r) {
     if (!check.failed()) check.fail("camera: needs a backend: sim, v4l2 or video");
   }
   if (r.joints().backend_case() == robot::Joints::BACKEND_NOT_SET && !check.failed())
-    check.fail("joints: needs a backend: sim or dynamixel");
+    check.fail("joints: needs a backend: sim, dynamixel or fixed");
   if (check.failed()) return check.message();
 
   // The simulated body moves the simulated camera and casts the simulated
@@ -187,7 +187,10 @@ std::string firstProblem(const robot::Robot& r) {
 
   if (!sim_camera) checkRealCamera(r.camera(), check);
   if (r.joints().has_head_limits()) checkHeadLimits(r.joints().head_limits(), check);
-  if (!sim_joints && !r.joints().has_head_limits() && !check.failed())
+  const bool fixed = r.joints().backend_case() == robot::Joints::kFixed;
+  if (fixed && r.joints().has_head_limits() && !check.failed())
+    check.fail("joints.head_limits: a fixed mount has no head to limit");
+  if (!sim_joints && !fixed && !r.joints().has_head_limits() && !check.failed())
     check.fail("joints.head_limits: a real head must give its range");
   if (r.joints().backend_case() == robot::Joints::kDynamixel)
     checkDynamixel(r.joints().dynamixel(), check);
@@ -225,6 +228,7 @@ hal::CameraIntrinsics cameraIntrinsics(const robot::Camera& c) {
 }
 
 hal::HeadLimits headLimits(const robot::Joints& j) {
+  if (j.backend_case() == robot::Joints::kFixed) return hal::HeadLimits{0, 0, 0, 0};
   if (!j.has_head_limits()) return hal::HeadLimits{};
   const robot::HeadLimits& h = j.head_limits();
   return hal::HeadLimits{h.pan_min_deg() * kDegToRad, h.pan_max_deg() * kDegToRad,

@@ -160,6 +160,22 @@ TEST(RobotFile, SimulatedCameraWithRealJointsIsRefused) {
               HasSubstr("joints: a robot is wholly simulated or wholly real"));
 }
 
+TEST(RobotFile, AFixedMountHasNoHeadToMove) {
+  const std::string camera = R"(camera {
+  video { path: "f.avi" } width_px: 208 height_px: 160 frame_rate_hz: 30
+  fov_horizontal_deg: 56.9 fov_vertical_deg: 45.2 mount { height_m: 0.2 }
+})";
+  const auto r = parseRobot("name: \"desk\" " + camera + " joints { fixed {} }", "x");
+  ASSERT_TRUE(r) << r.error();
+  const hal::HeadLimits h = headLimits(r.value().joints());
+  EXPECT_EQ(h.pan_min_rad, 0.0);
+  EXPECT_EQ(h.pan_max_rad, 0.0);
+  EXPECT_EQ(h.tilt_max_rad, 0.0);
+  EXPECT_THAT(errorOf("name: \"desk\" " + camera +
+                      " joints { fixed {} head_limits { pan_max_deg: 10 } }"),
+              HasSubstr("joints.head_limits: a fixed mount has no head to limit"));
+}
+
 TEST(RobotFile, MissingFileNamesIt) {
   const auto r = loadRobot("/nonexistent/robot.textproto");
   ASSERT_FALSE(r);
