@@ -1,13 +1,14 @@
 // The firmware built without the simulator (AUTOCHROMA_WITH_SIM=OFF, for
-// packages): no backend until a robot description can name its devices
-// (issue 24), so `run` says there is none and exits 2.
+// packages): the real robot of a description is its only backend.
 #include "app/commands.hpp"
+#include "app/robot_backend.hpp"
 #include "app/run_backend.hpp"
 
 namespace autochroma::app {
 
 std::span<RunBackend* const> builtInBackends() {
-  return {};
+  static RunBackend* const backends[] = {&robotRunBackend()};
+  return backends;
 }
 
 std::span<const Command> backendCommands() {

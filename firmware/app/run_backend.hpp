@@ -43,6 +43,8 @@ class RunSession {
   virtual hal::RobotHal& robot() = 0;
   // The pose the robot is told it starts at.
   virtual hal::Pose2D start() const = 0;
+  // Adjusts the learning parameters to the robot (its lens's height).
+  virtual void configure(color_learning::ColorLearningParams& /*params*/) {}
   // Adds the backend's observers (traces) to the run's options.
   virtual void observe(RunOptions& /*options*/) {}
   // After the firmware has written its outputs: the backend's own files and

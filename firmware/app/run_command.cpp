@@ -128,6 +128,8 @@ int runCommand(int argc, char** argv) {
   }
   RunBackend* backend = nullptr;
   const std::string hal_name = args.get("hal", default_hal);
+  if (hal_name == "robot" && !description)
+    return fail("--hal robot: needs --robot FILE, the robot's description (docs/robot.md)", 2);
   for (RunBackend* b : backends)
     if (b->name() == hal_name) backend = b;
   if (backend == nullptr)
@@ -181,8 +183,10 @@ int runCommand(int argc, char** argv) {
   // SIGINT and SIGTERM end the loop; the run then stops, saves and exits 0.
   StopSignal::install();
   options.stop = &StopSignal::flag();
-  const auto ran = runLearning(session.value()->robot(), world_model, session.value()->start(),
-                               learningParams(world.value(), options.policy), options);
+  color_learning::ColorLearningParams params = learningParams(world.value(), options.policy);
+  session.value()->configure(params);
+  const auto ran =
+      runLearning(session.value()->robot(), world_model, session.value()->start(), params, options);
   if (!ran) return fail(ran.error());
   const RunResult& run = ran.value();
   if (telemetry) std::printf("%s\n", telemetry->summary().c_str());

@@ -395,7 +395,7 @@ TEST_F(AutochromaCli, RunFindsTheWorldFromAnotherDirectory) {
   EXPECT_TRUE(fs::is_regular_file(path("o/report.json")));
 }
 
-TEST_F(AutochromaCli, TheFirmwareWithoutTheSimulatorSaysItHasNoBackend) {
+TEST_F(AutochromaCli, TheFirmwareWithoutTheSimulatorRunsOnlyADescribedRobot) {
   const RunResult help = runBinary(AUTOCHROMA_NOSIM_BINARY, {"--help"});
   EXPECT_EQ(help.exit_code, 0) << describe(help);
   EXPECT_THAT(help.out, Not(HasSubstr("freespace")));
@@ -403,10 +403,17 @@ TEST_F(AutochromaCli, TheFirmwareWithoutTheSimulatorSaysItHasNoBackend) {
       runBinary(AUTOCHROMA_NOSIM_BINARY,
                 {"run", "--world", std::string(AUTOCHROMA_SOURCE_DIR) + "/worlds/lab.textproto"});
   EXPECT_EQ(r.exit_code, 2) << describe(r);
-  EXPECT_THAT(r.err, HasSubstr("no HAL backend"));
+  EXPECT_THAT(r.err, HasSubstr("needs --robot FILE"));
   const RunResult sim =
       runBinary(AUTOCHROMA_NOSIM_BINARY, {"run", "--hal", "sim", "--world", "w.textproto"});
   EXPECT_EQ(sim.exit_code, 2) << describe(sim);
+  // The simulated Aibo's description names devices this build cannot play.
+  const RunResult aibo = runBinary(
+      AUTOCHROMA_NOSIM_BINARY,
+      {"run", "--robot", std::string(AUTOCHROMA_SOURCE_DIR) + "/robots/sim-ers7.textproto",
+       "--world", std::string(AUTOCHROMA_SOURCE_DIR) + "/worlds/lab.textproto"});
+  EXPECT_EQ(aibo.exit_code, 2) << describe(aibo);
+  EXPECT_THAT(aibo.err, HasSubstr("no backend 'sim'"));
 }
 
 }  // namespace

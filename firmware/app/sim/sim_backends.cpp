@@ -1,13 +1,14 @@
 // The firmware built with the simulator (AUTOCHROMA_WITH_SIM=ON, the
 // default): `run` runs on the simulated robot unless told otherwise.
 #include "app/commands.hpp"
+#include "app/robot_backend.hpp"
 #include "app/run_backend.hpp"
 #include "app/sim/sim_run_backend.hpp"
 
 namespace autochroma::app {
 
 std::span<RunBackend* const> builtInBackends() {
-  static RunBackend* const backends[] = {&simRunBackend()};
+  static RunBackend* const backends[] = {&simRunBackend(), &robotRunBackend()};
   return backends;
 }
 
