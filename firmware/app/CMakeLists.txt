@@ -59,7 +59,13 @@ target_link_libraries(autochroma_freespace_telemetry
   PRIVATE autochroma_options)
 
 add_library(autochroma_backends_none STATIC no_backends.cpp)
-target_link_libraries(autochroma_backends_none PRIVATE autochroma_run
+# A real robot from its description (`run --robot FILE`), in every build.
+add_library(autochroma_robot_backend STATIC robot_backend.cpp)
+target_link_libraries(autochroma_robot_backend
+  PUBLIC autochroma_run autochroma_robot_file autochroma_hal_linux_robot
+  PRIVATE autochroma_options)
+
+target_link_libraries(autochroma_backends_none PRIVATE autochroma_run autochroma_robot_backend
                       autochroma_options)
 
 # --- The simulator side (sim/): the sim HAL's runs, their ground truth and

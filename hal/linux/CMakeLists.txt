@@ -46,3 +46,11 @@ target_include_directories(autochroma_hal_linux_camera PUBLIC ${PROJECT_SOURCE_D
 target_link_libraries(autochroma_hal_linux_camera
   PUBLIC autochroma_hal autochroma_base autochroma_proto
   PRIVATE autochroma_options OpenCV::core OpenCV::imgcodecs OpenCV::videoio)
+
+# A real robot's devices from its description (linux_robot.hpp): the camera,
+# the joints, the clock. Drivers join it as they are written (issue 25).
+add_library(autochroma_hal_linux_robot STATIC linux_robot.cpp)
+target_include_directories(autochroma_hal_linux_robot PUBLIC ${PROJECT_SOURCE_DIR}/hal)
+target_link_libraries(autochroma_hal_linux_robot
+  PUBLIC autochroma_hal_linux_camera autochroma_hal_linux autochroma_hal autochroma_proto
+  PRIVATE autochroma_options)

@@ -23,7 +23,7 @@ endif()
 # --- The layers (rank: higher may use lower).
 set(layer_base autochroma_base)
 set(layer_halproto autochroma_hal autochroma_proto autochroma_link autochroma_wire
-    autochroma_sim autochroma_hal_linux autochroma_hal_linux_camera)
+    autochroma_sim autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot)
 set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning autochroma_planning
     autochroma_world_model autochroma_candidate_tracking autochroma_geometric_recovery
     autochroma_world_file autochroma_world autochroma_robot_file autochroma_localization autochroma_perception
@@ -32,7 +32,7 @@ set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning aut
 set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color_learning_robot
     autochroma_free_space autochroma_free_space_robot)
 set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app_support
-    autochroma_run autochroma_run_telemetry autochroma_firmware_commands
+    autochroma_run autochroma_run_telemetry autochroma_firmware_commands autochroma_robot_backend
     autochroma_backends_none autochroma_backends_sim autochroma_sim_run autochroma_freespace_run
     autochroma_sim_freespace
     autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_params)
@@ -40,7 +40,7 @@ set(layer_groundstation autochroma-gs autochroma_gs_core)
 # Build settings, not code.
 set(ignored autochroma_options autochroma_warnings)
 # HAL backends: only the app layer and the ground station choose one.
-set(backends autochroma_sim autochroma_hal_linux autochroma_hal_linux_camera)
+set(backends autochroma_sim autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot)
 # What the ground station may link besides itself.
 set(gs_allowed autochroma_base autochroma_hal autochroma_proto autochroma_link autochroma_wire
     autochroma_hal_linux autochroma_vision autochroma_vision_wire autochroma_image_io)
@@ -172,7 +172,7 @@ endforeach()
 set(module_base autochroma_base)
 set(module_hal autochroma_hal)
 set(module_sim autochroma_sim)
-set(module_linux autochroma_hal_linux autochroma_hal_linux_camera)
+set(module_linux autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot)
 set(module_link autochroma_link)
 set(module_wire autochroma_wire)
 set(module_vision autochroma_vision autochroma_image_io autochroma_vision_wire)
@@ -194,7 +194,7 @@ set(folders base hal/sim hal/linux proto/link firmware/vision firmware/learning 
     statemachine/hsm statemachine/color_learning statemachine/free_space groundstation)
 set(owners_base autochroma_base)
 set(owners_hal/sim autochroma_sim)
-set(owners_hal/linux autochroma_hal_linux autochroma_hal_linux_camera)
+set(owners_hal/linux autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot)
 set(owners_proto/link autochroma_link)
 set(owners_firmware/vision ${module_vision})
 set(owners_firmware/learning ${module_learning})

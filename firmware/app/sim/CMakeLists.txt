@@ -21,6 +21,7 @@ target_link_libraries(autochroma_sim_freespace
 add_library(autochroma_backends_sim STATIC sim_backends.cpp freespace_command.cpp)
 target_link_libraries(autochroma_backends_sim
   PUBLIC autochroma_sim_run autochroma_sim_freespace autochroma_freespace_telemetry
+         autochroma_robot_backend
   PRIVATE autochroma_options)
 
 # The experiments' tables, apart so that tests check their arithmetic.
