@@ -117,6 +117,9 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
   machine.dispatch(hsm::Event::of(color_learning::kStart));
   color_learning::Runner runner(machine, ctx, camera, legs);
 
+  // The limit is on time since the run began: a real robot's clock need not
+  // start at 0.
+  const int64_t run_start_us = clock.nowUs();
   const auto stopRequested = [&options] {
     return options.stop != nullptr && options.stop->load(std::memory_order_relaxed);
   };
@@ -136,7 +139,7 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
     timing.add(cycle_us - camera.takeGrabUs());
     timing.dropped(camera.takeMissing());
     if (options.watchdog) options.watchdog();
-    if (static_cast<double>(clock.nowUs()) * 1e-6 >= options.max_sim_time_s) break;
+    if (static_cast<double>(clock.nowUs() - run_start_us) * 1e-6 >= options.max_sim_time_s) break;
     robot.endCycle(period_s);
   }
   if (stopRequested()) {
@@ -147,7 +150,7 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
   machine.setObserver(nullptr);
 
   result.finished = runner.finished() && machine.isIn(color_learning::kDone);
-  result.sim_time_s = static_cast<double>(clock.nowUs()) * 1e-6;
+  result.sim_time_s = static_cast<double>(clock.nowUs() - run_start_us) * 1e-6;
   result.models = ctx.models();
   for (size_t c = 0; c < model.colors.size(); ++c) {
     const int i = static_cast<int>(c);

@@ -4,7 +4,7 @@
 
 namespace autochroma::hal::linux_hal {
 
-int64_t MonotonicClock::nowUs() const {
+int64_t MonotonicClock::rawNowUs() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<int64_t>(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;

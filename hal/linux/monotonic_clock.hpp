@@ -9,12 +9,22 @@
 
 namespace autochroma::hal::linux_hal {
 
+// Reads from 0 at construction, as the simulator's clock does, so that
+// times in logs and reports are the run's and not the time since boot.
 class MonotonicClock final : public Clock {
  public:
-  int64_t nowUs() const override;
+  MonotonicClock() : epoch_us_(rawNowUs()) {}
+  int64_t nowUs() const override { return rawNowUs() - epoch_us_; }
+  // CLOCK_MONOTONIC itself, the epoch sleepUntilUs takes.
+  static int64_t rawNowUs();
+  // This clock's reading `us` as a CLOCK_MONOTONIC time.
+  int64_t toRawUs(int64_t us) const { return us + epoch_us_; }
+
+ private:
+  int64_t epoch_us_;
 };
 
-// Sleeps until CLOCK_MONOTONIC reads `wake_us`; returns early on a signal
+// Sleeps until CLOCK_MONOTONIC itself (rawNowUs) reads `wake_us`; returns early on a signal
 // so that a stop request is seen at once.
 void sleepUntilUs(int64_t wake_us);
 

@@ -17,5 +17,6 @@ target_compile_definitions(freespace_run_tests
 # run from a robot description.
 autochroma_test(run_process_tests SOURCES run_signal_test.cpp LIBS autochroma_vision)
 target_compile_definitions(run_process_tests PRIVATE AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>"
+                           AUTOCHROMA_NOSIM_BINARY="$<TARGET_FILE:autochroma-firmware-nosim>"
                            AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(run_process_tests autochroma)
+add_dependencies(run_process_tests autochroma autochroma-firmware-nosim)

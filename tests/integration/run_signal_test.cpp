@@ -90,5 +90,77 @@ TEST(RunRobotDescription, ABrokenDescriptionIsNamedAndNothingRuns) {
   EXPECT_FALSE(fs::exists(dir / "out" / "colormap.bin"));
 }
 
+// The firmware built without the simulator, on a described robot whose
+// camera is footage (real camera frames in a directory) on a fixed mount:
+// the Linux HAL's loop end to end, with no simulator code in the process.
+fs::path footageRobot(const std::string& name, const std::string& pacing) {
+  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir / "frames");
+  int copied = 0;
+  for (const auto& e : fs::directory_iterator(AUTOCHROMA_SOURCE_DIR "/testdata/realdata/dev")) {
+    const std::string f = e.path().filename().string();
+    if (f.find("_cam0_") == std::string::npos || f.find("_mask") != std::string::npos) continue;
+    fs::copy_file(e.path(), dir / "frames" / f);
+    if (++copied == 3) break;
+  }
+  EXPECT_EQ(copied, 3);
+  std::ofstream(dir / "robot.textproto")
+      << "name: \"desk\"\ncamera {\n  video { path: \"" << (dir / "frames").string()
+      << "\" pacing: " << pacing << " loop: true }\n"
+      << "  width_px: 304 height_px: 400 frame_rate_hz: 30\n"
+      << "  fov_horizontal_deg: 60 fov_vertical_deg: 75\n  mount { height_m: 0.3 }\n}\n"
+      << "joints { fixed {} }\n";
+  return dir;
+}
+
+TEST(RunRealRobot, TheFirmwareWithoutTheSimulatorRunsOnFootage) {
+  const fs::path dir = footageRobot("run-footage", "AS_FAST_AS_POSSIBLE");
+  testing::ChildProcess child({AUTOCHROMA_NOSIM_BINARY, "run", "--robot",
+                               (dir / "robot.textproto").string(), "--world",
+                               AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--max-time", "3",
+                               "--out", (dir / "out").string()});
+  const int status = child.wait();
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0) << child.output();
+  const std::string report = readText(dir / "out" / "report.json");
+  // Three seconds of the video's own time at 30 Hz, 33 333 us a frame: the
+  // 92nd frame is the first at or past 3 s; each delivered and worked.
+  EXPECT_NE(report.find("\"frames\":92,"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"cycles\":92,"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"camera\":{\"frames\":92,"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"robot\":\"desk\""), std::string::npos) << report;
+  EXPECT_NE(report.find("\"fixed_mount\":{\"walk_commands\":"), std::string::npos) << report;
+  EXPECT_TRUE(fs::exists(dir / "out" / "colormap.bin"));
+}
+
+TEST(RunRealRobot, FootageInRealTimeStopsOnSigterm) {
+  const fs::path dir = footageRobot("run-footage-rt", "REALTIME");
+  testing::ChildProcess child({AUTOCHROMA_NOSIM_BINARY, "run", "--robot",
+                               (dir / "robot.textproto").string(), "--world",
+                               AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--out",
+                               (dir / "out").string()});
+  ASSERT_TRUE(child.waitForLine("LearningColor > Moving", 30s)) << child.output();
+  child.signal(SIGTERM);
+  const int status = child.wait();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << child.output();
+  EXPECT_NE(readText(dir / "out" / "report.json").find("\"interrupted\":true"),
+            std::string::npos);
+}
+
+TEST(RunRealRobot, ADynamixelRobotSaysItsDriverIsNotBuiltYet) {
+  testing::ChildProcess child({AUTOCHROMA_NOSIM_BINARY, "run", "--robot",
+                               AUTOCHROMA_SOURCE_DIR "/robots/turtlebot3-pantilt.textproto",
+                               "--world", AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--out",
+                               ::testing::TempDir() + "/run-turtlebot"});
+  const int status = child.wait();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_NE(child.output().find("joints.dynamixel: the Dynamixel Protocol 2.0 driver"),
+            std::string::npos)
+      << child.output();
+}
+
 }  // namespace
 }  // namespace autochroma

@@ -59,7 +59,9 @@ class SimRunSession final : public RunSession {
         model_(planning::toWorldModel(request.world)),
         robot_(std::move(robot)) {
     if (request.realtime)
-      paced_ = std::make_unique<PacedRobot>(*robot_, wall_clock_, hal::linux_hal::sleepUntilUs);
+      paced_ = std::make_unique<PacedRobot>(*robot_, wall_clock_, [this](int64_t wake_us) {
+        hal::linux_hal::sleepUntilUs(wall_clock_.toRawUs(wake_us));
+      });
   }
 
   // --trace DIR [--trace-at S,...], when asked.
