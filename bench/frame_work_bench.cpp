@@ -62,8 +62,10 @@ base::Expected<Footage> footage(int width, int height) {
   sim::RenderedView view;
   const auto& field = f.world.field();
   for (int k = 0; k < 24; ++k) {
-    const double x = field.x_min_m() + (0.2 + 0.6 * (k % 4) / 3.0) * (field.x_max_m() - field.x_min_m());
-    const double y = field.y_min_m() + (0.3 + 0.4 * (k % 3) / 2.0) * (field.y_max_m() - field.y_min_m());
+    const double x =
+        field.x_min_m() + (0.2 + 0.6 * (k % 4) / 3.0) * (field.x_max_m() - field.x_min_m());
+    const double y =
+        field.y_min_m() + (0.3 + 0.4 * (k % 3) / 2.0) * (field.y_max_m() - field.y_min_m());
     const double heading = k * 2 * std::numbers::pi / 24;
     renderer.render({x, y, lens, heading, -0.1}, rng, view);
     view.frame.timestamp_us = k * 33'333;

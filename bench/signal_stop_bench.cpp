@@ -5,7 +5,6 @@
 // walking to its first colour, signals it, and times the exit. Manual time:
 // only the stop is measured, not the start-up.
 #include <benchmark/benchmark.h>
-
 #include <signal.h>
 
 #include <chrono>

@@ -22,8 +22,8 @@ struct CycleTiming {
   double work_p50_ms = 0.0;
   double work_p99_ms = 0.0;
   double work_max_ms = 0.0;
-  double period_ms = 0.0;  // the camera's frame period the work is held to
-  int64_t overruns = 0;    // cycles whose work exceeded period_ms
+  double period_ms = 0.0;      // the camera's frame period the work is held to
+  int64_t overruns = 0;        // cycles whose work exceeded period_ms
   int64_t frames_dropped = 0;  // gaps in the camera's sequence numbers
 };
 

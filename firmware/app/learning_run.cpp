@@ -1,10 +1,10 @@
 #include "app/learning_run.hpp"
 
-#include "app/timed_camera.hpp"
 #include <sys/resource.h>
 
 #include <chrono>
 
+#include "app/timed_camera.hpp"
 #include "color_learning/color_learning_machine.hpp"
 #include "color_learning/runner.hpp"
 #include "hal/clock.hpp"
@@ -133,9 +133,9 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
           FrameTrace{static_cast<double>(clock.nowUs()) * 1e-6, path, ctx, *result.map});
     }
     if (options.hook != nullptr) options.hook->onStep();
-    const double cycle_us = std::chrono::duration<double, std::micro>(
-                                std::chrono::steady_clock::now() - cycle_start)
-                                .count();
+    const double cycle_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - cycle_start)
+            .count();
     timing.add(cycle_us - camera.takeGrabUs());
     timing.dropped(camera.takeMissing());
     if (options.watchdog) options.watchdog();

@@ -96,7 +96,7 @@ struct ColorOutcome {
 };
 
 struct RunResult {
-  bool finished = false;  // reached Done before max_sim_time_s
+  bool finished = false;     // reached Done before max_sim_time_s
   bool interrupted = false;  // ended early by RunOptions::stop
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;

@@ -45,12 +45,12 @@ std::string cameraJson(const hal::linux_cameras::CameraHealth& h) {
 }
 
 base::Expected<std::vector<std::string>> RobotRunSession::finish(const RunResult& run) {
-  std::string report = firmwareReportJson(request_.world.name(), request_.model_name,
-                                          request_.seed, run);
+  std::string report =
+      firmwareReportJson(request_.world.name(), request_.model_name, request_.seed, run);
   // The camera's health and the fixed mount's counters go beside the run's
   // figures: the last '}' closes the report object.
-  std::string extra = ",\"robot\":\"" + request_.robot->name() + "\",\"camera\":" +
-                      cameraJson(robot_->realCamera().health());
+  std::string extra = ",\"robot\":\"" + request_.robot->name() +
+                      "\",\"camera\":" + cameraJson(robot_->realCamera().health());
   if (const auto* fixed = robot_->fixedMount()) {
     extra += ",\"fixed_mount\":{\"walk_commands\":" + std::to_string(fixed->walkCommands()) +
              ",\"head_commands\":" + std::to_string(fixed->headCommands()) + "}";

@@ -20,8 +20,8 @@ class TimedCamera final : public hal::Camera {
   std::optional<hal::Frame> grab(hal::CameraStatus* status) override {
     const auto start = std::chrono::steady_clock::now();
     std::optional<hal::Frame> frame = inner_.grab(status);
-    grab_us_ += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-                    .count();
+    grab_us_ +=
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     if (frame) {
       if (have_sequence_ && frame->sequence > last_sequence_ + 1)
         missing_ += frame->sequence - last_sequence_ - 1;

@@ -31,8 +31,8 @@ void checkIntrinsics(const robot::Camera& c, Check& check) {
   check.inRange("camera.intrinsics.fy_px", k.fy_px(), 1, 1e5);
   check.inRange("camera.intrinsics.cx_px", k.cx_px(), 0, 1e5);
   check.inRange("camera.intrinsics.cy_px", k.cy_px(), 0, 1e5);
-  for (const auto& [name, v] : {std::pair{"k1", k.k1()}, {"k2", k.k2()}, {"p1", k.p1()},
-                                {"p2", k.p2()}, {"k3", k.k3()}})
+  for (const auto& [name, v] :
+       {std::pair{"k1", k.k1()}, {"k2", k.k2()}, {"p1", k.p1()}, {"p2", k.p2()}, {"k3", k.k3()}})
     check.inRange(std::string("camera.intrinsics.") + name, v, -10, 10);
   check.atLeast("camera.intrinsics.rms_reprojection_px", k.rms_reprojection_px(), 0);
   if (check.failed()) return;
@@ -60,8 +60,9 @@ void checkRealCamera(const robot::Camera& c, Check& check) {
     checkIntrinsics(c, check);
   } else {
     if (c.fov_horizontal_deg() == 0 && !check.failed())
-      check.fail("camera.intrinsics: a real camera needs its calibration (autochroma calibrate) "
-                 "or a nominal fov_horizontal_deg and fov_vertical_deg");
+      check.fail(
+          "camera.intrinsics: a real camera needs its calibration (autochroma calibrate) "
+          "or a nominal fov_horizontal_deg and fov_vertical_deg");
     check.inRange("camera.fov_horizontal_deg", c.fov_horizontal_deg(), 1, 179);
     check.inRange("camera.fov_vertical_deg", c.fov_vertical_deg(), 1, 179);
   }
@@ -83,7 +84,8 @@ void checkRealCamera(const robot::Camera& c, Check& check) {
                         ": a V4L2 camera must lock exposure, gain and white balance (auto modes "
                         "make a learnt colour map wrong a second later)");
     }
-    if (k.has_exposure_ms()) check.inRange("camera.controls.exposure_ms", k.exposure_ms(), 0.01, 1000);
+    if (k.has_exposure_ms())
+      check.inRange("camera.controls.exposure_ms", k.exposure_ms(), 0.01, 1000);
     if (k.has_gain()) check.inRange("camera.controls.gain", k.gain(), 0, 100000);
     if (k.has_white_balance_k())
       check.inRange("camera.controls.white_balance_k", k.white_balance_k(), 1000, 15000);
@@ -182,7 +184,8 @@ std::string firstProblem(const robot::Robot& r) {
            ": a robot is wholly simulated or wholly real; the simulated body moves the "
            "simulated camera, so sim and real devices cannot be mixed";
   }
-  if (r.has_range_sensor() && r.range_sensor().backend_case() == robot::RangeSensor::BACKEND_NOT_SET)
+  if (r.has_range_sensor() &&
+      r.range_sensor().backend_case() == robot::RangeSensor::BACKEND_NOT_SET)
     return "range_sensor: needs a backend: sim or scip2 (or leave range_sensor out)";
 
   if (!sim_camera) checkRealCamera(r.camera(), check);
@@ -195,10 +198,12 @@ std::string firstProblem(const robot::Robot& r) {
   if (r.joints().backend_case() == robot::Joints::kDynamixel)
     checkDynamixel(r.joints().dynamixel(), check);
   if (r.has_range_sensor()) checkRangeSensor(r.range_sensor(), check);
-  if (r.telemetry().baud() != 0) check.inRange("telemetry.baud", r.telemetry().baud(), 1200, 12000000);
+  if (r.telemetry().baud() != 0)
+    check.inRange("telemetry.baud", r.telemetry().baud(), 1200, 12000000);
   check.inRange("loop.watchdog_timeout_s", r.loop().watchdog_timeout_s(), 0, 600);
   if (!check.failed() && r.loop().realtime() && !sim_camera)
-    check.fail("loop.realtime: only for simulated robots; a real one is always paced by its camera");
+    check.fail(
+        "loop.realtime: only for simulated robots; a real one is always paced by its camera");
   if (!check.failed() && !r.state_dir().empty() && r.state_dir()[0] != '/')
     check.fail("state_dir: must be an absolute path, got \"" + r.state_dir() + "\"");
   return check.message();

@@ -11,8 +11,8 @@
 
 #include "app/learning_run.hpp"
 #include "hal/robot.hpp"
-#include "world/world_file.hpp"
 #include "support/small_world.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {

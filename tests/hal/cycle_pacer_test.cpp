@@ -35,12 +35,12 @@ TEST(CyclePacer, DeadlinesDoNotDriftWithTheWork) {
 
 TEST(CyclePacer, ALateCycleIsCountedAndTheNextKeepsTheGrid) {
   Paced p;
-  p.pacer.endCycle(0.010);          // deadline t0 + 10 ms
+  p.pacer.endCycle(0.010);  // deadline t0 + 10 ms
   const int64_t grid = p.wakes.back();
-  p.wall.advanceUs(14'000);         // 4 ms past the next deadline
+  p.wall.advanceUs(14'000);  // 4 ms past the next deadline
   EXPECT_EQ(p.pacer.endCycle(0.010), 4'000);
   EXPECT_EQ(p.pacer.lateCycles(), 1);
-  p.pacer.endCycle(0.010);          // back on the grid
+  p.pacer.endCycle(0.010);  // back on the grid
   EXPECT_EQ(p.wakes.back(), grid + 20'000);
 }
 

@@ -77,15 +77,13 @@ TEST(RunRobotDescription, ABrokenDescriptionIsNamedAndNothingRuns) {
   fs::create_directories(dir);
   std::ofstream(dir / "bad.textproto") << "name: \"x\"\ncamera { sim {} }\njoints { sim {} }\n"
                                           "system_id: 999\n";
-  testing::ChildProcess child({AUTOCHROMA_BINARY, "run", "--robot",
-                               (dir / "bad.textproto").string(), "--world",
-                               AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--out",
-                               (dir / "out").string()});
+  testing::ChildProcess child(
+      {AUTOCHROMA_BINARY, "run", "--robot", (dir / "bad.textproto").string(), "--world",
+       AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--out", (dir / "out").string()});
   const int status = child.wait();
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
-  EXPECT_NE(child.output().find("bad.textproto: system_id: must be in [0, 255]"),
-            std::string::npos)
+  EXPECT_NE(child.output().find("bad.textproto: system_id: must be in [0, 255]"), std::string::npos)
       << child.output();
   EXPECT_FALSE(fs::exists(dir / "out" / "colormap.bin"));
 }
@@ -136,17 +134,15 @@ TEST(RunRealRobot, TheFirmwareWithoutTheSimulatorRunsOnFootage) {
 
 TEST(RunRealRobot, FootageInRealTimeStopsOnSigterm) {
   const fs::path dir = footageRobot("run-footage-rt", "REALTIME");
-  testing::ChildProcess child({AUTOCHROMA_NOSIM_BINARY, "run", "--robot",
-                               (dir / "robot.textproto").string(), "--world",
-                               AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--out",
-                               (dir / "out").string()});
+  testing::ChildProcess child(
+      {AUTOCHROMA_NOSIM_BINARY, "run", "--robot", (dir / "robot.textproto").string(), "--world",
+       AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--out", (dir / "out").string()});
   ASSERT_TRUE(child.waitForLine("LearningColor > Moving", 30s)) << child.output();
   child.signal(SIGTERM);
   const int status = child.wait();
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0) << child.output();
-  EXPECT_NE(readText(dir / "out" / "report.json").find("\"interrupted\":true"),
-            std::string::npos);
+  EXPECT_NE(readText(dir / "out" / "report.json").find("\"interrupted\":true"), std::string::npos);
 }
 
 TEST(RunRealRobot, ADynamixelRobotSaysItsDriverIsNotBuiltYet) {

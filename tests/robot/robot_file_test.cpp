@@ -48,8 +48,7 @@ std::string errorOf(const std::string& text) {
 
 TEST(RobotFile, ShippedDescriptionsParse) {
   for (const char* name : {"sim-ers7", "turtlebot3-pantilt"}) {
-    const auto r =
-        loadRobot(std::string(AUTOCHROMA_SOURCE_DIR) + "/robots/" + name + ".textproto");
+    const auto r = loadRobot(std::string(AUTOCHROMA_SOURCE_DIR) + "/robots/" + name + ".textproto");
     ASSERT_TRUE(r) << r.error();
     EXPECT_EQ(r.value().name(), name);
   }
@@ -135,8 +134,9 @@ INSTANTIATE_TEST_SUITE_P(
         Broken{"pan_id: 3", "pan_id: 254", "joints.dynamixel.head.pan_id: must be in [0, 252]"},
         Broken{"right_id: 2", "right_id: 4", "joints.dynamixel.base: servo id 4 is also a head"},
         Broken{"track_m: 0.16", "track_m: 0", "joints.dynamixel.base.track_m: must be in"},
-        Broken{"pan_min_deg: -90", "pan_min_deg: 10", "joints.head_limits.pan_min_deg: the "
-                                                      "range must hold 0"},
+        Broken{"pan_min_deg: -90", "pan_min_deg: 10",
+               "joints.head_limits.pan_min_deg: the "
+               "range must hold 0"},
         Broken{"head_limits { pan_min_deg: -90 pan_max_deg: 90 tilt_min_deg: -45 tilt_max_deg: "
                "30 }",
                "", "joints.head_limits: a real head must give its range"},
@@ -171,9 +171,9 @@ TEST(RobotFile, AFixedMountHasNoHeadToMove) {
   EXPECT_EQ(h.pan_min_rad, 0.0);
   EXPECT_EQ(h.pan_max_rad, 0.0);
   EXPECT_EQ(h.tilt_max_rad, 0.0);
-  EXPECT_THAT(errorOf("name: \"desk\" " + camera +
-                      " joints { fixed {} head_limits { pan_max_deg: 10 } }"),
-              HasSubstr("joints.head_limits: a fixed mount has no head to limit"));
+  EXPECT_THAT(
+      errorOf("name: \"desk\" " + camera + " joints { fixed {} head_limits { pan_max_deg: 10 } }"),
+      HasSubstr("joints.head_limits: a fixed mount has no head to limit"));
 }
 
 TEST(RobotFile, MissingFileNamesIt) {

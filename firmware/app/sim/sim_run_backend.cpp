@@ -11,10 +11,10 @@
 #include "app/sim/run_report.hpp"
 #include "app/sim/run_trace.hpp"
 #include "app/sim/sim_learning_run.hpp"
+#include "linux/monotonic_clock.hpp"
 #include "vision/image_io.hpp"
 #include "vision/segmentation.hpp"
 #include "vision/visualize.hpp"
-#include "linux/monotonic_clock.hpp"
 #include "world/world_file.hpp"
 
 namespace autochroma::app {
@@ -55,9 +55,7 @@ vision::RgbImage segmentedViews(const vision::ColorMap& map, sim::Renderer& rend
 class SimRunSession final : public RunSession {
  public:
   SimRunSession(const RunRequest& request, std::unique_ptr<sim::LeggedRobotHal> robot)
-      : request_(request),
-        model_(planning::toWorldModel(request.world)),
-        robot_(std::move(robot)) {
+      : request_(request), model_(planning::toWorldModel(request.world)), robot_(std::move(robot)) {
     if (request.realtime)
       paced_ = std::make_unique<PacedRobot>(*robot_, wall_clock_, [this](int64_t wake_us) {
         hal::linux_hal::sleepUntilUs(wall_clock_.toRawUs(wake_us));
@@ -100,9 +98,9 @@ base::Expected<std::vector<std::string>> SimRunSession::finish(const RunResult& 
   // A run stopped by a signal must exit at once: the judging (rendering
   // and walking the test views) is left out, and report.json says so.
   if (run.interrupted) {
-    if (const auto st = writeText(request_.out_dir + "/report.json",
-                                  firmwareReportJson(world.name(), request_.model_name,
-                                                     request_.seed, run));
+    if (const auto st =
+            writeText(request_.out_dir + "/report.json",
+                      firmwareReportJson(world.name(), request_.model_name, request_.seed, run));
         !st)
       return base::Error{st.error()};
     return std::vector<std::string>{"report.json"};
