@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs)
 include(GoogleTest)
 
 # One test binary per module; every TEST becomes its own ctest entry.
@@ -27,7 +28,8 @@ autochroma_test(vision_tests
     vision/visualize_test.cpp
     vision/image_io_test.cpp
     vision/lens_rectifier_test.cpp
-  LIBS autochroma_vision autochroma_image_io)
+    vision/png_encoder_test.cpp
+  LIBS autochroma_vision autochroma_image_io OpenCV::imgcodecs)
 
 # Replaces global operator new to count allocations, so it is a binary of its own.
 autochroma_test(regions_allocation_tests

@@ -4,6 +4,7 @@
 
 #include "base/atomic_file.hpp"
 #include "vision/color_space.hpp"
+#include "vision/png_encoder.hpp"
 
 namespace autochroma::vision {
 
@@ -34,23 +35,9 @@ base::Expected<hal::Frame> readImageAsFrame(const std::string& path) {
 }
 
 base::Status writePng(const RgbImage& image, const std::string& path) {
-  cv::Mat bgr(image.height, image.width, CV_8UC3);
-  for (int y = 0; y < image.height; ++y) {
-    uint8_t* dst = bgr.ptr<uint8_t>(y);
-    for (int x = 0; x < image.width; ++x, dst += 3) {
-      const uint8_t* src = image.at(x, y);
-      dst[0] = src[2];
-      dst[1] = src[1];
-      dst[2] = src[0];
-    }
-  }
-  std::vector<uint8_t> png;
-  try {
-    if (!cv::imencode(".png", bgr, png)) return base::Error{path + ": PNG encoding failed"};
-  } catch (const cv::Exception& e) {
-    return base::Error{path + ": PNG encoding failed: " + e.what()};
-  }
-  return base::writeFileAtomically(path, png);
+  auto png = encodePng(image.width, image.height, PngColor::kRgb, image.rgb);
+  if (!png) return base::Error{path + ": " + png.error()};
+  return base::writeFileAtomically(path, png.value());
 }
 
 }  // namespace autochroma::vision

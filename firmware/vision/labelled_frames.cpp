@@ -8,6 +8,7 @@
 
 #include "base/atomic_file.hpp"
 #include "vision/image_io.hpp"
+#include "vision/png_encoder.hpp"
 
 namespace autochroma::vision {
 namespace {
@@ -84,14 +85,9 @@ base::Status writeLabelMask(const std::string& path, int width, int height,
       values.size() != static_cast<size_t>(width) * static_cast<size_t>(height)) {
     return base::Error{path + ": a mask needs width x height values"};
   }
-  const cv::Mat mask(height, width, CV_8UC1, const_cast<uint8_t*>(values.data()));
-  std::vector<uint8_t> png;
-  try {
-    if (!cv::imencode(".png", mask, png)) return base::Error{path + ": PNG encoding failed"};
-  } catch (const cv::Exception& e) {
-    return base::Error{path + ": PNG encoding failed: " + e.what()};
-  }
-  return base::writeFileAtomically(path, png);
+  auto png = encodePng(width, height, PngColor::kGray, values);
+  if (!png) return base::Error{path + ": " + png.error()};
+  return base::writeFileAtomically(path, png.value());
 }
 
 base::Expected<LabelledFrame> readLabelledFrame(const std::string& image_path,
