@@ -4,3 +4,8 @@
 add_library(autochroma_base STATIC src/crc32.cpp src/atomic_file.cpp)
 target_include_directories(autochroma_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(autochroma_base PRIVATE autochroma_options)
+
+# The headers alone (Expected), for code that cannot link the static library:
+# the OpenCV I/O plugin, a shared object.
+add_library(autochroma_base_headers INTERFACE)
+target_include_directories(autochroma_base_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -29,7 +29,7 @@ autochroma_test(vision_tests
     vision/image_io_test.cpp
     vision/lens_rectifier_test.cpp
     vision/png_encoder_test.cpp
-  LIBS autochroma_vision autochroma_image_io OpenCV::imgcodecs)
+  LIBS autochroma_vision autochroma_image_io OpenCV::imgcodecs OpenCV::core)
 
 # Replaces global operator new to count allocations, so it is a binary of its own.
 autochroma_test(regions_allocation_tests
@@ -111,6 +111,14 @@ add_test(NAME firmware_without_sim_links_no_sim_code
           -DWITH_SIM=$<TARGET_FILE:autochroma>
           -P ${PROJECT_SOURCE_DIR}/tests/layering/check_no_sim_symbols.cmake)
 set_tests_properties(firmware_without_sim_links_no_sim_code PROPERTIES LABELS "unit;layering")
+
+# The firmware maps OpenCV's codecs and video I/O only through the plugin.
+foreach(binary autochroma autochroma-firmware-nosim)
+  add_test(NAME ${binary}_links_no_opencv_codecs
+    COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:${binary}>
+            -P ${PROJECT_SOURCE_DIR}/tests/layering/check_no_codec_libs.cmake)
+  set_tests_properties(${binary}_links_no_opencv_codecs PROPERTIES LABELS "unit;layering")
+endforeach()
 
 add_subdirectory(statemachine)
 add_subdirectory(planning)

@@ -5,10 +5,11 @@
 #include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "base/atomic_file.hpp"
+#include "opencv_io/opencv_io.hpp"
+#include "vision/png_encoder.hpp"
 
 namespace autochroma::calibration {
 namespace {
@@ -36,16 +37,21 @@ int refinementHalfWindow(const std::vector<cv::Point2f>& corners, const BoardSpe
   return std::clamp(static_cast<int>(closest * 0.4), 2, 11);
 }
 
-cv::Mat readImage(const std::string& file, int flags, std::string* problem) {
-  cv::Mat image;
-  try {
-    image = cv::imread(file, flags | cv::IMREAD_IGNORE_ORIENTATION);
-  } catch (const cv::Exception& e) {
-    *problem = file + ": cannot decode it: " + e.what();
+// Through the OpenCV I/O plugin, as a Mat calib3d can take (a copy, so
+// that the Mat owns its pixels).
+cv::Mat readImage(const std::string& file, opencv_io::ReadMode mode, std::string* problem) {
+  const auto image = opencv_io::read(file, mode);
+  if (!image) {
+    *problem = image.error();
     return {};
   }
-  if (image.empty()) *problem = file + ": not an image OpenCV can decode (or unreadable)";
-  return image;
+  const opencv_io::Image& i = image.value();
+  if (i.bytes_per_channel != 1) {
+    *problem = file + ": not an 8-bit image";
+    return {};
+  }
+  const cv::Mat view(i.height, i.width, CV_8UC(i.channels), const_cast<uint8_t*>(i.pixels.data()));
+  return view.clone();
 }
 
 }  // namespace
@@ -69,7 +75,7 @@ base::Expected<Detections> detectBoards(const std::vector<std::string>& files,
   const cv::Size pattern(board.columns, board.rows);
   for (const std::string& file : files) {
     std::string problem;
-    const cv::Mat grey = readImage(file, cv::IMREAD_GRAYSCALE, &problem);
+    const cv::Mat grey = readImage(file, opencv_io::ReadMode::kGray, &problem);
     if (grey.empty()) return base::Error{problem};
     if (out.views.empty()) {
       out.width_px = grey.cols;
@@ -107,19 +113,23 @@ base::Expected<Detections> detectBoards(const std::vector<std::string>& files,
 base::Status writeCornersPicture(const ViewDetection& view, const BoardSpec& board,
                                  const std::string& path) {
   std::string problem;
-  cv::Mat image = readImage(view.file, cv::IMREAD_COLOR, &problem);
+  cv::Mat image = readImage(view.file, opencv_io::ReadMode::kColor, &problem);
   if (image.empty()) return base::Error{problem};
   std::vector<cv::Point2f> corners;
   for (const ImagePoint& p : view.corners)
     corners.emplace_back(p.x, p.y);
-  std::vector<uint8_t> png;
+  cv::Mat rgb;
   try {
     cv::drawChessboardCorners(image, cv::Size(board.columns, board.rows), corners, view.found);
-    if (!cv::imencode(".png", image, png)) return base::Error{path + ": PNG encoding failed"};
+    cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
   } catch (const cv::Exception& e) {
     return base::Error{path + ": cannot draw the corners: " + e.what()};
   }
-  return base::writeFileAtomically(path, png);
+  const auto png = vision::encodePng(
+      rgb.cols, rgb.rows, vision::PngColor::kRgb,
+      std::span<const uint8_t>(rgb.data, static_cast<size_t>(rgb.cols) * rgb.rows * 3));
+  if (!png) return base::Error{path + ": " + png.error()};
+  return base::writeFileAtomically(path, png.value());
 }
 
 }  // namespace autochroma::calibration

@@ -17,9 +17,9 @@ target_link_libraries(autochroma_vision PUBLIC autochroma_hal autochroma_base
 
 # Image files in and out, through OpenCV's codecs; kept out of the core so the
 # per-frame path and the ground station do not need OpenCV.
-# PNGs are written by our own encoder on zlib (png_encoder.hpp says why).
-find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs)
+# PNGs are written by our own encoder on zlib (png_encoder.hpp says why) and
+# images are read through the OpenCV I/O plugin (hal/opencv_io/opencv_io.hpp).
 find_package(ZLIB REQUIRED)
 add_library(autochroma_image_io image_io.cpp labelled_frames.cpp png_encoder.cpp)
 target_link_libraries(autochroma_image_io PUBLIC autochroma_vision
-                      PRIVATE OpenCV::core OpenCV::imgcodecs ZLIB::ZLIB autochroma_options)
+                      PRIVATE autochroma_opencv_io ZLIB::ZLIB autochroma_options)

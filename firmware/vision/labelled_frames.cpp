@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <system_error>
 
 #include "base/atomic_file.hpp"
 #include "vision/image_io.hpp"
 #include "vision/png_encoder.hpp"
+#include "opencv_io/opencv_io.hpp"
 
 namespace autochroma::vision {
 namespace {
@@ -28,9 +28,9 @@ bool isImage(const fs::path& p) {
   return !p.stem().string().ends_with(kMaskSuffix);
 }
 
-std::string describe(const cv::Mat& m) {
-  return std::to_string(m.channels()) + " channel(s) of " +
-         (m.depth() == CV_8U ? std::string("8") : std::string("more than 8")) + " bits";
+std::string describe(const opencv_io::Image& m) {
+  return std::to_string(m.channels) + " channel(s) of " +
+         (m.bytes_per_channel == 1 ? std::string("8") : std::string("more than 8")) + " bits";
 }
 
 }  // namespace
@@ -43,29 +43,22 @@ base::Expected<TruthImage> readTruth(const std::string& mask_path, int width, in
                                      const LabelClasses& classes) {
   const auto bytes = base::readFile(mask_path);
   if (!bytes) return base::Error{bytes.error()};
-  const cv::Mat raw(1, static_cast<int>(bytes.value().size()), CV_8U,
-                    const_cast<char*>(bytes.value().data()));
-  cv::Mat mask;
-  try {
-    mask = cv::imdecode(raw, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    return base::Error{mask_path + ": cannot decode label mask: " + e.what()};
-  }
-  if (mask.empty())
-    return base::Error{mask_path + ": not an image OpenCV can decode (or truncated)"};
-  if (mask.type() != CV_8UC1) {
+  const auto decoded = opencv_io::decode(bytes.value(), opencv_io::ReadMode::kUnchanged);
+  if (!decoded) return base::Error{mask_path + ": label mask: " + decoded.error()};
+  const opencv_io::Image& mask = decoded.value();
+  if (mask.channels != 1 || mask.bytes_per_channel != 1) {
     return base::Error{mask_path + ": a label mask must be one 8-bit channel, not " +
                        describe(mask)};
   }
-  if (mask.cols != width || mask.rows != height) {
-    return base::Error{mask_path + ": is " + std::to_string(mask.cols) + " x " +
-                       std::to_string(mask.rows) + ", but its image is " + std::to_string(width) +
+  if (mask.width != width || mask.height != height) {
+    return base::Error{mask_path + ": is " + std::to_string(mask.width) + " x " +
+                       std::to_string(mask.height) + ", but its image is " + std::to_string(width) +
                        " x " + std::to_string(height)};
   }
   TruthImage truth{width, height, {}};
   truth.classes.resize(static_cast<size_t>(width) * static_cast<size_t>(height));
   for (int y = 0; y < height; ++y) {
-    const uint8_t* row = mask.ptr<uint8_t>(y);
+    const uint8_t* row = mask.pixels.data() + static_cast<size_t>(y) * static_cast<size_t>(width);
     for (int x = 0; x < width; ++x) {
       const int16_t c = classes.of_value[row[x]];
       if (c == LabelClasses::kUnmapped) {

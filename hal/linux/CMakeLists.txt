@@ -30,7 +30,6 @@ target_link_libraries(autochroma_hal_linux
 # image sequence played as a camera, and the factory a robot description's
 # camera goes through. A library of its own so that the ground station, which
 # links the byte links above, does not pull in videoio.
-find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs videoio)
 add_library(autochroma_hal_linux_camera STATIC
   yuyv.cpp
   capture_device.cpp
@@ -45,7 +44,7 @@ add_library(autochroma_hal_linux_camera STATIC
 target_include_directories(autochroma_hal_linux_camera PUBLIC ${PROJECT_SOURCE_DIR}/hal)
 target_link_libraries(autochroma_hal_linux_camera
   PUBLIC autochroma_hal autochroma_base autochroma_proto
-  PRIVATE autochroma_options OpenCV::core OpenCV::imgcodecs OpenCV::videoio)
+  PRIVATE autochroma_opencv_io autochroma_options)
 
 # A real robot's devices from its description (linux_robot.hpp): the camera,
 # the joints, the clock. Drivers join it as they are written (issue 25).

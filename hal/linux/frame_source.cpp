@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
-#include <opencv2/videoio/registry.hpp>
 #include <system_error>
 #include <utility>
 
 #include "hal/ycbcr.hpp"
 #include "linux/image_list.hpp"
+#include "opencv_io/opencv_io.hpp"
 
 namespace autochroma::hal::linux_cameras {
 namespace {
@@ -22,9 +19,10 @@ uint8_t toByte(double v) {
   return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
 }
 
-bool matToFrame(const cv::Mat& bgr, hal::Frame* out) {
-  if (bgr.empty() || bgr.type() != CV_8UC3) return false;
-  bgrToYcbcr(bgr.data, bgr.cols, bgr.rows, bgr.step[0], out);
+bool imageToFrame(const opencv_io::Image& bgr, hal::Frame* out) {
+  if (bgr.channels != 3 || bgr.bytes_per_channel != 1 || bgr.width <= 0 || bgr.height <= 0)
+    return false;
+  bgrToYcbcr(bgr.pixels.data(), bgr.width, bgr.height, static_cast<size_t>(bgr.width) * 3, out);
   return true;
 }
 
@@ -36,15 +34,13 @@ class ImageListSource final : public FrameSource {
   SourceStep next(hal::Frame* out, std::string* problem) override {
     if (index_ >= paths_.size()) return SourceStep::kEnd;
     const std::string& path = paths_[index_++];
-    cv::Mat bgr;
-    try {
-      bgr = cv::imread(path, cv::IMREAD_COLOR);
-    } catch (const cv::Exception& e) {
-      *problem = path + ": cannot decode it: " + e.what();
+    const auto bgr = opencv_io::read(path, opencv_io::ReadMode::kColor);
+    if (!bgr) {
+      *problem = bgr.error();
       return SourceStep::kBadFrame;
     }
-    if (!matToFrame(bgr, out)) {
-      *problem = path + ": not an image OpenCV can decode (or unreadable)";
+    if (!imageToFrame(bgr.value(), out)) {
+      *problem = path + ": not an 8-bit colour image";
       return SourceStep::kBadFrame;
     }
     return SourceStep::kFrame;
@@ -67,66 +63,29 @@ class ImageListSource final : public FrameSource {
   size_t index_ = 0;
 };
 
+// A video file, decoded by the plugin's videoio.
 class VideoFileSource final : public FrameSource {
  public:
-  explicit VideoFileSource(std::string path) : path_(std::move(path)) {}
+  VideoFileSource(std::string path, std::unique_ptr<opencv_io::VideoFile> video)
+      : path_(std::move(path)), video_(std::move(video)) {}
 
-  // FFmpeg (it reads most files), then OpenCV's own MJPG AVI reader; not
-  // CAP_ANY, whose GStreamer and image-sequence tries print warnings for
-  // every file they do not take. Image sequences are ours (image_list.hpp).
-  bool open() {
-    for (const cv::VideoCaptureAPIs api : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG}) {
-      if (backend_ != cv::CAP_ANY && api != backend_) continue;
-      if (!cv::videoio_registry::hasBackend(api)) continue;
-      try {
-        capture_.release();
-        if (capture_.open(path_, api) && capture_.isOpened()) {
-          backend_ = api;
-          return true;
-        }
-      } catch (const cv::Exception&) {
-        // That backend cannot read it; the next may.
-      }
-    }
-    return false;
-  }
   SourceStep next(hal::Frame* out, std::string* problem) override {
-    cv::Mat bgr;
-    try {
-      if (!capture_.read(bgr) || bgr.empty()) return SourceStep::kEnd;
-    } catch (const cv::Exception& e) {
-      *problem = path_ + ": cannot decode a frame: " + e.what();
-      return SourceStep::kBadFrame;
-    }
-    if (!matToFrame(bgr, out)) {
+    if (!video_->read(&bgr_)) return SourceStep::kEnd;
+    if (!imageToFrame(bgr_, out)) {
       *problem = path_ + ": a frame the decoder did not give as 8-bit BGR";
       return SourceStep::kBadFrame;
     }
     return SourceStep::kFrame;
   }
-  SourceStep skip() override {
-    try {
-      return capture_.grab() ? SourceStep::kFrame : SourceStep::kEnd;
-    } catch (const cv::Exception&) {
-      return SourceStep::kBadFrame;
-    }
-  }
-  // Seeking to frame 0 is not exact for every codec; opening again is.
-  bool rewind() override { return open(); }
-  double nativeFrameRateHz() const override {
-    try {
-      const double fps = capture_.get(cv::CAP_PROP_FPS);
-      return std::isfinite(fps) && fps > 0.0 ? fps : 0.0;
-    } catch (const cv::Exception&) {
-      return 0.0;
-    }
-  }
+  SourceStep skip() override { return video_->skip() ? SourceStep::kFrame : SourceStep::kEnd; }
+  bool rewind() override { return video_->rewind(); }
+  double nativeFrameRateHz() const override { return video_->framesPerSecond(); }
   std::string what() const override { return "video file " + path_; }
 
  private:
   std::string path_;
-  cv::VideoCapture capture_;
-  cv::VideoCaptureAPIs backend_ = cv::CAP_ANY;  // the one that opened it
+  std::unique_ptr<opencv_io::VideoFile> video_;
+  opencv_io::Image bgr_;  // kept: no allocation per frame
 };
 
 }  // namespace
@@ -177,10 +136,12 @@ base::Expected<std::unique_ptr<FrameSource>> openFrameSource(const std::string& 
     return imageListSource(std::move(paths).value(), what);
   }
   if (hasImageExtension(path)) return imageListSource({path}, "the image " + path);
-  auto video = std::make_unique<VideoFileSource>(path);
-  if (!video->open())
-    return base::Error{at + path + ": OpenCV's videoio cannot open it as a video"};
-  return std::unique_ptr<FrameSource>(std::move(video));
+  const auto plugin = opencv_io::api();
+  if (!plugin) return base::Error{at + plugin.error()};
+  std::string error;
+  std::unique_ptr<opencv_io::VideoFile> video(plugin.value()->open_video(path, &error));
+  if (!video) return base::Error{at + error};
+  return std::unique_ptr<FrameSource>(std::make_unique<VideoFileSource>(path, std::move(video)));
 }
 
 }  // namespace autochroma::hal::linux_cameras

@@ -70,7 +70,14 @@ base::Expected<std::unique_ptr<RealCamera>> openCamera(const robot::Camera& desc
       if (base::Status s = checkControls(description); !s) return base::Error{s.error()};
       V4l2CameraConfig config = v4l2Config(description);
       config.range = options.v4l2_range;
-      auto device = options.capture_device ? options.capture_device() : makeOpenCvCaptureDevice();
+      std::unique_ptr<CaptureDevice> device;
+      if (options.capture_device) {
+        device = options.capture_device();
+      } else {
+        auto made = makeOpenCvCaptureDevice();
+        if (!made) return base::Error{"camera.v4l2: " + made.error()};
+        device = std::move(made).value();
+      }
       auto camera =
           V4l2Camera::open(config, intrinsics, cameraMount(description), clock, std::move(device),
                            std::move(options.head), std::move(options.log));

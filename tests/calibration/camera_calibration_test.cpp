@@ -135,7 +135,7 @@ TEST_F(CalibrationTest, AnUnreadableImageIsAnErrorNamingIt) {
   const auto found = detectBoards(files, board());
   ASSERT_FALSE(found);
   EXPECT_EQ(found.error(),
-            bad.path("broken.png") + ": not an image OpenCV can decode (or unreadable)");
+            bad.path("broken.png") + ": not an image OpenCV can decode (or truncated, or unreadable)");
 }
 
 TEST_F(CalibrationTest, TheCornersPictureIsWritten) {

@@ -21,4 +21,6 @@ autochroma_test(hal_linux_camera_tests
     v4l2_camera_test.cpp
     video_camera_test.cpp
     open_camera_test.cpp
-  LIBS autochroma_hal_linux_camera OpenCV::core OpenCV::imgcodecs OpenCV::videoio)
+    opencv_io_test.cpp
+  LIBS autochroma_hal_linux_camera autochroma_opencv_io autochroma_image_io OpenCV::core
+       OpenCV::imgcodecs OpenCV::videoio)

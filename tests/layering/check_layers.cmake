@@ -21,9 +21,10 @@ if(NOT MODE)
 endif()
 
 # --- The layers (rank: higher may use lower).
-set(layer_base autochroma_base)
+set(layer_base autochroma_base autochroma_base_headers)
 set(layer_halproto autochroma_hal autochroma_proto autochroma_link autochroma_wire
-    autochroma_sim autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot)
+    autochroma_sim autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot
+    autochroma_opencv_io autochroma-opencv-io)
 set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning autochroma_planning
     autochroma_world_model autochroma_candidate_tracking autochroma_geometric_recovery
     autochroma_world_file autochroma_world autochroma_robot_file autochroma_localization autochroma_perception
@@ -174,6 +175,7 @@ set(module_hal autochroma_hal)
 set(module_sim autochroma_sim)
 set(module_linux autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot)
 set(module_link autochroma_link)
+set(module_opencv_io autochroma_opencv_io autochroma-opencv-io)
 set(module_wire autochroma_wire)
 set(module_vision autochroma_vision autochroma_image_io autochroma_vision_wire)
 set(module_learning autochroma_learning)
