@@ -31,7 +31,7 @@ cmake_language(EVAL CODE "
 set(gs_allowed_deps
   autochroma_gs_core autochroma_proto autochroma_link autochroma_wire autochroma_hal
   autochroma_hal_linux autochroma_vision autochroma_vision_wire autochroma_image_io
-  autochroma_base autochroma_options autochroma_warnings)
+  autochroma_opencv_io autochroma-opencv-io autochroma_base autochroma_options autochroma_warnings)
 set(gs_required_deps autochroma_gs_core autochroma_proto autochroma_wire autochroma_hal_linux)
 add_test(NAME gs_link_deps
   COMMAND ${CMAKE_COMMAND} -DDEPS_FILE=${gs_link_deps_file} -DROOT=autochroma-gs

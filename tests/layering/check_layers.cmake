@@ -44,7 +44,8 @@ set(ignored autochroma_options autochroma_warnings)
 set(backends autochroma_sim autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot)
 # What the ground station may link besides itself.
 set(gs_allowed autochroma_base autochroma_hal autochroma_proto autochroma_link autochroma_wire
-    autochroma_hal_linux autochroma_vision autochroma_vision_wire autochroma_image_io)
+    autochroma_hal_linux autochroma_vision autochroma_vision_wire autochroma_image_io
+    autochroma_opencv_io autochroma-opencv-io)
 
 set(rank_names base halproto firmware statemachine app groundstation)
 set(index 0)
