@@ -101,6 +101,7 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
   if (options.hook != nullptr) options.hook->configure(params, weights);
   color_learning::RobotContext ctx(model, weights, params, camera, legs, clock, *result.map, start,
                                    options.seed * 3 + 3);
+  if (auto restored = ctx.restore(options.restored); !restored) return base::Error{restored.error()};
   color_learning::Machine machine(color_learning::states(), color_learning::transitions(),
                                   color_learning::eventNames(), color_learning::kIdle, ctx, clock);
   StatePrinter printer(machine, ctx, model, clock, options.on_state_change);

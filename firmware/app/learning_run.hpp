@@ -73,6 +73,9 @@ struct RunOptions {
   std::function<void(const StateChange&)> on_state_change;
   std::function<void(const FrameTrace&)> on_frame;  // after each frame's events
   RunHook* hook = nullptr;                          // not owned
+  // Colours validated in an earlier run (firmware/state/): known from the
+  // start, so Algorithm 1 goes on with the others; all known, it is Done at once.
+  std::vector<learning::RestoredColor> restored;
 };
 
 struct ColorOutcome {

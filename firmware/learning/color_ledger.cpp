@@ -75,6 +75,26 @@ void ColorLedger::reopen(int color) {
   records_[c].learnt_at_s = -1.0;
 }
 
+void ColorLedger::restore(const RestoredColor& restored) {
+  const size_t c = index(restored.color);
+  models_[c] = restored.model;
+  known_[c] = true;
+  pending_[c] = false;
+  records_[c] = restored.record;
+  // Only refining reads it, and a restored colour is refined only once
+  // relearnt, which learns it afresh; a Gaussian's mean is at hand anyway.
+  const auto* gaussian = std::get_if<vision::GaussianModel>(&restored.model);
+  learnt_mean_[c] = gaussian != nullptr ? gaussian->mean() : vision::Vec3{};
+}
+
+std::optional<ValidatedColor> ColorLedger::validated(int color) const {
+  const size_t c = index(color);
+  if (!known_[c]) return std::nullopt;
+  if (checkpoint_.color == color && checkpoint_.replaced)
+    return ValidatedColor{checkpoint_.model, checkpoint_.record};
+  return ValidatedColor{models_[c], records_[c]};
+}
+
 void ColorLedger::checkpoint(int color) {
   checkpoint_.color = color;
   checkpoint_.model = models_[index(color)];

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,22 @@ struct ColorRecord {
   int attempts = 0;           // models learnt (a failed Valid() retries)
   int refinements = 0;        // other objects a valid histogram was updated from
   double learnt_at_s = -1.0;  // clock time when it was validated; -1: never
+
+  bool operator==(const ColorRecord&) const = default;
+};
+
+// A colour validated in an earlier run (a state directory's, firmware/state/),
+// known again from the start of this one: restore() takes it.
+struct RestoredColor {
+  int color = -1;
+  vision::ColorModel model;
+  ColorRecord record;
+};
+
+// What a known colour keeps if its attempt ends now (ColorLedger::validated()).
+struct ValidatedColor {
+  const vision::ColorModel& model;
+  const ColorRecord& record;
 };
 
 class ColorLedger {
@@ -49,6 +66,10 @@ class ColorLedger {
   const vision::ColorModel& model(int color) const { return models_[index(color)]; }
   // The mean of the samples the colour was first learnt from.
   const vision::Vec3& learntMean(int color) const { return learnt_mean_[index(color)]; }
+  // A known colour's model and record as they last passed Valid(): while it is
+  // refined, the checkpoint's, not the refinement in progress. This is what
+  // the state directory saves. Nothing for a colour not known.
+  std::optional<ValidatedColor> validated(int color) const;
 
   // Lines 11-14: `model`, learnt from `samples` (whose mean is kept), is the
   // colour's; the record counts an attempt with this p-value (-1: no test).
@@ -74,6 +95,10 @@ class ColorLedger {
   void closeRefined(int color);
   // An operator's relearn: forgotten, not known, to be attempted again.
   void reopen(int color);
+  // A colour validated before this run (`restored.model` learnt): known, not
+  // to be attempted, with its model and record. Not in the map until the
+  // next publish(), so that restoring several builds the map once.
+  void restore(const RestoredColor& restored);
 
   // Refining keeps the colour's validated model and record (checkpoint());
   // rollback() puts them back, and the map with them, if a refinement

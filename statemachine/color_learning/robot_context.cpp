@@ -339,6 +339,25 @@ bool RobotContext::requestRelearn(int color) {
   return true;
 }
 
+base::Status RobotContext::restore(std::span<const learning::RestoredColor> colors) {
+  std::vector<bool> seen(world_.colors.size(), false);
+  for (const learning::RestoredColor& r : colors) {
+    if (r.color < 0 || static_cast<size_t>(r.color) >= world_.colors.size())
+      return base::Error{"restored colour " + std::to_string(r.color) + " is not one of the " +
+                         std::to_string(world_.colors.size()) + " colours of the world"};
+    const std::string& name = world_.colors[static_cast<size_t>(r.color)];
+    if (seen[static_cast<size_t>(r.color)])
+      return base::Error{"restored colour '" + name + "' is given twice"};
+    if (!vision::isLearnt(r.model))
+      return base::Error{"restored colour '" + name + "' has no model"};
+    seen[static_cast<size_t>(r.color)] = true;
+  }
+  for (const learning::RestoredColor& r : colors)
+    ledger_.restore(r);
+  if (!colors.empty()) ledger_.publish();
+  return base::Ok{};
+}
+
 void RobotContext::writeResults() {
   if (output_path_.empty()) return;
   if (const auto saved = vision::saveColorMap(ledger_.map(), output_path_); !saved)

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "base/expected.hpp"
 #include "base/random.hpp"
 #include "color_learning/color_learning_context.hpp"
 #include "color_learning/color_learning_params.hpp"
@@ -121,6 +122,13 @@ class RobotContext final : public ColorLearningContext {
   // is queued again, to be chosen at the next SelectColor. False for the
   // colour being learnt now (it is already being relearnt) or a bad index.
   bool requestRelearn(int color);
+  // Colours validated in an earlier run, known from the start of this one
+  // (before the machine starts), and the map built from them. An error, and
+  // nothing changed, for a colour index outside the world, one given twice,
+  // or a model not learnt.
+  base::Status restore(std::span<const learning::RestoredColor> colors);
+  // Every colour's model, record and validated state, for the state directory.
+  const learning::ColorLedger& ledger() const { return ledger_; }
   // Landmarks seen in the last frame.
   std::span<const perception::Detection> detections() const { return localiser_.detections(); }
   std::span<const localization::Landmark> landmarks() const { return localiser_.landmarks(); }

@@ -27,7 +27,7 @@ set(layer_halproto autochroma_hal autochroma_proto autochroma_link autochroma_wi
 set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning autochroma_planning
     autochroma_world_model autochroma_candidate_tracking autochroma_geometric_recovery
     autochroma_world_file autochroma_world autochroma_localization autochroma_perception
-    autochroma_vision_wire autochroma_telemetry autochroma_freespace
+    autochroma_vision_wire autochroma_telemetry autochroma_state autochroma_freespace
     autochroma_freespace_trainer autochroma_freespace_classifier)
 set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color_learning_robot
     autochroma_free_space autochroma_free_space_robot)

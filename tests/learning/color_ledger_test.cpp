@@ -145,5 +145,60 @@ TEST_F(ColorLedgerTest, OnlyAHistogramIsRefined) {
   EXPECT_FALSE(ledger.refined(1, red)) << "no checkpoint of that colour";
 }
 
+// A colour from a state directory: known and not to be attempted, its model
+// and record as saved, in the map from the next publish() on.
+TEST_F(ColorLedgerTest, ARestoredColourIsKnownWithItsModelAndRecord) {
+  ColorRecord saved;
+  saved.p_value = 0.25;
+  saved.samples = 321;
+  saved.attempts = 2;
+  saved.refinements = 1;
+  saved.learnt_at_s = 42.5;
+  ledger.restore(RestoredColor{1, learnGaussParams(red), saved});
+  EXPECT_TRUE(ledger.isKnown(1));
+  EXPECT_FALSE(ledger.pending()[1]);
+  EXPECT_EQ(ledger.record(1), saved);
+  EXPECT_TRUE(std::holds_alternative<vision::GaussianModel>(ledger.model(1)));
+  EXPECT_NEAR(ledger.learntMean(1)[2], kReddish[2], 1.0);
+  EXPECT_FALSE(ledger.isKnown(0));
+  EXPECT_TRUE(ledger.pending()[0]) << "the other colour is still to attempt";
+  EXPECT_EQ(map.lookup(kReddish), vision::kUnlabeled) << "not published yet";
+  ledger.publish();
+  EXPECT_EQ(map.lookup(kReddish), 1);
+  // An operator's relearn treats it like any known colour.
+  ledger.reopen(1);
+  EXPECT_FALSE(ledger.isKnown(1));
+  EXPECT_TRUE(ledger.pending()[1]);
+  EXPECT_EQ(map.lookup(kReddish), vision::kUnlabeled);
+}
+
+// What the state directory saves: a known colour's model as it last passed
+// Valid(), never a refinement in progress, and nothing for an unknown colour.
+TEST_F(ColorLedgerTest, TheValidatedModelIsTheCheckpointWhileARefinementIsUnderWay) {
+  EXPECT_FALSE(ledger.validated(0));
+  ledger.learnt(0, learnHistVals(blue, learner), blue, 0.01);
+  EXPECT_FALSE(ledger.validated(0)) << "learnt, not yet valid";
+  ledger.publish();
+  ledger.validate(0, 5.0);
+  ledger.checkpoint(0);
+  const auto total = [](const vision::ColorModel& m) {
+    return std::get<vision::HistogramModel>(m).total();
+  };
+  ASSERT_TRUE(ledger.validated(0));
+  const uint64_t valid_total = total(ledger.validated(0)->model);
+  EXPECT_EQ(ledger.validated(0)->record.learnt_at_s, 5.0);
+  const std::vector<Color3> more = samplesAround(Color3{{95, 165, 105}}, 50);
+  ASSERT_TRUE(ledger.refined(0, more));
+  ASSERT_TRUE(ledger.validated(0));
+  EXPECT_EQ(total(ledger.validated(0)->model), valid_total) << "the refinement is not valid yet";
+  EXPECT_EQ(ledger.validated(0)->record.refinements, 0);
+  // The refinement passes Valid() and the next one begins from it.
+  ledger.checkpoint(0);
+  EXPECT_EQ(total(ledger.validated(0)->model), valid_total + more.size());
+  EXPECT_EQ(ledger.validated(0)->record.refinements, 1);
+  ledger.reopen(0);
+  EXPECT_FALSE(ledger.validated(0));
+}
+
 }  // namespace
 }  // namespace autochroma::learning
