@@ -17,7 +17,7 @@ target_compile_definitions(autochroma_app_support
 target_link_libraries(autochroma_app_support PUBLIC autochroma_base PRIVATE autochroma_options)
 
 # A learning run on any RobotHal, and what it leaves on disk.
-add_library(autochroma_run STATIC learning_run.cpp run_output.cpp)
+add_library(autochroma_run STATIC learning_run.cpp run_output.cpp run_hooks.cpp)
 target_link_libraries(autochroma_run
   PUBLIC autochroma_app_support autochroma_color_learning_robot autochroma_world_file
          autochroma_proto autochroma_image_io
@@ -38,11 +38,19 @@ target_link_libraries(autochroma_run_telemetry
          autochroma_hal_linux
   PRIVATE autochroma_options)
 
+# `run --state-dir DIR`: the state directory kept through the run (issue 24,
+# docs/state.md), and which directory a run keeps.
+add_library(autochroma_state_keeper STATIC state_keeper.cpp run_state.cpp)
+target_link_libraries(autochroma_state_keeper
+  PUBLIC autochroma_run autochroma_state autochroma_robot_params autochroma_telemetry
+  PRIVATE autochroma_options)
+
 # The firmware's commands; the backends come from one of the two libraries below.
 add_library(autochroma_firmware_commands STATIC run_command.cpp segment_command.cpp
   learn_command.cpp labelled_report.cpp)
 target_link_libraries(autochroma_firmware_commands
-  PUBLIC autochroma_run autochroma_run_telemetry autochroma_learning autochroma_image_io
+  PUBLIC autochroma_run autochroma_run_telemetry autochroma_state_keeper autochroma_learning
+         autochroma_image_io
   PRIVATE autochroma_vision_wire autochroma_proto autochroma_options)
 
 # Seed 001's free-space run on any RobotHal with an omni camera and a laser,

@@ -15,7 +15,9 @@
 #include "app/data_path.hpp"
 #include "app/learning_run.hpp"
 #include "app/run_backend.hpp"
+#include "app/run_hooks.hpp"
 #include "app/run_output.hpp"
+#include "app/run_state.hpp"
 #include "app/run_telemetry.hpp"
 #include "world/world_file.hpp"
 
@@ -26,6 +28,7 @@ constexpr const char* kHelp =
     R"(usage: autochroma run --world FILE [--hal NAME] [--model gausshist|allgauss|allhist]
                       [--seed N] [--out DIR] [--max-time S] [backend options]
                       [--telemetry URL [--telemetry-baud N] [--key-file F]]
+                      [--state-dir DIR [--fresh]]
 
 Runs Algorithm 1 (planned colour learning) on a robot's HAL in the world FILE
 until every colour is learnt or given up. On the simulator (--hal sim, the
@@ -54,6 +57,12 @@ segmented.png (test views, original beside segmented).
   --telemetry-baud N  fit the stream to N baud (default 921600 for serial and pty,
                 unthrottled for UDP and files); prints the link utilisation at the end
   --key-file F  32-byte MAVLink signing key: commands and PARAM_SET must be signed
+  --state-dir DIR  keep the learnt state in DIR (docs/state.md): each colour is
+                saved as it is validated, and a run that finds a state there
+                resumes from it; a damaged file is reported and set aside.
+                A robot keeps its state in /var/lib/autochroma by default; a
+                simulator run keeps none unless given this
+  --fresh       start over: remove the state in the state directory first
 %s)";
 
 std::string progressBar(int done, int total) {
@@ -88,8 +97,8 @@ std::string helpText() {
 int runCommand(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   ArgSpec spec{{"world", "hal", "model", "seed", "out", "max-time", "telemetry", "telemetry-baud",
-                "key-file"},
-               {}};
+                "key-file", "state-dir"},
+               {"fresh"}};
   for (const RunBackend* b : builtInBackends()) {
     const ArgSpec own = b->options();
     spec.options.insert(own.options.begin(), own.options.end());
@@ -151,11 +160,23 @@ int runCommand(int argc, char** argv) {
   std::printf("autochroma run: world %s, model %s, seed %lld\n", world.value().name().c_str(),
               model_name.c_str(), seed.value());
   const planning::WorldModel world_model = planning::toWorldModel(world.value());
+  const auto state_choice = chooseStateDir(args, /*robot_default=*/"");
+  if (!state_choice) return fail(state_choice.error(), 2);
+  auto keeper =
+      openRunState(state_choice.value(), {world.value().name(), model_name, world_model.colors},
+                   options);
+  if (!keeper) return fail(keeper.error());
+  RunHooks hooks;  // the state keeper last: its saved parameters win
+  hooks.add(options.hook);
+  hooks.add(keeper.value().get());
+  options.hook = hooks.asHook();
   const auto ran = runLearning(session.value()->robot(), world_model, session.value()->start(),
                                learningParams(world.value(), options.policy), options);
   if (!ran) return fail(ran.error());
   const RunResult& run = ran.value();
   if (telemetry) std::printf("%s\n", telemetry->summary().c_str());
+  if (keeper.value() && !keeper.value()->error().empty())
+    return fail("the state directory is behind the run: " + keeper.value()->error());
 
   auto written = writeRunOutputs(out, world.value().name(), model_name, options.seed, run);
   if (!written) return fail(written.error());
