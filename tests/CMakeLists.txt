@@ -138,6 +138,12 @@ autochroma_test(run_loop_tests
   SOURCES app/learning_run_hal_test.cpp
   LIBS autochroma_run)
 
+# A run that starts from restored colours, and the state keeper around it,
+# on a HAL double (docs/state.md).
+autochroma_test(state_keeper_tests
+  SOURCES app/state_keeper_test.cpp
+  LIBS autochroma_state_keeper)
+
 # An installed firmware finds its worlds from anywhere (share/autochroma/).
 add_test(NAME installed_firmware_finds_its_worlds
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
