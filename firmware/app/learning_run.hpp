@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,10 @@ struct RunOptions {
   // Colours validated in an earlier run (firmware/state/): known from the
   // start, so Algorithm 1 goes on with the others; all known, it is Done at once.
   std::vector<learning::RestoredColor> restored;
+  // Where the interrupted run stood at its last validation: the first colour
+  // is chosen as from there (RobotContext::planNextColorFrom); the robot
+  // still walks from `start`.
+  std::optional<hal::Pose2D> plan_from;
 };
 
 struct ColorOutcome {

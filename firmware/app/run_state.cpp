@@ -27,6 +27,7 @@ base::Expected<std::unique_ptr<StateKeeper>> openRunState(const StateChoice& cho
   std::printf("%s\n", keeper.value()->banner().c_str());
   std::fflush(stdout);
   options.restored = keeper.value()->restored();
+  options.plan_from = keeper.value()->planFrom();
   return std::move(keeper).value();
 }
 

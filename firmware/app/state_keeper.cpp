@@ -108,7 +108,8 @@ void StateKeeper::sync() {
       if (saved.known && saved.kind == validated->model.index() &&
           saved.record == validated->record)
         continue;
-      if (auto ok = dir_->commitValidated(color, validated->model, validated->record, wallNowS());
+      if (auto ok = dir_->commitValidated(color, validated->model, validated->record,
+                                          scope_->context.pose(), wallNowS());
           !ok) {
         failed("cannot save " + names[c] + ": " + ok.error());
         continue;

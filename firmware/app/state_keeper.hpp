@@ -38,8 +38,10 @@ class StateKeeper final : public RunHook {
                                                            const state::WorldIdentity& identity,
                                                            bool fresh, LineSink sink);
 
-  // The colours the run starts with known (RunOptions::restored).
+  // The colours the run starts with known (RunOptions::restored), and where
+  // the first colour is planned from (RunOptions::plan_from).
   const std::vector<learning::RestoredColor>& restored() const { return restored_.colors; }
+  const std::optional<hal::Pose2D>& planFrom() const { return restored_.plan_from; }
   // What opening found: "state: resumed 5/9 colours from DIR (journal 5
   // entries): green, ...", or a new or fresh state.
   std::string banner() const;

@@ -77,6 +77,9 @@ void writeEntry(ByteWriter& w, const JournalEntry& e) {
   w.i32(e.attempts);
   w.i32(e.refinements);
   w.f64(e.learnt_at_s);
+  w.f64(e.pose_x_m);
+  w.f64(e.pose_y_m);
+  w.f64(e.pose_theta_rad);
   w.i64(e.wall_unix_s);
   w.u32(base::crc32(w.view().subspan(begin)));
 }
@@ -104,7 +107,10 @@ base::Expected<JournalEntry> readEntry(std::span<const uint8_t> bytes, size_t at
   e.attempts = getI32(entry, 32);
   e.refinements = getI32(entry, 36);
   e.learnt_at_s = getF64(entry, 40);
-  e.wall_unix_s = getI64(entry, 48);
+  e.pose_x_m = getF64(entry, 48);
+  e.pose_y_m = getF64(entry, 56);
+  e.pose_theta_rad = getF64(entry, 64);
+  e.wall_unix_s = getI64(entry, 72);
   // A good CRC over a bad field means a faulty writer; still not trusted.
   if (kind != 1 && kind != 2)
     return base::Error{where + "kind " + std::to_string(kind) + " is neither 1 nor 2"};

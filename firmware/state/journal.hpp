@@ -12,7 +12,7 @@
 //                  and the bytes), colour count N (1 byte), N colour names
 //                  (each a 1-byte length and the bytes)
 //   16+I     4     CRC-32 (IEEE) of bytes 0 .. 15+I
-//   20+I     60*E  entries, each:
+//   20+I     84*E  entries, each:
 //     +0     4     sequence number, increasing through the file
 //     +4     1     kind: 1 validated, 2 forgotten
 //     +5     1     colour: index into the identity's names
@@ -25,13 +25,14 @@
 //     +32    4     attempts (models learnt)
 //     +36    4     refinements
 //     +40    8     learnt_at_s: the robot's clock at validation (double)
-//     +48    8     wall clock at the save, Unix seconds
-//     +56    4     CRC-32 of the entry's bytes +0 .. +55
+//     +48    24    the robot's believed pose then: x_m, y_m, theta_rad (doubles)
+//     +72    8     wall clock at the save, Unix seconds
+//     +80    4     CRC-32 of the entry's bytes +0 .. +79
 //
 // Why rewritten whole (atomically) rather than appended to: every file of
 // the state directory then has one guarantee, old or new and never a mix, so
 // a kill mid-save cannot leave a torn last entry to guess about, and the
-// header's entry count can be trusted; the journal stays small (60 bytes a
+// header's entry count can be trusted; the journal stays small (84 bytes a
 // validation, a few dozen validations a run). Why a CRC per entry besides:
 // storage damage to one entry is then found there and the others are still
 // trusted (docs/state.md says which).
@@ -47,7 +48,7 @@
 namespace autochroma::state {
 
 inline constexpr uint16_t kJournalVersion = 1;
-inline constexpr size_t kJournalEntryBytes = 60;
+inline constexpr size_t kJournalEntryBytes = 84;
 inline constexpr size_t kMaxIdentityBytes = 4096;
 
 // What a state belongs to: a state learnt in one world (or with another
@@ -80,6 +81,11 @@ struct JournalEntry {
   int32_t attempts = 0;
   int32_t refinements = 0;
   double learnt_at_s = -1.0;
+  // Where the robot believed it stood when it saved the entry: a resumed run
+  // plans its first colour from the last validation's (docs/state.md).
+  double pose_x_m = 0.0;
+  double pose_y_m = 0.0;
+  double pose_theta_rad = 0.0;
   int64_t wall_unix_s = 0;
 
   bool operator==(const JournalEntry&) const = default;

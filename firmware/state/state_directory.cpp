@@ -86,7 +86,7 @@ StateDirectory::~StateDirectory() {
 
 base::Status StateDirectory::commitValidated(int color, const vision::ColorModel& model,
                                              const learning::ColorRecord& record,
-                                             int64_t wall_unix_s) {
+                                             const hal::Pose2D& pose, int64_t wall_unix_s) {
   const size_t c = static_cast<size_t>(color);
   if (color < 0 || c >= journal_.identity.colors.size() || !vision::isLearnt(model))
     return base::Error{"no colour " + std::to_string(color) + " with a model to save"};
@@ -112,6 +112,9 @@ base::Status StateDirectory::commitValidated(int color, const vision::ColorModel
   e.attempts = record.attempts;
   e.refinements = record.refinements;
   e.learnt_at_s = record.learnt_at_s;
+  e.pose_x_m = pose.x_m;
+  e.pose_y_m = pose.y_m;
+  e.pose_theta_rad = pose.theta_rad;
   e.wall_unix_s = wall_unix_s;
 
   const std::string relative = StateLayout::modelFile(name, e.sequence);

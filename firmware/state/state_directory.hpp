@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "base/expected.hpp"
+#include "hal/pose.hpp"
 #include "learning/color_ledger.hpp"
 #include "state/journal.hpp"
 #include "state/state_layout.hpp"
@@ -36,6 +37,9 @@ struct RestoredState {
   std::vector<learning::RestoredColor> colors;  // validated, with a sound model file each
   std::optional<std::string> params_text;       // params.bin's NAME=VALUE lines
   size_t journal_entries = 0;                   // trusted entries
+  // Where the robot stood at the last validation: a resumed run makes its
+  // first choice of colour from there, as the interrupted run would have.
+  std::optional<hal::Pose2D> plan_from;
   // One line each: a file set aside (where, and why), a colour to learn
   // again, leftovers removed. No "state:" prefix; the caller adds its own.
   std::vector<std::string> notices;
@@ -55,10 +59,11 @@ class StateDirectory {
   StateDirectory(const StateDirectory&) = delete;
   StateDirectory& operator=(const StateDirectory&) = delete;
 
-  // `color` validated with `model` (learnt) and `record`, saved at
-  // `wall_unix_s`. On an error the journal is as it was.
+  // `color` validated with `model` (learnt) and `record`, the robot at
+  // `pose`, saved at `wall_unix_s`. On an error the journal is as it was.
   base::Status commitValidated(int color, const vision::ColorModel& model,
-                               const learning::ColorRecord& record, int64_t wall_unix_s);
+                               const learning::ColorRecord& record, const hal::Pose2D& pose,
+                               int64_t wall_unix_s);
   // An operator's relearn: the colour is no longer known.
   base::Status commitForgotten(int color, int64_t wall_unix_s);
   // Writes params.bin unless it holds `text` already.

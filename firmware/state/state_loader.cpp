@@ -94,8 +94,11 @@ void StateLoader::loadModels() {
   const size_t colors = identity_.colors.size();
   dir_.model_files_.assign(colors, "");
   std::vector<const JournalEntry*> newest(colors, nullptr);
-  for (const JournalEntry& e : journal.entries)
+  for (const JournalEntry& e : journal.entries) {
     newest[e.color] = &e;
+    if (e.kind == EntryKind::kValidated)
+      out_.plan_from = hal::Pose2D{e.pose_x_m, e.pose_y_m, e.pose_theta_rad};
+  }
   for (size_t c = 0; c < colors; ++c) {
     const JournalEntry* e = newest[c];
     if (e == nullptr || e->kind != EntryKind::kValidated) continue;

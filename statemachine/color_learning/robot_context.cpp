@@ -90,7 +90,9 @@ bool RobotContext::atStation(const planning::CandidateRegion& candidate) const {
 }
 
 void RobotContext::chooseNextColor() {
-  const auto choice = planner_.bestColorToLearn(pose_, ledger_.known(), ledger_.pending());
+  const hal::Pose2D from = plan_from_.value_or(pose_);
+  plan_from_.reset();
+  const auto choice = planner_.bestColorToLearn(from, ledger_.known(), ledger_.pending());
   color_ = choice ? choice->color : -1;
   region_ = choice ? choice->region : -1;
 }

@@ -20,6 +20,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -127,6 +128,10 @@ class RobotContext final : public ColorLearningContext {
   // nothing changed, for a colour index outside the world, one given twice,
   // or a model not learnt.
   base::Status restore(std::span<const learning::RestoredColor> colors);
+  // The next BestColorToLearn (only that one) is planned as if the robot
+  // stood at `pose`: where an interrupted run stood at its last validation,
+  // so that a resumed run takes the colour that run would have taken next.
+  void planNextColorFrom(const hal::Pose2D& pose) { plan_from_ = pose; }
   // Every colour's model, record and validated state, for the state directory.
   const learning::ColorLedger& ledger() const { return ledger_; }
   // Landmarks seen in the last frame.
@@ -204,6 +209,7 @@ class RobotContext final : public ColorLearningContext {
   bool refinement_walk_ = false;  // the next target's walk is added to Time[Color]
   std::string output_path_;
   std::string last_error_;
+  std::optional<hal::Pose2D> plan_from_;  // planNextColorFrom()
 };
 
 }  // namespace autochroma::color_learning

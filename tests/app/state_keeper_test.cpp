@@ -101,6 +101,27 @@ TEST_F(RestoredRunTest, SomeColoursRestoredTheOthersAreStillAttempted) {
   EXPECT_NE(chosen.front(), "blue") << "a restored colour is not chosen again";
 }
 
+// A resumed run takes the colour the interrupted one would have taken next:
+// the first choice is planned from where that run stood, not from the start.
+TEST_F(RestoredRunTest, TheFirstColourIsPlannedFromWhereTheInterruptedRunStood) {
+  const auto firstColour = [&](std::optional<hal::Pose2D> from) {
+    RunOptions options;
+    options.max_sim_time_s = 0.2;
+    options.plan_from = from;
+    options.restored = {restoredColor(2, 100.0)};  // the mat, which the robot stands on
+    std::string first;
+    options.on_state_change = [&](const StateChange& s) {
+      if (first.empty()) first = s.color;
+    };
+    EXPECT_TRUE(run(options));
+    return first;
+  };
+  const std::string by_yellow = firstColour(hal::Pose2D{1.4, 0.0, 0.0});
+  const std::string by_blue = firstColour(hal::Pose2D{-1.4, 0.0, 3.14159});
+  EXPECT_EQ(by_yellow, "yellow");
+  EXPECT_EQ(by_blue, "blue");
+}
+
 TEST_F(RestoredRunTest, ABadRestoreIsAnErrorNotARun) {
   for (const learning::RestoredColor& bad :
        {restoredColor(3, 100.0), learning::RestoredColor{0, {}, {}}}) {
@@ -127,7 +148,7 @@ TEST_F(RestoredRunTest, TheKeeperSavesWhatTheRunKnowsAndTheNextRunResumes) {
     ASSERT_TRUE(state) << state.error();
     for (int c = 0; c < 2; ++c) {
       const auto r = restoredColor(c, 100.0 + 20 * c);
-      ASSERT_TRUE(state.value()->commitValidated(c, r.model, r.record, 1));
+      ASSERT_TRUE(state.value()->commitValidated(c, r.model, r.record, {}, 1));
     }
   }
   std::vector<std::string> lines;
@@ -176,7 +197,7 @@ TEST_F(RestoredRunTest, AnOperatorsRelearnIsJournalledAsForgotten) {
     auto state = state::StateDirectory::open(dir, identity(), false, restored);
     ASSERT_TRUE(state) << state.error();
     const auto r = restoredColor(0, 100.0);
-    ASSERT_TRUE(state.value()->commitValidated(0, r.model, r.record, 1));
+    ASSERT_TRUE(state.value()->commitValidated(0, r.model, r.record, {}, 1));
   }
   std::vector<std::string> lines;
   auto keeper = StateKeeper::open(dir, identity(), false,

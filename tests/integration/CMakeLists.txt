@@ -12,3 +12,18 @@ autochroma_test(freespace_run_tests SOURCES freespace_run_test.cpp
                 LIBS autochroma_sim_freespace)
 target_compile_definitions(freespace_run_tests
   PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+
+# Issue 24: `autochroma run --state-dir` killed with SIGKILL at >= 24 seeded
+# random points of the lab (after output lines, inside a state write, between
+# the files of a save) and restarted each time; no validated colour may be
+# lost or changed, and the last restart completes the run (docs/state.md).
+add_executable(state_kill_tests state_kill_test.cpp)
+target_include_directories(state_kill_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(state_kill_tests PRIVATE autochroma_state GTest::gtest GTest::gtest_main
+                      autochroma_options)
+target_compile_definitions(state_kill_tests PRIVATE
+  AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>"
+  AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+add_dependencies(state_kill_tests autochroma)
+gtest_discover_tests(state_kill_tests PROPERTIES LABELS integration TIMEOUT 300
+                     DISCOVERY_TIMEOUT 120)

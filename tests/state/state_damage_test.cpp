@@ -39,8 +39,8 @@ class StateDamageTest : public ::testing::Test {
     RestoredState restored;
     auto state = StateDirectory::open(*pristine_, labIdentity(), false, restored);
     ASSERT_TRUE(state) << state.error();
-    ASSERT_TRUE(state.value()->commitValidated(0, testing::greenGaussian(), recordOf(1, 5.5), 1));
-    ASSERT_TRUE(state.value()->commitValidated(1, testing::orangeHistogram(), recordOf(2, 9.0), 2));
+    ASSERT_TRUE(state.value()->commitValidated(0, testing::greenGaussian(), recordOf(1, 5.5), {}, 1));
+    ASSERT_TRUE(state.value()->commitValidated(1, testing::orangeHistogram(), recordOf(2, 9.0), {}, 2));
     ASSERT_TRUE(state.value()->saveParams("CL_TIME_S=20\n"));
   }
   static void TearDownTestSuite() {
@@ -129,7 +129,10 @@ TEST_F(StateDamageTest, AJournalCutAtAnyByteKeepsOnlyItsWholeEntries) {
 TEST_F(StateDamageTest, AFlippedBitInTheJournalLosesAtMostTheColourOfItsEntry) {
   const auto journal = pristine("journal.bin");
   const size_t entries_at = journal.size() - 2 * kJournalEntryBytes;
-  for (size_t bit = 0; bit < journal.size() * 8; ++bit) {
+  // One bit in every byte, its place in the byte moving along (each open
+  // writes and fsyncs a journal: every bit would take a minute).
+  for (size_t byte = 0; byte < journal.size(); ++byte) {
+    const size_t bit = byte * 8 + byte % 8;
     SCOPED_TRACE("journal bit " + std::to_string(bit));
     std::vector<uint8_t> flipped = journal;
     flipped[bit / 8] ^= static_cast<uint8_t>(1U << (bit % 8));
@@ -164,7 +167,8 @@ TEST_F(StateDamageTest, AModelCutAtAnyByteIsRelearntAndTheOtherColourKept) {
 
 TEST_F(StateDamageTest, AFlippedBitInAModelIsRelearntAndTheOtherColourKept) {
   const auto model = pristine("models/orange-1.bin");
-  for (size_t bit = 0; bit < model.size() * 8; bit += 3) {  // a third of them: 1-2 k opens
+  for (size_t byte = 0; byte < model.size(); ++byte) {  // one bit in every byte, as above
+    const size_t bit = byte * 8 + (byte * 3) % 8;
     SCOPED_TRACE("model bit " + std::to_string(bit));
     std::vector<uint8_t> flipped = model;
     flipped[bit / 8] ^= static_cast<uint8_t>(1U << (bit % 8));

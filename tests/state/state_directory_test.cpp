@@ -43,8 +43,9 @@ class StateDirectoryTest : public ::testing::Test {
     RestoredState restored;
     auto state = open(restored);
     ASSERT_TRUE(state);
-    ASSERT_TRUE(state->commitValidated(0, testing::greenGaussian(), recordOf(1, 5.5), 100));
-    ASSERT_TRUE(state->commitValidated(1, testing::orangeHistogram(), recordOf(2, 9.25), 101));
+    ASSERT_TRUE(state->commitValidated(0, testing::greenGaussian(), recordOf(1, 5.5), {}, 100));
+    ASSERT_TRUE(state->commitValidated(1, testing::orangeHistogram(), recordOf(2, 9.25),
+                                       {1.5, -0.5, 0.25}, 101));
     ASSERT_TRUE(state->saveParams("CL_TIME_S=20\n"));
   }
 
@@ -80,6 +81,11 @@ TEST_F(StateDirectoryTest, WhatIsSavedComesBackWithItsRecords) {
   EXPECT_EQ(restored.colors[1].record, recordOf(2, 9.25));
   ASSERT_TRUE(restored.params_text);
   EXPECT_EQ(*restored.params_text, "CL_TIME_S=20\n");
+  // The first colour of a resumed run is planned from the last validation.
+  ASSERT_TRUE(restored.plan_from);
+  EXPECT_EQ(restored.plan_from->x_m, 1.5);
+  EXPECT_EQ(restored.plan_from->y_m, -0.5);
+  EXPECT_EQ(restored.plan_from->theta_rad, 0.25);
   // The restored model, saved as before, is the same bytes as the file.
   vision::ColorModelFacts facts{"orange", 0.125, 300, true, 2, 9.25};
   EXPECT_EQ(serializeModelFile(restored.colors[1].model, facts).bytes,
@@ -92,7 +98,7 @@ TEST_F(StateDirectoryTest, ANewerValidationReplacesTheModelFileAndAForgottenColo
     RestoredState restored;
     auto state = open(restored);
     ASSERT_TRUE(state);
-    ASSERT_TRUE(state->commitValidated(1, testing::orangeHistogram(), recordOf(3, 20.0), 102));
+    ASSERT_TRUE(state->commitValidated(1, testing::orangeHistogram(), recordOf(3, 20.0), {}, 102));
     EXPECT_FALSE(fs::exists(dir + "/models/orange-1.bin")) << "the older model is removed";
     EXPECT_TRUE(fs::exists(dir + "/models/orange-2.bin"));
     ASSERT_TRUE(state->commitForgotten(0, 103));
@@ -127,7 +133,7 @@ TEST_F(StateDirectoryTest, ASaveCutShortLeavesNothingThatIsUsed) {
   EXPECT_FALSE(fs::exists(dir + "/journal.bin.tmp.Ab12Cd"));
   EXPECT_EQ(testing::filesIn(dir + "/models"), 2U);
   // The next save of pink takes sequence 2 and is committed normally.
-  ASSERT_TRUE(state->commitValidated(2, testing::greenGaussian(), recordOf(1, 30.0), 104));
+  ASSERT_TRUE(state->commitValidated(2, testing::greenGaussian(), recordOf(1, 30.0), {}, 104));
   EXPECT_TRUE(fs::exists(dir + "/models/pink-2.bin"));
 }
 

@@ -115,6 +115,9 @@ Journal twoEntryJournal() {
   a.samples = 400;
   a.attempts = 1;
   a.learnt_at_s = 9.5;
+  a.pose_x_m = -1.25;
+  a.pose_y_m = 0.5;
+  a.pose_theta_rad = 3.0;
   a.wall_unix_s = 1700000000;
   JournalEntry b;
   b.sequence = 1;
