@@ -101,7 +101,8 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
   if (options.hook != nullptr) options.hook->configure(params, weights);
   color_learning::RobotContext ctx(model, weights, params, camera, legs, clock, *result.map, start,
                                    options.seed * 3 + 3);
-  if (auto restored = ctx.restore(options.restored); !restored) return base::Error{restored.error()};
+  if (auto restored = ctx.restore(options.restored); !restored)
+    return base::Error{restored.error()};
   if (options.plan_from) ctx.planNextColorFrom(*options.plan_from);
   color_learning::Machine machine(color_learning::states(), color_learning::transitions(),
                                   color_learning::eventNames(), color_learning::kIdle, ctx, clock);

@@ -162,9 +162,8 @@ int runCommand(int argc, char** argv) {
   const planning::WorldModel world_model = planning::toWorldModel(world.value());
   const auto state_choice = chooseStateDir(args, /*robot_default=*/"");
   if (!state_choice) return fail(state_choice.error(), 2);
-  auto keeper =
-      openRunState(state_choice.value(), {world.value().name(), model_name, world_model.colors},
-                   options);
+  auto keeper = openRunState(state_choice.value(),
+                             {world.value().name(), model_name, world_model.colors}, options);
   if (!keeper) return fail(keeper.error());
   RunHooks hooks;  // the state keeper last: its saved parameters win
   hooks.add(options.hook);

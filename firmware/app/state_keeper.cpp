@@ -11,12 +11,15 @@
 namespace autochroma::app {
 namespace {
 
-int64_t wallNowS() { return static_cast<int64_t>(std::time(nullptr)); }
+int64_t wallNowS() {
+  return static_cast<int64_t>(std::time(nullptr));
+}
 
 }  // namespace
 
-base::Expected<std::unique_ptr<StateKeeper>> StateKeeper::open(
-    const std::string& dir, const state::WorldIdentity& identity, bool fresh, LineSink sink) {
+base::Expected<std::unique_ptr<StateKeeper>> StateKeeper::open(const std::string& dir,
+                                                               const state::WorldIdentity& identity,
+                                                               bool fresh, LineSink sink) {
   state::RestoredState restored;
   auto opened = state::StateDirectory::open(dir, identity, fresh, restored);
   if (!opened) return base::Error{opened.error()};
@@ -56,7 +59,9 @@ void StateKeeper::configure(color_learning::ColorLearningParams& params,
                             planning::PlannerWeights& weights) {
   RobotTunables tunables{params, weights, {}};
   telemetry::ParamTable table = robotParamTable(tunables);
-  if (restored_.params_text) {
+  // Only a resumed run takes the saved parameters, so that it goes on as the
+  // colours it resumes were learnt; a run with nothing to resume uses its own.
+  if (restored_.params_text && !restored_.colors.empty()) {
     const std::string source = dir_->layout().params();
     if (auto applied = telemetry::applyParamText(table, *restored_.params_text, source); applied) {
       applyTunables(tunables, params, weights);

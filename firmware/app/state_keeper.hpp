@@ -49,7 +49,7 @@ class StateKeeper final : public RunHook {
   const std::string& error() const { return error_; }
   static constexpr int kRetrySteps = 30;
 
-  // The saved parameters, if any, over the run's (this hook goes last).
+  // A resumed run's saved parameters over the run's (this hook goes last).
   void configure(color_learning::ColorLearningParams& params,
                  planning::PlannerWeights& weights) override;
   void onRunStart(const RunScope& scope) override;
@@ -77,11 +77,11 @@ class StateKeeper final : public RunHook {
   LineSink sink_;
   std::optional<RunScope> scope_;
   std::vector<Saved> saved_;
-  std::string params_text_;  // the run's parameters, as params.bin holds them
+  std::string params_text_;      // the run's parameters, as params.bin holds them
   bool params_pending_ = false;  // params.bin not yet saved for this run
   bool map_stale_ = false;       // colormap.bin lags the journal
-  std::string error_;          // of the last sync
-  std::string last_reported_;  // a failure is reported once, not every retry
+  std::string error_;            // of the last sync
+  std::string last_reported_;    // a failure is reported once, not every retry
   int retry_in_steps_ = 0;
 };
 

@@ -65,7 +65,9 @@ inline uint16_t getU16(std::span<const uint8_t> b, size_t at) {
 inline uint32_t getU32(std::span<const uint8_t> b, size_t at) {
   return static_cast<uint32_t>(getLe(b, at, 4));
 }
-inline uint64_t getU64(std::span<const uint8_t> b, size_t at) { return getLe(b, at, 8); }
+inline uint64_t getU64(std::span<const uint8_t> b, size_t at) {
+  return getLe(b, at, 8);
+}
 inline int32_t getI32(std::span<const uint8_t> b, size_t at) {
   return static_cast<int32_t>(getU32(b, at));
 }

@@ -29,8 +29,8 @@ void writeIdentity(ByteWriter& w, const WorldIdentity& id) {
 
 // Reads the identity block [begin, end) of `bytes`; the block's CRC has
 // passed, so a failure here means a faulty writer, still reported by byte.
-base::Expected<WorldIdentity> readIdentity(std::span<const uint8_t> bytes, size_t begin,
-                                           size_t end, const std::string& source) {
+base::Expected<WorldIdentity> readIdentity(std::span<const uint8_t> bytes, size_t begin, size_t end,
+                                           const std::string& source) {
   size_t at = begin;
   auto text = [&]() -> std::optional<std::string> {
     if (at >= end || at + 1 + bytes[at] > end) return std::nullopt;
@@ -144,10 +144,12 @@ std::string identityProblem(const WorldIdentity& identity) {
   if (identity.colors.size() > kMaxColors) return "more than 255 colours";
   size_t bytes = 3 + identity.world.size() + identity.policy.size();
   for (const std::string& c : identity.colors) {
-    if (c.size() > kMaxNameBytes) return "colour name '" + c.substr(0, 20) + "...' is over 255 bytes";
+    if (c.size() > kMaxNameBytes)
+      return "colour name '" + c.substr(0, 20) + "...' is over 255 bytes";
     bytes += 1 + c.size();
   }
-  if (bytes > kMaxIdentityBytes) return "the names take over " + std::to_string(kMaxIdentityBytes) + " bytes";
+  if (bytes > kMaxIdentityBytes)
+    return "the names take over " + std::to_string(kMaxIdentityBytes) + " bytes";
   return "";
 }
 
@@ -170,8 +172,8 @@ std::vector<uint8_t> serializeJournal(const Journal& journal) {
 base::Expected<ParsedJournal> parseJournal(std::span<const uint8_t> bytes,
                                            const std::string& source) {
   if (bytes.size() < kFixedHeaderBytes + 4)
-    return base::Error{byteAt(source, bytes.size()) + "truncated: " +
-                       std::to_string(bytes.size()) + " bytes, the header needs at least " +
+    return base::Error{byteAt(source, bytes.size()) + "truncated: " + std::to_string(bytes.size()) +
+                       " bytes, the header needs at least " +
                        std::to_string(kFixedHeaderBytes + 4)};
   if (std::string_view(reinterpret_cast<const char*>(bytes.data()), kMagic.size()) != kMagic)
     return base::Error{byteAt(source, 0) + "bad magic \"" + printable(bytes.first(kMagic.size())) +
@@ -214,8 +216,7 @@ base::Expected<ParsedJournal> parseJournal(std::span<const uint8_t> bytes,
                             std::to_string(count) + " entries, the file holds " +
                             std::to_string(present) + " whole ones");
   } else if (bytes.size() > expected) {
-    parsed.damage.push_back(byteAt(source, expected) +
-                            std::to_string(bytes.size() - expected) +
+    parsed.damage.push_back(byteAt(source, expected) + std::to_string(bytes.size() - expected) +
                             " trailing bytes after the last entry");
   }
   return parsed;

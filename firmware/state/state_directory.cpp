@@ -118,11 +118,9 @@ base::Status StateDirectory::commitValidated(int color, const vision::ColorModel
   e.wall_unix_s = wall_unix_s;
 
   const std::string relative = StateLayout::modelFile(name, e.sequence);
-  if (auto written = writeStateFile(layout_.path(relative), file.bytes); !written)
-    return written;
+  if (auto written = writeStateFile(layout_.path(relative), file.bytes); !written) return written;
   journal_.entries.push_back(e);
-  if (auto committed = writeStateFile(layout_.journal(), serializeJournal(journal_));
-      !committed) {
+  if (auto committed = writeStateFile(layout_.journal(), serializeJournal(journal_)); !committed) {
     journal_.entries.pop_back();
     removeIfThere(layout_, relative);
     return committed;
@@ -143,8 +141,7 @@ base::Status StateDirectory::commitForgotten(int color, int64_t wall_unix_s) {
   e.color = static_cast<uint8_t>(c);
   e.wall_unix_s = wall_unix_s;
   journal_.entries.push_back(e);
-  if (auto committed = writeStateFile(layout_.journal(), serializeJournal(journal_));
-      !committed) {
+  if (auto committed = writeStateFile(layout_.journal(), serializeJournal(journal_)); !committed) {
     journal_.entries.pop_back();
     return committed;
   }

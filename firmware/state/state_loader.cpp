@@ -82,8 +82,8 @@ base::Status StateLoader::loadJournal() {
     if (damage.size() > kDamageLinesShown)
       notice(path + ": and " + std::to_string(damage.size() - kDamageLinesShown) +
              " more damaged entries");
-    notice(dir_.setAside("journal.bin", path + ": " + std::to_string(found.entries.size()) +
-                                            " sound entries kept"));
+    notice(dir_.setAside(
+        "journal.bin", path + ": " + std::to_string(found.entries.size()) + " sound entries kept"));
   }
   if (!found.entries.empty()) dir_.next_sequence_ = found.entries.back().sequence + 1;
   return base::Ok{};
@@ -108,8 +108,8 @@ void StateLoader::loadModels() {
     const std::string relearnt = ": colour " + name + " will be learnt again";
     untrusted_colors_.push_back(static_cast<int>(c));  // until shown sound
     if (!exists(path)) {
-      notice(path + ": missing, though journal entry " + std::to_string(e->sequence) +
-             " names it" + relearnt);
+      notice(path + ": missing, though journal entry " + std::to_string(e->sequence) + " names it" +
+             relearnt);
       continue;
     }
     const auto read = base::readFile(path);
@@ -197,7 +197,8 @@ void StateLoader::checkColorMap() {
   if (!read) return;
   auto map = vision::parseColorMap(asBytes(read.value()), path);
   if (!map) {
-    notice(dir_.setAside("colormap.bin", map.error() + ": rebuilt from the models at the next save"));
+    notice(
+        dir_.setAside("colormap.bin", map.error() + ": rebuilt from the models at the next save"));
   } else if (map.value().colorNames() != identity_.colors) {
     notice(dir_.setAside("colormap.bin",
                          path + ": byte 14: its colours are not the world's: rebuilt at the "

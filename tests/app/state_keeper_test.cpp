@@ -152,11 +152,11 @@ TEST_F(RestoredRunTest, TheKeeperSavesWhatTheRunKnowsAndTheNextRunResumes) {
     }
   }
   std::vector<std::string> lines;
-  auto keeper = StateKeeper::open(dir, identity(), false,
-                                  [&](const std::string& l) { lines.push_back(l); });
+  auto keeper =
+      StateKeeper::open(dir, identity(), false, [&](const std::string& l) { lines.push_back(l); });
   ASSERT_TRUE(keeper) << keeper.error();
-  EXPECT_EQ(keeper.value()->banner(), "state: resumed 2/3 colours from " + dir +
-                                          " (journal 2 entries): yellow, blue");
+  EXPECT_EQ(keeper.value()->banner(),
+            "state: resumed 2/3 colours from " + dir + " (journal 2 entries): yellow, blue");
   RunOptions options;
   options.max_sim_time_s = 1.0;
   options.restored = keeper.value()->restored();
@@ -200,8 +200,8 @@ TEST_F(RestoredRunTest, AnOperatorsRelearnIsJournalledAsForgotten) {
     ASSERT_TRUE(state.value()->commitValidated(0, r.model, r.record, {}, 1));
   }
   std::vector<std::string> lines;
-  auto keeper = StateKeeper::open(dir, identity(), false,
-                                  [&](const std::string& l) { lines.push_back(l); });
+  auto keeper =
+      StateKeeper::open(dir, identity(), false, [&](const std::string& l) { lines.push_back(l); });
   ASSERT_TRUE(keeper);
   RelearnAtStart relearn;
   RunHooks hooks;

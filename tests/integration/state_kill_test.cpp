@@ -76,8 +76,8 @@ Snapshot readState(const std::string& dir, const state::WorldIdentity& identity)
   for (const auto& [color, e] : newest) {
     if (e->kind != state::EntryKind::kValidated) continue;
     const std::string path =
-        dir + "/" + state::StateLayout::modelFile(identity.colors[static_cast<size_t>(color)],
-                                                  e->sequence);
+        dir + "/" +
+        state::StateLayout::modelFile(identity.colors[static_cast<size_t>(color)], e->sequence);
     const auto model = readBytes(path);
     const auto file = state::parseModelFile(model, path);
     EXPECT_TRUE(file) << file.error();
@@ -141,10 +141,10 @@ class StateKillTest : public ::testing::Test {
 TEST_F(StateKillTest, NoValidatedColourIsLostToAnyKill) {
   const auto started = std::chrono::steady_clock::now();
   // The lab's identity as the firmware builds it (worlds/lab.textproto).
-  const state::WorldIdentity lab{"lab",
-                                 "gausshist",
-                                 {"pink", "yellow", "blue", "orange", "red", "dark_blue", "white",
-                                  "green", "black"}};
+  const state::WorldIdentity lab{
+      "lab",
+      "gausshist",
+      {"pink", "yellow", "blue", "orange", "red", "dark_blue", "white", "green", "black"}};
   base::Random rng(kSeed);
   int kills = 0;
   int line_kills = 0;
@@ -175,7 +175,8 @@ TEST_F(StateKillTest, NoValidatedColourIsLostToAnyKill) {
       at = 1 + rng.below(kill == Kill::kAfterLines ? 40 : 7);
     }
     std::string env;
-    if (kill == Kill::kTorn) env = std::string(state::kCrashVariable) + "=torn:" + std::to_string(at);
+    if (kill == Kill::kTorn)
+      env = std::string(state::kCrashVariable) + "=torn:" + std::to_string(at);
     if (kill == Kill::kBetween)
       env = std::string(state::kCrashVariable) + "=after:" + std::to_string(at);
     SCOPED_TRACE("child " + std::to_string(children) + ", kill kind " +

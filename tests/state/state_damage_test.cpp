@@ -39,8 +39,10 @@ class StateDamageTest : public ::testing::Test {
     RestoredState restored;
     auto state = StateDirectory::open(*pristine_, labIdentity(), false, restored);
     ASSERT_TRUE(state) << state.error();
-    ASSERT_TRUE(state.value()->commitValidated(0, testing::greenGaussian(), recordOf(1, 5.5), {}, 1));
-    ASSERT_TRUE(state.value()->commitValidated(1, testing::orangeHistogram(), recordOf(2, 9.0), {}, 2));
+    ASSERT_TRUE(
+        state.value()->commitValidated(0, testing::greenGaussian(), recordOf(1, 5.5), {}, 1));
+    ASSERT_TRUE(
+        state.value()->commitValidated(1, testing::orangeHistogram(), recordOf(2, 9.0), {}, 2));
     ASSERT_TRUE(state.value()->saveParams("CL_TIME_S=20\n"));
   }
   static void TearDownTestSuite() {
@@ -196,7 +198,8 @@ TEST_F(StateDamageTest, AMissingModelIsRelearnt) {
   RestoredState r;
   ASSERT_TRUE(StateDirectory::open(dir_, labIdentity(), false, r));
   EXPECT_EQ(colorsOf(r), std::set<int>{1});
-  EXPECT_TRUE(anyContains(r.notices, dir_ + "/models/green-0.bin: missing, though journal entry 0"));
+  EXPECT_TRUE(
+      anyContains(r.notices, dir_ + "/models/green-0.bin: missing, though journal entry 0"));
 }
 
 TEST_F(StateDamageTest, DamagedParametersAreSetAsideAndTheColoursKept) {

@@ -162,10 +162,11 @@ TEST_F(StateDirectoryTest, AStateOfAnotherWorldIsRefusedAndLeftAsItWas) {
     RestoredState restored;
     auto opened = StateDirectory::open(dir, other, false, restored);
     ASSERT_FALSE(opened);
-    EXPECT_EQ(opened.error(), dir + "/journal.bin: this state is of world 'lab', model gausshist, "
-                                    "colours green,orange,pink, and this run is of " +
-                                    describe(other) + ": pass --fresh to start over in " + dir +
-                                    ", or --state-dir for another directory");
+    EXPECT_EQ(opened.error(), dir +
+                                  "/journal.bin: this state is of world 'lab', model gausshist, "
+                                  "colours green,orange,pink, and this run is of " +
+                                  describe(other) + ": pass --fresh to start over in " + dir +
+                                  ", or --state-dir for another directory");
     EXPECT_EQ(readBytes(dir + "/journal.bin"), journal);
     EXPECT_FALSE(fs::exists(dir + "/corrupt"));
   }

@@ -30,7 +30,8 @@ TEST(SealedFile, RoundTripsItsPayload) {
   ASSERT_EQ(bytes.size(), kSealedHeaderBytes + payload.size());
   const auto back = unseal(bytes, "ACSTTEST", 3, "f");
   ASSERT_TRUE(back) << back.error();
-  EXPECT_EQ(std::vector<uint8_t>(back.value().payload.begin(), back.value().payload.end()), payload);
+  EXPECT_EQ(std::vector<uint8_t>(back.value().payload.begin(), back.value().payload.end()),
+            payload);
   EXPECT_EQ(back.value().payload_crc, base::crc32(payload));
 }
 
@@ -157,9 +158,9 @@ TEST(JournalFile, EveryTruncationIsFoundAndKeepsOnlyWholeEntries) {
     const size_t whole = (n - entries_at) / kJournalEntryBytes;
     EXPECT_EQ(parsed.value().journal.entries.size(), whole) << "cut at " << n;
     ASSERT_EQ(parsed.value().damage.size(), 1U) << "cut at " << n;
-    EXPECT_EQ(parsed.value().damage[0],
-              "j: byte " + std::to_string(n) + ": truncated: the header counts 2 entries, the " +
-                  "file holds " + std::to_string(whole) + " whole ones");
+    EXPECT_EQ(parsed.value().damage[0], "j: byte " + std::to_string(n) +
+                                            ": truncated: the header counts 2 entries, the " +
+                                            "file holds " + std::to_string(whole) + " whole ones");
   }
 }
 

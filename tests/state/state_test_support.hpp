@@ -26,7 +26,9 @@ inline std::string makeTempDir() {
   return pattern;
 }
 
-inline WorldIdentity labIdentity() { return {"lab", "gausshist", {"green", "orange", "pink"}}; }
+inline WorldIdentity labIdentity() {
+  return {"lab", "gausshist", {"green", "orange", "pink"}};
+}
 
 inline std::vector<vision::Color3> samplesAround(vision::Color3 c, int n) {
   std::vector<vision::Color3> out;
@@ -65,7 +67,8 @@ inline std::vector<uint8_t> readBytes(const std::string& path) {
 
 inline void writeBytes(const std::string& path, const std::vector<uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 inline size_t filesIn(const std::string& dir) {
