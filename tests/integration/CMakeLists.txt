@@ -13,14 +13,15 @@ autochroma_test(freespace_run_tests SOURCES freespace_run_test.cpp
 target_compile_definitions(freespace_run_tests
   PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
-# Issue 24: `autochroma run --state-dir` killed with SIGKILL at >= 24 seeded
-# random points of the lab (after output lines, inside a state write, between
-# the files of a save) and restarted each time; no validated colour may be
-# lost or changed, and the last restart completes the run (docs/state.md).
-add_executable(state_kill_tests state_kill_test.cpp)
+# Issue 24 through the real binary: `autochroma run --state-dir` killed with
+# SIGKILL at 24 seeded random points of the lab (after output lines, inside a
+# state write, between the files of a save) and restarted each time, where no
+# validated colour may be lost or changed and each episode's last restart
+# reaches Done; and what a user sees of a bad state (docs/state.md).
+add_executable(state_kill_tests state_kill_test.cpp state_cli_test.cpp)
 target_include_directories(state_kill_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(state_kill_tests PRIVATE autochroma_state GTest::gtest GTest::gtest_main
-                      autochroma_options)
+target_link_libraries(state_kill_tests PRIVATE autochroma_state autochroma_learning GTest::gtest
+                      GTest::gtest_main autochroma_options)
 target_compile_definitions(state_kill_tests PRIVATE
   AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>"
   AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
