@@ -1,6 +1,7 @@
 #include "state/journal.hpp"
 
 #include <cassert>
+#include <cmath>
 #include <optional>
 #include <string_view>
 
@@ -123,6 +124,11 @@ base::Expected<JournalEntry> readEntry(std::span<const uint8_t> bytes, size_t at
     return base::Error{where + "model kind " + std::to_string(model) + " does not fit a " +
                        (forgotten ? "forgotten" : "validated") + " colour"};
   e.model = static_cast<ModelKind>(model);
+  for (const double v : {e.p_value, e.learnt_at_s, e.pose_x_m, e.pose_y_m, e.pose_theta_rad})
+    if (!std::isfinite(v))
+      return base::Error{where + "a p-value, time or pose that is not a finite number"};
+  if (e.p_value < -1.0 || e.p_value > 1.0)
+    return base::Error{where + "p-value " + std::to_string(e.p_value) + " outside -1..1"};
   if (previous && e.sequence <= *previous)
     return base::Error{where + "sequence number " + std::to_string(e.sequence) +
                        " does not follow " + std::to_string(*previous)};

@@ -5,6 +5,7 @@
 // bytes (the asan build checks).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -190,6 +191,22 @@ TEST(JournalFile, AFlippedBitLosesTheHeaderOrOneEntry) {
     ASSERT_EQ(parsed.value().journal.entries.size(), 1U);
     EXPECT_EQ(parsed.value().journal.entries[0], j.entries[1 - entry]);
   }
+}
+
+// Under a good CRC only a faulty writer puts them there; still not trusted,
+// since a resumed run would plan from the pose.
+TEST(JournalFile, AnEntryWithANumberThatIsNotFiniteOrAPValueOutOfRangeIsNotTrusted) {
+  Journal j = twoEntryJournal();
+  j.entries[0].pose_x_m = std::numeric_limits<double>::quiet_NaN();
+  j.entries[1].p_value = 2.0;
+  const auto parsed = parseJournal(serializeJournal(j), "j");
+  ASSERT_TRUE(parsed) << parsed.error();
+  EXPECT_TRUE(parsed.value().journal.entries.empty());
+  ASSERT_EQ(parsed.value().damage.size(), 2U);
+  EXPECT_NE(parsed.value().damage[0].find("entry 0: a p-value, time or pose that is not a finite"),
+            std::string::npos);
+  EXPECT_NE(parsed.value().damage[1].find("entry 1: p-value 2.000000 outside -1..1"),
+            std::string::npos);
 }
 
 TEST(JournalFile, AnotherVersionOrMagicIsNamed) {
