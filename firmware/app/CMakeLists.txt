@@ -17,7 +17,8 @@ target_compile_definitions(autochroma_app_support
 target_link_libraries(autochroma_app_support PUBLIC autochroma_base PRIVATE autochroma_options)
 
 # A learning run on any RobotHal, and what it leaves on disk.
-add_library(autochroma_run STATIC learning_run.cpp run_output.cpp run_hooks.cpp)
+add_library(autochroma_run STATIC learning_run.cpp run_output.cpp cycle_timing.cpp stop_signal.cpp
+  run_hooks.cpp)
 target_link_libraries(autochroma_run
   PUBLIC autochroma_app_support autochroma_color_learning_robot autochroma_world_file
          autochroma_proto autochroma_image_io
@@ -50,7 +51,7 @@ add_library(autochroma_firmware_commands STATIC run_command.cpp segment_command.
   learn_command.cpp labelled_report.cpp)
 target_link_libraries(autochroma_firmware_commands
   PUBLIC autochroma_run autochroma_run_telemetry autochroma_state_keeper autochroma_learning
-         autochroma_image_io
+         autochroma_image_io autochroma_robot_file
   PRIVATE autochroma_vision_wire autochroma_proto autochroma_options)
 
 # Seed 001's free-space run on any RobotHal with an omni camera and a laser,
@@ -66,7 +67,13 @@ target_link_libraries(autochroma_freespace_telemetry
   PRIVATE autochroma_options)
 
 add_library(autochroma_backends_none STATIC no_backends.cpp)
-target_link_libraries(autochroma_backends_none PRIVATE autochroma_run
+# A real robot from its description (`run --robot FILE`), in every build.
+add_library(autochroma_robot_backend STATIC robot_backend.cpp)
+target_link_libraries(autochroma_robot_backend
+  PUBLIC autochroma_run autochroma_robot_file autochroma_hal_linux_robot
+  PRIVATE autochroma_options)
+
+target_link_libraries(autochroma_backends_none PRIVATE autochroma_run autochroma_robot_backend
                       autochroma_options)
 
 # --- The simulator side (sim/): the sim HAL's runs, their ground truth and

@@ -18,6 +18,7 @@
 #include "app/learning_run.hpp"
 #include "base/expected.hpp"
 #include "hal/robot.hpp"
+#include "robot.pb.h"
 #include "world.pb.h"
 
 namespace autochroma::app {
@@ -29,6 +30,10 @@ struct RunRequest {
   uint64_t seed = 1;
   std::string out_dir;
   std::chrono::steady_clock::time_point started;  // when the command began
+  // The robot description (`--robot FILE`), or nullptr for the default robot.
+  const robot::Robot* robot = nullptr;
+  // Pace the run by the wall clock (`--realtime`, or loop.realtime).
+  bool realtime = false;
 };
 
 // One run on one backend, from open() to finish().
@@ -38,6 +43,8 @@ class RunSession {
   virtual hal::RobotHal& robot() = 0;
   // The pose the robot is told it starts at.
   virtual hal::Pose2D start() const = 0;
+  // Adjusts the learning parameters to the robot (its lens's height).
+  virtual void configure(color_learning::ColorLearningParams& /*params*/) {}
   // Adds the backend's observers (traces) to the run's options.
   virtual void observe(RunOptions& /*options*/) {}
   // After the firmware has written its outputs: the backend's own files and

@@ -1,8 +1,8 @@
 // Which state directory a `run` keeps, and opening it (docs/state.md).
 //
 // A robot keeps its state by default: a robot description names a directory
-// (kRobotStateDir unless it says otherwise), and a crash or a reboot resumes
-// from the last validated colour. A simulator run keeps none unless
+// (robot_file::stateDir(): /var/lib/autochroma unless it says otherwise), and
+// a crash or a reboot resumes from the last validated colour. A simulator run keeps none unless
 // --state-dir is given: it is an experiment, whose results would be mixed
 // with an earlier one's if it silently resumed, and a laptop user cannot
 // write /var/lib without root. --fresh starts over in whichever directory is
@@ -20,15 +20,13 @@
 
 namespace autochroma::app {
 
-inline constexpr const char* kRobotStateDir = "/var/lib/autochroma";
-
 struct StateChoice {
   std::string dir;  // empty: no state kept
   bool fresh = false;
 };
 
 // From --state-dir DIR and --fresh; `robot_default` is the robot
-// description's directory ("" on the simulator, where there is none).
+// description's directory ("" with no description).
 base::Expected<StateChoice> chooseStateDir(const Args& args, const std::string& robot_default);
 
 // Opens the chosen directory (none: nullptr), prints what it found, and

@@ -5,7 +5,7 @@
 add_library(autochroma_sim_run STATIC sim_learning_run.cpp sim_run_backend.cpp evaluation.cpp
                                       localization_test.cpp run_report.cpp run_trace.cpp)
 target_link_libraries(autochroma_sim_run
-  PUBLIC autochroma_run autochroma_sim autochroma_perception autochroma_image_io
+  PUBLIC autochroma_run autochroma_sim autochroma_perception autochroma_image_io autochroma_hal_linux
   PRIVATE autochroma_options)
 
 # `freespace` and `experiment freespace`: seed 001 in the simulator (issue 7).
@@ -21,6 +21,7 @@ target_link_libraries(autochroma_sim_freespace
 add_library(autochroma_backends_sim STATIC sim_backends.cpp freespace_command.cpp)
 target_link_libraries(autochroma_backends_sim
   PUBLIC autochroma_sim_run autochroma_sim_freespace autochroma_freespace_telemetry
+         autochroma_robot_backend
   PRIVATE autochroma_options)
 
 # The experiments' tables, apart so that tests check their arithmetic.
