@@ -13,6 +13,7 @@
 
 #include "app/learning_run.hpp"
 #include "app/run_hooks.hpp"
+#include "app/run_state.hpp"
 #include "support/grey_robot.hpp"
 #include "support/small_world.hpp"
 #include "world/world_file.hpp"
@@ -220,6 +221,28 @@ TEST_F(RestoredRunTest, AnOperatorsRelearnIsJournalledAsForgotten) {
   ASSERT_TRUE(state);
   EXPECT_TRUE(restored.colors.empty());
   EXPECT_TRUE(restored.notices.empty());
+}
+
+// Which directory a run keeps: a description's by default, --state-dir over
+// it, none on the simulator alone, and --fresh only where there is one.
+TEST(ChooseStateDir, ADescriptionsDirectoryUnlessTheCommandLineSaysAnother) {
+  Args none;
+  EXPECT_EQ(chooseStateDir(none, "").value().dir, "");
+  EXPECT_EQ(chooseStateDir(none, "/var/lib/autochroma").value().dir, "/var/lib/autochroma");
+  Args given;
+  given.options["state-dir"] = "/tmp/s";
+  given.flags.insert("fresh");
+  const auto chosen = chooseStateDir(given, "/var/lib/autochroma");
+  ASSERT_TRUE(chosen);
+  EXPECT_EQ(chosen.value().dir, "/tmp/s");
+  EXPECT_TRUE(chosen.value().fresh);
+  Args fresh_alone;
+  fresh_alone.flags.insert("fresh");
+  EXPECT_FALSE(chooseStateDir(fresh_alone, ""));
+  EXPECT_TRUE(chooseStateDir(fresh_alone, "/var/lib/autochroma"));
+  Args empty;
+  empty.options["state-dir"] = "";
+  EXPECT_FALSE(chooseStateDir(empty, "/var/lib/autochroma"));
 }
 
 TEST(RunHooksTest, CallsEachHookInOrderAndFansTheirObserversOut) {

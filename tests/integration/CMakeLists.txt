@@ -32,7 +32,8 @@ target_link_libraries(state_kill_tests PRIVATE autochroma_state autochroma_learn
                       GTest::gtest_main autochroma_options)
 target_compile_definitions(state_kill_tests PRIVATE
   AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>"
-  AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds"
+  AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(state_kill_tests autochroma)
 gtest_discover_tests(state_kill_tests PROPERTIES LABELS integration TIMEOUT 300
                      DISCOVERY_TIMEOUT 120)

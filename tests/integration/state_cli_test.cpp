@@ -127,6 +127,17 @@ TEST_F(StateCliTest, ASavedColourIsResumedAndFreshStartsOver) {
   EXPECT_TRUE(has(fresh.out, "state: starting over in " + stateDir() + " (--fresh)"));
 }
 
+// A robot description keeps a state by default (its state_dir); --state-dir
+// puts it elsewhere. (The default directory itself is not written here.)
+TEST_F(StateCliTest, ARobotDescriptionKeepsAStateWhereTheCommandLineSays) {
+  const Ran r = run("lab.textproto",
+                    {"--robot", std::string(AUTOCHROMA_SOURCE_DIR) + "/robots/sim-ers7.textproto",
+                     "--state-dir", stateDir(), "--max-time", "1"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "state: new state in " + stateDir()));
+  EXPECT_TRUE(fs::exists(stateDir() + "/params.bin"));
+}
+
 TEST_F(StateCliTest, ADirectoryThatIsAFileIsAnError) {
   std::ofstream(root_ + "/file") << "x";
   const Ran r = run("lab.textproto", {"--state-dir", root_ + "/file"});
