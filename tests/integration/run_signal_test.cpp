@@ -64,7 +64,8 @@ TEST(RunRobotDescription, TheSimulatedAiboRunsFromItsDescription) {
   testing::ChildProcess child({AUTOCHROMA_BINARY, "run", "--robot",
                                AUTOCHROMA_SOURCE_DIR "/robots/sim-ers7.textproto", "--world",
                                AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--max-time", "5",
-                               "--skip-localization", "--out", out.string()});
+                               "--skip-localization", "--out", out.string(), "--state-dir",
+                               (out / "state").string()});
   ASSERT_TRUE(child.started());
   const int status = child.wait();
   ASSERT_TRUE(WIFEXITED(status));
@@ -108,7 +109,9 @@ fs::path footageRobot(const std::string& name, const std::string& pacing) {
       << "\" pacing: " << pacing << " loop: true }\n"
       << "  width_px: 304 height_px: 400 frame_rate_hz: 30\n"
       << "  fov_horizontal_deg: 60 fov_vertical_deg: 75\n  mount { height_m: 0.3 }\n}\n"
-      << "joints { fixed {} }\n";
+      << "joints { fixed {} }\n"
+      // A described robot keeps a state (docs/state.md): here, not in /var/lib.
+      << "state_dir: \"" << (dir / "state").string() << "\"\n";
   return dir;
 }
 
