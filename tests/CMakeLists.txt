@@ -128,6 +128,7 @@ add_subdirectory(localization)
 add_subdirectory(perception)
 add_subdirectory(sim)
 add_subdirectory(integration)
+add_subdirectory(state)
 add_subdirectory(link)
 add_subdirectory(hal_linux)
 add_subdirectory(calibration)
@@ -157,6 +158,12 @@ set_tests_properties(layering_dependencies_point_down layering_check_rejects_an_
 autochroma_test(run_loop_tests
   SOURCES app/learning_run_hal_test.cpp app/cycle_timing_test.cpp
   LIBS autochroma_run)
+
+# A run that starts from restored colours, and the state keeper around it,
+# on a HAL double (docs/state.md).
+autochroma_test(state_keeper_tests
+  SOURCES app/state_keeper_test.cpp
+  LIBS autochroma_state_keeper)
 
 # An installed firmware finds its worlds from anywhere (share/autochroma/).
 add_test(NAME installed_firmware_finds_its_worlds

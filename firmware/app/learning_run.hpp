@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,13 @@ struct RunOptions {
   // Called once per control cycle after its work: a watchdog's ping, so that
   // a hung loop is restarted (the service's WatchdogSec; issue 26).
   std::function<void()> watchdog;
+  // Colours validated in an earlier run (firmware/state/): known from the
+  // start, so Algorithm 1 goes on with the others; all known, it is Done at once.
+  std::vector<learning::RestoredColor> restored;
+  // Where the interrupted run stood at its last validation: the first colour
+  // is chosen as from there (RobotContext::planNextColorFrom); the robot
+  // still walks from `start`.
+  std::optional<hal::Pose2D> plan_from;
 };
 
 struct ColorOutcome {

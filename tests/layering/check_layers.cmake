@@ -28,7 +28,7 @@ set(layer_halproto autochroma_hal autochroma_proto autochroma_link autochroma_wi
 set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning autochroma_planning
     autochroma_world_model autochroma_candidate_tracking autochroma_geometric_recovery
     autochroma_world_file autochroma_world autochroma_robot_file autochroma_localization autochroma_perception
-    autochroma_vision_wire autochroma_telemetry autochroma_freespace
+    autochroma_vision_wire autochroma_telemetry autochroma_state autochroma_freespace
     autochroma_freespace_trainer autochroma_freespace_classifier autochroma_calibration)
 set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color_learning_robot
     autochroma_free_space autochroma_free_space_robot)
@@ -36,7 +36,8 @@ set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app
     autochroma_run autochroma_run_telemetry autochroma_firmware_commands autochroma_robot_backend
     autochroma_backends_none autochroma_backends_sim autochroma_sim_run autochroma_freespace_run
     autochroma_sim_freespace
-    autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_params)
+    autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_params
+    autochroma_state_keeper)
 set(layer_groundstation autochroma-gs autochroma_gs_core)
 # Build settings, not code.
 set(ignored autochroma_options autochroma_warnings)
