@@ -6,9 +6,9 @@
 #include <system_error>
 
 #include "base/atomic_file.hpp"
+#include "opencv_io/opencv_io.hpp"
 #include "vision/image_io.hpp"
 #include "vision/png_encoder.hpp"
-#include "opencv_io/opencv_io.hpp"
 
 namespace autochroma::vision {
 namespace {

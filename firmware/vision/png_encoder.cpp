@@ -8,6 +8,11 @@
 namespace autochroma::vision {
 namespace {
 
+// zlib's fastest level: the pictures are written as a run stops (SIGTERM
+// must end within 200 ms), and level 6 took four times as long for files
+// only a fifth smaller.
+constexpr int kLevel = 1;
+
 void put32(std::vector<uint8_t>& out, uint32_t v) {
   out.push_back(static_cast<uint8_t>(v >> 24));
   out.push_back(static_cast<uint8_t>(v >> 16));
@@ -52,8 +57,8 @@ base::Expected<std::vector<uint8_t>> encodePng(int width, int height, PngColor c
   }
   uLongf deflated_size = compressBound(static_cast<uLong>(raw.size()));
   std::vector<uint8_t> deflated(deflated_size);
-  if (compress2(deflated.data(), &deflated_size, raw.data(), static_cast<uLong>(raw.size()), 6) !=
-      Z_OK)
+  if (compress2(deflated.data(), &deflated_size, raw.data(), static_cast<uLong>(raw.size()),
+                kLevel) != Z_OK)
     return base::Error{"PNG: zlib could not deflate the image"};
   deflated.resize(deflated_size);
 

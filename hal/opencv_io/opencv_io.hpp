@@ -56,10 +56,9 @@ class VideoFile {
 // What the plugin provides. Errors come back as text naming what failed.
 struct Api {
   uint32_t version;
-  bool (*decode)(const uint8_t* bytes, size_t size, ReadMode mode, Image* out,
-                 std::string* error);
+  bool (*decode)(const uint8_t* bytes, size_t size, ReadMode mode, Image* out, std::string* error);
   bool (*read)(const std::string& path, ReadMode mode, Image* out, std::string* error);
-  hal::linux_cameras::CaptureDevice* (*new_v4l2_device)();  // owned by the caller
+  hal::linux_cameras::CaptureDevice* (*new_v4l2_device)();                // owned by the caller
   VideoFile* (*open_video)(const std::string& path, std::string* error);  // owned, or null
 };
 

@@ -1,11 +1,10 @@
 // The plugin's entry point and its image and video parts (opencv_io.hpp).
+#include <cmath>
+#include <cstring>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <opencv2/videoio/registry.hpp>
-
-#include <cmath>
-#include <cstring>
 
 #include "opencv_io/plugin_parts.hpp"
 
@@ -104,8 +103,7 @@ class OpenCvVideoFile final : public VideoFile {
 
 }  // namespace
 
-bool decodeImage(const uint8_t* bytes, size_t size, ReadMode mode, Image* out,
-                 std::string* error) {
+bool decodeImage(const uint8_t* bytes, size_t size, ReadMode mode, Image* out, std::string* error) {
   cv::Mat m;
   try {
     const cv::Mat raw(1, static_cast<int>(size), CV_8U, const_cast<uint8_t*>(bytes));
