@@ -23,7 +23,7 @@ endif()
 # --- The layers (rank: higher may use lower).
 set(layer_base autochroma_base)
 set(layer_halproto autochroma_hal autochroma_proto autochroma_link autochroma_wire
-    autochroma_sim autochroma_hal_linux)
+    autochroma_sim autochroma_hal_linux autochroma_hal_log)
 set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning autochroma_planning
     autochroma_world_model autochroma_candidate_tracking autochroma_geometric_recovery
     autochroma_world_file autochroma_world autochroma_robot_file autochroma_localization autochroma_perception
