@@ -38,11 +38,23 @@ target_link_libraries(autochroma_run_telemetry
          autochroma_hal_linux
   PRIVATE autochroma_options)
 
+# `run --record FILE` and `replay FILE` (issue 24): the run's sensor log
+# through hal/log's recording and replaying robots, and what a replay needs
+# besides the HAL's calls (the parameters, operator commands, the outcome).
+add_library(autochroma_record STATIC run_record.cpp record_messages.cpp log_survey.cpp
+  replay_hook.cpp replay_command.cpp)
+target_link_libraries(autochroma_record
+  PUBLIC autochroma_run autochroma_run_telemetry autochroma_hal_log autochroma_proto
+  PRIVATE autochroma_robot_params autochroma_link autochroma_vision autochroma_world_file
+          autochroma_options)
+target_compile_definitions(autochroma_record PRIVATE AUTOCHROMA_VERSION="${PROJECT_VERSION}")
+
 # The firmware's commands; the backends come from one of the two libraries below.
 add_library(autochroma_firmware_commands STATIC run_command.cpp segment_command.cpp
   learn_command.cpp labelled_report.cpp)
 target_link_libraries(autochroma_firmware_commands
   PUBLIC autochroma_run autochroma_run_telemetry autochroma_learning autochroma_image_io
+         autochroma_record
   PRIVATE autochroma_vision_wire autochroma_proto autochroma_options)
 
 # Seed 001's free-space run on any RobotHal with an omni camera and a laser,

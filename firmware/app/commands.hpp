@@ -30,6 +30,7 @@ int segmentCommand(int argc, char** argv);
 int learnCommand(int argc, char** argv);
 int renderCommand(int argc, char** argv);
 int runCommand(int argc, char** argv);
+int replayCommand(int argc, char** argv);
 int experimentCommand(int argc, char** argv);
 int freespaceCommand(int argc, char** argv);
 

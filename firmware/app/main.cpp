@@ -13,6 +13,10 @@ int main(int argc, char** argv) {
        "learn the colours of a world autonomously (Algorithm 1) on a robot's HAL:\n"
        "                on the simulator (where built in) judged against its ground truth",
        runCommand},
+      {"replay",
+       "run the firmware again on a sensor log of `run --record FILE`, checking every\n"
+       "                output against it",
+       replayCommand},
       {"learn",
        "build a colour map from hand-labelled frames (the hand-labelled baseline),\n"
        "                or score one leave-one-image-out",

@@ -16,6 +16,7 @@
 #include "app/learning_run.hpp"
 #include "app/run_backend.hpp"
 #include "app/run_output.hpp"
+#include "app/run_record.hpp"
 #include "app/run_telemetry.hpp"
 #include "world/world_file.hpp"
 
@@ -25,7 +26,7 @@ namespace {
 constexpr const char* kHelp =
     R"(usage: autochroma run --world FILE [--hal NAME] [--model gausshist|allgauss|allhist]
                       [--seed N] [--out DIR] [--max-time S] [backend options]
-                      [--telemetry URL [--telemetry-baud N] [--key-file F]]
+                      [--telemetry URL [--telemetry-baud N] [--key-file F]] [--record FILE]
 
 Runs Algorithm 1 (planned colour learning) on a robot's HAL in the world FILE
 until every colour is learnt or given up. On the simulator (--hal sim, the
@@ -54,6 +55,9 @@ segmented.png (test views, original beside segmented).
   --telemetry-baud N  fit the stream to N baud (default 921600 for serial and pty,
                 unthrottled for UDP and files); prints the link utilisation at the end
   --key-file F  32-byte MAVLink signing key: commands and PARAM_SET must be signed
+  --record FILE  log every HAL input and output, operator commands and the parameters
+                to FILE (appended to if it is a log already), for `autochroma replay FILE`;
+                about 3 MB per second of robot time at 208x160 (docs/record_replay.md)
 %s)";
 
 std::string progressBar(int done, int total) {
@@ -88,7 +92,7 @@ std::string helpText() {
 int runCommand(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   ArgSpec spec{{"world", "hal", "model", "seed", "out", "max-time", "telemetry", "telemetry-baud",
-                "key-file"},
+                "key-file", "record"},
                {}};
   for (const RunBackend* b : builtInBackends()) {
     const ArgSpec own = b->options();
@@ -148,11 +152,25 @@ int runCommand(int argc, char** argv) {
     options.hook = telemetry.get();
     std::printf("%s\n", telemetry->banner().c_str());
   }
+  std::unique_ptr<RunRecorder> recorder;
+  if (!args.get("record").empty()) {
+    auto opened =
+        RunRecorder::open({args.get("record"), world.value(), args.get("world"), model_name,
+                           options.seed, options.max_sim_time_s, session.value()->start(), hal_name,
+                           bool(options.on_frame), std::vector<std::string>(argv, argv + argc)},
+                          session.value()->robot(), options.hook, telemetry.get());
+    if (!opened) return fail(opened.error());
+    recorder = std::move(opened).value();
+    options.hook = recorder->hook();
+    std::printf("%s\n", recorder->banner().c_str());
+  }
   std::printf("autochroma run: world %s, model %s, seed %lld\n", world.value().name().c_str(),
               model_name.c_str(), seed.value());
   const planning::WorldModel world_model = planning::toWorldModel(world.value());
-  const auto ran = runLearning(session.value()->robot(), world_model, session.value()->start(),
-                               learningParams(world.value(), options.policy), options);
+  const auto ran =
+      runLearning(recorder ? recorder->robot() : session.value()->robot(), world_model,
+                  session.value()->start(), learningParams(world.value(), options.policy), options);
+  if (recorder) std::printf("%s\n", recorder->finish().c_str());
   if (!ran) return fail(ran.error());
   const RunResult& run = ran.value();
   if (telemetry) std::printf("%s\n", telemetry->summary().c_str());

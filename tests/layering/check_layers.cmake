@@ -32,7 +32,7 @@ set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning aut
 set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color_learning_robot
     autochroma_free_space autochroma_free_space_robot)
 set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app_support
-    autochroma_run autochroma_run_telemetry autochroma_firmware_commands
+    autochroma_run autochroma_run_telemetry autochroma_record autochroma_firmware_commands
     autochroma_backends_none autochroma_backends_sim autochroma_sim_run autochroma_freespace_run
     autochroma_sim_freespace
     autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_params)

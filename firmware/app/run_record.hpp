@@ -1,0 +1,81 @@
+// `autochroma run --record FILE`: the run's sensor log (docs/record_replay.md).
+// The recorder wraps the backend's robot in a recording RobotHal
+// (hal/log/recording_robot.hpp), and the run's hook in one that adds what a
+// replay needs besides the HAL's calls: the parameters as the run used them
+// (after telemetry and params.txt), operator commands where they arrived,
+// and the run's outcome. The firmware is handed the wrappers and knows
+// nothing of the recording.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/learning_run.hpp"
+#include "base/expected.hpp"
+#include "hal/robot.hpp"
+#include "log/log_writer.hpp"
+#include "log/recording_robot.hpp"
+#include "world.pb.h"
+
+namespace autochroma::telemetry {
+class Telemetry;
+class CommandSink;
+}  // namespace autochroma::telemetry
+
+namespace autochroma::app {
+
+class RunTelemetry;
+
+// What the command line knows about the run, for the log's header.
+struct RecordRequest {
+  std::string path;
+  const world::World& world;
+  std::string world_path;
+  std::string model;
+  uint64_t seed = 1;
+  double max_time_s = 900.0;
+  hal::Pose2D start;
+  std::string hal;
+  bool frame_observer = false;  // RunOptions::on_frame is set
+  std::vector<std::string> argv;
+};
+
+class RunRecorder {
+ public:
+  // Opens (or appends to) the log and writes the run's header. `inner_hook`
+  // is the run's own hook (or nullptr), which the recorder's passes every
+  // call to; `telemetry`, if the run has it, is where operator commands
+  // arrive, and they are recorded on their way to it.
+  static base::Expected<std::unique_ptr<RunRecorder>> open(const RecordRequest& request,
+                                                           hal::RobotHal& inner,
+                                                           RunHook* inner_hook,
+                                                           RunTelemetry* telemetry);
+  ~RunRecorder();
+
+  // What the run is to be given instead of the backend's robot and the hook.
+  hal::RobotHal& robot() { return *robot_; }
+  RunHook* hook() { return hook_.get(); }
+
+  // "record: FILE (new)" or "record: FILE: appending after 2 runs, cut a
+  // torn tail of 812 bytes at byte 123 (why)".
+  std::string banner() const;
+  // Closes the log (sync) and says what it holds: size, rate, frames; or
+  // why recording stopped early.
+  std::string finish();
+
+ private:
+  RunRecorder() = default;
+
+  std::string path_;
+  hal_log::AppendReport appended_;
+  std::unique_ptr<hal_log::LogWriter> writer_;
+  std::unique_ptr<hal_log::RecordingRobotHal> robot_;
+  std::unique_ptr<telemetry::CommandSink> commands_;
+  std::unique_ptr<RunHook> hook_;
+  uint64_t bytes_at_start_ = 0;
+  double run_time_s_ = 0.0;  // the robot's time the run took, from its end
+};
+
+}  // namespace autochroma::app
