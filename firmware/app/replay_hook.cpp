@@ -1,5 +1,6 @@
 #include "app/replay_hook.hpp"
 
+#include <charconv>
 #include <cstdio>
 
 #include "app/record_messages.hpp"
@@ -22,10 +23,11 @@ class RefuseCommands final : public telemetry::CommandSink {
   CommandResult saveMap() override { return CommandResult::kDenied; }
 };
 
+// The shortest text that reads back as the same double: exact, and short.
 std::string number(double v) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <charconv>
 #include <cstdio>
 
 #include "log/byte_codec.hpp"
@@ -319,10 +320,11 @@ void decodeAlternative(size_t index, ByteReader& r, RecordBody& body, std::strin
   }
 }
 
+// The shortest text that reads back as the same double: exact, and short.
 std::string number(double v) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
 }
 
 std::string frameText(const std::optional<hal::Frame>& f) {

@@ -3,3 +3,4 @@
 autochroma_test(record_log_tests
   SOURCES log_format_test.cpp
   LIBS autochroma_hal_log)
+target_sources(record_log_tests PRIVATE replay_robot_test.cpp)
