@@ -203,11 +203,13 @@ int replayCommand(int argc, char** argv) {
   }
   ReplayHook hook(source, robot.passiveClock(), telemetry.get(), recorded.has_end);
   options.hook = &hook;
-  options.on_state_change = [&source](const StateChange& s) {
-    if (source.diverged()) return;  // what follows a divergence is not the run
-    std::printf("%s\n", stateLine(s).c_str());
-    std::fflush(stdout);
-  };
+  if (header.state_observer()) {
+    options.on_state_change = [&source](const StateChange& s) {
+      if (source.diverged()) return;  // what follows a divergence is not the run
+      std::printf("%s\n", stateLine(s).c_str());
+      std::fflush(stdout);
+    };
+  }
   if (header.frame_observer()) options.on_frame = [](const FrameTrace&) {};
 
   const planning::WorldModel model = planning::toWorldModel(world.value());

@@ -5,6 +5,7 @@
 
 #include "app/record_messages.hpp"
 #include "app/run_telemetry.hpp"
+#include "log/observing_scope.hpp"
 #include "telemetry/command_handler.hpp"
 
 namespace autochroma::app {
@@ -46,7 +47,10 @@ ReplayHook::~ReplayHook() = default;
 
 void ReplayHook::configure(color_learning::ColorLearningParams& params,
                            planning::PlannerWeights& weights) {
-  if (telemetry_ != nullptr) telemetry_->configure(params, weights);
+  if (telemetry_ != nullptr) {
+    const hl::ObservingScope watching(source_);
+    telemetry_->configure(params, weights);
+  }
   const auto* recorded = source_.take<hl::Params>("configured its parameters");
   if (recorded == nullptr) return;
   record::RecordParams message;
@@ -60,9 +64,10 @@ void ReplayHook::configure(color_learning::ColorLearningParams& params,
 
 void ReplayHook::onRunStart(const RunScope& scope) {
   machine_ = &scope.machine;
-  if (telemetry_ != nullptr)
-    telemetry_->onRunStart(
-        RunScope{scope.machine, scope.context, passive_clock_, scope.map, scope.world});
+  if (telemetry_ == nullptr) return;
+  const hl::ObservingScope watching(source_);
+  telemetry_->onRunStart(
+      RunScope{scope.machine, scope.context, passive_clock_, scope.map, scope.world});
 }
 
 hsm::Observer* ReplayHook::observer() {
@@ -70,7 +75,10 @@ hsm::Observer* ReplayHook::observer() {
 }
 
 void ReplayHook::onStep() {
-  if (telemetry_ != nullptr) telemetry_->onStep();
+  if (telemetry_ != nullptr) {
+    const hl::ObservingScope watching(source_);
+    telemetry_->onStep();
+  }
   // Where telemetry's poll delivered them in the recorded run: at the end
   // of the step.
   while (!source_.diverged()) {
@@ -143,7 +151,9 @@ void ReplayHook::onRunEnd(const RunResult& result) {
       source_.diverge("the firmware's run has ended, where the recording goes on with " +
                       hl::describe(*more));
   }
-  if (telemetry_ != nullptr) telemetry_->onRunEnd(result);
+  if (telemetry_ == nullptr) return;
+  const hl::ObservingScope watching(source_);
+  telemetry_->onRunEnd(result);
 }
 
 }  // namespace autochroma::app

@@ -154,11 +154,10 @@ int runCommand(int argc, char** argv) {
   }
   std::unique_ptr<RunRecorder> recorder;
   if (!args.get("record").empty()) {
-    auto opened =
-        RunRecorder::open({args.get("record"), world.value(), args.get("world"), model_name,
-                           options.seed, options.max_sim_time_s, session.value()->start(), hal_name,
-                           bool(options.on_frame), std::vector<std::string>(argv, argv + argc)},
-                          session.value()->robot(), options.hook, telemetry.get());
+    auto opened = RunRecorder::open(
+        {args.get("record"), world.value(), args.get("world"), model_name, session.value()->start(),
+         hal_name, std::vector<std::string>(argv, argv + argc)},
+        options, session.value()->robot(), telemetry.get());
     if (!opened) return fail(opened.error());
     recorder = std::move(opened).value();
     options.hook = recorder->hook();

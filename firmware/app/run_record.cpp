@@ -7,6 +7,7 @@
 
 #include "app/record_messages.hpp"
 #include "app/run_telemetry.hpp"
+#include "log/observing_scope.hpp"
 #include "record.pb.h"
 #include "telemetry/command_handler.hpp"
 
@@ -56,6 +57,8 @@ class RecordingCommands final : public telemetry::CommandSink {
   CommandResult call(hl::CommandKind kind, int argument, F&& apply) {
     if (ended_) return apply();
     sink_.write(hl::Command{kind, argument});
+    // Telemetry delivers it while observing; what it does is the run's.
+    const hl::ObservingScope part_of_the_run(sink_, false);
     const CommandResult result = apply();
     sink_.write(hl::CommandResult{static_cast<uint8_t>(result)});
     return result;
@@ -66,8 +69,10 @@ class RecordingCommands final : public telemetry::CommandSink {
 };
 
 // Records the parameters and the outcome, and passes every call on to the
-// run's own hook (telemetry), which sees the robot's clock unrecorded: what
-// only watches the run must not become part of its recorded inputs.
+// run's own hook (telemetry) as an observer: it is given the robot's clock
+// unrecorded, and the clock reads it causes through the machine (its time in
+// state) are not recorded either. What only watches the run must not become
+// part of its inputs, or a replay without telemetry would lack them.
 class RecordingHook final : public RunHook {
  public:
   RecordingHook(RunHook* inner, hl::RecordingRobotHal& robot, RecordingCommands* commands,
@@ -76,18 +81,24 @@ class RecordingHook final : public RunHook {
 
   void configure(color_learning::ColorLearningParams& params,
                  planning::PlannerWeights& weights) override {
-    if (inner_ != nullptr) inner_->configure(params, weights);
+    if (inner_ != nullptr) {
+      const hl::ObservingScope watching(robot_.sink());
+      inner_->configure(params, weights);
+    }
     robot_.sink().write(hl::Params{serialized(paramsRecord(params, weights))});
   }
   void onRunStart(const RunScope& scope) override {
     machine_ = &scope.machine;
-    if (inner_ != nullptr)
-      inner_->onRunStart(
-          RunScope{scope.machine, scope.context, robot_.unrecordedClock(), scope.map, scope.world});
+    if (inner_ == nullptr) return;
+    const hl::ObservingScope watching(robot_.sink());
+    inner_->onRunStart(
+        RunScope{scope.machine, scope.context, robot_.unrecordedClock(), scope.map, scope.world});
   }
   hsm::Observer* observer() override { return inner_ != nullptr ? inner_->observer() : nullptr; }
   void onStep() override {
-    if (inner_ != nullptr) inner_->onStep();
+    if (inner_ == nullptr) return;
+    const hl::ObservingScope watching(robot_.sink());
+    inner_->onStep();
   }
   void onRunEnd(const RunResult& result) override {
     run_time_s_ = result.sim_time_s;
@@ -104,7 +115,9 @@ class RecordingHook final : public RunHook {
     robot_.sink().write(hl::RunEnd{serialized(end)});
     robot_.sink().writer().endChunk();
     if (commands_ != nullptr) commands_->runEnded();
-    if (inner_ != nullptr) inner_->onRunEnd(result);
+    if (inner_ == nullptr) return;
+    const hl::ObservingScope watching(robot_.sink());
+    inner_->onRunEnd(result);
   }
 
  private:
@@ -126,8 +139,8 @@ std::string megabytes(uint64_t bytes) {
 RunRecorder::~RunRecorder() = default;
 
 base::Expected<std::unique_ptr<RunRecorder>> RunRecorder::open(const RecordRequest& request,
+                                                               const RunOptions& options,
                                                                hal::RobotHal& inner,
-                                                               RunHook* inner_hook,
                                                                RunTelemetry* telemetry) {
   std::unique_ptr<RunRecorder> r(new RunRecorder());
   r->path_ = request.path;
@@ -141,8 +154,8 @@ base::Expected<std::unique_ptr<RunRecorder>> RunRecorder::open(const RecordReque
   header.set_world_path(request.world_path);
   google::protobuf::TextFormat::PrintToString(request.world, header.mutable_world_text());
   header.set_model(request.model);
-  header.set_seed(request.seed);
-  header.set_max_time_s(request.max_time_s);
+  header.set_seed(options.seed);
+  header.set_max_time_s(options.max_sim_time_s);
   header.set_start_x_m(request.start.x_m);
   header.set_start_y_m(request.start.y_m);
   header.set_start_theta_rad(request.start.theta_rad);
@@ -150,7 +163,8 @@ base::Expected<std::unique_ptr<RunRecorder>> RunRecorder::open(const RecordReque
   header.set_has_range_sensor(inner.rangeSensor() != nullptr);
   header.set_has_omni_camera(inner.omniCamera() != nullptr);
   header.set_hal(request.hal);
-  header.set_frame_observer(request.frame_observer);
+  header.set_frame_observer(bool(options.on_frame));
+  header.set_state_observer(bool(options.on_state_change));
   header.set_telemetry(telemetry != nullptr);
   for (const std::string& a : request.argv)
     header.add_argv(a);
@@ -167,7 +181,7 @@ base::Expected<std::unique_ptr<RunRecorder>> RunRecorder::open(const RecordReque
     telemetry->telemetry().setCommandSink(commands);
     r->commands_ = std::move(owned);
   }
-  r->hook_ = std::make_unique<RecordingHook>(inner_hook, *r->robot_, commands, r->run_time_s_);
+  r->hook_ = std::make_unique<RecordingHook>(options.hook, *r->robot_, commands, r->run_time_s_);
   return r;
 }
 

@@ -28,29 +28,27 @@ namespace autochroma::app {
 
 class RunTelemetry;
 
-// What the command line knows about the run, for the log's header.
+// What the command line knows about the run, for the log's header (the
+// rest comes from its RunOptions).
 struct RecordRequest {
   std::string path;
   const world::World& world;
   std::string world_path;
-  std::string model;
-  uint64_t seed = 1;
-  double max_time_s = 900.0;
+  std::string model;  // the policy's command-line name
   hal::Pose2D start;
   std::string hal;
-  bool frame_observer = false;  // RunOptions::on_frame is set
   std::vector<std::string> argv;
 };
 
 class RunRecorder {
  public:
-  // Opens (or appends to) the log and writes the run's header. `inner_hook`
-  // is the run's own hook (or nullptr), which the recorder's passes every
-  // call to; `telemetry`, if the run has it, is where operator commands
-  // arrive, and they are recorded on their way to it.
+  // Opens (or appends to) the log and writes the run's header: the seed,
+  // time limit and observers of `options`, whose hook (or nullptr) the
+  // recorder's hook passes every call to. `telemetry`, if the run has it, is
+  // where operator commands arrive; they are recorded on their way to it.
   static base::Expected<std::unique_ptr<RunRecorder>> open(const RecordRequest& request,
+                                                           const RunOptions& options,
                                                            hal::RobotHal& inner,
-                                                           RunHook* inner_hook,
                                                            RunTelemetry* telemetry);
   ~RunRecorder();
 

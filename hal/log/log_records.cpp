@@ -1,8 +1,8 @@
 #include "log/log_records.hpp"
 
 #include <array>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 
 #include "log/byte_codec.hpp"

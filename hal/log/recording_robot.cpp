@@ -4,7 +4,7 @@ namespace autochroma::hal_log {
 
 int64_t RecordingClock::nowUs() const {
   const int64_t now = sink_.clock().nowUs();
-  sink_.write(Record{now, ClockRead{}});
+  if (!sink_.observing()) sink_.write(Record{now, ClockRead{}});
   return now;
 }
 

@@ -20,9 +20,16 @@ namespace autochroma::hal_log {
 
 // What every recording device shares: the writer and the inner clock that
 // stamps records.
+//
+// While `observing` is set, clock reads are not recorded: code that only
+// watches the run (telemetry asking the machine for its time in state) must
+// not add inputs a replay without it would lack. A replay marks the same
+// stretches (ReplaySource::setObserving) and serves them no records.
 class RecordSink {
  public:
   RecordSink(LogWriter& writer, const hal::Clock& clock) : writer_(writer), clock_(clock) {}
+  void setObserving(bool on) const { observing_ = on; }
+  bool observing() const { return observing_; }
   // Stamped with the inner clock now (read without being recorded).
   void write(RecordBody body) const { writer_.append(Record{clock_.nowUs(), std::move(body)}); }
   void write(const Record& record) const { writer_.append(record); }
@@ -32,6 +39,7 @@ class RecordSink {
  private:
   LogWriter& writer_;
   const hal::Clock& clock_;
+  mutable bool observing_ = false;
 };
 
 class RecordingClock final : public hal::Clock {

@@ -77,6 +77,7 @@ void ReplaySource::expect(const RecordBody& output) {
 
 int64_t ReplaySource::readClock() {
   if (diverged_) return stop_clock_us_;
+  if (observing_) return last_clock_us_;
   if (clock_after_end_ && peek() == nullptr) return *clock_after_end_;
   if (take<ClockRead>("read the clock") == nullptr) return stop_clock_us_;
   return last_clock_us_;

@@ -59,6 +59,10 @@ class ReplaySource {
   // What the clock reads once nothing more is served: set it at or past the
   // run's time limit, so the loop ends at its next check.
   void setStopClockUs(int64_t us) { stop_clock_us_ = us; }
+  // While observing, clock reads give the last value served and take no
+  // record (RecordSink::setObserving: they were not recorded).
+  void setObserving(bool on) { observing_ = on; }
+  bool observing() const { return observing_; }
   // Past the run's last record, clock reads give `us` instead of diverging:
   // how the replay of a torn recording ends at its last whole cycle.
   void serveClockAfterEnd(int64_t us) { clock_after_end_ = us; }
@@ -82,6 +86,7 @@ class ReplaySource {
   RecordPlace last_place_;
   Record taken_record_;  // the last one taken: what take() points to
   bool at_end_ = false;
+  bool observing_ = false;
   std::string end_why_;
   std::optional<int64_t> clock_after_end_;
   bool diverged_ = false;

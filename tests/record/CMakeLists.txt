@@ -4,3 +4,12 @@ autochroma_test(record_log_tests
   SOURCES log_format_test.cpp
   LIBS autochroma_hal_log)
 target_sources(record_log_tests PRIVATE replay_robot_test.cpp)
+
+# The real executable: record short lab runs, replay them, tamper with them.
+autochroma_test(record_cli_tests
+  SOURCES record_cli_test.cpp
+  LIBS autochroma_hal_log)
+target_compile_definitions(record_cli_tests PRIVATE
+  AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>"
+  AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(record_cli_tests autochroma)
