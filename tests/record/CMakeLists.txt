@@ -13,3 +13,8 @@ target_compile_definitions(record_cli_tests PRIVATE
   AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>"
   AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(record_cli_tests autochroma)
+
+# Operator commands over telemetry recorded in a sim run and replayed.
+autochroma_test(record_commands_tests
+  SOURCES record_commands_test.cpp
+  LIBS autochroma_record autochroma_sim_run autochroma_link autochroma_world_file)
