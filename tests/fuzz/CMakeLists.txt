@@ -23,3 +23,4 @@ autochroma_fuzzer(fuzz_mavlink_parser SOURCES fuzz_mavlink_parser.cpp LIBS autoc
 autochroma_fuzzer(fuzz_tunnel_reassembly SOURCES fuzz_tunnel_reassembly.cpp LIBS autochroma_link)
 autochroma_fuzzer(fuzz_freespace_model SOURCES fuzz_freespace_model.cpp
                   LIBS autochroma_freespace_trainer)
+autochroma_fuzzer(fuzz_sensor_log SOURCES fuzz_sensor_log.cpp LIBS autochroma_hal_log)

@@ -18,3 +18,5 @@ add_dependencies(record_cli_tests autochroma)
 autochroma_test(record_commands_tests
   SOURCES record_commands_test.cpp
   LIBS autochroma_record autochroma_sim_run autochroma_link autochroma_world_file)
+target_compile_definitions(record_log_tests PRIVATE
+  AUTOCHROMA_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/fuzz_sensor_log")

@@ -481,3 +481,35 @@ TEST(SensorLogWriter, AFailedWriteStopsRecordingAndSaysWhereWithoutStoppingTheCa
 
 }  // namespace
 }  // namespace autochroma::hal_log
+
+namespace autochroma::hal_log {
+namespace {
+
+// The fuzzer's seed was written from docs/record_replay.md's tables by a
+// separate encoder (a few lines of Python's struct and zlib.crc32): the
+// reader reading it shows the documented layout is the one in the code.
+TEST(SensorLogFile, ALogWrittenFromTheDocumentedLayoutReads) {
+  auto reader = LogReader::open(AUTOCHROMA_FUZZ_CORPUS "/every_record_type.log");
+  ASSERT_TRUE(reader.ok()) << reader.error();
+  const auto back = testing::readAll(reader.value());
+  EXPECT_EQ(back.stop.kind, LogStop::Kind::kEnd) << back.message;
+  ASSERT_EQ(back.records.size(), kLastRecordType);
+  for (size_t i = 0; i < back.records.size(); ++i)
+    EXPECT_EQ(static_cast<size_t>(typeOf(back.records[i])), i + 1);
+  const auto& grab = std::get<CameraGrab>(back.records[5].body);
+  ASSERT_TRUE(grab.frame);
+  EXPECT_EQ(grab.frame->sequence, 7U);
+  EXPECT_EQ(grab.frame->pixels[11], 11);
+  EXPECT_EQ(std::get<Walk>(back.records[11].body).value.omega_radps, 0.3);
+  EXPECT_EQ(std::get<RangeRead>(back.records[13].body).scan.ranges_m[2], 3.0F);
+  EXPECT_EQ(std::get<Command>(back.records[17].body).kind, CommandKind::kRelearnColor);
+
+  auto cut = LogReader::open(AUTOCHROMA_FUZZ_CORPUS "/cut_in_second_chunk.log");
+  ASSERT_TRUE(cut.ok());
+  const auto some = testing::readAll(cut.value());
+  EXPECT_EQ(some.records.size(), 8U);
+  EXPECT_EQ(some.stop.kind, LogStop::Kind::kTorn);
+}
+
+}  // namespace
+}  // namespace autochroma::hal_log
