@@ -159,10 +159,9 @@ int replayCommand(int argc, char** argv) {
           : (std::string(" (this is ") + firmwareVersion() + ": it may diverge)").c_str());
   if (cut) {
     std::printf(
-        "replay: run %lld has no end record (the recording was cut): replaying its %llu "
-        "whole cycles, up to t = %s\n",
-        run_number.value(), static_cast<unsigned long long>(recorded.cycles),
-        seconds(static_cast<double>(recorded.last_check_us) * 1e-6).c_str());
+        "replay: run %lld has no end record (the recording was cut): replaying it up to its "
+        "last whole cycle's time check, t = %s\n",
+        run_number.value(), seconds(static_cast<double>(recorded.last_check_us) * 1e-6).c_str());
   }
 
   // The log again, from just after the run's header.

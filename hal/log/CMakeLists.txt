@@ -5,6 +5,7 @@
 # firmware, and the run's own header (proto/record.proto) is opaque bytes.
 add_library(autochroma_hal_log STATIC
   log_records.cpp
+  record_description.cpp
   log_reader.cpp
   log_writer.cpp
   recording_robot.cpp

@@ -144,7 +144,8 @@ void encodeRecord(const Record& record, std::vector<uint8_t>& out);
 // "camera grab: frame 208x160 needs 99840 bytes of pixels, has 12".
 base::Expected<Record> decodeRecord(RecordType type, int64_t t_us, std::span<const uint8_t> body);
 
-// A short description for messages: "walk(vx 0.1, vy 0, omega 0.3)".
+// A short description for messages: "walk(vx 0.1, vy 0, omega 0.3)"
+// (record_description.cpp).
 std::string describe(const Record& record);
 // Two outputs are the same call with bit-identical arguments.
 bool sameCall(const Record& a, const Record& b);
