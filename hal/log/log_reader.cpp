@@ -22,7 +22,8 @@ class MemorySource final : public ByteSource {
   uint64_t size() const override { return bytes_.size(); }
   bool read(uint64_t offset, std::span<uint8_t> out) const override {
     if (offset > bytes_.size() || out.size() > bytes_.size() - offset) return false;
-    std::memcpy(out.data(), bytes_.data() + offset, out.size());
+    // memcpy of nothing from an empty span's null pointer is still undefined.
+    if (!out.empty()) std::memcpy(out.data(), bytes_.data() + offset, out.size());
     return true;
   }
 
