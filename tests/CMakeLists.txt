@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs)
 include(GoogleTest)
 
 # One test binary per module; every TEST becomes its own ctest entry.
@@ -27,7 +28,8 @@ autochroma_test(vision_tests
     vision/visualize_test.cpp
     vision/image_io_test.cpp
     vision/lens_rectifier_test.cpp
-  LIBS autochroma_vision autochroma_image_io)
+    vision/png_encoder_test.cpp
+  LIBS autochroma_vision autochroma_image_io OpenCV::imgcodecs)
 
 # Replaces global operator new to count allocations, so it is a binary of its own.
 autochroma_test(regions_allocation_tests
@@ -103,6 +105,7 @@ set_tests_properties(firmware_without_sim_links_no_sim_code PROPERTIES LABELS "u
 
 add_subdirectory(statemachine)
 add_subdirectory(planning)
+add_subdirectory(robot)
 add_subdirectory(hal)
 add_subdirectory(localization)
 add_subdirectory(perception)
@@ -135,7 +138,7 @@ set_tests_properties(layering_dependencies_point_down layering_check_rejects_an_
 
 # The learning loop on a HAL double: no simulator linked.
 autochroma_test(run_loop_tests
-  SOURCES app/learning_run_hal_test.cpp
+  SOURCES app/learning_run_hal_test.cpp app/cycle_timing_test.cpp
   LIBS autochroma_run)
 
 # An installed firmware finds its worlds from anywhere (share/autochroma/).

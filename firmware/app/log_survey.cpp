@@ -10,8 +10,6 @@ base::Expected<LogSurvey> surveyLog(const std::string& path) {
   hl::LogReader& reader = opened.value();
   LogSurvey survey;
   hl::RecordPlace place;
-  hl::RecordType previous = hl::RecordType::kHeader;
-  int64_t previous_t_us = 0;
   while (const hl::Record* r = reader.next(&place)) {
     const hl::RecordType type = hl::typeOf(*r);
     const std::string where = path + ": record " + std::to_string(place.index) +
@@ -34,11 +32,10 @@ base::Expected<LogSurvey> surveyLog(const std::string& path) {
         break;
       case hl::RecordType::kEndCycle:
         ++run.cycles;
-        if (previous == hl::RecordType::kClockRead) {
-          run.has_cycle = true;
-          run.last_check_index = place.index - 1;
-          run.last_check_us = previous_t_us;
-        }
+        run.whole_cycles_end = place.index + 1;
+        break;
+      case hl::RecordType::kStopRequest:
+        run.stop_requested = true;
         break;
       case hl::RecordType::kCommand:
         ++run.commands;
@@ -51,8 +48,6 @@ base::Expected<LogSurvey> surveyLog(const std::string& path) {
       default:
         break;
     }
-    previous = type;
-    previous_t_us = r->t_us;
   }
   survey.stop = reader.stop();
   survey.stop_message = reader.stopMessage();

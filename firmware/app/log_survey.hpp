@@ -26,10 +26,8 @@ struct RecordedRun {
   uint64_t frames = 0;
   uint64_t cycles = 0;
   uint64_t commands = 0;
-  // The last whole cycle's time check, when the run has a whole cycle.
-  bool has_cycle = false;
-  uint64_t last_check_index = 0;
-  int64_t last_check_us = 0;
+  bool stop_requested = false;    // a signal asked it to stop
+  uint64_t whole_cycles_end = 0;  // one past its last end-of-cycle record
 };
 
 struct LogSurvey {

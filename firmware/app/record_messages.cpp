@@ -29,6 +29,7 @@ record::RecordParams paramsRecord(const color_learning::ColorLearningParams& par
     v->set_name(b.name);
     v->set_value(b.binding.get());
   }
+  out.set_view_camera_height_m(params.view.camera_height_m);
   return out;
 }
 
@@ -51,6 +52,8 @@ base::Status applyParamsRecord(const record::RecordParams& recorded,
   // the run's fields held, every bound one included.
   params = tunables.learning;
   weights = tunables.weights;
+  if (recorded.has_view_camera_height_m())
+    params.view.camera_height_m = recorded.view_camera_height_m();
   return base::Ok{};
 }
 

@@ -141,7 +141,7 @@ int replayCommand(int argc, char** argv) {
   const auto policy = learning::parseModelPolicy(header.model());
   if (!policy) return cli.fail(path + ": the recorded model: " + policy.error());
   const bool cut = !recorded.has_end;
-  if (cut && !recorded.has_cycle)
+  if (cut && recorded.cycles == 0)
     return cli.fail(path + ": run " + std::to_string(run_number.value()) +
                     " was cut before its first whole cycle: nothing to replay");
   const auto out_dir = cli.outDir(args, "out/replay");
@@ -159,9 +159,9 @@ int replayCommand(int argc, char** argv) {
           : (std::string(" (this is ") + firmwareVersion() + ": it may diverge)").c_str());
   if (cut) {
     std::printf(
-        "replay: run %lld has no end record (the recording was cut): replaying it up to its "
-        "last whole cycle's time check, t = %s\n",
-        run_number.value(), seconds(static_cast<double>(recorded.last_check_us) * 1e-6).c_str());
+        "replay: run %lld has no end record (the recording was cut): replaying it to the end of "
+        "its last whole cycle, %llu, and stopping there as a signal would\n",
+        run_number.value(), static_cast<unsigned long long>(recorded.cycles));
   }
 
   // The log again, from just after the run's header.
@@ -170,19 +170,17 @@ int replayCommand(int argc, char** argv) {
   hl::RecordPlace place;
   while (reader.value().next(&place) != nullptr && place.index < recorded.header_index) {
   }
-  const uint64_t end_index = cut ? recorded.last_check_index + 1 : recorded.end_index;
-  hl::ReplaySource source(std::move(reader).value(), end_index);
+  // A cut recording is served to the end of its last whole cycle.
+  hl::ReplaySource source(std::move(reader).value(),
+                          cut ? recorded.whole_cycles_end : recorded.end_index);
   RunOptions options;
   options.policy = policy.value();
   options.seed = header.seed();
   options.max_sim_time_s = header.max_time_s();
-  if (cut) {
-    // The loop's check at the last whole cycle stops it there.
-    options.max_sim_time_s = static_cast<double>(recorded.last_check_us) * 1e-6;
-    source.serveClockAfterEnd(recorded.last_check_us);
-  }
-  // Past the limit: once nothing more is served, the loop's next check ends it.
-  source.setStopClockUs(static_cast<int64_t>(options.max_sim_time_s * 1e6) + 1'000'000);
+  // The recording's stop request, a divergence, or a cut recording's end
+  // stop the loop as a signal would.
+  options.stop = source.stopFlag();
+  if (cut) source.endLikeAStop();
   hl::ReplayRobotHal robot(
       source, {header.has_camera(), header.has_range_sensor(), header.has_omni_camera()});
 

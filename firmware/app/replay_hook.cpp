@@ -67,7 +67,7 @@ void ReplayHook::onRunStart(const RunScope& scope) {
   if (telemetry_ == nullptr) return;
   const hl::ObservingScope watching(source_);
   telemetry_->onRunStart(
-      RunScope{scope.machine, scope.context, passive_clock_, scope.map, scope.world});
+      RunScope{scope.machine, scope.context, passive_clock_, scope.map, scope.world, scope.timing});
 }
 
 hsm::Observer* ReplayHook::observer() {

@@ -91,8 +91,8 @@ class RecordingHook final : public RunHook {
     machine_ = &scope.machine;
     if (inner_ == nullptr) return;
     const hl::ObservingScope watching(robot_.sink());
-    inner_->onRunStart(
-        RunScope{scope.machine, scope.context, robot_.unrecordedClock(), scope.map, scope.world});
+    inner_->onRunStart(RunScope{scope.machine, scope.context, robot_.unrecordedClock(), scope.map,
+                                scope.world, scope.timing});
   }
   hsm::Observer* observer() override { return inner_ != nullptr ? inner_->observer() : nullptr; }
   void onStep() override {
@@ -104,6 +104,7 @@ class RecordingHook final : public RunHook {
     run_time_s_ = result.sim_time_s;
     record::RecordRunEnd end;
     end.set_finished(result.finished);
+    end.set_interrupted(result.interrupted);
     end.set_sim_time_s(result.sim_time_s);
     end.set_frames(result.frames);
     uint32_t learnt = 0;

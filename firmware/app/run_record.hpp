@@ -55,6 +55,11 @@ class RunRecorder {
   // What the run is to be given instead of the backend's robot and the hook.
   hal::RobotHal& robot() { return *robot_; }
   RunHook* hook() { return hook_.get(); }
+  // The stop flag the run is to poll instead of `signal_flag`: a stop
+  // request is recorded where the loop sees it, as a cycle ends.
+  const std::atomic<bool>* stopFlag(const std::atomic<bool>* signal_flag) {
+    return robot_->mirrorStop(signal_flag);
+  }
 
   // "record: FILE (new)" or "record: FILE: appending after 2 runs, cut a
   // torn tail of 812 bytes at byte 123 (why)".

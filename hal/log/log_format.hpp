@@ -76,9 +76,10 @@ enum class RecordType : uint8_t {
   kCommand = 18,          // input: an operator command, applied where it was in the run
   kCommandResult = 19,    // output: what the firmware answered it
   kRunEnd = 20,           // RecordRunEnd: the run's outcome (colour map hash)
+  kStopRequest = 21,  // input: the run was asked to stop (SIGINT, SIGTERM), seen as a cycle ended
 };
 inline constexpr uint8_t kFirstRecordType = 1;
-inline constexpr uint8_t kLastRecordType = 20;
+inline constexpr uint8_t kLastRecordType = 21;
 
 // How a frame's pixels are stored.
 enum class PixelEncoding : uint8_t {

@@ -12,7 +12,8 @@ constexpr std::array<const char*, kLastRecordType> kTypeNames = {
     "header",      "params",       "clock read", "camera intrinsics", "camera pose",
     "camera grab", "head limits",  "head read",  "joint status",      "odometry",
     "set head",    "walk",         "stop",       "range read",        "omni intrinsics",
-    "omni grab",   "end of cycle", "command",    "command result",    "run end"};
+    "omni grab",   "end of cycle", "command",    "command result",    "run end",
+    "stop request"};
 
 // Each body's fields in order. get() leaves `why` empty unless a value is
 // out of its range; running out of bytes is the reader's failure.
@@ -47,6 +48,8 @@ void put(ByteWriter&, const ClockRead&) {}
 void get(ByteReader&, ClockRead&, std::string&) {}
 void put(ByteWriter&, const Stop&) {}
 void get(ByteReader&, Stop&, std::string&) {}
+void put(ByteWriter&, const StopRequest&) {}
+void get(ByteReader&, StopRequest&, std::string&) {}
 
 void put(ByteWriter& w, const CameraIntrinsicsRead& c) {
   const hal::CameraIntrinsics& v = c.value;

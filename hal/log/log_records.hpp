@@ -26,6 +26,7 @@
 //   kEndCycle           period_s f64
 //   kCommand            kind u8 (CommandKind), argument i32
 //   kCommandResult      result u8 (wire::CommandResult's MAV_RESULT value)
+//   kStopRequest        empty
 // A body must be exactly as long as its fields: bytes left over are an error.
 #pragma once
 
@@ -116,12 +117,13 @@ struct CommandResult {
 struct RunEnd {
   std::string message;  // a serialised RecordRunEnd
 };
+struct StopRequest {};
 
 // In RecordType order: alternative i is type i + 1.
-using RecordBody =
-    std::variant<Header, Params, ClockRead, CameraIntrinsicsRead, CameraPoseRead, CameraGrab,
-                 HeadLimitsRead, HeadRead, JointStatusRead, OdometryRead, SetHead, Walk, Stop,
-                 RangeRead, OmniIntrinsicsRead, OmniGrab, EndCycle, Command, CommandResult, RunEnd>;
+using RecordBody = std::variant<Header, Params, ClockRead, CameraIntrinsicsRead, CameraPoseRead,
+                                CameraGrab, HeadLimitsRead, HeadRead, JointStatusRead, OdometryRead,
+                                SetHead, Walk, Stop, RangeRead, OmniIntrinsicsRead, OmniGrab,
+                                EndCycle, Command, CommandResult, RunEnd, StopRequest>;
 static_assert(std::variant_size_v<RecordBody> == kLastRecordType);
 
 struct Record {

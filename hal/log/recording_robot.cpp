@@ -106,6 +106,16 @@ void RecordingRobotHal::endCycle(double period_s) {
   // The cycle's records reach the file before the robot waits for the next.
   sink_.writer().endChunk();
   inner_.endCycle(period_s);
+  if (stop_source_ != nullptr && !stop_ && stop_source_->load()) {
+    sink_.write(StopRequest{});
+    sink_.writer().endChunk();
+    stop_ = true;
+  }
+}
+
+const std::atomic<bool>* RecordingRobotHal::mirrorStop(const std::atomic<bool>* real) {
+  stop_source_ = real;
+  return &stop_;
 }
 
 }  // namespace autochroma::hal_log

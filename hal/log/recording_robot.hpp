@@ -10,6 +10,7 @@
 // Like the devices it wraps, it is used from the control loop's thread only.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 
@@ -116,6 +117,12 @@ class RecordingRobotHal final : public hal::RobotHal {
   hal::OmniCamera* omniCamera() override { return omni_ ? &*omni_ : nullptr; }
   void endCycle(double period_s) override;
 
+  // A stop request (a signal handler's flag, `real`) is an input too: the
+  // loop is to poll the flag returned instead, which takes `real`'s value
+  // only as a cycle ends, where it is recorded, so that a replay stops at
+  // the same cycle.
+  const std::atomic<bool>* mirrorStop(const std::atomic<bool>* real);
+
   // The inner robot's clock, read without recording: for what watches the
   // run without being part of it (telemetry's rates, log stamps).
   const hal::Clock& unrecordedClock() const { return inner_.clock(); }
@@ -132,6 +139,8 @@ class RecordingRobotHal final : public hal::RobotHal {
   std::optional<RecordingRangeSensor> range_;
   std::optional<RecordingOmniCamera> omni_;
   uint64_t cycles_ = 0;
+  const std::atomic<bool>* stop_source_ = nullptr;
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace autochroma::hal_log

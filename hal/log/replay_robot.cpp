@@ -80,6 +80,7 @@ ReplayRobotHal::ReplayRobotHal(ReplaySource& source, const ReplayDevices& device
 
 void ReplayRobotHal::endCycle(double period_s) {
   source_.expect(EndCycle{period_s});
+  source_.cycleEnded();
 }
 
 }  // namespace autochroma::hal_log

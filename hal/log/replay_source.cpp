@@ -41,6 +41,7 @@ void ReplaySource::diverge(const std::string& what) {
   if (diverged_) return;
   divergence_ = here() + ": " + what;
   diverged_ = true;
+  stop_ = true;
 }
 
 Record* ReplaySource::next(RecordType wanted, const std::string& call) {
@@ -64,7 +65,7 @@ Record* ReplaySource::next(RecordType wanted, const std::string& call) {
 }
 
 void ReplaySource::expect(const RecordBody& output) {
-  if (diverged_) return;
+  if (diverged_ || pastTheEnd()) return;
   const Record call{0, output};
   const std::string gave = "gave " + describe(call);
   const Record* r = peek();
@@ -76,11 +77,21 @@ void ReplaySource::expect(const RecordBody& output) {
 }
 
 int64_t ReplaySource::readClock() {
-  if (diverged_) return stop_clock_us_;
-  if (observing_) return last_clock_us_;
-  if (clock_after_end_ && peek() == nullptr) return *clock_after_end_;
-  if (take<ClockRead>("read the clock") == nullptr) return stop_clock_us_;
+  if (diverged_ || observing_ || pastTheEnd()) return last_clock_us_;
+  (void)take<ClockRead>("read the clock");
   return last_clock_us_;
+}
+
+void ReplaySource::cycleEnded() {
+  if (diverged_) return;
+  const Record* r = peek();
+  if (r != nullptr && typeOf(*r) == RecordType::kStopRequest) {
+    (void)take<StopRequest>("ended a cycle");
+    stop_requested_ = true;
+    stop_ = true;
+  } else if (r == nullptr && end_like_a_stop_) {
+    stop_ = true;
+  }
 }
 
 }  // namespace autochroma::hal_log

@@ -4,12 +4,15 @@
 // divergence: the source notes where (record index, byte, cycle, time) and
 // what differed, and from then on serves nothing more of the recording.
 //
-// After a divergence, or past the end of what the recording holds, the
-// devices still answer (no frame, no motion, the clock at stop time), so the
-// firmware's loop ends at its next time check without anything thrown
-// through it; the replay then reports the divergence, not the run.
+// The source ends the firmware's loop the way a stop signal would: it
+// raises stopFlag() (the run's RunOptions::stop) when the recording says the
+// run was asked to stop, after a divergence, and, for a recording cut by a
+// crash, at its last whole cycle. Until the loop sees it, the devices still
+// answer (no frame, no motion, the clock where it was), so nothing is thrown
+// through the firmware; the replay then reports the divergence, not the run.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -46,9 +49,12 @@ class ReplaySource {
   }
   // The firmware gave this output: it must be the next record, the same call.
   void expect(const RecordBody& output);
-  // A clock read: the next record's value; after the end or a divergence,
-  // stopClockUs().
+  // A clock read: the next record's value; while observing, after a
+  // divergence or past a cut recording's end, the last value served.
   int64_t readClock();
+  // A control cycle has ended (its record taken): takes a stop request that
+  // follows it, or at a cut recording's end, and raises the stop flag.
+  void cycleEnded();
 
   // Marks a divergence at the next record (the first one wins).
   void diverge(const std::string& what);
@@ -56,22 +62,25 @@ class ReplaySource {
   // One line, "record N (chunk at byte X, cycle C, t S s): what".
   const std::string& divergence() const { return divergence_; }
 
-  // What the clock reads once nothing more is served: set it at or past the
-  // run's time limit, so the loop ends at its next check.
-  void setStopClockUs(int64_t us) { stop_clock_us_ = us; }
+  // The flag the replayed loop polls as its RunOptions::stop.
+  const std::atomic<bool>* stopFlag() const { return &stop_; }
+  // The recording was cut (no run-end record): at its end the loop is
+  // stopped as a signal would stop it, and the calls a stop makes (motion
+  // stopped, the clock read) are not checked against what is not there.
+  void endLikeAStop() { end_like_a_stop_ = true; }
+  bool pastTheEnd() { return end_like_a_stop_ && peek() == nullptr; }
+
   // While observing, clock reads give the last value served and take no
   // record (RecordSink::setObserving: they were not recorded).
   void setObserving(bool on) { observing_ = on; }
   bool observing() const { return observing_; }
-  // Past the run's last record, clock reads give `us` instead of diverging:
-  // how the replay of a torn recording ends at its last whole cycle.
-  void serveClockAfterEnd(int64_t us) { clock_after_end_ = us; }
   // The last clock value served: a clock for observers that must not take
   // records (telemetry's rates).
   int64_t lastClockUs() const { return last_clock_us_; }
 
   uint64_t cycles() const { return cycles_; }
   uint64_t taken() const { return taken_; }
+  bool stopRequested() const { return stop_requested_; }
   const LogReader& reader() const { return reader_; }
   // Where the next record is, for messages: "record N (chunk at byte X, cycle C, t S s)".
   std::string here();
@@ -86,12 +95,13 @@ class ReplaySource {
   RecordPlace last_place_;
   Record taken_record_;  // the last one taken: what take() points to
   bool at_end_ = false;
-  bool observing_ = false;
   std::string end_why_;
-  std::optional<int64_t> clock_after_end_;
+  bool end_like_a_stop_ = false;
+  bool observing_ = false;
   bool diverged_ = false;
   std::string divergence_;
-  int64_t stop_clock_us_ = 0;
+  std::atomic<bool> stop_{false};
+  bool stop_requested_ = false;  // the recording's own stop request
   int64_t last_clock_us_ = 0;
   uint64_t cycles_ = 0;
   uint64_t taken_ = 0;

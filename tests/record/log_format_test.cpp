@@ -248,7 +248,7 @@ TEST(SensorLogAppend, ACleanLogIsKeptWhole) {
   auto reader = LogReader::open(path);
   const auto back = readAll(reader.value());
   EXPECT_EQ(back.stop.kind, LogStop::Kind::kEnd);
-  EXPECT_EQ(back.records.size(), 21U);
+  EXPECT_EQ(back.records.size(), kLastRecordType + 1U);
 }
 
 TEST(SensorLogAppend, RefusesDamageThatValidChunksFollow) {

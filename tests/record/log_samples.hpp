@@ -66,6 +66,7 @@ inline std::vector<Record> everyRecordType(uint64_t seed, int w = 4, int h = 3) 
   out.push_back({t(), Command{CommandKind::kRelearnColor, -3}});
   out.push_back({t(), CommandResult{2}});
   out.push_back({t(), RunEnd{"end"}});
+  out.push_back({t(), StopRequest{}});
   return out;
 }
 

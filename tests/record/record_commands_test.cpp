@@ -5,6 +5,7 @@
 // are called as `run --record` and `autochroma replay` call them.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -121,6 +122,56 @@ TEST(RecordCommands, CommandsOverTelemetryAreReplayedWhereTheyArrived) {
   const std::vector<uint8_t> map = vision::serializeColorMap(*ran.value().map);
   EXPECT_EQ(readText(out + "/colormap.bin"), std::string(map.begin(), map.end()));
   EXPECT_NE(readText(out + "/report.json").find("\"commands\":6"), std::string::npos);
+}
+
+// A stop request (what SIGTERM raises) is an input too: raised here at frame
+// 100, it is recorded where the loop saw it, and the replay stops there.
+TEST(RecordCommands, AStopRequestIsReplayedAtTheCycleItWasSeen) {
+  const fs::path dir = fs::temp_directory_path() / "autochroma_record_stop";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string log = (dir / "stop.log").string();
+  auto world = planning::parseWorld(autochroma::testing::kSmallWorld, "small");
+  ASSERT_TRUE(world.ok()) << world.error();
+  auto robot = buildSimRobot(world.value(), 2);
+  ASSERT_TRUE(robot.ok()) << robot.error();
+  RunOptions options;
+  options.seed = 2;
+  options.max_sim_time_s = 20;
+  std::vector<std::string> lines;
+  options.on_state_change = [&lines](const StateChange& s) { lines.push_back(stateLine(s)); };
+  std::atomic<bool> signal{false};
+  int frame = 0;
+  options.on_frame = [&](const FrameTrace&) {
+    if (++frame == 100) signal = true;
+  };
+  const hal::Pose2D start = planning::startPose(world.value());
+  auto recorder = RunRecorder::open({log, world.value(), "small", "allhist", start, "sim", {}},
+                                    options, *robot.value(), nullptr);
+  ASSERT_TRUE(recorder.ok()) << recorder.error();
+  options.hook = recorder.value()->hook();
+  options.stop = recorder.value()->stopFlag(&signal);
+  options.policy = learning::ModelPolicy::kAllHist;
+  const auto ran = runLearning(recorder.value()->robot(), planning::toWorldModel(world.value()),
+                               start, learningParams(world.value(), options.policy), options);
+  ASSERT_TRUE(ran.ok()) << ran.error();
+  (void)recorder.value()->finish();
+  EXPECT_TRUE(ran.value().interrupted);
+  EXPECT_EQ(ran.value().frames, 100);
+
+  const std::string out = (dir / "replay").string();
+  std::vector<std::string> args = {"autochroma", "replay", log, "--out", out};
+  std::vector<char*> argv;
+  for (std::string& a : args)
+    argv.push_back(a.data());
+  ::testing::internal::CaptureStdout();
+  const int code = replayCommand(static_cast<int>(argv.size()), argv.data());
+  const std::string printed = ::testing::internal::GetCapturedStdout();
+  ASSERT_EQ(code, 0) << printed;
+  for (const std::string& l : lines)
+    EXPECT_NE(printed.find(l + "\n"), std::string::npos) << l;
+  EXPECT_NE(printed.find("identical to the recording's"), std::string::npos) << printed;
+  EXPECT_NE(readText(out + "/report.json").find("\"frames\":100"), std::string::npos);
 }
 
 }  // namespace

@@ -94,11 +94,13 @@ struct Seen {
   bool operator==(const Seen&) const = default;
 };
 
-// `cycles` control cycles; on cycle `odd_cycle` it walks at `odd_speed`.
-Seen firmware(hal::RobotHal& robot, int cycles, int odd_cycle = -1, double odd_speed = 0.0) {
+// Control cycles first..first + cycles - 1; on cycle `odd_cycle` it walks at
+// `odd_speed`.
+Seen firmware(hal::RobotHal& robot, int cycles, int odd_cycle = -1, double odd_speed = 0.0,
+              int first = 0) {
   Seen seen;
   hal::RangeScan scan;
-  for (int c = 0; c < cycles; ++c) {
+  for (int c = first; c < first + cycles; ++c) {
     seen.clock.push_back(robot.clock().nowUs());
     hal::CameraStatus status{};
     if (auto f = robot.camera()->grab(&status)) {
@@ -153,7 +155,6 @@ TEST(ReplayRobot, ADifferentOutputIsADivergenceNamingTheRecordAndCycle) {
   Seen recorded;
   const std::string path = recordScript("script_walk.log", 12, &recorded);
   ReplaySource source = sourceFor(path);
-  source.setStopClockUs(99'000'000);
   ReplayRobotHal robot(source, {true, true, false});
   (void)firmware(robot, 12, 5, 0.25);
   ASSERT_TRUE(source.diverged());
@@ -165,9 +166,11 @@ TEST(ReplayRobot, ADifferentOutputIsADivergenceNamingTheRecordAndCycle) {
                    "where the recording has walk(vx 0.2, vy 0, omega 0.1)"),
             std::string::npos)
       << d;
-  // After it, the clock reads the stop time and nothing more is taken.
+  // After it the loop is asked to stop, the clock stays where it was, and
+  // nothing more is taken.
+  EXPECT_TRUE(source.stopFlag()->load());
   const uint64_t taken = source.taken();
-  EXPECT_EQ(robot.clock().nowUs(), 99'000'000);
+  EXPECT_EQ(robot.clock().nowUs(), recorded.clock[5]);
   EXPECT_EQ(robot.camera()->grab(nullptr), std::nullopt);
   EXPECT_EQ(source.taken(), taken);
 }
@@ -202,20 +205,54 @@ TEST(ReplayRobot, ACallPastTheRecordingsEndIsADivergence) {
       << source.divergence();
 }
 
-TEST(ReplayRobot, ACutRecordingEndsItsClockQuietlyAtTheLastWholeCycle) {
+TEST(ReplayRobot, ACutRecordingStopsTheLoopAtTheEndOfItsLastWholeCycle) {
   Seen recorded;
   const std::string path = recordScript("script_cut.log", 4, &recorded);
-  // Served up to the first record of cycle 3 (record 31, its clock read),
-  // then clock reads only.
-  ReplaySource source(LogReader::open(path).value(), 32);
-  source.serveClockAfterEnd(recorded.clock[3]);
+  // Served to the end of cycle 2 (records 0..30), as if cut inside cycle 3.
+  ReplaySource source(LogReader::open(path).value(), 31);
+  source.endLikeAStop();
   ReplayRobotHal robot(source, {true, true, false});
-  (void)firmware(robot, 3);
-  EXPECT_EQ(robot.clock().nowUs(), recorded.clock[3]);
-  EXPECT_EQ(robot.clock().nowUs(), recorded.clock[3]);
+  (void)firmware(robot, 2);
+  EXPECT_FALSE(source.stopFlag()->load()) << "cycle 2 is still to come";
+  (void)firmware(robot, 1, -1, 0.0, 2);
+  EXPECT_TRUE(source.stopFlag()->load());
   EXPECT_FALSE(source.diverged()) << source.divergence();
+  // What a stop does past the end is not checked: motion stopped, the clock read.
+  robot.locomotion().stop();
+  EXPECT_EQ(robot.clock().nowUs(), recorded.clock[2]);
+  EXPECT_FALSE(source.diverged()) << source.divergence();
+  // An input is: there is none to serve.
   (void)robot.locomotion().readOdometry();
   EXPECT_TRUE(source.diverged());
+}
+
+TEST(ReplayRobot, AStopRequestIsRecordedAsACycleEndsAndStopsTheReplayThere) {
+  const std::string path = tempPath("script_stop.log");
+  std::atomic<bool> signal{false};
+  Seen before;
+  {
+    auto writer = LogWriter::open(path).value();
+    ScriptedRobot inner;
+    RecordingRobotHal robot(inner, *writer);
+    const std::atomic<bool>* stop = robot.mirrorStop(&signal);
+    before = firmware(robot, 3);
+    signal = true;  // a SIGTERM during cycle 3
+    EXPECT_FALSE(stop->load()) << "seen only as the cycle ends";
+    (void)firmware(robot, 1, -1, 0.0, 3);
+    EXPECT_TRUE(stop->load());
+    robot.locomotion().stop();  // what the loop does when it sees it
+    ASSERT_TRUE(writer->close().ok());
+  }
+  ReplaySource source = sourceFor(path);
+  ReplayRobotHal robot(source, {true, true, false});
+  (void)firmware(robot, 3);
+  EXPECT_FALSE(source.stopFlag()->load());
+  (void)firmware(robot, 1, -1, 0.0, 3);
+  EXPECT_TRUE(source.stopFlag()->load());
+  EXPECT_TRUE(source.stopRequested());
+  robot.locomotion().stop();
+  EXPECT_FALSE(source.diverged()) << source.divergence();
+  EXPECT_EQ(source.peek(), nullptr);
 }
 
 }  // namespace
