@@ -30,7 +30,8 @@ constexpr const char* kHelp =
     R"(usage: autochroma run --world FILE [--robot FILE] [--hal NAME]
                       [--model gausshist|allgauss|allhist] [--seed N] [--out DIR]
                       [--max-time S] [--realtime] [backend options]
-                      [--telemetry URL [--telemetry-baud N] [--key-file F]] [--record FILE]
+                      [--telemetry URL [--telemetry-baud N] [--key-file F]]
+                      [--record FILE [--record-compress]]
 
 Runs Algorithm 1 (planned colour learning) on a robot's HAL in the world FILE
 until every colour is learnt or given up. On the simulator (--hal sim, the
@@ -67,6 +68,8 @@ segmented.png (test views, original beside segmented).
   --record FILE  log every HAL input and output, operator commands and the parameters
                 to FILE (appended to if it is a log already), for `autochroma replay FILE`;
                 about 3 MB per second of robot time at 208x160 (docs/record_replay.md)
+  --record-compress  deflate the recorded frames (lossless): about half the size, for
+                about 1.2 ms of CPU a frame
 %s)";
 
 std::string progressBar(int done, int total) {
@@ -102,7 +105,7 @@ int runCommand(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   ArgSpec spec{{"world", "robot", "hal", "model", "seed", "out", "max-time", "telemetry",
                 "telemetry-baud", "key-file", "record"},
-               {"realtime"}};
+               {"realtime", "record-compress"}};
   for (const RunBackend* b : builtInBackends()) {
     const ArgSpec own = b->options();
     spec.options.insert(own.options.begin(), own.options.end());
@@ -185,7 +188,7 @@ int runCommand(int argc, char** argv) {
   if (!args.get("record").empty()) {
     auto opened = RunRecorder::open(
         {args.get("record"), world.value(), args.get("world"), model_name, session.value()->start(),
-         hal_name, std::vector<std::string>(argv, argv + argc)},
+         hal_name, std::vector<std::string>(argv, argv + argc), args.has("record-compress")},
         options, session.value()->robot(), telemetry.get());
     if (!opened) return fail(opened.error());
     recorder = std::move(opened).value();

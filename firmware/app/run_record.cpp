@@ -145,7 +145,9 @@ base::Expected<std::unique_ptr<RunRecorder>> RunRecorder::open(const RecordReque
                                                                RunTelemetry* telemetry) {
   std::unique_ptr<RunRecorder> r(new RunRecorder());
   r->path_ = request.path;
-  auto writer = hl::LogWriter::open(request.path, {}, &r->appended_);
+  hl::WriterOptions writing;
+  if (request.compress_frames) writing.frames = hl::PixelEncoding::kDeltaDeflate;
+  auto writer = hl::LogWriter::open(request.path, writing, &r->appended_);
   if (!writer) return base::Error{"--record: " + writer.error()};
   r->writer_ = std::move(writer).value();
   r->bytes_at_start_ = r->writer_->fileBytes();

@@ -38,6 +38,7 @@ struct RecordRequest {
   hal::Pose2D start;
   std::string hal;
   std::vector<std::string> argv;
+  bool compress_frames = false;  // deflate frames: half the size, ~1.2 ms a frame
 };
 
 class RunRecorder {

@@ -5,6 +5,7 @@
 # firmware, and the run's own header (proto/record.proto) is opaque bytes.
 add_library(autochroma_hal_log STATIC
   log_records.cpp
+  frame_codec.cpp
   record_description.cpp
   log_reader.cpp
   log_writer.cpp
@@ -13,5 +14,7 @@ add_library(autochroma_hal_log STATIC
   replay_robot.cpp)
 # Users write #include "log/log_writer.hpp".
 target_include_directories(autochroma_hal_log PUBLIC ${PROJECT_SOURCE_DIR}/hal)
+# zlib compresses frames when asked (frame_codec.hpp).
+find_package(ZLIB REQUIRED)
 target_link_libraries(autochroma_hal_log PUBLIC autochroma_hal autochroma_base
-                      PRIVATE autochroma_options)
+                      PRIVATE ZLIB::ZLIB autochroma_options)

@@ -27,6 +27,8 @@ class ByteWriter {
   void f64(double v) { u64(std::bit_cast<uint64_t>(v)); }
   void bytes(std::span<const uint8_t> b) { out_.insert(out_.end(), b.begin(), b.end()); }
   size_t size() const { return out_.size(); }
+  // For encoders that write into the buffer directly (a compressor).
+  std::vector<uint8_t>& buffer() { return out_; }
   // Overwrites a u32 written earlier (a length known only afterwards).
   void patchU32(size_t at, uint32_t v) {
     for (size_t k = 0; k < 4; ++k)

@@ -83,7 +83,8 @@ inline constexpr uint8_t kLastRecordType = 21;
 
 // How a frame's pixels are stored.
 enum class PixelEncoding : uint8_t {
-  kRaw = 0,  // the packed YCbCr bytes, 3 per pixel
+  kRaw = 0,           // the packed YCbCr bytes, 3 per pixel
+  kDeltaDeflate = 1,  // left-neighbour differences, deflated (frame_codec.hpp)
 };
 
 }  // namespace autochroma::hal_log

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <type_traits>
 
 #include "log/byte_codec.hpp"
+#include "log/frame_codec.hpp"
 
 namespace autochroma::hal_log {
 namespace {
@@ -88,58 +90,36 @@ void get(ByteReader& r, CameraPoseRead& c, std::string&) {
   c.value.tilt_rad = r.f64();
 }
 
-void putFrame(ByteWriter& w, const std::optional<hal::Frame>& frame) {
+void putFrame(ByteWriter& w, const std::optional<hal::Frame>& frame, PixelEncoding encoding) {
   w.u8(frame ? 1 : 0);
   if (!frame) return;
   w.i32(frame->width_px);
   w.i32(frame->height_px);
   w.i64(frame->timestamp_us);
   w.u32(frame->sequence);
-  w.u8(static_cast<uint8_t>(PixelEncoding::kRaw));
-  w.u32(static_cast<uint32_t>(frame->pixels.size()));
-  w.bytes(frame->pixels);
+  encodePixels(*frame, encoding, w);
 }
 void getFrame(ByteReader& r, std::optional<hal::Frame>& frame, std::string& why) {
   const uint8_t has = r.u8();
   if (has > 1) why = "has_frame " + std::to_string(has) + " is not 0 or 1";
   if (has != 1 || !why.empty()) return;
-  const int32_t width = r.i32();
-  const int32_t height = r.i32();
-  const int64_t timestamp = r.i64();
-  const uint32_t sequence = r.u32();
-  const uint8_t encoding = r.u8();
-  const uint32_t size = r.u32();
-  if (!r.ok()) return;
-  if (width <= 0 || height <= 0) {
-    why = "frame size " + std::to_string(width) + "x" + std::to_string(height) + " is not > 0";
-    return;
-  }
-  if (encoding != static_cast<uint8_t>(PixelEncoding::kRaw)) {
-    why = "pixel encoding " + std::to_string(encoding) + " is not one this firmware knows";
-    return;
-  }
-  // 64-bit: two int32 sides cannot overflow it, and the check comes before
-  // anything is allocated.
-  const uint64_t needed = static_cast<uint64_t>(width) * static_cast<uint64_t>(height) * 3;
-  if (needed != size || size > r.remaining()) {
-    why = "frame " + std::to_string(width) + "x" + std::to_string(height) + " needs " +
-          std::to_string(needed) + " bytes of pixels, has " +
-          std::to_string(std::min<uint64_t>(size, r.remaining()));
-    return;
-  }
-  const auto pixels = r.bytes(size);
   hal::Frame f;
-  f.width_px = width;
-  f.height_px = height;
-  f.timestamp_us = timestamp;
-  f.sequence = sequence;
-  f.pixels.assign(pixels.begin(), pixels.end());
-  frame = std::move(f);
+  f.width_px = r.i32();
+  f.height_px = r.i32();
+  f.timestamp_us = r.i64();
+  f.sequence = r.u32();
+  if (!r.ok()) return;
+  if (f.width_px <= 0 || f.height_px <= 0) {
+    why = "frame size " + std::to_string(f.width_px) + "x" + std::to_string(f.height_px) +
+          " is not > 0";
+    return;
+  }
+  if (decodePixels(r, f.width_px, f.height_px, f.pixels, why)) frame = std::move(f);
 }
 
-void put(ByteWriter& w, const CameraGrab& g) {
+void put(ByteWriter& w, const CameraGrab& g, PixelEncoding encoding) {
   w.u8(static_cast<uint8_t>(g.status));
-  putFrame(w, g.frame);
+  putFrame(w, g.frame, encoding);
 }
 void get(ByteReader& r, CameraGrab& g, std::string& why) {
   const uint8_t status = r.u8();
@@ -276,8 +256,8 @@ void get(ByteReader& r, OmniIntrinsicsRead& o, std::string&) {
   v.frame_rate_hz = r.f64();
 }
 
-void put(ByteWriter& w, const OmniGrab& g) {
-  putFrame(w, g.frame);
+void put(ByteWriter& w, const OmniGrab& g, PixelEncoding encoding) {
+  putFrame(w, g.frame, encoding);
 }
 void get(ByteReader& r, OmniGrab& g, std::string& why) {
   getFrame(r, g.frame, why);
@@ -334,14 +314,22 @@ bool isOutput(RecordType type) {
          type == RecordType::kEndCycle || type == RecordType::kCommandResult;
 }
 
-void encodeRecord(const Record& record, std::vector<uint8_t>& out) {
+void encodeRecord(const Record& record, std::vector<uint8_t>& out, PixelEncoding frames) {
   ByteWriter w(out);
   w.u8(static_cast<uint8_t>(typeOf(record)));
   const size_t length_at = w.size();
   w.u32(0);
   w.i64(record.t_us);
   const size_t body_at = w.size();
-  std::visit([&w](const auto& body) { put(w, body); }, record.body);
+  std::visit(
+      [&w, frames](const auto& body) {
+        using Body = std::decay_t<decltype(body)>;
+        if constexpr (std::is_same_v<Body, CameraGrab> || std::is_same_v<Body, OmniGrab>)
+          put(w, body, frames);
+        else
+          put(w, body);
+      },
+      record.body);
   w.patchU32(length_at, static_cast<uint32_t>(w.size() - body_at));
 }
 

@@ -11,7 +11,8 @@
 //   kOmniGrab           has_frame u8, then with a frame: FRAME
 //     FRAME             width i32, height i32, timestamp_us i64, sequence u32,
 //                       encoding u8 (PixelEncoding), size u32, size bytes
-//                       (kRaw: width * height * 3 bytes of YCbCr)
+//                       (kRaw: width * height * 3 bytes of YCbCr; kDeltaDeflate:
+//                       a deflate stream, frame_codec.hpp)
 //   kHeadLimits         pan_min f64, pan_max f64, tilt_min f64, tilt_max f64
 //   kHeadRead, kSetHead pan f64, tilt f64
 //   kJointStatus        status u8 (hal::JointStatus)
@@ -140,8 +141,10 @@ const char* typeName(RecordType type);
 // read it (served on replay).
 bool isOutput(RecordType type);
 
-// Appends the record (13-byte record header and body) to `out`.
-void encodeRecord(const Record& record, std::vector<uint8_t>& out);
+// Appends the record (13-byte record header and body) to `out`, a frame's
+// pixels in `frames` (frame_codec.hpp).
+void encodeRecord(const Record& record, std::vector<uint8_t>& out,
+                  PixelEncoding frames = PixelEncoding::kRaw);
 // The body of a record of `type`; the error says what is wrong with it, e.g.
 // "camera grab: frame 208x160 needs 99840 bytes of pixels, has 12".
 base::Expected<Record> decodeRecord(RecordType type, int64_t t_us, std::span<const uint8_t> body);

@@ -114,7 +114,7 @@ void LogWriter::fail(const std::string& what) {
 
 void LogWriter::append(const Record& record) {
   if (!status_) return;
-  encodeRecord(record, buffer_);
+  encodeRecord(record, buffer_, options_.frames);
   ++next_record_;
   if (buffered() >= options_.flush_bytes) endChunk();
 }

@@ -24,8 +24,9 @@
 namespace autochroma::hal_log {
 
 struct WriterOptions {
-  size_t flush_bytes = 1u << 20;  // end a chunk once it holds this much
-  int sync_every_chunks = 30;     // at 30 cycles a second: a second of data
+  size_t flush_bytes = 1u << 20;               // end a chunk once it holds this much
+  int sync_every_chunks = 30;                  // at 30 cycles a second: a second of data
+  PixelEncoding frames = PixelEncoding::kRaw;  // or kDeltaDeflate: about half the size
 };
 
 // What open() found in an existing file.

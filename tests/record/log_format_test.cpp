@@ -96,6 +96,31 @@ TEST(SensorLogRecords, FramesKeepEveryPixelAndTheirStamps) {
   EXPECT_EQ(bytes.size(), kRecordHeaderBytes + 2 + 25 + 208u * 160u * 3u);
 }
 
+TEST(SensorLogRecords, DeflatedFramesComeBackExactlyAndSmaller) {
+  base::Random rng(9);
+  // A camera-like image: smooth ramps plus noise, then pure noise (the worst case).
+  hal::Frame smooth(208, 160);
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 208; ++x)
+      for (int c = 0; c < 3; ++c)
+        smooth.pixel(x, y)[c] = static_cast<uint8_t>(x / 2 + y / 3 + c * 40 + rng.below(7));
+  const hal::Frame noise = testing::sampleFrame(rng, 64, 48);
+  for (const hal::Frame* f : std::initializer_list<const hal::Frame*>{&smooth, &noise}) {
+    const Record r{7, OmniGrab{*f}};
+    std::vector<uint8_t> raw;
+    std::vector<uint8_t> deflated;
+    encodeRecord(r, raw);
+    encodeRecord(r, deflated, PixelEncoding::kDeltaDeflate);
+    const auto decoded =
+        decodeRecord(RecordType::kOmniGrab, 7, std::span(deflated).subspan(kRecordHeaderBytes));
+    ASSERT_TRUE(decoded.ok()) << decoded.error();
+    EXPECT_EQ(bytesOf(decoded.value()), raw) << "the same record, bit for bit";
+    if (f == &smooth) {
+      EXPECT_LT(deflated.size(), raw.size() * 6 / 10);
+    }
+  }
+}
+
 TEST(SensorLogFile, EveryTypeRoundTripsThroughAFile) {
   const SmallLog log = smallLog();
   auto reader = overBytes(log.bytes);
@@ -330,6 +355,16 @@ TEST(SensorLogFile, ALogWrittenFromTheDocumentedLayoutReads) {
   EXPECT_EQ(std::get<Walk>(back.records[11].body).value.omega_radps, 0.3);
   EXPECT_EQ(std::get<RangeRead>(back.records[13].body).scan.ranges_m[2], 3.0F);
   EXPECT_EQ(std::get<Command>(back.records[17].body).kind, CommandKind::kRelearnColor);
+
+  // A deflated frame, encoded by Python's zlib from the same description.
+  auto deflated = LogReader::open(AUTOCHROMA_FUZZ_CORPUS "/deflated_frame.log");
+  ASSERT_TRUE(deflated.ok()) << deflated.error();
+  const auto frames = testing::readAll(deflated.value());
+  ASSERT_EQ(frames.records.size(), 3U) << frames.message;
+  const auto& omni = std::get<OmniGrab>(frames.records[1].body);
+  ASSERT_TRUE(omni.frame);
+  for (size_t i = 0; i < omni.frame->pixels.size(); ++i)
+    EXPECT_EQ(omni.frame->pixels[i], static_cast<uint8_t>(i * 7)) << i;
 
   auto cut = LogReader::open(AUTOCHROMA_FUZZ_CORPUS "/cut_in_second_chunk.log");
   ASSERT_TRUE(cut.ok());

@@ -161,7 +161,8 @@ TEST(SensorLogMalformed, AFrameClaimingAHugeSizeIsRefusedBeforeAnyAllocation) {
     w.u8(0);
   const std::string error =
       stopError(withChunks({chunkAround(rawRecord(6, body))}), LogStop::Kind::kCorrupt);
-  EXPECT_NE(error.find("camera grab: frame 1073741824x1073741824 needs 3458764513820540928 bytes"),
+  EXPECT_NE(error.find("camera grab: frame 1073741824x1073741824 needs 3458764513820540928 bytes "
+                       "of pixels, over the 16777152 a log allows"),
             std::string::npos)
       << error;
   // And a scan whose beam count is not what its bytes hold.
@@ -176,6 +177,26 @@ TEST(SensorLogMalformed, AFrameClaimingAHugeSizeIsRefusedBeforeAnyAllocation) {
   s.f32(1.0f);
   EXPECT_NE(stopError(withChunks({chunkAround(rawRecord(14, scan))}), LogStop::Kind::kCorrupt)
                 .find("1073741824 beams need 4294967296 bytes, the record has 4"),
+            std::string::npos);
+}
+
+TEST(SensorLogMalformed, DeflatedPixelsThatDoNotInflateToTheirFrame) {
+  // A deflate stream of 12 bytes' worth, claimed for a 4x4 frame (48 bytes).
+  base::Random rng(2);
+  std::vector<uint8_t> body;
+  encodeRecord({0, OmniGrab{testing::sampleFrame(rng, 2, 2)}}, body, PixelEncoding::kDeltaDeflate);
+  body.erase(body.begin(), body.begin() + kRecordHeaderBytes);
+  std::vector<uint8_t> wrong = body;
+  wrong[1] = 4;  // width 2 -> 4
+  wrong[5] = 4;  // height 2 -> 4
+  EXPECT_NE(stopError(withChunks({chunkAround(rawRecord(16, wrong))}), LogStop::Kind::kCorrupt)
+                .find("omni grab: frame 4x4: the deflated pixels do not inflate to its 48 bytes"),
+            std::string::npos);
+  std::vector<uint8_t> garbage = body;
+  for (size_t i = 27; i < garbage.size(); ++i)
+    garbage[i] = 0xA5;  // not a zlib stream
+  EXPECT_NE(stopError(withChunks({chunkAround(rawRecord(16, garbage))}), LogStop::Kind::kCorrupt)
+                .find("omni grab: frame 2x2: the deflated pixels do not inflate to its 12 bytes"),
             std::string::npos);
 }
 

@@ -178,9 +178,10 @@ TEST_F(RecordReplayCli, ARecordingCutByACrashReplaysUpToItsLastWholeCycle) {
   EXPECT_THAT(readText(path("replay/report.json")), HasSubstr("\"recording_cut\":true"));
 }
 
-TEST_F(RecordReplayCli, ALogTakesMoreRunsAndReplaysEach) {
+TEST_F(RecordReplayCli, ALogTakesMoreRunsAndReplaysEachWhateverItsFrameEncoding) {
   ASSERT_EQ(record("lab.log", "one", 3).exit_code, 0);
-  const Ran second = record("lab.log", "two", 3, {"--seed", "2"});
+  // The second run's frames deflated: one log may mix encodings.
+  const Ran second = record("lab.log", "two", 3, {"--seed", "2", "--record-compress"});
   ASSERT_EQ(second.exit_code, 0) << second.err;
   EXPECT_THAT(second.out, HasSubstr("appending after 1 run"));
   const Ran replayed = run({"replay", path("lab.log"), "--run", "2", "--out", path("replay")});
