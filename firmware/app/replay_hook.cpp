@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdio>
 
+#include "app/observing_observer.hpp"
 #include "app/record_messages.hpp"
 #include "app/run_telemetry.hpp"
 #include "log/observing_scope.hpp"
@@ -71,7 +72,10 @@ void ReplayHook::onRunStart(const RunScope& scope) {
 }
 
 hsm::Observer* ReplayHook::observer() {
-  return telemetry_ != nullptr ? telemetry_->observer() : nullptr;
+  hsm::Observer* inner = telemetry_ != nullptr ? telemetry_->observer() : nullptr;
+  if (inner == nullptr) return nullptr;
+  observer_ = std::make_unique<ObservingObserver<hl::ReplaySource>>(source_, *inner);
+  return observer_.get();
 }
 
 void ReplayHook::onStep() {

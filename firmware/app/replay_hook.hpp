@@ -52,6 +52,7 @@ class ReplayHook final : public RunHook {
   RunTelemetry* telemetry_;
   bool expect_end_;
   std::unique_ptr<telemetry::CommandSink> refuse_;
+  std::unique_ptr<hsm::Observer> observer_;
   const color_learning::Machine* machine_ = nullptr;
   record::RecordRunEnd recorded_end_;
   uint64_t commands_ = 0;

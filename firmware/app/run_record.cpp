@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "app/observing_observer.hpp"
 #include "app/record_messages.hpp"
 #include "app/run_telemetry.hpp"
 #include "log/observing_scope.hpp"
@@ -94,7 +95,12 @@ class RecordingHook final : public RunHook {
     inner_->onRunStart(RunScope{scope.machine, scope.context, robot_.unrecordedClock(), scope.map,
                                 scope.world, scope.timing});
   }
-  hsm::Observer* observer() override { return inner_ != nullptr ? inner_->observer() : nullptr; }
+  hsm::Observer* observer() override {
+    hsm::Observer* inner = inner_ != nullptr ? inner_->observer() : nullptr;
+    if (inner == nullptr) return nullptr;
+    observer_ = std::make_unique<ObservingObserver<const hl::RecordSink>>(robot_.sink(), *inner);
+    return observer_.get();
+  }
   void onStep() override {
     if (inner_ == nullptr) return;
     const hl::ObservingScope watching(robot_.sink());
@@ -127,6 +133,7 @@ class RecordingHook final : public RunHook {
   RecordingCommands* commands_;
   double& run_time_s_;
   const color_learning::Machine* machine_ = nullptr;
+  std::unique_ptr<hsm::Observer> observer_;
 };
 
 std::string megabytes(uint64_t bytes) {
