@@ -6,6 +6,7 @@ namespace autochroma::hal_log {
 namespace {
 
 constexpr size_t kChannels = 3;
+constexpr uint64_t kMaxDeflateRatio = 1032;
 
 // Each byte less the same channel's byte one pixel to the left (mod 256).
 void leftDelta(const std::vector<uint8_t>& in, std::vector<uint8_t>& out) {
@@ -82,6 +83,13 @@ bool decodePixels(ByteReader& r, int width, int height, std::vector<uint8_t>& pi
   }
   if (encoding != static_cast<uint8_t>(PixelEncoding::kDeltaDeflate)) {
     why = "pixel encoding " + std::to_string(encoding) + " is not one this firmware knows";
+    return false;
+  }
+  // Deflate shrinks by at most about 1032:1, so a stream too short for its
+  // frame is refused before the frame is allocated.
+  if (needed > uint64_t{size} * kMaxDeflateRatio + 64) {
+    why = frame + ": " + std::to_string(size) + " deflated bytes cannot hold its " +
+          std::to_string(needed);
     return false;
   }
   pixels.resize(needed);

@@ -192,8 +192,16 @@ TEST(SensorLogMalformed, DeflatedPixelsThatDoNotInflateToTheirFrame) {
   EXPECT_NE(stopError(withChunks({chunkAround(rawRecord(16, wrong))}), LogStop::Kind::kCorrupt)
                 .find("omni grab: frame 4x4: the deflated pixels do not inflate to its 48 bytes"),
             std::string::npos);
+  // A stream far too short for the frame it claims is refused unallocated.
+  std::vector<uint8_t> huge = body;
+  huge[2] = 0x08;  // width 2 -> 2050
+  huge[6] = 0x08;  // height 2 -> 2050
+  EXPECT_NE(stopError(withChunks({chunkAround(rawRecord(16, huge))}), LogStop::Kind::kCorrupt)
+                .find("frame 2050x2050: " + std::to_string(body.size() - 26) +
+                      " deflated bytes cannot hold its 12607500"),
+            std::string::npos);
   std::vector<uint8_t> garbage = body;
-  for (size_t i = 27; i < garbage.size(); ++i)
+  for (size_t i = 26; i < garbage.size(); ++i)
     garbage[i] = 0xA5;  // not a zlib stream
   EXPECT_NE(stopError(withChunks({chunkAround(rawRecord(16, garbage))}), LogStop::Kind::kCorrupt)
                 .find("omni grab: frame 2x2: the deflated pixels do not inflate to its 12 bytes"),
