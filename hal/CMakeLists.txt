@@ -4,3 +4,4 @@ target_include_directories(autochroma_hal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/
 add_subdirectory(sim)
 add_subdirectory(linux)
 add_subdirectory(log)
+add_subdirectory(opencv_io)

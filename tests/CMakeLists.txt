@@ -29,7 +29,7 @@ autochroma_test(vision_tests
     vision/image_io_test.cpp
     vision/lens_rectifier_test.cpp
     vision/png_encoder_test.cpp
-  LIBS autochroma_vision autochroma_image_io OpenCV::imgcodecs)
+  LIBS autochroma_vision autochroma_image_io OpenCV::imgcodecs OpenCV::core)
 
 # Replaces global operator new to count allocations, so it is a binary of its own.
 autochroma_test(regions_allocation_tests
@@ -62,6 +62,15 @@ autochroma_test(labelled_cli_tests
   LIBS autochroma_image_io)
 target_compile_definitions(labelled_cli_tests PRIVATE AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>")
 add_dependencies(labelled_cli_tests autochroma)
+
+# `calibrate` through the real executable, on rendered chessboard views.
+find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs)
+autochroma_test(calibrate_cli_tests
+  SOURCES app/calibrate_cli_test.cpp
+  LIBS autochroma_robot_file autochroma_hal OpenCV::core OpenCV::imgcodecs)
+target_compile_definitions(calibrate_cli_tests PRIVATE
+  AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>" AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(calibrate_cli_tests autochroma)
 
 autochroma_test(app_tests
   SOURCES app/cli_args_test.cpp app/json_writer_test.cpp
@@ -103,6 +112,14 @@ add_test(NAME firmware_without_sim_links_no_sim_code
           -P ${PROJECT_SOURCE_DIR}/tests/layering/check_no_sim_symbols.cmake)
 set_tests_properties(firmware_without_sim_links_no_sim_code PROPERTIES LABELS "unit;layering")
 
+# The firmware maps OpenCV's codecs and video I/O only through the plugin.
+foreach(binary autochroma autochroma-firmware-nosim)
+  add_test(NAME ${binary}_links_no_opencv_codecs
+    COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:${binary}>
+            -P ${PROJECT_SOURCE_DIR}/tests/layering/check_no_codec_libs.cmake)
+  set_tests_properties(${binary}_links_no_opencv_codecs PROPERTIES LABELS "unit;layering")
+endforeach()
+
 add_subdirectory(statemachine)
 add_subdirectory(planning)
 add_subdirectory(robot)
@@ -111,8 +128,10 @@ add_subdirectory(localization)
 add_subdirectory(perception)
 add_subdirectory(sim)
 add_subdirectory(integration)
+add_subdirectory(state)
 add_subdirectory(link)
 add_subdirectory(hal_linux)
+add_subdirectory(calibration)
 add_subdirectory(telemetry)
 add_subdirectory(groundstation)
 add_subdirectory(freespace)
@@ -140,6 +159,12 @@ set_tests_properties(layering_dependencies_point_down layering_check_rejects_an_
 autochroma_test(run_loop_tests
   SOURCES app/learning_run_hal_test.cpp app/cycle_timing_test.cpp
   LIBS autochroma_run)
+
+# A run that starts from restored colours, and the state keeper around it,
+# on a HAL double (docs/state.md).
+autochroma_test(state_keeper_tests
+  SOURCES app/state_keeper_test.cpp
+  LIBS autochroma_state_keeper)
 
 # An installed firmware finds its worlds from anywhere (share/autochroma/).
 add_test(NAME installed_firmware_finds_its_worlds

@@ -17,7 +17,8 @@ target_compile_definitions(autochroma_app_support
 target_link_libraries(autochroma_app_support PUBLIC autochroma_base PRIVATE autochroma_options)
 
 # A learning run on any RobotHal, and what it leaves on disk.
-add_library(autochroma_run STATIC learning_run.cpp run_output.cpp cycle_timing.cpp stop_signal.cpp)
+add_library(autochroma_run STATIC learning_run.cpp run_output.cpp cycle_timing.cpp stop_signal.cpp
+  run_hooks.cpp)
 target_link_libraries(autochroma_run
   PUBLIC autochroma_app_support autochroma_color_learning_robot autochroma_world_file
          autochroma_proto autochroma_image_io
@@ -45,16 +46,23 @@ add_library(autochroma_record STATIC run_record.cpp record_messages.cpp log_surv
   replay_hook.cpp replay_command.cpp)
 target_link_libraries(autochroma_record
   PUBLIC autochroma_run autochroma_run_telemetry autochroma_hal_log autochroma_proto
-  PRIVATE autochroma_robot_params autochroma_link autochroma_vision autochroma_world_file
-          autochroma_options)
+  PRIVATE autochroma_robot_params autochroma_link autochroma_vision autochroma_vision_wire
+          autochroma_world_file autochroma_options)
 target_compile_definitions(autochroma_record PRIVATE AUTOCHROMA_VERSION="${PROJECT_VERSION}")
+
+# `run --state-dir DIR`: the state directory kept through the run (issue 24,
+# docs/state.md), and which directory a run keeps.
+add_library(autochroma_state_keeper STATIC state_keeper.cpp run_state.cpp)
+target_link_libraries(autochroma_state_keeper
+  PUBLIC autochroma_run autochroma_state autochroma_robot_params autochroma_telemetry
+  PRIVATE autochroma_options)
 
 # The firmware's commands; the backends come from one of the two libraries below.
 add_library(autochroma_firmware_commands STATIC run_command.cpp segment_command.cpp
   learn_command.cpp labelled_report.cpp)
 target_link_libraries(autochroma_firmware_commands
-  PUBLIC autochroma_run autochroma_run_telemetry autochroma_learning autochroma_image_io
-         autochroma_robot_file autochroma_record
+  PUBLIC autochroma_run autochroma_run_telemetry autochroma_state_keeper autochroma_learning
+         autochroma_image_io autochroma_robot_file autochroma_record
   PRIVATE autochroma_vision_wire autochroma_proto autochroma_options)
 
 # Seed 001's free-space run on any RobotHal with an omni camera and a laser,
@@ -68,6 +76,10 @@ target_link_libraries(autochroma_freespace_telemetry
   PUBLIC autochroma_freespace_run autochroma_telemetry autochroma_robot_params autochroma_wire
          autochroma_hal_linux
   PRIVATE autochroma_options)
+
+# `calibrate`: the camera's lens from chessboard photographs (firmware/calibration).
+target_sources(autochroma_firmware_commands PRIVATE calibrate_command.cpp)
+target_link_libraries(autochroma_firmware_commands PRIVATE autochroma_calibration)
 
 add_library(autochroma_backends_none STATIC no_backends.cpp)
 # A real robot from its description (`run --robot FILE`), in every build.

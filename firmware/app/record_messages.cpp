@@ -5,6 +5,7 @@
 #include "app/robot_params.hpp"
 #include "link/sha256.hpp"
 #include "vision/color_map_file.hpp"
+#include "vision/wire/model_messages.hpp"
 
 #ifndef AUTOCHROMA_VERSION
 #error "AUTOCHROMA_VERSION must be the project's version"
@@ -54,6 +55,52 @@ base::Status applyParamsRecord(const record::RecordParams& recorded,
   weights = tunables.weights;
   if (recorded.has_view_camera_height_m())
     params.view.camera_height_m = recorded.view_camera_height_m();
+  return base::Ok{};
+}
+
+void putRestored(const RunOptions& options, const std::vector<std::string>& names,
+                 record::RecordHeader& header) {
+  for (const learning::RestoredColor& c : options.restored) {
+    record::RestoredColor& out = *header.add_restored();
+    const learning::ColorRecord& r = c.record;
+    const std::string name =
+        c.color >= 0 && static_cast<size_t>(c.color) < names.size() ? names[c.color] : "";
+    out.set_color(c.color);
+    *out.mutable_model() = vision::colorModelMessage(
+        c.model, {name, r.p_value, r.samples, true, r.attempts, r.learnt_at_s});
+    out.set_p_value(r.p_value);
+    out.set_samples(r.samples);
+    out.set_attempts(r.attempts);
+    out.set_refinements(r.refinements);
+    out.set_learnt_at_s(r.learnt_at_s);
+  }
+  if (options.plan_from) {
+    header.set_has_plan_from(true);
+    header.set_plan_from_x_m(options.plan_from->x_m);
+    header.set_plan_from_y_m(options.plan_from->y_m);
+    header.set_plan_from_theta_rad(options.plan_from->theta_rad);
+  }
+}
+
+base::Status takeRestored(const record::RecordHeader& header, RunOptions& options) {
+  for (const record::RestoredColor& c : header.restored()) {
+    auto model = vision::colorModelFromMessage(c.model());
+    if (!model)
+      return base::Error{"restored colour " + std::to_string(c.color()) + ": " + model.error()};
+    learning::RestoredColor restored;
+    restored.color = c.color();
+    restored.model = std::move(model).value();
+    restored.record.p_value = c.p_value();
+    restored.record.samples = static_cast<size_t>(c.samples());
+    restored.record.attempts = c.attempts();
+    restored.record.refinements = c.refinements();
+    restored.record.learnt_at_s = c.learnt_at_s();
+    options.restored.push_back(std::move(restored));
+  }
+  if (header.has_plan_from()) {
+    options.plan_from =
+        hal::Pose2D{header.plan_from_x_m(), header.plan_from_y_m(), header.plan_from_theta_rad()};
+  }
   return base::Ok{};
 }
 

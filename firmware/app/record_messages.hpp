@@ -4,7 +4,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "app/learning_run.hpp"
 #include "base/expected.hpp"
 #include "color_learning/robot_context.hpp"
 #include "planning/planner.hpp"
@@ -25,6 +27,12 @@ record::RecordParams paramsRecord(const color_learning::ColorLearningParams& par
 base::Status applyParamsRecord(const record::RecordParams& recorded,
                                color_learning::ColorLearningParams& params,
                                planning::PlannerWeights& weights);
+
+// A resumed run's restored colours and plan-from pose, into the header and
+// back (RunOptions::restored, plan_from). `names` are the world's colours.
+void putRestored(const RunOptions& options, const std::vector<std::string>& names,
+                 record::RecordHeader& header);
+base::Status takeRestored(const record::RecordHeader& header, RunOptions& options);
 
 // SHA-256, in hex, of the map as colormap.bin holds it.
 std::string colorMapSha256(const vision::ColorMap& map);

@@ -177,6 +177,12 @@ int replayCommand(int argc, char** argv) {
   options.policy = policy.value();
   options.seed = header.seed();
   options.max_sim_time_s = header.max_time_s();
+  if (const auto st = takeRestored(header, options); !st)
+    return cli.fail(path + ": the recorded run's restored colours: " + st.error());
+  if (!options.restored.empty())
+    std::printf(
+        "replay: run %lld resumed with %zu colours a state directory gave it, as recorded\n",
+        run_number.value(), options.restored.size());
   // The recording's stop request, a divergence, or a cut recording's end
   // stop the loop as a signal would.
   options.stop = source.stopFlag();

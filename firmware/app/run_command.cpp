@@ -16,8 +16,10 @@
 #include "app/data_path.hpp"
 #include "app/learning_run.hpp"
 #include "app/run_backend.hpp"
+#include "app/run_hooks.hpp"
 #include "app/run_output.hpp"
 #include "app/run_record.hpp"
+#include "app/run_state.hpp"
 #include "app/run_telemetry.hpp"
 #include "app/stop_signal.hpp"
 #include "robot/robot_file.hpp"
@@ -31,6 +33,7 @@ constexpr const char* kHelp =
                       [--model gausshist|allgauss|allhist] [--seed N] [--out DIR]
                       [--max-time S] [--realtime] [backend options]
                       [--telemetry URL [--telemetry-baud N] [--key-file F]]
+                      [--state-dir DIR [--fresh]]
                       [--record FILE [--record-compress]]
 
 Runs Algorithm 1 (planned colour learning) on a robot's HAL in the world FILE
@@ -65,6 +68,12 @@ segmented.png (test views, original beside segmented).
   --telemetry-baud N  fit the stream to N baud (default 921600 for serial and pty,
                 unthrottled for UDP and files); prints the link utilisation at the end
   --key-file F  32-byte MAVLink signing key: commands and PARAM_SET must be signed
+  --state-dir DIR  keep the learnt state in DIR (docs/state.md): each colour is
+                saved as it is validated, and a run that finds a state there
+                resumes from it; a damaged file is reported and set aside.
+                With --robot it defaults to the description's state_dir
+                (/var/lib/autochroma unless it says); without, none is kept
+  --fresh       start over: remove the state in the state directory first
   --record FILE  log every HAL input and output, operator commands and the parameters
                 to FILE (appended to if it is a log already), for `autochroma replay FILE`;
                 about 3 MB per second of robot time at 208x160 (docs/record_replay.md)
@@ -104,8 +113,8 @@ std::string helpText() {
 int runCommand(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   ArgSpec spec{{"world", "robot", "hal", "model", "seed", "out", "max-time", "telemetry",
-                "telemetry-baud", "key-file", "record"},
-               {"realtime", "record-compress"}};
+                "telemetry-baud", "key-file", "state-dir", "record"},
+               {"realtime", "fresh", "record-compress"}};
   for (const RunBackend* b : builtInBackends()) {
     const ArgSpec own = b->options();
     spec.options.insert(own.options.begin(), own.options.end());
@@ -184,6 +193,21 @@ int runCommand(int argc, char** argv) {
     options.hook = telemetry.get();
     std::printf("%s\n", telemetry->banner().c_str());
   }
+  std::printf("autochroma run: world %s, model %s, seed %lld\n", world.value().name().c_str(),
+              model_name.c_str(), seed.value());
+  const planning::WorldModel world_model = planning::toWorldModel(world.value());
+  // A robot description keeps its state by default; the simulator alone, none.
+  const auto state_choice =
+      chooseStateDir(args, description ? robot_file::stateDir(*description) : "");
+  if (!state_choice) return fail(state_choice.error(), 2);
+  auto keeper = openRunState(state_choice.value(),
+                             {world.value().name(), model_name, world_model.colors}, options);
+  if (!keeper) return fail(keeper.error());
+  RunHooks hooks;  // the state keeper last: its saved parameters win
+  hooks.add(options.hook);
+  hooks.add(keeper.value().get());
+  options.hook = hooks.asHook();
+  // Last: it records what the run reads, with every other hook inside it.
   std::unique_ptr<RunRecorder> recorder;
   if (!args.get("record").empty()) {
     auto opened = RunRecorder::open(
@@ -195,9 +219,6 @@ int runCommand(int argc, char** argv) {
     options.hook = recorder->hook();
     std::printf("%s\n", recorder->banner().c_str());
   }
-  std::printf("autochroma run: world %s, model %s, seed %lld\n", world.value().name().c_str(),
-              model_name.c_str(), seed.value());
-  const planning::WorldModel world_model = planning::toWorldModel(world.value());
   // SIGINT and SIGTERM end the loop; the run then stops, saves and exits 0.
   StopSignal::install();
   options.stop = &StopSignal::flag();
@@ -210,6 +231,8 @@ int runCommand(int argc, char** argv) {
   if (!ran) return fail(ran.error());
   const RunResult& run = ran.value();
   if (telemetry) std::printf("%s\n", telemetry->summary().c_str());
+  if (keeper.value() && !keeper.value()->error().empty())
+    return fail("the state directory is behind the run: " + keeper.value()->error());
 
   auto written = writeRunOutputs(out, world.value().name(), model_name, options.seed, run);
   if (!written) return fail(written.error());

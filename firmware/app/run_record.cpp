@@ -178,6 +178,8 @@ base::Expected<std::unique_ptr<RunRecorder>> RunRecorder::open(const RecordReque
   header.set_telemetry(telemetry != nullptr);
   for (const std::string& a : request.argv)
     header.add_argv(a);
+  std::vector<std::string> names(request.world.colors().begin(), request.world.colors().end());
+  putRestored(options, names, header);
   header.set_created_unix_s(std::chrono::duration_cast<std::chrono::seconds>(
                                 std::chrono::system_clock::now().time_since_epoch())
                                 .count());

@@ -90,7 +90,9 @@ bool RobotContext::atStation(const planning::CandidateRegion& candidate) const {
 }
 
 void RobotContext::chooseNextColor() {
-  const auto choice = planner_.bestColorToLearn(pose_, ledger_.known(), ledger_.pending());
+  const hal::Pose2D from = plan_from_.value_or(pose_);
+  plan_from_.reset();
+  const auto choice = planner_.bestColorToLearn(from, ledger_.known(), ledger_.pending());
   color_ = choice ? choice->color : -1;
   region_ = choice ? choice->region : -1;
 }
@@ -337,6 +339,25 @@ bool RobotContext::requestRelearn(int color) {
   ledger_.reopen(color);
   if (timed_color_ == color) timed_color_ = -1;  // Time[Color] starts afresh
   return true;
+}
+
+base::Status RobotContext::restore(std::span<const learning::RestoredColor> colors) {
+  std::vector<bool> seen(world_.colors.size(), false);
+  for (const learning::RestoredColor& r : colors) {
+    if (r.color < 0 || static_cast<size_t>(r.color) >= world_.colors.size())
+      return base::Error{"restored colour " + std::to_string(r.color) + " is not one of the " +
+                         std::to_string(world_.colors.size()) + " colours of the world"};
+    const std::string& name = world_.colors[static_cast<size_t>(r.color)];
+    if (seen[static_cast<size_t>(r.color)])
+      return base::Error{"restored colour '" + name + "' is given twice"};
+    if (!vision::isLearnt(r.model))
+      return base::Error{"restored colour '" + name + "' has no model"};
+    seen[static_cast<size_t>(r.color)] = true;
+  }
+  for (const learning::RestoredColor& r : colors)
+    ledger_.restore(r);
+  if (!colors.empty()) ledger_.publish();
+  return base::Ok{};
 }
 
 void RobotContext::writeResults() {

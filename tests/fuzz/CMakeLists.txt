@@ -24,3 +24,4 @@ autochroma_fuzzer(fuzz_tunnel_reassembly SOURCES fuzz_tunnel_reassembly.cpp LIBS
 autochroma_fuzzer(fuzz_freespace_model SOURCES fuzz_freespace_model.cpp
                   LIBS autochroma_freespace_trainer)
 autochroma_fuzzer(fuzz_sensor_log SOURCES fuzz_sensor_log.cpp LIBS autochroma_hal_log)
+autochroma_fuzzer(fuzz_state_files SOURCES fuzz_state_files.cpp LIBS autochroma_state)

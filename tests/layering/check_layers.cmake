@@ -21,15 +21,15 @@ if(NOT MODE)
 endif()
 
 # --- The layers (rank: higher may use lower).
-set(layer_base autochroma_base)
+set(layer_base autochroma_base autochroma_base_headers)
 set(layer_halproto autochroma_hal autochroma_proto autochroma_link autochroma_wire
     autochroma_sim autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot
-    autochroma_hal_log)
+    autochroma_hal_log autochroma_opencv_io autochroma-opencv-io)
 set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning autochroma_planning
     autochroma_world_model autochroma_candidate_tracking autochroma_geometric_recovery
     autochroma_world_file autochroma_world autochroma_robot_file autochroma_localization autochroma_perception
-    autochroma_vision_wire autochroma_telemetry autochroma_freespace
-    autochroma_freespace_trainer autochroma_freespace_classifier)
+    autochroma_vision_wire autochroma_telemetry autochroma_state autochroma_freespace
+    autochroma_freespace_trainer autochroma_freespace_classifier autochroma_calibration)
 set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color_learning_robot
     autochroma_free_space autochroma_free_space_robot)
 set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app_support
@@ -37,7 +37,8 @@ set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app
     autochroma_robot_backend
     autochroma_backends_none autochroma_backends_sim autochroma_sim_run autochroma_freespace_run
     autochroma_sim_freespace
-    autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_params)
+    autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_params
+    autochroma_state_keeper)
 set(layer_groundstation autochroma-gs autochroma_gs_core)
 # Build settings, not code.
 set(ignored autochroma_options autochroma_warnings)
@@ -45,7 +46,8 @@ set(ignored autochroma_options autochroma_warnings)
 set(backends autochroma_sim autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot)
 # What the ground station may link besides itself.
 set(gs_allowed autochroma_base autochroma_hal autochroma_proto autochroma_link autochroma_wire
-    autochroma_hal_linux autochroma_vision autochroma_vision_wire autochroma_image_io)
+    autochroma_hal_linux autochroma_vision autochroma_vision_wire autochroma_image_io
+    autochroma_opencv_io autochroma-opencv-io)
 
 set(rank_names base halproto firmware statemachine app groundstation)
 set(index 0)
@@ -176,12 +178,14 @@ set(module_hal autochroma_hal)
 set(module_sim autochroma_sim)
 set(module_linux autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot)
 set(module_link autochroma_link)
+set(module_opencv_io autochroma_opencv_io autochroma-opencv-io)
 set(module_wire autochroma_wire)
 set(module_vision autochroma_vision autochroma_image_io autochroma_vision_wire)
 set(module_learning autochroma_learning)
 set(module_planning autochroma_planning autochroma_world_model)
 set(module_world autochroma_world autochroma_world_file)
 set(module_robot autochroma_robot_file)
+set(module_calibration autochroma_calibration)
 set(module_localization autochroma_localization)
 set(module_perception autochroma_perception autochroma_candidate_tracking autochroma_geometric_recovery)
 set(module_telemetry autochroma_telemetry)
@@ -209,7 +213,7 @@ set(owners_statemachine/hsm ${module_hsm})
 set(owners_statemachine/color_learning ${module_color_learning})
 set(owners_statemachine/free_space ${module_free_space})
 set(owners_groundstation autochroma_gs_core autochroma-gs)
-foreach(extra IN ITEMS world robot)
+foreach(extra IN ITEMS world robot calibration)
   if(IS_DIRECTORY ${SOURCE_DIR}/firmware/${extra})
     list(APPEND folders firmware/${extra})
     set(owners_firmware/${extra} ${module_${extra}})

@@ -211,6 +211,18 @@ TEST_F(RecordReplayCli, ARunWithTelemetryReplaysAndStreamsItsReplay) {
   EXPECT_EQ(readText(path("quiet/colormap.bin")), readText(path("run/colormap.bin")));
 }
 
+TEST_F(RecordReplayCli, AResumedRunReplaysFromTheColoursItsStateDirectoryGaveIt) {
+  ASSERT_EQ(record("first.log", "one", 8, {"--state-dir", path("state")}).exit_code, 0);
+  const Ran resumed = record("lab.log", "two", 8, {"--state-dir", path("state")});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  ASSERT_THAT(resumed.out, HasSubstr("state: resumed "));
+  const Ran replayed = run({"replay", path("lab.log"), "--out", path("replay")});
+  ASSERT_EQ(replayed.exit_code, 0) << replayed.err << replayed.out;
+  EXPECT_THAT(replayed.out, HasSubstr("resumed with "));
+  EXPECT_EQ(stateLines(replayed.out), stateLines(resumed.out));
+  EXPECT_EQ(readText(path("replay/colormap.bin")), readText(path("two/colormap.bin")));
+}
+
 TEST_F(RecordReplayCli, BadLogsAreOneLineErrorsWithTheByte) {
   std::ofstream(path("text.log")) << "not a log at all\n";
   Ran r = run({"replay", path("text.log")});
