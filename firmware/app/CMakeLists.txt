@@ -39,6 +39,17 @@ target_link_libraries(autochroma_run_telemetry
          autochroma_hal_linux
   PRIVATE autochroma_options)
 
+# `run --record FILE` and `replay FILE` (issue 24): the run's sensor log
+# through hal/log's recording and replaying robots, and what a replay needs
+# besides the HAL's calls (the parameters, operator commands, the outcome).
+add_library(autochroma_record STATIC run_record.cpp record_messages.cpp log_survey.cpp
+  replay_hook.cpp replay_command.cpp)
+target_link_libraries(autochroma_record
+  PUBLIC autochroma_run autochroma_run_telemetry autochroma_hal_log autochroma_proto
+  PRIVATE autochroma_robot_params autochroma_link autochroma_vision autochroma_vision_wire
+          autochroma_world_file autochroma_options)
+target_compile_definitions(autochroma_record PRIVATE AUTOCHROMA_VERSION="${PROJECT_VERSION}")
+
 # `run --state-dir DIR`: the state directory kept through the run (issue 24,
 # docs/state.md), and which directory a run keeps.
 add_library(autochroma_state_keeper STATIC state_keeper.cpp run_state.cpp)
@@ -51,7 +62,7 @@ add_library(autochroma_firmware_commands STATIC run_command.cpp segment_command.
   learn_command.cpp labelled_report.cpp)
 target_link_libraries(autochroma_firmware_commands
   PUBLIC autochroma_run autochroma_run_telemetry autochroma_state_keeper autochroma_learning
-         autochroma_image_io autochroma_robot_file
+         autochroma_image_io autochroma_robot_file autochroma_record
   PRIVATE autochroma_vision_wire autochroma_proto autochroma_options)
 
 # Seed 001's free-space run on any RobotHal with an omni camera and a laser,

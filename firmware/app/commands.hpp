@@ -31,6 +31,7 @@ int learnCommand(int argc, char** argv);
 int calibrateCommand(int argc, char** argv);
 int renderCommand(int argc, char** argv);
 int runCommand(int argc, char** argv);
+int replayCommand(int argc, char** argv);
 int experimentCommand(int argc, char** argv);
 int freespaceCommand(int argc, char** argv);
 

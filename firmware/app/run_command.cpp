@@ -18,6 +18,7 @@
 #include "app/run_backend.hpp"
 #include "app/run_hooks.hpp"
 #include "app/run_output.hpp"
+#include "app/run_record.hpp"
 #include "app/run_state.hpp"
 #include "app/run_telemetry.hpp"
 #include "app/stop_signal.hpp"
@@ -33,6 +34,7 @@ constexpr const char* kHelp =
                       [--max-time S] [--realtime] [backend options]
                       [--telemetry URL [--telemetry-baud N] [--key-file F]]
                       [--state-dir DIR [--fresh]]
+                      [--record FILE [--record-compress]]
 
 Runs Algorithm 1 (planned colour learning) on a robot's HAL in the world FILE
 until every colour is learnt or given up. On the simulator (--hal sim, the
@@ -72,6 +74,11 @@ segmented.png (test views, original beside segmented).
                 With --robot it defaults to the description's state_dir
                 (/var/lib/autochroma unless it says); without, none is kept
   --fresh       start over: remove the state in the state directory first
+  --record FILE  log every HAL input and output, operator commands and the parameters
+                to FILE (appended to if it is a log already), for `autochroma replay FILE`;
+                about 3 MB per second of robot time at 208x160 (docs/record_replay.md)
+  --record-compress  deflate the recorded frames (lossless): about half the size, for
+                about 1.2 ms of CPU a frame
 %s)";
 
 std::string progressBar(int done, int total) {
@@ -106,8 +113,8 @@ std::string helpText() {
 int runCommand(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   ArgSpec spec{{"world", "robot", "hal", "model", "seed", "out", "max-time", "telemetry",
-                "telemetry-baud", "key-file", "state-dir"},
-               {"realtime", "fresh"}};
+                "telemetry-baud", "key-file", "state-dir", "record"},
+               {"realtime", "fresh", "record-compress"}};
   for (const RunBackend* b : builtInBackends()) {
     const ArgSpec own = b->options();
     spec.options.insert(own.options.begin(), own.options.end());
@@ -200,13 +207,27 @@ int runCommand(int argc, char** argv) {
   hooks.add(options.hook);
   hooks.add(keeper.value().get());
   options.hook = hooks.asHook();
+  // Last: it records what the run reads, with every other hook inside it.
+  std::unique_ptr<RunRecorder> recorder;
+  if (!args.get("record").empty()) {
+    auto opened = RunRecorder::open(
+        {args.get("record"), world.value(), args.get("world"), model_name, session.value()->start(),
+         hal_name, std::vector<std::string>(argv, argv + argc), args.has("record-compress")},
+        options, session.value()->robot(), telemetry.get());
+    if (!opened) return fail(opened.error());
+    recorder = std::move(opened).value();
+    options.hook = recorder->hook();
+    std::printf("%s\n", recorder->banner().c_str());
+  }
   // SIGINT and SIGTERM end the loop; the run then stops, saves and exits 0.
   StopSignal::install();
   options.stop = &StopSignal::flag();
+  if (recorder) options.stop = recorder->stopFlag(options.stop);  // a recorded input too
   color_learning::ColorLearningParams params = learningParams(world.value(), options.policy);
   session.value()->configure(params);
-  const auto ran =
-      runLearning(session.value()->robot(), world_model, session.value()->start(), params, options);
+  const auto ran = runLearning(recorder ? recorder->robot() : session.value()->robot(), world_model,
+                               session.value()->start(), params, options);
+  if (recorder) std::printf("%s\n", recorder->finish().c_str());
   if (!ran) return fail(ran.error());
   const RunResult& run = ran.value();
   if (telemetry) std::printf("%s\n", telemetry->summary().c_str());

@@ -24,7 +24,7 @@ endif()
 set(layer_base autochroma_base autochroma_base_headers)
 set(layer_halproto autochroma_hal autochroma_proto autochroma_link autochroma_wire
     autochroma_sim autochroma_hal_linux autochroma_hal_linux_camera autochroma_hal_linux_robot
-    autochroma_opencv_io autochroma-opencv-io)
+    autochroma_hal_log autochroma_opencv_io autochroma-opencv-io)
 set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning autochroma_planning
     autochroma_world_model autochroma_candidate_tracking autochroma_geometric_recovery
     autochroma_world_file autochroma_world autochroma_robot_file autochroma_localization autochroma_perception
@@ -33,7 +33,8 @@ set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning aut
 set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color_learning_robot
     autochroma_free_space autochroma_free_space_robot)
 set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app_support
-    autochroma_run autochroma_run_telemetry autochroma_firmware_commands autochroma_robot_backend
+    autochroma_run autochroma_run_telemetry autochroma_record autochroma_firmware_commands
+    autochroma_robot_backend
     autochroma_backends_none autochroma_backends_sim autochroma_sim_run autochroma_freespace_run
     autochroma_sim_freespace
     autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_params
