@@ -21,6 +21,9 @@ void applyTunables(const RobotTunables& t, color_learning::ColorLearningParams& 
   learning.learner.p_threshold = l.learner.p_threshold;
   learning.learner.histogram_bins = l.learner.histogram_bins;
   learning.learner.exclusion_sigmas = l.learner.exclusion_sigmas;
+  // CL_RECOVER and CL_RECOVER_SPR: bound in robotParamBindings, so applied too.
+  learning.recovery.enabled = l.recovery.enabled;
+  learning.recovery.trigger_spread_m = l.recovery.trigger_spread_m;
   weights = t.weights;
 }
 

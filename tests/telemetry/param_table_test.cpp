@@ -59,6 +59,8 @@ TEST(RobotParams, SetsReachTheLiveFieldsAndApplyToARun) {
   ASSERT_TRUE(table.set("HIST_BINS_Y", 24).ok());
   ASSERT_TRUE(table.set("HIST_BINS_C", 40).ok());
   ASSERT_TRUE(table.set("PLAN_W_UNIQUE", 3.5).ok());
+  ASSERT_TRUE(table.set("CL_RECOVER", 1).ok());
+  ASSERT_TRUE(table.set("CL_RECOVER_SPR", 0.8).ok());
   EXPECT_EQ(t.learning.time_per_color_s, 30);
   EXPECT_EQ(t.learning.rotation_limit_rad, 3.0);
   EXPECT_EQ(t.learning.map.sigma_gate, 5);
@@ -75,6 +77,9 @@ TEST(RobotParams, SetsReachTheLiveFieldsAndApplyToARun) {
   EXPECT_EQ(run.learner.fit.num_trials, 50);
   EXPECT_EQ(run.view.camera_height_m, 0.42);
   EXPECT_EQ(weights.unique, 3.5);
+  // The recovery's switch and trigger reach the run (they once did not).
+  EXPECT_TRUE(run.recovery.enabled);
+  EXPECT_EQ(run.recovery.trigger_spread_m, 0.8);
 }
 
 TEST(ParamTable, RefusesOutOfRangeAndFractionalIntsNamingTheParameter) {
