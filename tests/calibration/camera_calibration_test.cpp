@@ -134,8 +134,8 @@ TEST_F(CalibrationTest, AnUnreadableImageIsAnErrorNamingIt) {
   files.push_back(bad.path("broken.png"));
   const auto found = detectBoards(files, board());
   ASSERT_FALSE(found);
-  EXPECT_EQ(found.error(),
-            bad.path("broken.png") + ": not an image OpenCV can decode (or truncated, or unreadable)");
+  EXPECT_EQ(found.error(), bad.path("broken.png") +
+                               ": not an image OpenCV can decode (or truncated, or unreadable)");
 }
 
 TEST_F(CalibrationTest, TheCornersPictureIsWritten) {

@@ -3,8 +3,6 @@
 // free-space machine collects, labels, trains, validates and publishes. Judged
 // against the laser's labels (the paper's measure) and the renderer's ground
 // truth, and then as a camera-only robot that loads the saved model.
-#include "app/sim/sim_freespace_run.hpp"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "app/sim/sim_freespace_run.hpp"
 #include "freespace/laser_labeler.hpp"
 #include "freespace/model_file.hpp"
 #include "world/world_file.hpp"

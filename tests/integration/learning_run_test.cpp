@@ -1,14 +1,13 @@
 // Algorithm 1 end to end on the simulator HAL, in a small world: a green mat,
 // a yellow box and a blue box under two lamps. Short enough for CI, and
 // judged against the renderer's ground truth, not against itself.
-#include "app/sim/sim_learning_run.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <string>
 
 #include "app/sim/evaluation.hpp"
+#include "app/sim/sim_learning_run.hpp"
 #include "support/small_world.hpp"
 #include "world/world_file.hpp"
 

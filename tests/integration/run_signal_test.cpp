@@ -61,11 +61,10 @@ TEST(RunSignals, SigintStopsSavesAndExitsZero) {
 TEST(RunRobotDescription, TheSimulatedAiboRunsFromItsDescription) {
   const fs::path out = fs::path(::testing::TempDir()) / "run-robot-sim";
   fs::remove_all(out);
-  testing::ChildProcess child({AUTOCHROMA_BINARY, "run", "--robot",
-                               AUTOCHROMA_SOURCE_DIR "/robots/sim-ers7.textproto", "--world",
-                               AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--max-time", "5",
-                               "--skip-localization", "--out", out.string(), "--state-dir",
-                               (out / "state").string()});
+  testing::ChildProcess child(
+      {AUTOCHROMA_BINARY, "run", "--robot", AUTOCHROMA_SOURCE_DIR "/robots/sim-ers7.textproto",
+       "--world", AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", "--max-time", "5",
+       "--skip-localization", "--out", out.string(), "--state-dir", (out / "state").string()});
   ASSERT_TRUE(child.started());
   const int status = child.wait();
   ASSERT_TRUE(WIFEXITED(status));

@@ -11,8 +11,8 @@
 #include <set>
 #include <thread>
 
-#include "app/sim/sim_learning_run.hpp"
 #include "app/run_telemetry.hpp"
+#include "app/sim/sim_learning_run.hpp"
 #include "base/atomic_file.hpp"
 #include "link/tlog.hpp"
 #include "linux/pty_link.hpp"

@@ -12,10 +12,10 @@
 
 #include "app/sim/sim_freespace_run.hpp"
 #include "free_space/free_space_machine.hpp"
-#include "world/world_file.hpp"
 #include "telemetry_test_support.hpp"
 #include "wire/mav_constants.hpp"
 #include "wire/param_spec.hpp"
+#include "world/world_file.hpp"
 
 namespace autochroma::app {
 namespace {
