@@ -217,12 +217,16 @@ hal::CameraIntrinsics cameraIntrinsics(const robot::Camera& c) {
   k.frame_rate_hz = c.frame_rate_hz();
   if (c.has_intrinsics()) {
     // The firmware's pinhole has its centre in the middle of the image: the
-    // field of view is the one the focal length gives over the full width.
+    // field of view is the one the focal length gives over the full width,
+    // and the rectifier moves the lens's principal point (cx, cy) there.
     const robot::Intrinsics& i = c.intrinsics();
     k.fov_horizontal_rad = 2.0 * std::atan(0.5 * c.width_px() / i.fx_px());
     k.fov_vertical_rad = 2.0 * std::atan(0.5 * c.height_px() / i.fy_px());
     k.distortion_k1 = i.k1();
     k.distortion_k2 = i.k2();
+    // OpenCV puts pixel centres on integers, the firmware at +0.5.
+    k.principal_dx_px = i.cx_px() + 0.5 - 0.5 * c.width_px();
+    k.principal_dy_px = i.cy_px() + 0.5 - 0.5 * c.height_px();
   } else {
     k.fov_horizontal_rad = c.fov_horizontal_deg() * kDegToRad;
     k.fov_vertical_rad = c.fov_vertical_deg() * kDegToRad;

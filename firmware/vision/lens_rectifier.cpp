@@ -9,7 +9,8 @@ namespace autochroma::vision {
 
 LensRectifier::LensRectifier(const hal::CameraIntrinsics& camera)
     : width_px_(camera.width_px), height_px_(camera.height_px) {
-  if (!hal::hasDistortion(camera) || width_px_ <= 0 || height_px_ <= 0) return;
+  const bool off_centre = camera.principal_dx_px != 0.0 || camera.principal_dy_px != 0.0;
+  if ((!hal::hasDistortion(camera) && !off_centre) || width_px_ <= 0 || height_px_ <= 0) return;
   const hal::PinholeGeometry g = hal::pinholeGeometry(camera);
   source_.resize(static_cast<size_t>(width_px_) * static_cast<size_t>(height_px_));
   for (int y = 0; y < height_px_; ++y) {
@@ -17,9 +18,12 @@ LensRectifier::LensRectifier(const hal::CameraIntrinsics& camera)
       const double xn = (x + 0.5 - g.cx) / g.fx;
       const double yn = (y + 0.5 - g.cy) / g.fy;
       const double f = hal::distortionFactor(camera, xn * xn + yn * yn);
-      // The sensor pixel whose centre is nearest the distorted point.
-      const auto sx = static_cast<int>(std::floor(g.cx + g.fx * xn * f));
-      const auto sy = static_cast<int>(std::floor(g.cy + g.fy * yn * f));
+      // The sensor pixel whose centre is nearest the distorted point, about
+      // the lens's own principal point.
+      const auto sx =
+          static_cast<int>(std::floor(g.cx + camera.principal_dx_px + g.fx * xn * f));
+      const auto sy =
+          static_cast<int>(std::floor(g.cy + camera.principal_dy_px + g.fy * yn * f));
       const int cx = std::clamp(sx, 0, width_px_ - 1);
       const int cy = std::clamp(sy, 0, height_px_ - 1);
       source_[static_cast<size_t>(y) * static_cast<size_t>(width_px_) + static_cast<size_t>(x)] =

@@ -66,6 +66,10 @@ TEST(RobotFile, ValidRealRobotAndWhatTheFirmwareIsTold) {
   EXPECT_NEAR(k.fov_horizontal_rad, 2 * std::atan(320.0 / 600.0), 1e-12);
   EXPECT_NEAR(k.fov_vertical_rad, 2 * std::atan(240.0 / 600.0), 1e-12);
   EXPECT_DOUBLE_EQ(k.distortion_k1, -0.1);
+  // cx 320 in OpenCV's convention (centres on integers) is 320.5 here:
+  // half a pixel right of the centre of a 640-px image.
+  EXPECT_DOUBLE_EQ(k.principal_dx_px, 0.5);
+  EXPECT_DOUBLE_EQ(k.principal_dy_px, 0.5);
   const hal::HeadLimits h = headLimits(r.value().joints());
   EXPECT_NEAR(h.pan_max_rad, M_PI / 2, 1e-12);
   EXPECT_NEAR(h.tilt_min_rad, -M_PI / 4, 1e-12);

@@ -71,6 +71,22 @@ TEST(LensRectifier, PincushionCornersTakeTheNearestEdgePixel) {
   EXPECT_EQ(r.sourceOf(207, 159), 160U * 208 - 1);
 }
 
+// A principal point off the centre (a calibration's cx, cy) is moved to the
+// centre: with no distortion the picture shifts by the offset.
+TEST(LensRectifier, MovesAnOffCentrePrincipalPointToTheCentre) {
+  hal::CameraIntrinsics c;
+  c.principal_dx_px = 6.0;
+  c.principal_dy_px = -4.0;
+  const LensRectifier r(c);
+  EXPECT_FALSE(r.identity());
+  const hal::Frame f = gradient();
+  const hal::Frame out = r.rectify(f);
+  for (const auto& [x, y] : {std::pair{104, 80}, {10, 10}, {150, 120}}) {
+    EXPECT_EQ(out.pixel(x, y)[0], f.pixel(x + 6, y - 4)[0]) << x << "," << y;
+    EXPECT_EQ(out.pixel(x, y)[1], f.pixel(x + 6, y - 4)[1]) << x << "," << y;
+  }
+}
+
 TEST(LensRectifier, AFrameOfAnotherSizePassesUnchanged) {
   hal::CameraIntrinsics c;
   c.distortion_k1 = -0.1;

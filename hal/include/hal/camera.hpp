@@ -31,6 +31,11 @@ struct CameraIntrinsics {
   // firmware (vision::LensRectifier), so the code downstream sees a pinhole.
   double distortion_k1 = 0.0;
   double distortion_k2 = 0.0;
+  // Where the lens's principal point lies from the image centre, in pixels
+  // (a calibration's cx, cy; right and down positive). The rectifier moves it
+  // to the centre, where the firmware's pinhole has it. 0 in the simulator.
+  double principal_dx_px = 0.0;
+  double principal_dy_px = 0.0;
 };
 
 // Camera pose in the robot frame (x forward, y left, z up), from the head joints.
