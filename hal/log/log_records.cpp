@@ -63,6 +63,12 @@ void put(ByteWriter& w, const CameraIntrinsicsRead& c) {
   w.f64(v.frame_rate_hz);
   w.f64(v.distortion_k1);
   w.f64(v.distortion_k2);
+  // A calibrated principal point off the centre adds its offset; a centred
+  // one (every simulated camera) keeps the record at its first 49 bytes.
+  if (v.principal_dx_px != 0.0 || v.principal_dy_px != 0.0) {
+    w.f64(v.principal_dx_px);
+    w.f64(v.principal_dy_px);
+  }
 }
 void get(ByteReader& r, CameraIntrinsicsRead& c, std::string& why) {
   hal::CameraIntrinsics& v = c.value;
@@ -77,6 +83,10 @@ void get(ByteReader& r, CameraIntrinsicsRead& c, std::string& why) {
   v.frame_rate_hz = r.f64();
   v.distortion_k1 = r.f64();
   v.distortion_k2 = r.f64();
+  if (r.remaining() >= 16) {
+    v.principal_dx_px = r.f64();
+    v.principal_dy_px = r.f64();
+  }
 }
 
 void put(ByteWriter& w, const CameraPoseRead& c) {

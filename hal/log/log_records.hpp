@@ -6,6 +6,7 @@
 //   kClockRead          empty: t_us is the value read
 //   kCameraIntrinsics   format u8, width i32, height i32, fov_h f64, fov_v f64,
 //                       frame_rate f64, k1 f64, k2 f64                  (49 B)
+//                       [principal dx f64, dy f64: only when off centre (65 B)]
 //   kCameraPose         height f64, pan f64, tilt f64                    (24 B)
 //   kCameraGrab         status u8, has_frame u8, then with a frame: FRAME
 //   kOmniGrab           has_frame u8, then with a frame: FRAME

@@ -80,6 +80,28 @@ TEST(SensorLogRecords, EveryTypeRoundTripsBitForBit) {
   }
 }
 
+// A calibrated principal point off the centre is kept; a centred one (the
+// simulator's) leaves the record at its documented 49 bytes.
+TEST(SensorLogRecords, IntrinsicsKeepAnOffCentrePrincipalPoint) {
+  hal::CameraIntrinsics c;
+  const std::vector<uint8_t> centred = bytesOf({1, CameraIntrinsicsRead{c}});
+  EXPECT_EQ(centred.size() - kRecordHeaderBytes, 49U);
+  c.principal_dx_px = 10.5;
+  c.principal_dy_px = -3.25;
+  const std::vector<uint8_t> off = bytesOf({1, CameraIntrinsicsRead{c}});
+  ASSERT_EQ(off.size() - kRecordHeaderBytes, 65U);
+  const auto decoded =
+      decodeRecord(RecordType::kCameraIntrinsics, 1, std::span(off).subspan(kRecordHeaderBytes));
+  ASSERT_TRUE(decoded.ok()) << decoded.error();
+  const hal::CameraIntrinsics& back = std::get<CameraIntrinsicsRead>(decoded.value().body).value;
+  EXPECT_EQ(back.principal_dx_px, 10.5);
+  EXPECT_EQ(back.principal_dy_px, -3.25);
+  const auto plain = decodeRecord(RecordType::kCameraIntrinsics, 1,
+                                  std::span(centred).subspan(kRecordHeaderBytes));
+  ASSERT_TRUE(plain.ok()) << plain.error();
+  EXPECT_EQ(std::get<CameraIntrinsicsRead>(plain.value().body).value.principal_dx_px, 0.0);
+}
+
 TEST(SensorLogRecords, FramesKeepEveryPixelAndTheirStamps) {
   base::Random rng(3);
   const hal::Frame f = testing::sampleFrame(rng, 208, 160);
