@@ -30,32 +30,31 @@ class RobotRunSession final : public RunSession {
   std::unique_ptr<hal::linux_robot::LinuxRobot> robot_;
 };
 
-std::string cameraJson(const hal::linux_cameras::CameraHealth& h) {
-  JsonWriter json;
-  json.beginObject()
-      .field("frames", static_cast<long long>(h.frames))
-      .field("dropped", static_cast<long long>(h.dropped))
-      .field("losses", static_cast<long long>(h.losses))
-      .field("reopen_attempts", static_cast<long long>(h.reopen_attempts))
-      .field("reopens", static_cast<long long>(h.reopens))
-      .field("lost", h.lost)
-      .field("last_problem", h.last_problem)
-      .endObject();
-  return json.str();
-}
-
 base::Expected<std::vector<std::string>> RobotRunSession::finish(const RunResult& run) {
-  std::string report =
-      firmwareReportJson(request_.world.name(), request_.model_name, request_.seed, run);
   // The camera's health and the fixed mount's counters go beside the run's
-  // figures: the last '}' closes the report object.
-  std::string extra = ",\"robot\":\"" + request_.robot->name() +
-                      "\",\"camera\":" + cameraJson(robot_->realCamera().health());
-  if (const auto* fixed = robot_->fixedMount()) {
-    extra += ",\"fixed_mount\":{\"walk_commands\":" + std::to_string(fixed->walkCommands()) +
-             ",\"head_commands\":" + std::to_string(fixed->headCommands()) + "}";
-  }
-  report.insert(report.rfind('}'), extra);
+  // figures.
+  const std::string report = firmwareReportJson(
+      request_.world.name(), request_.model_name, request_.seed, run, [this](JsonWriter& json) {
+        const hal::linux_cameras::CameraHealth h = robot_->realCamera().health();
+        json.field("robot", request_.robot->name());
+        json.key("camera")
+            .beginObject()
+            .field("frames", static_cast<long long>(h.frames))
+            .field("dropped", static_cast<long long>(h.dropped))
+            .field("losses", static_cast<long long>(h.losses))
+            .field("reopen_attempts", static_cast<long long>(h.reopen_attempts))
+            .field("reopens", static_cast<long long>(h.reopens))
+            .field("lost", h.lost)
+            .field("last_problem", h.last_problem)
+            .endObject();
+        if (const auto* fixed = robot_->fixedMount()) {
+          json.key("fixed_mount")
+              .beginObject()
+              .field("walk_commands", static_cast<long long>(fixed->walkCommands()))
+              .field("head_commands", static_cast<long long>(fixed->headCommands()))
+              .endObject();
+        }
+      });
   if (const auto st = writeText(request_.out_dir + "/report.json", report); !st)
     return base::Error{st.error()};
   int learnt = 0;

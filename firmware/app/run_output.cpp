@@ -49,6 +49,17 @@ base::Expected<std::vector<std::string>> writeRunOutputs(const std::string& out_
   return std::vector<std::string>{"colormap.bin", "models.textproto", "colormap-slices.png"};
 }
 
+void colorJsonFields(JsonWriter& json, const ColorOutcome& c) {
+  json.field("name", c.name)
+      .field("model", c.model)
+      .field("p_value", c.p_value)
+      .field("valid", c.valid)
+      .field("samples", c.samples)
+      .field("attempts", c.attempts)
+      .field("storage_bytes", c.storage_bytes)
+      .field("learnt_at_s", c.learnt_at_s);
+}
+
 void firmwareJsonFields(JsonWriter& json, const RunResult& run) {
   const CycleTiming& t = run.timing;
   json.field("interrupted", run.interrupted)
@@ -66,7 +77,8 @@ void firmwareJsonFields(JsonWriter& json, const RunResult& run) {
 }
 
 std::string firmwareReportJson(const std::string& world, const std::string& policy, uint64_t seed,
-                               const RunResult& run) {
+                               const RunResult& run,
+                               const std::function<void(JsonWriter&)>& extra) {
   JsonWriter json;
   json.beginObject()
       .field("world", world)
@@ -79,18 +91,13 @@ std::string firmwareReportJson(const std::string& world, const std::string& poli
   firmwareJsonFields(json, run);
   json.key("colors").beginArray();
   for (const ColorOutcome& c : run.colors) {
-    json.beginObject()
-        .field("name", c.name)
-        .field("model", c.model)
-        .field("p_value", c.p_value)
-        .field("valid", c.valid)
-        .field("samples", c.samples)
-        .field("attempts", c.attempts)
-        .field("storage_bytes", c.storage_bytes)
-        .field("learnt_at_s", c.learnt_at_s)
-        .endObject();
+    json.beginObject();
+    colorJsonFields(json, c);
+    json.endObject();
   }
-  json.endArray().endObject();
+  json.endArray();
+  if (extra) extra(json);
+  json.endObject();
   return json.str() + "\n";
 }
 

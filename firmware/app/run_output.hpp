@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,13 +25,18 @@ base::Expected<std::vector<std::string>> writeRunOutputs(const std::string& out_
                                                          const RunResult& run);
 
 class JsonWriter;
+// One colour's outcome as fields of the object `json` is in: the keys every
+// report.json (and the ground station's headless JSON) gives a colour.
+void colorJsonFields(JsonWriter& json, const ColorOutcome& c);
 // The firmware's own figures of a run, as fields of the object `json` is
 // in: "interrupted", "peak_rss_kib" and "loop" (the work per cycle).
 void firmwareJsonFields(JsonWriter& json, const RunResult& run);
 // report.json where no simulator judges the map: the run, its colours and
 // the firmware's figures.
+// `extra` adds a backend's own fields at the end of the report's object.
 std::string firmwareReportJson(const std::string& world, const std::string& policy, uint64_t seed,
-                               const RunResult& run);
+                               const RunResult& run,
+                               const std::function<void(JsonWriter&)>& extra = {});
 
 // Atomically (temp file, fsync, rename).
 base::Status writeText(const std::string& path, const std::string& text);

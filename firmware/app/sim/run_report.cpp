@@ -75,15 +75,8 @@ std::string reportJson(const RunReport& r) {
   json.endArray();
   json.key("colors").beginArray();
   for (const ColorOutcome& c : r.run->colors) {
-    json.beginObject()
-        .field("name", c.name)
-        .field("model", c.model)
-        .field("p_value", c.p_value)
-        .field("valid", c.valid)
-        .field("samples", c.samples)
-        .field("attempts", c.attempts)
-        .field("storage_bytes", c.storage_bytes)
-        .field("learnt_at_s", c.learnt_at_s);
+    json.beginObject();
+    colorJsonFields(json, c);
     // How the test views' pixels of this colour were labelled.
     const auto ci = static_cast<int>(&c - r.run->colors.data());
     if (static_cast<size_t>(ci) < r.accuracy.confusion.size()) {
