@@ -1,11 +1,13 @@
 # The two commands: `make run` and `make test` (each installs what it needs).
-# Also: `make bench`, `make experiments`, `make format`, `make clean`.
+# Also: `make bench`, `make experiments`, `make format`, `make clean`, and
+# `make cross ARCH=arm64|armhf` (docs/cross.md).
 
 JOBS ?= $(shell nproc)
 OUT ?= out
 CTEST_JOBS ?= $(JOBS)
+ARCH ?= arm64
 
-.PHONY: all deps build build-asan run test test-release test-asan bench experiments diagrams format clean
+.PHONY: all deps build build-asan cross run test test-release test-asan test-cross bench experiments diagrams format clean
 
 all: build
 
@@ -20,12 +22,19 @@ build-asan: deps
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS)
 
+# The whole tree cross-built for ARCH (arm64 or armhf) in build/cross-ARCH,
+# against the sysroot scripts/setup-cross makes.
+cross: deps
+	scripts/setup-cross $(ARCH)
+	cmake --preset cross-$(ARCH)
+	cmake --build --preset cross-$(ARCH) -j $(JOBS)
+
 # The main job: Algorithm 1 on the simulator HAL in the lab, then the learnt
 # map judged against ground truth; writes out/run/report.{json,md} and PNGs.
 run: build
 	build/release/firmware/app/autochroma run --world worlds/lab.textproto --out $(OUT)/run
 
-test: test-release test-asan
+test: test-release test-asan test-cross
 
 test-release: build
 	ctest --preset release -j $(CTEST_JOBS)
@@ -35,6 +44,14 @@ test-release: build
 test-asan: build-asan
 	ctest --preset asan -j $(CTEST_JOBS) -L unit
 	ctest --preset asan -j $(CTEST_JOBS) -L fuzz
+
+# The ARM subset (label `arm`, declared in tests/CMakeLists.txt) cross-built
+# for arm64, only what it needs, and run under qemu-aarch64.
+test-cross: deps
+	scripts/setup-cross arm64
+	cmake --preset cross-arm64
+	cmake --build --preset cross-arm64 -j $(JOBS) --target autochroma_arm_tests
+	ctest --preset cross-arm64 -j $(CTEST_JOBS)
 
 bench: build
 	scripts/run-benchmarks build/release/bench

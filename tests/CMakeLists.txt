@@ -2,15 +2,67 @@ find_package(GTest REQUIRED)
 find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs)
 include(GoogleTest)
 
-# One test binary per module; every TEST becomes its own ctest entry.
+# The ARM subset (docs/cross.md), declared here and nowhere else: the test
+# binaries that run under qemu in CI (`make test-cross`). Their tests carry
+# the label `arm` besides their own, and the target autochroma_arm_tests
+# builds them and nothing more. Kept to what runs in seconds under qemu,
+# which runs Eigen's arithmetic about 40x slower than the host.
+set(AUTOCHROMA_ARM_TESTS
+  base_tests hsm_tests hsm_allocation_tests color_learning_tests free_space_machine_tests
+  link_tests vision_tests learning_tests state_tests portability_tests)
+add_custom_target(autochroma_arm_tests)
+
+# Under qemu a process start costs ~0.6 s (the dynamic linking of OpenCV's
+# 139 libraries, emulated), and a test binary of 150 tests that runs in 10 s
+# as one process takes 100 s as 150. The cross presets therefore make each
+# test binary one ctest entry; its output still names every failing TEST.
+option(AUTOCHROMA_TEST_PER_BINARY "One ctest entry per test binary, not per TEST" OFF)
+
+# Labels the tests of binary `name` with `labels`, and `arm` too when it is
+# in the ARM subset (which then builds it). Per TEST, gtest_discover_tests
+# gives `labels` (its PROPERTIES cannot carry a list); the tests are only
+# known when ctest reads the directory, so `arm` is added there, by a file
+# ctest includes after the discovered tests, over their list (<name>_TESTS).
+function(autochroma_test_labels name labels)
+  if(name IN_LIST AUTOCHROMA_ARM_TESTS)
+    list(APPEND labels arm)
+    add_dependencies(autochroma_arm_tests ${name})
+  endif()
+  if(AUTOCHROMA_TEST_PER_BINARY)
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+  elseif(arm IN_LIST labels)
+    set(file ${CMAKE_CURRENT_BINARY_DIR}/${name}_arm_labels.cmake)
+    file(WRITE ${file}
+      "foreach(test IN LISTS ${name}_TESTS)\n"
+      "  set_tests_properties(\"\${test}\" PROPERTIES LABELS \"${labels}\")\n"
+      "endforeach()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${file})
+  endif()
+endfunction()
+
+# One test binary per module; every TEST becomes its own ctest entry (unless
+# AUTOCHROMA_TEST_PER_BINARY).
 function(autochroma_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest GTest::gtest_main
                         autochroma_options)
-  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
+  if(AUTOCHROMA_TEST_PER_BINARY)
+    add_test(NAME ${name} COMMAND ${name})
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
+  endif()
+  autochroma_test_labels(${name} unit)
 endfunction()
+
+# A short sim run of the firmware binary itself, in the ARM subset: the loop,
+# the simulator and the run's output on the target (under qemu when cross).
+add_test(NAME firmware_short_sim_run
+  COMMAND autochroma run --world ${PROJECT_SOURCE_DIR}/worlds/lab.textproto --max-time 20
+          --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run)
+set_tests_properties(firmware_short_sim_run PROPERTIES LABELS "integration;arm" TIMEOUT 600)
+add_dependencies(autochroma_arm_tests autochroma)
 
 autochroma_test(base_tests
   SOURCES base/crc32_test.cpp base/atomic_file_test.cpp base/random_test.cpp
@@ -146,6 +198,7 @@ add_subdirectory(groundstation)
 add_subdirectory(freespace)
 add_subdirectory(freespace_classifier)
 add_subdirectory(record)
+add_subdirectory(portability)
 
 # Dependencies point one way (app -> statemachine -> firmware -> hal/proto ->
 # base) and includes match links: read off a fresh configure's
