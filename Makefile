@@ -46,10 +46,11 @@ test-asan: build-asan
 	ctest --preset asan -j $(CTEST_JOBS) -L fuzz
 
 # The ARM subset (label `arm`, declared in tests/CMakeLists.txt) cross-built
-# for arm64, only what it needs, and run under qemu-aarch64.
-test-cross: deps
+# for arm64, only what it needs, and run under qemu-aarch64; its short sim
+# run is compared with the native build's.
+test-cross: build
 	scripts/setup-cross arm64
-	cmake --preset cross-arm64
+	cmake --preset cross-arm64 -DAUTOCHROMA_HOST_FIRMWARE=$(CURDIR)/build/release/firmware/app/autochroma
 	cmake --build --preset cross-arm64 -j $(JOBS) --target autochroma_arm_tests
 	ctest --preset cross-arm64 -j $(CTEST_JOBS)
 

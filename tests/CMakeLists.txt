@@ -56,13 +56,43 @@ function(autochroma_test name)
   autochroma_test_labels(${name} unit)
 endfunction()
 
-# A short sim run of the firmware binary itself, in the ARM subset: the loop,
-# the simulator and the run's output on the target (under qemu when cross).
+# A short sim run of the firmware binary itself, in the ARM subset: the loop
+# (two colours learnt and validated in 10 s of robot time), the map and the
+# run's output, on the target (under qemu when cross). The localisation walk
+# is left out: it is 18 s of the host's 20, and hours under qemu.
+set(short_sim_run_args run --world ${PROJECT_SOURCE_DIR}/worlds/lab.textproto --max-time 10
+    --seed 1 --skip-localization)
+# Each run starts from no output, so a comparison below never sees an old one.
+add_test(NAME short_sim_run_clean
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run
+          ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run-host)
+set_tests_properties(short_sim_run_clean PROPERTIES LABELS "integration;arm"
+                     FIXTURES_SETUP short_sim_run_clean)
 add_test(NAME firmware_short_sim_run
-  COMMAND autochroma run --world ${PROJECT_SOURCE_DIR}/worlds/lab.textproto --max-time 20
-          --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run)
-set_tests_properties(firmware_short_sim_run PROPERTIES LABELS "integration;arm" TIMEOUT 600)
+  COMMAND autochroma ${short_sim_run_args} --out ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run)
+set_tests_properties(firmware_short_sim_run PROPERTIES LABELS "integration;arm" TIMEOUT 600
+                     FIXTURES_REQUIRED short_sim_run_clean FIXTURES_SETUP short_sim_run)
 add_dependencies(autochroma_arm_tests autochroma)
+
+# Cross builds given the host's firmware (AUTOCHROMA_HOST_FIRMWARE, which
+# `make test-cross` sets to build/release's) also check that the target learnt
+# bit for bit what the host learns in the same run: the same models and map.
+set(AUTOCHROMA_HOST_FIRMWARE "" CACHE FILEPATH
+    "Cross builds: the host's autochroma, whose short sim run the target's must equal")
+if(CMAKE_CROSSCOMPILING AND AUTOCHROMA_HOST_FIRMWARE)
+  add_test(NAME host_short_sim_run
+    COMMAND ${AUTOCHROMA_HOST_FIRMWARE} ${short_sim_run_args}
+            --out ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run-host)
+  set_tests_properties(host_short_sim_run PROPERTIES LABELS "integration;arm"
+                       FIXTURES_REQUIRED short_sim_run_clean FIXTURES_SETUP short_sim_run)
+  foreach(file colormap.bin models.textproto)
+    add_test(NAME short_sim_run_${file}_equals_the_hosts
+      COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run/${file}
+              ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run-host/${file})
+    set_tests_properties(short_sim_run_${file}_equals_the_hosts PROPERTIES
+                         LABELS "integration;arm" FIXTURES_REQUIRED short_sim_run)
+  endforeach()
+endif()
 
 autochroma_test(base_tests
   SOURCES base/crc32_test.cpp base/atomic_file_test.cpp base/random_test.cpp
