@@ -59,39 +59,55 @@ endfunction()
 # A short sim run of the firmware binary itself, in the ARM subset: the loop
 # (two colours learnt and validated in 10 s of robot time), the map and the
 # run's output, on the target (under qemu when cross). The localisation walk
-# is left out: it is 18 s of the host's 20, and hours under qemu.
+# is left out: it is 18 s of the host's 20, and far longer under qemu.
+#
+# Cross builds given the host's firmware (AUTOCHROMA_HOST_FIRMWARE, which
+# `make test-cross` sets to build/release's) also run it on the host, and
+# check that the target learnt bit for bit what the host learnt (the same
+# models and map), and that each one's sensor log (hal/log) replays on the
+# other (`autochroma replay` compares every output bit for bit).
+set(AUTOCHROMA_HOST_FIRMWARE "" CACHE FILEPATH
+    "Cross builds: the host's autochroma, whose short sim run the target's must equal")
+set(short_sim_run ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run)
+set(compare_with_host OFF)
+set(target_record "")
+if(CMAKE_CROSSCOMPILING AND AUTOCHROMA_HOST_FIRMWARE)
+  set(compare_with_host ON)
+  set(target_record --record ${short_sim_run}/target.log)
+endif()
 set(short_sim_run_args run --world ${PROJECT_SOURCE_DIR}/worlds/lab.textproto --max-time 10
     --seed 1 --skip-localization)
-# Each run starts from no output, so a comparison below never sees an old one.
-add_test(NAME short_sim_run_clean
-  COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run
-          ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run-host)
+
+# Each run starts from no output, so nothing below sees an old one.
+add_test(NAME short_sim_run_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${short_sim_run})
 set_tests_properties(short_sim_run_clean PROPERTIES LABELS "integration;arm"
                      FIXTURES_SETUP short_sim_run_clean)
 add_test(NAME firmware_short_sim_run
-  COMMAND autochroma ${short_sim_run_args} --out ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run)
+  COMMAND autochroma ${short_sim_run_args} --out ${short_sim_run}/target ${target_record})
 set_tests_properties(firmware_short_sim_run PROPERTIES LABELS "integration;arm" TIMEOUT 600
                      FIXTURES_REQUIRED short_sim_run_clean FIXTURES_SETUP short_sim_run)
 add_dependencies(autochroma_arm_tests autochroma)
 
-# Cross builds given the host's firmware (AUTOCHROMA_HOST_FIRMWARE, which
-# `make test-cross` sets to build/release's) also check that the target learnt
-# bit for bit what the host learns in the same run: the same models and map.
-set(AUTOCHROMA_HOST_FIRMWARE "" CACHE FILEPATH
-    "Cross builds: the host's autochroma, whose short sim run the target's must equal")
-if(CMAKE_CROSSCOMPILING AND AUTOCHROMA_HOST_FIRMWARE)
+if(compare_with_host)
   add_test(NAME host_short_sim_run
-    COMMAND ${AUTOCHROMA_HOST_FIRMWARE} ${short_sim_run_args}
-            --out ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run-host)
+    COMMAND ${AUTOCHROMA_HOST_FIRMWARE} ${short_sim_run_args} --out ${short_sim_run}/host
+            --record ${short_sim_run}/host.log)
   set_tests_properties(host_short_sim_run PROPERTIES LABELS "integration;arm"
                        FIXTURES_REQUIRED short_sim_run_clean FIXTURES_SETUP short_sim_run)
   foreach(file colormap.bin models.textproto)
     add_test(NAME short_sim_run_${file}_equals_the_hosts
-      COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run/${file}
-              ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run-host/${file})
-    set_tests_properties(short_sim_run_${file}_equals_the_hosts PROPERTIES
-                         LABELS "integration;arm" FIXTURES_REQUIRED short_sim_run)
+      COMMAND ${CMAKE_COMMAND} -E compare_files ${short_sim_run}/target/${file}
+              ${short_sim_run}/host/${file})
   endforeach()
+  add_test(NAME target_replays_the_hosts_sensor_log
+    COMMAND autochroma replay ${short_sim_run}/host.log --out ${short_sim_run}/target-replay)
+  add_test(NAME host_replays_the_targets_sensor_log
+    COMMAND ${AUTOCHROMA_HOST_FIRMWARE} replay ${short_sim_run}/target.log
+            --out ${short_sim_run}/host-replay)
+  set_tests_properties(short_sim_run_colormap.bin_equals_the_hosts
+    short_sim_run_models.textproto_equals_the_hosts target_replays_the_hosts_sensor_log
+    host_replays_the_targets_sensor_log
+    PROPERTIES LABELS "integration;arm" FIXTURES_REQUIRED short_sim_run)
 endif()
 
 autochroma_test(base_tests
