@@ -14,3 +14,10 @@ target_compile_options(autochroma_warnings INTERFACE
 add_library(autochroma_options INTERFACE)
 target_compile_options(autochroma_options INTERFACE -ffp-contract=off)
 target_link_libraries(autochroma_options INTERFACE autochroma_warnings)
+
+# 64-bit file offsets on 32-bit targets (armhf, whose Debian default is 32):
+# else a sensor log stops at 2 GiB (hal/log), and readdir() fails on an
+# inode number or directory offset that does not fit in 32 bits.
+if(CMAKE_SIZEOF_VOID_P EQUAL 4)
+  target_compile_definitions(autochroma_options INTERFACE _FILE_OFFSET_BITS=64)
+endif()

@@ -35,7 +35,11 @@ base::Expected<sockaddr_in> resolve(const std::string& host, uint16_t port) {
     return base::Error{"udp " + endpoint(host, port) +
                        ": cannot resolve host: " + ::gai_strerror(error)};
   }
-  address.sin_addr = reinterpret_cast<const sockaddr_in*>(found->ai_addr)->sin_addr;
+  // Copied out, not cast: a sockaddr* promises less alignment than a
+  // sockaddr_in needs (-Wcast-align on 32-bit ARM).
+  sockaddr_in resolved{};
+  std::memcpy(&resolved, found->ai_addr, std::min<size_t>(found->ai_addrlen, sizeof resolved));
+  address.sin_addr = resolved.sin_addr;
   ::freeaddrinfo(found);
   return address;
 }

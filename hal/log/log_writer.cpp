@@ -14,6 +14,9 @@
 namespace autochroma::hal_log {
 namespace {
 
+// A log passes 2 GiB in about 11 minutes of recording (cmake/warnings.cmake).
+static_assert(sizeof(off_t) == 8, "hal/log needs 64-bit file offsets (_FILE_OFFSET_BITS=64)");
+
 bool writeAll(int fd, std::span<const uint8_t> bytes) {
   size_t done = 0;
   while (done < bytes.size()) {

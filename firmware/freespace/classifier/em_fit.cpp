@@ -131,7 +131,8 @@ base::Status validate(const SampleMatrix& samples, const EmOptions& o) {
     return base::Error{"samples: " + std::to_string(samples.rows()) +
                        " rows (dimensions), must be 1..3"};
   }
-  if (samples.cols() > std::numeric_limits<uint32_t>::max()) {
+  // Widened first: Eigen::Index is 32 bits on 32-bit ARM.
+  if (static_cast<uint64_t>(samples.cols()) > std::numeric_limits<uint32_t>::max()) {
     return base::Error{"samples: more than 2^32 - 1 samples"};
   }
   if (!samples.allFinite()) return base::Error{"samples: not all finite"};
