@@ -146,6 +146,7 @@ add_subdirectory(groundstation)
 add_subdirectory(freespace)
 add_subdirectory(freespace_classifier)
 add_subdirectory(record)
+add_subdirectory(flash)
 
 # Dependencies point one way (app -> statemachine -> firmware -> hal/proto ->
 # base) and includes match links: read off a fresh configure's
