@@ -5,6 +5,10 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The Debian packages' version (packaging/packaging.cmake): the project's,
+# with a Debian revision.
+set(AUTOCHROMA_DEB_RELEASE 1 CACHE STRING "The Debian revision of the packages' version")
+set(AUTOCHROMA_DEB_VERSION "${PROJECT_VERSION}-${AUTOCHROMA_DEB_RELEASE}")
 
 option(AUTOCHROMA_WERROR "Treat warnings as errors" ON)
 option(AUTOCHROMA_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -50,12 +54,40 @@ if(AUTOCHROMA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# What an install holds: the binaries, and the worlds where the firmware looks
-# for a relative --world when it is not found from the working directory
-# (firmware/app/data_path.cpp: share/autochroma/).
+# What an install holds, in three components that become the three Debian
+# packages (packaging/packaging.cmake, docs/packaging.md):
+#   firmware  autochroma: the firmware built without the simulator, its
+#             OpenCV I/O plugin, the worlds, and the system files (unit, udev,
+#             users, /etc/autochroma)
+#   gs        autochroma-gs: the ground station and autochroma-flash
+#   lab       autochroma-lab: the research tools, and autochroma-sim (the
+#             firmware with the simulator built in, for runs on a laptop)
+# The worlds are where the firmware looks for a relative --world that is not
+# found from the working directory (firmware/app/data_path.cpp: share/autochroma/).
 include(GNUInstallDirs)
-install(TARGETS autochroma autochroma-gs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-if(TARGET autochroma-lab)
-  install(TARGETS autochroma-lab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(AUTOCHROMA_WITH_SIM)
+  install(PROGRAMS $<TARGET_FILE:autochroma-firmware-nosim> DESTINATION ${CMAKE_INSTALL_BINDIR}
+          RENAME autochroma COMPONENT firmware)
+  install(PROGRAMS $<TARGET_FILE:autochroma> DESTINATION ${CMAKE_INSTALL_BINDIR}
+          RENAME autochroma-sim COMPONENT lab)
+  # install(PROGRAMS) is not stripped by `--strip` (CPACK_STRIP_FILES) as
+  # install(TARGETS) is: strip the two renamed builds the same way.
+  foreach(pair "firmware;autochroma" "lab;autochroma-sim")
+    list(GET pair 0 component)
+    list(GET pair 1 program)
+    install(CODE "if(CMAKE_INSTALL_DO_STRIP)
+  execute_process(COMMAND \"${CMAKE_STRIP}\"
+    \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/${program}\")
+endif()" COMPONENT ${component})
+  endforeach()
+else()
+  install(TARGETS autochroma RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT firmware)
 endif()
-install(DIRECTORY worlds DESTINATION ${CMAKE_INSTALL_DATADIR}/autochroma)
+install(TARGETS autochroma-gs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gs)
+install(PROGRAMS scripts/autochroma-flash DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gs
+        OPTIONAL)
+if(TARGET autochroma-lab)
+  install(TARGETS autochroma-lab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT lab)
+endif()
+install(DIRECTORY worlds DESTINATION ${CMAKE_INSTALL_DATADIR}/autochroma COMPONENT firmware)
+include(packaging/packaging.cmake)

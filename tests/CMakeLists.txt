@@ -138,6 +138,7 @@ add_subdirectory(sim)
 add_subdirectory(integration)
 add_subdirectory(state)
 add_subdirectory(link)
+add_subdirectory(packaging)
 add_subdirectory(hal_linux)
 add_subdirectory(emulators)
 add_subdirectory(calibration)
@@ -168,6 +169,12 @@ set_tests_properties(layering_dependencies_point_down layering_check_rejects_an_
 autochroma_test(run_loop_tests
   SOURCES app/learning_run_hal_test.cpp app/cycle_timing_test.cpp
   LIBS autochroma_run)
+
+# The firmware's side of the systemd service: sd_notify against a socket
+# the test binds (issue 26, docs/packaging.md).
+autochroma_test(service_notify_tests
+  SOURCES app/service_notify_test.cpp
+  LIBS autochroma_service_notify)
 
 # A run that starts from restored colours, and the state keeper around it,
 # on a HAL double (docs/state.md).

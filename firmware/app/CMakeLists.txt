@@ -77,6 +77,15 @@ target_link_libraries(autochroma_freespace_telemetry
          autochroma_hal_linux
   PRIVATE autochroma_options)
 
+# The firmware as a systemd service (Type=notify, WatchdogSec): sd_notify
+# from libsystemd, which is a no-op when no service manager started us.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+add_library(autochroma_service_notify STATIC service_notify.cpp)
+target_include_directories(autochroma_service_notify PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
+target_link_libraries(autochroma_service_notify PRIVATE PkgConfig::SYSTEMD autochroma_options)
+target_link_libraries(autochroma_firmware_commands PRIVATE autochroma_service_notify)
+
 # `calibrate`: the camera's lens from chessboard photographs (firmware/calibration).
 target_sources(autochroma_firmware_commands PRIVATE calibrate_command.cpp)
 target_link_libraries(autochroma_firmware_commands PRIVATE autochroma_calibration)
@@ -110,7 +119,8 @@ else()
                         autochroma_options)
 endif()
 
-if(AUTOCHROMA_BUILD_TESTS)
+# The package's firmware (installed as bin/autochroma) and the tests' proof.
+if(AUTOCHROMA_WITH_SIM OR AUTOCHROMA_BUILD_TESTS)
   add_executable(autochroma-firmware-nosim main.cpp)
   target_link_libraries(autochroma-firmware-nosim PRIVATE autochroma_firmware_commands
                         autochroma_backends_none autochroma_options)

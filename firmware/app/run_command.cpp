@@ -21,6 +21,7 @@
 #include "app/run_record.hpp"
 #include "app/run_state.hpp"
 #include "app/run_telemetry.hpp"
+#include "app/service_notify.hpp"
 #include "app/stop_signal.hpp"
 #include "robot/robot_file.hpp"
 #include "world/world_file.hpp"
@@ -32,7 +33,7 @@ constexpr const char* kHelp =
     R"(usage: autochroma run --world FILE [--robot FILE] [--hal NAME]
                       [--model gausshist|allgauss|allhist] [--seed N] [--out DIR]
                       [--max-time S] [--realtime] [backend options]
-                      [--telemetry URL [--telemetry-baud N] [--key-file F]]
+                      [--telemetry URL [--telemetry-baud N] [--key-file F] [--params F]]
                       [--state-dir DIR [--fresh]]
                       [--record FILE [--record-compress]]
 
@@ -68,6 +69,9 @@ segmented.png (test views, original beside segmented).
   --telemetry-baud N  fit the stream to N baud (default 921600 for serial and pty,
                 unthrottled for UDP and files); prints the link utilisation at the end
   --key-file F  32-byte MAVLink signing key: commands and PARAM_SET must be signed
+  --params F    the operator's parameter defaults (NAME=VALUE lines; the package's
+                /etc/autochroma/params.txt), read first; DIR/params.txt, where each
+                PARAM_SET is saved, overrides them
   --state-dir DIR  keep the learnt state in DIR (docs/state.md): each colour is
                 saved as it is validated, and a run that finds a state there
                 resumes from it; a damaged file is reported and set aside.
@@ -108,12 +112,29 @@ std::string helpText() {
   return text;
 }
 
+// The manager's WatchdogSec against the longest cycle the description
+// allows: a period shorter than the loop may take kills a healthy robot.
+void reportServiceWatchdog(const ServiceNotifier& service, const robot::Robot* description) {
+  const double watchdog_s = static_cast<double>(service.watchdogUs()) * 1e-6;
+  if (watchdog_s <= 0.0) {
+    std::printf("service: supervised, no watchdog (WatchdogSec unset)\n");
+    return;
+  }
+  std::printf("service: supervised, watchdog %.1f s\n", watchdog_s);
+  if (description != nullptr && description->loop().watchdog_timeout_s() >= watchdog_s) {
+    std::printf(
+        "service: warning: WatchdogSec %.1f s is not above loop.watchdog_timeout_s %.1f s; a "
+        "slow cycle will get the robot restarted\n",
+        watchdog_s, description->loop().watchdog_timeout_s());
+  }
+}
+
 }  // namespace
 
 int runCommand(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   ArgSpec spec{{"world", "robot", "hal", "model", "seed", "out", "max-time", "telemetry",
-                "telemetry-baud", "key-file", "state-dir", "record"},
+                "telemetry-baud", "key-file", "params", "state-dir", "record"},
                {"realtime", "fresh", "record-compress"}};
   for (const RunBackend* b : builtInBackends()) {
     const ArgSpec own = b->options();
@@ -166,14 +187,18 @@ int runCommand(int argc, char** argv) {
   if (!out_dir) return fail(out_dir.error());
   const std::string& out = out_dir.value();
 
+  // Under systemd (Type=notify): READY=1 below, once the HAL is open and the
+  // state loaded; WATCHDOG=1 from the loop. From a shell: nothing.
+  ServiceNotifier service;
   RunOptions options;
   options.policy = policy.value();
   options.seed = static_cast<uint64_t>(seed.value());
   options.max_sim_time_s = static_cast<double>(max_time.value());
-  options.on_state_change = [](const StateChange& s) {
+  options.on_state_change = [&service](const StateChange& s) {
     std::printf("%7.1f s  %-52s %-10s %s\n", s.sim_time_s, s.path.c_str(), s.color.c_str(),
                 progressBar(s.learnt, s.total).c_str());
     std::fflush(stdout);
+    service.status(s.path + " " + s.color + " " + progressBar(s.learnt, s.total));
   };
   RunRequest request{world.value(), args, model_name, options.seed, out, started};
   request.robot = description ? &*description : nullptr;
@@ -185,11 +210,14 @@ int runCommand(int argc, char** argv) {
   // The command line overrides the description's telemetry.
   const robot::Telemetry from_robot = description ? description->telemetry() : robot::Telemetry{};
   const std::string url = args.get("telemetry", from_robot.url());
+  if (!args.get("params").empty() && url.empty())
+    return fail("--params: the parameters are the telemetry's; needs --telemetry URL", 2);
   if (!url.empty()) {
     const std::string baud = from_robot.baud() > 0 ? std::to_string(from_robot.baud()) : "";
-    auto opened = RunTelemetry::open(url, args.get("telemetry-baud", baud),
-                                     args.get("key-file", from_robot.key_file()), out,
-                                     description ? robot_file::systemId(*description) : 1);
+    auto opened = RunTelemetry::open(
+        url, args.get("telemetry-baud", baud), args.get("key-file", from_robot.key_file()), out,
+        description ? robot_file::systemId(*description) : 1,
+        args.get("params").empty() ? "" : findDataFile(args.get("params")));
     if (!opened) return fail(opened.error(), 2);
     telemetry = std::move(opened).value();
     options.hook = telemetry.get();
@@ -227,11 +255,18 @@ int runCommand(int argc, char** argv) {
   if (recorder) options.stop = recorder->stopFlag(options.stop);  // a recorded input too
   color_learning::ColorLearningParams params = learningParams(world.value(), options.policy);
   session.value()->configure(params);
+  options.watchdog = [&service] { service.loopAlive(); };
+  if (service.supervised()) reportServiceWatchdog(service, description ? &*description : nullptr);
+  service.ready("learning the colours of " + world.value().name());
   const auto ran = runLearning(recorder ? recorder->robot() : session.value()->robot(), world_model,
                                session.value()->start(), params, options);
   if (recorder) std::printf("%s\n", recorder->finish().c_str());
-  if (!ran) return fail(ran.error());
+  if (!ran) {
+    service.stopping("failed: " + ran.error());
+    return fail(ran.error());
+  }
   const RunResult& run = ran.value();
+  service.stopping(run.interrupted ? "stopped by a signal, saving" : "run over, saving");
   if (telemetry) std::printf("%s\n", telemetry->summary().c_str());
   if (keeper.value() && !keeper.value()->error().empty())
     return fail("the state directory is behind the run: " + keeper.value()->error());

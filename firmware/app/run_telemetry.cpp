@@ -65,11 +65,9 @@ base::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::over(
   return t;
 }
 
-base::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::open(const std::string& url,
-                                                                 const std::string& baud_text,
-                                                                 const std::string& key_file,
-                                                                 const std::string& out_dir,
-                                                                 uint8_t sysid) {
+base::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::open(
+    const std::string& url, const std::string& baud_text, const std::string& key_file,
+    const std::string& out_dir, uint8_t sysid, const std::string& defaults_path) {
   const auto parsed = hal::linux_links::parseLinkUrl(url);
   if (!parsed) return base::Error{"--telemetry: " + parsed.error()};
   using Kind = hal::linux_links::LinkUrl::Kind;
@@ -93,6 +91,7 @@ base::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::open(const std::stri
   settings.out_dir = out_dir;
   settings.telemetry.sysid = sysid;
   settings.params_path = out_dir.empty() ? "" : out_dir + "/params.txt";
+  settings.defaults_path = defaults_path;
   std::unique_ptr<RunTelemetry> t(new RunTelemetry(std::move(settings)));
   // Tlog timestamps follow the run's clock, from the wall time now.
   auto opened = hal::linux_links::openByteLink(
@@ -103,6 +102,10 @@ base::Expected<std::unique_ptr<RunTelemetry>> RunTelemetry::open(const std::stri
 }
 
 base::Status RunTelemetry::attach(std::unique_ptr<hal::ByteLink> link) {
+  if (!settings_.defaults_path.empty()) {
+    if (auto ok = telemetry::loadParamFile(params_, settings_.defaults_path); !ok)
+      return base::Error{"--params: " + ok.error()};
+  }
   if (!settings_.params_path.empty() && std::filesystem::exists(settings_.params_path)) {
     if (auto ok = telemetry::loadParamFile(params_, settings_.params_path); !ok) return ok;
   }

@@ -32,8 +32,12 @@ struct RunTelemetrySettings {
   // link's own pace (UDP, files).
   std::optional<int> baud;
   std::optional<link::SecretKey> key;
-  std::string out_dir;          // save-map writes out_dir/colormap.bin
-  std::string params_path;      // loaded when it exists, saved on every PARAM_SET; "" for none
+  std::string out_dir;      // save-map writes out_dir/colormap.bin
+  std::string params_path;  // loaded when it exists, saved on every PARAM_SET; "" for none
+  // The operator's defaults (`run --params`, /etc/autochroma/params.txt in
+  // the package): loaded first and never written; params_path, which holds
+  // what PARAM_SET changed since, overrides them. "" for none.
+  std::string defaults_path;
   double drain_limit_s = 60.0;  // of link time after the run, to send what is queued
   telemetry::TelemetryConfig telemetry;
 };
@@ -46,11 +50,9 @@ class RunTelemetry final : public RunHook, public telemetry::CommandSink {
   // As the command line asks: `url` through openByteLink, `baud_text` from
   // --telemetry-baud ("" for the default: 921600 for pty and serial links,
   // none for UDP and files), a 32-byte --key-file ("" for none).
-  static base::Expected<std::unique_ptr<RunTelemetry>> open(const std::string& url,
-                                                            const std::string& baud_text,
-                                                            const std::string& key_file,
-                                                            const std::string& out_dir,
-                                                            uint8_t sysid = 1);
+  static base::Expected<std::unique_ptr<RunTelemetry>> open(
+      const std::string& url, const std::string& baud_text, const std::string& key_file,
+      const std::string& out_dir, uint8_t sysid = 1, const std::string& defaults_path = "");
   ~RunTelemetry() override;
 
   // RunHook.

@@ -15,7 +15,7 @@ target_compile_definitions(freespace_run_tests
 
 # The real `autochroma run` as a process: stopped by SIGTERM and SIGINT, and
 # run from a robot description.
-autochroma_test(run_process_tests SOURCES run_signal_test.cpp
+autochroma_test(run_process_tests SOURCES run_signal_test.cpp service_run_test.cpp
                 LIBS autochroma_vision autochroma_dynamixel_emulator autochroma_scip2_emulator
                      autochroma_hal_emulators)
 target_compile_definitions(run_process_tests PRIVATE AUTOCHROMA_BINARY="$<TARGET_FILE:autochroma>"

@@ -14,6 +14,7 @@
 #include "emulators/scip2/scip2_emulator.hpp"
 #include "support/child_process.hpp"
 #include "support/emulated_servos.hpp"
+#include "support/footage_robot.hpp"
 #include "vision/color_map_file.hpp"
 
 namespace autochroma {
@@ -21,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
+using testing::footageRobot;
 
 std::string readText(const fs::path& p) {
   std::ifstream in(p);
@@ -90,32 +92,6 @@ TEST(RunRobotDescription, ABrokenDescriptionIsNamedAndNothingRuns) {
   EXPECT_NE(child.output().find("bad.textproto: system_id: must be in [0, 255]"), std::string::npos)
       << child.output();
   EXPECT_FALSE(fs::exists(dir / "out" / "colormap.bin"));
-}
-
-// The firmware built without the simulator, on a described robot whose
-// camera is footage (real camera frames in a directory) on a fixed mount:
-// the Linux HAL's loop end to end, with no simulator code in the process.
-fs::path footageRobot(const std::string& name, const std::string& pacing) {
-  const fs::path dir = fs::path(::testing::TempDir()) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir / "frames");
-  int copied = 0;
-  for (const auto& e : fs::directory_iterator(AUTOCHROMA_SOURCE_DIR "/testdata/realdata/dev")) {
-    const std::string f = e.path().filename().string();
-    if (f.find("_cam0_") == std::string::npos || f.find("_mask") != std::string::npos) continue;
-    fs::copy_file(e.path(), dir / "frames" / f);
-    if (++copied == 3) break;
-  }
-  EXPECT_EQ(copied, 3);
-  std::ofstream(dir / "robot.textproto")
-      << "name: \"desk\"\ncamera {\n  video { path: \"" << (dir / "frames").string()
-      << "\" pacing: " << pacing << " loop: true }\n"
-      << "  width_px: 304 height_px: 400 frame_rate_hz: 30\n"
-      << "  fov_horizontal_deg: 60 fov_vertical_deg: 75\n  mount { height_m: 0.3 }\n}\n"
-      << "joints { fixed {} }\n"
-      // A described robot keeps a state (docs/state.md): here, not in /var/lib.
-      << "state_dir: \"" << (dir / "state").string() << "\"\n";
-  return dir;
 }
 
 // Three seconds of the firmware without the simulator on the robot in `dir`:

@@ -36,6 +36,7 @@ set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color
     autochroma_free_space autochroma_free_space_robot)
 set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app_support
     autochroma_run autochroma_run_telemetry autochroma_record autochroma_firmware_commands
+    autochroma_service_notify
     autochroma_robot_backend
     autochroma_backends_none autochroma_backends_sim autochroma_sim_run autochroma_freespace_run
     autochroma_sim_freespace
