@@ -416,5 +416,29 @@ TEST_F(AutochromaCli, TheFirmwareWithoutTheSimulatorRunsOnlyADescribedRobot) {
   EXPECT_THAT(aibo.err, HasSubstr("no backend 'sim'"));
 }
 
+// `run --params F`: the operator's defaults (the package's
+// /etc/autochroma/params.txt). A bad line is refused before the run starts,
+// naming the file and line; without telemetry there is nothing to apply
+// them to, and the run says so.
+TEST_F(AutochromaCli, RunParamsAreCheckedBeforeTheRunAndNeedTelemetry) {
+  std::ofstream(path("params.txt")) << "# defaults\nNO_SUCH_PARAM=3\n";
+  const std::string world = std::string(AUTOCHROMA_SOURCE_DIR) + "/worlds/lab.textproto";
+  const RunResult bad = run({"run", "--world", world, "--max-time", "1", "--skip-localization",
+                             "--telemetry", "file:" + path("t.bin").string(), "--params",
+                             path("params.txt").string(), "--out", path("o").string()});
+  EXPECT_EQ(bad.exit_code, 2) << describe(bad);
+  EXPECT_THAT(bad.err, HasSubstr("params.txt:2: unknown parameter 'NO_SUCH_PARAM'"));
+  EXPECT_FALSE(fs::exists(path("o/colormap.bin")));
+  const RunResult alone = run({"run", "--world", world, "--params", path("params.txt").string(),
+                               "--out", path("o").string()});
+  EXPECT_EQ(alone.exit_code, 2) << describe(alone);
+  EXPECT_THAT(alone.err, HasSubstr("--params: the parameters are the telemetry's"));
+  std::ofstream(path("params.txt")) << "# defaults only\n";
+  const RunResult ok = run({"run", "--world", world, "--max-time", "1", "--skip-localization",
+                            "--telemetry", "file:" + path("t.bin").string(), "--params",
+                            path("params.txt").string(), "--out", path("o").string()});
+  EXPECT_EQ(ok.exit_code, 0) << describe(ok);
+}
+
 }  // namespace
 }  // namespace autochroma
