@@ -1,6 +1,7 @@
 # autochroma-flash end to end (docs/flash.md): an sshd started by the test on
 # 127.0.0.1, a root made for the test, and a fake systemctl that runs the
-# package's unit there (Type=notify, as systemd does).
+# package's unit there (Type=notify, as systemd does). The package is the
+# build's own, from the `packages_built` fixture (tests/packaging).
 add_library(flash_fake_systemd STATIC fake_unit.cpp service_supervisor.cpp)
 target_include_directories(flash_fake_systemd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flash_fake_systemd PRIVATE autochroma_options)
@@ -19,10 +20,11 @@ target_include_directories(flash_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(flash_tests PRIVATE GTest::gtest GTest::gtest_main autochroma_options)
 target_compile_definitions(flash_tests PRIVATE
   AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  AUTOCHROMA_FIRMWARE_BINARY="$<TARGET_FILE:autochroma-firmware-nosim>"
+  AUTOCHROMA_TEST_PACKAGES="${PROJECT_BINARY_DIR}/test-packages"
+  AUTOCHROMA_DEB_VERSION="${AUTOCHROMA_DEB_VERSION}"
   AUTOCHROMA_GS_BINARY="$<TARGET_FILE:autochroma-gs>"
   FAKE_SYSTEMCTL="$<TARGET_FILE:fake_systemctl>"
   SILENT_FIRMWARE="$<TARGET_FILE:flash_silent_firmware>")
-add_dependencies(flash_tests autochroma-firmware-nosim autochroma-gs fake_systemctl
-                 flash_silent_firmware)
-gtest_discover_tests(flash_tests PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 120)
+add_dependencies(flash_tests autochroma-gs fake_systemctl flash_silent_firmware)
+gtest_discover_tests(flash_tests PROPERTIES LABELS integration FIXTURES_REQUIRED debs TIMEOUT 120
+                     DISCOVERY_TIMEOUT 120)

@@ -2,7 +2,7 @@
 // package's maintainer scripts use, on units installed in a root made for
 // the test, with no systemd (docs/flash.md, "The test").
 //
-//   fake_systemctl --fake-root DIR [--ready-on-start] [options] COMMAND [UNIT]
+//   fake_systemctl --fake-root DIR [options] COMMAND [UNIT]
 //
 // start/restart block until READY=1 (Type=notify) or the service's end, as
 // systemd's start job does, and fail as it does; stop sends SIGTERM and
@@ -34,7 +34,6 @@ namespace fs = std::filesystem;
 
 struct Options {
   fs::path root;
-  bool ready_on_start = false;
   bool quiet = false;
   std::string command;
   std::string unit;
@@ -68,8 +67,10 @@ std::string currentState(const RuntimeFiles& files) {
   return recorded == "failed" ? "failed" : (recorded == "inactive" ? "inactive" : "failed");
 }
 
-std::string logTail(const RuntimeFiles& files, size_t lines) {
+// The last `lines` lines of the service's log written after byte `from`.
+std::string logTail(const RuntimeFiles& files, size_t lines, std::streamoff from = 0) {
   std::ifstream in(files.log);
+  in.seekg(from);
   std::vector<std::string> all;
   for (std::string l; std::getline(in, l);)
     all.push_back(l);
@@ -117,12 +118,14 @@ int startUnit(const Options& o, const RuntimeFiles& files) {
   const int lock_fd = takeLockIfFree(files);
   if (lock_fd < 0) return 0;  // already running: start is a no-op, as in systemd
   ::unlink(files.result.c_str());
+  std::error_code ec;
+  const auto log_start = static_cast<std::streamoff>(fs::file_size(files.log, ec));
   int report[2];
   if (::pipe2(report, O_CLOEXEC) != 0) return 1;
   const pid_t supervisor = ::fork();
   if (supervisor == 0) {
     ::close(report[0]);
-    superviseService(unit, files, report[1], lock_fd, o.ready_on_start);
+    superviseService(unit, files, report[1], lock_fd);
   }
   ::close(report[1]);
   ::close(lock_fd);
@@ -135,7 +138,7 @@ int startUnit(const Options& o, const RuntimeFiles& files) {
                "Job for %s.service failed because the control process exited with error code "
                "(%s).\nSee \"systemctl status %s.service\" for details.\n%s",
                o.unit.c_str(), readFileOr(files.result, "no result").c_str(), o.unit.c_str(),
-               logTail(files, 5).c_str());
+               logTail(files, 5, ec ? 0 : log_start).c_str());
   return 1;
 }
 
@@ -196,8 +199,6 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--fake-root" && i + 1 < argc) {
       o.root = argv[++i];
-    } else if (a == "--ready-on-start") {
-      o.ready_on_start = true;
     } else if (a == "-q" || a == "--quiet") {
       o.quiet = true;
     } else if (a.rfind("--root=", 0) == 0 || a == "--system" || a == "--no-block" ||
@@ -215,8 +216,7 @@ int main(int argc, char** argv) {
     }
   }
   if (o.root.empty() || o.command.empty()) {
-    std::fprintf(stderr,
-                 "usage: fake_systemctl --fake-root DIR [--ready-on-start] COMMAND [UNIT]\n");
+    std::fprintf(stderr, "usage: fake_systemctl --fake-root DIR COMMAND [UNIT]\n");
     return 1;
   }
   return autochroma::flash_test::run(o);

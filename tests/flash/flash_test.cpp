@@ -1,10 +1,11 @@
 // scripts/autochroma-flash end to end (docs/flash.md): over ssh to an sshd
 // started here on 127.0.0.1, into a root made for the test, where a fake
-// systemctl runs the package's unit. The firmware is the real one, built
-// without the simulator, on real camera frames; its HEARTBEATs come to
-// the flash command over UDP on 127.0.0.1, as they would come to an
-// operator's laptop. Broken versions are the same package with a firmware
-// that exits at start, or one that starts but never sends telemetry.
+// systemctl runs the package's unit. The package is the build's own (the
+// `packages_built` fixture), repacked as each version; its firmware runs on
+// real camera frames, and its HEARTBEATs come to the flash command over UDP
+// on 127.0.0.1, as they would come to an operator's laptop. Broken versions
+// are the same package with a firmware that exits at start, or one that
+// starts but never sends telemetry.
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -29,9 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The firmware sends READY=1 itself once it has sd_notify; until then the
-// fake systemctl counts a started firmware as ready.
-constexpr bool kFirmwareNotifies = false;
 constexpr int kSystemId = 7;
 
 std::string readText(const fs::path& p) {
@@ -56,18 +54,6 @@ int freeUdpPort() {
   return port;
 }
 
-// The unit of the throwaway package: the real package's ExecStart, type and
-// directories (packaging/systemd/autochroma.service), no hardening.
-std::string throwawayUnit() {
-  return "[Unit]\nDescription=autochroma (the flash test's package)\n\n[Service]\n"
-         "Type=notify\n"
-         "ExecStart=/usr/bin/autochroma run --robot /etc/autochroma/robot.textproto "
-         "--world /etc/autochroma/world.textproto --out /var/lib/autochroma/run\n"
-         "WorkingDirectory=/var/lib/autochroma\nStateDirectory=autochroma\n"
-         "TimeoutStartSec=30\nTimeoutStopSec=20\nRestart=on-failure\n\n"
-         "[Install]\nWantedBy=multi-user.target\n";
-}
-
 class FlashTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -75,15 +61,17 @@ class FlashTest : public ::testing::Test {
     std::string pattern = ::testing::TempDir() + "flash-XXXXXX";
     ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
     dir_ = pattern;
-    target_ = std::make_unique<TestTarget>(dir_, FAKE_SYSTEMCTL, !kFirmwareNotifies);
+    target_ = std::make_unique<TestTarget>(dir_, FAKE_SYSTEMCTL);
     sshd_ = std::make_unique<TestSshd>(dir_ / "ssh", target_->shimDir());
     ASSERT_TRUE(sshd_->start()) << sshd_->error();
     telemetry_port_ = freeUdpPort();
     ASSERT_GT(telemetry_port_, 0);
     writeRobotDescription();
-    debs_ =
-        std::make_unique<TestDebs>(dir_ / "debs", AUTOCHROMA_FIRMWARE_BINARY, SILENT_FIRMWARE,
-                                   AUTOCHROMA_SOURCE_DIR "/worlds/lab.textproto", throwawayUnit());
+    const fs::path package =
+        fs::path(AUTOCHROMA_TEST_PACKAGES) /
+        ("autochroma_" AUTOCHROMA_DEB_VERSION "_" + TestDebs::hostArchitecture() + ".deb");
+    ASSERT_TRUE(fs::exists(package)) << package << ": made by the packages_built fixture";
+    debs_ = std::make_unique<TestDebs>(dir_ / "debs", package, SILENT_FIRMWARE);
   }
 
   void TearDown() override {
@@ -217,7 +205,7 @@ TEST_F(FlashTest, UpgradesRollsBackABrokenVersionAndKeepsStateAndConfig) {
   EXPECT_NE(target_->mainPid(), pid1) << "the service was not restarted";
   // The package's new description is beside the robot's, not over it.
   EXPECT_NE(readText(target_->inRoot("/etc/autochroma/robot.textproto.dpkg-dist"))
-                .find("as autochroma 2.0 ships it"),
+                .find("# as autochroma 2.0 ships it"),
             std::string::npos);
   EXPECT_EQ(cached(), "autochroma_1.0_" + arch + ".deb autochroma_2.0_" + arch + ".deb history ");
 
@@ -225,11 +213,9 @@ TEST_F(FlashTest, UpgradesRollsBackABrokenVersionAndKeepsStateAndConfig) {
   //    is reinstalled (a downgrade), restarted and heard again.
   r = flashDeb(debs_->build("3.0", Firmware::kExitsAtStart));
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  if (kFirmwareNotifies) {
-    // systemctl's failed start job, and the service's last words with it.
-    EXPECT_NE(r.output.find("[restart] failed on root@127.0.0.1"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("a broken build: exits at start"), std::string::npos) << r.output;
-  }
+  // systemctl's failed start job, and the service's last words with it.
+  EXPECT_NE(r.output.find("[restart] failed on root@127.0.0.1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a broken build: exits at start"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("[rollback] root@127.0.0.1: autochroma 3.0 failed ("), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("reinstalling autochroma 2.0"), std::string::npos) << r.output;
@@ -290,6 +276,19 @@ TEST_F(FlashTest, DryRunPrintsEachStepAndChangesNothing) {
         "if the check fails: [rollback] to 1.0 from "}) {
     EXPECT_NE(r.output.find(step), std::string::npos) << step << "\n" << r.output;
   }
+  // From a directory of packages: the newest for the robot's architecture.
+  r = flash({"--package-dir", (dir_ / "debs").string(), "--dry-run"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("[package] " + (dir_ / "debs/autochroma_2.0_").string()),
+            std::string::npos)
+      << r.output;
+  fs::create_directories(dir_ / "empty");
+  r = flash({"--package-dir", (dir_ / "empty").string(), "--dry-run"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("no autochroma .deb for " + TestDebs::hostArchitecture() + " in " +
+                          (dir_ / "empty").string() + "; build one with: make -C "),
+            std::string::npos)
+      << r.output;
   r = flash({"--rollback", "--dry-run"});
   EXPECT_EQ(r.exit_code, 1) << r.output;  // one version flashed: nothing to roll back to
   EXPECT_TRUE(target_->snapshot() == installed);

@@ -129,7 +129,7 @@ class Supervisor {
   Supervisor(const ServiceUnit& unit, const RuntimeFiles& files, int report_fd)
       : unit_(unit), files_(files), report_fd_(report_fd) {}
 
-  [[noreturn]] void run(bool ready_on_start) {
+  [[noreturn]] void run() {
     writeFileAtomically(files_.supervisor_pid, std::to_string(::getpid()));
     setState("activating");
     for (const fs::path& d : unit_.state_dirs)
@@ -161,7 +161,6 @@ class Supervisor {
 
     started_ = Clock::now();
     last_ping_ = started_;
-    if (ready_on_start && exec_error_.empty()) becomeActive();
     loop();
   }
 
@@ -312,11 +311,11 @@ class Supervisor {
 }  // namespace
 
 void superviseService(const ServiceUnit& unit, const RuntimeFiles& files, int report_fd,
-                      int lock_fd, bool ready_on_start) {
+                      int lock_fd) {
   ::setsid();
   closeInheritedDescriptors(report_fd, lock_fd);
   redirectStandardStreams(files.log);
-  Supervisor(unit, files, report_fd).run(ready_on_start);
+  Supervisor(unit, files, report_fd).run();
 }
 
 }  // namespace autochroma::flash_test

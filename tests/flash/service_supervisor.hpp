@@ -38,9 +38,8 @@ std::string readFileOr(const std::filesystem::path& file, const std::string& oth
 // The supervisor's body, run in a child of `systemctl start` that has
 // already taken the lock (`lock_fd`). It writes one byte to `report_fd` when
 // the start is decided ('R' ready, 'F' failed), then closes it, and exits
-// when the service has ended. With `ready_on_start`, a service that was
-// exec'd counts as READY (for a firmware that does not notify).
+// when the service has ended.
 [[noreturn]] void superviseService(const ServiceUnit& unit, const RuntimeFiles& files,
-                                   int report_fd, int lock_fd, bool ready_on_start);
+                                   int report_fd, int lock_fd);
 
 }  // namespace autochroma::flash_test

@@ -25,11 +25,9 @@ void writeExecutable(const fs::path& file, const std::string& text) {
                             fs::perms::others_read | fs::perms::others_exec);
 }
 
-// The package's own robot description: what a fresh robot starts from. The
-// test's robot has its own, written before the first install.
-std::string shippedRobot(const std::string& version) {
-  return "# /etc/autochroma/robot.textproto as autochroma " + version +
-         " ships it: edit it to your robot.\nname: \"packaged\"\njoints { fixed {} }\n";
+void run(const std::vector<std::string>& argv, const std::string& what) {
+  const CommandResult r = runCommand(argv);
+  if (r.exit_code != 0) throw std::runtime_error(what + ": " + r.output);
 }
 
 }  // namespace
@@ -41,56 +39,40 @@ std::string TestDebs::hostArchitecture() {
   return arch;
 }
 
-TestDebs::TestDebs(const fs::path& dir, const fs::path& good, const fs::path& silent,
-                   const fs::path& world, const std::string& unit_text)
-    : dir_(dir), base_(dir / "base"), good_(good), silent_(silent) {
-  fs::remove_all(base_);
-  for (const char* d : {"DEBIAN", "usr/bin", "lib/systemd/system", "etc/autochroma"})
-    fs::create_directories(base_ / d);
-  std::ofstream(base_ / "DEBIAN/control")
-      << "Package: autochroma\nVersion: 0\nArchitecture: " << hostArchitecture() << "\n"
-      << "Maintainer: autochroma flash test <flash-test@localhost>\n"
-      << "Section: misc\nPriority: optional\n"
-      << "Description: the flash test's stand-in for the autochroma package\n"
-      << " The layout of the real package: the firmware, its unit, /etc/autochroma.\n";
-  std::ofstream(base_ / "DEBIAN/conffiles")
-      << "/etc/autochroma/robot.textproto\n/etc/autochroma/world.textproto\n";
-  // As the real postinst: paths under $DPKG_ROOT.
-  writeExecutable(base_ / "DEBIAN/postinst",
-                  "#!/bin/sh\nset -e\nmkdir -p \"${DPKG_ROOT:-}/var/lib/autochroma\"\n");
-  std::ofstream(base_ / "lib/systemd/system/autochroma.service") << unit_text;
-  fs::copy_file(world, base_ / "etc/autochroma/world.textproto");
-  std::ofstream(base_ / "etc/autochroma/robot.textproto") << shippedRobot("0");
+TestDebs::TestDebs(const fs::path& dir, const fs::path& package, const fs::path& silent)
+    : dir_(dir), package_(package), silent_(silent) {
+  fs::create_directories(dir_);
 }
 
 fs::path TestDebs::build(const std::string& version, Firmware firmware) const {
-  const fs::path stage = dir_ / ("stage-" + version);
-  fs::remove_all(stage);
-  fs::copy(base_, stage, fs::copy_options::recursive);
+  const fs::path tree = dir_ / ("tree-" + version);
+  fs::remove_all(tree);
+  run({"/usr/bin/dpkg-deb", "-R", package_.string(), tree.string()},
+      "dpkg-deb -R " + package_.string());
   const std::string control = std::regex_replace(
-      readText(stage / "DEBIAN/control"), std::regex("\nVersion: [^\n]*"), "\nVersion: " + version);
-  std::ofstream(stage / "DEBIAN/control", std::ios::trunc) << control;
-  std::ofstream(stage / "etc/autochroma/robot.textproto", std::ios::trunc) << shippedRobot(version);
-  const fs::path bin = stage / "usr/bin/autochroma";
-  fs::remove(bin);
-  switch (firmware) {
-    case Firmware::kGood:
-      fs::copy_file(good_, bin);
-      break;
-    case Firmware::kSilent:
-      fs::copy_file(silent_, bin);
-      break;
-    case Firmware::kExitsAtStart:
-      writeExecutable(bin, "#!/bin/sh\necho \"autochroma " + version +
-                               ": a broken build: exits at start\" >&2\nexit 1\n");
-      break;
+      readText(tree / "DEBIAN/control"), std::regex("\nVersion: [^\n]*"), "\nVersion: " + version);
+  std::ofstream(tree / "DEBIAN/control", std::ios::trunc) << control;
+  std::ofstream(tree / "etc/autochroma/robot.textproto", std::ios::app)
+      << "# as autochroma " << version << " ships it\n";
+  const fs::path bin = tree / "usr/bin/autochroma";
+  if (firmware == Firmware::kSilent)
+    fs::copy_file(silent_, bin, fs::copy_options::overwrite_existing);
+  if (firmware == Firmware::kExitsAtStart) {
+    writeExecutable(bin, "#!/bin/sh\necho \"autochroma " + version +
+                             ": a broken build: exits at start\" >&2\nexit 1\n");
   }
+  // The checksums dpkg --verify reads, for the files changed above.
+  run({"/bin/sh", "-c",
+       "cd '" + tree.string() +
+           "' && find . -type f ! -path './DEBIAN/*' -printf '%P\\0' | sort -z | "
+           "xargs -0 md5sum > DEBIAN/md5sums"},
+      "md5sums of " + version);
   const fs::path deb = dir_ / ("autochroma_" + version + "_" + hostArchitecture() + ".deb");
-  // gzip -1: the firmware is megabytes, and xz would be most of the test.
-  const CommandResult r = runCommand({"/usr/bin/dpkg-deb", "--root-owner-group", "-Zgzip", "-z1",
-                                      "--build", stage.string(), deb.string()});
-  if (r.exit_code != 0) throw std::runtime_error("dpkg-deb --build " + version + ": " + r.output);
-  fs::remove_all(stage);
+  // gzip -1: xz of the firmware would be most of the test's time.
+  run({"/usr/bin/dpkg-deb", "--root-owner-group", "-Zgzip", "-z1", "--build", tree.string(),
+       deb.string()},
+      "dpkg-deb --build " + version);
+  fs::remove_all(tree);
   return deb;
 }
 

@@ -32,7 +32,7 @@ void writeShim(const fs::path& file, const std::string& body) {
 
 }  // namespace
 
-TestTarget::TestTarget(const fs::path& dir, const fs::path& fake_systemctl, bool ready_on_start)
+TestTarget::TestTarget(const fs::path& dir, const fs::path& fake_systemctl)
     : root_(dir / "root"), shims_(dir / "shims"), fake_systemctl_(fake_systemctl) {
   for (const char* d : {"var/lib/dpkg/info", "var/lib/dpkg/updates", "var/lib/dpkg/triggers",
                         "var/log", "etc/autochroma", "tmp"}) {
@@ -40,6 +40,9 @@ TestTarget::TestTarget(const fs::path& dir, const fs::path& fake_systemctl, bool
   }
   std::ofstream(root_ / "var/lib/dpkg/status");
   std::ofstream(root_ / "var/lib/dpkg/available");
+  // The groups the package's user joins, as a fresh Debian has them.
+  std::ofstream(root_ / "etc/passwd") << "root:x:0:0:root:/root:/bin/sh\n";
+  std::ofstream(root_ / "etc/group") << "root:x:0:\ndialout:x:20:\nvideo:x:44:\n";
   fs::create_directories(shims_);
   const std::string root = root_.string();
   // --force-depends: the package's libraries are the host's, not in the
@@ -52,8 +55,8 @@ TestTarget::TestTarget(const fs::path& dir, const fs::path& fake_systemctl, bool
             "exec /usr/bin/dpkg-query --admindir=" + root + "/var/lib/dpkg \"$@\"\n");
   writeShim(shims_ / "sudo", "echo \"$*\" >> " + (dir / "sudo.log").string() +
                                  "\n[ \"$1\" = -n ] && shift\nexec \"$@\"\n");
-  writeShim(shims_ / "systemctl", "exec " + fake_systemctl_.string() + " --fake-root " + root +
-                                      (ready_on_start ? " --ready-on-start" : "") + " \"$@\"\n");
+  writeShim(shims_ / "systemctl",
+            "exec " + fake_systemctl_.string() + " --fake-root " + root + " \"$@\"\n");
   std::ofstream(dir / "sudo.log");
 }
 

@@ -13,10 +13,8 @@ namespace autochroma::flash_test {
 
 class TestTarget {
  public:
-  // Makes `dir`/root and `dir`/shims. `fake_systemctl` is the helper binary;
-  // with `ready_on_start` it treats a started service as READY.
-  TestTarget(const std::filesystem::path& dir, const std::filesystem::path& fake_systemctl,
-             bool ready_on_start);
+  // Makes `dir`/root and `dir`/shims; `fake_systemctl` is the helper binary.
+  TestTarget(const std::filesystem::path& dir, const std::filesystem::path& fake_systemctl);
   ~TestTarget();  // stops the service (what the test started, it stops)
 
   const std::filesystem::path& root() const { return root_; }
