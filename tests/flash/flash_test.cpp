@@ -179,7 +179,7 @@ TEST_F(FlashTest, UpgradesRollsBackABrokenVersionAndKeepsStateAndConfig) {
   const std::string arch = TestDebs::hostArchitecture();
   // 1. The first install: the robot's description is kept (a conffile it
   //    already had), the service starts and is heard.
-  CommandResult r = flashDeb(debs_->build("1.0", Firmware::kGood), {"--sudo"});
+  CommandResult r = flashDeb(debs_->build("1.0"), {"--sudo"});
   ASSERT_EQ(r.exit_code, 0) << r.output << target_->serviceLog();
   EXPECT_NE(r.output.find("[arch] root@127.0.0.1: " + arch), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("first install of autochroma 1.0"), std::string::npos) << r.output;
@@ -196,7 +196,7 @@ TEST_F(FlashTest, UpgradesRollsBackABrokenVersionAndKeepsStateAndConfig) {
 
   // 2. A good upgrade.
   const std::string pid1 = target_->mainPid();
-  r = flashDeb(debs_->build("2.0", Firmware::kGood));
+  r = flashDeb(debs_->build("2.0"));
   ASSERT_EQ(r.exit_code, 0) << r.output << target_->serviceLog();
   EXPECT_NE(r.output.find("autochroma 1.0 -> 2.0; back to 1.0 if the check fails"),
             std::string::npos)
@@ -211,7 +211,7 @@ TEST_F(FlashTest, UpgradesRollsBackABrokenVersionAndKeepsStateAndConfig) {
 
   // 3. A version whose firmware exits at start: the restart fails, and 2.0
   //    is reinstalled (a downgrade), restarted and heard again.
-  r = flashDeb(debs_->build("3.0", Firmware::kExitsAtStart));
+  r = flashDeb(debs_->build("3.0", Flaw::kFirmwareExitsAtStart));
   EXPECT_EQ(r.exit_code, 3) << r.output;
   // systemctl's failed start job, and the service's last words with it.
   EXPECT_NE(r.output.find("[restart] failed on root@127.0.0.1"), std::string::npos) << r.output;
@@ -228,7 +228,7 @@ TEST_F(FlashTest, UpgradesRollsBackABrokenVersionAndKeepsStateAndConfig) {
 
   // 4. A version that starts but sends no telemetry: only the HEARTBEAT
   //    check can tell, after --timeout; rolled back the same way.
-  r = flashDeb(debs_->build("4.0", Firmware::kSilent));
+  r = flashDeb(debs_->build("4.0", Flaw::kFirmwareSilent));
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("[health] root@127.0.0.1: autochroma is active"), std::string::npos)
       << r.output;
@@ -252,7 +252,7 @@ TEST_F(FlashTest, UpgradesRollsBackABrokenVersionAndKeepsStateAndConfig) {
 }
 
 TEST_F(FlashTest, DryRunPrintsEachStepAndChangesNothing) {
-  const fs::path v1 = debs_->build("1.0", Firmware::kGood);
+  const fs::path v1 = debs_->build("1.0");
   const auto empty = target_->snapshot();
   CommandResult r = flashDeb(v1, {"--dry-run"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -264,7 +264,7 @@ TEST_F(FlashTest, DryRunPrintsEachStepAndChangesNothing) {
   ASSERT_EQ(flashDeb(v1).exit_code, 0);
   const auto installed = target_->snapshot();
   const std::string pid = target_->mainPid();
-  r = flashDeb(debs_->build("2.0", Firmware::kGood), {"--dry-run"});
+  r = flashDeb(debs_->build("2.0"), {"--dry-run"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   // Each step, with the exact command it would run.
   for (const std::string step :
@@ -297,7 +297,7 @@ TEST_F(FlashTest, DryRunPrintsEachStepAndChangesNothing) {
 }
 
 TEST_F(FlashTest, ABrokenFirstInstallSaysThereIsNothingToRollBackTo) {
-  const CommandResult r = flashDeb(debs_->build("1.0", Firmware::kExitsAtStart));
+  const CommandResult r = flashDeb(debs_->build("1.0", Flaw::kFirmwareExitsAtStart));
   EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_NE(r.output.find("[rollback] nothing to roll back to: no version was flashed"),
             std::string::npos)
@@ -306,8 +306,27 @@ TEST_F(FlashTest, ABrokenFirstInstallSaysThereIsNothingToRollBackTo) {
   EXPECT_EQ(target_->unitState(), "failed");
 }
 
+// dpkg -i itself fails (here the postinst, on a robot most often a missing
+// dependency): dpkg's words are shown, and the previous version goes back.
+TEST_F(FlashTest, AFailedInstallIsShownAndRolledBack) {
+  ASSERT_EQ(flashDeb(debs_->build("1.0")).exit_code, 0);
+  std::ofstream(target_->inRoot("/var/lib/autochroma/operator-note.txt")) << "keep me\n";
+  const CommandResult r = flashDeb(debs_->build("2.0", Flaw::kPostinstFails));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("[install] failed on root@127.0.0.1: dpkg --force-confdef "
+                          "--force-confold -i "),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("    autochroma 2.0 postinst: cannot set up"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("autochroma 2.0 failed (dpkg -i failed); reinstalling autochroma 1.0"),
+            std::string::npos)
+      << r.output;
+  expectHealthy("1.0", r);
+}
+
 TEST_F(FlashTest, APackageForAnotherArchitectureIsRefusedBeforeCopying) {
-  const fs::path deb = debs_->build("1.0", Firmware::kGood);
+  const fs::path deb = debs_->build("1.0");
   const fs::path other = dir_ / "autochroma_1.0_otherarch.deb";
   // The same package, relabelled for another architecture.
   const fs::path stage = dir_ / "relabel";

@@ -44,7 +44,7 @@ TestDebs::TestDebs(const fs::path& dir, const fs::path& package, const fs::path&
   fs::create_directories(dir_);
 }
 
-fs::path TestDebs::build(const std::string& version, Firmware firmware) const {
+fs::path TestDebs::build(const std::string& version, Flaw flaw) const {
   const fs::path tree = dir_ / ("tree-" + version);
   fs::remove_all(tree);
   run({"/usr/bin/dpkg-deb", "-R", package_.string(), tree.string()},
@@ -55,11 +55,16 @@ fs::path TestDebs::build(const std::string& version, Firmware firmware) const {
   std::ofstream(tree / "etc/autochroma/robot.textproto", std::ios::app)
       << "# as autochroma " << version << " ships it\n";
   const fs::path bin = tree / "usr/bin/autochroma";
-  if (firmware == Firmware::kSilent)
+  if (flaw == Flaw::kFirmwareSilent) {
     fs::copy_file(silent_, bin, fs::copy_options::overwrite_existing);
-  if (firmware == Firmware::kExitsAtStart) {
+  }
+  if (flaw == Flaw::kFirmwareExitsAtStart) {
     writeExecutable(bin, "#!/bin/sh\necho \"autochroma " + version +
                              ": a broken build: exits at start\" >&2\nexit 1\n");
+  }
+  if (flaw == Flaw::kPostinstFails) {
+    writeExecutable(tree / "DEBIAN/postinst", "#!/bin/sh\necho \"autochroma " + version +
+                                                  " postinst: cannot set up\" >&2\nexit 1\n");
   }
   // The checksums dpkg --verify reads, for the files changed above.
   run({"/bin/sh", "-c",

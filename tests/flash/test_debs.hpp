@@ -1,6 +1,6 @@
 // The packages the flash test flashes: the build's own autochroma package
-// (the `packages_built` fixture's), rebuilt as any version, with its
-// firmware or a broken one. Each version also ships a different
+// (the `packages_built` fixture's), rebuilt as any version, whole or with a
+// flaw. Each version also ships a different
 // robot.textproto, so that dpkg meets a conffile changed on both sides, as
 // a robot whose description was edited does on every upgrade.
 #pragma once
@@ -10,22 +10,24 @@
 
 namespace autochroma::flash_test {
 
-enum class Firmware {
-  kGood,          // the package's own firmware
-  kExitsAtStart,  // exits 1 at once: the unit never gets READY=1
-  kSilent,        // READY=1 and the watchdog, but no telemetry (silent_firmware.cpp)
+// What is wrong with a version.
+enum class Flaw {
+  kNone,
+  kFirmwareExitsAtStart,  // exits 1 at once: the unit never gets READY=1
+  kFirmwareSilent,        // READY=1 and the watchdog, but no telemetry (silent_firmware.cpp)
+  kPostinstFails,         // dpkg -i fails: the package is left half-configured
 };
 
 class TestDebs {
  public:
   // `package` is the build's autochroma .deb; `silent` the binary that
-  // replaces its firmware for Firmware::kSilent. Work files go in `dir`.
+  // replaces its firmware for Flaw::kFirmwareSilent. Work files go in `dir`.
   TestDebs(const std::filesystem::path& dir, const std::filesystem::path& package,
            const std::filesystem::path& silent);
 
   // autochroma_VERSION_ARCH.deb in `dir`; throws std::runtime_error with
   // dpkg-deb's message when it cannot be made.
-  std::filesystem::path build(const std::string& version, Firmware firmware) const;
+  std::filesystem::path build(const std::string& version, Flaw flaw = Flaw::kNone) const;
 
   static std::string hostArchitecture();
 
