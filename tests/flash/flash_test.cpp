@@ -325,6 +325,16 @@ TEST_F(FlashTest, AFailedInstallIsShownAndRolledBack) {
   expectHealthy("1.0", r);
 }
 
+// --sysid: the robot heard must be the one flashed (here it says 7).
+TEST_F(FlashTest, AHeartbeatFromAnotherSystemDoesNotCount) {
+  const CommandResult r = flashDeb(debs_->build("1.0"), {"--sysid", "8"});
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("[health] a HEARTBEAT from another system (not 8): "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("[health] failed: no HEARTBEAT from sysid 8"), std::string::npos)
+      << r.output;
+}
+
 TEST_F(FlashTest, APackageForAnotherArchitectureIsRefusedBeforeCopying) {
   const fs::path deb = debs_->build("1.0");
   const fs::path other = dir_ / "autochroma_1.0_otherarch.deb";
