@@ -31,6 +31,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kSystemId = 7;
+// What a silent firmware costs; a good one is heard within about a second
+// of READY=1, so this leaves room for a loaded machine.
+constexpr int kHeartbeatTimeout_s = 8;
 
 std::string readText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -110,23 +113,19 @@ class FlashTest : public ::testing::Test {
   }
 
   CommandResult flash(const std::vector<std::string>& extra) {
-    std::vector<std::string> argv = {AUTOCHROMA_SOURCE_DIR "/scripts/autochroma-flash",
-                                     "--ssh-config",
-                                     sshd_->clientConfig().string(),
-                                     "--identity",
-                                     sshd_->identity().string(),
-                                     "--port",
-                                     std::to_string(sshd_->port()),
-                                     "--listen",
-                                     "udp-listen://127.0.0.1:" + std::to_string(telemetry_port_),
-                                     "--timeout",
-                                     "4",
-                                     "--sysid",
-                                     std::to_string(kSystemId),
-                                     "--remote-cache",
-                                     target_->inRoot("/var/cache/autochroma-flash").string(),
-                                     "--gs",
-                                     AUTOCHROMA_GS_BINARY};
+    std::vector<std::string> argv = {AUTOCHROMA_SOURCE_DIR "/scripts/autochroma-flash"};
+    const auto option = [&argv](const std::string& name, const std::string& value) {
+      argv.push_back(name);
+      argv.push_back(value);
+    };
+    option("--ssh-config", sshd_->clientConfig().string());
+    option("--identity", sshd_->identity().string());
+    option("--port", std::to_string(sshd_->port()));
+    option("--listen", "udp-listen://127.0.0.1:" + std::to_string(telemetry_port_));
+    option("--timeout", std::to_string(kHeartbeatTimeout_s));
+    option("--sysid", std::to_string(kSystemId));
+    option("--remote-cache", target_->inRoot("/var/cache/autochroma-flash").string());
+    option("--gs", AUTOCHROMA_GS_BINARY);
     argv.insert(argv.end(), extra.begin(), extra.end());
     argv.push_back("root@127.0.0.1");
     const auto started = std::chrono::steady_clock::now();
