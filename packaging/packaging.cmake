@@ -44,7 +44,7 @@ endforeach()
 install(FILES README.md docs/robot.md docs/state.md docs/packaging.md
         DESTINATION share/doc/autochroma COMPONENT firmware)
 install(FILES docs/groundstation.md DESTINATION share/doc/autochroma-gs COMPONENT gs)
-install(FILES docs/flash.md DESTINATION share/doc/autochroma-gs COMPONENT gs OPTIONAL)
+install(FILES docs/flash.md DESTINATION share/doc/autochroma-gs COMPONENT gs)
 install(FILES docs/experiments.md docs/simulator.md DESTINATION share/doc/autochroma-lab
         COMPONENT lab)
 # Manual pages, compressed as Debian installs them; lintian overrides with
