@@ -1,11 +1,11 @@
 # The two commands: `make run` and `make test` (each installs what it needs).
-# Also: `make bench`, `make experiments`, `make format`, `make clean`.
+# Also: `make package`, `make bench`, `make experiments`, `make format`, `make clean`.
 
 JOBS ?= $(shell nproc)
 OUT ?= out
 CTEST_JOBS ?= $(JOBS)
 
-.PHONY: all deps build build-asan run test test-release test-asan bench experiments diagrams format clean
+.PHONY: all deps build build-asan run test test-release test-asan bench experiments diagrams format clean package
 
 all: build
 
@@ -57,6 +57,12 @@ diagrams: build
 format:
 	find firmware hal tests bench statemachine groundstation proto -name '*.[ch]pp' \
 	  | xargs -r clang-format -i
+
+# The Debian packages (docs/packaging.md) into out/packages: amd64 and arm64,
+# or the one ARCH names (amd64, arm64, armhf). ARM is cross-built.
+PACKAGE_ARCHS = $(if $(filter command line environment,$(origin ARCH)),$(ARCH),amd64 arm64)
+package: deps
+	OUT=$(OUT)/packages JOBS=$(JOBS) scripts/build-packages $(PACKAGE_ARCHS)
 
 clean:
 	rm -rf build
