@@ -2,15 +2,113 @@ find_package(GTest REQUIRED)
 find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs)
 include(GoogleTest)
 
-# One test binary per module; every TEST becomes its own ctest entry.
+# The ARM subset (docs/cross.md), declared here and nowhere else: the test
+# binaries that run under qemu in CI (`make test-cross`). Their tests carry
+# the label `arm` besides their own, and the target autochroma_arm_tests
+# builds them and nothing more. Kept to what runs in seconds under qemu,
+# which runs Eigen's arithmetic about 40x slower than the host.
+set(AUTOCHROMA_ARM_TESTS
+  base_tests hsm_tests hsm_allocation_tests color_learning_tests free_space_machine_tests
+  link_tests vision_tests learning_tests state_tests portability_tests)
+add_custom_target(autochroma_arm_tests)
+
+# Under qemu a process start costs ~0.6 s (the dynamic linking of OpenCV's
+# 139 libraries, emulated), and a test binary of 150 tests that runs in 10 s
+# as one process takes 100 s as 150. The cross presets therefore make each
+# test binary one ctest entry; its output still names every failing TEST.
+option(AUTOCHROMA_TEST_PER_BINARY "One ctest entry per test binary, not per TEST" OFF)
+
+# Labels the tests of binary `name` with `labels`, and `arm` too when it is
+# in the ARM subset (which then builds it). Per TEST, gtest_discover_tests
+# gives `labels` (its PROPERTIES cannot carry a list); the tests are only
+# known when ctest reads the directory, so `arm` is added there, by a file
+# ctest includes after the discovered tests, over their list (<name>_TESTS).
+function(autochroma_test_labels name labels)
+  if(name IN_LIST AUTOCHROMA_ARM_TESTS)
+    list(APPEND labels arm)
+    add_dependencies(autochroma_arm_tests ${name})
+  endif()
+  if(AUTOCHROMA_TEST_PER_BINARY)
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+  elseif(arm IN_LIST labels)
+    set(file ${CMAKE_CURRENT_BINARY_DIR}/${name}_arm_labels.cmake)
+    file(WRITE ${file}
+      "foreach(test IN LISTS ${name}_TESTS)\n"
+      "  set_tests_properties(\"\${test}\" PROPERTIES LABELS \"${labels}\")\n"
+      "endforeach()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${file})
+  endif()
+endfunction()
+
+# One test binary per module; every TEST becomes its own ctest entry (unless
+# AUTOCHROMA_TEST_PER_BINARY).
 function(autochroma_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest GTest::gtest_main
                         autochroma_options)
-  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
+  if(AUTOCHROMA_TEST_PER_BINARY)
+    add_test(NAME ${name} COMMAND ${name})
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
+  endif()
+  autochroma_test_labels(${name} unit)
 endfunction()
+
+# A short sim run of the firmware binary itself, in the ARM subset: the loop
+# (two colours learnt and validated in 10 s of robot time), the map and the
+# run's output, on the target (under qemu when cross). The localisation walk
+# is left out: it is 18 s of the host's 20, and far longer under qemu.
+#
+# Cross builds given the host's firmware (AUTOCHROMA_HOST_FIRMWARE, which
+# `make test-cross` sets to build/release's) also run it on the host, and
+# check that the target learnt bit for bit what the host learnt (the same
+# models and map), and that each one's sensor log (hal/log) replays on the
+# other (`autochroma replay` compares every output bit for bit).
+set(AUTOCHROMA_HOST_FIRMWARE "" CACHE FILEPATH
+    "Cross builds: the host's autochroma, whose short sim run the target's must equal")
+set(short_sim_run ${CMAKE_CURRENT_BINARY_DIR}/short-sim-run)
+set(compare_with_host OFF)
+set(target_record "")
+if(CMAKE_CROSSCOMPILING AND AUTOCHROMA_HOST_FIRMWARE)
+  set(compare_with_host ON)
+  set(target_record --record ${short_sim_run}/target.log)
+endif()
+set(short_sim_run_args run --world ${PROJECT_SOURCE_DIR}/worlds/lab.textproto --max-time 10
+    --seed 1 --skip-localization)
+
+# Each run starts from no output, so nothing below sees an old one.
+add_test(NAME short_sim_run_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${short_sim_run})
+set_tests_properties(short_sim_run_clean PROPERTIES LABELS "integration;arm"
+                     FIXTURES_SETUP short_sim_run_clean)
+add_test(NAME firmware_short_sim_run
+  COMMAND autochroma ${short_sim_run_args} --out ${short_sim_run}/target ${target_record})
+set_tests_properties(firmware_short_sim_run PROPERTIES LABELS "integration;arm" TIMEOUT 600
+                     FIXTURES_REQUIRED short_sim_run_clean FIXTURES_SETUP short_sim_run)
+add_dependencies(autochroma_arm_tests autochroma)
+
+if(compare_with_host)
+  add_test(NAME host_short_sim_run
+    COMMAND ${AUTOCHROMA_HOST_FIRMWARE} ${short_sim_run_args} --out ${short_sim_run}/host
+            --record ${short_sim_run}/host.log)
+  set_tests_properties(host_short_sim_run PROPERTIES LABELS "integration;arm"
+                       FIXTURES_REQUIRED short_sim_run_clean FIXTURES_SETUP short_sim_run)
+  foreach(file colormap.bin models.textproto)
+    add_test(NAME short_sim_run_${file}_equals_the_hosts
+      COMMAND ${CMAKE_COMMAND} -E compare_files ${short_sim_run}/target/${file}
+              ${short_sim_run}/host/${file})
+  endforeach()
+  add_test(NAME target_replays_the_hosts_sensor_log
+    COMMAND autochroma replay ${short_sim_run}/host.log --out ${short_sim_run}/target-replay)
+  add_test(NAME host_replays_the_targets_sensor_log
+    COMMAND ${AUTOCHROMA_HOST_FIRMWARE} replay ${short_sim_run}/target.log
+            --out ${short_sim_run}/host-replay)
+  set_tests_properties(short_sim_run_colormap.bin_equals_the_hosts
+    short_sim_run_models.textproto_equals_the_hosts target_replays_the_hosts_sensor_log
+    host_replays_the_targets_sensor_log
+    PROPERTIES LABELS "integration;arm" FIXTURES_REQUIRED short_sim_run)
+endif()
 
 autochroma_test(base_tests
   SOURCES base/crc32_test.cpp base/atomic_file_test.cpp base/random_test.cpp
@@ -148,6 +246,7 @@ add_subdirectory(freespace)
 add_subdirectory(freespace_classifier)
 add_subdirectory(record)
 add_subdirectory(flash)
+add_subdirectory(portability)
 
 # Dependencies point one way (app -> statemachine -> firmware -> hal/proto ->
 # base) and includes match links: read off a fresh configure's
