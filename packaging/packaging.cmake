@@ -94,6 +94,12 @@ if(CMAKE_CROSSCOMPILING)
   else()
     message(FATAL_ERROR "packaging: no Debian architecture for ${CMAKE_SYSTEM_PROCESSOR}")
   endif()
+  # dpkg-shlibdeps finds the target's libraries in the sysroot, and the
+  # packages that hold them in the sysroot's admin directory, which
+  # scripts/build-packages names by DPKG_ADMINDIR (docs/cross.md).
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS
+      "${CMAKE_SYSROOT}/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}"
+      "${CMAKE_SYSROOT}/lib/${CMAKE_LIBRARY_ARCHITECTURE}")
 endif()
 
 set(CPACK_DEBIAN_FIRMWARE_PACKAGE_NAME autochroma)
