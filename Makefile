@@ -1,13 +1,13 @@
 # The two commands: `make run` and `make test` (each installs what it needs).
-# Also: `make bench`, `make experiments`, `make format`, `make clean`, and
-# `make cross ARCH=arm64|armhf` (docs/cross.md).
+# Also: `make package`, `make bench`, `make experiments`, `make format`, `make clean`,
+# and `make cross ARCH=arm64|armhf` (docs/cross.md).
 
 JOBS ?= $(shell nproc)
 OUT ?= out
 CTEST_JOBS ?= $(JOBS)
 ARCH ?= arm64
 
-.PHONY: all deps build build-asan cross run test test-release test-asan test-cross bench experiments diagrams format clean
+.PHONY: all deps build build-asan cross run test test-release test-asan test-cross bench experiments diagrams format clean package
 
 all: build
 
@@ -75,6 +75,12 @@ diagrams: build
 format:
 	find firmware hal tests bench statemachine groundstation proto -name '*.[ch]pp' \
 	  | xargs -r clang-format -i
+
+# The Debian packages (docs/packaging.md) into out/packages: amd64 and arm64,
+# or the one ARCH names (amd64, arm64, armhf). ARM is cross-built.
+PACKAGE_ARCHS = $(if $(filter command line environment,$(origin ARCH)),$(ARCH),amd64 arm64)
+package: deps
+	OUT=$(OUT)/packages JOBS=$(JOBS) scripts/build-packages $(PACKAGE_ARCHS)
 
 clean:
 	rm -rf build
