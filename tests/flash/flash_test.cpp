@@ -23,6 +23,7 @@
 #include "run_command.hpp"
 #include "test_debs.hpp"
 #include "test_sshd.hpp"
+#include "test_support.hpp"
 #include "test_target.hpp"
 
 namespace autochroma::flash_test {
@@ -35,28 +36,6 @@ constexpr int kSystemId = 7;
 // of READY=1, so this leaves room for a loaded machine.
 constexpr int kHeartbeatTimeout_s = 8;
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int freeUdpPort() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof addr;
-  int port = 0;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0) {
-    port = ntohs(addr.sin_port);
-  }
-  ::close(fd);
-  return port;
-}
-
 class FlashTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -67,7 +46,7 @@ class FlashTest : public ::testing::Test {
     target_ = std::make_unique<TestTarget>(dir_, FAKE_SYSTEMCTL);
     sshd_ = std::make_unique<TestSshd>(dir_ / "ssh", target_->shimDir());
     ASSERT_TRUE(sshd_->start()) << sshd_->error();
-    telemetry_port_ = freeUdpPort();
+    telemetry_port_ = freeLoopbackPort(SOCK_DGRAM);
     ASSERT_GT(telemetry_port_, 0);
     writeRobotDescription();
     const fs::path package =

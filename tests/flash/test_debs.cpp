@@ -6,18 +6,12 @@
 #include <stdexcept>
 
 #include "run_command.hpp"
+#include "test_support.hpp"
 
 namespace autochroma::flash_test {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void writeExecutable(const fs::path& file, const std::string& text) {
   std::ofstream(file, std::ios::trunc) << text;

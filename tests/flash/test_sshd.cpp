@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "run_command.hpp"
+#include "test_support.hpp"
 
 namespace autochroma::flash_test {
 namespace fs = std::filesystem;
@@ -24,33 +25,9 @@ namespace {
 constexpr const char* kSshd = "/usr/sbin/sshd";
 constexpr const char* kKeygen = "/usr/bin/ssh-keygen";
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string userName() {
   const passwd* pw = ::getpwuid(::geteuid());
   return pw != nullptr ? pw->pw_name : "root";
-}
-
-// A TCP port nobody listens on now (sshd binds it a moment later; a clash
-// is retried by start()).
-int freeTcpPort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof addr;
-  int port = 0;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0) {
-    port = ntohs(addr.sin_port);
-  }
-  ::close(fd);
-  return port;
 }
 
 }  // namespace
@@ -174,7 +151,7 @@ void TestSshd::drain(int fd) {
 bool TestSshd::start() {
   if (!makeKeys()) return false;
   for (int attempt = 0; attempt < 3; ++attempt) {
-    port_ = freeTcpPort();
+    port_ = freeLoopbackPort(SOCK_STREAM);
     writeConfig();
     if (!spawn()) {
       error_ = "could not start sshd";

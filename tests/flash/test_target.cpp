@@ -5,18 +5,12 @@
 #include <vector>
 
 #include "run_command.hpp"
+#include "test_support.hpp"
 
 namespace autochroma::flash_test {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string chomp(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r'))
