@@ -7,6 +7,8 @@
 
 #include <functional>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "emulators/dynamixel/dynamixel_bus_emulator.hpp"
@@ -23,15 +25,19 @@ class EmulatedBus {
       : emulator_(servos, withBaud(options, baud)) {
     auto host = emulators::PtyHost::start(emulator_, {.time = time, .baud = baud});
     if (!host) {
-      ADD_FAILURE() << host.error();
+      error_ = host.error();
+      ADD_FAILURE() << error_;
       return;
     }
     host_ = std::move(host).value();
   }
 
   bool ok() const { return host_ != nullptr; }
-  const std::string& path() const { return host_->path(); }
-  emulators::PtyHost& host() { return *host_; }
+  // With no host (no pty could be opened), these throw: gtest reports the
+  // exception as the test's failure instead of the test going on to
+  // dereference nothing.
+  const std::string& path() const { return started().path(); }
+  emulators::PtyHost& host() { return started(); }
 
   // Opens the pty as a driver opens /dev/ttyUSB0.
   std::unique_ptr<linux_devices::DevicePort> open(int baud = 1'000'000) {
@@ -42,7 +48,7 @@ class EmulatedBus {
 
   // Runs `f` on the emulator with the host's thread held off.
   void with(const std::function<void(emulators::DynamixelBusEmulator&)>& f) {
-    host_->withDevice(
+    started().withDevice(
         [&](emulators::EmulatedDevice& d) { f(static_cast<emulators::DynamixelBusEmulator&>(d)); });
   }
   template <typename T>
@@ -58,8 +64,14 @@ class EmulatedBus {
     return options;
   }
 
+  emulators::PtyHost& started() const {
+    if (!host_) throw std::runtime_error("the emulated bus has no pty: " + error_);
+    return *host_;
+  }
+
   emulators::DynamixelBusEmulator emulator_;
   std::unique_ptr<emulators::PtyHost> host_;
+  std::string error_;
 };
 
 using autochroma::testing::quickServo;

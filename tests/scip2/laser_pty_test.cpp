@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
 
 #include "emulators/pty_host.hpp"
 #include "emulators/scip2/scip2_emulator.hpp"
@@ -51,7 +52,9 @@ class LaserOverPty : public ::testing::Test {
         },
         timer_start_ms);
     auto host = PtyHost::start(*emulator_, {.time = PtyHost::TimeSource::kManual});
-    ASSERT_TRUE(host) << host.error();
+    // Thrown, not ASSERTed: an ASSERT would end only this helper, and the
+    // test would go on to use a host that is not there.
+    if (!host) throw std::runtime_error("no pty for the emulated laser: " + host.error());
     host_ = std::move(host.value());
     config_.port = host_->path();
   }
