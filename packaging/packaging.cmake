@@ -19,7 +19,30 @@ if(AUTOCHROMA_INSTALL_SYSTEM_FILES)
   install(FILES ${_pkg}/sysusers/autochroma.conf DESTINATION lib/sysusers.d COMPONENT firmware)
   install(FILES ${_pkg}/systemd/autochroma.tmpfiles DESTINATION lib/tmpfiles.d
           RENAME autochroma.conf COMPONENT firmware)
-  install(FILES ${_pkg}/etc/robot.textproto ${_pkg}/etc/world.textproto ${_pkg}/etc/params.txt
+  # The default description and world are the repository's TurtleBot3 and
+  # lab under a header saying what they are; signing is left commented out,
+  # as the key is the robot's own to make.
+  set(_etc ${PROJECT_BINARY_DIR}/packaging/etc)
+  file(READ ${_pkg}/etc/robot.textproto.head _head)
+  file(READ ${PROJECT_SOURCE_DIR}/robots/turtlebot3-pantilt.textproto _robot)
+  # Its own leading comment is about the repository, not the package.
+  string(REGEX REPLACE "^(#[^\n]*\n)+" "" _robot "${_robot}")
+  set(_key "  key_file: \"/etc/autochroma/mavlink.key\"")
+  string(FIND "${_robot}" "${_key}" _at)
+  if(_at EQUAL -1)
+    message(FATAL_ERROR "robots/turtlebot3-pantilt.textproto no longer sets ${_key}")
+  endif()
+  string(REPLACE "${_key}" "  # Signed commands: a 32-byte key (head -c 32 /dev/urandom), readable by
+  # the autochroma group, and the same file for the ground station.
+  # key_file: \"/etc/autochroma/mavlink.key\"" _robot "${_robot}")
+  file(WRITE ${_etc}/robot.textproto "${_head}${_robot}")
+  file(READ ${_pkg}/etc/world.textproto.head _head)
+  file(READ ${PROJECT_SOURCE_DIR}/worlds/lab.textproto _world)
+  file(WRITE ${_etc}/world.textproto "${_head}${_world}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    ${_pkg}/etc/robot.textproto.head ${_pkg}/etc/world.textproto.head
+    ${PROJECT_SOURCE_DIR}/robots/turtlebot3-pantilt.textproto ${PROJECT_SOURCE_DIR}/worlds/lab.textproto)
+  install(FILES ${_etc}/robot.textproto ${_etc}/world.textproto ${_pkg}/etc/params.txt
           DESTINATION /etc/autochroma COMPONENT firmware)
 endif()
 
