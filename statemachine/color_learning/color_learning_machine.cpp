@@ -228,7 +228,7 @@ const std::array<TransitionDef, 42> kTransitions{{
 }};
 
 const std::array<const char*, kEventCount> kEventNames{
-    "Start", "Pause", "Resume", "Abort", "Frame", "Tick", "HalFault", "CameraLost", "Recovered"};
+    "Start", "Pause", "Resume", "Abort", "Frame", "Tick", "HalFault", "CameraLost", "Recovered", "Relearn"};
 
 }  // namespace
 

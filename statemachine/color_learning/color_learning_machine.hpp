@@ -72,6 +72,7 @@ enum EventKind : hsm::EventId {
   kHalFault,
   kCameraLost,
   kRecovered,
+  kRelearn,  // the operator's "relearn what the light broke" (after learning)
   kEventCount
 };
 

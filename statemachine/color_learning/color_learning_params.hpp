@@ -7,8 +7,10 @@
 #include <cstddef>
 
 #include "learning/color_learner.hpp"
+#include "learning/map_health.hpp"
 #include "localization/particle_filter.hpp"
 #include "perception/candidate_tracker.hpp"
+#include "perception/expected_pixels.hpp"
 #include "perception/recovery_procedure.hpp"
 #include "perception/relocalisation.hpp"
 #include "planning/navigation.hpp"
@@ -23,6 +25,18 @@ inline planning::WalkParams learningWalk() {
   w.heading_tolerance_rad = 0.08;
   return w;
 }
+
+// After learning (issue 27): the robot works, watching its map's health.
+struct OperatingParams {
+  // Off, the run ends at Done as Algorithm 1 does (the experiments' runs);
+  // on, it patrols the world's test points after learning until stopped.
+  bool enabled = false;
+  // AUTO_RELEARN: a detected change relearns what it broke by itself; off,
+  // the monitor only reports and the operator decides.
+  bool auto_relearn = true;
+  learning::MapHealthParams health;
+  perception::ExpectedPixelParams evidence;
+};
 
 struct ColorLearningParams {
   double time_per_color_s = 20.0;                 // Time[Color], "approximately 20 sec"
@@ -57,6 +71,7 @@ struct ColorLearningParams {
   vision::ColorMapParams map;
   learning::ColorLearnerParams learner;
   planning::ViewParams view;
+  OperatingParams operating;
 };
 
 }  // namespace autochroma::color_learning

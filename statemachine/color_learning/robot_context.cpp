@@ -360,6 +360,32 @@ bool RobotContext::requestRelearn(int color) {
   return true;
 }
 
+int RobotContext::requestRelearnChanged() {
+  Relearning r;
+  r.at_s = nowS();
+  r.by_operator = true;
+  for (size_t c = 0; c < health_report_.colors.size(); ++c) {
+    if (health_report_.colors[c].state == learning::ColorHealthState::kFailed)
+      r.colors.push_back(static_cast<int>(c));
+  }
+  r.global = health_report_.global_change || r.colors.empty();
+  if (r.global) {
+    r.colors.clear();
+    for (size_t c = 0; c < world_.colors.size(); ++c) {
+      if (ledger_.isKnown(static_cast<int>(c))) r.colors.push_back(static_cast<int>(c));
+    }
+  }
+  std::vector<int> queued;
+  for (int c : r.colors) {
+    if (requestRelearn(c)) queued.push_back(c);
+  }
+  r.colors = queued;
+  if (queued.empty()) return 0;
+  ++relearn_count_;
+  last_relearning_ = r;
+  return static_cast<int>(queued.size());
+}
+
 base::Status RobotContext::restore(std::span<const learning::RestoredColor> colors) {
   std::vector<bool> seen(world_.colors.size(), false);
   for (const learning::RestoredColor& r : colors) {

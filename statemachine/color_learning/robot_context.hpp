@@ -35,6 +35,7 @@
 #include "learning/color_learner.hpp"
 #include "learning/color_ledger.hpp"
 #include "learning/goodness_of_fit.hpp"
+#include "learning/map_health.hpp"
 #include "localization/particle_filter.hpp"
 #include "perception/candidate_tracker.hpp"
 #include "perception/landmark_localiser.hpp"
@@ -123,6 +124,25 @@ class RobotContext final : public ColorLearningContext {
   // is queued again, to be chosen at the next SelectColor. False for the
   // colour being learnt now (it is already being relearnt) or a bad index.
   bool requestRelearn(int color);
+  // After learning (issue 27): the map-health monitor's latest figures,
+  // updated every frame, and the operator's controls over relearning.
+  const learning::MapHealthReport& mapHealth() const { return health_report_; }
+  bool autoRelearn() const { return auto_relearn_; }
+  void setAutoRelearn(bool on) { auto_relearn_ = on; }
+  // Relearnings started since the run began (automatic or the operator's),
+  // and what the last one queued.
+  int relearnCount() const { return relearn_count_; }
+  struct Relearning {
+    double at_s = 0.0;
+    std::vector<int> colors;  // queued to be learnt again
+    bool global = false;      // every colour, for a change of the whole light
+    bool by_operator = false;
+  };
+  const Relearning& lastRelearning() const { return last_relearning_; }
+  // The operator's "relearn what the light broke": the colours the monitor
+  // finds failed, or every learnt colour when it finds none or a global
+  // change. Returns how many were queued; the machine then gets Relearn.
+  int requestRelearnChanged();
   // Colours validated in an earlier run, known from the start of this one
   // (before the machine starts), and the map built from them. An error, and
   // nothing changed, for a colour index outside the world, one given twice,
@@ -214,6 +234,10 @@ class RobotContext final : public ColorLearningContext {
   std::string output_path_;
   std::string last_error_;
   std::optional<hal::Pose2D> plan_from_;  // planNextColorFrom()
+  learning::MapHealthReport health_report_;
+  bool auto_relearn_ = true;
+  int relearn_count_ = 0;
+  Relearning last_relearning_;
 };
 
 }  // namespace autochroma::color_learning

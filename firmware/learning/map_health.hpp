@@ -1,0 +1,132 @@
+// The map-health monitor (issue 27; seed 000's "the robot could automatically
+// detect the changes in illumination and adapt to them"): whether each learnt
+// colour's model still describes what the robot sees of that colour now.
+//
+// Its evidence is the pixels of the objects the robot expects to see, from its
+// pose and the world model (perception/expected_pixels.hpp), per colour, frame
+// by frame. Two figures per colour, over a window of frames:
+//   - share: the fraction of those pixels the current colour map labels as
+//     the expected colour. This is what segmentation accuracy loses when the
+//     light changes, so it is what decides.
+//   - divergence: KL(window || reference) on a 3-D histogram binned by the
+//     reference's quantiles, with a bootstrap p-value from the pooled samples
+//     (the two-sample resampling of Algorithm 2, learning/goodness_of_fit.hpp).
+//     The reference is what the model was learnt from (or draws from the
+//     model, for a colour restored from a state directory). A moved
+//     distribution whose pixels still classify right is Suspect, not Failed:
+//     a small change costs nothing and triggers nothing.
+// Each colour's baseline share is measured over its first windows after it
+// is (re)learnt, so the threshold is relative to what that colour scored
+// when its model was right, not a constant tuned to one world.
+//
+// Hysteresis and evidence: a window closes only with enough frames and
+// pixels; a colour fails after several bad windows in a row and recovers
+// after several good ones; a frame with too few expected pixels (the object
+// is occluded, or barely in view) adds nothing; within a window the share is
+// a median over frames, so one odd frame or an occluding robot moves nothing.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "base/random.hpp"
+#include "vision/color_map.hpp"
+#include "vision/color_space.hpp"
+
+namespace autochroma::learning {
+
+enum class ColorHealthState : uint8_t {
+  kUnknown = 0,  // not learnt, or not enough evidence since it was
+  kHealthy = 1,
+  kSuspect = 2,  // its pixels have moved, but still classify as it
+  kFailed = 3,   // its pixels no longer classify as it: relearn
+};
+
+const char* healthStateName(ColorHealthState state);  // "unknown", "healthy", ...
+
+struct MapHealthParams {
+  // A window closes with at least this many frames that gave evidence and
+  // this many pixels in all.
+  int window_frames = 6;
+  size_t min_window_pixels = 600;
+  // A frame with fewer expected pixels of a colour gives that colour nothing.
+  size_t min_frame_pixels = 60;
+  // Pixels kept per window for the divergence (a uniform subsample).
+  size_t max_window_samples = 600;
+  // The first windows after (re)learning measure the colour's baseline share.
+  int baseline_windows = 2;
+  // A window is bad when its share is below baseline - max_share_drop.
+  double max_share_drop = 0.2;
+  int bad_windows_to_fail = 3;
+  int good_windows_to_recover = 3;
+  // The bootstrap of the divergence: trials, and the p below which the
+  // window's distribution has moved from the reference.
+  int divergence_trials = 50;
+  double divergence_alpha = 0.01;
+  // A global change: at least this share of the colours that have evidence
+  // fail at once (and at least two), or every colour's luminance moved the
+  // same way by more than global_luminance_change (ratio of window mean Y
+  // to reference mean Y, e.g. 0.25: below 0.75 or above 1.25) while at least
+  // one fails.
+  double global_fraction = 0.5;
+  double global_luminance_change = 0.25;
+};
+
+struct ColorHealth {
+  ColorHealthState state = ColorHealthState::kUnknown;
+  double share = std::numeric_limits<double>::quiet_NaN();  // last window's
+  double baseline_share = std::numeric_limits<double>::quiet_NaN();
+  double divergence = 0.0;       // last window's KL(window || reference), nats
+  double p_value = 1.0;          // its bootstrap p
+  double luminance_ratio = 1.0;  // last window's mean Y over the reference's
+  size_t window_pixels = 0;      // pixels in the last closed window
+  int64_t windows = 0;           // closed since the colour was (re)learnt
+  int bad_windows = 0;           // in a row
+  int64_t failed_since_us = -1;  // when it entered kFailed; -1 if not failed
+};
+
+struct MapHealthReport {
+  int64_t time_us = 0;
+  std::vector<ColorHealth> colors;  // index = colour
+  bool global_change = false;
+};
+
+class MapHealthMonitor {
+ public:
+  MapHealthMonitor(size_t color_count, MapHealthParams params, uint64_t seed);
+
+  // The colour's model has just been (re)learnt from `reference` (its
+  // samples, or draws from its model): the colour starts over in kUnknown,
+  // its baseline to be measured.
+  void reset(int color, std::span<const vision::Color3> reference);
+  // The colour is no longer learnt: no evidence is counted until reset().
+  void forget(int color);
+
+  // One frame's evidence for `color`: the pixels where its objects should be
+  // and the map the robot labels with now. Ignored for a colour not learnt.
+  void observe(int color, std::span<const vision::Color3> pixels, const vision::ColorMap& map,
+               int64_t time_us);
+
+  const ColorHealth& health(int color) const;
+  // Colours in kFailed, ascending.
+  std::vector<int> failedColors() const;
+  bool globalChange() const;
+  MapHealthReport report(int64_t time_us) const;
+  const MapHealthParams& params() const { return params_; }
+
+ private:
+  // The helper implementing this may reshape the private members freely.
+  MapHealthParams params_;
+  base::Random rng_;
+  std::vector<ColorHealth> health_;
+  std::vector<std::vector<vision::Color3>> reference_;
+  std::vector<std::vector<vision::Color3>> window_;
+  std::vector<std::vector<double>> window_shares_;  // per frame in the open window
+  std::vector<int> good_windows_;                   // in a row
+  std::vector<bool> learnt_;
+};
+
+}  // namespace autochroma::learning
