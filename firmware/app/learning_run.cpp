@@ -100,6 +100,7 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
   RunResult result;
   result.map = std::make_unique<vision::ColorMap>(vision::Quantizer{}, model.colors);
   color_learning::ColorLearningParams params = defaults;
+  if (options.operate) params.operating.enabled = true;
   planning::PlannerWeights weights;
   if (options.hook != nullptr) options.hook->configure(params, weights);
   color_learning::RobotContext ctx(model, weights, params, camera, legs, clock, *result.map, start,
@@ -137,6 +138,8 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
           {static_cast<double>(clock.nowUs() - run_start_us) * 1e-6, legs.faultReason()});
     }
     joints_faulted = faulted;
+    if (result.learning_done_s < 0 && machine.isIn(color_learning::kOperating))
+      result.learning_done_s = static_cast<double>(clock.nowUs() - run_start_us) * 1e-6;
     ++result.frames;
     if (options.on_frame) {
       const std::string path = machine.activePath();
@@ -160,7 +163,8 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
   }
   machine.setObserver(nullptr);
 
-  result.finished = runner.finished() && machine.isIn(color_learning::kDone);
+  result.finished =
+      (runner.finished() && machine.isIn(color_learning::kDone)) || result.learning_done_s >= 0;
   result.sim_time_s = static_cast<double>(clock.nowUs() - run_start_us) * 1e-6;
   result.models = ctx.models();
   for (size_t c = 0; c < model.colors.size(); ++c) {

@@ -52,7 +52,7 @@ struct RunScope {
   const hal::Clock& clock;
   const vision::ColorMap& map;
   const planning::WorldModel& world;
-  const WorkHistogram& timing;            // each cycle's work so far
+  const WorkHistogram& timing;      // each cycle's work so far
   hal::Locomotion* legs = nullptr;  // a fault's reason; the operator clears faults
 };
 
@@ -91,6 +91,10 @@ struct RunOptions {
   // is chosen as from there (RobotContext::planNextColorFrom); the robot
   // still walks from `start`.
   std::optional<hal::Pose2D> plan_from;
+  // After learning, work on (Operating: patrol, watch the map's health,
+  // relearn what a change of light breaks) until stopped or max_sim_time_s,
+  // rather than end at Done (issue 27).
+  bool operate = false;
 };
 
 struct ColorOutcome {
@@ -105,8 +109,10 @@ struct ColorOutcome {
 };
 
 struct RunResult {
-  bool finished = false;     // reached Done before max_sim_time_s
-  bool interrupted = false;  // ended early by RunOptions::stop
+  // Learning reached its end before max_sim_time_s: Done, or Operating.
+  bool finished = false;
+  double learning_done_s = -1.0;  // robot time when it first began Operating
+  bool interrupted = false;       // ended early by RunOptions::stop
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   int64_t frames = 0;

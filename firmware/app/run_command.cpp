@@ -32,7 +32,7 @@ namespace {
 constexpr const char* kHelp =
     R"(usage: autochroma run --world FILE [--robot FILE] [--hal NAME]
                       [--model gausshist|allgauss|allhist] [--seed N] [--out DIR]
-                      [--max-time S] [--realtime] [backend options]
+                      [--max-time S] [--realtime] [--operate] [backend options]
                       [--telemetry URL [--telemetry-baud N] [--key-file F] [--params F]]
                       [--state-dir DIR [--fresh]]
                       [--record FILE [--record-compress]]
@@ -62,7 +62,12 @@ segmented.png (test views, original beside segmented).
                 (a real robot always is)
   --model       gausshist (default): Algorithm 2 picks Gaussian or histogram;
                 allgauss / allhist: the paper's baselines
-  --max-time S  stop learning after S seconds of robot time (default 900)
+  --max-time S  stop learning after S seconds of robot time (default 900; with
+                --operate, no limit)
+  --operate     after learning, work on instead of stopping: patrol the world's test
+                points localising with the map while a monitor checks each colour's
+                health; a colour a change of light breaks is relearnt from where the
+                robot stands (docs/map_health.md). What a robot in service does
   --telemetry URL  stream the run as MAVLink v2 (docs/telemetry.md): udp://HOST:PORT,
                 serial:PATH?baud=N, pty, pty:PATH, file:PATH (raw, or .tlog);
                 parameters persist in DIR/params.txt
@@ -135,7 +140,7 @@ int runCommand(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   ArgSpec spec{{"world", "robot", "hal", "model", "seed", "out", "max-time", "telemetry",
                 "telemetry-baud", "key-file", "params", "state-dir", "record"},
-               {"realtime", "fresh", "record-compress"}};
+               {"realtime", "fresh", "record-compress", "operate"}};
   for (const RunBackend* b : builtInBackends()) {
     const ArgSpec own = b->options();
     spec.options.insert(own.options.begin(), own.options.end());
@@ -179,7 +184,8 @@ int runCommand(int argc, char** argv) {
   constexpr long long kNoLimit = std::numeric_limits<long long>::max();
   const auto seed = cli.intIn(args, "seed", 1, 0, kNoLimit);
   if (!seed) return fail(seed.error(), 2);
-  const auto max_time = cli.intIn(args, "max-time", 900, 1, kNoLimit);
+  const bool operate = args.has("operate");
+  const auto max_time = cli.intIn(args, "max-time", operate ? kNoLimit : 900, 1, kNoLimit);
   if (!max_time) return fail(max_time.error(), 2);
   const auto world = planning::loadWorldOrConfig(findDataFile(args.get("world")));
   if (!world) return fail(world.error());
@@ -194,6 +200,7 @@ int runCommand(int argc, char** argv) {
   options.policy = policy.value();
   options.seed = static_cast<uint64_t>(seed.value());
   options.max_sim_time_s = static_cast<double>(max_time.value());
+  options.operate = operate;
   options.on_state_change = [&service](const StateChange& s) {
     std::printf("%7.1f s  %-52s %-10s %s\n", s.sim_time_s, s.path.c_str(), s.color.c_str(),
                 progressBar(s.learnt, s.total).c_str());

@@ -3,6 +3,6 @@
 # The hand-labelled map from labelled frames, its one-colour baselines and
 # their leave-one-image-out scoring (docs/real_pixels.md).
 add_library(autochroma_learning goodness_of_fit.cpp color_learner.cpp color_ledger.cpp
-  labelled_learning.cpp threshold_baselines.cpp labelled_evaluation.cpp)
+  labelled_learning.cpp threshold_baselines.cpp labelled_evaluation.cpp model_draws.cpp)
 target_include_directories(autochroma_learning PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_learning PUBLIC autochroma_vision PRIVATE autochroma_options)

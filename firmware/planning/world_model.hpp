@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "hal/pose.hpp"
+
 namespace autochroma::planning {
 
 using ColorIndex = int;
@@ -57,6 +59,9 @@ struct WorldModel {
   // learn from): known, so that a floor's samples leave it out.
   std::vector<CandidateRegion> markings;
   FieldBounds bounds;
+  // Where the robot works after learning (issue 27): the world's test
+  // points, walked in turn.
+  std::vector<hal::Pose2D> patrol;
 };
 
 }  // namespace autochroma::planning

@@ -49,7 +49,25 @@ WorldModel toWorldModel(const world::World& w) {
       r.needs.push_back(index(need));
     (o.not_a_candidate() ? model.markings : model.regions).push_back(std::move(r));
   }
+  model.patrol = testPoints(w);
   return model;
+}
+
+std::vector<hal::Pose2D> testPoints(const world::World& w) {
+  std::vector<hal::Pose2D> points;
+  for (const world::Pose2& p : w.test_points())
+    points.push_back({p.x_m(), p.y_m(), p.theta_deg() * kDegToRad});
+  if (!points.empty()) return points;
+  const world::Field& f = w.field();
+  const double width = f.x_max_m() - f.x_min_m();
+  const double height = f.y_max_m() - f.y_min_m();
+  const double fx[5] = {0.5, 0.25, 0.75, 0.25, 0.75};
+  const double fy[5] = {0.5, 0.25, 0.25, 0.75, 0.75};
+  for (int i = 0; i < 5; ++i) {
+    points.push_back(
+        {f.x_min_m() + fx[i] * width, f.y_min_m() + fy[i] * height, i * 90.0 * kDegToRad});
+  }
+  return points;
 }
 
 hal::Pose2D startPose(const world::World& w) {

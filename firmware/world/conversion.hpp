@@ -3,6 +3,8 @@
 // defaults where the file leaves a value 0. The robot never reads `sim`.
 #pragma once
 
+#include <vector>
+
 #include "hal/camera.hpp"
 #include "hal/omni_camera.hpp"
 #include "hal/pose.hpp"
@@ -15,6 +17,9 @@ namespace autochroma::planning {
 // candidates), the field, as the planner takes them.
 WorldModel toWorldModel(const world::World& w);
 hal::Pose2D startPose(const world::World& w);
+// The world's test points (localisation's test, the patrol after learning),
+// or, when it lists none, five spread over the field.
+std::vector<hal::Pose2D> testPoints(const world::World& w);
 // The camera, with the Aibo ERS-7 defaults where the file leaves a value 0
 // (or, for the lens's distortion, absent).
 hal::CameraIntrinsics cameraIntrinsics(const world::World& w);

@@ -89,6 +89,24 @@ class ColorLearningContext {
   virtual void revertRefinement() = 0;
   virtual void nextColor() = 0;     // line 25: i = i + 1
   virtual void writeResults() = 0;  // line 29
+
+  // After learning (issue 27). operateAfterLearning(): the robot works on
+  // rather than stopping at Done. beginOperating(): line 29's results are
+  // written and the map-health monitor starts. planPatrol() walks to the
+  // next patrol point (the world's test points, in turn), which
+  // atPatrolPoint() says is reached and nextPatrolPoint() moves on from.
+  virtual bool operateAfterLearning() const = 0;
+  virtual void beginOperating() = 0;
+  virtual void planPatrol() = 0;
+  virtual bool atPatrolPoint() const = 0;
+  virtual void nextPatrolPoint() = 0;
+  // The monitor finds colours the light broke and automatic relearning is
+  // on: beginRelearn() queues them (all of them for a global change) and
+  // takes them out of the map, so localisation goes on with the rest.
+  virtual bool mapNeedsRelearn() const = 0;
+  virtual void beginRelearn() = 0;
+  // Colours are queued to be learnt (by the operator, or beginRelearn()).
+  virtual bool relearnPending() const = 0;
 };
 
 }  // namespace autochroma::color_learning

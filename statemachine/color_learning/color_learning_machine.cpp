@@ -70,6 +70,19 @@ bool refinementSampled(const Ctx& c, const Event&) {
   return c.refining() && c.enoughSamples();
 }
 
+bool operateAfterLearning(const Ctx& c, const Event&) {
+  return c.operateAfterLearning();
+}
+bool atPatrolPoint(const Ctx& c, const Event&) {
+  return c.atPatrolPoint();
+}
+bool mapNeedsRelearn(const Ctx& c, const Event&) {
+  return c.mapNeedsRelearn();
+}
+bool relearnPending(const Ctx& c, const Event&) {
+  return c.relearnPending();
+}
+
 // Transition actions.
 void stopMotion(Ctx& c, const Event&) {
   c.stopMotion();
@@ -97,6 +110,12 @@ void refine(Ctx& c, const Event&) {
 }
 void revertRefinement(Ctx& c, const Event&) {
   c.revertRefinement();
+}
+void nextPatrolPoint(Ctx& c, const Event&) {
+  c.nextPatrolPoint();
+}
+void beginRelearn(Ctx& c, const Event&) {
+  c.beginRelearn();
 }
 
 // Entry and exit actions: each step of Algorithm 1 runs once, on entry.
@@ -130,8 +149,19 @@ void enterNextColor(Ctx& c) {
 void enterDone(Ctx& c) {
   c.writeResults();
 }
+void enterOperating(Ctx& c) {
+  c.beginOperating();
+}
+void enterPatrolling(Ctx& c) {
+  c.planPatrol();
+}
 // Whatever ends a colour's attempt (timeout, pause, fault, abort), the legs stop.
 void exitLearningColor(Ctx& c) {
+  c.stopMotion();
+}
+
+// Whatever ends the work (a relearn, pause, fault, abort), the legs stop.
+void exitOperating(Ctx& c) {
   c.stopMotion();
 }
 
@@ -163,11 +193,13 @@ const std::array<StateDef, kStateCount> kStates{{
     {"Fault", kNoState, kNoState, History::kNone, nullptr, nullptr, 0},
     {"Done", kNoState, kNoState, History::kNone, enterDone, nullptr, 0},
     {"Aborted", kNoState, kNoState, History::kNone, nullptr, nullptr, 0},
+    {"Operating", kLearning, kPatrolling, History::kNone, enterOperating, exitOperating, 0},
+    {"Patrolling", kOperating, kNoState, History::kNone, enterPatrolling, nullptr, 0},
 }};
 
 // In table order within a source: the first transition whose guard holds wins,
 // and an event a state does not handle bubbles to its parent.
-const std::array<TransitionDef, 42> kTransitions{{
+const std::array<TransitionDef, 48> kTransitions{{
     {kIdle, kStart, kLearning},
     {kIdle, kAbort, kAborted},
     // Operator commands and faults, for every state inside Learning.
@@ -182,6 +214,7 @@ const std::array<TransitionDef, 42> kTransitions{{
     {kFault, kAbort, kAborted},
     // Line 3-4: the next colour, or the end.
     {kSelectColor, kFrame, kLearningColor, colorChosen, "colorChosen"},
+    {kSelectColor, kFrame, kOperating, operateAfterLearning, "operateAfterLearning"},
     {kSelectColor, kFrame, kDone},
     // Line 24: Time[Color] is up, whatever the colour's attempt is doing.
     {kLearningColor, kTick, kNextColor, colorTimeExceeded, "colorTimeExceeded"},
@@ -225,10 +258,19 @@ const std::array<TransitionDef, 42> kTransitions{{
     {kValidating, kFrame, kSelectTarget, nullptr, "else", removeColorFromMap},
     // Lines 25-26 ran on entry; back to line 4.
     {kNextColor, kFrame, kSelectColor},
+    // After learning: the light broke colours (the monitor, with automatic
+    // relearning on), or the operator queued some, and Algorithm 1 takes
+    // them again from here; the colours still valid stay in the map.
+    {kOperating, kRelearn, kSelectColor, relearnPending, "relearnPending"},
+    {kPatrolling, kFrame, kSelectColor, mapNeedsRelearn, "mapNeedsRelearn", beginRelearn},
+    {kPatrolling, kFrame, kSelectColor, relearnPending, "relearnPending"},
+    {kPatrolling, kFrame, kNoState, atPatrolPoint, "atPatrolPoint", nextPatrolPoint},
+    {kPatrolling, kFrame, kNoState, nullptr, nullptr, steer},
 }};
 
 const std::array<const char*, kEventCount> kEventNames{
-    "Start", "Pause", "Resume", "Abort", "Frame", "Tick", "HalFault", "CameraLost", "Recovered", "Relearn"};
+    "Start", "Pause",    "Resume",     "Abort",     "Frame",
+    "Tick",  "HalFault", "CameraLost", "Recovered", "Relearn"};
 
 }  // namespace
 

@@ -21,14 +21,25 @@
 //                      (line 15 again: SelectTarget, and from Collecting
 //                      straight to LearnHistogram), undone if not valid
 //     NextColor        lines 24-26
+//     Operating        after line 28, when the robot works on (issue 27):
+//                      line 29's map is written on entry, and the run does
+//                      not end. Inside Learning, so that pause, faults and
+//                      resume treat the work as they treat learning.
+//       Patrolling     walks the world's test points, localising with the
+//                      learnt map while the map-health monitor watches it;
+//                      a colour the light broke is relearnt from here
+//                      (SelectColor again, the rest kept)
 //   Paused, Fault      operator pause; HAL fault or lost camera; both resume
 //                      Learning through its history
-//   Done               line 29  write out the statistics and the map
+//   Done               line 29  write out the statistics and the map (a
+//                      run that does not operate after learning)
 //   Aborted            operator abort
 //
 // The driver posts Frame after each processed camera frame and Tick on every
-// control cycle; Start, Pause, Resume and Abort come from the operator, and
-// HalFault, CameraLost and Recovered from the HAL front-ends.
+// control cycle; Start, Pause, Resume, Abort and Relearn come from the
+// operator, and HalFault, CameraLost and Recovered from the HAL front-ends.
+// New states and events are appended, so that the ids an older ground
+// station knows (HEARTBEAT.custom_mode) keep their meaning.
 #pragma once
 
 #include <span>
@@ -59,6 +70,8 @@ enum State : hsm::StateId {
   kFault,
   kDone,
   kAborted,
+  kOperating,
+  kPatrolling,
   kStateCount
 };
 

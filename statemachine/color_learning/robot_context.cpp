@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "learning/color_learner.hpp"
+#include "learning/model_draws.hpp"
 #include "perception/landmarks.hpp"
 #include "perception/refinement_targets.hpp"
 #include "planning/navigation.hpp"
@@ -49,7 +50,10 @@ RobotContext::RobotContext(const planning::WorldModel& world,
       relocaliser_(params.relocalise),
       recovery_(world, camera.intrinsics(), params.recovery),
       obstacles_(planning::obstaclesOf(world)),
-      pose_(start) {
+      pose_(start),
+      health_(world.colors.size(), params.operating.health, seed * 7 + 1),
+      learnt_from_(world.colors.size()) {
+  auto_relearn_ = params_.operating.auto_relearn;
   // A wheeled base's planner turns and drives where a legged one side-steps.
   params_.walk.side_steps = params_.walk.side_steps && legs.movesSideways();
   localiser_.start(start, params_.start_sigma);
@@ -91,6 +95,24 @@ void RobotContext::onFrame(const hal::Frame& frame) {
   tracker_.track({frame_, localiser_.labels(), localiser_.regions(), pose_, camera_.intrinsics(),
                   camera_.pose()},
                  target);
+  watchMapHealth();
+}
+
+void RobotContext::watchMapHealth() {
+  if (!monitoring_) return;
+  const double spread_m = params_.localize ? estimate_.spread_m : -1.0;
+  perception::expectedPixels(world_, pose_, spread_m, camera_.intrinsics(), camera_.pose(),
+                             frame_.view(), params_.operating.evidence, evidence_);
+  for (const perception::ColorEvidence& e : evidence_) {
+    // The colour being learnt again has no model to check yet.
+    if (e.color != color_ && ledger_.isKnown(e.color))
+      health_.observe(e.color, e.pixels, ledger_.map(), frame_.timestamp_us);
+  }
+  health_report_ = health_.report(frame_.timestamp_us);
+}
+
+void RobotContext::colorKnown(int color) {
+  if (monitoring_) health_.reset(color, learnt_from_[static_cast<size_t>(color)]);
 }
 
 bool RobotContext::atStation(const planning::CandidateRegion& candidate) const {
@@ -108,6 +130,12 @@ bool RobotContext::atStation(const planning::CandidateRegion& candidate) const {
 }
 
 void RobotContext::chooseNextColor() {
+  // Relearning after a change of light, a colour found broken since is
+  // taken in the planner's order with the rest.
+  if (monitoring_ && auto_relearn_) {
+    if (std::vector<int> failed = health_.failedColors(); !failed.empty())
+      relearn(std::move(failed), false, false);
+  }
   const hal::Pose2D from = plan_from_.value_or(pose_);
   plan_from_.reset();
   const auto choice = planner_.bestColorToLearn(from, ledger_.known(), ledger_.pending());
@@ -279,6 +307,7 @@ void RobotContext::runFitTest() {
 }
 
 void RobotContext::learnGaussian() {
+  learnt_from_[static_cast<size_t>(color_)] = observed_;
   ledger_.learnt(color_, learning::learnGaussParams(observed_), observed_,
                  learning::recordedPValue(fit_, params_.learner));
 }
@@ -287,8 +316,11 @@ void RobotContext::learnHistogram() {
   if (refining_) {
     // Line 15: the validated histogram, updated with this object's samples.
     ledger_.refined(color_, observed_);
+    std::vector<vision::Color3>& from = learnt_from_[static_cast<size_t>(color_)];
+    from.insert(from.end(), observed_.begin(), observed_.end());
     return;
   }
+  learnt_from_[static_cast<size_t>(color_)] = observed_;
   ledger_.learnt(color_, learning::learnHistVals(observed_, params_.learner), observed_,
                  learning::recordedPValue(fit_, params_.learner));
 }
@@ -323,6 +355,7 @@ void RobotContext::refine() {
   if (!refining_) {
     // The colour is valid: known from now on, whatever the refinement does.
     ledger_.validate(color_, nowS());
+    colorKnown(color_);
     refining_ = true;
   }
   refined_regions_.push_back(region_);
@@ -341,12 +374,14 @@ void RobotContext::nextColor() {
   if (color_ >= 0 && refining_) {
     // Valid before it was refined: known, with the last model that passed.
     ledger_.closeRefined(color_);
+    colorKnown(color_);
     refining_ = false;
     refined_regions_.clear();
   } else if (color_ >= 0) {
     // Only a validated colour counts as known. One whose time ran out between
     // learning and validation is taken out again rather than trusted.
     ledger_.close(color_, tracker_.valid(), nowS());
+    if (ledger_.isKnown(color_)) colorKnown(color_);
   }
   color_ = -1;
   region_ = -1;
@@ -356,34 +391,80 @@ bool RobotContext::requestRelearn(int color) {
   if (color < 0 || static_cast<size_t>(color) >= world_.colors.size() || color == color_)
     return false;
   ledger_.reopen(color);
+  health_.forget(color);
   if (timed_color_ == color) timed_color_ = -1;  // Time[Color] starts afresh
   return true;
 }
 
 int RobotContext::requestRelearnChanged() {
-  Relearning r;
-  r.at_s = nowS();
-  r.by_operator = true;
-  for (size_t c = 0; c < health_report_.colors.size(); ++c) {
-    if (health_report_.colors[c].state == learning::ColorHealthState::kFailed)
-      r.colors.push_back(static_cast<int>(c));
-  }
-  r.global = health_report_.global_change || r.colors.empty();
-  if (r.global) {
-    r.colors.clear();
+  std::vector<int> colors = health_.failedColors();
+  const bool global = health_.globalChange() || colors.empty();
+  return relearn(global ? std::vector<int>{} : std::move(colors), global, true);
+}
+
+int RobotContext::relearn(std::vector<int> colors, bool global, bool by_operator) {
+  if (global) {
+    colors.clear();
     for (size_t c = 0; c < world_.colors.size(); ++c) {
-      if (ledger_.isKnown(static_cast<int>(c))) r.colors.push_back(static_cast<int>(c));
+      if (ledger_.isKnown(static_cast<int>(c))) colors.push_back(static_cast<int>(c));
     }
   }
-  std::vector<int> queued;
-  for (int c : r.colors) {
-    if (requestRelearn(c)) queued.push_back(c);
+  Relearning r{nowS(), {}, global, by_operator};
+  for (int c : colors) {
+    if (requestRelearn(c)) r.colors.push_back(c);
   }
-  r.colors = queued;
-  if (queued.empty()) return 0;
+  if (r.colors.empty()) return 0;
   ++relearn_count_;
-  last_relearning_ = r;
-  return static_cast<int>(queued.size());
+  const int queued = static_cast<int>(r.colors.size());
+  last_relearning_ = std::move(r);
+  health_report_ = health_.report(clock_.nowUs());
+  return queued;
+}
+
+bool RobotContext::mapNeedsRelearn() const {
+  return auto_relearn_ && monitoring_ && !health_.failedColors().empty();
+}
+
+void RobotContext::beginRelearn() {
+  relearn(health_.failedColors(), health_.globalChange(), false);
+}
+
+bool RobotContext::relearnPending() const {
+  const std::span<const bool> pending = ledger_.pending();
+  return std::any_of(pending.begin(), pending.end(), [](bool p) { return p; });
+}
+
+void RobotContext::beginOperating() {
+  writeResults();           // line 29, as Done does
+  if (monitoring_) return;  // resumed after a pause or a fault
+  monitoring_ = true;
+  for (size_t c = 0; c < world_.colors.size(); ++c) {
+    if (ledger_.isKnown(static_cast<int>(c))) colorKnown(static_cast<int>(c));
+  }
+}
+
+void RobotContext::planPatrol() {
+  if (world_.patrol.empty()) {
+    target_ = pose_;  // nowhere to go: it stands and watches
+  } else {
+    target_ = world_.patrol[patrol_point_ % world_.patrol.size()];
+  }
+  patrol_leg_start_us_ = clock_.nowUs();
+  // A point the walk cannot reach (a robot stands on it) is given up after
+  // twice the walk's time, and the patrol goes on.
+  patrol_leg_allowance_s_ = 2.0 * planning::walkDurationS(pose_, target_, params_.walk) + 10.0;
+  walkTowardTarget();
+}
+
+bool RobotContext::atPatrolPoint() const {
+  if (world_.patrol.empty()) return false;
+  return atTargetPose() || static_cast<double>(clock_.nowUs() - patrol_leg_start_us_) * 1e-6 >=
+                               patrol_leg_allowance_s_;
+}
+
+void RobotContext::nextPatrolPoint() {
+  ++patrol_point_;
+  planPatrol();
 }
 
 base::Status RobotContext::restore(std::span<const learning::RestoredColor> colors) {
@@ -399,8 +480,14 @@ base::Status RobotContext::restore(std::span<const learning::RestoredColor> colo
       return base::Error{"restored colour '" + name + "' has no model"};
     seen[static_cast<size_t>(r.color)] = true;
   }
-  for (const learning::RestoredColor& r : colors)
+  for (const learning::RestoredColor& r : colors) {
     ledger_.restore(r);
+    // The samples are gone with the earlier run: the monitor's reference is
+    // drawn from the model instead.
+    // (A generator of its own, so that Algorithm 2's draws stay as they were.)
+    base::Random draws(static_cast<uint64_t>(r.color) + 1);
+    learnt_from_[static_cast<size_t>(r.color)] = learning::drawFromModel(r.model, 1000, draws);
+  }
   if (!colors.empty()) ledger_.publish();
   return base::Ok{};
 }

@@ -38,6 +38,7 @@
 #include "learning/map_health.hpp"
 #include "localization/particle_filter.hpp"
 #include "perception/candidate_tracker.hpp"
+#include "perception/expected_pixels.hpp"
 #include "perception/landmark_localiser.hpp"
 #include "perception/recovery_procedure.hpp"
 #include "perception/relocalisation.hpp"
@@ -107,6 +108,14 @@ class RobotContext final : public ColorLearningContext {
   void revertRefinement() override;
   void nextColor() override;
   void writeResults() override;
+  bool operateAfterLearning() const override { return params_.operating.enabled; }
+  void beginOperating() override;
+  void planPatrol() override;
+  bool atPatrolPoint() const override;
+  void nextPatrolPoint() override;
+  bool mapNeedsRelearn() const override;
+  void beginRelearn() override;
+  bool relearnPending() const override;
 
   const hal::Pose2D& pose() const { return pose_; }
   // For traces: where the walk is heading, where the candidate should be in
@@ -179,6 +188,14 @@ class RobotContext final : public ColorLearningContext {
   // The candidate regions a valid histogram of the colour may be refined from.
   std::vector<int> refinementTargets() const;
   double nowS() const { return static_cast<double>(clock_.nowUs()) * 1e-6; }
+  // The map-health monitor: this frame's evidence, and a colour known anew
+  // (validated, refined or restored) measured afresh.
+  void watchMapHealth();
+  void colorKnown(int color);
+  // Queues `colors` to be relearnt and takes them out of the map and the
+  // monitor; records the relearning.
+  // Returns how many were queued.
+  int relearn(std::vector<int> colors, bool global, bool by_operator);
 
   const planning::WorldModel& world_;
   planning::Planner planner_;
@@ -234,7 +251,16 @@ class RobotContext final : public ColorLearningContext {
   std::string output_path_;
   std::string last_error_;
   std::optional<hal::Pose2D> plan_from_;  // planNextColorFrom()
+  learning::MapHealthMonitor health_;
   learning::MapHealthReport health_report_;
+  std::vector<perception::ColorEvidence> evidence_;
+  // What each colour was last learnt from (Observed, kept; refinements
+  // added): the monitor's reference.
+  std::vector<std::vector<vision::Color3>> learnt_from_;
+  bool monitoring_ = false;  // from the first Operating on
+  size_t patrol_point_ = 0;
+  int64_t patrol_leg_start_us_ = 0;
+  double patrol_leg_allowance_s_ = 0.0;
   bool auto_relearn_ = true;
   int relearn_count_ = 0;
   Relearning last_relearning_;

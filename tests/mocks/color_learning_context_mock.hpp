@@ -44,6 +44,14 @@ class MockColorLearningContext : public color_learning::ColorLearningContext {
   MOCK_METHOD(void, revertRefinement, (), (override));
   MOCK_METHOD(void, nextColor, (), (override));
   MOCK_METHOD(void, writeResults, (), (override));
+  MOCK_METHOD(bool, operateAfterLearning, (), (const, override));
+  MOCK_METHOD(void, beginOperating, (), (override));
+  MOCK_METHOD(void, planPatrol, (), (override));
+  MOCK_METHOD(bool, atPatrolPoint, (), (const, override));
+  MOCK_METHOD(void, nextPatrolPoint, (), (override));
+  MOCK_METHOD(bool, mapNeedsRelearn, (), (const, override));
+  MOCK_METHOD(void, beginRelearn, (), (override));
+  MOCK_METHOD(bool, relearnPending, (), (const, override));
 };
 
 }  // namespace autochroma::testing

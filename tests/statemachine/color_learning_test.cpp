@@ -36,6 +36,10 @@ struct Guards {
   bool uncertain = false;
   bool fixed = false;
   bool relocalisation_failed = false;
+  bool operate = false;
+  bool at_patrol_point = false;
+  bool needs_relearn = false;
+  bool relearn_pending = false;
 };
 
 // The table row a case exercises: source, event, target and guard name.
@@ -100,6 +104,14 @@ class Spy {
     });
     ON_CALL(ctx, nextColor()).WillByDefault([this] { calls.push_back("nextColor"); });
     ON_CALL(ctx, writeResults()).WillByDefault([this] { calls.push_back("writeResults"); });
+    ON_CALL(ctx, operateAfterLearning()).WillByDefault(Return(g.operate));
+    ON_CALL(ctx, atPatrolPoint()).WillByDefault(Return(g.at_patrol_point));
+    ON_CALL(ctx, mapNeedsRelearn()).WillByDefault(Return(g.needs_relearn));
+    ON_CALL(ctx, relearnPending()).WillByDefault(Return(g.relearn_pending));
+    ON_CALL(ctx, beginOperating()).WillByDefault([this] { calls.push_back("beginOperating"); });
+    ON_CALL(ctx, planPatrol()).WillByDefault([this] { calls.push_back("planPatrol"); });
+    ON_CALL(ctx, nextPatrolPoint()).WillByDefault([this] { calls.push_back("nextPatrolPoint"); });
+    ON_CALL(ctx, beginRelearn()).WillByDefault([this] { calls.push_back("beginRelearn"); });
   }
 
   NiceMock<autochroma::testing::MockColorLearningContext> ctx;
@@ -174,6 +186,62 @@ const std::vector<Case>& cases() {
        {kSelectColor, kFrame, kDone, nullptr},
        kDone,
        {"writeResults"}},
+      {"NoColorLeftOperates",
+       kSelectColor,
+       kFrame,
+       {.chosen = false, .operate = true},
+       {kSelectColor, kFrame, kOperating, "operateAfterLearning"},
+       kPatrolling,
+       {"beginOperating", "planPatrol"}},
+      {"PatrolWalksOn",
+       kPatrolling,
+       kFrame,
+       {},
+       {kPatrolling, kFrame, kNoState, nullptr},
+       kPatrolling,
+       {"steer"}},
+      {"PatrolPointReached",
+       kPatrolling,
+       kFrame,
+       {.at_patrol_point = true},
+       {kPatrolling, kFrame, kNoState, "atPatrolPoint"},
+       kPatrolling,
+       {"nextPatrolPoint"}},
+      {"LightBrokeColorsRelearnt",
+       kPatrolling,
+       kFrame,
+       {.needs_relearn = true, .relearn_pending = true},
+       {kPatrolling, kFrame, kSelectColor, "mapNeedsRelearn"},
+       kSelectColor,
+       {"stopMotion", "beginRelearn", "chooseNextColor"}},
+      {"QueuedColorLearntFromPatrol",
+       kPatrolling,
+       kFrame,
+       {.relearn_pending = true},
+       {kPatrolling, kFrame, kSelectColor, "relearnPending"},
+       kSelectColor,
+       {"stopMotion", "chooseNextColor"}},
+      {"OperatorRelearnWhileOperating",
+       kPatrolling,
+       kRelearn,
+       {.relearn_pending = true},
+       {kOperating, kRelearn, kSelectColor, "relearnPending"},
+       kSelectColor,
+       {"stopMotion", "chooseNextColor"}},
+      {"PauseWhileOperating",
+       kPatrolling,
+       kPause,
+       {},
+       {kLearning, kPause, kPaused, nullptr},
+       kPaused,
+       {"stopMotion"}},
+      {"LostCameraWhileOperating",
+       kPatrolling,
+       kCameraLost,
+       {},
+       {kLearning, kCameraLost, kFault, nullptr},
+       kFault,
+       {"stopMotion"}},
       {"TimeForColorRunsOut",
        kMoving,
        kTick,
@@ -418,6 +486,38 @@ TEST_P(ColorLearningEdge, TakesTheEdge) {
 
 INSTANTIATE_TEST_SUITE_P(Table, ColorLearningEdge, ::testing::ValuesIn(cases()),
                          [](const auto& test) { return std::string(test.param.name); });
+
+// A pause while working after learning resumes the work, not learning:
+// Learning's history holds Operating.
+TEST(ColorLearningOperating, PauseAndResumeReturnToPatrolling) {
+  Spy spy(Guards{});
+  autochroma::testing::FakeClock clock;
+  Machine machine(states(), transitions(), eventNames(), kPatrolling, spy.ctx, clock);
+  machine.start();
+  machine.dispatch(hsm::Event::of(kPause));
+  ASSERT_TRUE(machine.isIn(kPaused));
+  spy.calls.clear();
+  machine.dispatch(hsm::Event::of(kResume));
+  EXPECT_EQ(machine.active(), kPatrolling) << machine.activePath();
+  EXPECT_EQ(spy.calls, (std::vector<std::string>{"beginOperating", "planPatrol"}));
+}
+
+// The operator's Relearn with nothing queued leaves the robot at work, and
+// Relearn while learning changes nothing either.
+TEST(ColorLearningOperating, RelearnWithNothingQueuedIsIgnored) {
+  Spy spy(Guards{});
+  autochroma::testing::FakeClock clock;
+  Machine machine(states(), transitions(), eventNames(), kPatrolling, spy.ctx, clock);
+  machine.start();
+  spy.calls.clear();
+  machine.dispatch(hsm::Event::of(kRelearn));
+  EXPECT_EQ(machine.active(), kPatrolling);
+  EXPECT_TRUE(spy.calls.empty());
+  Machine learning(states(), transitions(), eventNames(), kMoving, spy.ctx, clock);
+  learning.start();
+  learning.dispatch(hsm::Event::of(kRelearn));
+  EXPECT_EQ(learning.active(), kMoving);
+}
 
 // Every row of the transition table (every edge of the generated diagram) is
 // exercised by a case above, and every case names a row that exists.

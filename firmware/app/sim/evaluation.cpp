@@ -47,18 +47,7 @@ std::vector<hal::Pose2D> testViews(const world::World& world) {
 }
 
 std::vector<hal::Pose2D> testPoints(const world::World& world) {
-  std::vector<hal::Pose2D> points;
-  for (const world::Pose2& p : world.test_points())
-    points.push_back(toPose(p));
-  if (!points.empty()) return points;
-  const world::Field& f = world.field();
-  const double w = f.x_max_m() - f.x_min_m();
-  const double h = f.y_max_m() - f.y_min_m();
-  const double fx[5] = {0.5, 0.25, 0.75, 0.25, 0.75};
-  const double fy[5] = {0.5, 0.25, 0.25, 0.75, 0.75};
-  for (int i = 0; i < 5; ++i)
-    points.push_back({f.x_min_m() + fx[i] * w, f.y_min_m() + fy[i] * h, i * std::numbers::pi / 2});
-  return points;
+  return planning::testPoints(world);
 }
 
 int64_t AccuracyResult::truthPixels(int color) const {
