@@ -12,7 +12,8 @@ target_link_libraries(autochroma_sim_run
 find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
 add_library(autochroma_sim_freespace STATIC sim_freespace_run.cpp freespace_report.cpp
                                             freespace_pictures.cpp freespace_sweep.cpp
-                                            freespace_plots.cpp freespace_experiment.cpp)
+                                            freespace_plots.cpp freespace_experiment.cpp
+                                            plot_canvas.cpp)
 target_link_libraries(autochroma_sim_freespace
   PUBLIC autochroma_freespace_run autochroma_sim autochroma_world_file autochroma_image_io
          autochroma_run autochroma_hal_hil
@@ -28,20 +29,22 @@ target_link_libraries(autochroma_backends_sim
 # The experiments' tables, apart so that tests check their arithmetic.
 add_library(autochroma_experiment_tables STATIC experiment_tables.cpp camera_ablation_tables.cpp
                                                 generalisation_tables.cpp test_lighting.cpp
-                                                experiment_filters.cpp)
+                                                experiment_filters.cpp illumination_tables.cpp)
 target_link_libraries(autochroma_experiment_tables PUBLIC autochroma_sim_run
                       PRIVATE autochroma_options)
 
 find_package(Threads REQUIRED)  # experiment --jobs
 add_executable(autochroma-lab lab_main.cpp experiment_command.cpp experiment_runs.cpp
                               camera_ablation_experiment.cpp generalisation_experiment.cpp
+                              illumination_experiment.cpp illumination_trial.cpp
+                              illumination_plot.cpp
                               render_command.cpp vision_demo.cpp emulate_command.cpp)
 target_link_libraries(autochroma-lab PRIVATE autochroma_app_support autochroma_sim_run
                       autochroma_experiment_tables autochroma_sim_freespace
                       autochroma_learning autochroma_image_io autochroma_sim
                       autochroma_world_file autochroma_dynamixel_emulator
                       autochroma_scip2_emulator autochroma_hal_emulators autochroma_run
-                      Threads::Threads autochroma_options)
+                      Threads::Threads OpenCV::imgproc autochroma_options)
 # Beside autochroma, where the README and the Makefile say it is.
 set_target_properties(autochroma-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                 ${CMAKE_CURRENT_BINARY_DIR}/..)

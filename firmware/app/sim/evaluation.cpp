@@ -65,46 +65,71 @@ double AccuracyResult::recall(int color) const {
                : 0.0;
 }
 
-AccuracyResult segmentationAccuracy(const vision::ColorMap& map, sim::Renderer& renderer,
-                                    const std::vector<hal::Pose2D>& views, double lens_height_m,
-                                    uint64_t seed) {
-  AccuracyResult r;
+namespace {
+
+// One view's scored pixels, as `map` labels them, into `r`.
+void scoreView(const sim::RenderedView& view, const vision::ColorMap& map,
+               vision::LabelImage& labels, AccuracyResult& r) {
   const auto colors = static_cast<size_t>(map.colorCount());
-  r.confusion.assign(colors, std::vector<int64_t>(colors + 1, 0));
+  vision::segment(view.frame.view(), map, labels);
+  int64_t scored = 0;
+  int64_t correct = 0;
+  for (int y = 0; y < labels.height(); ++y) {
+    for (int x = 0; x < labels.width(); ++x) {
+      const size_t i =
+          static_cast<size_t>(y) * static_cast<size_t>(labels.width()) + static_cast<size_t>(x);
+      if (view.scored[i] == 0) continue;
+      ++scored;
+      const vision::Label got = labels.at(x, y);
+      if (got == view.truth[i]) ++correct;
+      if (view.truth[i] < colors) ++r.confusion[view.truth[i]][got < colors ? got : colors];
+    }
+  }
+  r.scored += scored;
+  r.correct += correct;
+  if (scored > 0) r.per_view.push_back(static_cast<double>(correct) / static_cast<double>(scored));
+}
+
+void summarise(AccuracyResult& r) {
+  if (r.scored > 0) r.accuracy = static_cast<double>(r.correct) / static_cast<double>(r.scored);
+  if (r.per_view.empty()) return;
+  for (double a : r.per_view)
+    r.mean += a;
+  r.mean /= static_cast<double>(r.per_view.size());
+  for (double a : r.per_view)
+    r.sd += (a - r.mean) * (a - r.mean);
+  r.sd = r.per_view.size() > 1 ? std::sqrt(r.sd / static_cast<double>(r.per_view.size() - 1)) : 0;
+}
+
+}  // namespace
+
+std::vector<AccuracyResult> segmentationAccuracies(std::span<const vision::ColorMap* const> maps,
+                                                   sim::Renderer& renderer,
+                                                   const std::vector<hal::Pose2D>& views,
+                                                   double lens_height_m, uint64_t seed) {
+  std::vector<AccuracyResult> results(maps.size());
+  for (size_t m = 0; m < maps.size(); ++m) {
+    const auto colors = static_cast<size_t>(maps[m]->colorCount());
+    results[m].confusion.assign(colors, std::vector<int64_t>(colors + 1, 0));
+  }
   base::Random rng(seed);
   sim::RenderedView view;
   vision::LabelImage labels;
   for (const hal::Pose2D& p : views) {
     renderer.render({p.x_m, p.y_m, lens_height_m, p.theta_rad, 0.0}, rng, view);
-    vision::segment(view.frame.view(), map, labels);
-    int64_t scored = 0;
-    int64_t correct = 0;
-    for (int y = 0; y < labels.height(); ++y) {
-      for (int x = 0; x < labels.width(); ++x) {
-        const size_t i =
-            static_cast<size_t>(y) * static_cast<size_t>(labels.width()) + static_cast<size_t>(x);
-        if (view.scored[i] == 0) continue;
-        ++scored;
-        const vision::Label got = labels.at(x, y);
-        if (got == view.truth[i]) ++correct;
-        if (view.truth[i] < colors) ++r.confusion[view.truth[i]][got < colors ? got : colors];
-      }
-    }
-    r.scored += scored;
-    r.correct += correct;
-    if (scored > 0)
-      r.per_view.push_back(static_cast<double>(correct) / static_cast<double>(scored));
+    for (size_t m = 0; m < maps.size(); ++m)
+      scoreView(view, *maps[m], labels, results[m]);
   }
-  if (r.scored > 0) r.accuracy = static_cast<double>(r.correct) / static_cast<double>(r.scored);
-  if (!r.per_view.empty()) {
-    for (double a : r.per_view)
-      r.mean += a;
-    r.mean /= static_cast<double>(r.per_view.size());
-    for (double a : r.per_view)
-      r.sd += (a - r.mean) * (a - r.mean);
-    r.sd = r.per_view.size() > 1 ? std::sqrt(r.sd / static_cast<double>(r.per_view.size() - 1)) : 0;
-  }
-  return r;
+  for (AccuracyResult& r : results)
+    summarise(r);
+  return results;
+}
+
+AccuracyResult segmentationAccuracy(const vision::ColorMap& map, sim::Renderer& renderer,
+                                    const std::vector<hal::Pose2D>& views, double lens_height_m,
+                                    uint64_t seed) {
+  const vision::ColorMap* maps[] = {&map};
+  return std::move(segmentationAccuracies(maps, renderer, views, lens_height_m, seed).front());
 }
 
 base::Expected<AccuracyResult> testViewAccuracy(const vision::ColorMap& map,

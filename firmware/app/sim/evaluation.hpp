@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "base/expected.hpp"
@@ -42,6 +43,13 @@ struct AccuracyResult {
 AccuracyResult segmentationAccuracy(const vision::ColorMap& map, sim::Renderer& renderer,
                                     const std::vector<hal::Pose2D>& views, double lens_height_m,
                                     uint64_t seed);
+
+// The same for several maps over one rendering of each view: what maps
+// compared under the same light (and the same sensor noise) are scored with.
+std::vector<AccuracyResult> segmentationAccuracies(std::span<const vision::ColorMap* const> maps,
+                                                   sim::Renderer& renderer,
+                                                   const std::vector<hal::Pose2D>& views,
+                                                   double lens_height_m, uint64_t seed);
 
 // segmentationAccuracy over the test views of `lit_by`, rendered as it lights
 // and images them: a map learnt in one world scored under another's light or

@@ -27,9 +27,10 @@ namespace autochroma::app {
 namespace {
 
 constexpr const char* kHelp =
-    R"(usage: autochroma-lab experiment table1|table2|freespace|camera-ablation|generalisation
+    R"(usage: autochroma-lab experiment table1|table2|freespace|camera-ablation|generalisation|
+                                  illumination
            [--out DIR] [--trials N] [--jobs N] [--worlds DIR] [--only-worlds A,B]
-           [--variants A,B] [--models A,B] [--max-time S]
+           [--variants A,B] [--models A,B] [--max-time S] [--watch S] [--constant-watch S]
 
 table1  AllGauss, AllHist and GaussHist in lab, corridor1 and corridor2:
         accuracy as mean ± sd over N seeds (default 5), and storage.
@@ -48,6 +49,16 @@ generalisation  AllGauss, AllHist and GaussHist in lab, corridor1 and
         corridor2 x N trials (default 5), learnt under the world's light and
         scored under it, dimmer (x0.6), warmer (4000 K against a camera
         balanced for ~5000 K) and both; the ground-truth map beside.
+illumination  issue 27: learn under the world's light, work on, and start the
+        world's lighting schedule 30 s after learning ends: lab-lamp-off,
+        lab-dusk, lab-warm, lab-dim-slight, corridor1-lamp-off x N seeds
+        (default 3); detection delay, accuracy before, just after and
+        recovered against a ground-truth map under the new light, time to
+        recover, colours relearnt against those that needed it, and the
+        localisation error through the change. And lab, corridor1, corridor2
+        under constant light for --constant-watch S (default 600) after
+        learning: false alarms per hour. --watch S (default 180): work after
+        the change ends. Also writes illumination.png (accuracy over time).
 Writes DIR (default out/experiments)/<experiment>.{md,csv} (freespace also
 freespace-*.png) and <experiment>-runs.csv with one row per run.
 --only-worlds, --variants (all_off, chroma_422, noise, shading, blur,
@@ -148,7 +159,9 @@ int experimentCommand(int argc, char** argv) {
   int exit_code = 0;
   const auto parsed = cli.parse(
       argc, argv,
-      {{"out", "trials", "jobs", "worlds", "only-worlds", "variants", "models", "max-time"}, {}},
+      {{"out", "trials", "jobs", "worlds", "only-worlds", "variants", "models", "max-time", "watch",
+        "constant-watch"},
+       {}},
       &exit_code);
   if (!parsed) return exit_code;
   const Args& args = *parsed;
@@ -157,19 +170,30 @@ int experimentCommand(int argc, char** argv) {
     return 2;
   }
   const std::string table = args.positional[0];
-  const std::string known[] = {"table1", "table2", "freespace", "camera-ablation",
-                               "generalisation"};
+  const std::string known[] = {"table1",          "table2",         "freespace",
+                               "camera-ablation", "generalisation", "illumination"};
   if (std::find(std::begin(known), std::end(known), table) == std::end(known)) {
     std::fprintf(stderr,
                  "autochroma-lab experiment: '%s' is not table1, table2, freespace, "
-                 "camera-ablation or generalisation\n",
+                 "camera-ablation, generalisation or illumination\n",
                  table.c_str());
     return 2;
   }
   const auto trials =
-      args.getInt("trials", table == "table2" ? 10 : (table == "freespace" ? 20 : 5));
+      args.getInt("trials", table == "table2"         ? 10
+                            : table == "freespace"    ? 20
+                            : table == "illumination" ? 3
+                                                      : 5);
   const auto jobs = args.getInt("jobs", 1);
   const auto max_time = args.getInt("max-time", 900);
+  const auto watch = args.getInt("watch", 0);
+  const auto constant_watch = args.getInt("constant-watch", 0);
+  if (!watch || !constant_watch || watch.value() < 0 || constant_watch.value() < 0) {
+    std::fprintf(stderr,
+                 "autochroma-lab experiment: --watch and --constant-watch must be whole "
+                 "seconds\n");
+    return 2;
+  }
   if (!trials || !jobs || trials.value() < 1 || trials.value() > 1000 || jobs.value() < 1 ||
       jobs.value() > 64) {
     std::fprintf(stderr, "autochroma-lab experiment: --trials must be 1..1000 and --jobs 1..64\n");
@@ -190,6 +214,9 @@ int experimentCommand(int argc, char** argv) {
   setup.variants = splitList(args.get("variants"));
   setup.models = splitList(args.get("models"));
   setup.max_sim_time_s = static_cast<double>(max_time.value());
+  setup.watch_s = static_cast<double>(watch.value());
+  setup.constant_watch_s = static_cast<double>(constant_watch.value());
+  if (table == "illumination") return illuminationExperiment(setup);
   if (table == "freespace")
     return freeSpaceExperiment(setup.worlds, setup.out, setup.trials, setup.jobs);
   if (table == "camera-ablation") return cameraAblationExperiment(setup);

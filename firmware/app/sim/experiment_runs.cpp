@@ -96,28 +96,33 @@ ExperimentRow runJob(const ExperimentJob& job) {
   return row;
 }
 
-std::vector<ExperimentRow> runAll(const std::vector<ExperimentJob>& jobs, int threads) {
-  std::vector<ExperimentRow> rows(jobs.size());
+void parallelFor(size_t count, int threads, const std::function<void(size_t)>& work) {
   std::atomic<size_t> next{0};
-  std::mutex print;
   const auto worker = [&] {
-    for (size_t i = next++; i < jobs.size(); i = next++) {
-      rows[i] = runJob(jobs[i]);
-      const std::lock_guard<std::mutex> lock(print);
-      const ExperimentRow& r = rows[i];
-      const std::string label =
-          r.job.variant.empty() ? r.job.label : r.job.label + " " + r.job.variant;
-      std::printf("[%zu/%zu] %-14s %-9s seed %-3llu %s\n", i + 1, jobs.size(), label.c_str(),
-                  std::string(learning::modelPolicyName(r.job.policy)).c_str(),
-                  static_cast<unsigned long long>(r.job.seed), describe(r).c_str());
-      std::fflush(stdout);
-    }
+    for (size_t i = next++; i < count; i = next++)
+      work(i);
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, threads); ++t)
     pool.emplace_back(worker);
   for (std::thread& t : pool)
     t.join();
+}
+
+std::vector<ExperimentRow> runAll(const std::vector<ExperimentJob>& jobs, int threads) {
+  std::vector<ExperimentRow> rows(jobs.size());
+  std::mutex print;
+  parallelFor(jobs.size(), threads, [&](size_t i) {
+    rows[i] = runJob(jobs[i]);
+    const std::lock_guard<std::mutex> lock(print);
+    const ExperimentRow& r = rows[i];
+    const std::string label =
+        r.job.variant.empty() ? r.job.label : r.job.label + " " + r.job.variant;
+    std::printf("[%zu/%zu] %-14s %-9s seed %-3llu %s\n", i + 1, jobs.size(), label.c_str(),
+                std::string(learning::modelPolicyName(r.job.policy)).c_str(),
+                static_cast<unsigned long long>(r.job.seed), describe(r).c_str());
+    std::fflush(stdout);
+  });
   return rows;
 }
 

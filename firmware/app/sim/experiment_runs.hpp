@@ -3,6 +3,7 @@
 // threads, each writing its own row, so the tables come out in a fixed order.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,9 +22,15 @@ struct ExperimentSetup {
   // Empty: all.
   std::vector<std::string> only_worlds, variants, models;
   double max_sim_time_s = 900.0;
+  // illumination: robot seconds of work after the change, and under
+  // constant light after learning; 0 keeps the experiment's defaults.
+  double watch_s = 0.0;
+  double constant_watch_s = 0.0;
 };
 
 ExperimentRow runJob(const ExperimentJob& job);
+// work(0) .. work(count - 1) on that many threads, each index once.
+void parallelFor(size_t count, int threads, const std::function<void(size_t)>& work);
 std::vector<ExperimentRow> runAll(const std::vector<ExperimentJob>& jobs, int threads);
 
 // A trial that failed (a world that does not load, a scene that does not
@@ -36,5 +43,6 @@ bool writeAll(const std::vector<std::pair<std::string, std::string>>& files);
 
 int cameraAblationExperiment(const ExperimentSetup& setup);
 int generalisationExperiment(const ExperimentSetup& setup);
+int illuminationExperiment(const ExperimentSetup& setup);
 
 }  // namespace autochroma::app

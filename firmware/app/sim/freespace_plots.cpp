@@ -1,5 +1,7 @@
 #include "app/sim/freespace_plots.hpp"
 
+#include "app/sim/plot_canvas.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,14 +20,7 @@ cv::Scalar colourOf(double f) {
 }
 
 void text(cv::Mat& img, const std::string& s, int x, int y, double scale = 0.4) {
-  cv::putText(img, s, {x, y}, cv::FONT_HERSHEY_SIMPLEX, scale, {20, 20, 20}, 1, cv::LINE_AA);
-}
-
-vision::RgbImage toRgb(const cv::Mat& img) {
-  vision::RgbImage out(img.cols, img.rows);
-  for (int y = 0; y < img.rows; ++y)
-    std::copy_n(img.ptr<uint8_t>(y), img.cols * 3, out.at(0, y));
-  return out;
+  plotText(img, s, x, y, scale);
 }
 
 }  // namespace
@@ -74,7 +69,7 @@ vision::RgbImage drawHeatMap(const HeatMap& map) {
   std::snprintf(best_label, sizeof best_label, "best %.3f at n=%d, theta=%.2g", best,
                 map.ns[static_cast<size_t>(best_i)], map.thetas[static_cast<size_t>(best_j)]);
   text(img, best_label, kLeft, h - 6);
-  return toRgb(img);
+  return toRgbImage(img);
 }
 
 vision::RgbImage panelRow(const std::vector<vision::RgbImage>& panels) {
