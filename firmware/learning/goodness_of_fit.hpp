@@ -50,6 +50,8 @@
 //     so all distances are measured with the same ruler.
 //   - Add-1/2 (Jeffreys / Krichevsky-Trofimov) pseudocounts in every cell of
 //     both histograms, so KL is finite when a cell is empty in one set.
+// The binning, the KL and the bootstrap are learning/binned_divergence.hpp's,
+// shared with the map-health monitor.
 #pragma once
 
 #include <cstdint>
@@ -57,6 +59,7 @@
 #include <vector>
 
 #include "base/random.hpp"
+#include "learning/binned_divergence.hpp"
 #include "vision/color_space.hpp"
 #include "vision/gaussian_model.hpp"
 
@@ -92,24 +95,9 @@ class GoodnessOfFit {
   int binsPerChannel(size_t sample_count) const;
 
  private:
-  // KL(a || b) for two histograms of equal total `n`, using the log table.
-  double klDivergence(const uint32_t* a, const uint32_t* b, size_t n) const;
-
   GoodnessOfFitParams params_;
   std::vector<uint16_t> data_cells_;  // histogram cell of each of the 2N items
-  std::vector<uint32_t> counts_a_;
-  std::vector<uint32_t> counts_b_;
-  std::vector<double> log_count_;  // log(c + pseudocount) for c in 0..2N
-  std::vector<double> bootstrap_;
+  BinnedBootstrap bootstrap_;
 };
-
-// Quantile of the standard normal distribution, for probability p in (0, 1).
-double inverseNormalCdf(double p);
-
-// KL(P || Q) in nats between two histograms over the same cells, each smoothed
-// with `pseudocount` added to every cell: p_k = (a_k + alpha) / (sum a + alpha K).
-// GoodnessOfFit computes the same quantity through a log table.
-double smoothedKlDivergence(std::span<const uint32_t> a, std::span<const uint32_t> b,
-                            double pseudocount);
 
 }  // namespace autochroma::learning

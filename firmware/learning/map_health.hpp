@@ -26,6 +26,7 @@
 // a median over frames, so one odd frame or an occluding robot moves nothing.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -33,6 +34,7 @@
 #include <vector>
 
 #include "base/random.hpp"
+#include "learning/binned_divergence.hpp"
 #include "vision/color_map.hpp"
 #include "vision/color_space.hpp"
 
@@ -54,8 +56,13 @@ struct MapHealthParams {
   size_t min_window_pixels = 600;
   // A frame with fewer expected pixels of a colour gives that colour nothing.
   size_t min_frame_pixels = 60;
-  // Pixels kept per window for the divergence (a uniform subsample).
+  // Pixels kept per window for the divergence (a uniform subsample), and of
+  // the reference (evenly spaced).
   size_t max_window_samples = 600;
+  size_t max_reference_samples = 1200;
+  // A window's share is this quantile of its frames' shares: an occluder
+  // only ever lowers a frame's share, a change of light lowers every frame's.
+  double window_share_quantile = 0.75;
   // The first windows after (re)learning measure the colour's baseline share.
   int baseline_windows = 2;
   // A window is bad when its share is below baseline - max_share_drop.
@@ -66,6 +73,12 @@ struct MapHealthParams {
   // window's distribution has moved from the reference.
   int divergence_trials = 50;
   double divergence_alpha = 0.01;
+  // This many diverged windows in a row make a colour Suspect; one that
+  // does not diverge makes it Healthy again.
+  int suspect_windows = 2;
+  // The histogram: about this many window pixels a cell (B = 3 at 600).
+  double divergence_samples_per_cell = 18.0;
+  double divergence_pseudocount = 0.5;
   // A global change: at least this share of the colours that have evidence
   // fail at once (and at least two), or every colour's luminance moved the
   // same way by more than global_luminance_change (ratio of window mean Y
@@ -118,15 +131,33 @@ class MapHealthMonitor {
   const MapHealthParams& params() const { return params_; }
 
  private:
-  // The helper implementing this may reshape the private members freely.
+  // One colour: what it was learnt from, and the window being filled.
+  struct Track {
+    bool learnt = false;
+    std::vector<vision::Color3> reference;                        // at most max_reference_samples
+    std::array<std::array<uint32_t, 256>, 3> reference_values{};  // per channel
+    double reference_mean_y = 0.0;
+    std::vector<vision::Color3> window;  // a uniform subsample (reservoir) of its pixels
+    size_t window_pixels = 0;
+    double window_sum_y = 0.0;
+    std::vector<double> frame_shares;  // per frame in the open window
+    double baseline_sum = 0.0;         // of the baseline windows' shares
+    int good_windows = 0;              // in a row, while failed
+    int diverged_windows = 0;          // in a row
+  };
+
+  void closeWindow(Track& track, ColorHealth& health, int64_t time_us);
+  void clearWindow(Track& track);
+  // The window's divergence from the reference: health's divergence and p.
+  void measureDivergence(const Track& track, ColorHealth& health);
+
   MapHealthParams params_;
   base::Random rng_;
   std::vector<ColorHealth> health_;
-  std::vector<std::vector<vision::Color3>> reference_;
-  std::vector<std::vector<vision::Color3>> window_;
-  std::vector<std::vector<double>> window_shares_;  // per frame in the open window
-  std::vector<int> good_windows_;                   // in a row
-  std::vector<bool> learnt_;
+  std::vector<Track> tracks_;
+  std::vector<double> shares_scratch_;
+  std::vector<uint16_t> cells_scratch_;
+  BinnedBootstrap bootstrap_;
 };
 
 }  // namespace autochroma::learning
