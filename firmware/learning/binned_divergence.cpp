@@ -99,7 +99,8 @@ double BinnedBootstrap::klDivergence(size_t n_a, size_t n_b) const {
 }
 
 BootstrapResult BinnedBootstrap::run(std::span<const uint16_t> cells, size_t n_a, size_t cell_count,
-                                     int trials, double pseudocount, base::Random& rng) {
+                                     int trials, double pseudocount, base::Random& rng,
+                                     int stop_at) {
   BootstrapResult result;
   n_a = std::min(n_a, cells.size());
   const size_t n_b = cells.size() - n_a;
@@ -123,7 +124,9 @@ BootstrapResult BinnedBootstrap::run(std::span<const uint16_t> cells, size_t n_a
   const auto pool = static_cast<uint32_t>(cells.size());
   bootstrap_.resize(static_cast<size_t>(std::max(trials, 0)));
   int at_least_as_far = 0;
+  size_t run = 0;
   for (double& dist_i : bootstrap_) {
+    ++run;
     std::fill(counts_a_.begin(), counts_a_.end(), 0);
     std::fill(counts_b_.begin(), counts_b_.end(), 0);
     for (size_t k = 0; k < n_a; ++k)
@@ -132,12 +135,19 @@ BootstrapResult BinnedBootstrap::run(std::span<const uint16_t> cells, size_t n_a
       ++counts_b_[cells[rng.below(pool)]];
     dist_i = klDivergence(n_a, n_b);
     if (dist_i >= result.distance) ++at_least_as_far;
+    if (stop_at > 0 && at_least_as_far >= stop_at) break;
   }
 
-  result.p_value = (1.0 + at_least_as_far) / (1.0 + static_cast<double>(bootstrap_.size()));
-  if (!bootstrap_.empty()) {
-    auto mid = bootstrap_.begin() + static_cast<std::ptrdiff_t>(bootstrap_.size() / 2);
-    std::nth_element(bootstrap_.begin(), mid, bootstrap_.end());
+  result.trials = static_cast<int>(run);
+  if (stop_at > 0 && at_least_as_far >= stop_at) {
+    result.p_value = static_cast<double>(at_least_as_far) / static_cast<double>(run);
+  } else {
+    result.p_value = (1.0 + at_least_as_far) / (1.0 + static_cast<double>(run));
+  }
+  if (run > 0) {
+    const auto end = bootstrap_.begin() + static_cast<std::ptrdiff_t>(run);
+    auto mid = bootstrap_.begin() + static_cast<std::ptrdiff_t>(run / 2);
+    std::nth_element(bootstrap_.begin(), mid, end);
     result.median_bootstrap_distance = *mid;
   }
   return result;

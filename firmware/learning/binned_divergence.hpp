@@ -61,7 +61,8 @@ struct CellBinning {
 struct BootstrapResult {
   double distance = 0.0;  // KL(A || B), nats
   double p_value = 1.0;
-  double median_bootstrap_distance = 0.0;
+  double median_bootstrap_distance = 0.0;  // of the trials run
+  int trials = 0;                          // run
 };
 
 // Algorithm 2's steps 3 and 5-9 on two sets already binned: `cells` holds A's
@@ -69,10 +70,16 @@ struct BootstrapResult {
 // Set1 = n_a items and Set2 = the other n_b items drawn with replacement from
 // all n_a + n_b, Dist_i = KL(Set1 || Set2); p = (1 + #{Dist_i >= Dist}) /
 // (1 + trials). Reuses its buffers: no allocation once they have grown.
+//
+// With `stop_at` > 0 it stops at the stop_at-th Dist_i >= Dist, and p is
+// then stop_at / (trials run): Besag & Clifford's (1991) sequential Monte
+// Carlo p-value, valid as it stands. A caller that only asks whether p <
+// alpha sets stop_at = ceil(alpha * (1 + trials)): the answer is the full
+// test's, and when the sets do not differ it comes after a few trials.
 class BinnedBootstrap {
  public:
   BootstrapResult run(std::span<const uint16_t> cells, size_t n_a, size_t cell_count, int trials,
-                      double pseudocount, base::Random& rng);
+                      double pseudocount, base::Random& rng, int stop_at = 0);
 
  private:
   // KL(a || b) for histograms of totals n_a and n_b, through the log table.

@@ -121,9 +121,12 @@ void MapHealthMonitor::measureDivergence(const Track& t, ColorHealth& h) {
     cells_scratch_.push_back(binning.cellOf(c));
   for (const vision::Color3& c : t.reference)
     cells_scratch_.push_back(binning.cellOf(c));
-  const BootstrapResult r =
-      bootstrap_.run(cells_scratch_, t.window.size(), binning.cellCount(),
-                     params_.divergence_trials, params_.divergence_pseudocount, rng_);
+  // Only p < alpha matters: the bootstrap stops once it cannot be.
+  const int trials = std::max(params_.divergence_trials, 0);
+  const int stop_at =
+      std::max(1, static_cast<int>(std::ceil(params_.divergence_alpha * (1.0 + trials) - 1e-9)));
+  const BootstrapResult r = bootstrap_.run(cells_scratch_, t.window.size(), binning.cellCount(),
+                                           trials, params_.divergence_pseudocount, rng_, stop_at);
   h.divergence = r.distance;
   h.p_value = r.p_value;
 }

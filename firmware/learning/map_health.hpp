@@ -59,7 +59,7 @@ struct MapHealthParams {
   // Pixels kept per window for the divergence (a uniform subsample), and of
   // the reference (evenly spaced).
   size_t max_window_samples = 600;
-  size_t max_reference_samples = 1200;
+  size_t max_reference_samples = 600;
   // A window's share is this quantile of its frames' shares: an occluder
   // only ever lowers a frame's share, a change of light lowers every frame's.
   double window_share_quantile = 0.75;
@@ -71,7 +71,11 @@ struct MapHealthParams {
   int good_windows_to_recover = 3;
   // The bootstrap of the divergence: trials, and the p below which the
   // window's distribution has moved from the reference.
-  int divergence_trials = 50;
+  // 100, not 50: with T trials p is at least 1 / (1 + T), and 1/51 can
+  // never fall below 0.01. The bootstrap stops early once p < alpha cannot
+  // be (Besag & Clifford's sequential p), so a window like its reference
+  // costs a few trials, not T.
+  int divergence_trials = 100;
   double divergence_alpha = 0.01;
   // This many diverged windows in a row make a colour Suspect; one that
   // does not diverge makes it Healthy again.
