@@ -137,6 +137,7 @@ autochroma_test(regions_allocation_tests
 autochroma_test(learning_tests
   SOURCES learning/goodness_of_fit_test.cpp learning/color_learner_test.cpp
           learning/color_ledger_test.cpp learning/binned_divergence_test.cpp
+          learning/model_draws_test.cpp
           learning/map_health_test.cpp
   LIBS autochroma_learning)
 
