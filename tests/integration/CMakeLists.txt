@@ -54,3 +54,16 @@ target_compile_definitions(hil_tests PRIVATE
   AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(hil_tests autochroma)
 gtest_discover_tests(hil_tests PROPERTIES LABELS integration TIMEOUT 300 DISCOVERY_TIMEOUT 120)
+
+# Issue 27: a lamp goes off after learning; detection, relearning and
+# recovery judged as `experiment illumination` judges them.
+# Labelled integration, not unit: a whole learning run is minutes under ASan.
+add_executable(changing_light_tests changing_light_test.cpp)
+target_include_directories(changing_light_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(changing_light_tests PRIVATE autochroma_illumination_trial
+                      autochroma_experiment_tables GTest::gtest GTest::gtest_main
+                      autochroma_options)
+target_compile_definitions(changing_light_tests
+  PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+gtest_discover_tests(changing_light_tests PROPERTIES LABELS integration TIMEOUT 300
+                     DISCOVERY_TIMEOUT 120)

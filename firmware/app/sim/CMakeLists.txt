@@ -33,13 +33,19 @@ add_library(autochroma_experiment_tables STATIC experiment_tables.cpp camera_abl
 target_link_libraries(autochroma_experiment_tables PUBLIC autochroma_sim_run
                       PRIVATE autochroma_options)
 
+# One trial of `experiment illumination` (issue 27): learning, then work
+# under a lighting schedule, as a time series; apart so that a test runs one.
+add_library(autochroma_illumination_trial STATIC illumination_trial.cpp)
+target_link_libraries(autochroma_illumination_trial PUBLIC autochroma_sim_run
+                      PRIVATE autochroma_options)
+
 find_package(Threads REQUIRED)  # experiment --jobs
 add_executable(autochroma-lab lab_main.cpp experiment_command.cpp experiment_runs.cpp
                               camera_ablation_experiment.cpp generalisation_experiment.cpp
-                              illumination_experiment.cpp illumination_trial.cpp
-                              illumination_plot.cpp
+                              illumination_experiment.cpp illumination_plot.cpp
                               render_command.cpp vision_demo.cpp emulate_command.cpp)
 target_link_libraries(autochroma-lab PRIVATE autochroma_app_support autochroma_sim_run
+                      autochroma_illumination_trial
                       autochroma_experiment_tables autochroma_sim_freespace
                       autochroma_learning autochroma_image_io autochroma_sim
                       autochroma_world_file autochroma_dynamixel_emulator

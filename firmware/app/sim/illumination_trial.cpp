@@ -1,5 +1,6 @@
 #include "app/sim/illumination_trial.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -44,6 +45,14 @@ class LitScorer {
   std::vector<hal::Pose2D> views_;
   double lens_m_;
 };
+
+// When the last change of the schedule is over, its ramp included.
+double scheduleEnd(const world::World& w) {
+  double end = 0.0;
+  for (const world::LightingEvent& e : w.sim().lighting_schedule())
+    end = std::max(end, e.at_s() + e.ramp_s());
+  return end;
+}
 
 std::vector<double> recalls(const AccuracyResult& r, size_t colors) {
   std::vector<double> out;
@@ -106,11 +115,10 @@ IlluminationTrial runIlluminationTrial(const IlluminationJob& job) {
       frozen = std::make_unique<vision::ColorMap>(f.map);
       if (changing) {
         // The schedule's first event comes change_after_s after learning.
-        lit = sim::withScheduleShifted(lit, t + job.change_after_s -
-                                                sim::firstEventS(lit.sim().lighting_schedule()));
+        lit = sim::withScheduleStartingAt(lit, t + job.change_after_s);
         trial.change_s = t + job.change_after_s;
-        trial.change_end_s = sim::scheduleEndS(lit.sim().lighting_schedule());
-        robot.setLightingSchedule(lit.sim().lighting_schedule());
+        trial.change_end_s = scheduleEnd(lit);
+        robot.setLightingSchedule(sim::LightingSchedule(lit));
         end_s = trial.change_end_s + job.watch_s;
       } else {
         end_s = t + job.constant_watch_s;
