@@ -24,6 +24,7 @@ void applyTunables(const RobotTunables& t, color_learning::ColorLearningParams& 
   // CL_RECOVER and CL_RECOVER_SPR: bound in robotParamBindings, so applied too.
   learning.recovery.enabled = l.recovery.enabled;
   learning.recovery.trigger_spread_m = l.recovery.trigger_spread_m;
+  learning.operating.auto_relearn = l.operating.auto_relearn;
   weights = t.weights;
 }
 
@@ -33,7 +34,7 @@ void applyFreeSpaceTunables(const RobotTunables& t, freespace::TrainerSettings& 
   settings.theta = t.free_space.theta;
 }
 
-std::vector<telemetry::NamedBinding> robotParamBindings(RobotTunables& t) {
+std::vector<telemetry::NamedBinding> robotParamBindings(RobotTunables& t, LiveParamHooks hooks) {
   color_learning::ColorLearningParams& l = t.learning;
   planning::PlannerWeights& w = t.weights;
   freespace::TrainerSettings& fs = t.free_space;
@@ -66,14 +67,21 @@ std::vector<telemetry::NamedBinding> robotParamBindings(RobotTunables& t) {
       {"PLAN_W_UNIQUE", bindField(w.unique)},
       {"PLAN_D0", bindField(w.distance_scale_m)},
       {"PLAN_S0", bindField(w.size_scale_m2)},
+      {"AUTO_RELEARN",
+       {[&l] { return l.operating.auto_relearn ? 1.0 : 0.0; },
+        [&l, live = std::move(hooks.auto_relearn)](double v) {
+          l.operating.auto_relearn = v >= 0.5;
+          if (live) live(l.operating.auto_relearn);
+        }}},
       {"FS_HIST_BINS", bindField(fs.bins)},
       {"FS_GMM_COMP", bindField(fs.components)},
       {"FS_THETA", bindField(fs.theta)},
   };
 }
 
-telemetry::ParamTable robotParamTable(RobotTunables& t) {
-  auto table = telemetry::bindParamTable(wire::robotParamSpecs(), robotParamBindings(t));
+telemetry::ParamTable robotParamTable(RobotTunables& t, LiveParamHooks hooks) {
+  auto table =
+      telemetry::bindParamTable(wire::robotParamSpecs(), robotParamBindings(t, std::move(hooks)));
   if (!table) throw std::logic_error(table.error());
   return std::move(table).value();
 }

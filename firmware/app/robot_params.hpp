@@ -7,8 +7,12 @@
 // A run copies these structs when it starts (its context keeps its own copy),
 // so a PARAM_SET during a run is persisted at once and takes effect at the
 // next run that reads it: FS_* at the next `freespace`, the others at the
-// next `run`.
+// next `run`. The exception is AUTO_RELEARN (issue 27), which an operator
+// turns off because of what the robot is doing now: its set also reaches the
+// running robot at once, through LiveParamHooks.
 #pragma once
+
+#include <functional>
 
 #include "color_learning/robot_context.hpp"
 #include "freespace/trainer.hpp"
@@ -24,6 +28,12 @@ struct RobotTunables {
   freespace::TrainerSettings free_space;
 };
 
+// What a set changes at once in a run going on, besides the field. Called
+// on every accepted set (a parameter file's load included); empty: nothing.
+struct LiveParamHooks {
+  std::function<void(bool)> auto_relearn;
+};
+
 // Copies the table's fields (and only those) from `tunables` into the
 // structs a run is built from, which hold other settings too.
 void applyTunables(const RobotTunables& tunables, color_learning::ColorLearningParams& learning,
@@ -31,10 +41,11 @@ void applyTunables(const RobotTunables& tunables, color_learning::ColorLearningP
 void applyFreeSpaceTunables(const RobotTunables& tunables, freespace::TrainerSettings& settings);
 
 // One binding for every spec, by name.
-std::vector<telemetry::NamedBinding> robotParamBindings(RobotTunables& tunables);
+std::vector<telemetry::NamedBinding> robotParamBindings(RobotTunables& tunables,
+                                                        LiveParamHooks hooks = {});
 
 // Throws std::logic_error if specs and bindings disagree (a bug here, which
 // the tests catch).
-telemetry::ParamTable robotParamTable(RobotTunables& tunables);
+telemetry::ParamTable robotParamTable(RobotTunables& tunables, LiveParamHooks hooks = {});
 
 }  // namespace autochroma::app

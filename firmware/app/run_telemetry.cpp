@@ -54,7 +54,9 @@ std::string percent(double fraction) {
 }  // namespace
 
 RunTelemetry::RunTelemetry(RunTelemetrySettings settings)
-    : settings_(std::move(settings)), params_(robotParamTable(tunables_)) {}
+    : settings_(std::move(settings)),
+      params_(robotParamTable(tunables_,
+                              {.auto_relearn = [this](bool on) { onAutoRelearnSet(on); }})) {}
 
 RunTelemetry::~RunTelemetry() = default;
 
@@ -173,6 +175,10 @@ void RunTelemetry::onRunStart(const RunScope& scope) {
   finished_ = false;
   sent_models_.assign(scope.world.colors.size(), ModelMark{});
   map_dirty_ = true;
+  // The run starts with the AUTO_RELEARN in force now (a PARAM_SET before
+  // the run, or the parameter files), as every other parameter does.
+  scope.context.setAutoRelearn(tunables_.learning.operating.auto_relearn);
+  health_watch_.reset(scope.context.relearnCount());
   window_start_us_ = scope.clock.nowUs();
   last_step_wall_ = std::chrono::steady_clock::now();
   telemetry_->publishEvent(telemetry::EventLog::INFO, "run started");
@@ -269,6 +275,24 @@ void RunTelemetry::publishDigest() {
   telemetry_->publishColorMapDigest(vision::colorMapDigest(scope_->map, map_version_++));
 }
 
+void RunTelemetry::publishMapHealth() {
+  const cl::RobotContext& ctx = scope_->context;
+  const std::vector<std::string>& names = scope_->world.colors;
+  const MapHealthWatch::Step step = health_watch_.update(
+      ctx.mapHealth(), ctx.autoRelearn(), ctx.relearnCount(), ctx.lastRelearning(), names);
+  for (const std::string& text : step.warnings)
+    telemetry_->publishStatusText(wire::mav::kSeverityWarning, text);
+  if (step.relearning) {
+    telemetry_->publishStatusText(wire::mav::kSeverityWarning, *step.relearning);
+    telemetry_->publishEvent(telemetry::EventLog::WARNING, *step.relearning);
+  }
+  if (ctx.mapHealth().colors.empty()) return;
+  if (step.send_now || telemetry_->due(telemetry::TrafficKind::kMapHealth)) {
+    telemetry_->publishMapHealth(
+        mapHealthMessage(ctx.mapHealth(), names, ctx.autoRelearn(), ctx.relearnCount()));
+  }
+}
+
 void RunTelemetry::onStep() {
   if (!scope_) return;
   const cl::RobotContext& ctx = scope_->context;
@@ -327,6 +351,7 @@ void RunTelemetry::onStep() {
   }
   publishModels(false);
   if (map_dirty_) publishDigest();
+  publishMapHealth();
   if (ctx.labels().width() > 0 && telemetry_->due(TrafficKind::kThumbnail)) {
     telemetry_->publishThumbnail(
         vision::segmentedThumbnail(ctx.labels(), telemetry_->config().thumbnail_max_width));
@@ -340,6 +365,11 @@ void RunTelemetry::onRunEnd(const RunResult& result) {
   publishModels(true);
   publishDigest();
   publishStatus();
+  if (!scope_->context.mapHealth().colors.empty()) {
+    const cl::RobotContext& ctx = scope_->context;
+    telemetry_->publishMapHealth(mapHealthMessage(ctx.mapHealth(), scope_->world.colors,
+                                                  ctx.autoRelearn(), ctx.relearnCount()));
+  }
   telemetry_->publishEvent(telemetry::EventLog::INFO,
                            result.finished ? "run finished" : "run stopped before Done");
   telemetry_->sendHeartbeatNow();  // the end state, without waiting for the rhythm
@@ -392,10 +422,39 @@ CommandResult RunTelemetry::abort() {
 }
 
 CommandResult RunTelemetry::relearnColor(int color) {
+  if (color == wire::kRelearnChanged) return relearnChanged();
   if (!scope_ || color < 0 || static_cast<size_t>(color) >= scope_->world.colors.size())
     return CommandResult::kDenied;
   // Forgotten and queued again; the colour being learnt now cannot be.
   return scope_->context.requestRelearn(color) ? CommandResult::kAccepted : CommandResult::kDenied;
+}
+
+CommandResult RunTelemetry::relearnChanged() {
+  if (!scope_ || finished_) return CommandResult::kDenied;
+  // The context queues the colours (failed ones, or all on a global change
+  // or none failed) and counts the relearning; the next step's MapHealth
+  // watch announces it. The machine leaves Operating on Relearn; while it is
+  // learning still, the queued colours wait for its next SelectColor.
+  const int queued = scope_->context.requestRelearnChanged();
+  if (queued == 0) {
+    telemetry_->publishEvent(telemetry::EventLog::WARNING,
+                             "command relearn changed refused: no colour to relearn");
+    return CommandResult::kDenied;
+  }
+  scope_->machine.dispatch(hsm::Event::of(cl::kRelearn));
+  telemetry_->publishEvent(telemetry::EventLog::INFO,
+                           "command relearn changed accepted: " + std::to_string(queued) +
+                               (queued == 1 ? " colour" : " colours") + " queued");
+  return CommandResult::kAccepted;
+}
+
+void RunTelemetry::onAutoRelearnSet(bool on) {
+  // Loading the parameter files happens before any run: nothing to tell.
+  if (!scope_ || finished_) return;
+  scope_->context.setAutoRelearn(on);
+  telemetry_->publishEvent(telemetry::EventLog::INFO,
+                           on ? "AUTO_RELEARN on: a detected light change relearns by itself"
+                              : "AUTO_RELEARN off: the map-health monitor only reports");
 }
 
 CommandResult RunTelemetry::saveMap() {

@@ -1,7 +1,9 @@
 // `autochroma run --telemetry URL`: a learning run streamed over a byte link.
 // RunTelemetry is the RunHook that turns the run into telemetry (Status,
-// Pose, Transitions, ColorModels, map digests, thumbnails) and the
-// CommandSink that turns operator commands into machine events.
+// Pose, Transitions, ColorModels, map digests, thumbnails, MapHealth and its
+// alerts) and the CommandSink that turns operator commands into machine
+// events. AUTO_RELEARN is the one parameter whose PARAM_SET also reaches the
+// run going on (RobotContext::setAutoRelearn), not only the next.
 //
 // Time is the run's simulated clock: the baud-rate throttle and the rates
 // follow it, so a run faster than real time still sees the link it would have
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "app/learning_run.hpp"
+#include "app/map_health_telemetry.hpp"
 #include "app/robot_params.hpp"
 #include "base/expected.hpp"
 #include "hal/byte_link.hpp"
@@ -113,6 +116,11 @@ class RunTelemetry final : public RunHook, public telemetry::CommandSink {
   void publishStatus();
   void publishModels(bool force);
   void publishDigest();
+  void publishMapHealth();
+  // Relearn command with param1 -1: what the light broke.
+  wire::CommandResult relearnChanged();
+  // AUTO_RELEARN was set (LiveParamHooks).
+  void onAutoRelearnSet(bool on);
   wire::CommandResult post(color_learning::EventKind event,
                            bool (*took)(const color_learning::Machine&));
 
@@ -139,6 +147,7 @@ class RunTelemetry final : public RunHook, public telemetry::CommandSink {
   };
   std::vector<ModelMark> sent_models_;
   bool map_dirty_ = true;
+  MapHealthWatch health_watch_;
   uint32_t map_version_ = 0;
   // Searching: the heading turned through so far.
   double rotation_rad_ = 0.0;

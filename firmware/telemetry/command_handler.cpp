@@ -48,6 +48,9 @@ wire::CommandResult CommandHandler::execute(const link::CommandLong& command) {
     case wire::kCmdAbort:
       return sink_->abort();
     case wire::kCmdRelearnColor:
+      // A colour's index, or -1 for what the light broke (commands.hpp).
+      if (p1 == static_cast<float>(wire::kRelearnChanged))
+        return sink_->relearnColor(wire::kRelearnChanged);
       if (!std::isfinite(p1) || p1 < 0.0f || p1 != std::trunc(p1) || p1 > 1e6f)
         return wire::CommandResult::kDenied;
       return sink_->relearnColor(static_cast<int>(p1));

@@ -24,6 +24,7 @@ class CommandSink {
   virtual wire::CommandResult pause() = 0;
   virtual wire::CommandResult resume() = 0;
   virtual wire::CommandResult abort() = 0;
+  // A colour's index, or wire::kRelearnChanged: what the light broke.
   virtual wire::CommandResult relearnColor(int color) = 0;
   virtual wire::CommandResult saveMap() = 0;
 };

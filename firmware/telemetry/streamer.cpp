@@ -62,6 +62,8 @@ double Telemetry::rateOf(TrafficKind kind) const {
       return config_.thumbnail_hz;
     case TrafficKind::kFreeSpaceMap:
       return config_.free_space_hz;
+    case TrafficKind::kMapHealth:
+      return config_.map_health_hz;
     default:
       return 0.0;  // event-driven: always due
   }
@@ -157,6 +159,12 @@ void Telemetry::publishThumbnail(const ImageThumbnail& thumbnail) {
   Envelope e;
   *e.mutable_thumbnail() = thumbnail;
   publish(TrafficKind::kThumbnail, e, static_cast<uint32_t>(thumbnail.kind()));
+}
+
+void Telemetry::publishMapHealth(const MapHealth& health) {
+  Envelope e;
+  *e.mutable_map_health() = health;
+  publish(TrafficKind::kMapHealth, e, 0);
 }
 
 void Telemetry::publishEvent(EventLog::Severity severity, const std::string& text) {

@@ -3,7 +3,8 @@
 // protocol and commands, and leaves the pacing to the Scheduler.
 //
 // Rates (TelemetryConfig): HEARTBEAT 1 Hz, Status 2 Hz, Pose 5 Hz, every
-// Transition, ColorModel when the caller sees a change, thumbnails and maps at
+// Transition, ColorModel when the caller sees a change, MapHealth at 1 Hz
+// (and at once when the caller sees a colour's state change), thumbnails and maps at
 // most at their rate and within the bulk share of the link. due(kind) says
 // whether a periodic kind's slot has come; publish*() queue unconditionally.
 // poll() once per control step: it reads what has arrived, answers, and
@@ -45,6 +46,7 @@ struct TelemetryConfig {
   double detections_hz = 2.0;
   double thumbnail_hz = 1.0;
   double free_space_hz = 0.2;
+  double map_health_hz = 1.0;
   int thumbnail_max_width = 80;
 };
 
@@ -82,6 +84,7 @@ class Telemetry {
   void publishFreeSpaceMap(const FreeSpaceMap& map);
   void publishFreeSpaceModel(const models::FreeSpaceModel& model);
   void publishThumbnail(const ImageThumbnail& thumbnail);
+  void publishMapHealth(const MapHealth& health);
   void publishEvent(EventLog::Severity severity, const std::string& text);
   void publishStatusText(uint8_t severity, const std::string& text);
 

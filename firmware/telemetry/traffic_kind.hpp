@@ -26,6 +26,7 @@ enum class TrafficKind : uint8_t {
   kFreeSpaceMap,
   kThumbnail,
   kFreeSpaceModel,
+  kMapHealth,
   kCount
 };
 inline constexpr size_t kTrafficKinds = static_cast<size_t>(TrafficKind::kCount);
@@ -47,6 +48,7 @@ constexpr Priority priorityOf(TrafficKind kind) {
     case TrafficKind::kStatus:
     case TrafficKind::kPose:
     case TrafficKind::kDetections:
+    case TrafficKind::kMapHealth:
       return Priority::kPeriodic;
     case TrafficKind::kColorModel:
     case TrafficKind::kColorMapDigest:
@@ -62,9 +64,9 @@ constexpr Priority priorityOf(TrafficKind kind) {
 
 constexpr const char* kindName(TrafficKind kind) {
   constexpr const char* kNames[] = {
-      "heartbeat",        "command_ack",    "param_value", "statustext",      "transition",
-      "event_log",        "status",         "pose",        "detections",      "color_model",
-      "color_map_digest", "free_space_map", "thumbnail",   "free_space_model"};
+      "heartbeat",        "command_ack",    "param_value", "statustext",       "transition",
+      "event_log",        "status",         "pose",        "detections",       "color_model",
+      "color_map_digest", "free_space_map", "thumbnail",   "free_space_model", "map_health"};
   const auto i = static_cast<size_t>(kind);
   return i < kTrafficKinds ? kNames[i] : "?";
 }

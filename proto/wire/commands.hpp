@@ -7,7 +7,11 @@
 //   MAV_CMD_USER_2 (31011)  pause (param1 = 0) or resume (param1 = 1), as
 //                           MAV_CMD_DO_PAUSE_CONTINUE (193), also accepted
 //   MAV_CMD_USER_3 (31012)  abort
-//   MAV_CMD_USER_4 (31013)  relearn colour param1 (its index, a whole number)
+//   MAV_CMD_USER_4 (31013)  relearn colour param1 (its index, a whole number),
+//                           or, with param1 = -1 (kRelearnChanged), relearn
+//                           what the light broke: the colours the map-health
+//                           monitor finds failed, or every learnt colour when
+//                           it finds a global change or none failed (issue 27)
 //   MAV_CMD_USER_5 (31014)  save the colour map
 #pragma once
 
@@ -30,5 +34,9 @@ inline constexpr uint16_t kCmdAbort = 31012;
 inline constexpr uint16_t kCmdRelearnColor = 31013;
 inline constexpr uint16_t kCmdSaveMap = 31014;
 inline constexpr uint16_t kCmdDoPauseContinue = 193;
+
+// kCmdRelearnColor's param1 for "relearn what the light broke"; any other
+// negative param1 is DENIED.
+inline constexpr int kRelearnChanged = -1;
 
 }  // namespace autochroma::wire

@@ -35,6 +35,10 @@ std::vector<ParamSpec> makeSpecs() {
       {"PLAN_W_UNIQUE", "", kReal32, 0, 100, 2.0, "eq. 5 weight of uniqueness"},
       {"PLAN_D0", "m", kReal32, 0.01, 100, 2.0, "eq. 5 distance scale"},
       {"PLAN_S0", "m2", kReal32, 1e-4, 100, 0.05, "eq. 5 size scale"},
+      // After learning (issue 27): whether a detected light change relearns
+      // what it broke by itself. The one parameter a set changes during a
+      // run too, not only at the next.
+      {"AUTO_RELEARN", "", kInt32, 0, 1, 1, "relearn on a light change, 1: on"},
       // Free space (seed 001): histogram bins (eq. 4), GMM components (eq. 6)
       // and the threshold Theta of eqs. 5 and 7, with the ranges and defaults
       // of `freespace --bins/--components/--theta`.

@@ -16,6 +16,7 @@ autochroma_test(telemetry_tests
     param_binding_test.cpp
     transition_sink_test.cpp
     freespace_telemetry_test.cpp
+    map_health_telemetry_test.cpp
   LIBS autochroma_run_telemetry autochroma_freespace_telemetry autochroma_sim_run
        autochroma_sim_freespace)
 target_compile_definitions(telemetry_tests PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")

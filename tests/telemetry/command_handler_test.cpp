@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "app/robot_params.hpp"
 #include "telemetry/streamer.hpp"
 #include "telemetry_test_support.hpp"
@@ -108,6 +110,25 @@ TEST(Commands, MapUserCommandsToTheSinkAndAcknowledge) {
   EXPECT_EQ(acks[0].target_system, 255);
   EXPECT_EQ(acks[0].target_component, 190);
   EXPECT_EQ(f.robot.stats().commands.received, 10U);
+}
+
+TEST(Commands, RelearnMinusOneIsWhatTheLightBrokeAndOtherNegativesAreDenied) {
+  Fixture f;
+  auto& link = f.pair.station();
+  f.station.send(link, command(kCmdRelearnColor, -1));  // relearn what the light broke
+  f.station.send(link, command(kCmdRelearnColor, -2));  // no such colour
+  f.station.send(link, command(kCmdRelearnColor, -0.5f));
+  f.station.send(link, command(kCmdRelearnColor, 1.5f));  // still not an index
+  f.station.send(link, command(kCmdRelearnColor, std::nanf("")));
+  f.exchange();
+  EXPECT_EQ(f.sink.calls, (std::vector<std::string>{"relearn -1"}));
+  EXPECT_EQ(kRelearnChanged, -1);
+  const auto acks = f.acks();
+  ASSERT_EQ(acks.size(), 5U);
+  EXPECT_EQ(acks[0].result, static_cast<uint8_t>(CommandResult::kUnsupported))
+      << "what the sink answered";
+  for (size_t i = 1; i < acks.size(); ++i)
+    EXPECT_EQ(acks[i].result, static_cast<uint8_t>(CommandResult::kDenied)) << i;
 }
 
 TEST(Commands, WithAKeyUnsignedCommandsAndSetsAreRefusedAndCounted) {

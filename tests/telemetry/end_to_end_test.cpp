@@ -21,6 +21,7 @@
 #include "telemetry_test_support.hpp"
 #include "wire/commands.hpp"
 #include "wire/mav_constants.hpp"
+#include "wire/param_spec.hpp"
 #include "world/world_file.hpp"
 
 namespace autochroma::app {
@@ -327,6 +328,93 @@ TEST(EndToEnd, CommandsFromTheLinkActOnTheMachine) {
   ASSERT_FALSE(hbs.empty());
   EXPECT_EQ(hbs.back().custom_mode, static_cast<uint32_t>(color_learning::kAborted));
   EXPECT_EQ(hbs.back().type, wire::mav::kTypeGroundRover);
+}
+
+// Issue 27's operator controls on a real run: AUTO_RELEARN set over the link
+// reaches the running context at once, and relearn with param1 -1 queues
+// what the light broke (while learning, with no map health yet: every colour
+// learnt) and is announced as the operator's relearning.
+TEST(EndToEnd, AutoRelearnIsLiveAndRelearnChangedQueuesTheLearntColours) {
+  telemetry::testing::LoopbackPair pair;
+  struct Borrowed final : hal::ByteLink {
+    explicit Borrowed(hal::ByteLink& l) : inner(l) {}
+    size_t write(std::span<const uint8_t> b) override { return inner.write(b); }
+    size_t read(std::span<uint8_t> b) override { return inner.read(b); }
+    bool isOpen() const override { return true; }
+    hal::ByteLink& inner;
+  };
+  RunTelemetrySettings settings;
+  auto telemetry = RunTelemetry::over(std::make_unique<Borrowed>(pair.robot()), settings);
+  ASSERT_TRUE(telemetry.ok()) << telemetry.error();
+  Station station;
+  link::CommandLong relearn_changed;
+  relearn_changed.target_system = 1;
+  relearn_changed.target_component = 1;
+  relearn_changed.command = wire::kCmdRelearnColor;
+  relearn_changed.param[0] = -1.0f;
+  RunOptions options;
+  options.max_sim_time_s = 20;
+  options.hook = telemetry.value().get();
+  int frame = 0;
+  int sent_at = -1;
+  bool auto_relearn_at_start = false;
+  bool auto_relearn_after_set = true;
+  int relearnings = 0;
+  std::vector<int> queued;
+  options.on_frame = [&](const FrameTrace& f) {
+    station.drain(pair.station());
+    ++frame;
+    if (frame == 2) {
+      auto_relearn_at_start = f.context.autoRelearn();
+      station.send(
+          pair.station(),
+          link::ParamSet{1, 1, "AUTO_RELEARN", wire::encodeParamValue(wire::ParamType::kInt32, 0),
+                         wire::mav::kParamTypeInt32});
+    }
+    if (frame == 3) auto_relearn_after_set = f.context.autoRelearn();  // the set came in between
+    bool some_learnt = false;
+    for (int c = 0; c < 3; ++c)
+      some_learnt |= f.context.learnt(c) && c != f.context.currentColor();
+    if (sent_at < 0 && some_learnt) {
+      sent_at = frame;
+      station.send(pair.station(), relearn_changed);
+    }
+    if (sent_at > 0 && frame == sent_at + 2) {
+      relearnings = f.context.relearnCount();
+      queued = f.context.lastRelearning().colors;
+    }
+    if (sent_at > 0 && frame == sent_at + 3)
+      station.send(
+          pair.station(),
+          link::CommandLong{.target_system = 1, .target_component = 1, .command = wire::kCmdAbort});
+  };
+  const RunResult run = runLearningInSim(smallWorld(), options).value();
+  station.drain(pair.station());
+  EXPECT_TRUE(auto_relearn_at_start) << "the parameter's default";
+  EXPECT_FALSE(auto_relearn_after_set) << "live, not at the next run";
+  ASSERT_GT(sent_at, 0) << "no colour was learnt in the run";
+  EXPECT_EQ(relearnings, 1);
+  EXPECT_FALSE(queued.empty());
+  const auto acks = station.messages<link::CommandAck>();
+  ASSERT_GE(acks.size(), 1U);
+  EXPECT_EQ(acks[0].command, wire::kCmdRelearnColor);
+  EXPECT_EQ(acks[0].result, static_cast<uint8_t>(wire::CommandResult::kAccepted));
+  bool announced = false;
+  for (const link::StatusText& t : station.messages<link::StatusText>()) {
+    if (t.text.rfind("operator asked: relearning", 0) == 0) {
+      announced = true;
+      EXPECT_EQ(t.severity, wire::mav::kSeverityWarning);
+    }
+  }
+  EXPECT_TRUE(announced);
+  bool evented = false;
+  for (const telemetry::Envelope& e : station.envelopes) {
+    if (!e.has_event_log()) continue;
+    for (const auto& entry : e.event_log().entries())
+      evented |= entry.text().rfind("operator asked: relearning", 0) == 0;
+  }
+  EXPECT_TRUE(evented);
+  EXPECT_FALSE(run.finished);
 }
 
 }  // namespace

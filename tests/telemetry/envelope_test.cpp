@@ -27,7 +27,7 @@ using vision::labelsFromThumbnail;
 using vision::segmentedThumbnail;
 
 std::vector<Envelope> sampleBodies() {
-  std::vector<Envelope> out(10);
+  std::vector<Envelope> out(11);
   Status* s = out[0].mutable_status();
   s->set_state_path("Learning > LearningColor > Moving");
   s->set_state_id(5);
@@ -110,6 +110,20 @@ std::vector<Envelope> sampleBodies() {
     fs->mutable_free()->mutable_mixture()->add_covariances(v);
   fs->set_theta(0.004);
   fs->set_f_measure(0.89);
+  MapHealth* h = out[10].mutable_map_health();
+  MapHealth::Color* yellow = h->add_colors();
+  yellow->set_name("yellow");
+  yellow->set_state(MapHealth::FAILED);
+  yellow->set_share(0.42f);
+  yellow->set_baseline_share(0.91f);
+  yellow->set_divergence(1.5f);
+  yellow->set_p_value(0.0f);
+  yellow->set_luminance_ratio(0.6f);
+  yellow->set_window_pixels(2400);
+  yellow->set_bad_windows(3);
+  h->set_global_change(false);
+  h->set_auto_relearn(true);
+  h->set_relearn_count(1);
   return out;
 }
 
@@ -133,6 +147,8 @@ void publish(Telemetry& t, const Envelope& e) {
       return t.publishThumbnail(e.thumbnail());
     case Envelope::kFreeSpaceModel:
       return t.publishFreeSpaceModel(e.free_space_model());
+    case Envelope::kMapHealth:
+      return t.publishMapHealth(e.map_health());
     case Envelope::kEventLog:
       return t.publishEvent(e.event_log().entries(0).severity(), e.event_log().entries(0).text());
     case Envelope::BODY_NOT_SET:

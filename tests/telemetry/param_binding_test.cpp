@@ -64,6 +64,28 @@ TEST(ParamBinding, RefusesASpecWithoutBindingABindingWithoutSpecAndTwoBindings) 
   EXPECT_EQ(ok.value().spec(0).name, "A");  // the specs' order, not the bindings'
 }
 
+TEST(ParamBinding, AutoRelearnSetsTheFieldReachesARunAndCallsItsLiveHook) {
+  app::RobotTunables t;
+  std::vector<bool> live;
+  ParamTable table =
+      app::robotParamTable(t, {.auto_relearn = [&live](bool on) { live.push_back(on); }});
+  EXPECT_TRUE(t.learning.operating.auto_relearn) << "on by default";
+  ASSERT_TRUE(table.set("AUTO_RELEARN", 0).ok());
+  EXPECT_FALSE(t.learning.operating.auto_relearn);
+  EXPECT_FALSE(table.set("AUTO_RELEARN", 2).ok()) << "0 or 1";
+  EXPECT_FALSE(table.set("AUTO_RELEARN", 0.5).ok());
+  EXPECT_EQ(live, (std::vector<bool>{false})) << "once, for the accepted set only";
+  color_learning::ColorLearningParams run;
+  planning::PlannerWeights weights;
+  app::applyTunables(t, run, weights);
+  EXPECT_FALSE(run.operating.auto_relearn);
+  // Without hooks (the freespace run's table), a set changes the field only.
+  app::RobotTunables plain;
+  ParamTable no_hooks = app::robotParamTable(plain);
+  ASSERT_TRUE(no_hooks.set("AUTO_RELEARN", 0).ok());
+  EXPECT_FALSE(plain.learning.operating.auto_relearn);
+}
+
 TEST(ParamBinding, FreeSpaceParametersSetTheTrainerSettings) {
   app::RobotTunables t;
   ParamTable table = app::robotParamTable(t);
