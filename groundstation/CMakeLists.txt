@@ -23,7 +23,8 @@ add_library(autochroma_gs_core STATIC
   options.cpp
   session.cpp
   half_block.cpp
-  text_layout.cpp)
+  text_layout.cpp
+  map_health_view.cpp)
 target_include_directories(autochroma_gs_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(autochroma_gs_core
   PUBLIC autochroma_link autochroma_proto autochroma_wire autochroma_hal_linux autochroma_vision

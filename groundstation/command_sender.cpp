@@ -18,6 +18,8 @@ const char* commandName(Command command) {
       return "relearn";
     case Command::kSaveMap:
       return "save map";
+    case Command::kRelearnChanged:
+      return "relearn changed";
   }
   return "?";
 }
@@ -82,6 +84,10 @@ void CommandSender::send(Command command, int64_t now_us, int color) {
       break;
     case Command::kSaveMap:
       record.id = wire::kCmdSaveMap;
+      break;
+    case Command::kRelearnChanged:
+      record.id = wire::kCmdRelearnColor;
+      record.params[0] = static_cast<float>(wire::kRelearnChanged);
       break;
   }
   for (CommandRecord& old : history_) {

@@ -16,7 +16,8 @@
 namespace autochroma::groundstation {
 
 // Our MAV_CMD_USER_* commands (proto/wire/commands.hpp).
-enum class Command { kStart, kPause, kResume, kAbort, kRelearnColor, kSaveMap };
+// kRelearnChanged is kRelearnColor with param1 -1: relearn what the light broke.
+enum class Command { kStart, kPause, kResume, kAbort, kRelearnColor, kSaveMap, kRelearnChanged };
 const char* commandName(Command command);
 const char* commandNameById(uint16_t id);
 const char* mavResultName(uint8_t result);

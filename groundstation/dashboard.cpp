@@ -9,6 +9,7 @@
 
 #include "groundstation/canvas.hpp"
 #include "groundstation/dashboard_panes.hpp"
+#include "groundstation/map_health_view.hpp"
 #include "groundstation/param_screen.hpp"
 #include "groundstation/pictures.hpp"
 #include "groundstation/text_layout.hpp"
@@ -31,6 +32,7 @@ const char* const kHelpLines[] = {
     "Keys",
     "  s  start a run (only in Idle)      p  pause          r  resume",
     "  a  abort                           l  relearn the selected colour (up/down select)",
+    "  L  relearn what the light broke: the colours map health finds failed, or all",
     "  w  save the colour map on the robot (and --export pictures here)",
     "  P  parameter screen: list, edit with range check, the vehicle's answer",
     "  h or ?  this help                  q  quit",
@@ -57,7 +59,13 @@ void drawMain(Canvas& c, Session& s, int selected, const std::string& notice) {
   const int right_w = w - right_x;
   const int colors_h = std::min((pose_y - 3) / 2, static_cast<int>(v.colors.size()) + 2);
   drawColors(c, v, selected, {3, 0, colors_h, left_w});
-  const int trans_y = 3 + colors_h;
+  int trans_y = 3 + colors_h;
+  if (v.map_health) {
+    // Before the transitions, which give way: the alarm must be seen.
+    const int health_h = std::min(mapHealthLines(*v.map_health), std::max(2, pose_y - trans_y - 1));
+    drawMapHealth(c, v, {trans_y, 0, health_h, left_w});
+    trans_y += health_h;
+  }
   drawTransitions(c, v, {trans_y, 0, std::max(1, pose_y - trans_y), left_w});
   drawPose(c, v, {pose_y, 0, 1, left_w});
   drawLinkHealth(c, v, now, {3, right_x, 4, right_w});
@@ -133,6 +141,7 @@ int runDashboard(Session& session, const Options& options, const hal::Clock& wal
         case 'r':
         case 'a':
         case 'l':
+        case 'L':
         case 'w': {
           if (!live) {
             say("replay: commands go nowhere");
@@ -147,6 +156,7 @@ int runDashboard(Session& session, const Options& options, const hal::Clock& wal
                               : k == 'r' ? Command::kResume
                               : k == 'a' ? Command::kAbort
                               : k == 'l' ? Command::kRelearnColor
+                              : k == 'L' ? Command::kRelearnChanged
                                          : Command::kSaveMap;
           const int color =
               ncolors > 0 ? session.state().colors[static_cast<size_t>(selected % ncolors)].index

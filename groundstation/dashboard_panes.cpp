@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "groundstation/map_health_view.hpp"
 #include "groundstation/pictures.hpp"
 #include "groundstation/text_layout.hpp"
 
@@ -90,6 +91,26 @@ void drawColors(Canvas& c, const VehicleState& v, int selected, Rect r) {
                static_cast<unsigned long long>(m.samples()), p.c_str(), m.valid() ? "yes" : "no");
     c.text(r.y + 1 + i, r.x, line, r.w,
            i == selected ? Tone::kSelected : (m.valid() ? Tone::kGood : Tone::kNormal));
+  }
+}
+
+void drawMapHealth(Canvas& c, const VehicleState& v, Rect r) {
+  if (!v.map_health || r.h < 1) return;
+  const telemetry::MapHealth& h = *v.map_health;
+  c.text(r.y, r.x, mapHealthHeading(h), r.w, h.auto_relearn() ? Tone::kBold : Tone::kWarn);
+  int y = r.y + 1;
+  if (const auto alarm = mapHealthAlarm(h); alarm && y < r.y + r.h) {
+    c.fill(y, r.x, r.w, Tone::kBanner);
+    c.text(y, r.x, *alarm, r.w, Tone::kBanner);
+    ++y;
+  }
+  for (const telemetry::MapHealth::Color& color : h.colors()) {
+    if (y >= r.y + r.h) break;
+    const Tone tone = color.state() == telemetry::MapHealth::FAILED    ? Tone::kBad
+                      : color.state() == telemetry::MapHealth::SUSPECT ? Tone::kWarn
+                      : color.state() == telemetry::MapHealth::HEALTHY ? Tone::kGood
+                                                                       : Tone::kDim;
+    c.text(y++, r.x, "   " + mapHealthRow(color), r.w, tone);
   }
 }
 
@@ -200,7 +221,7 @@ void drawCommandLine(Canvas& c, Session& s, const std::string& notice, Rect r) {
   }
   const std::string keys =
       s.replay() ? "space pause  +/- speed  </> seek  P params  h help  q quit"
-                 : "s start p pause r resume a abort l relearn w save P params h help q quit";
+                 : "s start p pause r resume a abort l/L relearn w save P params h help q quit";
   c.text(r.y, r.x, line, r.w, tone);
   const int kx = std::max(displayWidth(line) + 2, r.w - displayWidth(keys));
   c.text(r.y, r.x + kx, keys, r.w - kx, Tone::kDim);

@@ -17,6 +17,8 @@ double secondsSince(const VehicleState& state, int64_t now_us);
 void drawHeader(Canvas& c, Session& s, Rect r);
 void drawStateLine(Canvas& c, const VehicleState& v, int64_t now_us, Rect r);
 void drawColors(Canvas& c, const VehicleState& v, int selected, Rect r);
+// Only while the robot reports map health (after learning).
+void drawMapHealth(Canvas& c, const VehicleState& v, Rect r);
 void drawTransitions(Canvas& c, const VehicleState& v, Rect r);
 void drawPose(Canvas& c, const VehicleState& v, Rect r);
 void drawLinkHealth(Canvas& c, const VehicleState& v, int64_t now_us, Rect r);

@@ -187,6 +187,9 @@ void TelemetryDecoder::onEnvelope(const telemetry::Envelope& e, int64_t now_us) 
     case telemetry::Envelope::kFreeSpaceModel:
       state_.free_space_model = e.free_space_model();
       break;
+    case telemetry::Envelope::kMapHealth:
+      state_.map_health = e.map_health();
+      break;
     case telemetry::Envelope::kEventLog:
       for (const auto& entry : e.event_log().entries())
         addLog(now_us, mavSeverity(entry.severity()), entry.text());

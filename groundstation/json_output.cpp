@@ -47,6 +47,8 @@ const char* bodyName(const telemetry::Envelope& e) {
       return "THUMBNAIL";
     case telemetry::Envelope::kEventLog:
       return "EVENT_LOG";
+    case telemetry::Envelope::kMapHealth:
+      return "MAP_HEALTH";
     default:
       return "ENVELOPE";
   }
@@ -64,6 +66,25 @@ const char* modelTypeName(models::ModelType type) {
 }
 
 }  // namespace
+
+std::string mapHealthJson(const telemetry::MapHealth& h) {
+  std::string out = "{\"colors\":[";
+  for (int i = 0; i < h.colors_size(); ++i) {
+    const telemetry::MapHealth::Color& c = h.colors(i);
+    if (i > 0) out += ",";
+    out += "{\"name\":" + jsonString(c.name()) +
+           ",\"state\":" + jsonString(telemetry::MapHealth::State_Name(c.state())) +
+           ",\"share\":" + number(c.share()) + ",\"baseline_share\":" + number(c.baseline_share()) +
+           ",\"divergence\":" + number(c.divergence()) + ",\"p_value\":" + number(c.p_value()) +
+           ",\"luminance_ratio\":" + number(c.luminance_ratio()) +
+           ",\"window_pixels\":" + std::to_string(c.window_pixels()) +
+           ",\"bad_windows\":" + std::to_string(c.bad_windows()) + "}";
+  }
+  out += "],\"global_change\":" + std::string(h.global_change() ? "true" : "false");
+  out += ",\"auto_relearn\":" + std::string(h.auto_relearn() ? "true" : "false");
+  out += ",\"relearn_count\":" + std::to_string(h.relearn_count()) + "}";
+  return out;
+}
 
 std::string jsonString(const std::string& text) {
   std::string out = "\"";
@@ -150,6 +171,7 @@ std::string vehicleJson(const VehicleState& s) {
     out += ",\"pose\":{\"x_m\":" + number(s.pose->x_m()) + ",\"y_m\":" + number(s.pose->y_m()) +
            ",\"theta_rad\":" + number(s.pose->theta_rad()) + "}";
   }
+  if (s.map_health) out += ",\"map_health\":" + mapHealthJson(*s.map_health);
   if (s.digest) {
     out += ",\"digest\":{\"version\":" + std::to_string(s.digest->version()) +
            ",\"crc32\":" + std::to_string(s.digest->crc32()) + "}";

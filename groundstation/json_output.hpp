@@ -20,6 +20,8 @@ std::string jsonString(const std::string& text);
 std::string decodedJson(const Decoded& decoded);
 std::string vehicleJson(const VehicleState& state);
 std::string linkJson(const LinkHealth& link);
+// The last MapHealth: states by name ("FAILED"), NaN figures as null.
+std::string mapHealthJson(const telemetry::MapHealth& health);
 // {"msg":"FINAL_STATE","vehicle":{...},"link":{...}}
 std::string finalStateJson(const VehicleState& state);
 

@@ -89,6 +89,8 @@ struct VehicleState {
   std::optional<vision::LabelImage> thumbnail;
   std::optional<telemetry::FreeSpaceMap> free_space;
   std::optional<models::FreeSpaceModel> free_space_model;
+  // The robot's map-health monitor after learning (issue 27): the last one.
+  std::optional<telemetry::MapHealth> map_health;
   std::deque<LogLine> log;  // newest last
   std::map<std::string, ParamRow> params;
   std::optional<AckRow> last_ack;

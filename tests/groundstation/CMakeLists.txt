@@ -9,8 +9,10 @@ autochroma_test(groundstation_tests
     command_sender_test.cpp
     param_client_test.cpp
     replay_source_test.cpp
+    map_health_test.cpp
     integration_test.cpp
     ui_test.cpp
+    map_health_ui_test.cpp
   LIBS autochroma_gs_core autochroma_telemetry autochroma_robot_params)
 target_include_directories(groundstation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/telemetry)
 target_compile_definitions(groundstation_tests PRIVATE

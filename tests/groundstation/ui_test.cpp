@@ -13,50 +13,13 @@
 
 #include "child_process.hpp"
 #include "process_test_support.hpp"
+#include "tmux_session.hpp"
 
 namespace autochroma::groundstation::testing {
 namespace {
 
-class Tmux {
- public:
-  Tmux() : socket_("autochroma_gs_ui_" + std::to_string(::getpid())) {}
-  ~Tmux() { run("kill-server 2>/dev/null"); }
-  int run(const std::string& args) {
-    return std::system(("tmux -L " + socket_ + " " + args + " >/dev/null").c_str());
-  }
-  std::string capture() {
-    std::string out;
-    FILE* p = ::popen(("tmux -L " + socket_ + " capture-pane -p -t gs 2>/dev/null").c_str(), "r");
-    if (p == nullptr) return out;
-    char buf[4096];
-    while (size_t n = std::fread(buf, 1, sizeof buf, p))
-      out.append(buf, n);
-    ::pclose(p);
-    return out;
-  }
-  // Polls the screen until `ok` holds or the deadline passes; returns the last screen.
-  std::string waitFor(const std::function<bool(const std::string&)>& ok, double timeout_s) {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    std::string screen;
-    while (std::chrono::steady_clock::now() < deadline) {
-      screen = capture();
-      if (ok(screen)) return screen;
-      ::poll(nullptr, 0, 50);  // pacing between captures, not synchronisation
-    }
-    return screen;
-  }
-
- private:
-  std::string socket_;
-};
-
-bool has(const std::string& s, const std::string& what) {
-  return s.find(what) != std::string::npos;
-}
-
 TEST(Dashboard, ShowsStateAndColoursAndAPauseKeyIsAcknowledged) {
-  if (std::system("tmux -V >/dev/null 2>&1") != 0) GTEST_SKIP() << "tmux is not installed";
+  if (!Tmux::available()) GTEST_SKIP() << "tmux is not installed";
   const std::string dir = tempDir("ui");
   Tmux tmux;
   const std::string command = "env TERM=tmux-256color LANG=C.UTF-8 COLORTERM=truecolor " +
@@ -99,16 +62,12 @@ TEST(Dashboard, ShowsStateAndColoursAndAPauseKeyIsAcknowledged) {
   EXPECT_TRUE(has(fw_out, "Paused")) << fw_out;
 
   ASSERT_EQ(tmux.run("send-keys -t gs q"), 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (tmux.run("has-session -t gs 2>/dev/null") == 0 &&
-         std::chrono::steady_clock::now() < deadline)
-    ::poll(nullptr, 0, 50);
-  EXPECT_NE(tmux.run("has-session -t gs 2>/dev/null"), 0) << "q did not quit";
+  EXPECT_TRUE(tmux.waitGone(20)) << "q did not quit";
   std::filesystem::remove_all(dir);
 }
 
 TEST(Dashboard, SaysSoBelow80x24) {
-  if (std::system("tmux -V >/dev/null 2>&1") != 0) GTEST_SKIP() << "tmux is not installed";
+  if (!Tmux::available()) GTEST_SKIP() << "tmux is not installed";
   Tmux tmux;
   const std::string command = "env TERM=tmux-256color LANG=C.UTF-8 " +
                               std::string(AUTOCHROMA_GS_BINARY) +
