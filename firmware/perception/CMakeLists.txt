@@ -14,7 +14,8 @@ target_link_libraries(autochroma_perception
 # should be, where it is (visual feedback), its samples and Valid().
 add_library(autochroma_candidate_tracking candidate_tracker.cpp candidate_search.cpp
                                           candidate_pixels.cpp neighbour_anchor.cpp occluders.cpp
-                                          valid_check.cpp refinement_targets.cpp)
+                                          valid_check.cpp refinement_targets.cpp
+                                          expected_pixels.cpp)
 target_include_directories(autochroma_candidate_tracking PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_candidate_tracking
                       PUBLIC autochroma_vision autochroma_planning autochroma_hal

@@ -31,11 +31,16 @@ struct ExpectedPixelParams {
   double shrink = 0.5;          // the central share of the inner box's width and height
   double max_distance_m = 3.0;  // objects farther are too small to trust
   double min_in_view_fraction = 0.8;
-  int min_box_px = 40;            // a shrunk box smaller than this gives nothing
-  double floor_margin_m = 0.2;    // floors: points this far inside the region
-  double occluder_margin_m = 0.1; // occluders.hpp's margin and growth
+  int min_box_px = 40;             // a shrunk box smaller than this gives nothing
+  double floor_margin_m = 0.2;     // floors: points this far inside the region
+  double occluder_margin_m = 0.1;  // occluders.hpp's margin and growth
   double occluder_grow = 1.3;
   double max_pose_spread_m = 0.15;  // above: the pose is too uncertain, nothing
+  // The pose error an object's box must survive: across, the box keeps this
+  // far from the object's sides (heading error, and the larger of this
+  // position error and the spread, at the object's range).
+  double pose_error_rad = 0.025;
+  double pose_error_m = 0.025;
   size_t max_pixels_per_color = 2000;  // a uniform subsample above this
 };
 
