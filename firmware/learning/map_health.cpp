@@ -65,7 +65,7 @@ void MapHealthMonitor::reset(int color, std::span<const vision::Color3> referenc
   }
   t.reference_mean_y = t.reference.empty() ? 0.0 : sum_y / static_cast<double>(t.reference.size());
   clearWindow(t);
-  t.baseline_sum = 0.0;
+  t.baseline_shares.clear();
   t.good_windows = 0;
   t.diverged_windows = 0;
   health_[static_cast<size_t>(color)] = ColorHealth{};
@@ -149,9 +149,9 @@ void MapHealthMonitor::closeWindow(Track& t, ColorHealth& h, int64_t time_us) {
                                         : ColorHealthState::kHealthy;
   const int baseline_windows = std::max(params_.baseline_windows, 1);
   if (h.windows <= baseline_windows) {
-    t.baseline_sum += h.share;
+    t.baseline_shares.push_back(h.share);
     if (h.windows == baseline_windows) {
-      h.baseline_share = t.baseline_sum / baseline_windows;
+      h.baseline_share = quantileOf(t.baseline_shares, 0.5);
       h.state = unfailed;
     }
     return;

@@ -63,8 +63,10 @@ struct MapHealthParams {
   // A window's share is this quantile of its frames' shares: an occluder
   // only ever lowers a frame's share, a change of light lowers every frame's.
   double window_share_quantile = 0.75;
-  // The first windows after (re)learning measure the colour's baseline share.
-  int baseline_windows = 2;
+  // The first windows after (re)learning measure the colour's baseline
+  // share, their median: 3, so that one of them caught in a change of light
+  // (a colour seen seldom spans seconds a window) does not set it.
+  int baseline_windows = 3;
   // A window is bad when its share is below baseline - max_share_drop.
   double max_share_drop = 0.2;
   int bad_windows_to_fail = 3;
@@ -144,10 +146,10 @@ class MapHealthMonitor {
     std::vector<vision::Color3> window;  // a uniform subsample (reservoir) of its pixels
     size_t window_pixels = 0;
     double window_sum_y = 0.0;
-    std::vector<double> frame_shares;  // per frame in the open window
-    double baseline_sum = 0.0;         // of the baseline windows' shares
-    int good_windows = 0;              // in a row, while failed
-    int diverged_windows = 0;          // in a row
+    std::vector<double> frame_shares;     // per frame in the open window
+    std::vector<double> baseline_shares;  // of the baseline windows
+    int good_windows = 0;                 // in a row, while failed
+    int diverged_windows = 0;             // in a row
   };
 
   void closeWindow(Track& track, ColorHealth& health, int64_t time_us);

@@ -19,12 +19,13 @@ gtest_discover_tests(perception_tests TEST_PREFIX "perception."
                      PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
 
 # The map-health monitor's evidence on the simulator's renders of the lab and
-# corridor 1, against the renderer's ground truth.
-add_executable(expected_pixels_tests expected_pixels_test.cpp)
+# corridor 1, against the renderer's ground truth; and the monitor on it with
+# the lab's ground-truth map (app/sim/evaluation.hpp, hence autochroma_sim_run).
+add_executable(expected_pixels_tests expected_pixels_test.cpp map_health_render_test.cpp)
 target_include_directories(expected_pixels_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(expected_pixels_tests PRIVATE autochroma_candidate_tracking autochroma_sim
-                      autochroma_world_file autochroma_vision GTest::gtest GTest::gtest_main
-                      autochroma_options)
+                      autochroma_world_file autochroma_vision autochroma_learning
+                      autochroma_sim_run GTest::gtest GTest::gtest_main autochroma_options)
 target_compile_definitions(expected_pixels_tests
                            PRIVATE AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(expected_pixels_tests TEST_PREFIX "perception."

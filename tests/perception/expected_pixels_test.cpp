@@ -10,90 +10,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "sim/renderer.hpp"
-#include "vision/lens_rectifier.hpp"
-#include "world/configs.hpp"
+#include "rendered_world.hpp"
 #include "world/world_file.hpp"
 
 namespace autochroma::perception {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-
-std::string worldPath(const std::string& name) {
-  return std::string(AUTOCHROMA_SOURCE_DIR) + "/worlds/" + name;
-}
-
-// A world rendered as the firmware sees it: rectified frames, and the
-// ground truth through the same rectification.
-class Rendered {
- public:
-  explicit Rendered(const std::string& file) {
-    auto loaded = planning::loadWorldOrConfig(worldPath(file));
-    if (!loaded) throw std::runtime_error(loaded.error());
-    world_ = std::move(loaded).value();
-    model_ = planning::toWorldModel(world_);
-    camera_ = planning::cameraIntrinsics(world_);
-    lens_height_ = planning::cameraHeight(world_);
-    scene_ = std::make_unique<sim::Scene>(sim::buildScene(world_).value());
-    renderer_ = std::make_unique<sim::Renderer>(*scene_, camera_);
-    rectifier_ = std::make_unique<vision::LensRectifier>(camera_);
-  }
-
-  // Renders from `pose` with the head tilted by `tilt`: frame_ and truth_.
-  void render(const hal::Pose2D& pose, double tilt_rad = -0.1) {
-    base::Random noise(
-        static_cast<uint64_t>(1000 * (pose.x_m + 7 * pose.y_m + 3 * pose.theta_rad)));
-    renderer_->render({pose.x_m, pose.y_m, lens_height_, pose.theta_rad, tilt_rad}, noise, view_);
-    frame_ = rectifier_->rectify(view_.frame);
-    truth_ = rectifier_->rectifyMap(view_.truth);
-    // The truth as a frame: each pixel's first byte is its colour label, so
-    // expectedPixels() on it returns the truth of the pixels it picks.
-    truth_frame_ = hal::Frame(frame_.width_px, frame_.height_px);
-    for (size_t k = 0; k < truth_.size(); ++k)
-      truth_frame_.pixels[3 * k] = truth_[k];
-    lens_ = {lens_height_, 0.0, tilt_rad};
-  }
-
-  // The truth of the pixels picked from `believed`, of the frame last rendered.
-  std::vector<ColorEvidence> truthOf(const hal::Pose2D& believed, double spread_m = -1,
-                                     const ExpectedPixelParams& params = {}) {
-    std::vector<ColorEvidence> out;
-    expectedPixels(model_, believed, spread_m, camera_, lens_, truth_frame_.view(), params, out);
-    return out;
-  }
-  std::vector<ColorEvidence> pixelsOf(const hal::Pose2D& believed,
-                                      const ExpectedPixelParams& params = {}) {
-    std::vector<ColorEvidence> out;
-    expectedPixels(model_, believed, -1, camera_, lens_, frame_.view(), params, out);
-    return out;
-  }
-
-  const planning::WorldModel& model() const { return model_; }
-  const world::World& world() const { return world_; }
-  sim::Renderer& renderer() { return *renderer_; }
-  hal::Frame& frame() { return frame_; }
-
- private:
-  world::World world_;
-  planning::WorldModel model_;
-  hal::CameraIntrinsics camera_;
-  double lens_height_ = 0.18;
-  std::unique_ptr<sim::Scene> scene_;
-  std::unique_ptr<sim::Renderer> renderer_;
-  std::unique_ptr<vision::LensRectifier> rectifier_;
-  sim::RenderedView view_;
-  hal::Frame frame_;
-  std::vector<uint8_t> truth_;
-  hal::Frame truth_frame_;
-  hal::CameraPose lens_;
-};
 
 struct Tally {
   size_t right = 0;
@@ -135,7 +62,7 @@ std::vector<hal::Pose2D> labViews() {
 }
 
 TEST(ExpectedPixels, FromTheTruePoseThePixelsShowTheirColour) {
-  Rendered lab("lab.textproto");
+  testing::RenderedWorld lab("lab.textproto");
   Tally tally;
   int colours_seen = 0;
   for (const hal::Pose2D& pose : labViews()) {
@@ -151,7 +78,7 @@ TEST(ExpectedPixels, FromTheTruePoseThePixelsShowTheirColour) {
 }
 
 TEST(ExpectedPixels, InTheCorridorToo) {
-  Rendered corridor("corridor1.textproto");
+  testing::RenderedWorld corridor("corridor1.textproto");
   Tally tally;
   for (const hal::Pose2D& pose : {hal::Pose2D{-3.5, 0.0, 0.0}, hal::Pose2D{0.0, 0.3, 0.2},
                                   hal::Pose2D{2.0, -0.3, std::numbers::pi}}) {
@@ -164,7 +91,7 @@ TEST(ExpectedPixels, InTheCorridorToo) {
 }
 
 TEST(ExpectedPixels, FromAPoseOffByFiveCentimetresAndThreeDegreesStillRight) {
-  Rendered lab("lab.textproto");
+  testing::RenderedWorld lab("lab.textproto");
   Tally tally;
   int k = 0;
   for (const hal::Pose2D& pose : labViews()) {
@@ -190,7 +117,7 @@ TEST(ExpectedPixels, FromAPoseOffByFiveCentimetresAndThreeDegreesStillRight) {
 }
 
 TEST(ExpectedPixels, NothingWhileThePoseIsTooUncertain) {
-  Rendered lab("lab.textproto");
+  testing::RenderedWorld lab("lab.textproto");
   const hal::Pose2D pose{0.0, 0.0, 0.3};
   lab.render(pose);
   const ExpectedPixelParams params;
@@ -206,7 +133,7 @@ TEST(ExpectedPixels, NothingWhileThePoseIsTooUncertain) {
 }
 
 TEST(ExpectedPixels, TheSubsampleKeepsToItsBoundAndTheObjectsAreCounted) {
-  Rendered lab("lab.textproto");
+  testing::RenderedWorld lab("lab.textproto");
   const hal::Pose2D pose{0.0, 0.0, 0.3};
   lab.render(pose);
   ExpectedPixelParams params;
@@ -219,8 +146,8 @@ TEST(ExpectedPixels, TheSubsampleKeepsToItsBoundAndTheObjectsAreCounted) {
 
 // Both robots stand in the yellow goal: from the field they hide most of it.
 TEST(ExpectedPixels, RobotsBeforeTheGoalHideIt) {
-  Rendered blocked("configs/robots_block_yellow_goal.textproto");
-  Rendered open("lab.textproto");
+  testing::RenderedWorld blocked("configs/robots_block_yellow_goal.textproto");
+  testing::RenderedWorld open("lab.textproto");
   const int yellow = [&] {
     const auto& c = blocked.model().colors;
     return static_cast<int>(std::find(c.begin(), c.end(), "yellow") - c.begin());
