@@ -16,8 +16,9 @@ LeggedRobotHal::LeggedRobotHal(Scene scene, const world::World& world,
                                const LeggedRobotSetup& setup)
     : scene_(std::move(scene)),
       renderer_(scene_, setup.camera),
+      schedule_(world),
       robot_(scene_, simRobotParams(world), setup.start, setup.lens_height_m, setup.seed * 3 + 1),
-      camera_(renderer_, robot_, clock_, setup.seed * 3 + 2) {}
+      camera_(renderer_, robot_, clock_, setup.seed * 3 + 2, &schedule_) {}
 
 void LeggedRobotHal::endCycle(double period_s) {
   clock_.advanceUs(static_cast<int64_t>(period_s * 1e6));

@@ -4,7 +4,8 @@
 //
 // What only the simulator knows (the true pose, the last frame's ground
 // truth) is here for the observers the simulator side attaches: traces and
-// scoring. The firmware sees the RobotHal part alone.
+// scoring. The firmware sees the RobotHal part alone. The world's lighting
+// schedule relights every frame at the clock's time (lighting_schedule.hpp).
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,7 @@
 
 #include "base/expected.hpp"
 #include "hal/robot.hpp"
+#include "sim/lighting_schedule.hpp"
 #include "sim/renderer.hpp"
 #include "sim/scene.hpp"
 #include "sim/sim_robot.hpp"
@@ -45,6 +47,9 @@ class LeggedRobotHal final : public hal::RobotHal {
   const SimRobot& robot() const { return robot_; }
   SimCamera& simCamera() { return camera_; }
   const RenderedView& lastView() const { return camera_.lastView(); }
+  const LightingSchedule& lightingSchedule() const { return schedule_; }
+  // The factors the last frame was rendered under (all 1 before the first).
+  const LightingState& lighting() const { return renderer_.lighting(); }
 
  private:
   LeggedRobotHal(Scene scene, const world::World& world, const LeggedRobotSetup& setup);
@@ -52,6 +57,7 @@ class LeggedRobotHal final : public hal::RobotHal {
   Scene scene_;  // the robot walks into its solids; declared before what uses it
   Renderer renderer_;
   hal::ManualClock clock_;
+  LightingSchedule schedule_;
   SimRobot robot_;
   SimCamera camera_;
 };

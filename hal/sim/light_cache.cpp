@@ -25,7 +25,11 @@ float SpecularLobe::operator()(float c) const {
 }
 
 SolidLightCache::SolidLightCache(const Scene& scene, float cell_m, float min_side_m)
-    : cell_m_(cell_m), inv_cell_(1.0F / cell_m), faces_(scene.solids.size()) {
+    : cell_m_(cell_m),
+      inv_cell_(1.0F / cell_m),
+      faces_(scene.solids.size()),
+      lamps_(scene.lamps),
+      ambient_(scene.ambient) {
   for (size_t s = 0; s < scene.solids.size(); ++s) {
     const Solid& solid = scene.solids[s];
     if (solid.shape != Shape::kBox) continue;
@@ -43,8 +47,9 @@ SolidLightCache::SolidLightCache(const Scene& scene, float cell_m, float min_sid
             static_cast<int>(std::ceil(2.0F * solid.half[static_cast<size_t>(a)] * inv_cell_)) + 1;
         f.nv =
             static_cast<int>(std::ceil(2.0F * solid.half[static_cast<size_t>(b)] * inv_cell_)) + 1;
-        f.e.assign(static_cast<size_t>(f.nu) * static_cast<size_t>(f.nv),
-                   std::numeric_limits<float>::quiet_NaN());
+        const size_t nodes = static_cast<size_t>(f.nu) * static_cast<size_t>(f.nv);
+        f.e.assign(nodes, std::numeric_limits<float>::quiet_NaN());
+        f.parts.assign(nodes * lamps_.size(), 0.0F);
       }
     }
   }
@@ -84,19 +89,43 @@ float SolidLightCache::at(const Scene& scene, int index, Vec3 p, Vec3 n, int sam
   const float tu = fu - static_cast<float>(u0);
   const float tv = fv - static_cast<float>(v0);
   const auto node = [&](int u, int v) {
-    float& e = f.e[static_cast<size_t>(v) * static_cast<size_t>(f.nu) + static_cast<size_t>(u)];
+    const size_t k = static_cast<size_t>(v) * static_cast<size_t>(f.nu) + static_cast<size_t>(u);
+    float& e = f.e[k];
     if (std::isnan(e)) {
       float c[3] = {local[0], local[1], local[2]};
       c[a] = static_cast<float>(u) * cell_m_ - s.half[static_cast<size_t>(a)];
       c[b] = static_cast<float>(v) * cell_m_ - s.half[static_cast<size_t>(b)];
       const Vec3 w{s.center[0] + s.cos_yaw * c[0] - s.sin_yaw * c[1],
                    s.center[1] + s.sin_yaw * c[0] + s.cos_yaw * c[1], s.center[2] + c[2]};
-      e = irradiance(scene, w, n, samples);
+      float* parts = f.parts.data() + k * lamps_.size();
+      for (size_t l = 0; l < lamps_.size(); ++l)
+        parts[l] = lampIrradiance(lamps_[l], w, n, samples);
+      e = combine(parts);
     }
     return e;
   };
   return (node(u0, v0) * (1 - tu) + node(u0 + 1, v0) * tu) * (1 - tv) +
          (node(u0, v0 + 1) * (1 - tu) + node(u0 + 1, v0 + 1) * tu) * tv;
+}
+
+float SolidLightCache::combine(const float* parts) const {
+  // In the lamps' order from the ambient light, as irradiance() sums: all
+  // factors 1 give its value exactly.
+  float e = ambient_ * lighting_.ambient;
+  for (size_t l = 0; l < lamps_.size(); ++l)
+    e += lighting_.lamp(l) * parts[l];
+  return e;
+}
+
+void SolidLightCache::relight(const LightingState& lighting) {
+  lighting_ = lighting;
+  for (std::vector<Face>& faces : faces_) {
+    for (Face& f : faces) {
+      for (size_t k = 0; k < f.e.size(); ++k) {
+        if (!std::isnan(f.e[k])) f.e[k] = combine(f.parts.data() + k * lamps_.size());
+      }
+    }
+  }
 }
 
 }  // namespace autochroma::sim

@@ -83,16 +83,21 @@ float specularHighlight(const Scene& scene, const Material& m, const SpecularLob
 }
 
 FloorLightMap::FloorLightMap(const Scene& scene, float cell_m)
-    : x0_(scene.room_x_min), y0_(scene.room_y_min), inv_cell_(1.0F / cell_m) {
+    : x0_(scene.room_x_min),
+      y0_(scene.room_y_min),
+      inv_cell_(1.0F / cell_m),
+      ambient_(scene.ambient) {
   nx_ = static_cast<int>(std::ceil((scene.room_x_max - scene.room_x_min) * inv_cell_)) + 1;
   ny_ = static_cast<int>(std::ceil((scene.room_y_max - scene.room_y_min) * inv_cell_)) + 1;
-  e_.assign(static_cast<size_t>(nx_) * static_cast<size_t>(ny_), scene.ambient);
+  const size_t cells = static_cast<size_t>(nx_) * static_cast<size_t>(ny_);
+  lamp_e_.assign(cells * scene.lamps.size(), 0.0F);
   constexpr int kTubeSamples = 16;  // soft tube shadows
   const Vec3 up{0, 0, 1};
   for (int j = 0; j < ny_; ++j) {
     for (int i = 0; i < nx_; ++i) {
       const Vec3 p{x0_ + static_cast<float>(i) * cell_m, y0_ + static_cast<float>(j) * cell_m, 0};
-      float e = scene.ambient;
+      const size_t cell =
+          static_cast<size_t>(j) * static_cast<size_t>(nx_) + static_cast<size_t>(i);
       // Under an object standing on the floor no lamp reaches; a shadow ray
       // from inside it would not see it.
       bool under = false;
@@ -102,11 +107,9 @@ FloorLightMap::FloorLightMap(const Scene& scene, float cell_m)
         under = under || (solid.aabb_min[2] <= 0.01F &&
                           intersect(solid, {p.x, p.y, -1.0F}, hitless, 1e-4F, 2.0F, hit));
       }
-      if (under) {
-        e_[static_cast<size_t>(j) * static_cast<size_t>(nx_) + static_cast<size_t>(i)] = e;
-        continue;
-      }
-      for (const Lamp& lamp : scene.lamps) {
+      if (under) continue;
+      for (size_t l = 0; l < scene.lamps.size(); ++l) {
+        const Lamp& lamp = scene.lamps[l];
         const int k = lamp.half_length > 0 ? kTubeSamples : 1;
         float sum = 0;
         for (int s = 0; s < k; ++s) {
@@ -114,10 +117,24 @@ FloorLightMap::FloorLightMap(const Scene& scene, float cell_m)
           if (lamp.casts_shadows && occluded(scene.solids, p, q)) continue;
           sum += pointIrradiance(q, lamp.intensity, lamp.falloff_m, p, up);
         }
-        e += sum / static_cast<float>(k);
+        lamp_e_[l * cells + cell] = sum / static_cast<float>(k);
       }
-      e_[static_cast<size_t>(j) * static_cast<size_t>(nx_) + static_cast<size_t>(i)] = e;
     }
+  }
+  relight({});
+}
+
+void FloorLightMap::relight(const LightingState& lighting) {
+  const size_t cells = static_cast<size_t>(nx_) * static_cast<size_t>(ny_);
+  // Lamp by lamp, each cell adding in the lamps' order: the sum the map
+  // was first made with, so all factors 1 reproduce it exactly.
+  e_.assign(cells, ambient_ * lighting.ambient);
+  const size_t lamps = cells > 0 ? lamp_e_.size() / cells : 0;
+  for (size_t l = 0; l < lamps; ++l) {
+    const float f = lighting.lamp(l);
+    const float* grid = lamp_e_.data() + l * cells;
+    for (size_t k = 0; k < cells; ++k)
+      e_[k] += f * grid[k];
   }
 }
 

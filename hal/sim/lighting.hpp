@@ -7,13 +7,16 @@
 //
 // The floor's irradiance, with the shadows objects cast, does not depend on the
 // camera, so it is computed once per world into a grid (FloorLightMap) that the
-// renderer reads with bilinear interpolation. Objects are lit per pixel without
-// shadows: they are small, and their own shading carries the highlights and
-// dark sides that make colour learning hard.
+// renderer reads with bilinear interpolation. It is linear in the lamps'
+// intensities, so the map keeps one grid per lamp and a lighting state
+// (lighting_state.hpp) re-weights them into the grid the renderer reads. Objects are lit per pixel
+// without shadows: they are small, and their own shading carries the highlights and dark sides that
+// make colour learning hard.
 #pragma once
 
 #include <vector>
 
+#include "sim/lighting_state.hpp"
 #include "sim/ray.hpp"
 #include "sim/scene.hpp"
 
@@ -38,17 +41,24 @@ class FloorLightMap {
  public:
   FloorLightMap() = default;
   // Irradiance of the floor over the room, every cell_m, with shadows of the
-  // solids from the lamps that cast them.
+  // solids from the lamps that cast them, under the scene's own light.
   FloorLightMap(const Scene& scene, float cell_m);
 
   float at(float x, float y) const;
   int width() const { return nx_; }
   int height() const { return ny_; }
 
+  // The map under `lighting`, relative to the scene it was built from:
+  // ambient * lighting.ambient + sum_i lighting.lamp(i) * E_i. All factors 1
+  // give the scene's own map, bit for bit.
+  void relight(const LightingState& lighting);
+
  private:
   float x0_ = 0, y0_ = 0, inv_cell_ = 1;
   int nx_ = 0, ny_ = 0;
-  std::vector<float> e_;
+  float ambient_ = 0;
+  std::vector<float> lamp_e_;  // per lamp a grid of its irradiance, lamp-major
+  std::vector<float> e_;       // the sum under the lighting in force
 };
 
 }  // namespace autochroma::sim

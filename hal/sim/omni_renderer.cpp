@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <utility>
 
 #include "sim/pixel_encoding.hpp"
 #include "sim/ray.hpp"
@@ -82,10 +83,21 @@ OmniRenderer::OmniRenderer(const Scene& scene, const hal::OmniIntrinsics& omni,
       }
     }
   }
+  lighting_.lamps.assign(scene_.lamps.size(), 1.0F);
   near_.resize(scene_.solids.size());
   order_.resize(scene_.solids.size());
   spans_.resize(scene_.solids.size());
   sector_begin_.resize(kSectors + 1);
+}
+
+void OmniRenderer::setLighting(const LightingState& lighting) {
+  LightingState next;
+  next.lamps = lighting.lamps;
+  next.lamps.resize(scene_.lamps.size(), 1.0F);
+  next.ambient = lighting.ambient;
+  if (next == lighting_) return;
+  shader_.relight(scene_, next);
+  lighting_ = std::move(next);
 }
 
 void OmniRenderer::cull(float ox, float oy, float yaw) {
@@ -226,8 +238,9 @@ void OmniRenderer::render(const hal::Pose2D& robot, base::Random& noise_rng, Omn
 }
 
 SimOmniCamera::SimOmniCamera(OmniRenderer& renderer, const WheeledRobot& robot,
-                             const hal::Clock& clock, uint64_t seed)
-    : renderer_(renderer), robot_(robot), clock_(clock), noise_(seed) {}
+                             const hal::Clock& clock, uint64_t seed,
+                             const LightingSchedule* schedule)
+    : renderer_(renderer), robot_(robot), clock_(clock), noise_(seed), schedule_(schedule) {}
 
 std::optional<hal::Frame> SimOmniCamera::grab() {
   if (failed_) return std::nullopt;
@@ -239,6 +252,9 @@ std::optional<hal::Frame> SimOmniCamera::grab() {
   next_us_ = started_ ? next_us_ + period_us : now + period_us;
   if (next_us_ <= now) next_us_ = now + period_us;  // frames missed are skipped, not queued
   started_ = true;
+  if (schedule_ != nullptr && !schedule_->empty()) {
+    renderer_.setLighting(schedule_->at(static_cast<double>(now) * 1e-6));
+  }
   renderer_.render(robot_.truePose(), noise_, view_);
   view_.frame.timestamp_us = now;
   view_.frame.sequence = sequence_++;

@@ -8,10 +8,11 @@
 // Shading is the pinhole renderer's, from the same code (surface_shading.hpp,
 // pixel_encoding.hpp): ambient, lamps with falloff, the floor's light map
 // with shadows, walls' cached irradiance, Phong highlights, textures (PALETTE
-// too), exposure, sensor noise, YCbCr.
-// No vignetting. The robot's own top fills the centre: a P2DX-red plate (a
-// disc of the body's radius at its height) with the camera's dark post in the
-// middle.
+// too), exposure, sensor noise, YCbCr, and the relighting when the light
+// changes (setLighting). No vignetting, and no illuminant colour: the world
+// checks refuse a wheeled world's lighting schedule that changes the colour. The robot's own top
+// fills the centre: a P2DX-red plate (a disc of the body's radius at its height) with the camera's
+// dark post in the middle.
 //
 // Every pixel comes with its ground truth (OmniClass): free floor, obstacle
 // (anything that is not floor: walls, solids, the room), the robot's body, or
@@ -36,6 +37,8 @@
 #include "hal/frame.hpp"
 #include "hal/omni_camera.hpp"
 #include "hal/pose.hpp"
+#include "sim/lighting_schedule.hpp"
+#include "sim/lighting_state.hpp"
 #include "sim/scene.hpp"
 #include "sim/surface_shading.hpp"
 #include "sim/wheeled_robot.hpp"
@@ -86,6 +89,11 @@ class OmniRenderer {
   // Renders the view of a robot at `robot`; `noise` supplies the sensor noise.
   void render(const hal::Pose2D& robot, base::Random& noise, OmniView& out);
 
+  // Frames from now on are rendered under `lighting`'s lamp and ambient
+  // factors, relative to the scene's own light (Renderer::setLighting);
+  // its illuminant is ignored.
+  void setLighting(const LightingState& lighting);
+
   // Where a floor point (robot frame) appears.
   OmniPixel projectGround(double x_robot_m, double y_robot_m) const {
     return sim::projectGround(omni_, x_robot_m, y_robot_m);
@@ -109,6 +117,7 @@ class OmniRenderer {
   hal::OmniIntrinsics omni_;
   OmniBody body_;
   SurfaceShader shader_;
+  LightingState lighting_;
   std::vector<Ray> rays_;
   // This frame's culling: per solid its nearest horizontal distance, and per
   // sector the solids covering it, nearest first (begin/end into items).
@@ -122,11 +131,12 @@ class OmniRenderer {
 
 // hal::OmniCamera over the renderer, on the wheeled robot's true pose. A frame
 // is ready every 1 / frame_rate_hz of the clock (the first grab always has
-// one), stamped with the clock and numbered.
+// one), stamped with the clock and numbered. With a lighting schedule, each
+// frame is rendered under the light in force at the clock's time.
 class SimOmniCamera final : public hal::OmniCamera {
  public:
   SimOmniCamera(OmniRenderer& renderer, const WheeledRobot& robot, const hal::Clock& clock,
-                uint64_t seed);
+                uint64_t seed, const LightingSchedule* schedule = nullptr);
 
   hal::OmniIntrinsics intrinsics() const override { return renderer_.intrinsics(); }
   std::optional<hal::Frame> grab() override;
@@ -141,6 +151,7 @@ class SimOmniCamera final : public hal::OmniCamera {
   const WheeledRobot& robot_;
   const hal::Clock& clock_;
   base::Random noise_;
+  const LightingSchedule* schedule_;
   OmniView view_;
   uint32_t sequence_ = 0;
   int64_t next_us_ = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "hal/lens_distortion.hpp"
 
@@ -21,7 +22,7 @@ Renderer::Renderer(const Scene& scene, const hal::CameraIntrinsics& camera, floa
   rays_.resize(n);
   pinhole_x_.resize(n);
   pinhole_y_.resize(n);
-  shading_.resize(n);
+  lens_.resize(n);
   row_y0_.assign(static_cast<size_t>(h), 1e9F);
   row_y1_.assign(static_cast<size_t>(h), -1e9F);
   const float corner2 = cx_ * cx_ + cy_ * cy_;
@@ -54,12 +55,41 @@ Renderer::Renderer(const Scene& scene, const hal::CameraIntrinsics& camera, floa
       const auto dy = static_cast<float>(py) - cy_;
       const float r2 = (dx * dx + dy * dy) / corner2;
       for (size_t c = 0; c < 3; ++c)
-        shading_[i][c] = (1.0F - (1.0F - model.corner_illumination[c]) * r2) * model.illuminant[c];
+        lens_[i][c] = 1.0F - (1.0F - model.corner_illumination[c]) * r2;
     }
   }
+  own_illuminant_ = model.illuminant;
+  lighting_.lamps.assign(scene_.lamps.size(), 1.0F);
+  fillShading();
   boxes_.resize(scene_.solids.size());
   row_solids_.reserve(scene_.solids.size());
   light_.resize(3 * n);
+}
+
+void Renderer::fillShading() {
+  const std::array<float, 3>& illuminant = scene_.camera.illuminant;
+  shading_.resize(lens_.size());
+  for (size_t i = 0; i < lens_.size(); ++i) {
+    for (size_t c = 0; c < 3; ++c)
+      shading_[i][c] = lens_[i][c] * illuminant[c];
+  }
+}
+
+void Renderer::setLighting(const LightingState& lighting) {
+  // One factor per lamp of the scene, so that states that mean the same
+  // compare equal.
+  LightingState next = lighting;
+  next.lamps.resize(scene_.lamps.size(), 1.0F);
+  if (next == lighting_) return;
+  if (next.lamps != lighting_.lamps || next.ambient != lighting_.ambient) {
+    shader_.relight(scene_, next);
+  }
+  if (next.illuminant != lighting_.illuminant) {
+    for (size_t c = 0; c < 3; ++c)
+      scene_.camera.illuminant[c] = own_illuminant_[c] * next.illuminant[c];
+    fillShading();
+  }
+  lighting_ = std::move(next);
 }
 
 MotionStreak Renderer::streakBetween(const ViewPose& before, const ViewPose& after,

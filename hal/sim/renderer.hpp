@@ -14,6 +14,12 @@
 // caller's generator. Speed (bench/sim_bench.cpp): the floor's lighting is a
 // precomputed map, and each frame culls the solids to their bounding boxes in
 // the pinhole image, so a pixel tests only the few objects that can cover it.
+//
+// The light can change between frames (setLighting, a world's lighting
+// schedule): the precomputed light is kept per lamp and re-weighted, and the
+// light's colour is folded into the per-pixel lens shading table again, so a
+// change costs a pass over those tables and frames under a steady light cost
+// what they did before.
 #pragma once
 
 #include <array>
@@ -23,6 +29,7 @@
 #include "base/random.hpp"
 #include "hal/camera.hpp"
 #include "hal/frame.hpp"
+#include "sim/lighting_state.hpp"
 #include "sim/scene.hpp"
 #include "sim/sensor_stage.hpp"
 #include "sim/surface_shading.hpp"
@@ -59,6 +66,15 @@ class Renderer {
   // in pixels at the image's centre. None without motion blur.
   MotionStreak streakBetween(const ViewPose& before, const ViewPose& after, double dt_s) const;
 
+  // Frames from now on are rendered under `lighting`, relative to the
+  // scene's own light (the one the renderer was built with): lamp
+  // intensities, ambient light and the illuminant's colour. All factors 1
+  // render exactly what a fresh renderer does; a state equal to the one in
+  // force costs nothing.
+  void setLighting(const LightingState& lighting);
+  const LightingState& lighting() const { return lighting_; }
+
+  // The scene under the lighting in force.
   const Scene& scene() const { return scene_; }
   const hal::CameraIntrinsics& camera() const { return camera_; }
 
@@ -67,6 +83,7 @@ class Renderer {
     float x0, y0, x1, y1;  // in pinhole pixels, inclusive-exclusive
   };
   void cull(const Vec3& origin, const Vec3& f, const Vec3& l, const Vec3& u);
+  void fillShading();
 
   Scene scene_;  // a copy: small, and the renderer outlives whatever built it
   hal::CameraIntrinsics camera_;
@@ -75,8 +92,11 @@ class Renderer {
   std::vector<Vec3> rays_;                     // camera-frame ray per pixel (forward, left, up)
   std::vector<float> pinhole_x_, pinhole_y_;   // where each pixel's ray meets the pinhole image
   std::vector<float> row_y0_, row_y1_;         // each row's extent in pinhole y
+  std::vector<std::array<float, 3>> lens_;     // lens shading per pixel
   std::vector<std::array<float, 3>> shading_;  // lens shading times illuminant, per pixel
-  std::vector<PixelBox> boxes_;                // per solid, this frame
+  std::array<float, 3> own_illuminant_{};      // the world's
+  LightingState lighting_;
+  std::vector<PixelBox> boxes_;  // per solid, this frame
   std::vector<uint8_t> row_solids_;
   std::vector<float> light_, blurred_;  // linear RGB on the sensor, 3 per pixel
 };

@@ -151,8 +151,8 @@ ViewPose SimRobot::lens() const {
 }
 
 SimCamera::SimCamera(Renderer& renderer, const SimRobot& robot, const hal::Clock& clock,
-                     uint64_t seed)
-    : renderer_(renderer), robot_(robot), clock_(clock), noise_(seed) {}
+                     uint64_t seed, const LightingSchedule* schedule)
+    : renderer_(renderer), robot_(robot), clock_(clock), noise_(seed), schedule_(schedule) {}
 
 std::optional<hal::Frame> SimCamera::grab(hal::CameraStatus* status) {
   if (failure_ != hal::CameraStatus::kOk) {
@@ -166,6 +166,9 @@ std::optional<hal::Frame> SimCamera::grab(hal::CameraStatus* status) {
       has_last_
           ? renderer_.streakBetween(last_lens_, lens, static_cast<double>(now_us - last_us_) * 1e-6)
           : MotionStreak{};
+  if (schedule_ != nullptr && !schedule_->empty()) {
+    renderer_.setLighting(schedule_->at(static_cast<double>(now_us) * 1e-6));
+  }
   renderer_.render(lens, noise_, view_, streak);
   last_lens_ = lens;
   last_us_ = now_us;

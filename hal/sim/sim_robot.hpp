@@ -18,6 +18,7 @@
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
 #include "hal/joints.hpp"
+#include "sim/lighting_schedule.hpp"
 #include "sim/renderer.hpp"
 #include "sim/scene.hpp"
 #include "world.pb.h"
@@ -95,9 +96,12 @@ class SimRobot final : public hal::Locomotion {
   bool stalled_ = false;
 };
 
+// The camera over the renderer. With a lighting schedule, each frame is
+// rendered under the light in force at the clock's time.
 class SimCamera final : public hal::Camera {
  public:
-  SimCamera(Renderer& renderer, const SimRobot& robot, const hal::Clock& clock, uint64_t seed);
+  SimCamera(Renderer& renderer, const SimRobot& robot, const hal::Clock& clock, uint64_t seed,
+            const LightingSchedule* schedule = nullptr);
 
   hal::CameraIntrinsics intrinsics() const override { return renderer_.camera(); }
   std::optional<hal::Frame> grab(hal::CameraStatus* status = nullptr) override;
@@ -113,6 +117,7 @@ class SimCamera final : public hal::Camera {
   const SimRobot& robot_;
   const hal::Clock& clock_;
   base::Random noise_;
+  const LightingSchedule* schedule_;
   RenderedView view_;
   // The lens at the last frame, for the motion blur of the next.
   ViewPose last_lens_;

@@ -19,10 +19,21 @@ uint8_t floorPatchAt(const Scene& scene, float x, float y) {
 }
 
 SurfaceShader::SurfaceShader(const Scene& scene, float light_map_cell_m)
-    : floor_light_(scene, light_map_cell_m), solid_light_(scene) {
+    : floor_light_(scene, light_map_cell_m), solid_light_(scene), own_ambient_(scene.ambient) {
   lobes_.reserve(scene.materials.size());
   for (const Material& m : scene.materials)
     lobes_.emplace_back(m.specular > 0 ? SpecularLobe(m.shininess) : SpecularLobe());
+  own_intensity_.reserve(scene.lamps.size());
+  for (const Lamp& lamp : scene.lamps)
+    own_intensity_.push_back(lamp.intensity);
+}
+
+void SurfaceShader::relight(Scene& scene, const LightingState& lighting) {
+  for (size_t i = 0; i < scene.lamps.size() && i < own_intensity_.size(); ++i)
+    scene.lamps[i].intensity = own_intensity_[i] * lighting.lamp(i);
+  scene.ambient = own_ambient_ * lighting.ambient;
+  floor_light_.relight(lighting);
+  solid_light_.relight(lighting);
 }
 
 SurfacePoint SurfaceShader::shade(const Scene& scene, const RayEnd& end, Vec3 p) {

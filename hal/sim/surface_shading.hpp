@@ -4,6 +4,7 @@
 // close a ray with the room and the floor here, and shade the point it ends
 // on here: ambient, lamps with falloff, the floor's light map with shadows,
 // walls' cached irradiance, textures (PALETTE too) and Phong highlights.
+// Both relight here too, when the light changes (lighting_state.hpp).
 #pragma once
 
 #include <array>
@@ -12,6 +13,7 @@
 
 #include "sim/light_cache.hpp"
 #include "sim/lighting.hpp"
+#include "sim/lighting_state.hpp"
 #include "sim/ray.hpp"
 #include "sim/scene.hpp"
 
@@ -80,7 +82,16 @@ struct SurfacePoint {
 // this may be moved.
 class SurfaceShader {
  public:
+  // Under `scene`'s light, which is the world's own: the factors of relight
+  // are relative to it.
   SurfaceShader(const Scene& scene, float light_map_cell_m);
+
+  // Puts `scene` (the one this was built from: the renderer's copy) under
+  // `lighting`: its lamps' intensities and ambient light become the world's
+  // times the factors, which is what the objects' per-pixel light and the
+  // highlights read, and the floor's map and the walls' cache re-weight
+  // their per-lamp light to match. The illuminant is the renderer's.
+  void relight(Scene& scene, const LightingState& lighting);
 
   // The surface `end` reaches, at p = o + end.t d.
   SurfacePoint shade(const Scene& scene, const RayEnd& end, Vec3 p);
@@ -92,7 +103,9 @@ class SurfaceShader {
  private:
   FloorLightMap floor_light_;
   SolidLightCache solid_light_;
-  std::vector<SpecularLobe> lobes_;  // per material
+  std::vector<SpecularLobe> lobes_;   // per material
+  std::vector<float> own_intensity_;  // per lamp, the world's
+  float own_ambient_ = 0.0F;
 };
 
 }  // namespace autochroma::sim

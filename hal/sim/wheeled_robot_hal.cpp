@@ -25,9 +25,10 @@ WheeledRobotHal::WheeledRobotHal(Scene scene, const world::World& world,
     : scene_(std::move(scene)),
       wheeled_(sim::wheeledParams(world)),
       laser_params_(sim::laserParams(world)),
+      schedule_(world),
       robot_(scene_, wheeled_, startOf(world), setup.seed * 7919 + 1),
       renderer_(scene_, setup.omni, omniBody(wheeled_)),
-      camera_(renderer_, robot_, clock_, setup.seed * 104729 + 2),
+      camera_(renderer_, robot_, clock_, setup.seed * 104729 + 2, &schedule_),
       laser_(scene_, laser_params_, robot_, clock_, setup.seed * 1299709 + 3) {}
 
 void WheeledRobotHal::endCycle(double period_s) {

@@ -4,7 +4,8 @@
 //
 // The simulator's side (true pose, each omni frame's ground truth, the time
 // the body spent blocked) is here for the observers that judge a run; the
-// firmware sees the RobotHal part alone.
+// firmware sees the RobotHal part alone. The world's lighting schedule
+// relights every frame at the clock's time (lamps and ambient light).
 #pragma once
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include "base/expected.hpp"
 #include "hal/robot.hpp"
 #include "sim/laser_scanner.hpp"
+#include "sim/lighting_schedule.hpp"
 #include "sim/omni_renderer.hpp"
 #include "sim/scene.hpp"
 #include "sim/wheeled_robot.hpp"
@@ -43,6 +45,7 @@ class WheeledRobotHal final : public hal::RobotHal {
   const WheeledParams& wheeledParams() const { return wheeled_; }
   const LaserParams& laserParams() const { return laser_params_; }
   const SimOmniCamera& omni() const { return camera_; }
+  const LightingSchedule& lightingSchedule() const { return schedule_; }
   // Simulated seconds the body was blocked while the wheels turned.
   double stalledSeconds() const { return stalled_s_; }
 
@@ -53,6 +56,7 @@ class WheeledRobotHal final : public hal::RobotHal {
   WheeledParams wheeled_;
   LaserParams laser_params_;
   hal::ManualClock clock_;
+  LightingSchedule schedule_;
   WheeledRobot robot_;
   OmniRenderer renderer_;
   SimOmniCamera camera_;
