@@ -5,6 +5,7 @@
 
 #include "world/camera_checks.hpp"
 #include "world/geometry.hpp"
+#include "world/lighting_checks.hpp"
 
 namespace autochroma::planning::detail {
 namespace {
@@ -105,6 +106,7 @@ void checkSim(const world::World& w, const std::set<std::string>& labels, Check&
       return check.fail(field + ".position: outside the room");
     }
   }
+  checkLightingSchedule(w, check);
 }
 
 }  // namespace autochroma::planning::detail

@@ -6,6 +6,7 @@
 //   parse.hpp        text format -> world::World, syntax errors as file:line:column
 //   world_checks.hpp the world's semantic checks, naming the field and the object
 //   sim_checks.hpp   the sim section's checks (room, appearance, lamps, noise)
+//   lighting_checks.hpp the lighting schedule's checks (times, targets, order)
 //   wheeled_checks.hpp the wheeled robot's checks (omni camera, laser, route)
 //   configs.hpp      planning configurations applied to a base world
 //   conversion.hpp   what the robot is told: WorldModel, start pose, intrinsics
