@@ -1,7 +1,8 @@
 // The shipped worlds (worlds/*.textproto) and planning configurations
 // (worlds/configs/*.textproto): all of them load and are complete enough to
 // render and score; the lab holds the default field; lab-repainted swaps
-// yellow and white; long_first_move needs a long first move.
+// yellow and white; the lighting variants are their base with a schedule;
+// long_first_move needs a long first move.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include <numbers>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "base/atomic_file.hpp"
@@ -339,6 +341,29 @@ TEST(Worlds, RepaintedLabSwapsYellowAndWhite) {
     }
   }
   EXPECT_GE(swaps, 20);
+}
+
+// World files have no include, so lab-dusk and the others are copies of their
+// base: this keeps them from drifting apart.
+TEST(Worlds, LightingVariantsAreTheirBaseWithASchedule) {
+  const std::vector<std::pair<std::string, std::string>> variants = {
+      {"lab-lamp-off", "lab"},
+      {"lab-dusk", "lab"},
+      {"lab-warm", "lab"},
+      {"lab-dim-slight", "lab"},
+      {"corridor1-lamp-off", "corridor1"}};
+  for (const auto& [name, base] : variants) {
+    SCOPED_TRACE(name);
+    world::World variant = world(name);
+    EXPECT_GE(variant.sim().lighting_schedule_size(), 1);
+    for (const world::LightingEvent& e : variant.sim().lighting_schedule())
+      EXPECT_GE(e.at_s(), 100.0) << "after learning, which took 74 s (lab) and 108 s (corridor1)";
+    variant.mutable_sim()->clear_lighting_schedule();
+    variant.set_name(base);
+    EXPECT_EQ(variant.SerializeAsString(), world(base).SerializeAsString())
+        << "copy worlds/" << base << ".textproto into worlds/" << name
+        << ".textproto again, keeping its name and schedule";
+  }
 }
 
 // How far from the start the robot's first learning opportunity is: the
