@@ -60,3 +60,10 @@ add_dependencies(signal_stop_bench autochroma)
 add_executable(dynamixel_bench dynamixel_bench.cpp)
 target_link_libraries(dynamixel_bench PRIVATE autochroma_dynamixel_emulator autochroma_dynamixel
                       autochroma_hal_emulators benchmark::benchmark autochroma_options)
+
+# The map-health monitor per frame: its evidence (expectedPixels) and observe(),
+# beside frame_work_bench's figure for the rest of a frame (issue 27).
+add_executable(map_health_bench map_health_bench.cpp)
+target_compile_definitions(map_health_bench PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+target_link_libraries(map_health_bench PRIVATE autochroma_sim_run autochroma_candidate_tracking
+                      autochroma_learning benchmark::benchmark autochroma_options)

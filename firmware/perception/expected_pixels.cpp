@@ -19,7 +19,12 @@ struct Scratch {
   std::vector<std::vector<vision::Color3>> by_color;
   std::vector<int> objects;
   vision::LabelImage hidden;  // occluders.hpp's marks, read inside one box at a time
+  std::vector<planning::ExpectedView> views;  // of every region, this frame
+  // Of the world last seen: it does not change while the robot runs.
+  const planning::WorldModel* world = nullptr;
+  size_t world_regions = 0;
   std::vector<planning::CandidateRegion> floor_paint;
+  std::vector<planning::Obstacle> occluders;
 };
 
 Scratch& scratch() {
@@ -78,6 +83,20 @@ struct Seen {
   double error_m;
 };
 
+// Whether any standing object of another colour stands nearer than `r`:
+// only then can occluders.hpp hide anything of it (it looks again, exactly).
+bool mayBeHidden(const planning::CandidateRegion& r, const planning::ExpectedView& view,
+                 const planning::WorldModel& world, const Scratch& s) {
+  for (size_t k = 0; k < world.regions.size(); ++k) {
+    const planning::CandidateRegion& o = world.regions[k];
+    if (!o.on_floor && !o.face && o.color != r.color && s.views[k].visible &&
+        s.views[k].distance_m < view.distance_m) {
+      return true;
+    }
+  }
+  return false;
+}
+
 void objectPixels(const planning::CandidateRegion& r, const planning::ExpectedView& view,
                   const Seen& seen, Scratch& s, std::vector<vision::Color3>& out) {
   const ExpectedPixelParams& p = seen.params;
@@ -90,8 +109,10 @@ void objectPixels(const planning::CandidateRegion& r, const planning::ExpectedVi
   // What stands before it: marked in the scratch image, read inside the box.
   for (int y = box.y0; y < box.y1; ++y)
     std::fill(s.hidden.row(y) + box.x0, s.hidden.row(y) + box.x1, vision::kUnlabeled);
-  hideObjectsBefore(seen.world, r, view, seen.pose, seen.camera, seen.lens, p.occluder_margin_m,
-                    p.occluder_grow, s.hidden);
+  if (mayBeHidden(r, view, seen.world, s)) {
+    hideObjectsBefore(seen.world, r, view, seen.pose, seen.camera, seen.lens, p.occluder_margin_m,
+                      p.occluder_grow, s.hidden);
+  }
   const int stride = strideFor(box, p.max_pixels_per_color);
   for (int y = box.y0 + stride / 2; y < box.y1; y += stride) {
     for (int x = box.x0 + stride / 2; x < box.x1; x += stride) {
@@ -101,12 +122,11 @@ void objectPixels(const planning::CandidateRegion& r, const planning::ExpectedVi
 }
 
 void floorPixels(const planning::CandidateRegion& r, const planning::ExpectedView& view,
-                 const Seen& seen, const Scratch& s, std::span<const planning::Obstacle> occluders,
-                 std::vector<vision::Color3>& out) {
+                 const Seen& seen, const Scratch& s, std::vector<vision::Color3>& out) {
   const ExpectedPixelParams& p = seen.params;
   const planning::ImageBox box = planning::clippedBox(view, seen.camera);
   if (box.empty()) return;
-  const int stride = strideFor(box, p.max_pixels_per_color);
+  const int stride = strideFor(box, std::max<size_t>(p.max_floor_probes, 1));
   const double reach2 = p.max_distance_m * p.max_distance_m;
   for (int y = box.y0 + stride / 2; y < box.y1; y += stride) {
     for (int x = box.x0 + stride / 2; x < box.x1; x += stride) {
@@ -117,7 +137,7 @@ void floorPixels(const planning::CandidateRegion& r, const planning::ExpectedVie
               reach2) {
         continue;
       }
-      if (planning::showsFloorRegion(x, y, r, s.floor_paint, occluders, seen.pose, seen.camera,
+      if (planning::showsFloorRegion(x, y, r, s.floor_paint, s.occluders, seen.pose, seen.camera,
                                      seen.lens, p.floor_margin_m)) {
         push(seen.frame, x, y, out);
       }
@@ -144,22 +164,29 @@ void expectedPixels(const planning::WorldModel& world, const hal::Pose2D& pose,
     v.clear();
   s.objects.assign(colors, 0);
   s.hidden.resize(camera.width_px, camera.height_px);
-  s.floor_paint = world.markings;
-  for (const planning::CandidateRegion& r : world.regions) {
-    if (r.on_floor) s.floor_paint.push_back(r);
+  if (s.world != &world || s.world_regions != world.regions.size()) {
+    s.world = &world;
+    s.world_regions = world.regions.size();
+    s.floor_paint = world.markings;
+    for (const planning::CandidateRegion& r : world.regions) {
+      if (r.on_floor) s.floor_paint.push_back(r);
+    }
+    s.occluders = planning::occludersOf(world);
   }
-  const std::vector<planning::Obstacle> occluders = planning::occludersOf(world);
+  s.views.clear();
+  for (const planning::CandidateRegion& r : world.regions)
+    s.views.push_back(planning::expectedView(r, pose, camera, lens));
   const Seen seen{
       world, pose, camera, lens, frame, params, std::max(pose_spread_m, params.pose_error_m)};
 
-  for (const planning::CandidateRegion& r : world.regions) {
-    if (r.color < 0 || static_cast<size_t>(r.color) >= colors) continue;
-    const planning::ExpectedView view = planning::expectedView(r, pose, camera, lens);
-    if (!view.visible) continue;
+  for (size_t k = 0; k < world.regions.size(); ++k) {
+    const planning::CandidateRegion& r = world.regions[k];
+    const planning::ExpectedView& view = s.views[k];
+    if (!view.visible || r.color < 0 || static_cast<size_t>(r.color) >= colors) continue;
     std::vector<vision::Color3>& pixels = s.by_color[static_cast<size_t>(r.color)];
     const size_t before = pixels.size();
     if (r.on_floor) {
-      floorPixels(r, view, seen, s, occluders, pixels);
+      floorPixels(r, view, seen, s, pixels);
     } else {
       objectPixels(r, view, seen, s, pixels);
     }

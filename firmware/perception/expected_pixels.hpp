@@ -42,6 +42,12 @@ struct ExpectedPixelParams {
   double pose_error_rad = 0.025;
   double pose_error_m = 0.025;
   size_t max_pixels_per_color = 2000;  // a uniform subsample above this
+  // A floor is probed on a grid of at most about this many pixels: each
+  // probe runs planning::showsFloorRegion (a ray to the floor against every
+  // marking and obstacle, 0.35 us), and 2000 probes cost 0.6 ms a frame.
+  // 256 give corridor 1's floor about 170 pixels a frame (128 gave 87, too
+  // near min_frame_pixels) and the lab's carpet about 130.
+  size_t max_floor_probes = 256;
 };
 
 struct ColorEvidence {

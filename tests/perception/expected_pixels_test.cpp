@@ -73,7 +73,7 @@ TEST(ExpectedPixels, FromTheTruePoseThePixelsShowTheirColour) {
   }
   tally.print("lab, true pose", lab.model());
   EXPECT_GE(tally.share(), 0.98);
-  EXPECT_GT(tally.all, 20'000U);
+  EXPECT_GT(tally.all, 6'000U);
   EXPECT_GE(colours_seen, 40) << "two colours a view or more";
 }
 
@@ -87,7 +87,7 @@ TEST(ExpectedPixels, InTheCorridorToo) {
   }
   tally.print("corridor1, true pose", corridor.model());
   EXPECT_GE(tally.share(), 0.98);
-  EXPECT_GT(tally.all, 2500U);
+  EXPECT_GT(tally.all, 500U);
 }
 
 TEST(ExpectedPixels, FromAPoseOffByFiveCentimetresAndThreeDegreesStillRight) {
@@ -105,7 +105,7 @@ TEST(ExpectedPixels, FromAPoseOffByFiveCentimetresAndThreeDegreesStillRight) {
   }
   tally.print("lab, pose off 5 cm / 3 deg", lab.model());
   EXPECT_GE(tally.share(), 0.95);
-  EXPECT_GT(tally.all, 10'000U);
+  EXPECT_GT(tally.all, 6'000U);
   // Per colour too: the monitor judges each colour by its own pixels, and a
   // small object's box pushed off it would read as a broken colour. Without
   // the pose-error margin (shrink alone) the ball's were 0 of 182.
