@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 
 #include "base/expected.hpp"
 #include "hal/robot.hpp"
@@ -48,6 +49,10 @@ class LeggedRobotHal final : public hal::RobotHal {
   SimCamera& simCamera() { return camera_; }
   const RenderedView& lastView() const { return camera_.lastView(); }
   const LightingSchedule& lightingSchedule() const { return schedule_; }
+  // A schedule in place of the world's, from the next frame on: the lab's
+  // illumination experiment starts one when learning has ended, whenever
+  // that was (its times are still the clock's since the run began).
+  void setLightingSchedule(LightingSchedule schedule) { schedule_ = std::move(schedule); }
   // The factors the last frame was rendered under (all 1 before the first).
   const LightingState& lighting() const { return renderer_.lighting(); }
 

@@ -36,6 +36,11 @@ struct OperatingParams {
   bool auto_relearn = true;
   learning::MapHealthParams health;
   perception::ExpectedPixelParams evidence;
+  // The evidence is gathered every this many frames: the world model's
+  // geometry costs more than the rest of a 208x160 frame's work
+  // (bench/map_health_bench.cpp), and the monitor's windows do not depend
+  // on the rate (a window then spans about 0.8 s at 25 fps).
+  int evidence_every_frames = 3;
 };
 
 struct ColorLearningParams {

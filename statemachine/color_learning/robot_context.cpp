@@ -100,6 +100,8 @@ void RobotContext::onFrame(const hal::Frame& frame) {
 
 void RobotContext::watchMapHealth() {
   if (!monitoring_) return;
+  if (++frames_since_evidence_ < std::max(params_.operating.evidence_every_frames, 1)) return;
+  frames_since_evidence_ = 0;
   const double spread_m = params_.localize ? estimate_.spread_m : -1.0;
   perception::expectedPixels(world_, pose_, spread_m, camera_.intrinsics(), camera_.pose(),
                              frame_.view(), params_.operating.evidence, evidence_);
