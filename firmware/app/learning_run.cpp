@@ -72,6 +72,46 @@ class ObserverFanOut final : public hsm::Observer {
   hsm::Observer* second_;
 };
 
+// Turns the context's map-health figures into HealthChange calls: each
+// colour's state as it changes, each relearning as it begins.
+class HealthWatch {
+ public:
+  HealthWatch(const color_learning::RobotContext& ctx, const planning::WorldModel& world,
+              const std::function<void(const HealthChange&)>& sink)
+      : ctx_(ctx), world_(world), sink_(sink), states_(world.colors.size()) {}
+
+  void step(double now_s) {
+    if (!sink_) return;
+    const learning::MapHealthReport& report = ctx_.mapHealth();
+    for (size_t c = 0; c < report.colors.size() && c < states_.size(); ++c) {
+      const learning::ColorHealth& h = report.colors[c];
+      if (h.state == states_[c]) continue;
+      HealthChange change{now_s, world_.colors[c], states_[c], h.state, h.share, h.baseline_share};
+      states_[c] = h.state;
+      sink_(change);
+    }
+    if (ctx_.relearnCount() == relearns_) return;
+    relearns_ = ctx_.relearnCount();
+    const auto& r = ctx_.lastRelearning();
+    HealthChange change;
+    change.sim_time_s = now_s;
+    change.relearning = true;
+    change.global = r.global;
+    change.by_operator = r.by_operator;
+    change.retry = r.retry;
+    for (int c : r.colors)
+      change.color += (change.color.empty() ? "" : ", ") + world_.colors[static_cast<size_t>(c)];
+    sink_(change);
+  }
+
+ private:
+  const color_learning::RobotContext& ctx_;
+  const planning::WorldModel& world_;
+  const std::function<void(const HealthChange&)>& sink_;
+  std::vector<learning::ColorHealthState> states_;
+  int relearns_ = 0;
+};
+
 }  // namespace
 
 color_learning::ColorLearningParams learningParams(const world::World& world,
@@ -120,6 +160,7 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
   machine.start();
   machine.dispatch(hsm::Event::of(color_learning::kStart));
   color_learning::Runner runner(machine, ctx, camera, legs);
+  HealthWatch health(ctx, model, options.on_health_change);
 
   // The limit is on time since the run began: a real robot's clock need not
   // start at 0.
@@ -141,6 +182,7 @@ base::Expected<RunResult> runLearning(hal::RobotHal& robot, const planning::Worl
     if (result.learning_done_s < 0 && machine.isIn(color_learning::kOperating))
       result.learning_done_s = static_cast<double>(clock.nowUs() - run_start_us) * 1e-6;
     ++result.frames;
+    health.step(static_cast<double>(clock.nowUs()) * 1e-6);
     if (options.on_frame) {
       const std::string path = machine.activePath();
       options.on_frame(

@@ -34,6 +34,20 @@ struct StateChange {
   int total = 0;
 };
 
+// After learning (--operate): a colour's health changed, or a relearning
+// began (`relearning` set, `color` the colours it queued).
+struct HealthChange {
+  double sim_time_s = 0.0;
+  std::string color;
+  learning::ColorHealthState from = learning::ColorHealthState::kUnknown;
+  learning::ColorHealthState to = learning::ColorHealthState::kUnknown;
+  double share = 0.0, baseline_share = 0.0;
+  bool relearning = false;
+  bool global = false;       // a relearning of every colour
+  bool by_operator = false;  // asked for, not automatic
+  bool retry = false;        // colours not learnt, tried again
+};
+
 // One camera frame of a run, as the machine saw it: what `run --trace` logs.
 struct FrameTrace {
   double sim_time_s = 0.0;  // the robot's clock
@@ -77,7 +91,8 @@ struct RunOptions {
   double max_sim_time_s = 900.0;  // a run that has not finished by then is stopped
   std::function<void(const StateChange&)> on_state_change;
   std::function<void(const FrameTrace&)> on_frame;  // after each frame's events
-  RunHook* hook = nullptr;                          // not owned
+  std::function<void(const HealthChange&)> on_health_change;
+  RunHook* hook = nullptr;  // not owned
   // Polled once per cycle: set, the loop stops all motion and ends the run
   // (RunResult::interrupted) so that its state is saved (stop_signal.hpp).
   const std::atomic<bool>* stop = nullptr;

@@ -83,6 +83,7 @@ std::string relearningText(const color_learning::RobotContext::Relearning& r,
       what += (i > 0 ? ", " : "") + nameOf(names, r.colors[i]);
   }
   if (r.by_operator) return "operator asked: " + what;
+  if (r.retry) return "trying again what was not learnt: " + what;
   return (r.global ? "light changed everywhere: " : "light changed: ") + what;
 }
 

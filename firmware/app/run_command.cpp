@@ -207,6 +207,23 @@ int runCommand(int argc, char** argv) {
     std::fflush(stdout);
     service.status(s.path + " " + s.color + " " + progressBar(s.learnt, s.total));
   };
+  options.on_health_change = [](const HealthChange& h) {
+    if (h.relearning) {
+      std::printf("%7.1f s  %s: relearning %s\n", h.sim_time_s,
+                  h.by_operator ? "operator"
+                  : h.retry     ? "trying again"
+                  : h.global    ? "light changed everywhere"
+                                : "light changed",
+                  h.color.c_str());
+    } else if (h.to == learning::ColorHealthState::kFailed ||
+               h.from == learning::ColorHealthState::kFailed) {
+      // Suspect comes and goes with the view; the telemetry shows it.
+      std::printf("%7.1f s  map health: %s %s -> %s (share %.2f, baseline %.2f)\n", h.sim_time_s,
+                  h.color.c_str(), learning::healthStateName(h.from),
+                  learning::healthStateName(h.to), h.share, h.baseline_share);
+    }
+    std::fflush(stdout);
+  };
   RunRequest request{world.value(), args, model_name, options.seed, out, started};
   request.robot = description ? &*description : nullptr;
   request.realtime = args.has("realtime") || (description && description->loop().realtime());

@@ -50,6 +50,7 @@ void MapHealthMonitor::reset(int color, std::span<const vision::Color3> referenc
   if (!validColor(color, tracks_.size())) return;
   Track& t = tracks_[static_cast<size_t>(color)];
   t.learnt = true;
+  resetCoverage();  // the map changed
   // Evenly spaced: the samples come frame by frame, so this keeps every frame's.
   const size_t keep =
       std::min(reference.size(), std::max<size_t>(params_.max_reference_samples, 1));
@@ -76,6 +77,59 @@ void MapHealthMonitor::forget(int color) {
   Track& t = tracks_[static_cast<size_t>(color)];
   t = Track{};
   health_[static_cast<size_t>(color)] = ColorHealth{};
+  // The map changed: what it covers is measured afresh.
+  resetCoverage();
+  if (std::none_of(tracks_.begin(), tracks_.end(), [](const Track& k) { return k.learnt; })) {
+    lost_armed_ = false;
+    lost_since_us_ = -1;
+    lost_ = false;
+  }
+}
+
+void MapHealthMonitor::resetCoverage() {
+  coverage_frames_.clear();
+  coverage_baselines_.clear();
+  coverage_window_start_us_ = -1;
+  coverage_ = -1.0;
+  coverage_baseline_ = -1.0;
+  coverage_bad_ = 0;
+  coverage_lost_ = false;
+}
+
+void MapHealthMonitor::observeCoverage(double labelled_share, int64_t time_us) {
+  if (!std::isfinite(labelled_share) ||
+      std::none_of(tracks_.begin(), tracks_.end(), [](const Track& k) { return k.learnt; }))
+    return;
+  if (coverage_window_start_us_ < 0) coverage_window_start_us_ = time_us;
+  coverage_frames_.push_back(std::clamp(labelled_share, 0.0, 1.0));
+  if (static_cast<double>(time_us - coverage_window_start_us_) * 1e-6 < params_.coverage_window_s)
+    return;
+  coverage_ = quantileOf(coverage_frames_, params_.coverage_quantile);
+  coverage_frames_.clear();
+  coverage_window_start_us_ = -1;
+  if (coverage_baseline_ < 0) {
+    coverage_baselines_.push_back(coverage_);
+    if (static_cast<int>(coverage_baselines_.size()) >= params_.coverage_baseline_windows)
+      coverage_baseline_ = quantileOf(coverage_baselines_, 0.5);
+    return;
+  }
+  coverage_bad_ = coverage_ < coverage_baseline_ - params_.coverage_drop ? coverage_bad_ + 1 : 0;
+  coverage_lost_ = coverage_bad_ >= params_.coverage_bad_windows;
+}
+
+void MapHealthMonitor::observeLocalisation(double spread_m, int64_t time_us) {
+  if (spread_m < 0 ||
+      std::none_of(tracks_.begin(), tracks_.end(), [](const Track& k) { return k.learnt; }))
+    return;
+  if (spread_m <= params_.lost_spread_m) {
+    lost_armed_ = true;
+    lost_since_us_ = -1;
+    lost_ = false;
+    return;
+  }
+  if (!lost_armed_) return;
+  if (lost_since_us_ < 0) lost_since_us_ = time_us;
+  lost_ = static_cast<double>(time_us - lost_since_us_) * 1e-6 >= params_.lost_after_s;
 }
 
 void MapHealthMonitor::observe(int color, std::span<const vision::Color3> pixels,
@@ -190,6 +244,7 @@ std::vector<int> MapHealthMonitor::failedColors() const {
 }
 
 bool MapHealthMonitor::globalChange() const {
+  if (coverage_lost_) return true;
   int with_evidence = 0;
   int failed = 0;
   int darker = 0;
@@ -209,7 +264,7 @@ bool MapHealthMonitor::globalChange() const {
 }
 
 MapHealthReport MapHealthMonitor::report(int64_t time_us) const {
-  return {time_us, health_, globalChange()};
+  return {time_us, health_, globalChange(), lost_, coverage_lost_, coverage_, coverage_baseline_};
 }
 
 }  // namespace autochroma::learning

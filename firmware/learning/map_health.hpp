@@ -92,6 +92,30 @@ struct MapHealthParams {
   // one fails.
   double global_fraction = 0.5;
   double global_luminance_change = 0.25;
+  // Localisation lost while working, reported (not a change by itself: a
+  // slip or a kidnap loses the pose too, and relearning from a lost pose
+  // learns little). The colours the robot localises by (beacons' bands,
+  // goals) are small, give the pixel evidence above only from near, and are
+  // the first a fading light breaks; the filter then loses the pose and the
+  // pixel evidence stops with it, which is why coverage (below) needs no
+  // pose. Lost: the particle spread above lost_spread_m for lost_after_s in
+  // a row, once it has been below since the colours were learnt.
+  double lost_spread_m = 0.3;
+  double lost_after_s = 3.0;
+  // Coverage: the share of the lower half of each frame the map labels with
+  // some colour, which needs no pose (the robot's own field fills it). A light
+  // that fades takes it down in every frame, before localisation fails; a view
+  // of the unlabelled room, or a robot in front, in some. Windows of
+  // coverage_window_s take this quantile of their frames; the median of the
+  // first coverage_baseline_windows after the map last changed is the
+  // baseline; coverage_bad_windows in a row more than coverage_drop below it
+  // are a global change. Under the lab's steady light windows stay within
+  // 0.06 of their baseline; a fade that takes accuracy under 90 % is 0.1-0.2.
+  double coverage_window_s = 1.0;
+  double coverage_quantile = 0.75;
+  int coverage_baseline_windows = 3;
+  double coverage_drop = 0.12;
+  int coverage_bad_windows = 3;
 };
 
 struct ColorHealth {
@@ -110,7 +134,11 @@ struct ColorHealth {
 struct MapHealthReport {
   int64_t time_us = 0;
   std::vector<ColorHealth> colors;  // index = colour
-  bool global_change = false;
+  bool global_change = false;       // colours failing together, or coverage_lost
+  bool localisation_lost = false;
+  bool coverage_lost = false;
+  double coverage = -1.0;           // last window's; -1 none yet
+  double coverage_baseline = -1.0;  // -1 not measured yet
 };
 
 class MapHealthMonitor {
@@ -128,6 +156,14 @@ class MapHealthMonitor {
   // and the map the robot labels with now. Ignored for a colour not learnt.
   void observe(int color, std::span<const vision::Color3> pixels, const vision::ColorMap& map,
                int64_t time_us);
+
+  // The localiser's particle spread at a frame (negative: unknown, such as
+  // dead reckoning, which says nothing).
+  void observeLocalisation(double spread_m, int64_t time_us);
+  bool localisationLost() const { return lost_; }
+  // The share of the frame's lower half the map labels (0..1).
+  void observeCoverage(double labelled_share, int64_t time_us);
+  bool coverageLost() const { return coverage_lost_; }
 
   const ColorHealth& health(int color) const;
   // Colours in kFailed, ascending.
@@ -164,6 +200,18 @@ class MapHealthMonitor {
   std::vector<double> shares_scratch_;
   std::vector<uint16_t> cells_scratch_;
   BinnedBootstrap bootstrap_;
+  bool lost_armed_ = false;  // the pose was good since the colours were learnt
+  int64_t lost_since_us_ = -1;
+  bool lost_ = false;
+  // Coverage: the open window's frames, the baseline windows, the counters.
+  void resetCoverage();
+  std::vector<double> coverage_frames_;
+  std::vector<double> coverage_baselines_;
+  int64_t coverage_window_start_us_ = -1;
+  double coverage_ = -1.0;
+  double coverage_baseline_ = -1.0;
+  int coverage_bad_ = 0;
+  bool coverage_lost_ = false;
 };
 
 }  // namespace autochroma::learning

@@ -138,7 +138,7 @@ void floorPixels(const planning::CandidateRegion& r, const planning::ExpectedVie
         continue;
       }
       if (planning::showsFloorRegion(x, y, r, s.floor_paint, s.occluders, seen.pose, seen.camera,
-                                     seen.lens, p.floor_margin_m)) {
+                                     seen.lens, std::max(p.floor_margin_m, seen.error_m))) {
         push(seen.frame, x, y, out);
       }
     }

@@ -31,11 +31,17 @@ struct ExpectedPixelParams {
   double shrink = 0.5;          // the central share of the inner box's width and height
   double max_distance_m = 3.0;  // objects farther are too small to trust
   double min_in_view_fraction = 0.8;
-  int min_box_px = 40;             // a shrunk box smaller than this gives nothing
-  double floor_margin_m = 0.2;     // floors: points this far inside the region
+  int min_box_px = 40;  // a shrunk box smaller than this gives nothing
+  // Floors: points this far inside the region (or the pose's spread, if more).
+  double floor_margin_m = 0.2;
   double occluder_margin_m = 0.1;  // occluders.hpp's margin and growth
   double occluder_grow = 1.3;
-  double max_pose_spread_m = 0.15;  // above: the pose is too uncertain, nothing
+  // Above: the pose is too uncertain, nothing. Below it, the boxes keep
+  // clear of the spread (pose_error_m). The filter's spread while the robot
+  // patrols with a good map is 0.09-0.16 m in the lab; 0.15 cut the evidence
+  // off just as a fading light made localisation worse, and the fade went
+  // unseen.
+  double max_pose_spread_m = 0.3;
   // The pose error an object's box must survive: across, the box keeps this
   // far from the object's sides (heading error, and the larger of this
   // position error and the spread, at the object's range).

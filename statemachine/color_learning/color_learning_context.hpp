@@ -107,6 +107,12 @@ class ColorLearningContext {
   virtual void beginRelearn() = 0;
   // Colours are queued to be learnt (by the operator, or beginRelearn()).
   virtual bool relearnPending() const = 0;
+  // Colours not learnt (given up on when their Time[Color] ran out, or
+  // never found after a relearning) are due another try: the wait doubles
+  // after each try, from OperatingParams::retry_after_s. retryUnlearnt()
+  // queues them.
+  virtual bool retryDue() const = 0;
+  virtual void retryUnlearnt() = 0;
 };
 
 }  // namespace autochroma::color_learning

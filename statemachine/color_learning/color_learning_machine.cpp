@@ -82,6 +82,9 @@ bool mapNeedsRelearn(const Ctx& c, const Event&) {
 bool relearnPending(const Ctx& c, const Event&) {
   return c.relearnPending();
 }
+bool retryDue(const Ctx& c, const Event&) {
+  return c.retryDue();
+}
 
 // Transition actions.
 void stopMotion(Ctx& c, const Event&) {
@@ -116,6 +119,9 @@ void nextPatrolPoint(Ctx& c, const Event&) {
 }
 void beginRelearn(Ctx& c, const Event&) {
   c.beginRelearn();
+}
+void retryUnlearnt(Ctx& c, const Event&) {
+  c.retryUnlearnt();
 }
 
 // Entry and exit actions: each step of Algorithm 1 runs once, on entry.
@@ -199,7 +205,7 @@ const std::array<StateDef, kStateCount> kStates{{
 
 // In table order within a source: the first transition whose guard holds wins,
 // and an event a state does not handle bubbles to its parent.
-const std::array<TransitionDef, 48> kTransitions{{
+const std::array<TransitionDef, 49> kTransitions{{
     {kIdle, kStart, kLearning},
     {kIdle, kAbort, kAborted},
     // Operator commands and faults, for every state inside Learning.
@@ -264,6 +270,8 @@ const std::array<TransitionDef, 48> kTransitions{{
     {kOperating, kRelearn, kSelectColor, relearnPending, "relearnPending"},
     {kPatrolling, kFrame, kSelectColor, mapNeedsRelearn, "mapNeedsRelearn", beginRelearn},
     {kPatrolling, kFrame, kSelectColor, relearnPending, "relearnPending"},
+    // Colours given up on (Time[Color] ran out) are tried again now and then.
+    {kPatrolling, kFrame, kSelectColor, retryDue, "retryDue", retryUnlearnt},
     {kPatrolling, kFrame, kNoState, atPatrolPoint, "atPatrolPoint", nextPatrolPoint},
     {kPatrolling, kFrame, kNoState, nullptr, nullptr, steer},
 }};

@@ -41,6 +41,9 @@ struct OperatingParams {
   // (bench/map_health_bench.cpp), and the monitor's windows do not depend
   // on the rate (a window then spans about 0.8 s at 25 fps).
   int evidence_every_frames = 3;
+  // Colours not learnt are tried again this long after the robot began to
+  // work, then after twice as long each time (automatic relearning only).
+  double retry_after_s = 60.0;
 };
 
 struct ColorLearningParams {

@@ -29,6 +29,21 @@ localization::ParticleFilterParams onField(localization::ParticleFilterParams p,
   return p;
 }
 
+// The map-health monitor's coverage: the share of the frame's lower half (the
+// robot's own field, whatever its pose) labelled with some colour, on every
+// other pixel of every other row.
+double labelledShare(const vision::LabelImage& labels, size_t colors) {
+  int64_t labelled = 0;
+  int64_t total = 0;
+  for (int y = labels.height() / 2; y < labels.height(); y += 2) {
+    for (int x = 0; x < labels.width(); x += 2) {
+      ++total;
+      labelled += labels.at(x, y) < colors ? 1 : 0;
+    }
+  }
+  return total > 0 ? static_cast<double>(labelled) / static_cast<double>(total) : 0.0;
+}
+
 }  // namespace
 
 RobotContext::RobotContext(const planning::WorldModel& world,
@@ -100,9 +115,12 @@ void RobotContext::onFrame(const hal::Frame& frame) {
 
 void RobotContext::watchMapHealth() {
   if (!monitoring_) return;
+  health_.observeCoverage(labelledShare(localiser_.labels(), world_.colors.size()),
+                          frame_.timestamp_us);
   if (++frames_since_evidence_ < std::max(params_.operating.evidence_every_frames, 1)) return;
   frames_since_evidence_ = 0;
   const double spread_m = params_.localize ? estimate_.spread_m : -1.0;
+  health_.observeLocalisation(spread_m, frame_.timestamp_us);
   perception::expectedPixels(world_, pose_, spread_m, camera_.intrinsics(), camera_.pose(),
                              frame_.view(), params_.operating.evidence, evidence_);
   for (const perception::ColorEvidence& e : evidence_) {
@@ -404,14 +422,14 @@ int RobotContext::requestRelearnChanged() {
   return relearn(global ? std::vector<int>{} : std::move(colors), global, true);
 }
 
-int RobotContext::relearn(std::vector<int> colors, bool global, bool by_operator) {
+int RobotContext::relearn(std::vector<int> colors, bool global, bool by_operator, bool retry) {
   if (global) {
     colors.clear();
     for (size_t c = 0; c < world_.colors.size(); ++c) {
       if (ledger_.isKnown(static_cast<int>(c))) colors.push_back(static_cast<int>(c));
     }
   }
-  Relearning r{nowS(), {}, global, by_operator};
+  Relearning r{nowS(), {}, global, by_operator, retry};
   for (int c : colors) {
     if (requestRelearn(c)) r.colors.push_back(c);
   }
@@ -424,7 +442,8 @@ int RobotContext::relearn(std::vector<int> colors, bool global, bool by_operator
 }
 
 bool RobotContext::mapNeedsRelearn() const {
-  return auto_relearn_ && monitoring_ && !health_.failedColors().empty();
+  return auto_relearn_ && monitoring_ &&
+         (!health_.failedColors().empty() || health_.globalChange());
 }
 
 void RobotContext::beginRelearn() {
@@ -436,9 +455,33 @@ bool RobotContext::relearnPending() const {
   return std::any_of(pending.begin(), pending.end(), [](bool p) { return p; });
 }
 
+bool RobotContext::retryDue() const {
+  if (!auto_relearn_ || retry_at_s_ < 0 || nowS() < retry_at_s_) return false;
+  for (size_t c = 0; c < world_.colors.size(); ++c) {
+    if (!ledger_.isKnown(static_cast<int>(c))) return true;
+  }
+  return false;
+}
+
+void RobotContext::retryUnlearnt() {
+  std::vector<int> colors;
+  for (size_t c = 0; c < world_.colors.size(); ++c) {
+    if (!ledger_.isKnown(static_cast<int>(c))) colors.push_back(static_cast<int>(c));
+  }
+  relearn(std::move(colors), false, false, true);
+  retry_wait_s_ *= 2.0;
+  retry_at_s_ = -1.0;  // set again when the robot is back at work
+}
+
 void RobotContext::beginOperating() {
-  writeResults();           // line 29, as Done does
-  if (monitoring_) return;  // resumed after a pause or a fault
+  writeResults();  // line 29, as Done does
+  bool all_known = true;
+  for (size_t c = 0; c < world_.colors.size(); ++c)
+    all_known = all_known && ledger_.isKnown(static_cast<int>(c));
+  // The first wait, and again whenever every colour is known.
+  if (retry_wait_s_ <= 0 || all_known) retry_wait_s_ = params_.operating.retry_after_s;
+  retry_at_s_ = all_known ? -1.0 : nowS() + retry_wait_s_;
+  if (monitoring_) return;  // resumed after a pause or a fault, or back from relearning
   monitoring_ = true;
   for (size_t c = 0; c < world_.colors.size(); ++c) {
     if (ledger_.isKnown(static_cast<int>(c))) colorKnown(static_cast<int>(c));

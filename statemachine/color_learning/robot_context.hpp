@@ -116,6 +116,8 @@ class RobotContext final : public ColorLearningContext {
   bool mapNeedsRelearn() const override;
   void beginRelearn() override;
   bool relearnPending() const override;
+  bool retryDue() const override;
+  void retryUnlearnt() override;
 
   const hal::Pose2D& pose() const { return pose_; }
   // For traces: where the walk is heading, where the candidate should be in
@@ -146,6 +148,7 @@ class RobotContext final : public ColorLearningContext {
     std::vector<int> colors;  // queued to be learnt again
     bool global = false;      // every colour, for a change of the whole light
     bool by_operator = false;
+    bool retry = false;  // colours not learnt, tried again (retryUnlearnt)
   };
   const Relearning& lastRelearning() const { return last_relearning_; }
   // The operator's "relearn what the light broke": the colours the monitor
@@ -195,7 +198,7 @@ class RobotContext final : public ColorLearningContext {
   // Queues `colors` to be relearnt and takes them out of the map and the
   // monitor; records the relearning.
   // Returns how many were queued.
-  int relearn(std::vector<int> colors, bool global, bool by_operator);
+  int relearn(std::vector<int> colors, bool global, bool by_operator, bool retry = false);
 
   const planning::WorldModel& world_;
   planning::Planner planner_;
@@ -262,6 +265,8 @@ class RobotContext final : public ColorLearningContext {
   size_t patrol_point_ = 0;
   int64_t patrol_leg_start_us_ = 0;
   double patrol_leg_allowance_s_ = 0.0;
+  double retry_at_s_ = -1.0;   // when the colours not learnt are tried again
+  double retry_wait_s_ = 0.0;  // the wait before that try
   bool auto_relearn_ = true;
   int relearn_count_ = 0;
   Relearning last_relearning_;

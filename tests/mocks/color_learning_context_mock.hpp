@@ -52,6 +52,8 @@ class MockColorLearningContext : public color_learning::ColorLearningContext {
   MOCK_METHOD(bool, mapNeedsRelearn, (), (const, override));
   MOCK_METHOD(void, beginRelearn, (), (override));
   MOCK_METHOD(bool, relearnPending, (), (const, override));
+  MOCK_METHOD(bool, retryDue, (), (const, override));
+  MOCK_METHOD(void, retryUnlearnt, (), (override));
 };
 
 }  // namespace autochroma::testing

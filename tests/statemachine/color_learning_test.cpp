@@ -40,6 +40,7 @@ struct Guards {
   bool at_patrol_point = false;
   bool needs_relearn = false;
   bool relearn_pending = false;
+  bool retry_due = false;
 };
 
 // The table row a case exercises: source, event, target and guard name.
@@ -108,6 +109,8 @@ class Spy {
     ON_CALL(ctx, atPatrolPoint()).WillByDefault(Return(g.at_patrol_point));
     ON_CALL(ctx, mapNeedsRelearn()).WillByDefault(Return(g.needs_relearn));
     ON_CALL(ctx, relearnPending()).WillByDefault(Return(g.relearn_pending));
+    ON_CALL(ctx, retryDue()).WillByDefault(Return(g.retry_due));
+    ON_CALL(ctx, retryUnlearnt()).WillByDefault([this] { calls.push_back("retryUnlearnt"); });
     ON_CALL(ctx, beginOperating()).WillByDefault([this] { calls.push_back("beginOperating"); });
     ON_CALL(ctx, planPatrol()).WillByDefault([this] { calls.push_back("planPatrol"); });
     ON_CALL(ctx, nextPatrolPoint()).WillByDefault([this] { calls.push_back("nextPatrolPoint"); });
@@ -221,6 +224,13 @@ const std::vector<Case>& cases() {
        {kPatrolling, kFrame, kSelectColor, "relearnPending"},
        kSelectColor,
        {"stopMotion", "chooseNextColor"}},
+      {"ColorsGivenUpOnAreTriedAgain",
+       kPatrolling,
+       kFrame,
+       {.retry_due = true},
+       {kPatrolling, kFrame, kSelectColor, "retryDue"},
+       kSelectColor,
+       {"stopMotion", "retryUnlearnt", "chooseNextColor"}},
       {"OperatorRelearnWhileOperating",
        kPatrolling,
        kRelearn,

@@ -35,8 +35,8 @@ std::string describe(const IlluminationTrial& t) {
     s += f.recover_s >= 0 ? fmt(" after %.0f s", f.recover_s) : std::string(", never stayed");
   } else {
     const ConstantFigures f = constantFigures(t);
-    s += fmt("%.1f min operating, %d alarms, %d relearnings", f.operating_s / 60, f.alarms,
-             f.relearnings);
+    s += fmt("%.1f min operating, ", f.operating_s / 60) + std::to_string(f.alarms) +
+         " alarms, " + std::to_string(f.relearnings) + " relearnings";
   }
   return s + fmt(" (%.0f s wall)", t.wall_s);
 }

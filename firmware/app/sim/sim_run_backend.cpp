@@ -122,6 +122,10 @@ base::Expected<std::vector<std::string>> SimRunSession::finish(const RunResult& 
   }
   const hal::Pose2D true_pose = robot_->robot().truePose();
   sim::Renderer renderer(robot_->scene(), planning::cameraIntrinsics(world));
+  // Judged under the light in force at the end (a world's lighting schedule
+  // may have changed it): what the robot's map must work under now, and the
+  // ground truth built under the same.
+  renderer.setLighting(robot_->lighting());
   const double lens = planning::cameraHeight(world);
   const std::vector<hal::Pose2D> views = testViews(world);
   const uint64_t seed = request_.seed;
