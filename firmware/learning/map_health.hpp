@@ -107,13 +107,14 @@ struct MapHealthParams {
   // that fades takes it down in every frame, before localisation fails; a view
   // of the unlabelled room, or a robot in front, in some. Windows of
   // coverage_window_s take this quantile of their frames; the median of the
-  // first coverage_baseline_windows after the map last changed is the
+  // first coverage_baseline_windows after the map last changed (fed only
+  // while the robot patrols, so over several views) is the
   // baseline; coverage_bad_windows in a row more than coverage_drop below it
   // are a global change. Under the lab's steady light windows stay within
   // 0.06 of their baseline; a fade that takes accuracy under 90 % is 0.1-0.2.
   double coverage_window_s = 1.0;
   double coverage_quantile = 0.75;
-  int coverage_baseline_windows = 3;
+  int coverage_baseline_windows = 5;
   double coverage_drop = 0.12;
   int coverage_bad_windows = 3;
 };

@@ -115,8 +115,13 @@ void RobotContext::onFrame(const hal::Frame& frame) {
 
 void RobotContext::watchMapHealth() {
   if (!monitoring_) return;
-  health_.observeCoverage(labelledShare(localiser_.labels(), world_.colors.size()),
-                          frame_.timestamp_us);
+  // Coverage while patrolling only: while (re)learning the robot looks at
+  // its targets, and a baseline measured facing the colour just learnt
+  // would make the patrol's ordinary views look like a change.
+  if (patrolling_) {
+    health_.observeCoverage(labelledShare(localiser_.labels(), world_.colors.size()),
+                            frame_.timestamp_us);
+  }
   if (++frames_since_evidence_ < std::max(params_.operating.evidence_every_frames, 1)) return;
   frames_since_evidence_ = 0;
   const double spread_m = params_.localize ? estimate_.spread_m : -1.0;
@@ -150,6 +155,7 @@ bool RobotContext::atStation(const planning::CandidateRegion& candidate) const {
 }
 
 void RobotContext::chooseNextColor() {
+  patrolling_ = false;
   // Relearning after a change of light, a colour found broken since is
   // taken in the planner's order with the rest.
   if (monitoring_ && auto_relearn_) {
@@ -489,6 +495,7 @@ void RobotContext::beginOperating() {
 }
 
 void RobotContext::planPatrol() {
+  patrolling_ = true;
   if (world_.patrol.empty()) {
     target_ = pose_;  // nowhere to go: it stands and watches
   } else {

@@ -261,6 +261,7 @@ class RobotContext final : public ColorLearningContext {
   // added): the monitor's reference.
   std::vector<std::vector<vision::Color3>> learnt_from_;
   bool monitoring_ = false;  // from the first Operating on
+  bool patrolling_ = false;  // in Patrolling (from planPatrol to the next SelectColor)
   int frames_since_evidence_ = 0;
   size_t patrol_point_ = 0;
   int64_t patrol_leg_start_us_ = 0;

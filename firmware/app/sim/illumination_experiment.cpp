@@ -35,8 +35,8 @@ std::string describe(const IlluminationTrial& t) {
     s += f.recover_s >= 0 ? fmt(" after %.0f s", f.recover_s) : std::string(", never stayed");
   } else {
     const ConstantFigures f = constantFigures(t);
-    s += fmt("%.1f min operating, ", f.operating_s / 60) + std::to_string(f.alarms) +
-         " alarms, " + std::to_string(f.relearnings) + " relearnings";
+    s += fmt("%.1f min operating, ", f.operating_s / 60) + std::to_string(f.alarms) + " alarms, " +
+         std::to_string(f.relearnings) + " relearnings";
   }
   return s + fmt(" (%.0f s wall)", t.wall_s);
 }
@@ -54,14 +54,17 @@ int illuminationExperiment(const ExperimentSetup& setup) {
     if (std::find(kChanging.begin(), kChanging.end(), w) != kChanging.end())
       changing_filter.push_back(w);
     else if (std::find(kConstant.begin(), kConstant.end(), w) == kConstant.end()) {
-      std::fprintf(stderr, "autochroma-lab experiment illumination: --only-worlds: '%s' is none "
-                   "of the schedules or constant worlds\n", w.c_str());
+      std::fprintf(stderr,
+                   "autochroma-lab experiment illumination: --only-worlds: '%s' is none "
+                   "of the schedules or constant worlds\n",
+                   w.c_str());
       return 2;
     }
   }
   if (!setup.variants.empty() || !setup.models.empty()) {
-    std::fprintf(stderr, "autochroma-lab experiment illumination: --variants and --models do "
-                         "not apply (GaussHist learns)\n");
+    std::fprintf(stderr,
+                 "autochroma-lab experiment illumination: --variants and --models do "
+                 "not apply (GaussHist learns)\n");
     return 2;
   }
   const bool filtered = !setup.only_worlds.empty();
@@ -118,7 +121,8 @@ int illuminationExperiment(const ExperimentSetup& setup) {
   if (failed > 0) {
     for (const IlluminationTrial& t : trials) {
       if (t.ok) continue;
-      std::fprintf(stderr, "autochroma-lab experiment: %zu of %zu trials failed; the first: %s: %s\n",
+      std::fprintf(stderr,
+                   "autochroma-lab experiment: %zu of %zu trials failed; the first: %s: %s\n",
                    failed, trials.size(), t.job.world_path.c_str(), t.error.c_str());
       break;
     }

@@ -40,8 +40,8 @@ void drawPanel(cv::Mat& img, int top, const IlluminationTrial& t) {
     const int x = px(t.change_s + s);
     plotText(img, fmt("%.0f", s), x - 8, top + kPlotH + 14, 0.35);
   }
-  plotText(img, "robot seconds since the change began", kLeft + kPlotW / 2 - 120,
-           top + kPlotH + 30, 0.38);
+  plotText(img, "robot seconds since the change began", kLeft + kPlotW / 2 - 120, top + kPlotH + 30,
+           0.38);
   plotText(img, t.job.label + " (seed " + std::to_string(t.job.seed) + ")", kLeft, top - 8, 0.45);
   cv::line(img, {px(t.change_s), top}, {px(t.change_s), top + kPlotH}, kMark, 1);
   if (t.change_end_s > t.change_s + 0.5)
@@ -90,8 +90,7 @@ vision::RgbImage drawAccuracyOverTime(const std::vector<const IlluminationTrial*
   const int w = kLeft + kPlotW + kRight;
   const int h = 30 + n * (kTop + kPlotH + kGap);
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  plotText(img, "Segmentation accuracy on the test views under the light in force", kLeft, 18,
-           0.5);
+  plotText(img, "Segmentation accuracy on the test views under the light in force", kLeft, 18, 0.5);
   int top = 30 + kTop;
   for (const IlluminationTrial* t : trials) {
     if (t != nullptr && t->ok) drawPanel(img, top, *t);

@@ -9,10 +9,10 @@
 namespace autochroma::app {
 namespace {
 
-constexpr double kBelow = 0.90;        // "a change that drops accuracy below 90 %"
+constexpr double kBelow = 0.90;           // "a change that drops accuracy below 90 %"
 constexpr double kRecoveredShare = 0.97;  // "97 % of what a ground-truth map scores"
-constexpr double kNeededDrop = 0.10;   // a colour's recall lost that calls for relearning
-constexpr double kTailS = 30.0;        // "recovered": the run's last this many seconds
+constexpr double kNeededDrop = 0.10;      // a colour's recall lost that calls for relearning
+constexpr double kTailS = 30.0;           // "recovered": the run's last this many seconds
 
 double meanOf(const std::vector<double>& v) {
   if (v.empty()) return 0.0;
@@ -58,12 +58,22 @@ ChangeFigures changeFigures(const IlluminationTrial& t) {
   f.recovered = meanOf(tail);
   f.gt_after = t.gt_after;
   f.drop_points = 100.0 * (f.before - f.just_after);
+  // Detected: a colour failed, or the monitor saw a global change.
+  std::vector<double> alarms;
+  for (const HealthFailure& h : t.failures)
+    alarms.push_back(h.t_s);
+  alarms.insert(alarms.end(), t.global_changes.begin(), t.global_changes.end());
+  // A relearning begins in the frame the change is seen, so it counts too.
+  for (const RelearnRecord& r : t.relearnings) {
+    if (!r.retry) alarms.push_back(r.t_s);
+  }
+  std::sort(alarms.begin(), alarms.end());
   double first_failure = -1;
-  for (const HealthFailure& h : t.failures) {
-    if (h.t_s < t.change_s) {
+  for (double a : alarms) {
+    if (a < t.change_s) {
       ++f.false_alarms_before;
     } else if (first_failure < 0) {
-      first_failure = h.t_s;
+      first_failure = a;
     }
   }
   std::set<int> relearnt;
@@ -102,8 +112,9 @@ ConstantFigures constantFigures(const IlluminationTrial& t) {
   if (!t.ok) return f;
   f.ok = true;
   f.operating_s = std::max(0.0, t.end_s - t.learning_done_s);
-  f.alarms = static_cast<int>(t.failures.size());
-  f.relearnings = static_cast<int>(t.relearnings.size());
+  f.alarms = static_cast<int>(t.failures.size() + t.global_changes.size());
+  for (const RelearnRecord& r : t.relearnings)
+    f.relearnings += r.retry ? 0 : 1;
   return f;
 }
 
@@ -113,9 +124,9 @@ ExperimentTables illuminationTables(const std::vector<IlluminationTrial>& changi
       "# Changing light: detection and relearning\n\n"
       "Each trial learns under the world's own light, then works on (patrols the test points); "
       "the world's lighting schedule starts " +
-      (changing.empty() ? std::string("after learning")
-                        : fmt("%.0f s", changing.front().job.change_after_s) +
-                              " after learning ended") +
+      (changing.empty()
+           ? std::string("after learning")
+           : fmt("%.0f s", changing.front().job.change_after_s) + " after learning ended") +
       ". Accuracy on the test views under the light in force (mean over seeds, %): before the "
       "change; just after, the map the robot had (frozen) under the new light; recovered, the "
       "robot's map over the run's last 30 s; GT new, a ground-truth map built under the new "
@@ -146,13 +157,12 @@ ExperimentTables illuminationTables(const std::vector<IlluminationTrial>& changi
       if (t.job.label != label) continue;
       ++n;
       const ChangeFigures f = changeFigures(t);
-      csv += "changing," + label + "," + std::to_string(t.job.seed) + "," +
-             (f.ok ? "1" : "0") + "," +
+      csv += "changing," + label + "," + std::to_string(t.job.seed) + "," + (f.ok ? "1" : "0") +
+             "," +
              fmt("%.1f,%.1f,%.1f,%.1f", t.learning_done_s, t.change_s, t.change_end_s, t.end_s) +
-             "," + fmt("%.2f", f.drop_points) +
-             "," + (f.triggered ? "1" : "0") + "," +
-             fmt("%.1f,%.1f,%.4f,%.4f", f.below90_s, f.detection_s, f.before, f.just_after) +
-             "," + fmt("%.4f,%.4f,%.1f", f.recovered, f.gt_after, f.recover_s) + "," +
+             "," + fmt("%.2f", f.drop_points) + "," + (f.triggered ? "1" : "0") + "," +
+             fmt("%.1f,%.1f,%.4f,%.4f", f.below90_s, f.detection_s, f.before, f.just_after) + "," +
+             fmt("%.4f,%.4f,%.1f", f.recovered, f.gt_after, f.recover_s) + "," +
              names(f.relearnt, t.colors) + "," + names(f.needed, t.colors) + "," +
              fmt("%.4f,%.4f,%.3f", f.loc_before_m, f.loc_after_m, f.loc_ratio) + "," +
              std::to_string(f.false_alarms_before) + ",,,," + fmt("%.1f", t.wall_s) + "\n";
@@ -181,9 +191,9 @@ ExperimentTables illuminationTables(const std::vector<IlluminationTrial>& changi
       return v.empty() ? -1.0 : *std::max_element(v.begin(), v.end());
     };
     md += "| " + label + " | " + std::to_string(ok) + "/" + std::to_string(n) + " | " +
-          fmt("%.1f", meanOf(drop)) + " | " + std::to_string(triggered) + "/" +
-          std::to_string(ok) + " | " + seconds(median(det)) + " / " + seconds(maxOf(det)) +
-          " | " + fmt("%.1f", meanOf(before)) + " | " + fmt("%.1f", meanOf(just)) + " | " +
+          fmt("%.1f", meanOf(drop)) + " | " + std::to_string(triggered) + "/" + std::to_string(ok) +
+          " | " + seconds(median(det)) + " / " + seconds(maxOf(det)) + " | " +
+          fmt("%.1f", meanOf(before)) + " | " + fmt("%.1f", meanOf(just)) + " | " +
           fmt("%.1f", meanOf(rec)) + " | " + fmt("%.1f", meanOf(gt)) + " | " +
           fmt("%.3f", meanOf(ratio)) + " | " + seconds(median(recover)) + " / " +
           seconds(maxOf(recover)) + (never > 0 ? " (" + std::to_string(never) + " never)" : "") +
@@ -192,7 +202,8 @@ ExperimentTables illuminationTables(const std::vector<IlluminationTrial>& changi
   }
   md +=
       "\n## Constant light: false alarms\n\n"
-      "The same robots under constant light, operating after learning: alarms are colours the "
+      "The same robots under constant light, operating after learning: alarms are global changes "
+      "and colours the "
       "monitor declared Failed, relearnings what automatic relearning started.\n\n"
       "| world | trials | operating (min) | alarms | relearnings | alarms per hour |\n"
       "|---|---|---|---|---|---|\n";
@@ -209,10 +220,10 @@ ExperimentTables illuminationTables(const std::vector<IlluminationTrial>& changi
     for (const IlluminationTrial& t : constant) {
       if (t.job.label != w) continue;
       const ConstantFigures f = constantFigures(t);
-      csv += "constant," + w + "," + std::to_string(t.job.seed) + "," + (f.ok ? "1" : "0") +
-             "," + fmt("%.1f", t.learning_done_s) + ",,," + fmt("%.1f", t.end_s) +
-             ",,,,,,,,,,,,,,,," + fmt("%.1f", f.operating_s) + "," + std::to_string(f.alarms) +
-             "," + std::to_string(f.relearnings) + "," + fmt("%.1f", t.wall_s) + "\n";
+      csv += "constant," + w + "," + std::to_string(t.job.seed) + "," + (f.ok ? "1" : "0") + "," +
+             fmt("%.1f", t.learning_done_s) + ",,," + fmt("%.1f", t.end_s) + ",,,,,,,,,,,,,,,," +
+             fmt("%.1f", f.operating_s) + "," + std::to_string(f.alarms) + "," +
+             std::to_string(f.relearnings) + "," + fmt("%.1f", t.wall_s) + "\n";
       if (!f.ok) continue;
       ++n;
       s += f.operating_s;

@@ -97,6 +97,7 @@ IlluminationTrial runIlluminationTrial(const IlluminationJob& job) {
   double next_pose_s = 0.0;
   double end_s = -1.0;
   int relearns_seen = 0;
+  bool global_seen = false;
   std::vector<learning::ColorHealthState> states(trial.colors.size(),
                                                  learning::ColorHealthState::kUnknown);
   RunOptions options;
@@ -137,10 +138,12 @@ IlluminationTrial runIlluminationTrial(const IlluminationJob& job) {
         trial.failures.push_back({t, static_cast<int>(c)});
       states[c] = now;
     }
+    if (health.global_change && !global_seen) trial.global_changes.push_back(t);
+    global_seen = health.global_change;
     if (f.context.relearnCount() != relearns_seen) {
       relearns_seen = f.context.relearnCount();
       const auto& r = f.context.lastRelearning();
-      trial.relearnings.push_back({t, r.colors, r.global});
+      trial.relearnings.push_back({t, r.colors, r.global, r.retry});
     }
     if (t >= next_sample_s) {
       const vision::ColorMap* maps[] = {&f.map, frozen.get()};
@@ -170,10 +173,10 @@ IlluminationTrial runIlluminationTrial(const IlluminationJob& job) {
   const double before_s = trial.learning_done_s;
   const double after_s = trial.end_s;
   const vision::ColorMap* maps[] = {frozen.get()};
-  trial.recall_before = recalls(scorer->score(maps, before_s, job.seed + 1000)[0],
-                                trial.colors.size());
-  trial.recall_after = recalls(scorer->score(maps, after_s, job.seed + 1000)[0],
-                               trial.colors.size());
+  trial.recall_before =
+      recalls(scorer->score(maps, before_s, job.seed + 1000)[0], trial.colors.size());
+  trial.recall_after =
+      recalls(scorer->score(maps, after_s, job.seed + 1000)[0], trial.colors.size());
   trial.gt_before = scorer->groundTruth(before_s, job.seed + 1000);
   trial.gt_after = scorer->groundTruth(after_s, job.seed + 1000);
   trial.wall_s =

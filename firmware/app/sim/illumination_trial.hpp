@@ -28,9 +28,9 @@ struct IlluminationJob {
   std::string world_path;
   std::string label;  // the world's name
   uint64_t seed = 1;
-  bool changing = true;          // false: the schedule is ignored (constant light)
-  double change_after_s = 30.0;  // the schedule's first event this long after learning
-  double watch_s = 180.0;        // operating after the change has ended
+  bool changing = true;             // false: the schedule is ignored (constant light)
+  double change_after_s = 30.0;     // the schedule's first event this long after learning
+  double watch_s = 180.0;           // operating after the change has ended
   double constant_watch_s = 600.0;  // a constant-light trial's operating time
   double sample_period_s = 2.0;
   double max_learning_s = 900.0;  // learning not done by then: the trial fails
@@ -51,6 +51,7 @@ struct RelearnRecord {
   double t_s = 0.0;
   std::vector<int> colors;
   bool global = false;
+  bool retry = false;  // colours not learnt tried again: no alarm
 };
 
 struct PoseErrorSample {
@@ -70,11 +71,12 @@ struct IlluminationTrial {
   double change_end_s = -1.0;
   double end_s = 0.0;
   std::vector<AccuracySample> accuracy;
-  double gt_before = 0.0;  // the ground-truth map under the old light
-  double gt_after = 0.0;   // one built and scored under the final light
-  std::vector<double> recall_before;  // per colour, frozen map, old light
-  std::vector<double> recall_after;   // per colour, frozen map, final light
+  double gt_before = 0.0;               // the ground-truth map under the old light
+  double gt_after = 0.0;                // one built and scored under the final light
+  std::vector<double> recall_before;    // per colour, frozen map, old light
+  std::vector<double> recall_after;     // per colour, frozen map, final light
   std::vector<HealthFailure> failures;  // entries into kFailed
+  std::vector<double> global_changes;   // when the monitor began to see a global change
   std::vector<RelearnRecord> relearnings;
   std::vector<PoseErrorSample> pose_error;
   double wall_s = 0.0;
