@@ -63,6 +63,7 @@ experiments: build
 	build/release/firmware/app/autochroma-lab experiment freespace --trials 20 --jobs $(JOBS) --out $(OUT)/experiments
 	build/release/firmware/app/autochroma-lab experiment camera-ablation --trials 3 --jobs $(JOBS) --out $(OUT)/experiments
 	build/release/firmware/app/autochroma-lab experiment generalisation --trials 3 --jobs $(JOBS) --out $(OUT)/experiments
+	build/release/firmware/app/autochroma-lab experiment illumination --trials 3 --jobs $(JOBS) --out $(OUT)/experiments
 
 # Regenerates the state diagrams in docs/ from the machines themselves, and
 # the target graph in docs/architecture.md from `cmake --graphviz`.

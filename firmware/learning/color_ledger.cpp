@@ -75,6 +75,10 @@ void ColorLedger::reopen(int color) {
   records_[c].learnt_at_s = -1.0;
 }
 
+void ColorLedger::requeue(int color) {
+  pending_[index(color)] = true;
+}
+
 void ColorLedger::restore(const RestoredColor& restored) {
   const size_t c = index(restored.color);
   models_[c] = restored.model;

@@ -95,6 +95,12 @@ class ColorLedger {
   void closeRefined(int color);
   // An operator's relearn: forgotten, not known, to be attempted again.
   void reopen(int color);
+  // A relearning after a change of the whole light (issue 27): to be
+  // attempted again, but kept known with its model, and in the map, until a
+  // new model is learnt and validated (or fails Valid() and is removed).
+  // With every colour forgotten the robot has dead reckoning alone, and
+  // relearning from a pose that drifts learnt 3 colours of 9.
+  void requeue(int color);
   // A colour validated before this run (`restored.model` learnt): known, not
   // to be attempted, with its model and record. Not in the map until the
   // next publish(), so that restoring several builds the map once.

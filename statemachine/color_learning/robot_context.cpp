@@ -67,7 +67,8 @@ RobotContext::RobotContext(const planning::WorldModel& world,
       obstacles_(planning::obstaclesOf(world)),
       pose_(start),
       health_(world.colors.size(), params.operating.health, seed * 7 + 1),
-      learnt_from_(world.colors.size()) {
+      learnt_from_(world.colors.size()),
+      stale_(world.colors.size(), false) {
   auto_relearn_ = params_.operating.auto_relearn;
   // A wheeled base's planner turns and drives where a legged one side-steps.
   params_.walk.side_steps = params_.walk.side_steps && legs.movesSideways();
@@ -107,9 +108,22 @@ void RobotContext::onFrame(const hal::Frame& frame) {
     target.at_station = atStation(world_.regions[static_cast<size_t>(region_)]);
     if (refining_) target.refine_reference = ledger_.learntMean(color_);
   }
-  tracker_.track({frame_, localiser_.labels(), localiser_.regions(), pose_, camera_.intrinsics(),
-                  camera_.pose()},
-                 target);
+  // A colour relearnt after a global change keeps its old model in the map
+  // until a new one is learnt; the candidate search must see what that
+  // model still labels as unlabelled, as it would a colour not yet learnt.
+  const vision::LabelImage* labels = &localiser_.labels();
+  if (color_ >= 0 && stale_[static_cast<size_t>(color_)]) {
+    unstale_labels_ = localiser_.labels();
+    const auto own = static_cast<vision::Label>(color_);
+    for (int y = 0; y < unstale_labels_.height(); ++y) {
+      for (int x = 0; x < unstale_labels_.width(); ++x) {
+        if (unstale_labels_.at(x, y) == own) unstale_labels_.at(x, y) = vision::kUnlabeled;
+      }
+    }
+    labels = &unstale_labels_;
+  }
+  tracker_.track(
+      {frame_, *labels, localiser_.regions(), pose_, camera_.intrinsics(), camera_.pose()}, target);
   watchMapHealth();
 }
 
@@ -310,8 +324,15 @@ void RobotContext::collectSamples() {
   }
   frames_without_candidate_ = 0;
   // The candidate's pixels, less those near the means of colours already known.
-  const auto kept = learning::selectCandidatePixels(tracker_.pixels(), ledger_.map(),
-                                                    ledger_.models(), params_.learner);
+  // Not near the colour's own old model, which the light has moved.
+  std::vector<vision::ColorModel> others;
+  const bool stale = stale_[static_cast<size_t>(color_)];
+  if (stale) {
+    others = ledger_.models();
+    others[static_cast<size_t>(color_)] = std::monostate{};
+  }
+  const auto kept = learning::selectCandidatePixels(
+      tracker_.pixels(), ledger_.map(), stale ? others : ledger_.models(), params_.learner);
   observed_.insert(observed_.end(), kept.begin(), kept.end());
   ++frames_collected_;
 }
@@ -333,6 +354,7 @@ void RobotContext::runFitTest() {
 }
 
 void RobotContext::learnGaussian() {
+  stale_[static_cast<size_t>(color_)] = false;  // a new model replaces the old
   learnt_from_[static_cast<size_t>(color_)] = observed_;
   ledger_.learnt(color_, learning::learnGaussParams(observed_), observed_,
                  learning::recordedPValue(fit_, params_.learner));
@@ -346,6 +368,7 @@ void RobotContext::learnHistogram() {
     from.insert(from.end(), observed_.begin(), observed_.end());
     return;
   }
+  stale_[static_cast<size_t>(color_)] = false;  // a new model replaces the old
   learnt_from_[static_cast<size_t>(color_)] = observed_;
   ledger_.learnt(color_, learning::learnHistVals(observed_, params_.learner), observed_,
                  learning::recordedPValue(fit_, params_.learner));
@@ -409,6 +432,7 @@ void RobotContext::nextColor() {
     ledger_.close(color_, tracker_.valid(), nowS());
     if (ledger_.isKnown(color_)) colorKnown(color_);
   }
+  if (color_ >= 0) stale_[static_cast<size_t>(color_)] = false;
   color_ = -1;
   region_ = -1;
 }
@@ -437,7 +461,17 @@ int RobotContext::relearn(std::vector<int> colors, bool global, bool by_operator
   }
   Relearning r{nowS(), {}, global, by_operator, retry};
   for (int c : colors) {
-    if (requestRelearn(c)) r.colors.push_back(c);
+    if (global && c != color_ && ledger_.isKnown(c)) {
+      // The old models stay in the map, so that localisation keeps what
+      // they still label, until each is replaced (ColorLedger::requeue).
+      ledger_.requeue(c);
+      stale_[static_cast<size_t>(c)] = true;
+      health_.forget(c);
+      if (timed_color_ == c) timed_color_ = -1;
+      r.colors.push_back(c);
+    } else if (requestRelearn(c)) {
+      r.colors.push_back(c);
+    }
   }
   if (r.colors.empty()) return 0;
   ++relearn_count_;

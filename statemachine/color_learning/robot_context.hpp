@@ -260,6 +260,11 @@ class RobotContext final : public ColorLearningContext {
   // What each colour was last learnt from (Observed, kept; refinements
   // added): the monitor's reference.
   std::vector<std::vector<vision::Color3>> learnt_from_;
+  // Colours requeued after a global change whose old model is still in the
+  // map (ColorLedger::requeue), and the labels the candidate search sees
+  // for such a colour: its own old label as unlabelled.
+  std::vector<bool> stale_;
+  vision::LabelImage unstale_labels_;
   bool monitoring_ = false;  // from the first Operating on
   bool patrolling_ = false;  // in Patrolling (from planPatrol to the next SelectColor)
   int frames_since_evidence_ = 0;
