@@ -460,8 +460,23 @@ int RobotContext::relearn(std::vector<int> colors, bool global, bool by_operator
     }
   }
   Relearning r{nowS(), {}, global, by_operator, retry};
+  // A colour failed: the light changed, and the colours the monitor has
+  // had no evidence of since they were learnt (small or seldom in view)
+  // cannot be vouched for; they are relearnt too, keeping their old models
+  // meanwhile, as for a global change.
+  std::vector<bool> keep_model(world_.colors.size(), global);
+  if (!global && !by_operator && !retry) {
+    for (size_t c = 0; c < world_.colors.size(); ++c) {
+      const int i = static_cast<int>(c);
+      if (ledger_.isKnown(i) && health_.health(i).state == learning::ColorHealthState::kUnknown &&
+          std::find(colors.begin(), colors.end(), i) == colors.end()) {
+        colors.push_back(i);
+        keep_model[c] = true;
+      }
+    }
+  }
   for (int c : colors) {
-    if (global && c != color_ && ledger_.isKnown(c)) {
+    if (keep_model[static_cast<size_t>(c)] && c != color_ && ledger_.isKnown(c)) {
       // The old models stay in the map, so that localisation keeps what
       // they still label, until each is replaced (ColorLedger::requeue).
       ledger_.requeue(c);

@@ -40,7 +40,7 @@ set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app
     autochroma_robot_backend
     autochroma_backends_none autochroma_backends_sim autochroma_sim_run autochroma_freespace_run
     autochroma_sim_freespace
-    autochroma_freespace_telemetry autochroma_experiment_tables autochroma_robot_params
+    autochroma_freespace_telemetry autochroma_experiment_tables autochroma_illumination_trial autochroma_robot_params
     autochroma_state_keeper)
 set(layer_groundstation autochroma-gs autochroma_gs_core)
 # Build settings, not code.
