@@ -55,7 +55,7 @@ enum class CommandKind : uint8_t {
   kPause = 2,
   kResume = 3,
   kAbort = 4,
-  kRelearnColor = 5,  // argument: the colour's index
+  kRelearnColor = 5,  // argument: the colour's index, or -1: what the light broke
   kSaveMap = 6,
 };
 inline constexpr uint8_t kLastCommandKind = 6;

@@ -12,7 +12,7 @@ namespace autochroma::app {
 namespace {
 
 constexpr int kLeft = 56, kRight = 150, kTop = 26, kPlotH = 170, kGap = 44, kPlotW = 560;
-constexpr double kLowPct = 40.0;  // the y axis runs from here to 100 %
+constexpr double kLowPct = 0.0;  // the y axis runs from here to 100 %
 
 // RGB order: the image is RGB.
 const cv::Scalar kCurrent{30, 90, 200};
@@ -31,7 +31,7 @@ void drawPanel(cv::Mat& img, int top, const IlluminationTrial& t) {
     const double pct = std::clamp(100.0 * acc, kLowPct, 100.0);
     return top + static_cast<int>(std::lround((100.0 - pct) / (100.0 - kLowPct) * kPlotH));
   };
-  for (int pct = 40; pct <= 100; pct += 10) {
+  for (int pct = 0; pct <= 100; pct += 20) {
     const int y = py(pct / 100.0);
     cv::line(img, {kLeft, y}, {kLeft + kPlotW, y}, kGrid, 1);
     plotText(img, std::to_string(pct) + "%", 8, y + 4, 0.35);
@@ -62,12 +62,17 @@ void drawPanel(cv::Mat& img, int top, const IlluminationTrial& t) {
   };
   series([](const AccuracySample& s) { return s.frozen; }, kFrozen);
   series([](const AccuracySample& s) { return s.current; }, kCurrent);
-  for (const HealthFailure& f : t.failures) {
-    if (f.t_s < t.change_s) continue;
-    const int x = px(f.t_s);
-    cv::drawMarker(img, {x, top + 6}, kFrozen, cv::MARKER_TRIANGLE_DOWN, 10, 2);
-    plotText(img, "failed " + t.colors[static_cast<size_t>(f.color)], x + 6, top + 10, 0.33);
-    break;
+  // Each relearning that began (automatic or a retry), marked at the foot.
+  bool labelled = false;
+  for (const RelearnRecord& r : t.relearnings) {
+    if (r.t_s < t0) continue;
+    const int x = px(r.t_s);
+    cv::drawMarker(img, {x, top + kPlotH - 6}, kCurrent, cv::MARKER_TRIANGLE_UP, 9, 2);
+    if (!labelled) {
+      plotText(img, r.retry ? "retry" : (r.global ? "relearn all" : "relearn"), x + 6,
+               top + kPlotH - 4, 0.33);
+      labelled = true;
+    }
   }
   cv::rectangle(img, {kLeft, top}, {kLeft + kPlotW, top + kPlotH}, kMark, 1);
   const int lx = kLeft + kPlotW + 10;
@@ -81,6 +86,8 @@ void drawPanel(cv::Mat& img, int top, const IlluminationTrial& t) {
   legend(2, kTruth, "ground truth, new");
   legend(3, kTruth, "97 % of it (dashed)");
   legend(4, kMark, "change start/end");
+  cv::drawMarker(img, {lx + 9, top + 14 + 16 * 5 - 4}, kCurrent, cv::MARKER_TRIANGLE_UP, 9, 2);
+  plotText(img, "relearning began", lx + 22, top + 14 + 16 * 5, 0.36);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // the change, one panel per schedule (its first trial): the robot's map, the
 // map it had before the change (frozen), and the ground-truth map under the
 // new light with the 97 % line recovery is judged by. The change's start and
-// end are marked, and the monitor's first failure.
+// end are marked, and every relearning that began.
 #pragma once
 
 #include <vector>
