@@ -41,8 +41,10 @@ class RenderedWorld {
 
   // Renders from `pose` with the head tilted by `tilt`: frame_ and truth_.
   void render(const hal::Pose2D& pose, double tilt_rad = -0.1) {
-    base::Random noise(
-        static_cast<uint64_t>(1000 * (pose.x_m + 7 * pose.y_m + 3 * pose.theta_rad)));
+    // Through int64_t: a pose left of or below the origin gives a negative
+    // value, which is undefined converted to unsigned directly.
+    base::Random noise(static_cast<uint64_t>(
+        static_cast<int64_t>(1000 * (pose.x_m + 7 * pose.y_m + 3 * pose.theta_rad))));
     renderer_->render({pose.x_m, pose.y_m, lens_height_, pose.theta_rad, tilt_rad}, noise, view_);
     frame_ = rectifier_->rectify(view_.frame);
     truth_ = rectifier_->rectifyMap(view_.truth);
