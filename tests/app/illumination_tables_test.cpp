@@ -1,9 +1,9 @@
 // The illumination experiment's figures on trials made up for them: a lamp
 // going off that the robot detects and recovers from, one it never
 // recovers from, a small change that triggers nothing, and constant light.
-#include <gtest/gtest.h>
-
 #include "app/sim/illumination_tables.hpp"
+
+#include <gtest/gtest.h>
 
 namespace autochroma::app {
 namespace {
@@ -29,7 +29,7 @@ IlluminationTrial stepTrial() {
     t.accuracy.push_back(a);
   }
   t.recall_before = {0.95, 0.96, 0.97};
-  t.recall_after = {0.94, 0.50, 0.80};  // yellow and green lost over 10 points
+  t.recall_after = {0.94, 0.50, 0.80};          // yellow and green lost over 10 points
   t.failures = {{110, 0}, {133, 1}, {136, 2}};  // the first is a false alarm
   t.relearnings = {{134, {1}, false}, {137, {2}, false}};
   for (double s = 100; s <= 400; s += 1)
@@ -104,8 +104,7 @@ TEST(IlluminationTables, RowsPerScheduleAndWorld) {
       << t.markdown;
   EXPECT_NE(t.markdown.find("| 2 / 2 (2 both) |"), std::string::npos) << t.markdown;
   // Two trials of 30 minutes, one alarm each: 2 in an hour.
-  EXPECT_NE(t.markdown.find("| lab | 2 | 60.0 | 2 | 0 | 2.00 |"), std::string::npos)
-      << t.markdown;
+  EXPECT_NE(t.markdown.find("| lab | 2 | 60.0 | 2 | 0 | 2.00 |"), std::string::npos) << t.markdown;
   EXPECT_NE(t.csv.find("changing,lab-lamp-off,1,1,"), std::string::npos);
   EXPECT_NE(t.csv.find("constant,lab,1,1,"), std::string::npos) << t.csv;
 }

@@ -1,11 +1,11 @@
 // Draws from a learnt model, the map-health monitor's reference for a colour
 // restored from a state directory: they must look like what it was learnt
 // from, or a restored colour would be judged against the wrong pixels.
+#include "learning/model_draws.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "learning/model_draws.hpp"
 
 namespace autochroma::learning {
 namespace {

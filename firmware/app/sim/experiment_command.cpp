@@ -157,12 +157,11 @@ int table2(const ExperimentSetup& setup) {
 int experimentCommand(int argc, char** argv) {
   const CommandLine cli("autochroma-lab experiment", kHelp);
   int exit_code = 0;
-  const auto parsed = cli.parse(
-      argc, argv,
-      {{"out", "trials", "jobs", "worlds", "only-worlds", "variants", "models", "max-time", "watch",
-        "constant-watch"},
-       {}},
-      &exit_code);
+  const auto parsed = cli.parse(argc, argv,
+                                {{"out", "trials", "jobs", "worlds", "only-worlds", "variants",
+                                  "models", "max-time", "watch", "constant-watch"},
+                                 {}},
+                                &exit_code);
   if (!parsed) return exit_code;
   const Args& args = *parsed;
   if (args.positional.empty()) {
@@ -179,11 +178,10 @@ int experimentCommand(int argc, char** argv) {
                  table.c_str());
     return 2;
   }
-  const auto trials =
-      args.getInt("trials", table == "table2"         ? 10
-                            : table == "freespace"    ? 20
-                            : table == "illumination" ? 3
-                                                      : 5);
+  const auto trials = args.getInt("trials", table == "table2"         ? 10
+                                            : table == "freespace"    ? 20
+                                            : table == "illumination" ? 3
+                                                                      : 5);
   const auto jobs = args.getInt("jobs", 1);
   const auto max_time = args.getInt("max-time", 900);
   const auto watch = args.getInt("watch", 0);

@@ -1,11 +1,11 @@
 #include "app/sim/freespace_plots.hpp"
 
-#include "app/sim/plot_canvas.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
+
+#include "app/sim/plot_canvas.hpp"
 
 namespace autochroma::app {
 namespace {
