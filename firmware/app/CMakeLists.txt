@@ -34,7 +34,8 @@ target_link_libraries(autochroma_robot_params
 
 # `run --telemetry URL`: the run streamed over a byte link (issue 5).
 # Issue 27: the map-health monitor's figures and alerts as telemetry.
-add_library(autochroma_run_telemetry STATIC run_telemetry.cpp map_health_telemetry.cpp)
+add_library(autochroma_run_telemetry STATIC run_telemetry.cpp run_telemetry_commands.cpp
+                                            map_health_telemetry.cpp)
 target_link_libraries(autochroma_run_telemetry
   PUBLIC autochroma_run autochroma_telemetry autochroma_robot_params autochroma_vision_wire
          autochroma_hal_linux

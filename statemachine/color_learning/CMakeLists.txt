@@ -5,7 +5,9 @@ target_link_libraries(autochroma_color_learning PUBLIC autochroma_hsm PRIVATE au
 
 # Its context on the robot: a thin adapter from the machine to the firmware
 # modules (localiser, candidate tracker, learner and ledger, planner).
-add_library(autochroma_color_learning_robot robot_context.cpp runner.cpp)
+# robot_context_operating.cpp: the work after learning (issue 27).
+add_library(autochroma_color_learning_robot robot_context.cpp robot_context_operating.cpp
+                                            runner.cpp)
 target_link_libraries(autochroma_color_learning_robot
   PUBLIC autochroma_color_learning autochroma_planning autochroma_learning autochroma_vision
          autochroma_perception autochroma_candidate_tracking autochroma_geometric_recovery
