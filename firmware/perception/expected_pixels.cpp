@@ -20,9 +20,10 @@ struct Scratch {
   std::vector<int> objects;
   vision::LabelImage hidden;  // occluders.hpp's marks, read inside one box at a time
   std::vector<planning::ExpectedView> views;  // of every region, this frame
-  // Of the world last seen: it does not change while the robot runs.
-  const planning::WorldModel* world = nullptr;
-  size_t world_regions = 0;
+  // Of this call's world, rebuilt each call into the kept buffers (a few
+  // microseconds): keyed by the world's address, a world freed and another
+  // built at the same address (an experiment's thread running trial after
+  // trial) kept the last world's occluders and paint.
   std::vector<planning::CandidateRegion> floor_paint;
   std::vector<planning::Obstacle> occluders;
 };
@@ -164,15 +165,11 @@ void expectedPixels(const planning::WorldModel& world, const hal::Pose2D& pose,
     v.clear();
   s.objects.assign(colors, 0);
   s.hidden.resize(camera.width_px, camera.height_px);
-  if (s.world != &world || s.world_regions != world.regions.size()) {
-    s.world = &world;
-    s.world_regions = world.regions.size();
-    s.floor_paint = world.markings;
-    for (const planning::CandidateRegion& r : world.regions) {
-      if (r.on_floor) s.floor_paint.push_back(r);
-    }
-    s.occluders = planning::occludersOf(world);
+  s.floor_paint = world.markings;
+  for (const planning::CandidateRegion& r : world.regions) {
+    if (r.on_floor) s.floor_paint.push_back(r);
   }
+  s.occluders = planning::occludersOf(world);
   s.views.clear();
   for (const planning::CandidateRegion& r : world.regions)
     s.views.push_back(planning::expectedView(r, pose, camera, lens));
