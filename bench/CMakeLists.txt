@@ -33,7 +33,7 @@ target_link_libraries(link_bench PRIVATE autochroma_bench_support autochroma_lin
 # Seed 001's free-space classifiers: our EM beside cv::ml::EM, and the
 # lookup-table classification of a bird-eye image.
 find_package(OpenCVModules REQUIRED COMPONENTS core ml)
-add_executable(freespace_bench freespace_bench.cpp)
+add_executable(freespace_bench freespace_bench.cpp em_benchmarks.cpp em_comparison.cpp)
 target_include_directories(freespace_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(freespace_bench PRIVATE autochroma_bench_support
                       autochroma_freespace_classifier autochroma_freespace OpenCV::core OpenCV::ml

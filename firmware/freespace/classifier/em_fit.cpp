@@ -170,6 +170,7 @@ base::Expected<EmFit> fitGaussianMixture(const SampleMatrix& samples, const EmOp
   SampleMatrix block_buffer(k, std::min(n, kSampleBlock));
   Eigen::MatrixXd sums;
   std::optional<EmFit> best;
+  int total_iterations = 0;
   for (int restart = 0; restart < restarts; ++restart) {
     // K = 1 needs no clustering: every sample is in the one cluster.
     const std::vector<int> labels =
@@ -190,7 +191,8 @@ base::Expected<EmFit> fitGaussianMixture(const SampleMatrix& samples, const EmOp
       // EM never lowers the likelihood (the floor aside), so a gain below the
       // tolerance, or a loss, means the fit has converged.
       const bool converged = it > 0 && ll - previous < options.tolerance;
-      if (converged || it + 1 >= options.max_iterations) {
+      if ((converged && options.stop_when_converged) || it + 1 >= options.max_iterations) {
+        total_iterations += it + 1;
         if (!best || ll > best->mean_log_likelihood) {
           best = EmFit{std::move(model).value(), ll, it + 1, converged, restart};
         }
@@ -200,6 +202,7 @@ base::Expected<EmFit> fitGaussianMixture(const SampleMatrix& samples, const EmOp
       params = mStep(sums, n, options.covariance_floor, global);
     }
   }
+  best->total_iterations = total_iterations;
   return std::move(*best);
 }
 

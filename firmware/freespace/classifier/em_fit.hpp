@@ -48,14 +48,18 @@ struct EmOptions {
   double covariance_floor = 1e-6;  // feature units squared, added to the diagonal
   int kmeans_iterations = 10;      // Lloyd iterations after seeding
   uint64_t seed = 1;
+  // false: every restart runs exactly max_iterations E-steps, whatever the
+  // gain: a fixed time budget, or a comparison at the same iteration count.
+  bool stop_when_converged = true;
 };
 
 struct EmFit {
   GaussianMixture mixture;
   double mean_log_likelihood = 0.0;  // of `mixture` on the samples, nats per sample
   int iterations = 0;                // E-steps of the winning restart
-  bool converged = false;
-  int restart = 0;  // which restart won
+  bool converged = false;            // its last gain was below the tolerance
+  int restart = 0;                   // which restart won
+  int total_iterations = 0;          // E-steps of every restart together
 };
 
 // `samples`: d x N (gaussian_mixture.hpp), d in 1..3. Errors name the field:
