@@ -12,6 +12,10 @@
 #include "base/random.hpp"
 #include "em_comparison.hpp"
 #include "freespace/classifier/em_fit.hpp"
+#include "freespace/classifier/em_mstep.hpp"
+#include "freespace/classifier/em_pass.hpp"
+#include "freespace/classifier/gaussian_mixture.hpp"
+#include "freespace/classifier/kmeans_init.hpp"
 
 namespace autochroma::bench {
 namespace {
@@ -186,6 +190,20 @@ void BM_EmFit(benchmark::State& state) {
 }
 BENCHMARK(BM_EmFit)->Arg(1)->Arg(3)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(2);
 
+// scikit-learn's published defaults on our EM: one start, at most 100
+// iterations (101 E-steps: sklearn ends with one more), a tolerance of 1e-3
+// per sample, plain EM.
+void BM_EmSklearnSettings(benchmark::State& state) {
+  freespace::EmOptions options;
+  options.components = static_cast<int>(state.range(0));
+  options.restarts = 1;
+  options.max_iterations = 101;
+  options.tolerance = 1e-3;
+  options.accelerate = false;
+  fitOurs(state, options, key("ours-sklearn-settings", state.range(0)), "");
+}
+BENCHMARK(BM_EmSklearnSettings)->Arg(1)->Arg(3)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
+
 void BM_OpenCvEmFixed(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0));
   const int e = static_cast<int>(state.range(1));
@@ -208,6 +226,69 @@ void BM_EmFixed(benchmark::State& state) {
 BENCHMARK(BM_EmFixed)
     ->ArgsProduct({{1, 3, 6, 8}, {kShortFit, kLongFit}})
     ->Unit(benchmark::kMillisecond);
+
+// The pieces of one fit, per call: a restart's k-means (k-means++ seeding
+// and its first assignment, then Lloyd's iterations), and each EM iteration's
+// E-step (fused with the sums, em_pass.hpp) and M-step (em_mstep.hpp, and the
+// Cholesky factors of GaussianMixture::fromParameters).
+struct Step {
+  freespace::SampleMoments all = freespace::sampleMoments(emSamples());
+  freespace::EmPass pass{emSamples(), all.mean};
+  Eigen::MatrixXd sums;
+  std::optional<freespace::GaussianMixture> model;
+
+  explicit Step(int k) {
+    freespace::EmOptions o;
+    o.components = k;
+    o.restarts = 1;
+    o.max_iterations = kLongFit;
+    model = freespace::fitGaussianMixture(emSamples(), o).value().mixture;
+    pass.eStep(*model, sums);
+  }
+};
+
+void BM_EmEStep(benchmark::State& state) {
+  warmUp();
+  Step step(static_cast<int>(state.range(0)));
+  double ll = 0.0;
+  for (auto _ : state) {
+    ll = step.pass.eStep(*step.model, step.sums);
+    benchmark::DoNotOptimize(step.sums.data());
+  }
+  state.counters["mean_ll"] = ll / static_cast<double>(kSamples);
+}
+BENCHMARK(BM_EmEStep)->Arg(1)->Arg(3)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
+
+void BM_EmMStep(benchmark::State& state) {
+  Step step(static_cast<int>(state.range(0)));
+  const freespace::EmOptions defaults;
+  for (auto _ : state) {
+    freespace::MixtureParameters p =
+        freespace::mStep(step.sums, kSamples, defaults.covariance_floor, step.all);
+    auto m = freespace::GaussianMixture::fromParameters(std::move(p.weights), std::move(p.means),
+                                                        std::move(p.covariances));
+    if (!m) state.SkipWithError(m.error().c_str());
+    benchmark::DoNotOptimize(m.value().means().data());
+  }
+}
+BENCHMARK(BM_EmMStep)->Arg(1)->Arg(3)->Arg(6)->Arg(8)->Unit(benchmark::kMicrosecond);
+
+// range(1): Lloyd iterations after the seeding (0: the seeding and one
+// assignment only, as kmeansPlusPlus counts them).
+void BM_KMeans(benchmark::State& state) {
+  warmUp();
+  const int k = static_cast<int>(state.range(0));
+  int iterations = 0;
+  for (auto _ : state) {
+    base::Random rng(1);
+    const freespace::KMeansResult r =
+        freespace::kmeansPlusPlus(emSamples(), k, static_cast<int>(state.range(1)), rng);
+    iterations = r.iterations;
+    benchmark::DoNotOptimize(r.labels.data());
+  }
+  state.counters["assignments"] = iterations;
+}
+BENCHMARK(BM_KMeans)->ArgsProduct({{3, 6, 8}, {0, 10}})->Unit(benchmark::kMillisecond);
 
 void printLikelihoods(std::ostream& out) {
   out << "\nGMM fit on " << kSamples << " 3-D samples: mean log-likelihood per sample\n"
@@ -245,6 +326,16 @@ std::vector<Comparison> emComparisons() {
                  "BM_OpenCvEm/" + std::to_string(k) + "/iterations:1", 0});
   }
   c.push_back({"BM_EmFit/8/iterations:2", "", 0});
+  for (int k : kComponents) {
+    c.push_back(
+        {"BM_EmEStep/" + std::to_string(k), "", 0, static_cast<double>(kSamples), "sample"});
+  }
+  for (int k : kComponents)
+    c.push_back({"BM_EmMStep/" + std::to_string(k), "", 0});
+  for (int k : {3, 6, 8}) {
+    for (int lloyd : {0, 10})
+      c.push_back({"BM_KMeans/" + std::to_string(k) + "/" + std::to_string(lloyd), "", 0});
+  }
   for (int k : kComponents) {
     for (int e : {kShortFit, kLongFit}) {
       const std::string args = std::to_string(k) + "/" + std::to_string(e);

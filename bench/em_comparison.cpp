@@ -148,18 +148,21 @@ base::Expected<SklearnBaseline> readSklearnBaseline(const std::string& path) {
 
 void printComparison(std::ostream& out, std::span<const int> ks, int short_e, int long_e,
                      const SklearnBaseline* sk) {
-  out << "\nEM on the same samples, medians of CPU time per fit (ratios: how many times\n"
-      << "slower the other is than ours). Per iteration: (fit with " << long_e << " E-steps - fit "
-      << "with " << short_e << ") / " << long_e - short_e << ", one start.\n";
+  out << "\nEM on the same samples, medians of CPU time per fit. Ratios: how many times slower\n"
+      << "the other is than ours. iters: E-steps of the whole fit, all restarts (sklearn's\n"
+      << "include its final one). ours@sk: our EM with sklearn's defaults (one start,\n"
+      << "tolerance 1e-3, plain EM). Per iteration: (fit of " << long_e << " E-steps - fit of "
+      << short_e << ") / " << long_e - short_e << ", one start.\n";
   if (sk) out << "scikit-learn: " << sk->header << "\n";
   char line[240];
-  std::snprintf(line, sizeof line, "  %-4s %10s %6s %10s %6s %7s | %10s %10s %10s %8s %8s\n", "K",
-                "ours fit", "iters", "sklearn", "iters", "ratio", "ours/iter", "opencv/it",
-                "sklearn/it", "opencv", "sklearn");
+  std::snprintf(line, sizeof line,
+                "  %-4s %9s %5s %9s %5s %6s | %9s %5s %6s | %9s %9s %9s %7s %7s\n", "K", "ours",
+                "iters", "sklearn", "iters", "ratio", "ours@sk", "iters", "ratio", "ours/it",
+                "opencv/it", "sklrn/it", "opencv", "sklearn");
   out << line;
   for (int k : ks) {
-    const auto ours_fit = medianFitSeconds(key("ours-default", k));
     const FitRecord* ours = findFit(key("ours-default", k));
+    const FitRecord* at_sk = findFit(key("ours-sklearn-settings", k));
     std::optional<double> sk_fit;
     std::optional<double> sk_per;
     std::string sk_iters = "-";
@@ -174,21 +177,23 @@ void printComparison(std::ostream& out, std::span<const int> ks, int short_e, in
         sk_per = (hi->second.cpu_s - lo->second.cpu_s) / (long_e - short_e);
       }
     }
+    const auto ours_fit = medianFitSeconds(key("ours-default", k));
+    const auto at_sk_fit = medianFitSeconds(key("ours-sklearn-settings", k));
     const auto ours_per = perIteration("ours-fixed", k, short_e, long_e);
     const auto cv_per = perIteration("opencv-fixed", k, short_e, long_e);
-    const std::string iters = ours ? std::to_string(ours->e_steps) : "-";
-    std::snprintf(line, sizeof line, "  K=%-2d %10s %6s %10s %6s %7s | %10s %10s %10s %8s %8s\n", k,
-                  seconds(ours_fit).c_str(), iters.c_str(), seconds(sk_fit).c_str(),
-                  sk_iters.c_str(), ratio(sk_fit, ours_fit).c_str(), seconds(ours_per).c_str(),
-                  seconds(cv_per).c_str(), seconds(sk_per).c_str(), ratio(cv_per, ours_per).c_str(),
-                  ratio(sk_per, ours_per).c_str());
+    auto iters = [](const FitRecord* r) { return r ? std::to_string(r->e_steps) : "-"; };
+    std::snprintf(
+        line, sizeof line, "  K=%-2d %9s %5s %9s %5s %6s | %9s %5s %6s | %9s %9s %9s %7s %7s\n", k,
+        seconds(ours_fit).c_str(), iters(ours).c_str(), seconds(sk_fit).c_str(), sk_iters.c_str(),
+        ratio(sk_fit, ours_fit).c_str(), seconds(at_sk_fit).c_str(), iters(at_sk).c_str(),
+        ratio(sk_fit, at_sk_fit).c_str(), seconds(ours_per).c_str(), seconds(cv_per).c_str(),
+        seconds(sk_per).c_str(), ratio(cv_per, ours_per).c_str(), ratio(sk_per, ours_per).c_str());
     out << line;
   }
-  out << "  (iters: E-steps of the whole fit, all restarts; sklearn's include its final one)\n";
 
-  out << "\nMean log-likelihood per sample of the same fits (each from its own k-means start)\n";
-  std::snprintf(line, sizeof line, "  %-4s %12s %12s | %12s %12s %12s  (%d E-steps)\n", "K", "ours",
-                "sklearn", "ours", "opencv", "sklearn", long_e);
+  out << "\nMean log-likelihood per sample of those fits (each from its own k-means start)\n";
+  std::snprintf(line, sizeof line, "  %-4s %11s %11s %11s | %11s %11s %11s  (%d E-steps)\n", "K",
+                "ours", "sklearn", "ours@sk", "ours", "opencv", "sklearn", long_e);
   out << line;
   auto ll = [](std::optional<double> v) {
     if (!v) return std::string("-");
@@ -196,7 +201,8 @@ void printComparison(std::ostream& out, std::span<const int> ks, int short_e, in
     std::snprintf(buf, sizeof buf, "%.7f", *v);
     return std::string(buf);
   };
-  auto fitLl = [](const FitRecord* r) {
+  auto fitLl = [](const std::string& name) {
+    const FitRecord* r = findFit(name);
     return r ? std::optional<double>(r->mean_ll) : std::nullopt;
   };
   for (int k : ks) {
@@ -210,10 +216,11 @@ void printComparison(std::ostream& out, std::span<const int> ks, int short_e, in
         sk_fixed = it->second.mean_ll;
       }
     }
-    std::snprintf(line, sizeof line, "  K=%-2d %12s %12s | %12s %12s %12s\n", k,
-                  ll(fitLl(findFit(key("ours-default", k)))).c_str(), ll(sk_default).c_str(),
-                  ll(fitLl(findFit(key("ours-fixed", k, long_e)))).c_str(),
-                  ll(fitLl(findFit(key("opencv-fixed", k, long_e)))).c_str(), ll(sk_fixed).c_str());
+    std::snprintf(line, sizeof line, "  K=%-2d %11s %11s %11s | %11s %11s %11s\n", k,
+                  ll(fitLl(key("ours-default", k))).c_str(), ll(sk_default).c_str(),
+                  ll(fitLl(key("ours-sklearn-settings", k))).c_str(),
+                  ll(fitLl(key("ours-fixed", k, long_e))).c_str(),
+                  ll(fitLl(key("opencv-fixed", k, long_e))).c_str(), ll(sk_fixed).c_str());
     out << line;
   }
 }

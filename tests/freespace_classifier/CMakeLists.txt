@@ -6,6 +6,7 @@ autochroma_test(freespace_classifier_tests
     histogram_classifier_test.cpp
     gaussian_mixture_test.cpp
     em_fit_test.cpp
+    em_pass_test.cpp
     em_opencv_oracle_test.cpp
     bic_test.cpp
     gmm_classifier_test.cpp

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <vector>
 
 #include "freespace/classifier/kmeans_init.hpp"
 #include "synthetic_pixels.hpp"
@@ -98,6 +100,47 @@ TEST(EmFit, MoreRestartsNeverDoWorse) {
   EXPECT_GE(five.value().mean_log_likelihood, one.value().mean_log_likelihood);
 }
 
+TEST(EmFit, FixedIterationsRunEveryEStep) {
+  const SampleMatrix x = floorSamples(3000, 10);
+  EmOptions o;
+  o.components = 3;
+  o.restarts = 2;
+  o.max_iterations = 40;
+  o.stop_when_converged = false;
+  auto fit = fitGaussianMixture(x, o);
+  ASSERT_TRUE(fit.ok()) << fit.error();
+  EXPECT_EQ(fit.value().iterations, 40);  // three separated colours converge long before
+  EXPECT_EQ(fit.value().total_iterations, 80);
+  EXPECT_TRUE(fit.value().converged);
+  o.stop_when_converged = true;
+  auto stopped = fitGaussianMixture(x, o);
+  ASSERT_TRUE(stopped.ok());
+  EXPECT_LT(stopped.value().iterations, 40);
+}
+
+TEST(EmFit, AccelerationReachesPlainEmsLikelihoodInFewerSteps) {
+  // Six components for three colours: they overlap, and plain EM crawls.
+  const SampleMatrix x = floorSamples(4000, 11);
+  EmOptions o;
+  o.components = 6;
+  o.restarts = 1;
+  o.max_iterations = 3000;
+  o.accelerate = false;
+  auto plain = fitGaussianMixture(x, o);
+  o.accelerate = true;
+  auto fast = fitGaussianMixture(x, o);
+  ASSERT_TRUE(plain.ok() && fast.ok());
+  EXPECT_TRUE(plain.value().converged);
+  EXPECT_TRUE(fast.value().converged);
+  EXPECT_GE(fast.value().mean_log_likelihood, plain.value().mean_log_likelihood - 1e-5);
+  EXPECT_LT(2 * fast.value().iterations, plain.value().iterations)
+      << "plain " << plain.value().iterations << ", accelerated " << fast.value().iterations;
+  // What it returns is an M-step's output, and its likelihood is the mixture's.
+  EXPECT_NEAR(fast.value().mean_log_likelihood, fast.value().mixture.meanLogLikelihood(x), 1e-12);
+  for (const auto& c : fast.value().mixture.covariances())
+    EXPECT_GE(c.diagonal().minCoeff(), o.covariance_floor);
+}
+
 TEST(EmFit, IdenticalPixelsStayFiniteThroughTheFloor) {
   SampleMatrix x(3, 500);
   x.row(0).setConstant(0.5);
@@ -170,6 +213,66 @@ TEST(KMeansPlusPlus, SeparatesWellSeparatedClusters) {
     for (int k = 0; k < 3; ++k)
       nearest = std::min(nearest, (r.centres.col(k) - truth.mean).norm());
     EXPECT_LT(nearest, 0.02);
+  }
+}
+
+// Lloyd's iterations written plainly, one sample and one centre at a time:
+// the assignment by squared distances summed over the dimensions in order,
+// the first nearest centre on ties, and the centres as means in sample order.
+KMeansResult referenceLloyd(const SampleMatrix& x, Eigen::MatrixXd centres, int iterations) {
+  const Eigen::Index n = x.cols();
+  const Eigen::Index k = centres.cols();
+  KMeansResult r;
+  r.labels.assign(static_cast<size_t>(n), -1);
+  for (int it = 0; it < iterations; ++it) {
+    std::vector<int> labels(static_cast<size_t>(n), 0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (Eigen::Index c = 0; c < k; ++c) {
+        double d2 = 0.0;  // + 0 is exact: the same sum as starting from the first square
+        for (Eigen::Index j = 0; j < x.rows(); ++j) {
+          const double diff = x(j, i) - centres(j, c);
+          d2 += diff * diff;
+        }
+        if (d2 < best) {
+          best = d2;
+          labels[static_cast<size_t>(i)] = static_cast<int>(c);
+        }
+      }
+    }
+    const bool changed = labels != r.labels;
+    r.labels = labels;
+    ++r.iterations;
+    if (!changed || it + 1 >= iterations) break;
+    Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(x.rows(), k);
+    Eigen::VectorXd counts = Eigen::VectorXd::Zero(k);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0; j < x.rows(); ++j)
+        sums(j, r.labels[static_cast<size_t>(i)]) += x(j, i);
+      counts[r.labels[static_cast<size_t>(i)]] += 1.0;
+    }
+    for (Eigen::Index c = 0; c < k; ++c) {
+      if (counts[c] > 0.0) centres.col(c) = sums.col(c) / counts[c];
+    }
+  }
+  r.centres = centres;
+  return r;
+}
+
+TEST(KMeansPlusPlus, LloydAgreesWithAPlainReferenceBitForBit) {
+  for (int d = 1; d <= 3; ++d) {
+    // 2999: an odd count, so the last sample is assigned alone.
+    const SampleMatrix x = floorSamples(2999, 8).topRows(d);
+    for (int k : {1, 4, 7}) {
+      base::Random seeding(9);
+      const KMeansResult seeds = kmeansPlusPlus(x, k, 0, seeding);
+      base::Random rng(9);
+      const KMeansResult fast = kmeansPlusPlus(x, k, 6, rng);
+      const KMeansResult plain = referenceLloyd(x, seeds.centres, 6);
+      EXPECT_EQ(fast.labels, plain.labels) << "d=" << d << " k=" << k;
+      EXPECT_EQ(fast.centres, plain.centres) << "d=" << d << " k=" << k;
+      EXPECT_EQ(fast.iterations, plain.iterations) << "d=" << d << " k=" << k;
+    }
   }
 }
 

@@ -11,6 +11,10 @@ add_library(autochroma_freespace_classifier STATIC
   gaussian_mixture.cpp
   log_sum_exp.cpp
   kmeans_init.cpp
+  em_pass.cpp
+  em_mstep.cpp
+  em_extrapolation.cpp
+  em_restart.cpp
   em_fit.cpp
   bic.cpp
   gmm_classifier.cpp

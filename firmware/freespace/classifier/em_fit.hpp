@@ -4,13 +4,11 @@
 //
 // - Start: k-means++ and Lloyd (kmeans_init.hpp); the hard labels give the
 //   first weights, means and covariances.
-// - E-step: every component's log-density through its inverse Cholesky
-//   factor (gaussian_mixture.hpp), then the responsibilities by a log-sum-exp
-//   down each sample's column (log_sum_exp.hpp), 2048 samples at a time.
-// - M-step: weights, means and full covariances from the responsibility-
-//   weighted sums of 1, x and x xᵀ, one matrix product for all components,
-//   accumulated in the same pass while each block is in cache (em_fit.cpp
-//   says why the uncentred sums are exact enough).
+// - Each iteration is one pass over the samples (em_pass.hpp): the E-step,
+//   every component's log-density through its inverse Cholesky factor and
+//   the responsibilities by a log-sum-exp, fused with the responsibility-
+//   weighted sums of 1, y and y yᵀ (y the samples centred on their mean) that
+//   the M-step (em_mstep.hpp) turns into weights, means and full covariances.
 // - Covariance floor: `covariance_floor` is added to every covariance's
 //   diagonal after each M-step. Identical pixels (a flat synthetic floor, a
 //   saturated patch) would otherwise give a singular covariance and an infinite
@@ -21,16 +19,21 @@
 //   neighbouring values that camera noise gives it. On real data it costs
 //   little: the likelihood falls quadratically in the floor, about 5e-6 nats a
 //   sample on bench/freespace_bench.cpp's floor colours.
-// - Convergence: stop when the mean log-likelihood per sample gains less than
-//   `tolerance` nats, or after `max_iterations` E-steps. Per sample, so the
-//   tolerance does not depend on how many pixels were collected.
+// - Convergence: stop when one EM step gains less than `tolerance` nats of
+//   mean log-likelihood per sample, or after `max_iterations` E-steps. Per
+//   sample, so the tolerance does not depend on how many pixels were collected.
+// - Acceleration: where components overlap, plain EM crawls for hundreds of
+//   steps, each gaining a little less than the last. `accelerate` extrapolates
+//   along that sequence (SQUAREM, em_extrapolation.hpp) and keeps a jump only
+//   if it is at least as likely as the plain step, so the likelihood still
+//   never falls. On bench/freespace_bench.cpp's floor at K = 6 it reaches a
+//   higher likelihood in about a fifth of the E-steps. The fit still ends on a
+//   plain step: the returned mixture is an M-step's, floored.
 // - Restarts: EM finds a local optimum (the paper blames k-means starts for
 //   its coloured-maze results). `restarts` seedings from one random stream;
 //   the fit with the highest final log-likelihood wins (the first on ties).
 //   K = 1 has a single optimum, the sample mean and covariance, so it runs once.
-// - A component whose responsibilities all vanish is parked at the mean and
-//   covariance of all the data with weight N_k / N (about 0), so it stays
-//   finite and can pick samples up again.
+// - A component whose responsibilities all vanish is parked (em_mstep.hpp).
 #pragma once
 
 #include <cstdint>
@@ -51,6 +54,11 @@ struct EmOptions {
   // false: every restart runs exactly max_iterations E-steps, whatever the
   // gain: a fixed time budget, or a comparison at the same iteration count.
   bool stop_when_converged = true;
+  // Squared extrapolation of EM steps (em_extrapolation.hpp).
+  bool accelerate = false;
+  // Restarts run this many E-steps each; only the most likely goes on to
+  // convergence. 0: every restart runs to convergence.
+  int screen_iterations = 0;
 };
 
 struct EmFit {

@@ -74,7 +74,7 @@ base::Expected<GaussianMixture> GaussianMixture::fromParameters(
     }
     const Eigen::MatrixXd inv =
         l.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(d, d));
-    Component& comp = m.cache_[ci];
+    DensityTerms& comp = m.cache_[ci];
     for (Eigen::Index i = 0; i < d; ++i) {
       comp.mean[static_cast<size_t>(i)] = means(i, c);
       for (Eigen::Index j = 0; j <= i; ++j)
@@ -101,7 +101,7 @@ double GaussianMixture::logDensity(const double* x) const {
   // One-pass log-sum-exp: the running maximum rescales the running sum.
   double max = -std::numeric_limits<double>::infinity();
   double sum = 0.0;
-  for (const Component& c : cache_) {
+  for (const DensityTerms& c : cache_) {
     double mahalanobis = 0.0;
     for (int i = 0; i < d; ++i) {
       double y = 0.0;
@@ -129,7 +129,7 @@ double GaussianMixture::density(const double* x) const {
 
 void GaussianMixture::componentLogDensities(SampleView samples, SampleBlock out) const {
   for (size_t k = 0; k < cache_.size(); ++k) {
-    const Component& c = cache_[k];
+    const DensityTerms& c = cache_[k];
     const auto& a = c.inv_chol;
     const auto& mu = c.mean;
     auto row = out.row(static_cast<Eigen::Index>(k)).array();

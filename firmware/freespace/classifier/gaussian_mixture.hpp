@@ -57,19 +57,22 @@ class GaussianMixture {
   Eigen::ArrayXd logDensities(SampleView samples) const;
   double meanLogLikelihood(SampleView samples) const;
 
- private:
-  struct Component {
+  // What the log-densities are computed from, per component, for passes of
+  // their own (em_pass.hpp): log w_k + log N(x; μ, Σ) = log_norm - ½ |L⁻¹(x - μ)|².
+  struct DensityTerms {
     std::array<double, kMaxDims> mean{};
     std::array<double, kMaxDims * kMaxDims> inv_chol{};  // row-major lower triangle of L⁻¹
     double log_norm = 0.0;                               // log w - ½ log|Σ| - (d/2) log 2π
   };
+  const std::vector<DensityTerms>& densityTerms() const { return cache_; }
 
+ private:
   GaussianMixture() = default;
 
   Eigen::VectorXd weights_;
   Eigen::MatrixXd means_;
   std::vector<Eigen::MatrixXd> covariances_;
-  std::vector<Component> cache_;
+  std::vector<DensityTerms> cache_;
 };
 
 }  // namespace autochroma::freespace

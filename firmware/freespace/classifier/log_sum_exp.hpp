@@ -3,21 +3,19 @@
 // weights exp(l_k - lse) (the responsibilities). Subtracting the column
 // maximum first keeps exp from underflowing to 0/0 far from every component.
 //
-// Eigen 3.4's vectorised exp and log cost about 9 ns a double on SSE2 (its
-// rounding is emulated without SSE4.1), which made them most of an EM
-// iteration. Here exp runs only on arguments <= 0 (after the maximum is
-// subtracted), so a Cody-Waite reduction and a degree-12 polynomial, two lanes
-// at a time, suffice, accurate to a few ulps. And
-// the E-step needs Σ_n log s_n, not each log: the s_n are in [1, K], so the
-// product of a few hundred of them cannot overflow and costs one log.
+// exp runs only on arguments <= 0 (after the maximum is subtracted), with
+// the table-driven lanes of simd_exp.hpp. And the E-step needs Σ_n log s_n,
+// not each log: the s_n are in [1, K], so the product of a few hundred of
+// them cannot overflow and costs one log. (EM's own pass, em_pass.hpp, fuses
+// the same steps with the M-step's sums; these are the general forms.)
 #pragma once
 
 #include "freespace/classifier/sample_matrix.hpp"
 
 namespace autochroma::freespace {
 
-// values[i] = exp(values[i]) for values <= 0 (and -inf -> 0); a few ulps of
-// error, 0 below -708 where exp is subnormal. NaN stays NaN.
+// values[i] = exp(values[i]) for values <= 0 (and -inf -> 0); within 1 ulp,
+// 0 below -708 where exp is subnormal. NaN stays NaN.
 void expNonPositive(double* values, Eigen::Index count);
 
 // Per column, log Σ_k exp(log_terms(k, n)). With `normalise`, `log_terms` is
