@@ -7,6 +7,7 @@ autochroma_test(freespace_classifier_tests
     gaussian_mixture_test.cpp
     em_fit_test.cpp
     em_pass_test.cpp
+    em_extrapolation_test.cpp
     em_opencv_oracle_test.cpp
     bic_test.cpp
     gmm_classifier_test.cpp

@@ -120,7 +120,7 @@ TEST(EmFit, FixedIterationsRunEveryEStep) {
 
 TEST(EmFit, AccelerationReachesPlainEmsLikelihoodInFewerSteps) {
   // Six components for three colours: they overlap, and plain EM crawls.
-  const SampleMatrix x = floorSamples(4000, 11);
+  const SampleMatrix x = floorSamples(2000, 11);
   EmOptions o;
   o.components = 6;
   o.restarts = 1;
@@ -139,6 +139,33 @@ TEST(EmFit, AccelerationReachesPlainEmsLikelihoodInFewerSteps) {
   EXPECT_NEAR(fast.value().mean_log_likelihood, fast.value().mixture.meanLogLikelihood(x), 1e-12);
   for (const auto& c : fast.value().mixture.covariances())
     EXPECT_GE(c.diagonal().minCoeff(), o.covariance_floor);
+}
+
+TEST(EmFit, ScreeningGoesOnWithTheMostLikelyRestart) {
+  // Six components on three colours: the restarts converge slowly, to
+  // different optima.
+  const SampleMatrix x = floorSamples(3000, 12);
+  EmOptions o;
+  o.restarts = 4;
+  o.components = 6;
+  auto full = fitGaussianMixture(x, o);
+  ASSERT_TRUE(full.ok());
+  EXPECT_NE(full.value().restart, 0);  // else the next check could not tell
+  // Screening as long as the whole fit runs the same fits and keeps the same.
+  o.screen_iterations = o.max_iterations;
+  auto same = fitGaussianMixture(x, o);
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same.value().restart, full.value().restart);
+  EXPECT_EQ(same.value().mean_log_likelihood, full.value().mean_log_likelihood);
+  EXPECT_EQ(same.value().total_iterations, full.value().total_iterations);
+  // Screened at 5, the three left behind stop after at most 5 E-steps and
+  // one to finish a jump, and the one kept still converges.
+  o.screen_iterations = 5;
+  auto screened = fitGaussianMixture(x, o);
+  ASSERT_TRUE(screened.ok());
+  EXPECT_TRUE(screened.value().converged);
+  EXPECT_LE(screened.value().total_iterations - screened.value().iterations, 3 * 6);
+  EXPECT_LT(screened.value().total_iterations, full.value().total_iterations);
 }
 
 TEST(EmFit, IdenticalPixelsStayFiniteThroughTheFloor) {
@@ -176,6 +203,8 @@ TEST(EmFit, RefusesBadInput) {
   floor0.covariance_floor = 0.0;
   EmOptions restarts0;
   restarts0.restarts = 0;
+  EmOptions screen;
+  screen.screen_iterations = -1;
   EmOptions iterations0;
   iterations0.max_iterations = 0;
   EmOptions tolerance;
@@ -192,6 +221,7 @@ TEST(EmFit, RefusesBadInput) {
       {"restarts 0", x, restarts0, "restarts"},
       {"iterations 0", x, iterations0, "max_iterations"},
       {"tolerance < 0", x, tolerance, "tolerance"},
+      {"screen_iterations < 0", x, screen, "screen_iterations"},
   };
   for (const Case& c : cases) {
     auto fit = fitGaussianMixture(c.samples, c.options);

@@ -12,8 +12,10 @@
 //
 // The parameters are extrapolated as one unconstrained vector: per component,
 // log w, μ, and the rows of the lower triangle of Σ's Cholesky factor with the
-// diagonal as logs. Every point on the line is then a mixture: positive
-// weights (renormalised) and positive-definite covariances.
+// diagonal as logs. Points on the line then have positive weights
+// (renormalised) and positive-definite covariances, short of overflow far
+// out, which GaussianMixture::fromParameters refuses and em_restart.cpp
+// treats as a failed jump.
 #pragma once
 
 #include <Eigen/Core>

@@ -55,7 +55,7 @@ struct EmOptions {
   // gain: a fixed time budget, or a comparison at the same iteration count.
   bool stop_when_converged = true;
   // Squared extrapolation of EM steps (em_extrapolation.hpp).
-  bool accelerate = false;
+  bool accelerate = true;
   // Restarts run this many E-steps each; only the most likely goes on to
   // convergence. 0: every restart runs to convergence.
   int screen_iterations = 0;
