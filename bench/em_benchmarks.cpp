@@ -24,9 +24,9 @@ using freespace::SampleMatrix;
 
 constexpr Eigen::Index kSamples = 100000;
 const std::vector<int> kComponents = {1, 3, 6, 8};
-// Fixed-iteration fits: one start, exactly this many E-steps (and as many
-// M-steps, counting the one from the k-means labels). Their difference over
-// the E-steps between them is the cost of one iteration.
+// Fixed-iteration fits: one start, exactly this many E-steps (each with its
+// M-step, microseconds here). Their difference over the E-steps between them
+// is the cost of one iteration.
 constexpr int kShortFit = 2;
 constexpr int kLongFit = 12;
 

@@ -119,12 +119,19 @@ TEST(EmFit, FixedIterationsRunEveryEStep) {
 }
 
 TEST(EmFit, AccelerationReachesPlainEmsLikelihoodInFewerSteps) {
-  // Six components for three colours: they overlap, and plain EM crawls.
-  const SampleMatrix x = floorSamples(2000, 11);
+  // Three floor colours that overlap heavily, fitted with three components:
+  // one optimum, which plain EM approaches slowly.
+  std::vector<testing::TrueComponent> overlapping = testing::threeFloorColours();
+  const Eigen::Vector3d centre(0.5, 0.45, 0.4);
+  for (auto& c : overlapping)
+    c.mean = centre + 0.3 * (c.mean - centre);
+  base::Random rng(11);
+  const SampleMatrix x = testing::sampleMixture(overlapping, 3000, rng);
   EmOptions o;
-  o.components = 6;
+  o.components = 3;
   o.restarts = 1;
   o.max_iterations = 3000;
+  o.tolerance = 1e-9;
   o.accelerate = false;
   auto plain = fitGaussianMixture(x, o);
   o.accelerate = true;
@@ -132,7 +139,7 @@ TEST(EmFit, AccelerationReachesPlainEmsLikelihoodInFewerSteps) {
   ASSERT_TRUE(plain.ok() && fast.ok());
   EXPECT_TRUE(plain.value().converged);
   EXPECT_TRUE(fast.value().converged);
-  EXPECT_GE(fast.value().mean_log_likelihood, plain.value().mean_log_likelihood - 1e-5);
+  EXPECT_NEAR(fast.value().mean_log_likelihood, plain.value().mean_log_likelihood, 1e-6);
   EXPECT_LT(2 * fast.value().iterations, plain.value().iterations)
       << "plain " << plain.value().iterations << ", accelerated " << fast.value().iterations;
   // What it returns is an M-step's output, and its likelihood is the mixture's.
