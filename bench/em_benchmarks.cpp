@@ -267,7 +267,10 @@ void BM_EmMStep(benchmark::State& state) {
         freespace::mStep(step.sums, kSamples, defaults.covariance_floor, step.all);
     auto m = freespace::GaussianMixture::fromParameters(std::move(p.weights), std::move(p.means),
                                                         std::move(p.covariances));
-    if (!m) state.SkipWithError(m.error().c_str());
+    if (!m) {
+      state.SkipWithError(m.error().c_str());
+      break;
+    }
     benchmark::DoNotOptimize(m.value().means().data());
   }
 }

@@ -26,9 +26,13 @@
 //   steps, each gaining a little less than the last. `accelerate` extrapolates
 //   along that sequence (SQUAREM, em_extrapolation.hpp) and keeps a jump only
 //   if it is at least as likely as the plain step, so the likelihood still
-//   never falls. On bench/freespace_bench.cpp's floor at K = 6 it reaches a
-//   higher likelihood in about a fifth of the E-steps. The fit still ends on a
-//   plain step: the returned mixture is an M-step's, floored.
+//   never falls. On bench/freespace_bench.cpp's floor at K = 6 three restarts
+//   reach a higher likelihood in 283 E-steps than plain EM's 600 (every plain
+//   restart ran into the 200-step cap). The fit still ends on a plain step:
+//   the returned mixture is an M-step's, floored.
+// - Screening (`screen_iterations`, off by default): every restart runs that
+//   many E-steps and only the most likely goes on, for callers that fit many
+//   models (docs/freespace_classifiers.md has what it costs in F).
 // - Restarts: EM finds a local optimum (the paper blames k-means starts for
 //   its coloured-maze results). `restarts` seedings from one random stream;
 //   the fit with the highest final log-likelihood wins (the first on ties).
