@@ -5,6 +5,8 @@ add_library(autochroma_freespace bird_eye.cpp occupancy_grid.cpp laser_labeler.c
 target_include_directories(autochroma_freespace PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_freespace PUBLIC autochroma_hal autochroma_base OpenCV::core
                       PRIVATE OpenCV::imgproc autochroma_options)
+# Classified views fused into one map (issue 28): part of the same library.
+target_sources(autochroma_freespace PRIVATE fused_map.cpp)
 
 # Training and scoring the classifiers on labelled views, and their model message.
 add_library(autochroma_freespace_trainer trainer.cpp model_file.cpp)
