@@ -79,6 +79,13 @@ target_link_libraries(autochroma_freespace_telemetry
          autochroma_hal_linux
   PRIVATE autochroma_options)
 
+# Issue 28: the drive loop on any RobotHal (freespace/drive), and the signed
+# MAVLink protocol that hands the free-space model to a camera-only robot.
+add_library(autochroma_freespace_drive_run STATIC freespace_drive_run.cpp model_link.cpp)
+target_link_libraries(autochroma_freespace_drive_run
+  PUBLIC autochroma_freespace_drive autochroma_link autochroma_proto autochroma_hal
+  PRIVATE autochroma_wire autochroma_options)
+
 # The firmware as a systemd service (Type=notify, WatchdogSec): sd_notify
 # from libsystemd, which is a no-op when no service manager started us.
 find_package(PkgConfig REQUIRED)

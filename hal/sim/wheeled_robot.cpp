@@ -33,6 +33,25 @@ double footprintDistance(const Solid& s, double x, double y) {
   return std::hypot(std::max(qx, 0.0), std::max(qy, 0.0));
 }
 
+// The nearest point of a solid's footprint to (x, y): (x, y) itself inside.
+void nearestFootprintPoint(const Solid& s, double x, double y, double& px, double& py) {
+  const double dx = x - s.center[0];
+  const double dy = y - s.center[1];
+  if (s.shape != Shape::kBox) {
+    const double d = std::max(std::hypot(dx, dy), 1e-9);
+    const double r = std::min(d, static_cast<double>(s.half[0]));
+    px = s.center[0] + dx / d * r;
+    py = s.center[1] + dy / d * r;
+    return;
+  }
+  const double lx = std::clamp(s.cos_yaw * dx + s.sin_yaw * dy, -static_cast<double>(s.half[0]),
+                               static_cast<double>(s.half[0]));
+  const double ly = std::clamp(-s.sin_yaw * dx + s.cos_yaw * dy, -static_cast<double>(s.half[1]),
+                               static_cast<double>(s.half[1]));
+  px = s.center[0] + s.cos_yaw * lx - s.sin_yaw * ly;
+  py = s.center[1] + s.sin_yaw * lx + s.cos_yaw * ly;
+}
+
 }  // namespace
 
 WheeledParams wheeledParams(const world::World& world) {
@@ -71,6 +90,26 @@ hal::Odometry WheeledRobot::readOdometry() {
   return out;
 }
 
+void WheeledRobot::nearestObstaclePoint(double x_m, double y_m, double& px_m, double& py_m) const {
+  // The room's walls first, then any solid nearer.
+  const double walls[4] = {x_m - room_x_min_, room_x_max_ - x_m, y_m - room_y_min_,
+                           room_y_max_ - y_m};
+  const int k = static_cast<int>(std::min_element(walls, walls + 4) - walls);
+  double best = walls[k];
+  px_m = k == 0 ? room_x_min_ : k == 1 ? room_x_max_ : x_m;
+  py_m = k == 2 ? room_y_min_ : k == 3 ? room_y_max_ : y_m;
+  for (const Solid& s : obstacles_) {
+    double qx = 0, qy = 0;
+    nearestFootprintPoint(s, x_m, y_m, qx, qy);
+    const double d = std::hypot(qx - x_m, qy - y_m);
+    if (d < best) {
+      best = d;
+      px_m = qx;
+      py_m = qy;
+    }
+  }
+}
+
 double WheeledRobot::clearance(double x_m, double y_m) const {
   double d = std::min({x_m - room_x_min_, room_x_max_ - x_m, y_m - room_y_min_, room_y_max_ - y_m});
   for (const Solid& s : obstacles_)
@@ -89,6 +128,7 @@ void WheeledRobot::advance(double dt_s) {
       std::clamp(command_.omega_radps, -params_.max_turn_radps, params_.max_turn_radps);
   if (v == 0 && w == 0) {
     stalled_ = false;
+    in_contact_ = false;
     status_ = hal::JointStatus::kOk;
     return;
   }
@@ -97,6 +137,14 @@ void WheeledRobot::advance(double dt_s) {
   for (int i = 0; i < n; ++i)
     step(dt_s / n, v, w);
   status_ = stalled_ ? hal::JointStatus::kStalled : hal::JointStatus::kMoving;
+  if (stalled_ && !in_contact_) {
+    ++contacts_;
+    double px = 0, py = 0;
+    nearestObstaclePoint(pose_.x_m, pose_.y_m, px, py);
+    contact_bearing_rad_ =
+        hal::wrapAngle(std::atan2(py - pose_.y_m, px - pose_.x_m) - pose_.theta_rad);
+  }
+  in_contact_ = stalled_;
 }
 
 void WheeledRobot::step(double dt_s, double v, double w) {
@@ -137,6 +185,25 @@ void WheeledRobot::teleport(const hal::Pose2D& pose) {
   pose_ = pose;
   odometry_ = {};
   stalled_ = false;
+  in_contact_ = false;
+}
+
+void SimBumper::latch() {
+  if (robot_.contacts() != read_contacts_ || robot_.inContact()) {
+    latched_ = true;
+    bearing_rad_ = robot_.contactBearing();
+  }
+}
+
+hal::BumpReading SimBumper::read() {
+  latch();
+  hal::BumpReading r;
+  r.pressed = latched_;
+  r.bearing_rad = latched_ ? bearing_rad_ : 0.0;
+  r.presses = robot_.contacts();
+  read_contacts_ = robot_.contacts();
+  latched_ = false;
+  return r;
 }
 
 RouteOperator::RouteOperator(std::vector<hal::Pose2D> waypoints, double speed_mps,

@@ -8,7 +8,8 @@
 // noise, growing with the square root of the distance. A move that would
 // bring the body's disc into a solid or a room wall is not made: the body
 // stops (it may still turn on the spot), the wheels spin, the odometry keeps
-// counting, and status() says kStalled.
+// counting, and status() says kStalled. Each such contact is counted (a
+// collision, for the report) and felt by the bumper ring (SimBumper).
 //
 // There is no head: the head calls do nothing and its limits are all zero.
 // Deterministic: one seeded generator drives the slippage and the encoders.
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "base/random.hpp"
+#include "hal/bump_sensor.hpp"
 #include "hal/joints.hpp"
 #include "hal/pose.hpp"
 #include "sim/scene.hpp"
@@ -66,6 +68,15 @@ class WheeledRobot final : public hal::Locomotion {
   // How far the body's edge is from the nearest solid or room wall (negative:
   // overlapping), at (x, y).
   double clearance(double x_m, double y_m) const;
+  // The nearest point of any solid or room wall to (x, y), on its footprint.
+  void nearestObstaclePoint(double x_m, double y_m, double& px_m, double& py_m) const;
+
+  // Contacts: a contact begins when a move is refused after an advance()
+  // whose moves all went through, so pushing on against a wall is one.
+  uint32_t contacts() const { return contacts_; }
+  bool inContact() const { return in_contact_; }
+  // Where the last contact touched, robot frame (0 ahead, + left).
+  double contactBearing() const { return contact_bearing_rad_; }
 
  private:
   void step(double dt_s, double v, double w);
@@ -80,6 +91,26 @@ class WheeledRobot final : public hal::Locomotion {
   hal::JointStatus status_ = hal::JointStatus::kOk;
   bool stalled_ = false;
   bool fault_ = false;
+  bool in_contact_ = false;
+  uint32_t contacts_ = 0;
+  double contact_bearing_rad_ = 0.0;
+};
+
+// The bumper ring of a WheeledRobot: pressed when the body touched something
+// since the last read (a contact latches until read), with the bearing of the
+// contact. It knows no more than a real bumper would.
+class SimBumper final : public hal::BumpSensor {
+ public:
+  explicit SimBumper(const WheeledRobot& robot) : robot_(robot) {}
+  hal::BumpReading read() override;
+  // Called after each advance() (WheeledRobotHal does), to latch contacts.
+  void latch();
+
+ private:
+  const WheeledRobot& robot_;
+  uint32_t read_contacts_ = 0;
+  bool latched_ = false;
+  double bearing_rad_ = 0.0;
 };
 
 // The simulated operator: drives through a route's waypoints in order by

@@ -26,13 +26,16 @@ WheeledRobotHal::WheeledRobotHal(Scene scene, const world::World& world,
       wheeled_(sim::wheeledParams(world)),
       laser_params_(sim::laserParams(world)),
       schedule_(world),
-      robot_(scene_, wheeled_, startOf(world), setup.seed * 7919 + 1),
+      robot_(scene_, wheeled_, setup.start ? *setup.start : startOf(world), setup.seed * 7919 + 1),
       renderer_(scene_, setup.omni, omniBody(wheeled_)),
       camera_(renderer_, robot_, clock_, setup.seed * 104729 + 2, &schedule_),
-      laser_(scene_, laser_params_, robot_, clock_, setup.seed * 1299709 + 3) {}
+      laser_(scene_, laser_params_, robot_, clock_, setup.seed * 1299709 + 3),
+      bumper_(robot_),
+      has_laser_(setup.laser) {}
 
 void WheeledRobotHal::endCycle(double period_s) {
   robot_.advance(period_s);
+  bumper_.latch();
   if (robot_.stalled()) stalled_s_ += period_s;
   clock_.advanceSeconds(period_s);
 }

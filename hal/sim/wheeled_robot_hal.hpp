@@ -4,14 +4,17 @@
 //
 // The simulator's side (true pose, each omni frame's ground truth, the time
 // the body spent blocked) is here for the observers that judge a run; the
-// firmware sees the RobotHal part alone. The world's lighting schedule
+// firmware sees the RobotHal part alone. A setup without the laser is a
+// camera-only robot: the same base and camera, no range sensor. The world's lighting schedule
 // relights every frame at the clock's time (lamps and ambient light).
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "base/expected.hpp"
+#include "hal/bump_sensor.hpp"
 #include "hal/robot.hpp"
 #include "sim/laser_scanner.hpp"
 #include "sim/lighting_schedule.hpp"
@@ -25,6 +28,10 @@ namespace autochroma::sim {
 struct WheeledRobotSetup {
   hal::OmniIntrinsics omni;  // the world's (the world module's omniIntrinsics)
   uint64_t seed = 1;         // the wheels, the camera's noise and the laser's draw from it
+  // False: a camera-only robot, with no range sensor (rangeSensor() is nullptr).
+  bool laser = true;
+  // Where the robot starts instead of the world's start pose (a route elsewhere).
+  std::optional<hal::Pose2D> start = std::nullopt;
 };
 
 class WheeledRobotHal final : public hal::RobotHal {
@@ -35,7 +42,9 @@ class WheeledRobotHal final : public hal::RobotHal {
   hal::Locomotion& locomotion() override { return robot_; }
   const hal::Clock& clock() const override { return clock_; }
   hal::OmniCamera* omniCamera() override { return &camera_; }
-  hal::RangeSensor* rangeSensor() override { return &laser_; }
+  hal::RangeSensor* rangeSensor() override { return has_laser_ ? &laser_ : nullptr; }
+  // The bumper ring (not part of hal::RobotHal, which has no bumpers yet).
+  hal::BumpSensor& bumper() { return bumper_; }
   // Moves the body by the period, then the clock.
   void endCycle(double period_s) override;
 
@@ -61,6 +70,8 @@ class WheeledRobotHal final : public hal::RobotHal {
   OmniRenderer renderer_;
   SimOmniCamera camera_;
   SimLaser laser_;
+  SimBumper bumper_;
+  bool has_laser_ = true;
   double stalled_s_ = 0.0;
 };
 

@@ -26,6 +26,18 @@ target_link_libraries(autochroma_backends_sim
          autochroma_robot_backend autochroma_hal_hil autochroma_robot_file
   PRIVATE autochroma_options)
 
+# Issue 28, item 5: drive trials on the simulated wheeled robot (routes,
+# truth, reports, pictures), and the commands freespace-share and
+# freespace-drive (registered in sim_backends.cpp).
+add_library(autochroma_sim_freespace_drive STATIC sim_freespace_drive.cpp freespace_drive_report.cpp
+                                                  freespace_drive_picture.cpp model_wait.cpp)
+target_link_libraries(autochroma_sim_freespace_drive
+  PUBLIC autochroma_freespace_drive_run autochroma_sim autochroma_world_file
+  PRIVATE autochroma_sim_freespace autochroma_hal_linux autochroma_run OpenCV::imgproc
+          autochroma_options)
+target_sources(autochroma_backends_sim PRIVATE freespace_drive_command.cpp freespace_share_command.cpp)
+target_link_libraries(autochroma_backends_sim PRIVATE autochroma_sim_freespace_drive)
+
 # The experiments' tables, apart so that tests check their arithmetic.
 add_library(autochroma_experiment_tables STATIC experiment_tables.cpp camera_ablation_tables.cpp
                                                 generalisation_tables.cpp test_lighting.cpp
@@ -54,3 +66,7 @@ target_link_libraries(autochroma-lab PRIVATE autochroma_app_support autochroma_s
 # Beside autochroma, where the README and the Makefile say it is.
 set_target_properties(autochroma-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                 ${CMAKE_CURRENT_BINARY_DIR}/..)
+
+# `experiment freespace-drive` (issue 28): in the lab, beside the others.
+target_sources(autochroma-lab PRIVATE freespace_drive_experiment.cpp)
+target_link_libraries(autochroma-lab PRIVATE autochroma_sim_freespace_drive)

@@ -21,6 +21,7 @@
 #include "app/data_path.hpp"
 #include "app/sim/experiment_runs.hpp"
 #include "app/sim/experiment_tables.hpp"
+#include "app/sim/freespace_drive_commands.hpp"
 #include "app/sim/freespace_experiment.hpp"
 
 namespace autochroma::app {
@@ -28,7 +29,7 @@ namespace {
 
 constexpr const char* kHelp =
     R"(usage: autochroma-lab experiment table1|table2|freespace|camera-ablation|generalisation|
-                                  illumination
+                                  illumination|freespace-drive
            [--out DIR] [--trials N] [--jobs N] [--worlds DIR] [--only-worlds A,B]
            [--variants A,B] [--models A,B] [--max-time S] [--watch S] [--constant-watch S]
 
@@ -59,6 +60,12 @@ illumination  issue 27: learn under the world's light, work on, and start the
         under constant light for --constant-watch S (default 600) after
         learning: false alarms per hour. --watch S (default 180): work after
         the change ends. Also writes illumination.png (accuracy over time).
+freespace-drive  issue 28: the laser robot learns free space in maze-normal
+        and hands the model to a camera-only robot over the signed model
+        link; every route of the tour is then driven by that robot, by the
+        same robot with the laser, and blind (bumps only) x N seeds (default
+        5): collisions, route completion, clearance from the walls, time.
+        Also writes freespace-drive-seed1.png (paths and maps).
 Writes DIR (default out/experiments)/<experiment>.{md,csv} (freespace also
 freespace-*.png) and <experiment>-runs.csv with one row per run.
 --only-worlds, --variants (all_off, chroma_422, noise, shading, blur,
@@ -170,11 +177,12 @@ int experimentCommand(int argc, char** argv) {
   }
   const std::string table = args.positional[0];
   const std::string known[] = {"table1",          "table2",         "freespace",
-                               "camera-ablation", "generalisation", "illumination"};
+                               "camera-ablation", "generalisation", "illumination",
+                               "freespace-drive"};
   if (std::find(std::begin(known), std::end(known), table) == std::end(known)) {
     std::fprintf(stderr,
                  "autochroma-lab experiment: '%s' is not table1, table2, freespace, "
-                 "camera-ablation, generalisation or illumination\n",
+                 "camera-ablation, generalisation, illumination or freespace-drive\n",
                  table.c_str());
     return 2;
   }
@@ -215,6 +223,7 @@ int experimentCommand(int argc, char** argv) {
   setup.watch_s = static_cast<double>(watch.value());
   setup.constant_watch_s = static_cast<double>(constant_watch.value());
   if (table == "illumination") return illuminationExperiment(setup);
+  if (table == "freespace-drive") return freespaceDriveExperiment(setup);
   if (table == "freespace")
     return freeSpaceExperiment(setup.worlds, setup.out, setup.trials, setup.jobs);
   if (table == "camera-ablation") return cameraAblationExperiment(setup);

@@ -1,0 +1,35 @@
+#include "freespace/drive/route_follower.hpp"
+
+#include <cmath>
+#include <utility>
+
+namespace autochroma::freespace::drive {
+
+RouteFollower::RouteFollower(std::vector<hal::Pose2D> waypoints, const RouteParams& params)
+    : waypoints_(std::move(waypoints)), params_(params) {}
+
+void RouteFollower::startLeg(const hal::Pose2D& from, double now_s) {
+  if (done()) return;
+  const double d = std::hypot(goal().x_m - from.x_m, goal().y_m - from.y_m);
+  deadline_s_ = now_s + params_.budget_factor * d / params_.cruise_mps + params_.budget_extra_s;
+}
+
+void RouteFollower::update(const hal::Pose2D& pose, double now_s) {
+  if (!started_) {
+    started_ = true;
+    startLeg(pose, now_s);
+  }
+  while (!done()) {
+    if (std::hypot(goal().x_m - pose.x_m, goal().y_m - pose.y_m) < params_.tolerance_m) {
+      ++reached_;
+    } else if (now_s > deadline_s_) {
+      ++given_up_;
+    } else {
+      return;
+    }
+    ++next_;
+    startLeg(pose, now_s);
+  }
+}
+
+}  // namespace autochroma::freespace::drive
