@@ -43,6 +43,8 @@ base::Expected<DriveRun> runFreeSpaceDrive(hal::RobotHal& robot, hal::BumpSensor
   robot.locomotion().stop();
   run.reached = d.route().reached();
   run.given_up = d.route().givenUp();
+  run.reached_blocked = d.route().reachedBlocked();
+  run.stats = d.stats();
   run.completed = d.done() && run.given_up == 0;
   run.time_s = clock.nowUs() * 1e-6 - start_s;
   run.wall_time_s =

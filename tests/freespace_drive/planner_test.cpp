@@ -60,6 +60,8 @@ TEST(ObstacleRaster, SmallBlobsCanBeDroppedAsSpeckle) {
   cv::Mat classes(100, 100, CV_8UC1, cv::Scalar(1));  // free
   classes.at<uint8_t>(20, 20) = 0;                    // one obstacle pixel
   classes.rowRange(0, 10).setTo(0);                   // and a band
+  // Two views: one is not enough evidence for an obstacle at the default.
+  map.integrate(classes, cv::Mat(), hal::Pose2D{}, 0.02);
   map.integrate(classes, cv::Mat(), hal::Pose2D{}, 0.02);
   RasterParams params;
   params.min_blob_cells = 4;
@@ -108,15 +110,25 @@ TEST(LocalPlanner, KeepsClearOfAnObstacleWhileFollowingTheCorridor) {
   EXPECT_GT(least, 0.03);  // the body never came within 3 cm of anything
 }
 
-TEST(LocalPlanner, FacingAWallItTurnsOnTheSpot) {
-  // A wall 0.35 m ahead (0.1 m from the body's edge); the goal behind the robot.
+TEST(LocalPlanner, BoxedInAheadAndBehindItTurnsTowardTheWayOut) {
+  // Walls 0.35 m ahead and behind (0.1 m from the body's edge); the goal to
+  // the left, where it must turn to go: on the spot or on a tight arc.
+  const ObstacleRaster r = syntheticRaster({{0.35, -4, 0.45, 4}, {-0.45, -4, -0.35, 4}});
+  NavigationField field;
+  field.compute(r, 0.0, 2.0, NavigationParams{});
+  const PlanChoice choice = LocalPlanner{}.choose(hal::Pose2D{0.0, 0.0, 0.0}, r, field);
+  EXPECT_LE(std::abs(choice.command.vx_mps), 0.1);
+  EXPECT_GT(choice.command.omega_radps, 0.2);  // left, toward the goal
+}
+
+TEST(LocalPlanner, BacksOutWhenTheWayOnIsBehind) {
+  // A wall just ahead, the goal behind: reversing makes headway at once.
   const ObstacleRaster r = syntheticRaster({{0.35, -4, 0.45, 4}});
   NavigationField field;
   field.compute(r, -2.0, 0.0, NavigationParams{});
   const PlanChoice choice = LocalPlanner{}.choose(hal::Pose2D{0.0, 0.0, 0.0}, r, field);
-  EXPECT_FALSE(choice.admissible);
-  EXPECT_DOUBLE_EQ(choice.command.vx_mps, 0.0);
-  EXPECT_GT(std::abs(choice.command.omega_radps), 0.2);
+  EXPECT_TRUE(choice.admissible);
+  EXPECT_LT(choice.command.vx_mps, 0.0);
 }
 
 TEST(LocalPlanner, NeverChoosesAnArcIntoAnObstacleOnItsCommittedPart) {

@@ -33,6 +33,21 @@ TEST(RouteFollower, TakesWaypointsInOrderAndGivesUpOnOneItCannotReach) {
   route.update({1.0, 0.0, 0}, 10.5);
   EXPECT_TRUE(route.done());
   EXPECT_EQ(route.givenUp(), 1U);
+  EXPECT_EQ(route.outcome(0), RouteFollower::Outcome::kReached);
+  EXPECT_EQ(route.outcome(1), RouteFollower::Outcome::kGivenUp);
+}
+
+TEST(RouteFollower, AWaypointWhereTheBodyDoesNotFitIsReachedAsNearAsTheMapAllows) {
+  RouteFollower route({{1, 0, 0}});
+  const auto wall_at_waypoint = [](double x, double) { return x < 0.9; };
+  route.update({0.5, 0.0, 0}, 1.0, wall_at_waypoint);  // 0.5 m off: within 0.6
+  EXPECT_TRUE(route.done());
+  EXPECT_EQ(route.reached(), 1U);
+  EXPECT_EQ(route.reachedBlocked(), 1U);
+  // Where the body fits, 0.5 m is not near enough.
+  RouteFollower open({{1, 0, 0}});
+  open.update({0.5, 0.0, 0}, 1.0, [](double, double) { return true; });
+  EXPECT_FALSE(open.done());
 }
 
 TEST(BumpDriver, BacksOffTurnsAwayFromTheTouchedSideThenAimsAgain) {

@@ -57,6 +57,13 @@ base::Expected<freespace::FreeSpaceClassifier> handOver(const models::FreeSpaceM
   return freespace::FreeSpaceClassifier::fromMessage(*client.model());
 }
 
+double routeMetres(const std::vector<MazeRoute>& routes) {
+  double m = 0.0;
+  for (const MazeRoute& r : routes)
+    m += r.length_m;
+  return m;
+}
+
 struct Learnt {
   std::optional<freespace::FreeSpaceClassifier> model;
   double f = 0.0;
@@ -78,15 +85,10 @@ int freespaceDriveExperiment(const ExperimentSetup& setup) {
     std::fprintf(stderr, "autochroma-lab experiment freespace-drive: %s\n", world.error().c_str());
     return 1;
   }
-  auto routes = mazeRoutes(world.value(), kLegsPerRoute);
+  const auto routes = mazeRoutes(world.value(), kLegsPerRoute);
   if (!routes) {
     std::fprintf(stderr, "autochroma-lab experiment freespace-drive: %s\n", routes.error().c_str());
     return 1;
-  }
-  // And the whole tour, where odometry drifts furthest.
-  if (const auto tour = mazeRoutes(world.value(), 1 << 20); tour) {
-    routes.value().push_back(tour.value().front());
-    routes.value().back().index = static_cast<int>(routes.value().size()) - 1;
   }
   const auto seeds = static_cast<size_t>(setup.trials);
   std::mutex print;
@@ -186,9 +188,9 @@ int freespaceDriveExperiment(const ExperimentSetup& setup) {
   char notes[1200];
   std::snprintf(
       notes, sizeof notes,
-      "%s, seeds 1..%zu, %zu routes: the tour in parts of about %d legs, and the whole tour (%zu "
-      "legs, the last route). The robot starts at the route's first point, facing the next, and "
-      "is given the rest in its own dead-reckoning frame; "
+      "%s, seeds 1..%zu, %zu routes: the tour in parts of about %d legs (%.0f m of route in "
+      "all). The robot starts at the route's first point, facing the next, and is given the rest "
+      "in its own dead-reckoning frame; "
       "three robots on the same base and planner. camera: no laser; the model the laser robot "
       "learnt (mean F against the laser %.3f over %d seeds) received through the signed model "
       "protocol, each omni frame classified and fused into a 4 cm grid. laser: the same planner on "
@@ -198,7 +200,7 @@ int freespaceDriveExperiment(const ExperimentSetup& setup) {
       "(the body stopped by a wall or crate). Clearance is the body's edge to the nearest wall or "
       "crate, from the simulator's truth, sampled every 50 ms. Time is robot time per route.%s\n",
       world.value().name().c_str(), seeds, routes.value().size(), kLegsPerRoute,
-      routes.value().back().waypoints.size(), models > 0 ? mean_f / models : 0.0, models,
+      routeMetres(routes.value()), models > 0 ? mean_f / models : 0.0, models,
       failed > 0 ? (" " + std::to_string(failed) + " trials failed to run.").c_str() : "");
   const DriveTables tables = driveTables(summaries, trials, notes);
   if (!writeAll({{setup.out + "/freespace-drive.md", tables.markdown},

@@ -33,6 +33,7 @@ std::string driveTrialJson(const DriveTrial& t, const std::string& model_source)
   j.field("waypoints", t.run.waypoints);
   j.field("reached", t.run.reached);
   j.field("given_up", t.run.given_up);
+  j.field("reached_where_the_body_did_not_fit", t.run.reached_blocked);
   j.field("completed", t.run.completed);
   j.field("collisions", static_cast<long long>(t.collisions));
   j.field("contact_s", t.contact_s);
@@ -41,14 +42,12 @@ std::string driveTrialJson(const DriveTrial& t, const std::string& model_source)
   j.field("time_s", t.run.time_s);
   j.field("wall_time_s", t.run.wall_time_s);
   j.field("travelled_m", t.travelled_m);
-  if (t.run.driver) {
-    const auto& s = t.run.driver->stats();
-    j.field("views_fused", s.views_fused);
-    j.field("scans_used", s.scans_used);
-    j.field("cycles", s.cycles);
-    j.field("cycles_turning_on_the_spot", s.cycles_turning);
-    j.field("bumps_felt", s.bumps_felt);
-  }
+  const auto& s = t.run.stats;
+  j.field("views_fused", s.views_fused);
+  j.field("scans_used", s.scans_used);
+  j.field("cycles", s.cycles);
+  j.field("cycles_turning_on_the_spot", s.cycles_turning);
+  j.field("bumps_felt", s.bumps_felt);
   j.endObject();
   return j.str() + "\n";
 }
@@ -152,18 +151,18 @@ DriveTables driveTables(const std::vector<DriveSummary>& summaries,
   }
   md += "\n" + notes;
   out.trials_csv =
-      "world,robot,seed,route,waypoints,reached,given_up,completed,collisions,contact_s,"
+      "world,robot,seed,route,waypoints,reached,reached_blocked,given_up,completed,collisions,"
+      "contact_s,"
       "min_clearance_m,median_clearance_m,time_s,travelled_m,wall_s,views_fused,cycles_turning\n";
   for (const DriveTrial& t : trials) {
     char row[400];
-    const auto* d = t.run.driver.get();
-    std::snprintf(
-        row, sizeof row, "%s,%s,%llu,%d,%zu,%zu,%zu,%d,%u,%.2f,%.4f,%.4f,%.2f,%.2f,%.2f,%d,%d\n",
-        t.world.c_str(), freespace::drive::toString(t.sensing),
-        static_cast<unsigned long long>(t.seed), t.route, t.run.waypoints, t.run.reached,
-        t.run.given_up, t.run.completed ? 1 : 0, t.collisions, t.contact_s, t.min_clearance_m,
-        t.median_clearance_m, t.run.time_s, t.travelled_m, t.run.wall_time_s,
-        d ? d->stats().views_fused : 0, d ? d->stats().cycles_turning : 0);
+    std::snprintf(row, sizeof row,
+                  "%s,%s,%llu,%d,%zu,%zu,%zu,%zu,%d,%u,%.2f,%.4f,%.4f,%.2f,%.2f,%.2f,%d,%d\n",
+                  t.world.c_str(), freespace::drive::toString(t.sensing),
+                  static_cast<unsigned long long>(t.seed), t.route, t.run.waypoints, t.run.reached,
+                  t.run.reached_blocked, t.run.given_up, t.run.completed ? 1 : 0, t.collisions,
+                  t.contact_s, t.min_clearance_m, t.median_clearance_m, t.run.time_s, t.travelled_m,
+                  t.run.wall_time_s, t.run.stats.views_fused, t.run.stats.cycles_turning);
     out.trials_csv += row;
   }
   return out;

@@ -5,6 +5,16 @@
 #include "hal/frontends.hpp"
 
 namespace autochroma::freespace::drive {
+namespace {
+
+// The grid of a robot without a laser: one cell, never used.
+OccupancyGridParams oneCell() {
+  OccupancyGridParams p;
+  p.size_m = p.cell_m;
+  return p;
+}
+
+}  // namespace
 
 const char* toString(Sensing sensing) {
   switch (sensing) {
@@ -62,8 +72,7 @@ FreeSpaceDriver::FreeSpaceDriver(hal::Locomotion& wheels, hal::OmniCamera* camer
       model_(model),
       params_(params),
       fused_(params.fused),
-      laser_grid_(params.sensing == Sensing::kLaser ? params.laser_grid
-                                                    : OccupancyGridParams{0, 0, 0.04, 0.04}),
+      laser_grid_(params.sensing == Sensing::kLaser ? params.laser_grid : oneCell()),
       route_(std::move(route), params.route),
       planner_(params.planner),
       bump_driver_(params.bump) {
@@ -129,7 +138,16 @@ void FreeSpaceDriver::step(double now_s, double dt_s) {
   now_s_ = now_s;
   const bool changed = sense();
   ++stats_.cycles;
-  route_.update(pose_, now_s);
+  // By the map the planner last used: the body fits where its edge keeps the
+  // safety margin.
+  const auto fits = [this](double x, double y) {
+    return !have_raster_ ||
+           raster_.clearanceAt(x, y) >= params_.planner.body_radius_m + params_.planner.safety_m;
+  };
+  if (params_.sensing == Sensing::kBlind)
+    route_.update(pose_, now_s);
+  else
+    route_.update(pose_, now_s, fits);
   if (route_.done()) {
     wheels_.stop();
     return;

@@ -37,12 +37,26 @@ enum class Sensing : uint8_t { kCamera, kLaser, kBlind };
 const char* toString(Sensing sensing);
 base::Expected<Sensing> parseSensing(const std::string& text);
 
+// The laser robot's grid: 20 m at 4 cm round its frame's origin, clamped
+// tighter than learning's (+-4) so that walls drift has moved clear after a
+// few beams through them.
+inline OccupancyGridParams driveLaserGrid() {
+  OccupancyGridParams p;
+  p.x_min_m = -10.0;
+  p.y_min_m = -10.0;
+  p.size_m = 20.0;
+  p.cell_m = 0.04;
+  p.log_odds_min = -2.0;
+  p.log_odds_max = 2.0;
+  return p;
+}
+
 struct DriverParams {
   Sensing sensing = Sensing::kCamera;
   // Views for driving need not reach as far as training's: 6 m across.
   BirdEyeParams bird_eye{376, 0.016};
   FusedMapParams fused;
-  OccupancyGridParams laser_grid{-10.0, -10.0, 20.0, 0.04};
+  OccupancyGridParams laser_grid = driveLaserGrid();
   hal::Pose2D laser_mount{0.14, 0.0, 0.0};  // robot frame
   RasterParams raster;
   NavigationParams navigation;

@@ -20,12 +20,19 @@ struct PlannerParams {
   double body_radius_m = 0.25;
   double max_speed_mps = 0.35;
   double max_turn_radps = 1.2;
-  int speeds = 6;  // 0 .. max in equal steps, 0 excluded (turning is the fallback)
-  int turns = 15;  // -max .. max
+  int speeds = 6;            // 0 .. max in equal steps, 0 excluded (turning is the fallback)
+  double reverse_mps = 0.1;  // one slow reverse speed besides (0: none): backing out
+  int turns = 15;            // -max .. max
   double horizon_s = 2.5;
   double commit_s = 1.2;
   double sample_s = 0.1;
-  double safety_m = 0.08;        // least clearance of the body's edge on the committed part
+  double safety_m = 0.10;  // least clearance of the body's edge on the committed part
+  // Already closer than safety_m (the map changed its mind, or a pocket of
+  // the map): arcs may dip this much more, never below least_m, and must end
+  // their committed part no closer than they began, so the robot moves out
+  // rather than freezing or creeping further in.
+  double pocket_allowance_m = 0.03;
+  double least_m = 0.03;
   double clearance_cap_m = 0.4;  // clearance beyond this earns nothing more
   // Score weights.
   double w_progress = 1.0;

@@ -44,9 +44,24 @@ bool ObstacleRaster::index(double x_m, double y_m, int& col, int& row) const {
 }
 
 double ObstacleRaster::clearanceAt(double x_m, double y_m, double far_m) const {
-  int col = 0, row = 0;
-  if (!index(x_m, y_m, col, row)) return far_m;
-  return std::min(far_m, static_cast<double>(clearance_m.at<float>(row, col)));
+  // Bilinear between cell centres, so a move of a centimetre changes the
+  // clearance by about a centimetre rather than by a whole cell.
+  const double fc = (x_m - x_min_m) / cell_m - 0.5;
+  const double fr = (y_m - y_min_m) / cell_m - 0.5;
+  if (!(fc >= 0 && fr >= 0 && fc < size - 1 && fr < size - 1)) {
+    int col = 0, row = 0;
+    if (!index(x_m, y_m, col, row)) return far_m;
+    return std::min(far_m, static_cast<double>(clearance_m.at<float>(row, col)));
+  }
+  const int c0 = static_cast<int>(fc);
+  const int r0 = static_cast<int>(fr);
+  const double ac = fc - c0;
+  const double ar = fr - r0;
+  const float* lo = clearance_m.ptr<float>(r0);
+  const float* hi = clearance_m.ptr<float>(r0 + 1);
+  const double d =
+      (1 - ar) * ((1 - ac) * lo[c0] + ac * lo[c0 + 1]) + ar * ((1 - ac) * hi[c0] + ac * hi[c0 + 1]);
+  return std::min(far_m, d);
 }
 
 bool ObstacleRaster::obstacleAt(double x_m, double y_m) const {

@@ -33,10 +33,10 @@ struct RasterParams {
   int size = 200;  // 8 m at 4 cm: the planner's arcs and the next waypoint fit
   double cell_m = 0.04;
   // Fused map: a seen cell with P(obstacle) above this is an obstacle.
-  double obstacle_above = 0.6;
+  double obstacle_above = 0.75;
   // Obstacle blobs of fewer cells than this are dropped as the classifier's
   // speckle (0 keeps all). A wall or a crate seen from 3 m is hundreds.
-  int min_blob_cells = 0;
+  int min_blob_cells = 20;
 };
 
 // The window centred on (x, y), from either map; clearance computed.

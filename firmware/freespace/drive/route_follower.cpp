@@ -6,7 +6,9 @@
 namespace autochroma::freespace::drive {
 
 RouteFollower::RouteFollower(std::vector<hal::Pose2D> waypoints, const RouteParams& params)
-    : waypoints_(std::move(waypoints)), params_(params) {}
+    : waypoints_(std::move(waypoints)),
+      outcomes_(waypoints_.size(), Outcome::kPending),
+      params_(params) {}
 
 void RouteFollower::startLeg(const hal::Pose2D& from, double now_s) {
   if (done()) return;
@@ -14,16 +16,22 @@ void RouteFollower::startLeg(const hal::Pose2D& from, double now_s) {
   deadline_s_ = now_s + params_.budget_factor * d / params_.cruise_mps + params_.budget_extra_s;
 }
 
-void RouteFollower::update(const hal::Pose2D& pose, double now_s) {
+void RouteFollower::update(const hal::Pose2D& pose, double now_s, const Fits& fits) {
   if (!started_) {
     started_ = true;
     startLeg(pose, now_s);
   }
   while (!done()) {
-    if (std::hypot(goal().x_m - pose.x_m, goal().y_m - pose.y_m) < params_.tolerance_m) {
+    const double d = std::hypot(goal().x_m - pose.x_m, goal().y_m - pose.y_m);
+    const bool blocked_near =
+        d < params_.blocked_tolerance_m && fits && !fits(goal().x_m, goal().y_m);
+    if (d < params_.tolerance_m || blocked_near) {
       ++reached_;
+      if (d >= params_.tolerance_m) ++reached_blocked_;
+      outcomes_[next_] = Outcome::kReached;
     } else if (now_s > deadline_s_) {
       ++given_up_;
+      outcomes_[next_] = Outcome::kGivenUp;
     } else {
       return;
     }
