@@ -40,7 +40,8 @@ struct DriveRun {
   size_t reached_blocked = 0;  // of `reached`: where the map said the body did not fit
   double time_s = 0.0;         // robot clock
   double wall_time_s = 0.0;
-  std::vector<hal::Pose2D> believed_path;                     // odometry, one a cycle
+  std::vector<hal::Pose2D> believed_path;  // odometry, one a cycle
+  freespace::drive::DriverStats stats;
   std::unique_ptr<freespace::drive::FreeSpaceDriver> driver;  // its maps, for pictures
 };
 
