@@ -1,6 +1,7 @@
 #include "wire/image_messages.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "wire/rle_codec.hpp"
@@ -80,6 +81,11 @@ FreeSpaceMap freeSpaceMapMessage(const ProbabilityGrid& grid) {
   m.set_encoding(FreeSpaceMap::QUANT8_RLE);
   m.set_free_probability(encodeLayer(grid.free_probability));
   m.set_occupancy_probability(encodeLayer(grid.occupancy_probability));
+  m.set_frame(grid.frame);
+  m.set_robot_x_m(grid.robot_x_m);
+  m.set_robot_y_m(grid.robot_y_m);
+  m.set_robot_theta_rad(grid.robot_theta_rad);
+  m.set_views_fused(grid.views_fused);
   return m;
 }
 
@@ -94,6 +100,18 @@ base::Expected<ProbabilityGrid> gridFromMessage(const FreeSpaceMap& message) {
   g.resolution_m = message.resolution_m();
   g.origin_x_m = message.origin_x_m();
   g.origin_y_m = message.origin_y_m();
+  if (message.frame() != FreeSpaceMap::FRAME_UNSPECIFIED && message.frame() != FreeSpaceMap::VIEW &&
+      message.frame() != FreeSpaceMap::ODOMETRY)
+    return base::Error{"FreeSpaceMap.frame: unknown frame " + std::to_string(message.frame())};
+  // An old robot sends no frame: what it sent was one view.
+  g.frame = message.frame() == FreeSpaceMap::ODOMETRY ? FreeSpaceMap::ODOMETRY : FreeSpaceMap::VIEW;
+  if (!(message.resolution_m() > 0.0f) || !std::isfinite(message.resolution_m()))
+    return base::Error{"FreeSpaceMap.resolution_m: " + std::to_string(message.resolution_m()) +
+                       " is not a positive cell size"};
+  g.robot_x_m = message.robot_x_m();
+  g.robot_y_m = message.robot_y_m();
+  g.robot_theta_rad = message.robot_theta_rad();
+  g.views_fused = message.views_fused();
   const size_t cells = static_cast<size_t>(g.width) * g.height;
   auto free_layer = decodeLayer(message.free_probability(), cells, "free_probability");
   if (!free_layer) return base::Error{free_layer.error()};

@@ -41,6 +41,11 @@ struct ProbabilityGrid {
   float origin_y_m = 0.0f;
   std::vector<float> free_probability;       // empty: not sent
   std::vector<float> occupancy_probability;  // empty: not sent
+  telemetry::FreeSpaceMap::Frame frame = telemetry::FreeSpaceMap::VIEW;
+  float robot_x_m = 0.0f;  // ODOMETRY: the robot in the grid's frame
+  float robot_y_m = 0.0f;
+  float robot_theta_rad = 0.0f;
+  uint32_t views_fused = 0;
 };
 
 telemetry::FreeSpaceMap freeSpaceMapMessage(const ProbabilityGrid& grid);

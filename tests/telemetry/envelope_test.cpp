@@ -265,6 +265,40 @@ TEST(ImageMessages, ThumbnailKeepsLabelsAndGridKeepsQuantisedProbabilities) {
   EXPECT_NE(err.error().find("free_probability"), std::string::npos) << err.error();
 }
 
+TEST(ImageMessages, AFusedMapKeepsItsFrameAndTheRobotsPose) {
+  ProbabilityGrid g{2, 2, 0.05f, -1.0f, 2.0f, {1.0f, 0.0f, 0.5f, 1.0f}, {0.0f, 1.0f, 0.5f, 0.0f}};
+  g.frame = FreeSpaceMap::ODOMETRY;
+  g.robot_x_m = 0.25f;
+  g.robot_y_m = -3.5f;
+  g.robot_theta_rad = 1.5f;
+  g.views_fused = 12;
+  auto back = gridFromMessage(freeSpaceMapMessage(g));
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().frame, FreeSpaceMap::ODOMETRY);
+  EXPECT_EQ(back.value().robot_x_m, 0.25f);
+  EXPECT_EQ(back.value().robot_y_m, -3.5f);
+  EXPECT_EQ(back.value().robot_theta_rad, 1.5f);
+  EXPECT_EQ(back.value().views_fused, 12U);
+  EXPECT_EQ(back.value().occupancy_probability[1], 1.0f);
+
+  // An old robot's map says nothing of its frame: it was one view.
+  FreeSpaceMap old = freeSpaceMapMessage(g);
+  old.clear_frame();
+  EXPECT_EQ(gridFromMessage(old).value().frame, FreeSpaceMap::VIEW);
+
+  FreeSpaceMap unknown = freeSpaceMapMessage(g);
+  unknown.set_frame(static_cast<FreeSpaceMap::Frame>(7));
+  auto err = gridFromMessage(unknown);
+  ASSERT_FALSE(err.ok());
+  EXPECT_NE(err.error().find("FreeSpaceMap.frame"), std::string::npos) << err.error();
+
+  FreeSpaceMap flat = freeSpaceMapMessage(g);
+  flat.set_resolution_m(0.0f);
+  err = gridFromMessage(flat);
+  ASSERT_FALSE(err.ok());
+  EXPECT_NE(err.error().find("resolution_m"), std::string::npos) << err.error();
+}
+
 TEST(ModelMessages, GaussianAndHistogramRoundTrip) {
   vision::GaussianModel g;
   g.add(vision::Color3{{100, 120, 140}});
