@@ -73,7 +73,7 @@ add_library(autochroma_freespace_run STATIC freespace_run.cpp)
 target_link_libraries(autochroma_freespace_run
   PUBLIC autochroma_app_support autochroma_free_space_robot autochroma_proto
   PRIVATE autochroma_options)
-add_library(autochroma_freespace_telemetry STATIC freespace_telemetry.cpp)
+add_library(autochroma_freespace_telemetry STATIC freespace_telemetry.cpp fused_map_message.cpp)
 target_link_libraries(autochroma_freespace_telemetry
   PUBLIC autochroma_freespace_run autochroma_telemetry autochroma_robot_params autochroma_wire
          autochroma_hal_linux

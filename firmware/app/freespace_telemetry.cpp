@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "app/fused_map_message.hpp"
 #include "free_space/free_space_machine.hpp"
 #include "linux/link_url.hpp"
 #include "telemetry/param_file.hpp"
@@ -95,51 +96,16 @@ void FreeSpaceTelemetry::onStep(const std::string& state_path, uint32_t state_id
   telemetry_->poll();
 }
 
-wire::ProbabilityGrid freeSpaceGrid(const cv::Mat& probability, const cv::Mat& valid,
-                                    double metres_per_px, int step) {
-  wire::ProbabilityGrid g;
-  g.width = static_cast<uint32_t>(probability.cols / step);
-  g.height = static_cast<uint32_t>(probability.rows / step);
-  g.resolution_m = static_cast<float>(metres_per_px * step);
-  // The robot at the centre; x forward is up the view, y left is left.
-  g.origin_x_m = static_cast<float>(probability.rows / 2.0 * metres_per_px);
-  g.origin_y_m = static_cast<float>(probability.cols / 2.0 * metres_per_px);
-  g.free_probability.reserve(static_cast<size_t>(g.width) * g.height);
-  for (uint32_t r = 0; r < g.height; ++r) {
-    for (uint32_t c = 0; c < g.width; ++c) {
-      double sum = 0;
-      int n = 0;
-      for (int y = 0; y < step; ++y) {
-        for (int x = 0; x < step; ++x) {
-          const int row = static_cast<int>(r) * step + y, col = static_cast<int>(c) * step + x;
-          if (valid.at<uint8_t>(row, col) == 0) continue;
-          sum += probability.at<float>(row, col);
-          ++n;
-        }
-      }
-      g.free_probability.push_back(n > 0 ? static_cast<float>(sum / n)
-                                         : std::numeric_limits<float>::quiet_NaN());
-    }
-  }
-  return g;
-}
-
 void FreeSpaceTelemetry::onPublish(const freespace::FreeSpaceClassifier& classifier,
                                    const std::vector<freespace::LabelledView>& test_views,
                                    const cv::Mat& valid, double metres_per_px) {
   if (!telemetry_) return;
   telemetry_->publishFreeSpaceModel(classifier.toMessage());
-  if (!test_views.empty()) {
-    // The map is the classifier's verdict (free or not) rather than its raw
-    // probability, which for a GMM cell is a tiny mass: 1 free, 0 not.
-    cv::Mat classes;
-    classifier.classify(test_views.front().view, valid, classes);
-    cv::Mat p(classes.rows, classes.cols, CV_32FC1);
-    for (int i = 0; i < classes.rows * classes.cols; ++i)
-      p.ptr<float>()[i] = classes.data[i] == 1 ? 1.0F : 0.0F;
+  // The map is every test view, classified by the model just learnt and
+  // fused at its pose (freespace/fused_map.hpp), in the odometry frame.
+  if (!test_views.empty())
     telemetry_->publishFreeSpaceMap(
-        wire::freeSpaceMapMessage(freeSpaceGrid(p, valid, metres_per_px, 5)));
-  }
+        wire::freeSpaceMapMessage(driveMapGrid(classifier, test_views, valid, metres_per_px)));
   telemetry_->publishEvent(telemetry::EventLog::INFO, "free-space model published");
 }
 

@@ -1,8 +1,9 @@
 // `autochroma freespace --telemetry URL`: the free-space run streamed as
 // MAVLink v2 (docs/telemetry.md): HEARTBEAT with the state, Status, every
 // Transition, and when the model is published the FreeSpaceModel (what a
-// camera-only robot loads) and a FreeSpaceMap: P(free) over the first test
-// view, in the robot's frame (row 0 farthest ahead, column 0 farthest left).
+// camera-only robot loads) and a FreeSpaceMap: the test views classified by
+// that model and fused into one grid in the odometry frame
+// (app/fused_map_message.hpp), with P(free), P(obstacle) and the robot's pose.
 //
 // It serves the robot's parameter table (app/robot_params.hpp) and persists it
 // in OUT/params.txt; FS_HIST_BINS, FS_GMM_COMP and FS_THETA are the trainer's
@@ -74,10 +75,5 @@ class FreeSpaceTelemetry final : public FreeSpaceRunHook {
   uint32_t last_state_ = 0xFFFFFFFF;
   int64_t state_since_us_ = 0;
 };
-
-// The cells of a P(free) grid from a classifier's view: `step` bird-eye
-// pixels a cell, NaN where the mirror does not see the floor.
-wire::ProbabilityGrid freeSpaceGrid(const cv::Mat& probability, const cv::Mat& valid,
-                                    double metres_per_px, int step);
 
 }  // namespace autochroma::app

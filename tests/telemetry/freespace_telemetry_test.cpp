@@ -13,6 +13,7 @@
 #include "app/sim/sim_freespace_run.hpp"
 #include "free_space/free_space_machine.hpp"
 #include "telemetry_test_support.hpp"
+#include "wire/image_messages.hpp"
 #include "wire/mav_constants.hpp"
 #include "wire/param_spec.hpp"
 #include "world/world_file.hpp"
@@ -145,6 +146,30 @@ TEST(FreeSpaceTelemetry, ARunTrainsWithTheParameterFile) {
   ASSERT_TRUE(run.ok()) << run.error();
   ASSERT_TRUE(run.value().classifier.trained()) << run.value().error;
   EXPECT_EQ(run.value().classifier.components(), 2);
+
+  // The map the station gets is every test view fused in the odometry frame:
+  // floor and walls both, and the robot on it.
+  Station station;
+  station.drain(pair.station());
+  const telemetry::Envelope* map = nullptr;
+  for (const telemetry::Envelope& e : station.envelopes)
+    if (e.has_free_space_map()) map = &e;
+  ASSERT_NE(map, nullptr);
+  auto grid = wire::gridFromMessage(map->free_space_map());
+  ASSERT_TRUE(grid.ok()) << grid.error();
+  const wire::ProbabilityGrid& g = grid.value();
+  EXPECT_EQ(g.frame, telemetry::FreeSpaceMap::ODOMETRY);
+  EXPECT_EQ(g.views_fused, run.value().test.size());
+  size_t free = 0, obstacle = 0;
+  for (size_t i = 0; i < g.free_probability.size(); ++i) {
+    if (g.free_probability[i] > 0.6f) ++free;
+    if (g.occupancy_probability[i] > 0.6f) ++obstacle;
+  }
+  EXPECT_GT(free, g.free_probability.size() / 50);
+  EXPECT_GT(obstacle, g.free_probability.size() / 20);
+  const hal::Pose2D& last = run.value().test.back().pose;
+  EXPECT_NEAR(g.robot_x_m, last.x_m, 1e-4);
+  EXPECT_NEAR(g.robot_y_m, last.y_m, 1e-4);
 }
 
 }  // namespace
