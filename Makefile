@@ -40,9 +40,11 @@ test-release: build
 	ctest --preset release -j $(CTEST_JOBS)
 
 # Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, then every
-# libFuzzer target for a bounded time.
+# libFuzzer target for a bounded time. The layering checks read link graphs
+# and symbol tables, the same in both builds: test-release runs them, and
+# under ASan nm alone took 78 s.
 test-asan: build-asan
-	ctest --preset asan -j $(CTEST_JOBS) -L unit
+	ctest --preset asan -j $(CTEST_JOBS) -L unit -LE layering
 	ctest --preset asan -j $(CTEST_JOBS) -L fuzz
 
 # The ARM subset (label `arm`, declared in tests/CMakeLists.txt) cross-built
