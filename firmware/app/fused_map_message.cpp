@@ -5,6 +5,9 @@
 #include <limits>
 
 namespace autochroma::app {
+namespace {
+constexpr float kLevels = 16.0f;
+}  // namespace
 
 wire::ProbabilityGrid fusedMapGrid(const freespace::FusedMap& map, double centre_x_m,
                                    double centre_y_m, int cells, double cell_m,
@@ -21,15 +24,19 @@ wire::ProbabilityGrid fusedMapGrid(const freespace::FusedMap& map, double centre
   g.robot_y_m = static_cast<float>(robot.y_m);
   g.robot_theta_rad = static_cast<float>(robot.theta_rad);
   g.views_fused = views_fused;
+  // One layer: where a view has seen the cell P(free) is 1 - P(obstacle),
+  // so sending both would double the bytes for nothing. And 16 levels are
+  // as many as a display or a planner's threshold uses, while they make the
+  // runs the link's coding compresses: 44 kB for both layers at full
+  // resolution, 12.6 kB this way on the normal maze.
   const size_t n = crop.p_free.size();
-  g.free_probability.resize(n);
   g.occupancy_probability.resize(n);
   constexpr float kUnseen = std::numeric_limits<float>::quiet_NaN();
   for (size_t i = 0; i < n; ++i) {
     // The crop says 0 and 0 where no view has seen the cell.
     const bool seen = crop.p_free[i] != 0 || crop.p_obstacle[i] != 0;
-    g.free_probability[i] = seen ? crop.p_free[i] / 255.0f : kUnseen;
-    g.occupancy_probability[i] = seen ? crop.p_obstacle[i] / 255.0f : kUnseen;
+    g.occupancy_probability[i] =
+        seen ? std::round(crop.p_obstacle[i] / 255.0f * kLevels) / kLevels : kUnseen;
   }
   return g;
 }

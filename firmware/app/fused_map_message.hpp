@@ -16,7 +16,8 @@
 namespace autochroma::app {
 
 // A `cells` x `cells` crop of `cell_m` cells centred on (x, y), in the map's
-// (odometry) frame, with the robot's pose; NaN where no view saw the cell.
+// (odometry) frame, with the robot's pose: P(obstacle) in 16 levels, NaN
+// where no view saw the cell (P(free) is one minus it, and not sent).
 wire::ProbabilityGrid fusedMapGrid(const freespace::FusedMap& map, double centre_x_m,
                                    double centre_y_m, int cells, double cell_m,
                                    const hal::Pose2D& robot, uint32_t views_fused);

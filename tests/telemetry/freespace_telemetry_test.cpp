@@ -161,12 +161,15 @@ TEST(FreeSpaceTelemetry, ARunTrainsWithTheParameterFile) {
   EXPECT_EQ(g.frame, telemetry::FreeSpaceMap::ODOMETRY);
   EXPECT_EQ(g.views_fused, run.value().test.size());
   size_t free = 0, obstacle = 0;
-  for (size_t i = 0; i < g.free_probability.size(); ++i) {
-    if (g.free_probability[i] > 0.6f) ++free;
-    if (g.occupancy_probability[i] > 0.6f) ++obstacle;
+  EXPECT_TRUE(g.free_probability.empty()) << "one minus P(obstacle), not sent";
+  for (float p : g.occupancy_probability) {
+    if (p < 0.4f) ++free;
+    if (p > 0.6f) ++obstacle;
   }
-  EXPECT_GT(free, g.free_probability.size() / 50);
-  EXPECT_GT(obstacle, g.free_probability.size() / 20);
+  const size_t cells = g.occupancy_probability.size();
+  EXPECT_GT(free, cells / 50);
+  EXPECT_GT(obstacle, cells / 20);
+  EXPECT_LT(map->ByteSizeLong(), 16000U) << "a map the link can carry";
   const hal::Pose2D& last = run.value().test.back().pose;
   EXPECT_NEAR(g.robot_x_m, last.x_m, 1e-4);
   EXPECT_NEAR(g.robot_y_m, last.y_m, 1e-4);
