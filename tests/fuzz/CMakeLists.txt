@@ -29,3 +29,4 @@ autochroma_fuzzer(fuzz_dynamixel_status SOURCES fuzz_dynamixel_status.cpp LIBS a
 autochroma_fuzzer(fuzz_dynamixel_instruction SOURCES fuzz_dynamixel_instruction.cpp
                   LIBS autochroma_dynamixel_emulator)
 autochroma_fuzzer(fuzz_scip2_response SOURCES fuzz_scip2_response.cpp LIBS autochroma_scip2)
+autochroma_fuzzer(fuzz_telemetry_pictures SOURCES fuzz_telemetry_pictures.cpp LIBS autochroma_wire)
