@@ -6,11 +6,13 @@
 // on the laser's grid; --sensing blind only has bumps.
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "app/cli_args.hpp"
 #include "app/data_path.hpp"
+#include "app/fused_map_message.hpp"
 #include "app/model_link.hpp"
 #include "app/sim/freespace_drive_commands.hpp"
 #include "app/sim/freespace_drive_picture.hpp"
@@ -21,7 +23,9 @@
 #include "app/stop_signal.hpp"
 #include "base/atomic_file.hpp"
 #include "freespace/model_file.hpp"
+#include "linux/link_url.hpp"
 #include "sim/scene.hpp"
+#include "telemetry/streamer.hpp"
 #include "vision/image_io.hpp"
 #include "world/parse.hpp"
 
@@ -32,7 +36,7 @@ constexpr const char* kHelp =
     R"(usage: autochroma freespace-drive --world FILE [--sensing camera|laser|blind]
                             [--model-from URL --signing-key FILE] [--load-model FILE]
                             [--model-timeout S] [--route N] [--legs N] [--seed N]
-                            [--max-time S] [--out DIR]
+                            [--max-time S] [--telemetry URL] [--out DIR]
 
 Issue 28: a wheeled robot drives one route of the maze's tour in its own
 dead-reckoning frame, avoiding obstacles with a local planner (dynamic window
@@ -56,6 +60,9 @@ distance from the walls for the report.
   --legs N      legs per route when the tour is split (default 7)
   --seed N      the simulator's seed (default 1)
   --max-time S  robot seconds before giving up (default 400)
+  --telemetry URL  stream the drive as MAVLink v2 (udp://HOST:PORT, file:PATH.tlog,
+                ...): HEARTBEAT, and every 5 s of robot time the robot's fused
+                map (FreeSpaceMap, odometry frame, with its pose) for autochroma-gs
 
 Writes into DIR (default out/freespace-drive): report.json, report.md and
 drive.png (the true and believed paths over the maze and the robot's map).
@@ -68,11 +75,12 @@ report says why), 1 an error, 2 a bad command line.
 int freespaceDriveCommand(int argc, char** argv) {
   const CommandLine cli("autochroma freespace-drive", kHelp);
   int exit_code = 0;
-  const auto parsed = cli.parse(argc, argv,
-                                {{"world", "sensing", "model-from", "signing-key", "load-model",
-                                  "model-timeout", "route", "legs", "seed", "max-time", "out"},
-                                 {}},
-                                &exit_code);
+  const auto parsed =
+      cli.parse(argc, argv,
+                {{"world", "sensing", "model-from", "signing-key", "load-model", "model-timeout",
+                  "route", "legs", "seed", "max-time", "out", "telemetry"},
+                 {}},
+                &exit_code);
   if (!parsed) return exit_code;
   const Args& args = *parsed;
   if (args.get("world").empty()) return cli.fail("needs --world FILE (see --help)", 2);
@@ -148,6 +156,31 @@ int freespaceDriveCommand(int argc, char** argv) {
   spec.log = log;
   StopSignal::install();
   spec.should_stop = [] { return StopSignal::flag().load(); };
+  // The camera robot's fused map for the ground station, every 5 s.
+  // Telemetry keeps its own clock, set to the robot's each cycle: the
+  // simulated robot (and its clock) is gone before the last flush.
+  std::unique_ptr<hal::ByteLink> telemetry_link;
+  hal::ManualClock telemetry_clock;
+  std::unique_ptr<telemetry::Telemetry> telemetry;
+  double next_map_s = 0.0;
+  if (!args.get("telemetry").empty()) {
+    auto opened = hal::linux_links::openByteLink(args.get("telemetry"));
+    if (!opened) return cli.fail("--telemetry " + args.get("telemetry") + ": " + opened.error(), 2);
+    telemetry_link = std::move(opened).value();
+    telemetry = std::make_unique<telemetry::Telemetry>(*telemetry_link, telemetry_clock,
+                                                       telemetry::TelemetryConfig{});
+    spec.watch = [&](const freespace::drive::FreeSpaceDriver& d, const hal::Clock& clock) {
+      telemetry_clock.advanceUs(clock.nowUs() - telemetry_clock.nowUs());
+      const double now_s = clock.nowUs() * 1e-6;
+      if (camera && now_s >= next_map_s) {
+        next_map_s = now_s + 5.0;
+        telemetry->publishFreeSpaceMap(wire::freeSpaceMapMessage(
+            fusedMapGrid(d.fusedMap(), d.pose().x_m, d.pose().y_m, 160, 0.05, d.pose(),
+                         static_cast<uint32_t>(d.stats().views_fused))));
+      }
+      telemetry->poll();
+    };
+  }
   auto trial = runDriveTrial(world.value(), spec);
   if (!trial) return cli.fail(trial.error());
   const DriveTrial& t = trial.value();
@@ -166,6 +199,18 @@ int freespaceDriveCommand(int argc, char** argv) {
                                 out + "/drive.png");
       !s)
     return cli.fail(s.error());
+  if (telemetry) {
+    // The last map, then what is queued.
+    if (camera && t.run.driver) {
+      const auto& d = *t.run.driver;
+      telemetry->publishFreeSpaceMap(wire::freeSpaceMapMessage(
+          fusedMapGrid(d.fusedMap(), d.pose().x_m, d.pose().y_m, 160, 0.05, d.pose(),
+                       static_cast<uint32_t>(d.stats().views_fused))));
+    }
+    telemetry->sendHeartbeatNow();
+    for (int i = 0; i < 10000 && !telemetry->idle(); ++i)
+      telemetry->poll();
+  }
   log(driveTrialSummary(t));
   log("wrote " + out + "/report.json, report.md, drive.png");
   if (t.run.stopped) return 0;

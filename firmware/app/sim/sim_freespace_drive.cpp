@@ -79,7 +79,8 @@ base::Expected<DriveTrial> runDriveTrial(const world::World& world, const DriveT
   options.log = spec.log;
   options.should_stop = spec.should_stop;
   const double period = options.control_period_s;
-  options.on_cycle = [&](const freespace::drive::FreeSpaceDriver&) {
+  options.on_cycle = [&](const freespace::drive::FreeSpaceDriver& driver) {
+    if (spec.watch) spec.watch(driver, robot.clock());
     const hal::Pose2D& p = robot.robot().truePose();
     trial.true_path.push_back(p);
     trial.travelled_m += std::hypot(p.x_m - last.x_m, p.y_m - last.y_m);

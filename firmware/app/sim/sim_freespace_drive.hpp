@@ -47,6 +47,8 @@ struct DriveTrialSpec {
   freespace::drive::DriverParams driver;  // sensing is set from above
   std::function<void(const std::string&)> log;
   std::function<bool()> should_stop;
+  // After every cycle, with the robot's clock (telemetry watches with it).
+  std::function<void(const freespace::drive::FreeSpaceDriver&, const hal::Clock&)> watch;
 };
 
 struct DriveTrial {

@@ -1,5 +1,7 @@
 #include "freespace/drive/free_space_driver.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "hal/frontends.hpp"
@@ -130,7 +132,19 @@ hal::WalkCommand FreeSpaceDriver::plan(double now_s, bool map_changed) {
     planned_for_ = route_.next();
   }
   choice_ = planner_.choose(pose_, raster_, field_);
-  if (!choice_.admissible) ++stats_.cycles_turning;
+  if (!choice_.admissible) {
+    // A turn on the spot, once begun, keeps its direction until an arc opens
+    // up: the way down the field alone can flip from cycle to cycle and leave
+    // the robot dithering where it stands.
+    if (turn_sign_ != 0.0)
+      choice_.command.omega_radps =
+          turn_sign_ * std::max(std::abs(choice_.command.omega_radps), params_.sweep_radps);
+    else
+      turn_sign_ = choice_.command.omega_radps >= 0 ? 1.0 : -1.0;
+    ++stats_.cycles_turning;
+  } else {
+    turn_sign_ = 0.0;
+  }
   return choice_.command;
 }
 

@@ -37,17 +37,16 @@ enum class Sensing : uint8_t { kCamera, kLaser, kBlind };
 const char* toString(Sensing sensing);
 base::Expected<Sensing> parseSensing(const std::string& text);
 
-// The laser robot's grid: 20 m at 4 cm round its frame's origin, clamped
-// tighter than learning's (+-4) so that walls drift has moved clear after a
-// few beams through them.
+// The laser robot's grid: 20 m round its frame's origin at 2 cm, as
+// learning's, so that a wall's thin end keeps its cells against the beams
+// that graze past it (the raster takes the 4 cm cell occupied if any of its
+// 2 cm cells is).
 inline OccupancyGridParams driveLaserGrid() {
   OccupancyGridParams p;
   p.x_min_m = -10.0;
   p.y_min_m = -10.0;
   p.size_m = 20.0;
-  p.cell_m = 0.04;
-  p.log_odds_min = -2.0;
-  p.log_odds_max = 2.0;
+  p.cell_m = 0.02;
   return p;
 }
 
@@ -67,6 +66,8 @@ struct DriverParams {
   // A view is fused at most this often: one every 7 cm at cruising speed is
   // plenty for the map, and each costs a frame (grabbing, classifying).
   double view_interval_s = 0.2;
+  // Turning on the spot with no arc open, at least this fast (rad/s).
+  double sweep_radps = 0.6;
 };
 
 // What the robot knows of its own drive, for its report.
@@ -129,6 +130,7 @@ class FreeSpaceDriver {
   hal::Pose2D pose_;
   hal::BumpReading bump_;
   PlanChoice choice_;
+  double turn_sign_ = 0.0;  // of the turn on the spot under way, 0: none
   DriverStats stats_;
   cv::Mat view_, classes_;
 };

@@ -103,11 +103,19 @@ ObstacleRaster rasterOf(const FusedMap& map, double x_m, double y_m, const Raste
 ObstacleRaster rasterOf(const OccupancyGrid& grid, double x_m, double y_m,
                         const RasterParams& params) {
   ObstacleRaster r = emptyWindow(x_m, y_m, params);
+  // Every grid cell a raster cell covers, so a finer grid's thin walls stay:
+  // the raster cell is an obstacle if any of them is occupied.
+  const int sub = std::max(1, static_cast<int>(std::lround(r.cell_m / grid.params().cell_m)));
+  const double step = r.cell_m / sub;
   for (int row = 0; row < r.size; ++row) {
     uint8_t* o = r.obstacle.ptr<uint8_t>(row);
-    const double y = r.y_min_m + (row + 0.5) * r.cell_m;
-    for (int col = 0; col < r.size; ++col)
-      if (grid.cell(r.x_min_m + (col + 0.5) * r.cell_m, y) == Cell::kOccupied) o[col] = 1;
+    for (int col = 0; col < r.size; ++col) {
+      for (int k = 0; k < sub * sub && o[col] == 0; ++k) {
+        const double x = r.x_min_m + col * r.cell_m + (k % sub + 0.5) * step;
+        const double y = r.y_min_m + row * r.cell_m + (k / sub + 0.5) * step;
+        if (grid.cell(x, y) == Cell::kOccupied) o[col] = 1;
+      }
+    }
   }
   dropSmallBlobs(r.obstacle, params.min_blob_cells);
   computeClearance(r);
