@@ -6,8 +6,10 @@ target_include_directories(autochroma_freespace PUBLIC ${PROJECT_SOURCE_DIR}/fir
 target_link_libraries(autochroma_freespace PUBLIC autochroma_hal autochroma_base OpenCV::core
                       PRIVATE OpenCV::imgproc autochroma_options)
 
-# Training and scoring the classifiers on labelled views, and their model message.
-add_library(autochroma_freespace_trainer trainer.cpp model_file.cpp)
+# Training and scoring the classifiers on labelled views, choosing their settings by
+# cross-validation, and their model message.
+add_library(autochroma_freespace_trainer trainer.cpp model_file.cpp model_selection.cpp
+            model_selection_folds.cpp)
 target_link_libraries(autochroma_freespace_trainer
   PUBLIC autochroma_freespace autochroma_freespace_classifier autochroma_proto OpenCV::core
   PRIVATE autochroma_options)

@@ -9,9 +9,8 @@
 #include "freespace/classifier/lookup_table.hpp"
 #include "freespace/classifier/obstacle_model.hpp"
 #include "freespace/classifier/pixel_classifier.hpp"
-#include "freespace/classifier/threshold_choice.hpp"
-#include "freespace/classifier/threshold_sweep.hpp"
 #include "freespace/laser_labeler.hpp"
+#include "freespace/model_selection.hpp"
 #include "hal/ycbcr.hpp"
 
 namespace autochroma::freespace {
@@ -42,12 +41,6 @@ base::Expected<PixelClassifier> fitClassifier(const TrainerSettings& s,
 }
 
 namespace {
-
-// The thresholds tried when choosing on held-out views: the paper's Θ lie
-// between 4e-5 and 3e-2; the sweep spans far wider, five steps a decade.
-std::vector<double> candidateThetas() {
-  return logSpace(1e-8, 1.0, 41).value();
-}
 
 models::FreeSpaceModel::Space spaceMessage(FeatureSpace space) {
   switch (space) {
@@ -167,6 +160,22 @@ base::Expected<PixelClassifier> classifierOf(const models::FreeSpaceModel::Class
   return base::Error{field + ".kind: unknown classifier kind " + std::to_string(m.kind())};
 }
 
+base::Status checkSettings(const TrainerSettings& s) {
+  if (!(s.theta >= 0.0 && s.theta <= 1.0))
+    return base::Error{"theta: " + std::to_string(s.theta) + " is outside [0, 1] (0: chosen)"};
+  // Only the settings the classifier uses: the other may hold anything.
+  const bool histogram = s.choose_kind || s.kind == ClassifierKind::kHistogram;
+  const bool gmm = s.choose_kind || s.kind == ClassifierKind::kGmm;
+  if (histogram && (s.bins < 0 || s.bins > HistogramClassifier::kMaxBinsPerChannel))
+    return base::Error{"bins: " + std::to_string(s.bins) + " is outside 1..256 (0: chosen)"};
+  if (gmm && (s.components < 0 || s.components > kMaxComponents))
+    return base::Error{"components: " + std::to_string(s.components) +
+                       " is outside 1..16 (0: chosen)"};
+  if (s.folds < 2)
+    return base::Error{"folds: " + std::to_string(s.folds) + ", cross-validation needs 2 or more"};
+  return base::Ok{};
+}
+
 }  // namespace
 
 base::Expected<ClassifierKind> parseClassifierKind(std::string_view text) {
@@ -216,8 +225,15 @@ Scores labelAgreement(const std::vector<LabelledView>& views) {
   return s;
 }
 
+bool choosesSettings(const TrainerSettings& s) {
+  return s.choose_kind || s.choose_space || s.theta == 0.0 ||
+         (s.kind == ClassifierKind::kHistogram && s.bins == 0) ||
+         (s.kind == ClassifierKind::kGmm && s.components == 0);
+}
+
 struct FreeSpaceClassifier::Impl {
   TrainerSettings settings;
+  std::shared_ptr<const ModelSelection> selection;  // shared: a copy of a trained model keeps it
   std::optional<PixelClassifier> free;
   std::optional<FreeObstacleClassifier> with_obstacle;
   double theta = 0.0;
@@ -241,42 +257,32 @@ FreeSpaceClassifier& FreeSpaceClassifier::operator=(FreeSpaceClassifier&&) noexc
 base::Status FreeSpaceClassifier::train(const std::vector<LabelledView>& train,
                                         const std::vector<LabelledView>& held_out,
                                         const cv::Mat& valid, const TrainerSettings& settings) {
-  Impl next;
-  next.settings = settings;
-  if (settings.theta < 0.0 || settings.theta > 1.0)
-    return base::Error{"theta: " + std::to_string(settings.theta) + " is outside [0, 1]"};
-  const bool choose = settings.theta == 0.0;
-  if (choose && held_out.empty()) return base::Error{"theta: no held-out views to choose it on"};
-  // Choosing Θ: fit on the training views, pick Θ on the held-out ones, then
-  // fit again on both so the model sees every labelled view.
+  if (auto ok = checkSettings(settings); !ok) return ok;
   std::vector<LabelledView> all = train;
   all.insert(all.end(), held_out.begin(), held_out.end());
-  if (choose) {
-    const std::vector<Rgb> pixels = pixelsLabelled(train, valid, kFree, settings.max_samples);
-    auto first = fitClassifier(settings, pixels);
-    if (!first) return base::Error{"training: " + first.error()};
-    LabelledPixels probe;
-    for (uint8_t label : {kFree, kObstacle}) {
-      for (const Rgb& p : pixelsLabelled(held_out, valid, label, settings.max_samples)) {
-        probe.pixels.push_back(p);
-        probe.free.push_back(label == kFree ? 1 : 0);
-      }
-    }
-    const std::vector<double> thetas = candidateThetas();
-    auto chosen = chooseThreshold(first.value(), probe, thetas);
-    if (!chosen) return base::Error{"choosing theta: " + chosen.error()};
-    next.theta = chosen.value().theta;
-  } else {
-    next.theta = settings.theta;
+  Impl next;
+  next.settings = settings;
+  if (choosesSettings(settings)) {
+    auto selection = selectModel(all, valid, settings);
+    if (!selection) return base::Error{"choosing the settings: " + selection.error()};
+    const SelectionRow& chosen = selection.value().chosen;
+    next.settings.kind = chosen.kind;
+    next.settings.space = chosen.space;
+    (chosen.kind == ClassifierKind::kHistogram ? next.settings.bins : next.settings.components) =
+        chosen.n;
+    next.settings.theta = chosen.theta;
+    next.selection = std::make_shared<const ModelSelection>(std::move(selection).value());
   }
-  const std::vector<Rgb> pixels = pixelsLabelled(all, valid, kFree, settings.max_samples);
-  auto model = fitClassifier(settings, pixels);
+  const TrainerSettings& s = next.settings;
+  next.theta = s.theta;
+  const std::vector<Rgb> pixels = pixelsLabelled(all, valid, kFree, s.max_samples);
+  auto model = fitClassifier(s, pixels);
   if (!model) return base::Error{"training: " + model.error()};
   next.training_pixels = pixels.size();
   next.free = std::move(model).value();
-  if (settings.obstacle_model) {
-    const std::vector<Rgb> obstacle = pixelsLabelled(all, valid, kObstacle, settings.max_samples);
-    auto o = fitClassifier(settings, obstacle);
+  if (s.obstacle_model) {
+    const std::vector<Rgb> obstacle = pixelsLabelled(all, valid, kObstacle, s.max_samples);
+    auto o = fitClassifier(s, obstacle);
     if (!o) return base::Error{"training the obstacle model: " + o.error()};
     auto both = FreeObstacleClassifier::make(*next.free, std::move(o).value(),
                                              Threshold::make(next.theta).value());
@@ -364,6 +370,9 @@ size_t FreeSpaceClassifier::trainingPixels() const {
 }
 const TrainerSettings& FreeSpaceClassifier::settings() const {
   return impl_->settings;
+}
+const ModelSelection* FreeSpaceClassifier::selection() const {
+  return impl_->selection.get();
 }
 
 models::FreeSpaceModel FreeSpaceClassifier::toMessage() const {

@@ -5,9 +5,11 @@
 // and F (eqs. 9-11) against the laser's labels and, where a simulator gives
 // it, against ground truth.
 //
-// Beyond the paper, each optional: the number of components chosen by BIC;
-// the threshold chosen by maximising F on held-out training views; and an
-// explicit obstacle model, which makes the classes (free, obstacle, unknown).
+// Beyond the paper, each optional: the settings chosen by cross-validation
+// over the training views, folds cut along the route (model_selection.hpp):
+// Θ, the bins, the components, and even the classifier and its colour space;
+// and an explicit obstacle model, which makes the classes (free, obstacle,
+// unknown).
 #pragma once
 
 #include <cstdint>
@@ -30,13 +32,23 @@ enum class ClassifierKind : uint8_t { kHistogram, kGmm };
 base::Expected<ClassifierKind> parseClassifierKind(std::string_view text);
 const char* name(ClassifierKind kind);
 
+inline constexpr int kMaxComponents = 16;
+
+struct ModelSelection;  // model_selection.hpp
+
+// A 0 (or a choose_ flag) leaves the setting to cross-validation over the
+// training views; any other value is used as it is.
 struct TrainerSettings {
   ClassifierKind kind = ClassifierKind::kGmm;
   FeatureSpace space = FeatureSpace::kNormalizedRgb;
-  int bins = 12;       // histogram: per channel
-  int components = 1;  // GMM; 0: chosen by BIC up to max_components
-  int max_components = 8;
-  double theta = 0.0;  // 0: chosen on the held-out views
+  bool choose_kind = false;         // try both classifiers
+  bool choose_space = false;        // try RGB, normalised RGB and hue-saturation
+  int bins = 12;                    // histogram: per channel, 1..256; 0: chosen
+  int components = 1;               // GMM: 1..16; 0: chosen
+  int max_components = 8;           // fitClassifier's BIC (components 0 there)
+  double theta = 0.0;               // eqs. 5 and 7, in [0, 1]; 0: chosen
+  int folds = 7;                    // cross-validation folds, stretches of the route
+  bool one_standard_error = false;  // prefer the fewest parameters within one standard error
   bool obstacle_model = false;
   size_t max_samples = 100000;  // training pixels, drawn evenly from the views
   int restarts = 3;
@@ -50,6 +62,9 @@ struct Scores {
 
 // A bird-eye pixel's YCbCr bytes as the RGB the classifiers see.
 Rgb ycbcrPixelToRgb(const uint8_t* ycbcr);
+
+// Whether training `settings` leaves anything to cross-validation.
+bool choosesSettings(const TrainerSettings& settings);
 
 // The histogram or mixture of `settings` fitted on free pixels (K = 0: by BIC).
 base::Expected<PixelClassifier> fitClassifier(const TrainerSettings& settings,
@@ -70,9 +85,12 @@ class FreeSpaceClassifier {
   FreeSpaceClassifier(FreeSpaceClassifier&&) noexcept;
   FreeSpaceClassifier& operator=(FreeSpaceClassifier&&) noexcept;
 
-  // Fits on `train`'s free pixels (and obstacle pixels for the obstacle
-  // model); a threshold of 0 is chosen on `held_out`, after which the model
-  // is refitted on both.
+  // Fits on the free pixels of `train` and `held_out` together (and their
+  // obstacle pixels for the obstacle model). Whatever `settings` leaves to
+  // be chosen is chosen first by cross-validation over those views, in
+  // stretches of the route: `held_out` is no longer set apart, every view
+  // is held out once. Errors name the setting or the fold at fault, and leave
+  // the model as it was.
   base::Status train(const std::vector<LabelledView>& train,
                      const std::vector<LabelledView>& held_out, const cv::Mat& valid,
                      const TrainerSettings& settings);
@@ -89,7 +107,11 @@ class FreeSpaceClassifier {
   int components() const;  // GMM: K; histogram: 0
   size_t parameterCount() const;
   size_t trainingPixels() const;
+  // The settings in force: every chosen one filled in (the choose_ flags as
+  // they were asked).
   const TrainerSettings& settings() const;
+  // How they were chosen; nullptr when nothing was (given by hand, or loaded).
+  const ModelSelection* selection() const;
 
   // The model as a camera-only robot loads it.
   models::FreeSpaceModel toMessage() const;

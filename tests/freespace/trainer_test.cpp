@@ -14,6 +14,7 @@
 
 #include "base/random.hpp"
 #include "freespace/laser_labeler.hpp"
+#include "freespace/model_selection.hpp"
 #include "hal/ycbcr.hpp"
 #include "support/two_region_views.hpp"
 
@@ -161,10 +162,30 @@ TEST(Trainer, BadSettingsAreErrorsAndLeaveTheModelAsItWas) {
     ASSERT_FALSE(st.ok());
     EXPECT_NE(st.error().find("theta"), std::string::npos) << st.error();
 
-    s.theta = 0.0;
-    st = fresh.train(train, {}, allValid(), s);
+    // Bins and components outside their ranges (0 chooses them).
+    s.theta = 0.01;
+    TrainerSettings bad = s;
+    (kind == ClassifierKind::kHistogram ? bad.bins : bad.components) = 300;
+    st = fresh.train(train, held_out, allValid(), bad);
     ASSERT_FALSE(st.ok());
-    EXPECT_NE(st.error().find("held-out"), std::string::npos) << st.error();
+    EXPECT_NE(st.error().find(kind == ClassifierKind::kHistogram ? "bins: 300 is outside 1..256"
+                                                                 : "components: 300 is outside"),
+              std::string::npos)
+        << st.error();
+    (kind == ClassifierKind::kHistogram ? bad.bins : bad.components) = -1;
+    EXPECT_FALSE(fresh.train(train, held_out, allValid(), bad).ok());
+    // Cross-validation needs folds, and views to fold.
+    bad = s;
+    bad.theta = 0.0;
+    bad.folds = 1;
+    st = fresh.train(train, held_out, allValid(), bad);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().find("folds: 1"), std::string::npos) << st.error();
+    bad.folds = 7;
+    st = fresh.train({views(1, 1)}, {}, allValid(), bad);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().find("choosing the settings: 1 labelled view"), std::string::npos)
+        << st.error();
 
     // Nothing to train on, with Θ fixed and with Θ to choose.
     s.theta = 0.01;
@@ -172,9 +193,9 @@ TEST(Trainer, BadSettingsAreErrorsAndLeaveTheModelAsItWas) {
     ASSERT_FALSE(st.ok());
     EXPECT_NE(st.error().find("training"), std::string::npos) << st.error();
     s.theta = 0.0;
-    st = fresh.train({}, held_out, allValid(), s);
+    st = fresh.train({}, {}, allValid(), s);
     ASSERT_FALSE(st.ok());
-    EXPECT_NE(st.error().find("training"), std::string::npos) << st.error();
+    EXPECT_NE(st.error().find("choosing the settings"), std::string::npos) << st.error();
     // Views whose pixels are all outside the valid mask are as empty.
     s.theta = 0.01;
     st = fresh.train(train, {}, cv::Mat::zeros(kSize, kSize, CV_8UC1), s);
@@ -194,6 +215,64 @@ TEST(Trainer, BadSettingsAreErrorsAndLeaveTheModelAsItWas) {
     EXPECT_EQ(c.theta(), theta);
     EXPECT_GE(c.score(views(2, 3), allValid()).laser.f(), 0.99);
   }
+}
+
+TEST(Trainer, ChoosesThetaByCrossValidationWithoutHeldOutViews) {
+  // Every view is held out once in turn: no view needs to be set apart.
+  FreeSpaceClassifier c;
+  const base::Status ok = c.train(views(6, 1), {}, allValid(), settings(ClassifierKind::kGmm));
+  ASSERT_TRUE(ok.ok()) << ok.error();
+  ASSERT_NE(c.selection(), nullptr);
+  EXPECT_EQ(c.selection()->folds, 6);  // fewer views than the 7 folds: one view a fold
+  EXPECT_GT(c.theta(), 0.0);
+  EXPECT_EQ(c.settings().theta, c.theta());
+  EXPECT_GE(c.selection()->chosen.f_mean, 0.99);
+  EXPECT_GE(c.score(views(2, 3), allValid()).laser.f(), 0.99);
+  // Given by hand, nothing is chosen.
+  TrainerSettings fixed = settings(ClassifierKind::kGmm);
+  fixed.theta = 0.001;
+  ASSERT_TRUE(c.train(views(6, 1), {}, allValid(), fixed).ok());
+  EXPECT_EQ(c.selection(), nullptr);
+}
+
+TEST(Trainer, ChosenSettingsRoundTripThroughTheModelMessage) {
+  // The classifier, its space, the bins or components and Θ all chosen.
+  TrainerSettings s = settings(ClassifierKind::kGmm);
+  s.choose_kind = true;
+  s.choose_space = true;
+  s.bins = 0;
+  s.components = 0;
+  s.folds = 3;
+  FreeSpaceClassifier c;
+  const base::Status ok = c.train(views(6, 1), {}, allValid(), s);
+  ASSERT_TRUE(ok.ok()) << ok.error();
+  const ModelSelection* chosen = c.selection();
+  ASSERT_NE(chosen, nullptr);
+  EXPECT_EQ(chosen->rows.size(),
+            3U * (selectionGrid(s).bins.size() + selectionGrid(s).components.size()));
+  const TrainerSettings& used = c.settings();
+  EXPECT_EQ(used.kind, chosen->chosen.kind);
+  EXPECT_EQ(used.space, chosen->chosen.space);
+  EXPECT_EQ(used.theta, chosen->chosen.theta);
+  EXPECT_EQ(used.kind == ClassifierKind::kHistogram ? used.bins : used.components,
+            chosen->chosen.n);
+
+  auto back = FreeSpaceClassifier::fromMessage(c.toMessage());
+  ASSERT_TRUE(back.ok()) << back.error();
+  const TrainerSettings& loaded = back.value().settings();
+  EXPECT_EQ(loaded.kind, used.kind);
+  EXPECT_EQ(loaded.space, used.space);
+  EXPECT_EQ(loaded.theta, used.theta);
+  if (used.kind == ClassifierKind::kHistogram)
+    EXPECT_EQ(loaded.bins, used.bins);
+  else
+    EXPECT_EQ(loaded.components, used.components);
+  EXPECT_EQ(back.value().selection(), nullptr);  // a loaded model was chosen elsewhere
+  const LabelledView v = twoRegionView(11, 77);
+  cv::Mat a, b;
+  c.classify(v.view, allValid(), a);
+  back.value().classify(v.view, allValid(), b);
+  EXPECT_EQ(cv::countNonZero(a != b), 0);
 }
 
 TEST(PixelsLabelled, TakesOnlyTheLabelInsideTheValidMask) {
