@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <map>
 #include <optional>
@@ -108,6 +109,14 @@ double pairedSe(const FoldF& a, size_t ja, const FoldF& b, size_t jb) {
   return std::sqrt(var / k);
 }
 
+// The calling thread's CPU time: what selection costs the robot, whatever
+// else shares the machine.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
 std::vector<ViewSample> sampleViews(const std::vector<LabelledView>& views, const cv::Mat& valid,
@@ -172,6 +181,7 @@ base::Expected<ModelSelection> selectModel(std::span<const ViewSample> views,
                                            const SelectionGrid& grid,
                                            const SelectionOptions& options) {
   if (auto ok = checkGrid(grid); !ok) return base::Error{ok.error()};
+  const double start_s = threadCpuSeconds();
   std::vector<double> route(views.size());
   for (size_t i = 0; i < views.size(); ++i)
     route[i] = views[i].route_m;
@@ -295,6 +305,7 @@ base::Expected<ModelSelection> selectModel(std::span<const ViewSample> views,
     best = simplest;
   }
   out.chosen = out.rows[best];
+  out.cpu_s = threadCpuSeconds() - start_s;
   return out;
 }
 

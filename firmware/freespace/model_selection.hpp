@@ -81,7 +81,8 @@ struct ModelSelection {
   SelectionRow chosen;
   std::vector<SelectionRow> rows;  // every (kind, space, n) tried, in the grid's order
   int folds = 0;
-  size_t fits = 0;  // classifier fits made
+  size_t fits = 0;     // classifier fits made
+  double cpu_s = 0.0;  // the calling thread's CPU time it took (not simulated time: a cost)
 };
 
 // The defaults the trainer tries for whatever `settings` leaves at 0 (bins,

@@ -13,6 +13,7 @@ find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
 add_library(autochroma_sim_freespace STATIC sim_freespace_run.cpp freespace_report.cpp
                                             freespace_pictures.cpp freespace_sweep.cpp
                                             freespace_plots.cpp freespace_experiment.cpp
+                                            freespace_automatic.cpp freespace_automatic_tables.cpp
                                             plot_canvas.cpp)
 target_link_libraries(autochroma_sim_freespace
   PUBLIC autochroma_freespace_run autochroma_sim autochroma_world_file autochroma_image_io

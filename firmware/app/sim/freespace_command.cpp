@@ -25,10 +25,10 @@ namespace autochroma::app {
 namespace {
 
 constexpr const char* kHelp =
-    R"(usage: autochroma freespace --world FILE [--classifier hist|gmm] [--space rgb|nrgb|hs]
-                            [--bins N] [--components K] [--theta T] [--obstacle-model]
-                            [--seed N] [--out DIR] [--load-model FILE] [--telemetry URL]
-                            [--robot FILE]
+    R"(usage: autochroma freespace --world FILE [--classifier auto|hist|gmm] [--space auto|rgb|nrgb|hs]
+                            [--bins N] [--components K] [--theta T] [--folds N]
+                            [--obstacle-model] [--seed N] [--out DIR] [--load-model FILE]
+                            [--telemetry URL] [--robot FILE]
 
 Seed 001 (free space in a bird-eye view) on the simulator HAL. The wheeled
 robot drives the world's route with its omnidirectional camera and laser,
@@ -36,12 +36,17 @@ keeps bird-eye views along the way, labels them from the laser's occupancy
 grid, trains a colour classifier on the free pixels of the first half of the
 drive and scores it on views from the second half (precision, recall, F).
 
-  --classifier  gmm (default; eqs. 6-7) or hist (eqs. 4-5)
-  --space       nrgb (default; eq. 8), rgb, or hs (HSV hue-saturation)
-  --bins N      histogram bins per channel (default 12)
-  --components K  GMM components (default 1); 0 chooses K by BIC (up to 8)
-  --theta T     the threshold of eqs. 5 and 7; 0 (default) chooses it by
-                maximising F on held-out training views
+Whatever is left at auto or 0 (the defaults) is chosen by cross-validation
+over the training views, in folds that are stretches of the route: the
+setting of highest mean F on the views held out wins. The test views are
+never looked at. Any value given is kept.
+
+  --classifier  auto (default), hist (eqs. 4-5) or gmm (eqs. 6-7)
+  --space       auto (default), rgb, nrgb (eq. 8) or hs (HSV hue-saturation)
+  --bins N      histogram bins per channel, 1..256; 0 (default): chosen
+  --components K  GMM components, 1..16; 0 (default): chosen
+  --theta T     the threshold of eqs. 5 and 7, in (0, 1]; 0 (default): chosen
+  --folds N     cross-validation folds (default 7), at least 2
   --obstacle-model  also learn the obstacles' colours: (free, obstacle, unknown)
   --load-model FILE  a camera-only robot: no training, score FILE's model
   --seed N      (default 1)
@@ -57,33 +62,47 @@ drive and scores it on views from the second half (precision, recall, F).
                 and FS_THETA are --bins, --components and --theta, which a
                 params.txt overrides; a PARAM_SET trains the next run
 
-Writes into DIR (default out/freespace): report.json, report.md,
-freespace_model.bin (what a camera-only robot loads), omni.png (the last
-omni frame), and views.png (test views: bird-eye | laser labels | classified
-| ground truth).
+Writes into DIR (default out/freespace): report.json, report.md (with the
+settings chosen and how each cross-validated), freespace_model.bin (what a
+camera-only robot loads), omni.png (the last omni frame), and views.png (test
+views: bird-eye | laser labels | classified | ground truth).
 )";
 
 base::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
   freespace::TrainerSettings s;
-  auto kind = freespace::parseClassifierKind(args.get("classifier", "gmm"));
-  if (!kind) return base::Error{"--" + kind.error()};
-  s.kind = kind.value();
-  auto space = freespace::parseFeatureSpace(args.get("space", "nrgb"));
-  if (!space) return base::Error{"--space: " + space.error()};
-  s.space = space.value();
-  auto bins = args.getInt("bins", 12);
+  const std::string kind = args.get("classifier", "auto");
+  s.choose_kind = kind == "auto";
+  if (!s.choose_kind) {
+    auto parsed = freespace::parseClassifierKind(kind);
+    if (!parsed) return base::Error{"--classifier: '" + kind + "' is not auto, hist or gmm"};
+    s.kind = parsed.value();
+  }
+  const std::string space = args.get("space", "auto");
+  s.choose_space = space == "auto";
+  if (!s.choose_space) {
+    auto parsed = freespace::parseFeatureSpace(space);
+    if (!parsed) return base::Error{"--space: '" + space + "' is not auto, rgb, nrgb or hs"};
+    s.space = parsed.value();
+  }
+  auto bins = args.getInt("bins", 0);
   if (!bins) return base::Error{bins.error()};
-  if (bins.value() < 1 || bins.value() > 256) return base::Error{"--bins must be in 1..256"};
+  if (bins.value() < 0 || bins.value() > 256)
+    return base::Error{"--bins must be in 1..256, or 0 to choose"};
   s.bins = static_cast<int>(bins.value());
-  auto k = args.getInt("components", 1);
+  auto k = args.getInt("components", 0);
   if (!k) return base::Error{k.error()};
-  if (k.value() < 0 || k.value() > 16) return base::Error{"--components must be in 0..16"};
+  if (k.value() < 0 || k.value() > freespace::kMaxComponents)
+    return base::Error{"--components must be in 1..16, or 0 to choose"};
   s.components = static_cast<int>(k.value());
   const std::string theta = args.get("theta", "0");
   char* end = nullptr;
   s.theta = std::strtod(theta.c_str(), &end);
   if (end == theta.c_str() || *end != '\0' || !(s.theta >= 0.0 && s.theta <= 1.0))
-    return base::Error{"--theta: '" + theta + "' is not a number in [0, 1]"};
+    return base::Error{"--theta: '" + theta + "' is not a number in [0, 1] (0 chooses)"};
+  auto folds = args.getInt("folds", s.folds);
+  if (!folds) return base::Error{folds.error()};
+  if (folds.value() < 2 || folds.value() > 1000) return base::Error{"--folds must be in 2..1000"};
+  s.folds = static_cast<int>(folds.value());
   s.obstacle_model = args.has("obstacle-model");
   return s;
 }
@@ -96,11 +115,12 @@ int freespaceCommand(int argc, char** argv) {
     return cli.fail(message, code);
   };
   int exit_code = 0;
-  const auto parsed = cli.parse(argc, argv,
-                                {{"world", "classifier", "space", "bins", "components", "theta",
-                                  "seed", "out", "load-model", "max-time", "telemetry", "robot"},
-                                 {"obstacle-model"}},
-                                &exit_code);
+  const auto parsed =
+      cli.parse(argc, argv,
+                {{"world", "classifier", "space", "bins", "components", "theta", "folds", "seed",
+                  "out", "load-model", "max-time", "telemetry", "robot"},
+                 {"obstacle-model"}},
+                &exit_code);
   if (!parsed) return exit_code;
   const Args& args = *parsed;
   if (args.get("world").empty()) return fail("needs --world FILE (see --help)", 2);

@@ -4,11 +4,12 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <mutex>
 #include <thread>
 #include <vector>
 
+#include "app/sim/freespace_automatic.hpp"
+#include "app/sim/freespace_automatic_tables.hpp"
 #include "app/sim/freespace_plots.hpp"
 #include "app/sim/freespace_sweep.hpp"
 #include "app/sim/sim_freespace_run.hpp"
@@ -23,13 +24,9 @@ namespace {
 // The two mazes in the paper's order: Map 1, Map 2.
 constexpr const char* kMazes[] = {"maze-normal", "maze-colored"};
 
-struct Auto {  // the automatic choices on one run
-  std::string what;
-  double f = 0.0;  // vs laser labels on the test views
-  double f_truth = 0.0;
-  double theta = 0.0;
-  int n = 0;
-};
+// The automatic choices' grids and options were tuned on seeds 1-6 of both
+// mazes; the runs reported here start well clear of them.
+constexpr uint64_t kFirstReportedSeed = 101;
 
 struct TrialResult {
   int maze = 0;
@@ -38,7 +35,7 @@ struct TrialResult {
   std::string error;
   double wall_s = 0.0;
   std::vector<SweepGrid> grids;  // one per sweepSettings()
-  std::vector<Auto> autos;
+  AutomaticChoices choices;
   double label_f = 0.0;  // the laser's labels against ground truth
 };
 
@@ -46,50 +43,6 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char s[128];
   std::snprintf(s, sizeof s, f, a, b, c);
   return s;
-}
-
-// The pipeline a robot runs without a person choosing: Θ on held-out
-// training views, K by BIC for the GMM, and the obstacle model.
-std::vector<Auto> automatic(const FreeSpaceRun& run, uint64_t seed) {
-  using freespace::ClassifierKind;
-  using freespace::FeatureSpace;
-  struct Choice {
-    const char* what;
-    ClassifierKind kind;
-    FeatureSpace space;
-    int n;
-    bool obstacle;
-  };
-  const Choice choices[] = {
-      {"gmm-nrgb-bic", ClassifierKind::kGmm, FeatureSpace::kNormalizedRgb, 0, false},
-      {"gmm-rgb-bic", ClassifierKind::kGmm, FeatureSpace::kRgb, 0, false},
-      {"hist-nrgb-12", ClassifierKind::kHistogram, FeatureSpace::kNormalizedRgb, 12, false},
-      {"hist-rgb-16", ClassifierKind::kHistogram, FeatureSpace::kRgb, 16, false},
-      {"hist-rgb-16-obstacle", ClassifierKind::kHistogram, FeatureSpace::kRgb, 16, true},
-      {"gmm-rgb-3-obstacle", ClassifierKind::kGmm, FeatureSpace::kRgb, 3, true},
-  };
-  std::vector<Auto> out;
-  for (const Choice& c : choices) {
-    freespace::TrainerSettings s;
-    s.kind = c.kind;
-    s.space = c.space;
-    s.bins = c.n;
-    s.components = c.n;
-    s.obstacle_model = c.obstacle;
-    s.seed = seed;
-    freespace::FreeSpaceClassifier classifier;
-    Auto a;
-    a.what = c.what;
-    if (classifier.train(run.train, run.held_out, run.valid, s)) {
-      const freespace::Scores scores = classifier.score(run.test, run.valid);
-      a.f = scores.laser.f();
-      a.f_truth = scores.truth.f();
-      a.theta = classifier.theta();
-      a.n = c.kind == ClassifierKind::kGmm ? classifier.components() : c.n;
-    }
-    out.push_back(a);
-  }
-  return out;
 }
 
 TrialResult runTrial(const world::World& world, int maze, uint64_t seed) {
@@ -125,7 +78,12 @@ TrialResult runTrial(const world::World& world, int maze, uint64_t seed) {
     }
     r.grids.push_back(std::move(grid).value());
   }
-  r.autos = automatic(fr, seed);
+  auto choices = automaticChoices(fr, r.grids, seed);
+  if (!choices) {
+    r.error = choices.error();
+    return r;
+  }
+  r.choices = std::move(choices).value();
   r.ok = true;
   return r;
 }
@@ -207,8 +165,8 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
   };
   std::vector<Job> list;
   for (int m = 0; m < 2; ++m)
-    for (int t = 1; t <= trials; ++t)
-      list.push_back({m, static_cast<uint64_t>(t)});
+    for (int t = 0; t < trials; ++t)
+      list.push_back({m, kFirstReportedSeed + static_cast<uint64_t>(t)});
   std::vector<TrialResult> results(list.size());
   std::atomic<size_t> next{0};
   std::mutex print;
@@ -243,9 +201,12 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
   }
   const std::vector<SweepSetting> settings = sweepSettings();
   std::string md = "# Free space in a bird-eye view (seed 001), reproduced\n\n";
-  md += "Best mean F (eq. 11) over " + std::to_string(trials) +
-        " runs per maze, each with 14 training and 14 test views, against the laser's "
-        "labels; ± the sd over runs; {n, Θ} where the mean peaks. Paper in brackets.\n\n";
+  md += "Best mean F (eq. 11) over " + std::to_string(trials) + " runs per maze (seeds " +
+        std::to_string(kFirstReportedSeed) + "–" +
+        std::to_string(kFirstReportedSeed + static_cast<uint64_t>(trials) - 1) +
+        "; the automatic choices were tuned on seeds 1–6), each with 14 training and 14 test "
+        "views, against the laser's labels; ± the sd over runs; {n, Θ} where the mean peaks. "
+        "Paper in brackets.\n\n";
   const char* paper_gmm[2][2] = {{"0.867 {1, 0.025}", "0.896 {1, 0.03}"},
                                  {"0.445 {6, 0.008}", "0.291 {7, 0.00004}"}};
   const char* paper_hist[2][2] = {{"0.858 {12³, 0.003}", "0.890 {7³, 0.007}"},
@@ -274,41 +235,20 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
     }
     md += "\n";
   }
-  // The automatic pipeline.
-  md += "## Chosen without looking at the test views (beyond the paper)\n\n";
-  md +=
-      "Θ maximises F on 4 held-out training views; the GMM's K is chosen by BIC (up to 8). "
-      "Mean F ± sd over runs, against the laser's labels and against ground truth.\n\n";
-  md += "| setting | Map 1 F (laser) | Map 1 F (truth) | Map 2 F (laser) | Map 2 F (truth) |\n";
-  md += "|---|---|---|---|---|\n";
-  std::map<std::string, std::vector<std::vector<double>>>
-      autos;  // what -> [laser1, truth1, laser2, truth2]
-  std::vector<std::string> order;
-  for (const TrialResult& r : results) {
-    if (!r.ok) continue;
-    for (const Auto& a : r.autos) {
-      if (!autos.count(a.what)) {
-        order.push_back(a.what);
-        autos[a.what].resize(4);
-      }
-      autos[a.what][static_cast<size_t>(2 * r.maze)].push_back(a.f);
-      autos[a.what][static_cast<size_t>(2 * r.maze + 1)].push_back(a.f_truth);
+  // The automatic choices beside the best settings.
+  std::vector<std::vector<OracleCell>> oracle(2);
+  for (int m = 0; m < 2; ++m) {
+    for (size_t s = 0; s < settings.size(); ++s) {
+      const Best b = best(results, m, s, nullptr);
+      oracle[static_cast<size_t>(m)].push_back({b.mean, b.sd, b.n, b.theta});
     }
   }
-  for (const std::string& what : order) {
-    md += "| " + what + " |";
-    for (const auto& v : autos[what]) {
-      double mean = 0, sd = 0;
-      for (double x : v)
-        mean += x;
-      mean /= std::max<size_t>(1, v.size());
-      for (double x : v)
-        sd += (x - mean) * (x - mean);
-      sd = v.size() > 1 ? std::sqrt(sd / (v.size() - 1)) : 0.0;
-      md += fmt(" %.3f ± %.3f |", mean, sd);
-    }
-    md += "\n";
-  }
+  std::vector<AutomaticRun> automatic_runs;
+  for (const TrialResult& r : results)
+    if (r.ok) automatic_runs.push_back({r.maze, &r.choices});
+  const AutomaticTables automatic =
+      automaticTables(automatic_runs, oracle, {"Map 1 normal", "Map 2 coloured"});
+  md += automatic.markdown;
   double label_f[2] = {0, 0};
   int label_n[2] = {0, 0};
   int failed = 0;
@@ -349,14 +289,16 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
     }
   }
   for (const auto& [path, text] :
-       {std::pair{out + "/freespace.md", md}, std::pair{out + "/freespace.csv", csv}}) {
+       {std::pair{out + "/freespace.md", md}, std::pair{out + "/freespace.csv", csv},
+        std::pair{out + "/freespace-automatic.csv", automatic.csv}}) {
     if (auto s = writeText(path, text); !s) {
       std::fprintf(stderr, "autochroma-lab experiment: %s\n", s.error().c_str());
       return 1;
     }
   }
   std::fputs(md.c_str(), stdout);
-  std::printf("wrote %s/freespace.md, freespace.csv and freespace-*.png\n", out.c_str());
+  std::printf("wrote %s/freespace.md, freespace.csv, freespace-automatic.csv and freespace-*.png\n",
+              out.c_str());
   if (failed > 0)
     std::fprintf(stderr, "autochroma-lab experiment: %d of %zu trials failed; the first: %s\n",
                  failed, results.size(), first_failure->error.c_str());

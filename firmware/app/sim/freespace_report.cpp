@@ -1,9 +1,13 @@
 #include "app/sim/freespace_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "app/json_writer.hpp"
 #include "base/atomic_file.hpp"
+#include "freespace/model_selection.hpp"
 
 namespace autochroma::app {
 namespace {
@@ -21,6 +25,86 @@ std::string row(const char* what, const freespace::Confusion& c) {
   std::snprintf(line, sizeof line, "| %s | %.3f | %.3f | %.3f | %llu |\n", what, c.precision(),
                 c.recall(), c.f(), static_cast<unsigned long long>(c.total()));
   return line;
+}
+
+const char* nName(freespace::ClassifierKind kind) {
+  return kind == freespace::ClassifierKind::kHistogram ? "bins_per_channel" : "components";
+}
+
+// What cross-validation chose and what it asked to choose.
+void selectionJson(JsonWriter& j, const freespace::ModelSelection& sel,
+                   const freespace::TrainerSettings& asked) {
+  using freespace::ClassifierKind;
+  j.key("selection").beginObject();
+  j.key("chosen").beginObject();
+  j.field("classifier", asked.choose_kind).field("space", asked.choose_space);
+  j.field("bins_per_channel",
+          (asked.choose_kind || asked.kind == ClassifierKind::kHistogram) && asked.bins == 0);
+  j.field("components",
+          (asked.choose_kind || asked.kind == ClassifierKind::kGmm) && asked.components == 0);
+  j.field("theta", asked.theta == 0.0);
+  j.endObject();
+  j.field("method", "cross-validation, folds contiguous along the route");
+  j.field("folds", sel.folds).field("fits", sel.fits).field("cpu_s", sel.cpu_s);
+  j.field("cv_f_mean", sel.chosen.f_mean).field("cv_f_se", sel.chosen.f_se);
+  j.key("rows").beginArray();
+  for (const freespace::SelectionRow& r : sel.rows) {
+    j.beginObject();
+    j.field("classifier", freespace::name(r.kind));
+    j.field("space", std::string(freespace::name(r.space)));
+    j.field(nName(r.kind), r.n).field("theta", r.theta);
+    j.field("cv_f_mean", r.f_mean).field("cv_f_se", r.f_se).field("parameters", r.parameters);
+    j.endObject();
+  }
+  j.endArray();
+  j.endObject();
+}
+
+// The best row of each classifier and space, for people.
+std::string selectionMarkdown(const freespace::ModelSelection& sel,
+                              const freespace::TrainerSettings& asked) {
+  using freespace::ClassifierKind;
+  std::vector<std::string> what;
+  if (asked.choose_kind) what.emplace_back("classifier");
+  if (asked.choose_space) what.emplace_back("colour space");
+  if ((asked.choose_kind || asked.kind == ClassifierKind::kHistogram) && asked.bins == 0)
+    what.emplace_back("bins");
+  if ((asked.choose_kind || asked.kind == ClassifierKind::kGmm) && asked.components == 0)
+    what.emplace_back("components");
+  if (asked.theta == 0.0) what.emplace_back("theta");
+  std::string list;
+  for (size_t i = 0; i < what.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == what.size() ? " and " : ", ") + what[i];
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "Chosen by %d-fold cross-validation over the training views, each fold a stretch "
+                "of the route (%s): mean F %.3f ± %.3f (standard error) on the views held out; "
+                "%zu fits in %.1f s of CPU.\n\n",
+                sel.folds, list.c_str(), sel.chosen.f_mean, sel.chosen.f_se, sel.fits, sel.cpu_s);
+  std::string md = line;
+  md += "| classifier | space | best n | best theta | cross-validated F |\n|---|---|---|---|---|\n";
+  std::vector<const freespace::SelectionRow*> best;
+  for (const freespace::SelectionRow& r : sel.rows) {
+    auto same = std::find_if(best.begin(), best.end(), [&](const freespace::SelectionRow* b) {
+      return b->kind == r.kind && b->space == r.space;
+    });
+    if (same == best.end())
+      best.push_back(&r);
+    else if (r.f_mean > (*same)->f_mean)
+      *same = &r;
+  }
+  for (const freespace::SelectionRow* r : best) {
+    const bool chosen = r->kind == sel.chosen.kind && r->space == sel.chosen.space;
+    std::snprintf(line, sizeof line, "| %s%s%s | %s | %d%s | %.3g | %.3f ± %.3f |\n",
+                  chosen ? "**" : "", freespace::name(r->kind), chosen ? "**" : "",
+                  std::string(freespace::name(r->space)).c_str(), r->n,
+                  r->kind != ClassifierKind::kHistogram     ? ""
+                  : freespace::histogramDims(r->space) == 3 ? "³"
+                                                            : "²",
+                  r->theta, r->f_mean, r->f_se);
+    md += line;
+  }
+  return md + "\n";
 }
 
 base::Status write(const std::string& path, const std::string& text) {
@@ -53,12 +137,12 @@ std::string freeSpaceReportJson(const FreeSpaceRun& run, const FreeSpaceRunOptio
   if (s.kind == freespace::ClassifierKind::kHistogram)
     j.field("bins_per_channel", s.bins);
   else
-    j.field("components", c.components())
-        .field("components_by_bic", options.trainer.components == 0);
-  j.field("theta", c.theta()).field("theta_chosen_on_held_out", options.trainer.theta == 0.0);
+    j.field("components", c.components());
+  j.field("theta", c.theta());
   j.field("obstacle_model", s.obstacle_model);
   j.field("parameters", c.parameterCount()).field("training_pixels", c.trainingPixels());
   j.field("storage_bytes", c.trained() ? c.toMessage().ByteSizeLong() : size_t{0});
+  if (c.selection() != nullptr) selectionJson(j, *c.selection(), options.trainer);
   j.endObject();
   scores(j, "test_vs_laser", run.test_scores.laser);
   scores(j, "test_vs_truth", run.test_scores.truth);
@@ -79,22 +163,22 @@ std::string freeSpaceReportMarkdown(const FreeSpaceRun& run, const FreeSpaceRunO
   char line[400];
   std::snprintf(line, sizeof line,
                 "%s, seed %llu: **%s** after %.1f s simulated (%.1f s wall), %.1f m driven, "
-                "%d attempt(s). %zu training views (+%zu held out), %zu test views.%s\n\n",
+                "%d attempt(s). %zu training views, %zu test views.%s\n\n",
                 camera_only ? "Camera-only robot with a loaded model" : "Learnt on the spot",
                 static_cast<unsigned long long>(options.seed), run.final_state.c_str(),
-                run.sim_time_s, run.wall_time_s, run.travelled_m, run.attempts, run.train.size(),
-                run.held_out.size(), run.test.size(),
+                run.sim_time_s, run.wall_time_s, run.travelled_m, run.attempts,
+                run.train.size() + run.held_out.size(), run.test.size(),
                 run.error.empty() ? "" : (" " + run.error + ".").c_str());
   md += line;
   std::snprintf(line, sizeof line,
-                "Model: %s in %s, %s %d, theta %.3g%s, %zu parameters, %zu training pixels%s.\n\n",
+                "Model: %s in %s, %s %d, theta %.3g, %zu parameters, %zu training pixels%s.\n\n",
                 freespace::name(s.kind), std::string(freespace::name(s.space)).c_str(),
                 s.kind == freespace::ClassifierKind::kHistogram ? "bins" : "components",
                 s.kind == freespace::ClassifierKind::kHistogram ? s.bins : c.components(),
-                c.theta(), options.trainer.theta == 0.0 ? " (chosen on held-out views)" : "",
-                c.parameterCount(), c.trainingPixels(),
+                c.theta(), c.parameterCount(), c.trainingPixels(),
                 s.obstacle_model ? ", with an obstacle model" : "");
   md += line;
+  if (c.selection() != nullptr) md += selectionMarkdown(*c.selection(), options.trainer);
   md += "| measured | precision | recall | F | pixels |\n|---|---|---|---|---|\n";
   md += row("model vs laser labels (test views)", run.test_scores.laser);
   md += row("model vs ground truth (test views)", run.test_scores.truth);

@@ -19,11 +19,11 @@ std::vector<SweepSetting> sweepSettings() {
 
 std::vector<int> sweepNs(freespace::ClassifierKind kind) {
   if (kind == freespace::ClassifierKind::kGmm) return {1, 2, 3, 4, 5, 6, 7, 8};
-  return {2, 3, 4, 5, 7, 9, 12, 16, 22, 30, 40, 56};
+  return {2, 3, 4, 5, 7, 9, 12, 16, 22, 30, 40, 56, 80};
 }
 
 std::vector<double> sweepThetas() {
-  return freespace::logSpace(1e-8, 1.0, 41).value();
+  return freespace::logSpace(1e-8, 1.0, 81).value();
 }
 
 freespace::LabelledPixels testPixels(const std::vector<freespace::LabelledView>& views,
