@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "freespace/classifier/gmm_classifier.hpp"
 #include "freespace/classifier/histogram_classifier.hpp"
 #include "freespace/classifier/pixel_classifier.hpp"
 #include "freespace/classifier/threshold_sweep.hpp"
@@ -66,10 +67,32 @@ base::Status checkGrid(const SelectionGrid& g) {
   return base::Ok{};
 }
 
+// A fold's model: the histogram, or EM with the selection's own options.
+base::Expected<PixelClassifier> foldFit(ClassifierKind kind, FeatureSpace space, int n,
+                                        std::span<const Rgb> pixels, const SelectionOptions& o) {
+  if (kind == ClassifierKind::kHistogram) {
+    auto h = HistogramClassifier::train(space, n, pixels);
+    if (!h) return base::Error{h.error()};
+    return PixelClassifier(std::move(h).value());
+  }
+  EmOptions em;
+  em.components = n;
+  em.restarts = o.restarts;
+  em.seed = o.seed;
+  em.tolerance = o.em_tolerance;
+  em.max_iterations = o.em_max_iterations;
+  auto g = GmmClassifier::train(space, pixels, em);
+  if (!g) return base::Error{g.error()};
+  return PixelClassifier(std::move(g).value());
+}
+
 // Per fold, what its model is fitted on and scored on, built once.
 struct FoldData {
   std::vector<size_t> train;
-  LabelledPixels scored;
+  // The held-out pixels grouped by colour: each is scored once.
+  std::vector<Rgb> colours;
+  std::vector<uint32_t> free_count;
+  std::vector<uint32_t> other_count;
   std::map<size_t, std::vector<Rgb>> free_by_cap;  // spread to a cap, per cap
   std::map<size_t, std::vector<Rgb>> obstacle_by_cap;
 };
@@ -79,6 +102,33 @@ struct FoldF {
 };
 
 // Mean and standard error of F over the folds at Θ index j.
+// Groups `views`' scored pixels by colour, in colour order.
+void groupByColour(std::span<const ViewSample> views, std::span<const size_t> which, FoldData& d) {
+  std::vector<uint32_t> keys;  // colour << 1 | free
+  for (size_t i : which) {
+    const LabelledPixels& p = views[i].scored;
+    for (size_t k = 0; k < p.pixels.size(); ++k) {
+      const Rgb c = p.pixels[k];
+      keys.push_back((uint32_t{c.r} << 17) | (uint32_t{c.g} << 9) | (uint32_t{c.b} << 1) |
+                     (p.free[k] != 0 ? 1U : 0U));
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  uint32_t last = std::numeric_limits<uint32_t>::max();
+  for (uint32_t key : keys) {
+    const uint32_t colour = key >> 1;
+    if (colour != last) {
+      d.colours.push_back(Rgb{static_cast<uint8_t>(colour >> 16),
+                              static_cast<uint8_t>((colour >> 8) & 0xFFU),
+                              static_cast<uint8_t>(colour & 0xFFU)});
+      d.free_count.push_back(0);
+      d.other_count.push_back(0);
+      last = colour;
+    }
+    ++((key & 1U) != 0 ? d.free_count : d.other_count).back();
+  }
+}
+
 std::pair<double, double> meanSe(const FoldF& folds, size_t j) {
   const auto k = static_cast<double>(folds.f.size());
   double sum = 0.0;
@@ -192,18 +242,14 @@ base::Expected<ModelSelection> selectModel(std::span<const ViewSample> views,
   for (size_t f = 0; f < data.size(); ++f) {
     const Fold& fold = folds.value()[f];
     data[f].train = fold.train;
-    for (size_t i : fold.held_out) {
-      const LabelledPixels& p = views[i].scored;
-      data[f].scored.pixels.insert(data[f].scored.pixels.end(), p.pixels.begin(), p.pixels.end());
-      data[f].scored.free.insert(data[f].scored.free.end(), p.free.begin(), p.free.end());
-    }
+    groupByColour(views, fold.held_out, data[f]);
     const auto where = [&] {
       char s[96];
       std::snprintf(s, sizeof s, "fold %zu (views at %.1f-%.1f m)", f,
                     views[fold.held_out.front()].route_m, views[fold.held_out.back()].route_m);
       return std::string(s);
     };
-    if (data[f].scored.pixels.empty())
+    if (data[f].colours.empty())
       return base::Error{where() + ": no labelled pixel to score the fold on"};
     size_t free = 0;
     for (size_t i : fold.train)
@@ -228,19 +274,12 @@ base::Expected<ModelSelection> selectModel(std::span<const ViewSample> views,
       const size_t cap =
           kind == ClassifierKind::kHistogram ? options.histogram_samples : options.gmm_samples;
       for (int n : ns) {
-        TrainerSettings s;
-        s.kind = kind;
-        s.space = space;
-        s.bins = n;
-        s.components = n;
-        s.restarts = options.restarts;
-        s.seed = options.seed;
         FoldF fold_f;
         size_t parameters = 0;
         for (FoldData& d : data) {
           auto& pixels = d.free_by_cap[cap];
           if (pixels.empty()) pixels = spread(views, d.train, &ViewSample::free, cap);
-          auto model = fitClassifier(s, pixels);
+          auto model = foldFit(kind, space, n, pixels, options);
           ++out.fits;
           if (!model) return base::Error{settingName(kind, space, n) + ": " + model.error()};
           parameters = freespace::parameterCount(model.value());
@@ -248,23 +287,23 @@ base::Expected<ModelSelection> selectModel(std::span<const ViewSample> views,
           if (options.obstacle_model) {
             auto& walls = d.obstacle_by_cap[cap];
             if (walls.empty()) walls = spread(views, d.train, &ViewSample::obstacle, cap);
-            auto o = fitClassifier(s, walls);
+            auto o = foldFit(kind, space, n, walls, options);
             ++out.fits;
             if (!o)
               return base::Error{settingName(kind, space, n) + " obstacle model: " + o.error()};
             obstacle = std::move(o).value();
           }
-          probability.resize(d.scored.pixels.size());
+          probability.resize(d.colours.size());
           for (size_t i = 0; i < probability.size(); ++i) {
-            const double p = freespace::probability(model.value(), d.scored.pixels[i]);
+            const double p = freespace::probability(model.value(), d.colours[i]);
             // With an obstacle model a pixel is free iff p_free >= Θ and
             // p_free > p_obstacle (obstacle_model.hpp); NaN is never free.
-            const bool beaten =
-                obstacle && !(p > freespace::probability(*obstacle, d.scored.pixels[i]));
+            const bool beaten = obstacle && !(p > freespace::probability(*obstacle, d.colours[i]));
             probability[i] =
                 beaten ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(p);
           }
-          auto sweep = sweepThresholds(probability, d.scored.free, {}, grid.thetas);
+          auto sweep =
+              sweepCountedThresholds(probability, d.free_count, d.other_count, grid.thetas);
           if (!sweep) return base::Error{settingName(kind, space, n) + ": " + sweep.error()};
           std::vector<double> f;
           for (const SweepPoint& point : sweep.value())

@@ -59,8 +59,12 @@ struct SelectionOptions {
   // Free pixels a fold's model is fitted on, spread evenly over its views.
   // EM's cost is linear in them, so the mixtures get fewer.
   size_t histogram_samples = 100000;
-  size_t gmm_samples = 20000;
-  int restarts = 1;  // EM restarts per fold fit
+  size_t gmm_samples = 10000;
+  // EM per fold fit: one restart, and a looser stop than a final fit's
+  // (1e-7), since the fold fits only rank settings.
+  int restarts = 1;
+  double em_tolerance = 1e-5;
+  int em_max_iterations = 200;
   uint64_t seed = 1;
   bool obstacle_model = false;  // score the (free, obstacle, unknown) classes
   SelectionRule rule = SelectionRule::kBestMean;

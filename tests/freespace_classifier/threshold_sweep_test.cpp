@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "base/random.hpp"
 
@@ -77,6 +79,50 @@ TEST(ThresholdSweep, NanProbabilityIsNeverFree) {
   auto s = sweepThresholds(p, truth, {}, thetas);
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s.value()[0].counts, (Confusion{0, 0, 1, 0}));
+}
+
+TEST(CountedThresholdSweep, EqualsTheSweepOfThePixelsItCounts) {
+  // 300 pixels of 20 distinct probabilities: grouping them by probability
+  // with counts must give the same confusion at every Θ.
+  base::Random random(7);
+  std::vector<float> p, distinct;
+  std::vector<uint8_t> truth;
+  std::vector<uint32_t> free_count(20, 0), other_count(20, 0);
+  for (int k = 0; k < 20; ++k)
+    distinct.push_back(static_cast<float>(random.uniform()));
+  distinct[3] = std::nanf("");
+  for (int i = 0; i < 300; ++i) {
+    const auto k = static_cast<size_t>(random.below(20));
+    const bool free = random.uniform() < 0.6;
+    p.push_back(distinct[k]);
+    truth.push_back(free ? 1 : 0);
+    ++(free ? free_count : other_count)[k];
+  }
+  const std::vector<double> thetas = {0.9, 0.01, 0.5, 0.2, 0.7};
+  auto pixels = sweepThresholds(p, truth, {}, thetas);
+  auto counted = sweepCountedThresholds(distinct, free_count, other_count, thetas);
+  ASSERT_TRUE(pixels.ok()) << pixels.error();
+  ASSERT_TRUE(counted.ok()) << counted.error();
+  ASSERT_EQ(counted.value().size(), thetas.size());
+  for (size_t j = 0; j < thetas.size(); ++j) {
+    EXPECT_EQ(counted.value()[j].theta, thetas[j]);
+    EXPECT_EQ(counted.value()[j].counts, pixels.value()[j].counts) << thetas[j];
+  }
+  EXPECT_EQ(counted.value()[0].counts.total(), 300U);
+}
+
+TEST(CountedThresholdSweep, RefusesCountsOfTheWrongSize) {
+  const std::vector<float> p = {0.1F, 0.2F};
+  const std::vector<uint32_t> two = {1, 2}, one = {1};
+  auto a = sweepCountedThresholds(p, one, two, std::vector<double>{0.5});
+  ASSERT_FALSE(a.ok());
+  EXPECT_NE(a.error().find("free_count"), std::string::npos) << a.error();
+  auto b = sweepCountedThresholds(p, two, one, std::vector<double>{0.5});
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.error().find("other_count"), std::string::npos) << b.error();
+  auto c = sweepCountedThresholds(p, two, two, std::vector<double>{});
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.error().find("thetas"), std::string::npos) << c.error();
 }
 
 TEST(LogSpace, SpansDecades) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,14 @@ base::Expected<std::vector<SweepPoint>> sweepThresholds(std::span<const float> p
                                                         std::span<const uint8_t> truth,
                                                         std::span<const uint8_t> dont_care,
                                                         std::span<const double> thetas);
+
+// The same for pixels grouped by colour: entry i stands for free_count[i]
+// free and other_count[i] other pixels, all of probability[i]. Selection
+// scores each distinct colour once (a fold of 700 000 pixels holds 20 000 to
+// 100 000 colours). Errors: sizes differ, and as above for the Θs.
+base::Expected<std::vector<SweepPoint>> sweepCountedThresholds(
+    std::span<const float> probability, std::span<const uint32_t> free_count,
+    std::span<const uint32_t> other_count, std::span<const double> thetas);
 
 // `count` values from lo to hi (both included) evenly spaced in log: the
 // paper's log Θ axis. Errors: lo or hi not positive and finite, count 0.
