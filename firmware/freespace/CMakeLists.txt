@@ -7,7 +7,7 @@ target_link_libraries(autochroma_freespace PUBLIC autochroma_hal autochroma_base
                       PRIVATE OpenCV::imgproc autochroma_options)
 
 # Training and scoring the classifiers on labelled views, and their model message.
-add_library(autochroma_freespace_trainer trainer.cpp model_file.cpp)
+add_library(autochroma_freespace_trainer trainer.cpp model_file.cpp colour_constancy.cpp)
 target_link_libraries(autochroma_freespace_trainer
   PUBLIC autochroma_freespace autochroma_freespace_classifier autochroma_proto OpenCV::core
   PRIVATE autochroma_options)

@@ -241,6 +241,22 @@ FreeSpaceClassifier& FreeSpaceClassifier::operator=(FreeSpaceClassifier&&) noexc
 base::Status FreeSpaceClassifier::train(const std::vector<LabelledView>& train,
                                         const std::vector<LabelledView>& held_out,
                                         const cv::Mat& valid, const TrainerSettings& settings) {
+  if (settings.constancy != ColourConstancy::kNone) {
+    // Colour constancy: train as usual on the corrected views.
+    const auto corrected = [&](const std::vector<LabelledView>& views) {
+      std::vector<LabelledView> out = views;
+      for (LabelledView& v : out) {
+        cv::Mat storage;
+        v.view = correctedView(settings.constancy, v.view, valid, storage);
+      }
+      return out;
+    };
+    TrainerSettings plain = settings;
+    plain.constancy = ColourConstancy::kNone;
+    base::Status status = this->train(corrected(train), corrected(held_out), valid, plain);
+    if (status) impl_->settings.constancy = settings.constancy;
+    return status;
+  }
   Impl next;
   next.settings = settings;
   if (settings.theta < 0.0 || settings.theta > 1.0)
@@ -292,8 +308,10 @@ bool FreeSpaceClassifier::trained() const {
   return impl_->free.has_value();
 }
 
-void FreeSpaceClassifier::classify(const cv::Mat& view, const cv::Mat& valid,
+void FreeSpaceClassifier::classify(const cv::Mat& raw_view, const cv::Mat& valid,
                                    cv::Mat& classes) const {
+  cv::Mat storage;  // colour constancy: the view as the model was trained on such views
+  const cv::Mat& view = correctedView(impl_->settings.constancy, raw_view, valid, storage);
   classes.create(view.rows, view.cols, CV_8UC1);
   if (!trained()) {  // nothing learnt: nothing is known
     classes.setTo(kUnknown);
@@ -313,7 +331,9 @@ void FreeSpaceClassifier::classify(const cv::Mat& view, const cv::Mat& valid,
   classes.setTo(kUnknown, valid == 0);
 }
 
-void FreeSpaceClassifier::probability(const cv::Mat& view, cv::Mat& p) const {
+void FreeSpaceClassifier::probability(const cv::Mat& raw_view, cv::Mat& p) const {
+  cv::Mat storage;  // colour constancy, estimated over the whole view (there is no mask here)
+  const cv::Mat& view = correctedView(impl_->settings.constancy, raw_view, cv::Mat(), storage);
   p.create(view.rows, view.cols, CV_32FC1);
   if (!trained()) {
     p.setTo(0.0F);
@@ -375,6 +395,7 @@ models::FreeSpaceModel FreeSpaceClassifier::toMessage() const {
     *m.mutable_obstacle() = classifierMessage(impl_->with_obstacle->obstacleModel());
   }
   m.set_training_pixels(impl_->training_pixels);
+  m.set_constancy(constancyMessage(impl_->settings.constancy));
   return m;
 }
 
@@ -384,7 +405,10 @@ base::Expected<FreeSpaceClassifier> FreeSpaceClassifier::fromMessage(
   if (!free) return base::Error{free.error()};
   auto theta = Threshold::make(message.theta(), "theta");
   if (!theta) return base::Error{theta.error()};
+  auto constancy = constancyOf(message.constancy());
+  if (!constancy) return base::Error{constancy.error()};
   FreeSpaceClassifier out;
+  out.impl_->settings.constancy = constancy.value();
   Impl& impl = *out.impl_;
   impl.theta = message.theta();
   impl.training_pixels = message.training_pixels();

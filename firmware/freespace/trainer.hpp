@@ -20,6 +20,7 @@
 #include "freespace/classifier/feature_space.hpp"
 #include "freespace/classifier/metrics.hpp"
 #include "freespace/classifier/pixel_classifier.hpp"
+#include "freespace/colour_constancy.hpp"
 #include "freespace/labelled_view.hpp"
 #include "models.pb.h"
 
@@ -41,6 +42,8 @@ struct TrainerSettings {
   size_t max_samples = 100000;  // training pixels, drawn evenly from the views
   int restarts = 3;
   uint64_t seed = 1;
+  // Each view corrected before its pixels are read or classified (colour_constancy.hpp).
+  ColourConstancy constancy = ColourConstancy::kNone;
 };
 
 struct Scores {

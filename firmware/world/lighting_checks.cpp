@@ -73,11 +73,6 @@ void checkLightingSchedule(const world::World& w, Check& check) {
     if (e.target() != world::LAMP && e.lamp() != 0) {
       return check.fail(field + ".lamp: only a LAMP target names a lamp");
     }
-    if (e.has_illuminant_gain() && w.has_wheeled()) {
-      return check.fail(field +
-                        ".illuminant_gain: the wheeled robot's omnidirectional camera has no "
-                        "illuminant colour (sim.illuminant_gain is the pinhole camera's)");
-    }
     if (e.target() == world::LAMP) {
       inOrder(at("sim.lights", e.lamp()), lamps[static_cast<size_t>(e.lamp())], i, e.at_s(), check);
     }

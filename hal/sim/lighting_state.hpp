@@ -20,7 +20,7 @@ struct LightingState {
   // as written.
   std::vector<float> lamps;
   float ambient = 1.0F;  // on sim.ambient
-  // On sim.illuminant_gain, r, g, b: the light's colour (pinhole camera only).
+  // On sim.illuminant_gain, r, g, b: the light's colour (both cameras).
   std::array<float, 3> illuminant{1.0F, 1.0F, 1.0F};
 
   float lamp(size_t i) const { return i < lamps.size() ? lamps[i] : 1.0F; }

@@ -22,6 +22,19 @@ int sectorOf(float azimuth, int sectors) {
   return ((k % sectors) + sectors) % sectors;
 }
 
+// exposePixel under a coloured light: all the light on the pixel (the
+// surface's and its highlight) times the illuminant's channel, then the noise.
+inline void exposeTinted(const std::array<float, 3>& albedo, float gain, float highlight,
+                         const std::array<float, 3>& illuminant, float sigma, SensorNoise& noise,
+                         uint8_t* px) {
+  const float r = (albedo[0] * gain + highlight) * illuminant[0] + sigma * noise.next();
+  const float g = (albedo[1] * gain + highlight) * illuminant[1] + sigma * noise.next();
+  const float b = (albedo[2] * gain + highlight) * illuminant[2] + sigma * noise.next();
+  encodeYcbcr(r, g, b, px);
+}
+
+constexpr std::array<float, 3> kWhite{1.0F, 1.0F, 1.0F};
+
 }  // namespace
 
 OmniBody omniBody(const WheeledParams& params) {
@@ -84,6 +97,8 @@ OmniRenderer::OmniRenderer(const Scene& scene, const hal::OmniIntrinsics& omni,
     }
   }
   lighting_.lamps.assign(scene_.lamps.size(), 1.0F);
+  own_illuminant_ = scene_.camera.illuminant;
+  illuminant_ = own_illuminant_;
   near_.resize(scene_.solids.size());
   order_.resize(scene_.solids.size());
   spans_.resize(scene_.solids.size());
@@ -95,8 +110,13 @@ void OmniRenderer::setLighting(const LightingState& lighting) {
   next.lamps = lighting.lamps;
   next.lamps.resize(scene_.lamps.size(), 1.0F);
   next.ambient = lighting.ambient;
+  next.illuminant = lighting.illuminant;
   if (next == lighting_) return;
-  shader_.relight(scene_, next);
+  if (next.lamps != lighting_.lamps || next.ambient != lighting_.ambient) {
+    shader_.relight(scene_, next);
+  }
+  for (size_t c = 0; c < 3; ++c)
+    illuminant_[c] = own_illuminant_[c] * next.illuminant[c];
   lighting_ = std::move(next);
 }
 
@@ -190,6 +210,9 @@ void OmniRenderer::render(const hal::Pose2D& robot, base::Random& noise_rng, Omn
   // The plate is lit as one: it is small, and the robot carries it.
   const float plate_e =
       irradiance(scene_, {o.x, o.y, static_cast<float>(body_.height_m)}, {0, 0, 1}, 4) * gain;
+  // A white light takes the untinted path, whose arithmetic is what it always was.
+  const bool white = illuminant_ == kWhite;
+  const std::array<float, 3>& tint = illuminant_;
 
   for (size_t i = 0; i < n; ++i) {
     const Ray& ray = rays_[i];
@@ -206,7 +229,11 @@ void OmniRenderer::render(const hal::Pose2D& robot, base::Random& noise_rng, Omn
       const std::array<float, 3>& a =
           ray.kind == PixelKind::kPlate ? body_.plate_albedo : body_.post_albedo;
       // No highlight: adding 0 to the non-negative light changes no bit.
-      exposePixel(a, plate_e, 0.0F, sigma, noise, px);
+      if (white) {
+        exposePixel(a, plate_e, 0.0F, sigma, noise, px);
+      } else {
+        exposeTinted(a, plate_e, 0.0F, tint, sigma, noise, px);
+      }
       out.truth[i] = static_cast<uint8_t>(OmniClass::kBody);
       continue;
     }
@@ -230,7 +257,11 @@ void OmniRenderer::render(const hal::Pose2D& robot, base::Random& noise_rng, Omn
     out.object[i] = surface.object;
     const float spec =
         surface.glossy() ? shader_.highlight(scene_, surface, p, end.normal, -1.0F * d) : 0.0F;
-    exposePixel(surface.albedo, surface.irradiance * gain, spec, sigma, noise, px);
+    if (white) {
+      exposePixel(surface.albedo, surface.irradiance * gain, spec, sigma, noise, px);
+    } else {
+      exposeTinted(surface.albedo, surface.irradiance * gain, spec, tint, sigma, noise, px);
+    }
     const OmniClass truth =
         end.kind == SurfaceKind::kFloor ? OmniClass::kFloor : OmniClass::kObstacle;
     out.truth[i] = static_cast<uint8_t>(truth);

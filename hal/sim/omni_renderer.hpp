@@ -8,11 +8,12 @@
 // Shading is the pinhole renderer's, from the same code (surface_shading.hpp,
 // pixel_encoding.hpp): ambient, lamps with falloff, the floor's light map
 // with shadows, walls' cached irradiance, Phong highlights, textures (PALETTE
-// too), exposure, sensor noise, YCbCr, and the relighting when the light
-// changes (setLighting). No vignetting, and no illuminant colour: the world
-// checks refuse a wheeled world's lighting schedule that changes the colour. The robot's own top
-// fills the centre: a P2DX-red plate (a disc of the body's radius at its height) with the camera's
-// dark post in the middle.
+// too), exposure, the illuminant's colour (sim.illuminant_gain times a
+// lighting schedule's factors, on all the light as the pinhole renderer
+// applies it), sensor noise, YCbCr, and the relighting when the light
+// changes (setLighting). No vignetting. The robot's own top fills the
+// centre: a P2DX-red plate (a disc of the body's radius at its height) with
+// the camera's dark post in the middle.
 //
 // Every pixel comes with its ground truth (OmniClass): free floor, obstacle
 // (anything that is not floor: walls, solids, the room), the robot's body, or
@@ -89,10 +90,13 @@ class OmniRenderer {
   // Renders the view of a robot at `robot`; `noise` supplies the sensor noise.
   void render(const hal::Pose2D& robot, base::Random& noise, OmniView& out);
 
-  // Frames from now on are rendered under `lighting`'s lamp and ambient
-  // factors, relative to the scene's own light (Renderer::setLighting);
-  // its illuminant is ignored.
+  // Frames from now on are rendered under `lighting`'s lamp, ambient and
+  // illuminant factors, relative to the scene's own light
+  // (Renderer::setLighting). Under a white light (every channel's factor 1
+  // on the world's own white) a frame is bit for bit what it was before the
+  // renderer had an illuminant.
   void setLighting(const LightingState& lighting);
+  const LightingState& lighting() const { return lighting_; }
 
   // Where a floor point (robot frame) appears.
   OmniPixel projectGround(double x_robot_m, double y_robot_m) const {
@@ -118,6 +122,8 @@ class OmniRenderer {
   OmniBody body_;
   SurfaceShader shader_;
   LightingState lighting_;
+  std::array<float, 3> own_illuminant_{};  // the world's sim.illuminant_gain
+  std::array<float, 3> illuminant_{};      // the light's colour now: own times lighting_'s
   std::vector<Ray> rays_;
   // This frame's culling: per solid its nearest horizontal distance, and per
   // sector the solids covering it, nearest first (begin/end into items).

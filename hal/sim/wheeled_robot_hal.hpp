@@ -5,7 +5,7 @@
 // The simulator's side (true pose, each omni frame's ground truth, the time
 // the body spent blocked) is here for the observers that judge a run; the
 // firmware sees the RobotHal part alone. The world's lighting schedule
-// relights every frame at the clock's time (lamps and ambient light).
+// relights every frame at the clock's time (lamps, ambient light and its colour).
 #pragma once
 
 #include <cstdint>

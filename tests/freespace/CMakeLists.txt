@@ -1,3 +1,4 @@
 autochroma_test(freespace_tests
   SOURCES bird_eye_test.cpp occupancy_grid_test.cpp model_file_test.cpp trainer_test.cpp
+          colour_constancy_test.cpp
   LIBS autochroma_freespace autochroma_freespace_trainer)

@@ -99,10 +99,6 @@ TEST(LightingChecks, MalformedEventsAreRefusedNamingTheEventAndField) {
        "lighting_schedule { at_s: 2 target: ALL_LIGHT factor: 1 illuminant_gain { r: 1 } }",
        "sim.lighting_schedule[1].at_s: 2 s is before sim.lighting_schedule[0] (5 s) for "
        "sim.illuminant_gain"},
-      // The omnidirectional camera has no illuminant to change.
-      {"lighting_schedule { at_s: 1 illuminant_gain { r: 1.2 } }",
-       "sim.lighting_schedule[0].illuminant_gain: the wheeled robot's omnidirectional camera",
-       wheeled},
   };
   for (const Bad& c : cases) {
     const std::string error = errorOf(c.schedule, c.extra);
@@ -116,6 +112,9 @@ TEST(LightingChecks, MalformedEventsAreRefusedNamingTheEventAndField) {
                     "lighting_schedule { at_s: 1 target: AMBIENT factor: 0.5 }"),
             "");
   EXPECT_EQ(errorOf("lighting_schedule { at_s: 1 target: ALL_LIGHT factor: 0.5 }", wheeled), "");
+  // The omnidirectional camera renders the light's colour too (issue 28).
+  EXPECT_EQ(errorOf("lighting_schedule { at_s: 1 illuminant_gain { r: 1.2 b: 0.8 } }", wheeled),
+            "");
 }
 
 }  // namespace

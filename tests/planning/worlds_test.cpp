@@ -366,6 +366,29 @@ TEST(Worlds, LightingVariantsAreTheirBaseWithASchedule) {
   }
 }
 
+// The free-space maze whose lamps change colour (issue 28) is maze-normal
+// with one event: a colour change alone, with no intensity, while the robot
+// drives (the change's time is the world file's reasoning; the experiment
+// checks that it splits the views).
+TEST(Worlds, MazeLampColourIsTheNormalMazeWithAColourChange) {
+  world::World variant = world("maze-normal-lamp-colour");
+  ASSERT_EQ(variant.sim().lighting_schedule_size(), 1);
+  const world::LightingEvent& e = variant.sim().lighting_schedule(0);
+  EXPECT_TRUE(e.has_illuminant_gain());
+  EXPECT_FALSE(e.has_factor());
+  EXPECT_GT(e.at_s(), 60.0);
+  EXPECT_LT(e.at_s(), 100.0);
+  const world::ChannelFactors& g = e.illuminant_gain();
+  EXPECT_GT(g.r(), 1.0);
+  EXPECT_LT(g.b(), 1.0);
+  EXPECT_NEAR(0.299 * g.r() + 0.587 * g.g() + 0.114 * g.b(), 1.0, 0.02) << "equal luma";
+  variant.mutable_sim()->clear_lighting_schedule();
+  variant.set_name("maze-normal");
+  EXPECT_EQ(variant.SerializeAsString(), world("maze-normal").SerializeAsString())
+      << "copy worlds/maze-normal.textproto into worlds/maze-normal-lamp-colour.textproto "
+         "again, keeping its name and schedule";
+}
+
 // How far from the start the robot's first learning opportunity is: the
 // distance d(c, i) of eq. 5 to the region the planner chooses first.
 double firstOpportunity_m(const world::World& w) {
