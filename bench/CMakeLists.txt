@@ -67,3 +67,13 @@ add_executable(map_health_bench map_health_bench.cpp)
 target_compile_definitions(map_health_bench PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 target_link_libraries(map_health_bench PRIVATE autochroma_sim_run autochroma_candidate_tracking
                       autochroma_learning benchmark::benchmark autochroma_options)
+
+# Colour constancy per bird-eye view (issue 28): gray-world and white-patch
+# gains, applying them, and both, beside a plain copy of the view.
+add_executable(colour_constancy_bench colour_constancy_bench.cpp)
+target_include_directories(colour_constancy_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(colour_constancy_bench PRIVATE
+                           AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+target_link_libraries(colour_constancy_bench PRIVATE autochroma_bench_support
+                      autochroma_freespace_trainer autochroma_sim autochroma_world_file
+                      benchmark::benchmark autochroma_options)

@@ -25,12 +25,6 @@ inline uint8_t byteOf(float v) {
   return static_cast<uint8_t>(std::clamp(v, 0.0F, 255.0F) + 0.5F);
 }
 
-inline void ycbcrOf(float r, float g, float b, uint8_t* ycc) {
-  ycc[0] = byteOf(0.299F * r + 0.587F * g + 0.114F * b);
-  ycc[1] = byteOf(128.0F - 0.168736F * r - 0.331264F * g + 0.5F * b);
-  ycc[2] = byteOf(128.0F + 0.5F * r - 0.418688F * g - 0.081312F * b);
-}
-
 // The reference of each channel (its mean, or its percentile) over the
 // usable pixels, and how many there were.
 struct Reference {
@@ -47,11 +41,13 @@ Reference measure(ColourConstancy constancy, const cv::Mat& view, const cv::Mat&
   const bool white = constancy == ColourConstancy::kWhitePatch;
   const auto saturated = static_cast<float>(p.saturated) - 0.5F;
   const auto dark = static_cast<float>(p.dark_sum) - 0.5F;
-  for (int row = 0; row < view.rows; ++row) {
-    const uint8_t* px = view.ptr<uint8_t>(row);
+  const int step = std::max(1, p.sample_stride);
+  for (int row = 0; row < view.rows; row += step) {
+    const uint8_t* line = view.ptr<uint8_t>(row);
     const uint8_t* ok = mask.empty() ? nullptr : mask.ptr<uint8_t>(row);
-    for (int col = 0; col < view.cols; ++col, px += 3) {
+    for (int col = 0; col < view.cols; col += step) {
       if (ok != nullptr && ok[col] == 0) continue;
+      const uint8_t* px = line + 3 * col;
       ++ref.considered;
       const RgbF c = rgbOf(px);
       if (std::max({c.r, c.g, c.b}) >= saturated || c.r + c.g + c.b < dark) continue;
@@ -73,16 +69,19 @@ Reference measure(ColourConstancy constancy, const cv::Mat& view, const cv::Mat&
       ref.rgb[ch] = sum[ch] / static_cast<double>(ref.usable);
       continue;
     }
-    // The smallest level with at least that share of the pixels at or below it.
-    const auto wanted =
-        static_cast<int64_t>(std::ceil(p.white_percentile * static_cast<double>(ref.usable)));
-    int64_t below = 0;
+    // The level below which that share of the pixels lies, interpolated
+    // within its histogram bin (the bin [v - 0.5, v + 0.5) of the rounded
+    // value v), so that it does not jump by whole levels.
+    const double wanted = p.white_percentile * static_cast<double>(ref.usable);
+    double below = 0;
     int level = 0;
     for (; level < 255; ++level) {
-      below += histogram[ch][static_cast<size_t>(level)];
-      if (below >= wanted) break;
+      const auto here = static_cast<double>(histogram[ch][static_cast<size_t>(level)]);
+      if (below + here >= wanted) break;
+      below += here;
     }
-    ref.rgb[ch] = level;
+    const auto here = static_cast<double>(histogram[ch][static_cast<size_t>(level)]);
+    ref.rgb[ch] = level - 0.5 + (here > 0 ? (wanted - below) / here : 0.5);
   }
   return ref;
 }
@@ -135,23 +134,25 @@ base::Expected<ChannelGains> estimateGains(ColourConstancy constancy, const cv::
 }
 
 void applyGains(const cv::Mat& view, const ChannelGains& gains, cv::Mat& out) {
-  out.create(view.rows, view.cols, CV_8UC3);
   if (gains.identity()) {
     view.copyTo(out);
     return;
   }
-  const auto gr = static_cast<float>(gains.rgb[0]);
-  const auto gg = static_cast<float>(gains.rgb[1]);
-  const auto gb = static_cast<float>(gains.rgb[2]);
-  for (int row = 0; row < view.rows; ++row) {
-    const uint8_t* in = view.ptr<uint8_t>(row);
-    uint8_t* to = out.ptr<uint8_t>(row);
-    for (int col = 0; col < view.cols; ++col, in += 3, to += 3) {
-      const RgbF c = rgbOf(in);
-      ycbcrOf(std::min(c.r * gr, 255.0F), std::min(c.g * gg, 255.0F), std::min(c.b * gb, 255.0F),
-              to);
-    }
-  }
+  // RGB = A (Y, Cb - 128, Cr - 128) is linear, so "to RGB, scale, back" is one
+  // 3 x 3 matrix on the YCbCr bytes, T diag(g) T^-1, which cv::transform runs
+  // in fixed point (within one level of the float round trip, about 8 times
+  // faster). Channels the gains push past 255 stay past it in YCbCr: the
+  // classifiers clamp when they read RGB (ycbcrPixelToRgb, the lookup
+  // tables' cells), which is where a clamp here would have put them.
+  const cv::Matx33d to_ycc(0.299, 0.587, 0.114, -0.168736, -0.331264, 0.5, 0.5, -0.418688,
+                           -0.081312);
+  const cv::Matx33d scale(gains.rgb[0], 0, 0, 0, gains.rgb[1], 0, 0, 0, gains.rgb[2]);
+  const cv::Matx33d m = to_ycc * scale * to_ycc.inv();
+  const cv::Vec3d centre(0, 128, 128);
+  const cv::Vec3d offset = centre - m * centre;
+  const cv::Matx34d affine(m(0, 0), m(0, 1), m(0, 2), offset[0], m(1, 0), m(1, 1), m(1, 2),
+                           offset[1], m(2, 0), m(2, 1), m(2, 2), offset[2]);
+  cv::transform(view, out, affine);
 }
 
 const cv::Mat& correctedView(ColourConstancy constancy, const cv::Mat& view, const cv::Mat& mask,

@@ -9,8 +9,8 @@
 //   - gray world: the mean of the view is grey, so each channel's gain makes
 //     its mean equal to the luma of the three means;
 //   - white patch: the brightest surfaces are white, so each channel's gain
-//     makes a high percentile (not the single maximum, which one hot or noisy
-//     pixel decides) equal to the luma of the three percentiles.
+//     makes a high percentile (the 95th, not the single maximum, which one hot
+//     or noisy pixel decides) equal to the luma of the three percentiles.
 // The grey or white is made at the reference's own luma (BT.601's Y) rather
 // than at a fixed level (128, 255): the camera's exposure is fixed, the
 // classifiers learn brightness too in RGB, and a fixed target would brighten
@@ -56,9 +56,17 @@ std::string_view name(ColourConstancy constancy);
 struct ConstancyParams {
   int saturated = 250;  // a pixel with a channel at or above this is skipped
   int dark_sum = 30;    // a pixel with r + g + b below this is skipped
-  double white_percentile = 0.99;
+  // The 95th, not the 99th: in the maze the top 1 % is a few lamp-lit
+  // patches that change from view to view and that the warmer light pushes
+  // into clipping, and its gains' sd over the training views was 0.03
+  // against 0.013 at the 95th (seed 1 of maze-normal-lamp-colour, a seed
+  // the reported figures do not use).
+  double white_percentile = 0.95;
   double max_gain = 4.0;
   int min_pixels = 64;  // fewer usable pixels: no estimate
+  // Every so many rows and columns are sampled: at 2 the gains of the maze's
+  // 500 x 500 views move by under 0.001, for a quarter of the cost.
+  int sample_stride = 2;
 };
 
 // Per-channel factors on r, g, b.
@@ -69,13 +77,15 @@ struct ChannelGains {
 
 // The gains that `constancy` (not kNone) finds in `view` (CV_8UC3 YCbCr)
 // over the pixels where `mask` (CV_8UC1 of the view's size; empty: all) is
-// non-zero. An error, saying how many pixels were usable, when fewer than
-// min_pixels are; a bad view or mask is an error naming it.
+// non-zero, every sample_stride-th row and column. An error, saying how many
+// of the sampled pixels were usable, when fewer than min_pixels are; a bad
+// view or mask is an error naming it.
 base::Expected<ChannelGains> estimateGains(ColourConstancy constancy, const cv::Mat& view,
                                            const cv::Mat& mask, const ConstancyParams& params = {});
 
-// `view` with every pixel's r, g, b times `gains`, clamped to 0..255, into
-// `out` (CV_8UC3 YCbCr; may not be `view`). Identity gains copy the view.
+// `view` with every pixel's r, g, b times `gains`, into `out` (CV_8UC3
+// YCbCr; may not be `view`): as RGB clamped to 0..255 reads it, within one
+// level. Identity gains copy the view.
 void applyGains(const cv::Mat& view, const ChannelGains& gains, cv::Mat& out);
 
 // What the trainer and a camera-only robot do to each view: kNone returns

@@ -174,13 +174,13 @@ TEST_P(ConstancyMethod, ABlackOrTinyViewIsRefusedAndPassesThroughUncorrected) {
   const cv::Mat black(50, 50, CV_8UC3, cv::Scalar(0, 128, 128));
   auto none = estimateGains(GetParam(), black, cv::Mat());
   ASSERT_FALSE(none.ok());
-  EXPECT_NE(none.error().find("0 of 2500 pixels are usable"), std::string::npos) << none.error();
+  EXPECT_NE(none.error().find("0 of 625 pixels are usable"), std::string::npos) << none.error();
   cv::Mat storage;
   EXPECT_EQ(&correctedView(GetParam(), black, cv::Mat(), storage), &black);
-  const cv::Mat tiny = sceneView(5, 4);
+  const cv::Mat tiny = sceneView(5, 8);
   auto few = estimateGains(GetParam(), tiny, cv::Mat());
   ASSERT_FALSE(few.ok());
-  EXPECT_NE(few.error().find("16 of 16"), std::string::npos) << few.error();
+  EXPECT_NE(few.error().find("16 of 16"), std::string::npos) << few.error();  // sampled
   EXPECT_EQ(&correctedView(GetParam(), tiny, cv::Mat(), storage), &tiny);
 }
 
@@ -206,6 +206,26 @@ TEST(Constancy, NoneAndIdentityGainsLeaveTheViewAlone) {
   cv::Mat copy;
   applyGains(view, ChannelGains{}, copy);
   EXPECT_EQ(cv::norm(copy, view, cv::NORM_INF), 0.0);
+}
+
+TEST(Constancy, AppliedGainsScaleEachChannelAsRgbReadsIt) {
+  // Every pixel's r, g, b times the gains, clamped where the classifiers
+  // clamp (reading RGB), within the YCbCr bytes' rounding: a level of the
+  // input's, times the gain, and one of the output's.
+  const cv::Mat view = sceneView(8);
+  const ChannelGains g{{0.8, 1.05, 1.6}};
+  cv::Mat out;
+  applyGains(view, g, out);
+  double worst = 0;
+  for (int row = 0; row < view.rows; ++row) {
+    for (int col = 0; col < view.cols; ++col) {
+      const auto before = rgbAt(view, row, col);
+      const auto after = rgbAt(out, row, col);
+      for (size_t c = 0; c < 3; ++c)
+        worst = std::max(worst, std::abs(after[c] - std::min(255.0, before[c] * g.rgb[c])));
+    }
+  }
+  EXPECT_LE(worst, 2.7);
 }
 
 TEST(Constancy, GainsAreBounded) {

@@ -13,7 +13,8 @@ find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
 add_library(autochroma_sim_freespace STATIC sim_freespace_run.cpp freespace_report.cpp
                                             freespace_pictures.cpp freespace_sweep.cpp
                                             freespace_plots.cpp freespace_experiment.cpp
-                                            plot_canvas.cpp)
+                                            plot_canvas.cpp freespace_constancy_trial.cpp
+                                            freespace_constancy_tables.cpp)
 target_link_libraries(autochroma_sim_freespace
   PUBLIC autochroma_freespace_run autochroma_sim autochroma_world_file autochroma_image_io
          autochroma_run autochroma_hal_hil
@@ -43,7 +44,8 @@ find_package(Threads REQUIRED)  # experiment --jobs
 add_executable(autochroma-lab lab_main.cpp experiment_command.cpp experiment_runs.cpp
                               camera_ablation_experiment.cpp generalisation_experiment.cpp
                               illumination_experiment.cpp illumination_plot.cpp
-                              render_command.cpp vision_demo.cpp emulate_command.cpp)
+                              render_command.cpp vision_demo.cpp emulate_command.cpp
+                              freespace_constancy.cpp)
 target_link_libraries(autochroma-lab PRIVATE autochroma_app_support autochroma_sim_run
                       autochroma_illumination_trial
                       autochroma_experiment_tables autochroma_sim_freespace

@@ -21,6 +21,7 @@
 #include "app/data_path.hpp"
 #include "app/sim/experiment_runs.hpp"
 #include "app/sim/experiment_tables.hpp"
+#include "app/sim/freespace_constancy.hpp"
 #include "app/sim/freespace_experiment.hpp"
 
 namespace autochroma::app {
@@ -28,7 +29,7 @@ namespace {
 
 constexpr const char* kHelp =
     R"(usage: autochroma-lab experiment table1|table2|freespace|camera-ablation|generalisation|
-                                  illumination
+                                  illumination|freespace-constancy
            [--out DIR] [--trials N] [--jobs N] [--worlds DIR] [--only-worlds A,B]
            [--variants A,B] [--models A,B] [--max-time S] [--watch S] [--constant-watch S]
 
@@ -59,6 +60,11 @@ illumination  issue 27: learn under the world's light, work on, and start the
         under constant light for --constant-watch S (default 600) after
         learning: false alarms per hour. --watch S (default 180): work after
         the change ends. Also writes illumination.png (accuracy over time).
+freespace-constancy  issue 28: maze-normal-lamp-colour (the lamps turn warmer
+        half way round) and maze-normal x N seeds (101 on, default 5); trained
+        on the first half, scored on the second: RGB, nRGB, HS, gray-world and
+        white-patch (then RGB or nRGB), both classifiers, automatic and
+        oracle. Also writes freespace-constancy.png.
 Writes DIR (default out/experiments)/<experiment>.{md,csv} (freespace also
 freespace-*.png) and <experiment>-runs.csv with one row per run.
 --only-worlds, --variants (all_off, chroma_422, noise, shading, blur,
@@ -169,12 +175,13 @@ int experimentCommand(int argc, char** argv) {
     return 2;
   }
   const std::string table = args.positional[0];
-  const std::string known[] = {"table1",          "table2",         "freespace",
-                               "camera-ablation", "generalisation", "illumination"};
+  const std::string known[] = {
+      "table1",         "table2",       "freespace",          "camera-ablation",
+      "generalisation", "illumination", "freespace-constancy"};
   if (std::find(std::begin(known), std::end(known), table) == std::end(known)) {
     std::fprintf(stderr,
                  "autochroma-lab experiment: '%s' is not table1, table2, freespace, "
-                 "camera-ablation, generalisation or illumination\n",
+                 "camera-ablation, generalisation, illumination or freespace-constancy\n",
                  table.c_str());
     return 2;
   }
@@ -215,6 +222,7 @@ int experimentCommand(int argc, char** argv) {
   setup.watch_s = static_cast<double>(watch.value());
   setup.constant_watch_s = static_cast<double>(constant_watch.value());
   if (table == "illumination") return illuminationExperiment(setup);
+  if (table == "freespace-constancy") return freeSpaceConstancyExperiment(setup);
   if (table == "freespace")
     return freeSpaceExperiment(setup.worlds, setup.out, setup.trials, setup.jobs);
   if (table == "camera-ablation") return cameraAblationExperiment(setup);

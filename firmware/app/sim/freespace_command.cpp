@@ -37,7 +37,8 @@ grid, trains a colour classifier on the free pixels of the first half of the
 drive and scores it on views from the second half (precision, recall, F).
 
   --classifier  gmm (default; eqs. 6-7) or hist (eqs. 4-5)
-  --space       nrgb (default; eq. 8), rgb, or hs (HSV hue-saturation)
+  --space       nrgb (default; eq. 8), rgb, or hs (HSV hue-saturation); grayworld or
+                whitepatch: each view colour-corrected, then rgb (grayworld-nrgb: then nrgb)
   --bins N      histogram bins per channel (default 12)
   --components K  GMM components (default 1); 0 chooses K by BIC (up to 8)
   --theta T     the threshold of eqs. 5 and 7; 0 (default) chooses it by
@@ -68,9 +69,10 @@ base::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
   auto kind = freespace::parseClassifierKind(args.get("classifier", "gmm"));
   if (!kind) return base::Error{"--" + kind.error()};
   s.kind = kind.value();
-  auto space = freespace::parseFeatureSpace(args.get("space", "nrgb"));
-  if (!space) return base::Error{"--space: " + space.error()};
-  s.space = space.value();
+  auto space = freespace::parseSpaceChoice(args.get("space", "nrgb"));
+  if (!space) return base::Error{"--" + space.error()};
+  s.space = space.value().space;
+  s.constancy = space.value().constancy;  // colour constancy before the space (issue 28)
   auto bins = args.getInt("bins", 12);
   if (!bins) return base::Error{bins.error()};
   if (bins.value() < 1 || bins.value() > 256) return base::Error{"--bins must be in 1..256"};
