@@ -189,6 +189,9 @@ autochroma_test(experiment_tables_tests
   SOURCES app/experiment_tables_test.cpp app/ablation_generalisation_tables_test.cpp
           app/illumination_tables_test.cpp
   LIBS autochroma_experiment_tables)
+autochroma_test(freespace_constancy_tables_tests
+  SOURCES app/freespace_constancy_tables_test.cpp
+  LIBS autochroma_sim_freespace)
 
 # Runs the real `autochroma` and `autochroma-lab` executables (and the
 # firmware built without the simulator); autochroma_vision writes the small
