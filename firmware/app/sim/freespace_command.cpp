@@ -42,7 +42,8 @@ setting of highest mean F on the views held out wins. The test views are
 never looked at. Any value given is kept.
 
   --classifier  auto (default), hist (eqs. 4-5) or gmm (eqs. 6-7)
-  --space       auto (default), rgb, nrgb (eq. 8) or hs (HSV hue-saturation)
+  --space       auto (default), rgb, nrgb (eq. 8) or hs (HSV hue-saturation); grayworld or
+                whitepatch: each view colour-corrected, then rgb (grayworld-nrgb: then nrgb)
   --bins N      histogram bins per channel, 1..256; 0 (default): chosen
   --components K  GMM components, 1..16; 0 (default): chosen
   --theta T     the threshold of eqs. 5 and 7, in (0, 1]; 0 (default): chosen
@@ -80,9 +81,10 @@ base::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
   const std::string space = args.get("space", "auto");
   s.choose_space = space == "auto";
   if (!s.choose_space) {
-    auto parsed = freespace::parseFeatureSpace(space);
-    if (!parsed) return base::Error{"--space: '" + space + "' is not auto, rgb, nrgb or hs"};
-    s.space = parsed.value();
+    auto parsed = freespace::parseSpaceChoice(space);
+    if (!parsed) return base::Error{"--" + parsed.error()};
+    s.space = parsed.value().space;
+    s.constancy = parsed.value().constancy;  // colour constancy before the space (issue 28)
   }
   auto bins = args.getInt("bins", 0);
   if (!bins) return base::Error{bins.error()};
