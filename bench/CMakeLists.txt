@@ -67,3 +67,10 @@ add_executable(map_health_bench map_health_bench.cpp)
 target_compile_definitions(map_health_bench PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 target_link_libraries(map_health_bench PRIVATE autochroma_sim_run autochroma_candidate_tracking
                       autochroma_learning benchmark::benchmark autochroma_options)
+
+# The scan matcher per laser scan: one match, one likelihood-field build, and
+# LocalScanMap::correct along a drive (issue 28, item 2).
+add_executable(scan_match_bench scan_match_bench.cpp)
+target_include_directories(scan_match_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(scan_match_bench PRIVATE autochroma_bench_support autochroma_freespace
+                      benchmark::benchmark autochroma_options)

@@ -1,7 +1,8 @@
 # Seed 001's free space: the bird-eye view of the omnidirectional image, the
 # laser's occupancy grid and the labels it gives the bird-eye pixels.
 find_package(OpenCVModules REQUIRED COMPONENTS core imgproc)
-add_library(autochroma_freespace bird_eye.cpp occupancy_grid.cpp laser_labeler.cpp scan_history.cpp)
+add_library(autochroma_freespace bird_eye.cpp occupancy_grid.cpp laser_labeler.cpp scan_history.cpp
+                                 scan_match_field.cpp scan_match.cpp scan_match_map.cpp)
 target_include_directories(autochroma_freespace PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(autochroma_freespace PUBLIC autochroma_hal autochroma_base OpenCV::core
                       PRIVATE OpenCV::imgproc autochroma_options)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace autochroma::freespace {
 namespace {
@@ -42,9 +43,10 @@ int OccupancyGrid::integrate(const hal::RangeScan& scan, const hal::Pose2D& lase
   if (!scan.valid) return 0;
   const auto free = static_cast<float>(params_.log_odds_free);
   const auto occupied = static_cast<float>(params_.log_odds_occupied);
-  // Half a cell per step visits every cell a beam crosses at most twice;
-  // `last` keeps a cell from being lowered twice by one beam.
-  const double step = params_.cell_m * 0.5;
+  const double cell = params_.cell_m;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double fx = (laser_pose.x_m - params_.x_min_m) / cell;
+  const double fy = (laser_pose.y_m - params_.y_min_m) / cell;
   int used = 0;
   for (size_t b = 0; b < scan.ranges_m.size(); ++b) {
     const double range = scan.ranges_m[b];
@@ -55,20 +57,35 @@ int OccupancyGrid::integrate(const hal::RangeScan& scan, const hal::Pose2D& lase
     const bool hit = range < scan.max_range_m * 0.999;
     // The free part stops one and a half cells short of the hit, so that the
     // wall's own cell is never cleared by the beam that found it.
-    const double free_length = hit ? std::max(0.0, range - 1.5 * params_.cell_m) : range;
-    int last_x = -1, last_y = -1;
-    for (double d = 0.0; d <= free_length; d += step) {
-      int ix = 0, iy = 0;
-      if (!index(laser_pose.x_m + c * d, laser_pose.y_m + s * d, ix, iy)) break;
-      if (ix == last_x && iy == last_y) continue;
+    const double free_length = hit ? std::max(0.0, range - 1.5 * cell) : range;
+    // Every cell the beam enters before free_length, in order, each once
+    // (Amanatides & Woo): no cell it crosses is skipped, none lowered twice.
+    int ix = static_cast<int>(std::floor(fx));
+    int iy = static_cast<int>(std::floor(fy));
+    const int step_x = c > 0 ? 1 : -1;
+    const int step_y = s > 0 ? 1 : -1;
+    const double delta_x = std::abs(c) > 1e-12 ? cell / std::abs(c) : inf;
+    const double delta_y = std::abs(s) > 1e-12 ? cell / std::abs(s) : inf;
+    double next_x =
+        std::abs(c) > 1e-12 ? ((c > 0 ? ix + 1 - fx : fx - ix) * cell) / std::abs(c) : inf;
+    double next_y =
+        std::abs(s) > 1e-12 ? ((s > 0 ? iy + 1 - fy : fy - iy) * cell) / std::abs(s) : inf;
+    double t = 0.0;
+    while (t <= free_length && ix >= 0 && iy >= 0 && ix < n_ && iy < n_) {
       add(ix, iy, free);
-      last_x = ix;
-      last_y = iy;
+      t = std::min(next_x, next_y);
+      if (next_x < next_y) {
+        ix += step_x;
+        next_x += delta_x;
+      } else {
+        iy += step_y;
+        next_y += delta_y;
+      }
     }
     if (hit) {
-      int ix = 0, iy = 0;
-      if (index(laser_pose.x_m + c * range, laser_pose.y_m + s * range, ix, iy))
-        add(ix, iy, occupied);
+      int hx = 0, hy = 0;
+      if (index(laser_pose.x_m + c * range, laser_pose.y_m + s * range, hx, hy))
+        add(hx, hy, occupied);
     }
     ++used;
   }

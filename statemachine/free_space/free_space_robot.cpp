@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "freespace/laser_labeler.hpp"
 #include "hal/frontends.hpp"
 
 namespace autochroma::free_space {
@@ -24,6 +23,19 @@ std::vector<size_t> spread(size_t first, size_t size, int count, double phase) {
   return out;
 }
 
+// The robot's pose from its laser's: the mount undone.
+hal::Pose2D robotOfLaser(const hal::Pose2D& laser, const hal::Pose2D& mount) {
+  const double theta = laser.theta_rad - mount.theta_rad;
+  const double c = std::cos(theta);
+  const double s = std::sin(theta);
+  return {laser.x_m - (c * mount.x_m - s * mount.y_m), laser.y_m - (s * mount.x_m + c * mount.y_m),
+          hal::wrapAngle(theta)};
+}
+
+hal::Pose2D laserOfRobot(const hal::Pose2D& robot, const hal::Pose2D& mount) {
+  return hal::compose(robot, {mount.x_m, mount.y_m, mount.theta_rad});
+}
+
 }  // namespace
 
 FreeSpaceRobot::FreeSpaceRobot(hal::OmniCamera& camera, hal::RangeSensor& laser,
@@ -34,12 +46,20 @@ FreeSpaceRobot::FreeSpaceRobot(hal::OmniCamera& camera, hal::RangeSensor& laser,
       wheels_(wheels),
       operator_(op),
       params_(params),
-      bird_eye_(camera.intrinsics(), params.bird_eye) {}
+      bird_eye_(camera.intrinsics(), params.bird_eye),
+      labeler_(bird_eye_, params.labeler),
+      scan_map_(params.scan_match) {}
 
 bool FreeSpaceRobot::sense() {
   const hal::Odometry odometry = wheels_.readOdometry();
   pose_ = hal::compose(pose_, odometry);
+  dead_reckoning_ = hal::compose(dead_reckoning_, odometry);
   travelled_ += std::hypot(odometry.dx_m, odometry.dy_m);
+  if (true_pose_) {
+    const hal::Pose2D truth = true_pose_();
+    if (!truth_origin_) truth_origin_ = truth;
+    truth_now_ = relativePose(truth, *truth_origin_);
+  }
   hal::RangeScan scan;
   while (laser_.read(scan)) {
     if (const std::string problem = hal::validateScan(scan); !problem.empty()) {
@@ -49,9 +69,18 @@ bool FreeSpaceRobot::sense() {
     }
     laser_fault_ = false;
     laser_fault_reason_.clear();
-    const hal::Odometry mount{params_.laser_mount.x_m, params_.laser_mount.y_m,
-                              params_.laser_mount.theta_rad};
-    scans_.add(scan, hal::compose(pose_, mount), travelled_);
+    // The scan corrects the prediction (the last correction and the odometry
+    // since); the corrected pose is where the next prediction starts.
+    if (params_.scan_matching) {
+      const freespace::ScanMatch match =
+          scan_map_.correct(scan, laserOfRobot(pose_, params_.laser_mount), travelled_);
+      pose_ = robotOfLaser(match.pose, params_.laser_mount);
+    }
+    scans_.add(scan, laserOfRobot(pose_, params_.laser_mount),
+               laserOfRobot(dead_reckoning_, params_.laser_mount), travelled_);
+    if (truth_origin_)
+      tracked_scans_.push_back(
+          {{pose_, truth_now_, travelled_}, {dead_reckoning_, truth_now_, travelled_}});
   }
   // A laser gone quiet is as much a fault as one sending nonsense.
   if (!laser_.answering()) {
@@ -96,6 +125,10 @@ void FreeSpaceRobot::collectFrame() {
   bird_eye_.remap(*latest_, kept.view);
   if (!latest_truth_.empty()) bird_eye_.remapLabels(latest_truth_, kept.truth, freespace::kUnknown);
   kept.pose = pose_;
+  kept_dead_reckoning_.push_back(dead_reckoning_);
+  if (truth_origin_)
+    tracked_views_.push_back(
+        {{pose_, truth_now_, travelled_}, {dead_reckoning_, truth_now_, travelled_}});
   kept.travelled_m = travelled_;
   const double along = travelled_ - attempt_start_m_;
   kept.route_m = reversed_ ? operator_.routeLength() - along : along;
@@ -118,14 +151,30 @@ void FreeSpaceRobot::labelFrames() {
   freespace::OccupancyGridParams grid_params;
   grid_params.size_m = params_.grid_size_m;
   grid_params.cell_m = params_.grid_cell_m;
-  for (KeptView& kept : kept_) {
-    if (!kept.labels.empty()) continue;
-    grid_params.x_min_m = kept.pose.x_m - params_.grid_size_m / 2;
-    grid_params.y_min_m = kept.pose.y_m - params_.grid_size_m / 2;
+  const auto labelWith = [&](const hal::Pose2D& pose, double travelled_m, freespace::ScanPose which,
+                             cv::Mat& labels) {
+    grid_params.x_min_m = pose.x_m - params_.grid_size_m / 2;
+    grid_params.y_min_m = pose.y_m - params_.grid_size_m / 2;
     freespace::OccupancyGrid grid(grid_params);
-    scans_.buildGrid(kept.travelled_m, params_.scan_window_m, grid);
-    freespace::labelBirdEye(bird_eye_, grid, kept.pose, kept.labels);
+    scans_.buildGrid(travelled_m, params_.scan_window_m, grid, which);
+    labeler_.label(grid, pose, labels);
+  };
+  kept_dr_labels_.resize(kept_.size());
+  std::vector<freespace::LabelledView> by_dead_reckoning;
+  for (size_t i = 0; i < kept_.size(); ++i) {
+    KeptView& kept = kept_[i];
+    if (kept.labels.empty())
+      labelWith(kept.pose, kept.travelled_m, freespace::ScanPose::kEstimate, kept.labels);
+    if (!params_.compare_dead_reckoning || kept.truth.empty()) continue;
+    if (kept_dr_labels_[i].empty())
+      labelWith(kept_dead_reckoning_[i], kept.travelled_m, freespace::ScanPose::kDeadReckoning,
+                kept_dr_labels_[i]);
+    freespace::LabelledView v;
+    v.labels = kept_dr_labels_[i];
+    v.truth = kept.truth;
+    by_dead_reckoning.push_back(std::move(v));
   }
+  label_quality_dr_ = freespace::labelAgreement(by_dead_reckoning);
   // The first half of the route trains, the second tests: the test views are
   // "acquired elsewhere on the map" (seed 001, section 1).
   train_.clear();
@@ -188,6 +237,24 @@ bool FreeSpaceRobot::attemptsLeft() const {
 
 void FreeSpaceRobot::publish() {
   if (publisher_) publisher_(classifier_, test_);
+}
+
+PoseErrors FreeSpaceRobot::poseErrors() const {
+  std::vector<PosePair> views, scans;
+  for (const Tracked& t : tracked_views_)
+    views.push_back(t.estimate);
+  for (const Tracked& t : tracked_scans_)
+    scans.push_back(t.estimate);
+  return free_space::poseErrors(views, scans, params_.scan_window_m);
+}
+
+PoseErrors FreeSpaceRobot::deadReckoningPoseErrors() const {
+  std::vector<PosePair> views, scans;
+  for (const Tracked& t : tracked_views_)
+    views.push_back(t.dead_reckoning);
+  for (const Tracked& t : tracked_scans_)
+    scans.push_back(t.dead_reckoning);
+  return free_space::poseErrors(views, scans, params_.scan_window_m);
 }
 
 void FreeSpaceRobot::writeResults() {

@@ -1,3 +1,4 @@
 autochroma_test(freespace_tests
   SOURCES bird_eye_test.cpp occupancy_grid_test.cpp model_file_test.cpp trainer_test.cpp
+          scan_match_test.cpp scan_match_map_test.cpp laser_labeler_test.cpp
   LIBS autochroma_freespace autochroma_freespace_trainer)

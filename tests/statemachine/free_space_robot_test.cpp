@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "freespace/laser_labeler.hpp"
+#include "freespace/synthetic_scans.hpp"
 #include "mocks/hal_mocks.hpp"
 #include "mocks/omni_camera_mock.hpp"
 
@@ -443,6 +444,67 @@ TEST(FreeSpaceRobot, TheReversedAttemptPlacesItsViewsFromTheRouteEnd) {
   EXPECT_EQ(rig.robot->testViews().size(), 3U);
   for (const KeptView& v : rig.robot->testViews())
     EXPECT_GE(v.route_m, 2.0);
+}
+
+// Drives 2 m along a synthetic room (tests/freespace/synthetic_scans.hpp)
+// with odometry that overstates every step by 5 %, the laser seeing the room
+// from where the robot really is; returns the true pose, in the robot's own
+// frame (its start is its origin).
+hal::Pose2D driveTheRoom(Rig& rig, bool with_truth) {
+  const auto walls = freespace::testing::roomWithCorners();
+  const hal::Pose2D start{-2.2, 1.0, 0.0};
+  hal::Pose2D truth;  // robot frame
+  if (with_truth) rig.robot->setTruePoseSource([&truth] { return truth; });
+  rig.op.length_m = 2.0;
+  rig.robot->startAttempt();
+  rig.robot->resumeCollecting();
+  for (int i = 0; i <= 40; ++i) {
+    const double step = i == 0 ? 0.0 : 0.05;
+    truth.x_m += step;
+    rig.odometry = {1.05 * step, 0.0, 0.0};
+    const hal::Pose2D laser = hal::compose(
+        hal::compose(start, {truth.x_m, truth.y_m, truth.theta_rad}), {0.14, 0.0, 0.0});
+    rig.pending.push_back(freespace::testing::castScan(walls, laser, 0.01, i + 1));
+    if (rig.robot->sense()) rig.robot->collectFrame();
+  }
+  return truth;
+}
+
+TEST(FreeSpaceRobot, ScanMatchingHoldsThePoseWhereOdometryDrifts) {
+  Rig rig;
+  const hal::Pose2D truth = driveTheRoom(rig, true);
+  EXPECT_NEAR(rig.robot->deadReckoningPose().x_m, 1.05 * truth.x_m, 1e-9);
+  EXPECT_NEAR(rig.robot->pose().x_m, truth.x_m, 0.015);
+  EXPECT_NEAR(rig.robot->pose().y_m, truth.y_m, 0.015);
+  EXPECT_NEAR(rig.robot->pose().theta_rad, truth.theta_rad, 0.01);
+  const freespace::ScanMatchCounts& counts = rig.robot->scanMatchCounts();
+  EXPECT_EQ(counts.refused, 1);  // the first scan: no map yet
+  EXPECT_EQ(counts.matched + counts.partial, 40);
+  // The pose errors at the kept views, against the truth it was given.
+  const PoseErrors estimate = rig.robot->poseErrors();
+  const PoseErrors dead_reckoning = rig.robot->deadReckoningPoseErrors();
+  EXPECT_GT(estimate.views, 5);
+  EXPECT_EQ(estimate.views, dead_reckoning.views);
+  EXPECT_LT(estimate.max_m, 0.015);
+  EXPECT_NEAR(dead_reckoning.max_m, 0.05 * 2.0, 0.01);  // 5 % of the farthest view
+  EXPECT_GT(estimate.window_scans, 0);
+  EXPECT_LT(estimate.window_max_m, 0.015);
+  EXPECT_GT(dead_reckoning.window_max_m, 0.04);  // 5 % of the 1 m window
+}
+
+TEST(FreeSpaceRobot, WithoutScanMatchingThePoseIsDeadReckoning) {
+  FreeSpaceRobotParams params = smallParams();
+  params.scan_matching = false;
+  Rig rig(params);
+  driveTheRoom(rig, false);
+  EXPECT_EQ(rig.robot->pose().x_m, rig.robot->deadReckoningPose().x_m);
+  EXPECT_EQ(rig.robot->pose().y_m, rig.robot->deadReckoningPose().y_m);
+  EXPECT_NEAR(rig.robot->pose().x_m, 2.1, 1e-9);
+  EXPECT_EQ(rig.robot->scanMatchCounts().matched + rig.robot->scanMatchCounts().partial +
+                rig.robot->scanMatchCounts().refused,
+            0);
+  // No truth was given: no pose errors.
+  EXPECT_EQ(rig.robot->poseErrors().views, 0);
 }
 
 }  // namespace
