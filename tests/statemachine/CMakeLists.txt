@@ -31,3 +31,11 @@ target_compile_definitions(free_space_machine_tests PRIVATE AUTOCHROMA_SOURCE_DI
 autochroma_test(free_space_robot_tests
   SOURCES free_space_robot_test.cpp
   LIBS autochroma_free_space_robot)
+
+# The robot on the simulator for a short drive: scan-matched labels against
+# dead reckoning's (issue 28, item 2).
+autochroma_test(free_space_scan_match_tests
+  SOURCES free_space_scan_match_test.cpp
+  LIBS autochroma_free_space_robot autochroma_sim autochroma_world_file)
+target_compile_definitions(free_space_scan_match_tests
+  PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
