@@ -11,6 +11,7 @@ void LocalScanMap::clear() {
   field_ = LikelihoodField{};
   counts_ = {};
   stale_ = 0;
+  refusals_ = 0;
 }
 
 void LocalScanMap::rebuild() {
@@ -45,15 +46,28 @@ ScanMatch LocalScanMap::correct(const hal::RangeScan& scan, const hal::Pose2D& p
       break;
   }
 
+  // A refused scan joins the map only when there is none to match against:
+  // one that fits nowhere would put its walls wherever the prediction had
+  // drifted to. So many refusals in a row mean the robot is somewhere the map
+  // no longer describes (a long laser fault, a push): the map is let go, and
+  // a new one starts from here.
+  refusals_ = m.corrected() ? 0 : refusals_ + 1;
+  if (refusals_ >= params_.reset_after_refusals && !keys_.empty()) {
+    keys_.clear();
+    field_ = LikelihoodField{};
+    stale_ = 0;
+    ++resets_;
+  }
   // A key scan when the robot has moved or turned enough since the last one
   // (or there is none): the map then holds the place, not the time spent in it.
   bool rebuild_due = false;
+  const bool may_join = m.corrected() || keys_.empty();
   const bool due = keys_.empty() ||
                    std::hypot(m.pose.x_m - keys_.back().pose.x_m,
                               m.pose.y_m - keys_.back().pose.y_m) >= params_.key_distance_m ||
                    std::abs(hal::wrapAngle(m.pose.theta_rad - keys_.back().pose.theta_rad)) >=
                        params_.key_angle_rad;
-  if (due && points.size() >= static_cast<size_t>(params_.match.min_points)) {
+  if (may_join && due && points.size() >= static_cast<size_t>(params_.match.min_points)) {
     KeyScan key;
     key.pose = m.pose;
     key.travelled_m = travelled_m;

@@ -28,8 +28,9 @@ struct LocalScanMapParams {
   double key_angle_rad = 0.087;  // 5 degrees
   double window_m = 3.0;         // of driving: the key scans the map keeps
   size_t max_key_scans = 48;
-  size_t stale_key_scans = 8;   // out of the window but still in the field
-  double outside_share = 0.05;  // of a new key scan's points, beyond the field: rebuild
+  size_t stale_key_scans = 8;     // out of the window but still in the field
+  double outside_share = 0.05;    // of a new key scan's points, beyond the field: rebuild
+  int reset_after_refusals = 10;  // in a row: the map is let go and starts again
 };
 
 struct ScanMatchCounts {
@@ -51,6 +52,7 @@ class LocalScanMap {
   void clear();
   size_t keyScans() const { return keys_.size(); }
   int rebuilds() const { return rebuilds_; }
+  int resets() const { return resets_; }
   const ScanMatchCounts& counts() const { return counts_; }
   const LocalScanMapParams& params() const { return params_; }
 
@@ -69,6 +71,8 @@ class LocalScanMap {
   ScanMatchCounts counts_;
   size_t stale_ = 0;  // key scans dropped from the window since the last rebuild
   int rebuilds_ = 0;
+  int refusals_ = 0;  // in a row
+  int resets_ = 0;
 };
 
 }  // namespace autochroma::freespace

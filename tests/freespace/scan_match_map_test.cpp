@@ -74,12 +74,42 @@ TEST(LocalScanMap, KeepsOnlyTheLastWindowOfDriving) {
   LocalScanMap map(params);
   const auto walls = roomWithCorners();
   for (int i = 0; i <= 30; ++i) {
-    const hal::Pose2D p{-2.0 + 0.05 * i, 0.0, 0.0};
+    const hal::Pose2D p{-2.0 + 0.05 * i, 1.0, 0.0};
     (void)map.correct(castScan(walls, p), p, 0.05 * i);
   }
   // 1.5 m driven, a key scan about every 0.1 m, the last 0.5 m kept.
   EXPECT_GE(map.keyScans(), 4U);
   EXPECT_LE(map.keyScans(), 7U);
+}
+
+TEST(LocalScanMap, ARefusedScanStaysOutOfTheMapAndManyInARowStartANewOne) {
+  LocalScanMap map;
+  const auto room = roomWithCorners();
+  for (int i = 0; i <= 10; ++i) {
+    const hal::Pose2D p{-2.0 + 0.05 * i, 1.0, 0.0};
+    (void)map.correct(castScan(room, p), p, 0.05 * i);
+  }
+  const size_t keys = map.keyScans();
+  ASSERT_GT(keys, 3U);
+  // Somewhere the map does not describe: every scan there is refused, and
+  // none of them joins the map, until ten in a row let it go.
+  const std::vector<testing::Segment> elsewhere{{-1, 2.5, 4, 2.3}, {3.5, -3, 3.5, 3}};
+  const int limit = map.params().reset_after_refusals;
+  for (int i = 0; i < limit - 1; ++i) {
+    const hal::Pose2D p{0.0, 0.05 * i, 0.0};
+    EXPECT_EQ(map.correct(castScan(elsewhere, p), p, 1.0 + 0.05 * i).status, MatchStatus::kRefused);
+  }
+  EXPECT_EQ(map.keyScans(), keys);
+  EXPECT_EQ(map.resets(), 0);
+  const hal::Pose2D here{0.0, 0.5, 0.0};
+  (void)map.correct(castScan(elsewhere, here), here, 1.5);
+  EXPECT_EQ(map.resets(), 1);
+  EXPECT_EQ(map.keyScans(), 1U);  // the new map's first scan
+  // The new map matches the new place.
+  const hal::Pose2D next{0.05, 0.5, 0.0};
+  const ScanMatch m = map.correct(castScan(elsewhere, next), {0.08, 0.48, 0.01}, 1.55);
+  EXPECT_TRUE(m.corrected()) << m.reason;
+  EXPECT_NEAR(m.pose.y_m, next.y_m, 0.01);
 }
 
 TEST(LocalScanMap, AnInvalidScanIsRefusedAndChangesNothing) {
