@@ -77,3 +77,10 @@ target_compile_definitions(colour_constancy_bench PRIVATE
 target_link_libraries(colour_constancy_bench PRIVATE autochroma_bench_support
                       autochroma_freespace_trainer autochroma_sim autochroma_world_file
                       benchmark::benchmark autochroma_options)
+
+# The scan matcher per laser scan: one match, one likelihood-field build, and
+# LocalScanMap::correct along a drive (issue 28, item 2).
+add_executable(scan_match_bench scan_match_bench.cpp)
+target_include_directories(scan_match_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(scan_match_bench PRIVATE autochroma_bench_support autochroma_freespace
+                      benchmark::benchmark autochroma_options)
