@@ -52,11 +52,11 @@ bool FusedMap::seen(double x_m, double y_m) const {
 }
 
 MapCell FusedMap::cell(double x_m, double y_m, double free_below, double obstacle_above) const {
-  if (!seen(x_m, y_m)) return MapCell::kUnknown;
+  if (!seen(x_m, y_m)) return MapCell::kUnseen;
   const double p = probabilityOccupied(x_m, y_m);
-  if (p < free_below) return MapCell::kFree;
-  if (p > obstacle_above) return MapCell::kObstacle;
-  return MapCell::kUnknown;
+  if (p < free_below) return MapCell::kOpen;
+  if (p > obstacle_above) return MapCell::kBlocked;
+  return MapCell::kUnseen;
 }
 
 void FusedMap::recentre(double x_m, double y_m) {

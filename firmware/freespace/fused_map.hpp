@@ -44,7 +44,9 @@ struct FusedMapParams {
 };
 
 // A map cell as a planner or a display sees it.
-enum class MapCell : uint8_t { kUnknown = 0, kFree = 1, kObstacle = 2 };
+// (Not kFree and kObstacle: GCC 12 takes scoped enumerators for shadows of
+// laser_labeler.hpp's constants.)
+enum class MapCell : uint8_t { kUnseen = 0, kOpen = 1, kBlocked = 2 };
 
 // A world-aligned crop of the map for telemetry: row 0 is the crop's
 // southern edge (lowest y), column 0 its western edge (lowest x). Per cell,

@@ -28,14 +28,14 @@ cv::Mat wallAhead(double wall_m) {
 TEST(FusedMap, OneViewMarksFreeBeforeTheWallObstacleBeyondAndLeavesTheRestUnknown) {
   FusedMap map;
   EXPECT_GT(map.integrate(wallAhead(1.0), cv::Mat(), hal::Pose2D{}, kMetresPerPx), 0);
-  EXPECT_EQ(map.cell(0.5, 0.0), MapCell::kFree);
-  EXPECT_EQ(map.cell(-1.0, 0.3), MapCell::kFree);
-  EXPECT_EQ(map.cell(1.5, 0.0), MapCell::kObstacle);
+  EXPECT_EQ(map.cell(0.5, 0.0), MapCell::kOpen);
+  EXPECT_EQ(map.cell(-1.0, 0.3), MapCell::kOpen);
+  EXPECT_EQ(map.cell(1.5, 0.0), MapCell::kBlocked);
   EXPECT_GT(map.probabilityOccupied(1.5, 0.0), 0.6);
   EXPECT_LT(map.probabilityFree(1.5, 0.0), 0.4);
   // Beyond the view's 2 m half-width: never seen.
   EXPECT_FALSE(map.seen(0.0, 2.5));
-  EXPECT_EQ(map.cell(0.0, 2.5), MapCell::kUnknown);
+  EXPECT_EQ(map.cell(0.0, 2.5), MapCell::kUnseen);
   EXPECT_DOUBLE_EQ(map.probabilityOccupied(0.0, 2.5), 0.5);
 }
 
@@ -53,9 +53,9 @@ TEST(FusedMap, TheCameraHeadingTurnsTheViewIntoTheWorld) {
   // Facing +y from (1, 1): the wall is 1 m "ahead", at y >= 2.
   map.integrate(wallAhead(1.0), cv::Mat(), hal::Pose2D{1.0, 1.0, std::numbers::pi / 2},
                 kMetresPerPx);
-  EXPECT_EQ(map.cell(1.0, 1.5), MapCell::kFree);
-  EXPECT_EQ(map.cell(1.0, 2.5), MapCell::kObstacle);
-  EXPECT_EQ(map.cell(2.5, 1.0), MapCell::kFree);  // to the camera's right, still in view
+  EXPECT_EQ(map.cell(1.0, 1.5), MapCell::kOpen);
+  EXPECT_EQ(map.cell(1.0, 2.5), MapCell::kBlocked);
+  EXPECT_EQ(map.cell(2.5, 1.0), MapCell::kOpen);  // to the camera's right, still in view
 }
 
 TEST(FusedMap, ClampedLogOddsLetLaterViewsChangeACellsMind) {
@@ -64,13 +64,13 @@ TEST(FusedMap, ClampedLogOddsLetLaterViewsChangeACellsMind) {
   const cv::Mat free(kViewPx, kViewPx, CV_8UC1, cv::Scalar(kFree));
   for (int i = 0; i < 200; ++i)
     map.integrate(obstacle, cv::Mat(), hal::Pose2D{}, kMetresPerPx);
-  EXPECT_EQ(map.cell(0.5, 0.5), MapCell::kObstacle);
+  EXPECT_EQ(map.cell(0.5, 0.5), MapCell::kBlocked);
   int views = 0;
-  while (map.cell(0.5, 0.5) != MapCell::kFree && views < 100) {
+  while (map.cell(0.5, 0.5) != MapCell::kOpen && views < 100) {
     map.integrate(free, cv::Mat(), hal::Pose2D{}, kMetresPerPx);
     ++views;
   }
-  EXPECT_EQ(map.cell(0.5, 0.5), MapCell::kFree);
+  EXPECT_EQ(map.cell(0.5, 0.5), MapCell::kOpen);
   EXPECT_LE(views, 10);  // log_odds_max 3.5 over 0.5 per view, plus the margin
 }
 
@@ -95,7 +95,7 @@ TEST(FusedMap, TheGridScrollsWithTheCameraAndForgetsWhatFallsOff) {
   params.max_range_m = 1.5;
   FusedMap map(params);
   map.integrate(wallAhead(1.0), cv::Mat(), hal::Pose2D{}, kMetresPerPx);
-  ASSERT_EQ(map.cell(1.2, 0.0), MapCell::kObstacle);
+  ASSERT_EQ(map.cell(1.2, 0.0), MapCell::kBlocked);
   // A step that keeps the view inside the grid does not scroll.
   const double x_min = map.xMin();
   map.integrate(wallAhead(10.0), cv::Mat(), hal::Pose2D{0.5, 0.0, 0.0}, kMetresPerPx);
@@ -140,7 +140,7 @@ TEST(FusedMap, ClearForgetsEverything) {
   map.integrate(wallAhead(1.0), cv::Mat(), hal::Pose2D{}, kMetresPerPx);
   map.clear();
   EXPECT_FALSE(map.seen(0.5, 0.0));
-  EXPECT_EQ(map.cell(1.5, 0.0), MapCell::kUnknown);
+  EXPECT_EQ(map.cell(1.5, 0.0), MapCell::kUnseen);
 }
 
 TEST(FusedMap, MalformedViewsAreIgnored) {

@@ -31,7 +31,8 @@ set(layer_firmware autochroma_vision autochroma_image_io autochroma_learning aut
     autochroma_world_model autochroma_candidate_tracking autochroma_geometric_recovery
     autochroma_world_file autochroma_world autochroma_robot_file autochroma_localization autochroma_perception
     autochroma_vision_wire autochroma_telemetry autochroma_state autochroma_freespace
-    autochroma_freespace_trainer autochroma_freespace_classifier autochroma_calibration)
+    autochroma_freespace_trainer autochroma_freespace_classifier autochroma_freespace_drive
+    autochroma_calibration)
 set(layer_statemachine autochroma_hsm autochroma_color_learning autochroma_color_learning_robot
     autochroma_free_space autochroma_free_space_robot)
 set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app_support
@@ -39,7 +40,7 @@ set(layer_app autochroma autochroma-lab autochroma-firmware-nosim autochroma_app
     autochroma_service_notify
     autochroma_robot_backend
     autochroma_backends_none autochroma_backends_sim autochroma_sim_run autochroma_freespace_run
-    autochroma_sim_freespace
+    autochroma_sim_freespace autochroma_freespace_drive_run autochroma_sim_freespace_drive
     autochroma_freespace_telemetry autochroma_experiment_tables autochroma_illumination_trial autochroma_robot_params
     autochroma_state_keeper)
 set(layer_groundstation autochroma-gs autochroma_gs_core)
@@ -199,7 +200,7 @@ set(module_localization autochroma_localization)
 set(module_perception autochroma_perception autochroma_candidate_tracking autochroma_geometric_recovery)
 set(module_telemetry autochroma_telemetry)
 set(module_freespace autochroma_freespace autochroma_freespace_trainer
-    autochroma_freespace_classifier)
+    autochroma_freespace_classifier autochroma_freespace_drive)
 set(module_hsm autochroma_hsm)
 set(module_color_learning autochroma_color_learning autochroma_color_learning_robot)
 set(module_free_space autochroma_free_space autochroma_free_space_robot)
