@@ -29,6 +29,10 @@ hal::RangeScan wallAcross(double laser_x, double wall_x) {
   return scan;
 }
 
+// The robot's view of 8 m x 8 m at half the resolution (3.2 cm pixels), a
+// quarter of the pixels to label.
+const BirdEyeParams kCoarseView{250, 0.032};
+
 uint8_t labelAt(const BirdEyeView& view, const cv::Mat& labels, double x, double y) {
   double c = 0, r = 0;
   view.pixelOfGround(x, y, c, r);
@@ -36,7 +40,7 @@ uint8_t labelAt(const BirdEyeView& view, const cv::Mat& labels, double x, double
 }
 
 TEST(LaserLabeler, APixelIsLabelledWithTheFloorPointItsOmniPixelShows) {
-  const BirdEyeView view(hal::OmniIntrinsics{}, BirdEyeParams{});
+  const BirdEyeView view(hal::OmniIntrinsics{}, BirdEyeParams{});  // the robot's own
   const LaserLabeler labeler(view);
   const auto sampled = [&](double x, double y, double& sx, double& sy) {
     double c = 0, r = 0;
@@ -73,7 +77,7 @@ TEST(LaserLabeler, FloorBehindAStretchTheLaserNeverSawIsNotFree) {
     grid.integrate(wallAcross(2.0, 4.0), {2.0, 0.0, 0.0});
   ASSERT_EQ(grid.cell(3.0, 0.0), Cell::kFree);
   ASSERT_EQ(grid.cell(1.0, 0.0), Cell::kUnknown);
-  const BirdEyeView view(hal::OmniIntrinsics{}, BirdEyeParams{});
+  const BirdEyeView view(hal::OmniIntrinsics{}, kCoarseView);
   const LaserLabeler labeler(view);
   cv::Mat labels;
   labeler.label(grid, {}, labels);
@@ -103,7 +107,7 @@ TEST(LaserLabeler, AWallsOwnCellIsAnObstacleAndNothingPastItIsFree) {
     const double x = -0.5 + 0.07 * i;
     grid.integrate(wallAcross(x, 2.0), {x, 0.0037 * i, 0.0});
   }
-  const BirdEyeView view(hal::OmniIntrinsics{}, BirdEyeParams{});
+  const BirdEyeView view(hal::OmniIntrinsics{}, kCoarseView);
   cv::Mat labels;
   LaserLabeler(view).label(grid, {}, labels);
   EXPECT_EQ(labelAt(view, labels, 1.9, 0.0), kFree);
@@ -118,7 +122,7 @@ TEST(LaserLabeler, AWallsOwnCellIsAnObstacleAndNothingPastItIsFree) {
       EXPECT_EQ(labels.at<uint8_t>(row, col), kObstacle) << x << "," << y;
       ++past;
     }
-  EXPECT_GT(past, 1000);
+  EXPECT_GT(past, 250);
 }
 
 }  // namespace
