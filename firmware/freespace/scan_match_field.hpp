@@ -29,8 +29,8 @@ struct ScanPoint {
 struct LikelihoodFieldParams {
   double cell_m = 0.02;
   double sigma_m = 0.015;  // the field's spread: range noise and the map's own blur
-  double margin_m = 0.3;  // beyond the map's points, so a scan a little outside still scores
-  int max_cells = 1200;   // per side: bounds memory and build time (24 m at 2 cm)
+  double margin_m = 0.3;   // beyond the map's points, so a scan a little outside still scores
+  int max_cells = 1200;    // per side: bounds memory and build time (24 m at 2 cm)
   int coarse_radius_cells = 2;
 };
 
