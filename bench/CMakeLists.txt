@@ -33,7 +33,7 @@ target_link_libraries(link_bench PRIVATE autochroma_bench_support autochroma_lin
 # Seed 001's free-space classifiers: our EM beside cv::ml::EM, and the
 # lookup-table classification of a bird-eye image.
 find_package(OpenCVModules REQUIRED COMPONENTS core ml)
-add_executable(freespace_bench freespace_bench.cpp)
+add_executable(freespace_bench freespace_bench.cpp em_benchmarks.cpp em_comparison.cpp)
 target_include_directories(freespace_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(freespace_bench PRIVATE autochroma_bench_support
                       autochroma_freespace_classifier autochroma_freespace OpenCV::core OpenCV::ml
@@ -67,6 +67,16 @@ add_executable(map_health_bench map_health_bench.cpp)
 target_compile_definitions(map_health_bench PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 target_link_libraries(map_health_bench PRIVATE autochroma_sim_run autochroma_candidate_tracking
                       autochroma_learning benchmark::benchmark autochroma_options)
+
+# Colour constancy per bird-eye view (issue 28): gray-world and white-patch
+# gains, applying them, and both, beside a plain copy of the view.
+add_executable(colour_constancy_bench colour_constancy_bench.cpp)
+target_include_directories(colour_constancy_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(colour_constancy_bench PRIVATE
+                           AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+target_link_libraries(colour_constancy_bench PRIVATE autochroma_bench_support
+                      autochroma_freespace_trainer autochroma_sim autochroma_world_file
+                      benchmark::benchmark autochroma_options)
 
 # The scan matcher per laser scan: one match, one likelihood-field build, and
 # LocalScanMap::correct along a drive (issue 28, item 2).
