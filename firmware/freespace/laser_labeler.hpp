@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "freespace/bird_eye.hpp"
+#include "freespace/laser_labeler_params.hpp"
 #include "freespace/occupancy_grid.hpp"
 #include "hal/pose.hpp"
 
@@ -32,11 +33,6 @@ namespace autochroma::freespace {
 inline constexpr uint8_t kObstacle = 0;
 inline constexpr uint8_t kFree = 1;
 inline constexpr uint8_t kUnknown = 255;
-
-struct LaserLabelerParams {
-  double max_unknown_gap_m = 0.02;  // along a line of sight, before the floor beyond is unknown
-  double rays_per_pixel = 2.0;      // lines of sight per bird-eye pixel at the view's edge
-};
 
 class LaserLabeler {
  public:

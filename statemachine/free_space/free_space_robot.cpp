@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "freespace/laser_labeler.hpp"
 #include "hal/frontends.hpp"
 
 namespace autochroma::free_space {
@@ -47,8 +48,10 @@ FreeSpaceRobot::FreeSpaceRobot(hal::OmniCamera& camera, hal::RangeSensor& laser,
       operator_(op),
       params_(params),
       bird_eye_(camera.intrinsics(), params.bird_eye),
-      labeler_(bird_eye_, params.labeler),
+      labeler_(std::make_unique<freespace::LaserLabeler>(bird_eye_, params.labeler)),
       scan_map_(params.scan_match) {}
+
+FreeSpaceRobot::~FreeSpaceRobot() = default;
 
 bool FreeSpaceRobot::sense() {
   const hal::Odometry odometry = wheels_.readOdometry();
@@ -157,7 +160,7 @@ void FreeSpaceRobot::labelFrames() {
     grid_params.y_min_m = pose.y_m - params_.grid_size_m / 2;
     freespace::OccupancyGrid grid(grid_params);
     scans_.buildGrid(travelled_m, params_.scan_window_m, grid, which);
-    labeler_.label(grid, pose, labels);
+    labeler_->label(grid, pose, labels);
   };
   kept_dr_labels_.resize(kept_.size());
   std::vector<freespace::LabelledView> by_dead_reckoning;

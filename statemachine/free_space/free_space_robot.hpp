@@ -13,6 +13,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
@@ -22,7 +23,7 @@
 #include "free_space/free_space_context.hpp"
 #include "free_space/pose_error.hpp"
 #include "freespace/bird_eye.hpp"
-#include "freespace/laser_labeler.hpp"
+#include "freespace/laser_labeler_params.hpp"
 #include "freespace/occupancy_grid.hpp"
 #include "freespace/scan_history.hpp"
 #include "freespace/scan_match_map.hpp"
@@ -30,6 +31,10 @@
 #include "hal/joints.hpp"
 #include "hal/omni_camera.hpp"
 #include "hal/range_sensor.hpp"
+
+namespace autochroma::freespace {
+class LaserLabeler;
+}  // namespace autochroma::freespace
 
 namespace autochroma::free_space {
 
@@ -87,6 +92,7 @@ class FreeSpaceRobot final : public FreeSpaceContext {
  public:
   FreeSpaceRobot(hal::OmniCamera& camera, hal::RangeSensor& laser, hal::Locomotion& wheels,
                  Operator& op, const FreeSpaceRobotParams& params);
+  ~FreeSpaceRobot() override;
 
   void setTruthSource(TruthSource truth) { truth_ = std::move(truth); }
   // The true pose is read at every odometry update while it is set.
@@ -155,7 +161,8 @@ class FreeSpaceRobot final : public FreeSpaceContext {
   Operator& operator_;
   FreeSpaceRobotParams params_;
   freespace::BirdEyeView bird_eye_;
-  freespace::LaserLabeler labeler_;
+  // Held apart: its header's label constants stay out of this one's users.
+  std::unique_ptr<freespace::LaserLabeler> labeler_;
   freespace::ScanHistory scans_;
   freespace::LocalScanMap scan_map_;
   TruthSource truth_;
