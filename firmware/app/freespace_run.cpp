@@ -54,6 +54,8 @@ base::Expected<FreeSpaceRun> runFreeSpace(hal::RobotHal& robot, free_space::Oper
   params.seed = options.seed;
   params.max_attempts = options.max_attempts;
   params.trainer = options.trainer;
+  params.scan_matching = options.scan_matching;
+  params.compare_dead_reckoning = options.compare_dead_reckoning;
   if (options.hook != nullptr) options.hook->configure(params.trainer);
   free_space::FreeSpaceRobot context(camera, laser, robot.locomotion(), op, params);
   if (options.model) {
@@ -62,6 +64,7 @@ base::Expected<FreeSpaceRun> runFreeSpace(hal::RobotHal& robot, free_space::Oper
     context.useModel(std::move(model).value());
   }
   if (options.truth) context.setTruthSource(options.truth);
+  if (options.true_pose) context.setTruePoseSource(options.true_pose);
   FreeSpaceRun run;
   context.setPublisher([&](const freespace::FreeSpaceClassifier& c, const auto& test) {
     if (options.hook != nullptr)
@@ -118,6 +121,10 @@ base::Expected<FreeSpaceRun> runFreeSpace(hal::RobotHal& robot, free_space::Oper
   run.test = context.testViews();
   run.test_scores = context.testScores();
   run.label_quality = context.labelQuality();
+  run.label_quality_dead_reckoning = context.labelQualityDeadReckoning();
+  run.pose_error = context.poseErrors();
+  run.pose_error_dead_reckoning = context.deadReckoningPoseErrors();
+  run.scan_matches = context.scanMatchCounts();
   run.classifier = context.takeClassifier();
   run.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -62,6 +62,14 @@ struct FreeSpaceRunOptions {
   // The true class of each pixel of the last omni frame, where a simulator
   // knows it: the labels are then scored against it (label_quality).
   free_space::TruthSource truth;
+  // Where the robot really is, where a simulator knows it: only for the
+  // report's pose errors (pose_error).
+  free_space::TruePoseSource true_pose;
+  // Off: the pose is dead reckoning alone, as before scan matching.
+  bool scan_matching = true;
+  // With `truth`: also label every view from dead reckoning alone and score
+  // those labels (label_quality_dead_reckoning), at twice the labelling cost.
+  bool compare_dead_reckoning = false;
 };
 
 struct FreeSpaceRun {
@@ -78,9 +86,13 @@ struct FreeSpaceRun {
   cv::Mat valid;  // the bird-eye pixels that see the floor through the mirror
   std::vector<freespace::LabelledView> train, held_out, test;
   freespace::FreeSpaceClassifier classifier;
-  freespace::Scores test_scores;    // the model on the test views
-  freespace::Scores label_quality;  // the laser's labels against ground truth
-  hal::Frame last_omni;             // for pictures
+  freespace::Scores test_scores;                     // the model on the test views
+  freespace::Scores label_quality;                   // the laser's labels against ground truth
+  freespace::Scores label_quality_dead_reckoning;    // with compare_dead_reckoning
+  free_space::PoseErrors pose_error;                 // with true_pose: the estimate's
+  free_space::PoseErrors pose_error_dead_reckoning;  // and odometry alone's
+  freespace::ScanMatchCounts scan_matches;
+  hal::Frame last_omni;  // for pictures
   std::vector<std::string> transitions;
 };
 

@@ -28,7 +28,8 @@ constexpr const char* kHelp =
     R"(usage: autochroma freespace --world FILE [--classifier auto|hist|gmm] [--space auto|rgb|nrgb|hs]
                             [--bins N] [--components K] [--theta T] [--folds N]
                             [--obstacle-model] [--seed N] [--out DIR] [--load-model FILE]
-                            [--telemetry URL] [--robot FILE]
+                            [--telemetry URL] [--robot FILE] [--no-scan-matching]
+                            [--compare-dead-reckoning]
 
 Seed 001 (free space in a bird-eye view) on the simulator HAL. The wheeled
 robot drives the world's route with its omnidirectional camera and laser,
@@ -51,6 +52,9 @@ never looked at. Any value given is kept.
   --obstacle-model  also learn the obstacles' colours: (free, obstacle, unknown)
   --load-model FILE  a camera-only robot: no training, score FILE's model
   --seed N      (default 1)
+  --no-scan-matching  place the scans and views by dead reckoning alone
+  --compare-dead-reckoning  also label every view from dead reckoning alone and
+                score those labels against the truth (dead_reckoning_labels_vs_truth)
   --robot FILE  hardware in the loop: a description with a hil section
                 (robots/hil-turtlebot3.textproto). The wheels and the laser go
                 through the real Dynamixel and SCIP 2.0 drivers over ptys to
@@ -121,7 +125,7 @@ int freespaceCommand(int argc, char** argv) {
       cli.parse(argc, argv,
                 {{"world", "classifier", "space", "bins", "components", "theta", "folds", "seed",
                   "out", "load-model", "max-time", "telemetry", "robot"},
-                 {"obstacle-model"}},
+                 {"obstacle-model", "no-scan-matching", "compare-dead-reckoning"}},
                 &exit_code);
   if (!parsed) return exit_code;
   const Args& args = *parsed;
@@ -151,6 +155,8 @@ int freespaceCommand(int argc, char** argv) {
   options.trainer = settings.value();
   options.seed = static_cast<uint64_t>(seed.value());
   options.max_time_s = static_cast<double>(max_time.value());
+  options.scan_matching = !args.has("no-scan-matching");
+  options.compare_dead_reckoning = args.has("compare-dead-reckoning");
   options.log = [](const std::string& line) {
     std::printf("%s\n", line.c_str());
     std::fflush(stdout);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,24 @@ std::string freeSpaceReportJson(const FreeSpaceRun& run, const FreeSpaceRunOptio
   scores(j, "test_vs_laser", run.test_scores.laser);
   scores(j, "test_vs_truth", run.test_scores.truth);
   scores(j, "laser_labels_vs_truth", run.label_quality.truth);
+  if (run.label_quality_dead_reckoning.truth.total() > 0)
+    scores(j, "dead_reckoning_labels_vs_truth", run.label_quality_dead_reckoning.truth);
+  j.key("scan_matches").beginObject();
+  j.field("enabled", options.scan_matching).field("matched", run.scan_matches.matched);
+  j.field("partial", run.scan_matches.partial).field("refused", run.scan_matches.refused);
+  j.endObject();
+  const auto pose = [&j](const char* name, const free_space::PoseErrors& e) {
+    if (e.views == 0) return;
+    j.key(name).beginObject();
+    j.field("views", e.views).field("mean_m", e.mean_m).field("max_m", e.max_m);
+    j.field("max_heading_deg", e.max_heading_rad * 180 / std::numbers::pi);
+    j.field("window_scans", e.window_scans).field("window_mean_m", e.window_mean_m);
+    j.field("window_max_m", e.window_max_m);
+    j.field("window_max_heading_deg", e.window_max_heading_rad * 180 / std::numbers::pi);
+    j.endObject();
+  };
+  pose("pose_error", run.pose_error);
+  pose("pose_error_dead_reckoning", run.pose_error_dead_reckoning);
   j.key("transitions").beginArray();
   for (const std::string& t : run.transitions)
     j.value(t);

@@ -73,6 +73,7 @@ base::Expected<FreeSpaceRun> runFreeSpace(const world::World& world,
                                                        : freespace::kUnknown;
     }
   };
+  with_truth.true_pose = [&robot] { return robot.robot().truePose(); };
   std::unique_ptr<hal::hil::HilRobot> in_loop;
   if (hil != nullptr) {
     if (!hil->has_range_sensor())
