@@ -271,12 +271,15 @@ std::vector<LabelledView> splitViews(int count, uint64_t seed, bool warm) {
   return out;
 }
 
-// Histograms: their lookup table compiles faster than a mixture's.
+// Histograms, whose lookup table compiles faster than a mixture's, and a
+// fixed Θ (cross-validating it costs seconds): a 12-bin cell of the floor's
+// jittered colour holds well over 0.1 % of its pixels, the wall's none.
 TrainerSettings histogramSettings(FeatureSpace space, ColourConstancy constancy) {
   TrainerSettings s;
   s.kind = ClassifierKind::kHistogram;
   s.space = space;
   s.bins = 12;
+  s.theta = 0.001;
   s.max_samples = 3000;
   s.constancy = constancy;
   return s;

@@ -110,8 +110,9 @@ ConstancyTables constancyTables(const std::vector<ConstancySetting>& settings,
       "`maze-normal-lamp-colour`; `maze-normal` with the same seeds is the control. " +
       std::to_string(seeds.size()) + " runs, seeds " + seed_list + ".\n\n";
   md +=
-      "- **automatic**: the trainer as the robot runs it (bins 12 or K = 1, Θ chosen on 4 "
-      "held-out training views), mean F ± sd over the runs;\n";
+      "- **automatic**: the trainer as the robot runs it (`autochroma freespace`'s defaults: the "
+      "bins or K and Θ cross-validated over the 14 training views in stretches of the route; the "
+      "classifier and space the row's), mean F ± sd over the runs;\n";
   md +=
       "- **oracle**: the best mean F over n and Θ picked on the test views themselves, "
       "± sd {n, Θ}; its truth column is the truth's mean F in that cell.\n\n";

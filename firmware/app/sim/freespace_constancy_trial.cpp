@@ -62,7 +62,10 @@ TestPixels testPixelsOf(const std::vector<LabelledView>& views, const cv::Mat& v
 }
 
 freespace::TrainerSettings trainerSettings(const ConstancySetting& s, uint64_t seed) {
-  freespace::TrainerSettings t;  // the trainer's defaults: 12 bins, K = 1, Θ chosen
+  freespace::TrainerSettings t;
+  t.bins = 0;  // n and Θ chosen by cross-validation, as `autochroma freespace` does
+  t.components = 0;
+  t.theta = 0.0;
   t.kind = s.kind;
   t.space = s.choice.space;
   t.constancy = s.choice.constancy;

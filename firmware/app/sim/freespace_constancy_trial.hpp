@@ -6,9 +6,11 @@
 // second, after it. Every colour space and constancy (RGB, nRGB, HS,
 // gray-world and white-patch, each of those then in RGB or nRGB) with both
 // classifiers is scored twice:
-//   - automatic: the trainer as a robot runs it (FreeSpaceClassifier::train,
-//     its default bins 12 or K = 1, Θ chosen on the held-out training views),
-//     on the test views;
+//   - automatic: the trainer as a robot runs it (FreeSpaceClassifier::train
+//     as `autochroma freespace` calls it by default: the bins or K and Θ
+//     cross-validated over the training views in stretches of the route,
+//     model_selection.hpp), the classifier and space the row's, on the test
+//     views;
 //   - oracle: fitted on all 14 training views at every n and scored on the
 //     test views at every Θ (as `experiment freespace` sweeps), so the best
 //     cell can be picked on the test views themselves.
