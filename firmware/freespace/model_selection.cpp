@@ -365,9 +365,12 @@ base::Expected<ModelSelection> selectModel(const std::vector<LabelledView>& view
     return base::Error{std::to_string(views.size()) +
                        " labelled view(s): cross-validation needs at least 2"};
   }
+  const double start_s = threadCpuSeconds();
   const std::vector<ViewSample> samples =
       sampleViews(views, valid, kSelectionScoreStride, s.obstacle_model);
-  return selectModel(samples, selectionGrid(s), selectionOptions(s, views.size()));
+  auto selection = selectModel(samples, selectionGrid(s), selectionOptions(s, views.size()));
+  if (selection) selection.value().cpu_s = threadCpuSeconds() - start_s;  // with the sampling
+  return selection;
 }
 
 }  // namespace autochroma::freespace

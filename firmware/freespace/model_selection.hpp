@@ -86,7 +86,7 @@ struct ModelSelection {
   std::vector<SelectionRow> rows;  // every (kind, space, n) tried, in the grid's order
   int folds = 0;
   size_t fits = 0;     // classifier fits made
-  double cpu_s = 0.0;  // the calling thread's CPU time it took (not simulated time: a cost)
+  double cpu_s = 0.0;  // the calling thread's CPU time it took (a cost, not simulated time)
 };
 
 // The defaults the trainer tries for whatever `settings` leaves at 0 (bins,
