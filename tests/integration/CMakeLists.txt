@@ -8,7 +8,7 @@ target_compile_definitions(integration_tests
 
 # Seed 001 end to end: free-space learning on the normal maze, and the saved
 # model loaded by a camera-only robot.
-autochroma_test(freespace_run_tests SOURCES freespace_run_test.cpp
+autochroma_test(freespace_run_tests SOURCES freespace_run_test.cpp freespace_report_test.cpp
                 LIBS autochroma_sim_freespace)
 target_compile_definitions(freespace_run_tests
   PRIVATE AUTOCHROMA_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
