@@ -40,13 +40,19 @@ TEST(RouteFollower, TakesWaypointsInOrderAndGivesUpOnOneItCannotReach) {
 TEST(RouteFollower, AWaypointWhereTheBodyDoesNotFitIsReachedAsNearAsTheMapAllows) {
   RouteFollower route({{1, 0, 0}});
   const auto wall_at_waypoint = [](double x, double) { return x < 0.9; };
-  route.update({0.5, 0.0, 0}, 1.0, wall_at_waypoint);  // 0.5 m off: within 0.6
+  route.update({0.0, 0.0, 0}, 0.0, wall_at_waypoint);
+  route.update({0.5, 0.0, 0}, 5.0, wall_at_waypoint);  // 0.5 m off: within 0.6...
+  EXPECT_FALSE(route.done());                          // ...but still coming nearer
+  route.update({0.51, 0.0, 0}, 7.0, wall_at_waypoint);
+  EXPECT_FALSE(route.done());
+  route.update({0.51, 0.0, 0}, 8.1, wall_at_waypoint);  // no nearer for 3 s
   EXPECT_TRUE(route.done());
   EXPECT_EQ(route.reached(), 1U);
   EXPECT_EQ(route.reachedBlocked(), 1U);
   // Where the body fits, 0.5 m is not near enough.
   RouteFollower open({{1, 0, 0}});
-  open.update({0.5, 0.0, 0}, 1.0, [](double, double) { return true; });
+  open.update({0.5, 0.0, 0}, 0.0, [](double, double) { return true; });
+  open.update({0.5, 0.0, 0}, 10.0, [](double, double) { return true; });
   EXPECT_FALSE(open.done());
 }
 

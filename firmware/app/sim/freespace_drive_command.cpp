@@ -172,7 +172,7 @@ int freespaceDriveCommand(int argc, char** argv) {
     spec.watch = [&](const freespace::drive::FreeSpaceDriver& d, const hal::Clock& clock) {
       telemetry_clock.advanceUs(clock.nowUs() - telemetry_clock.nowUs());
       const double now_s = clock.nowUs() * 1e-6;
-      if (camera && now_s >= next_map_s) {
+      if (camera && d.stats().views_fused > 0 && now_s >= next_map_s) {
         next_map_s = now_s + 5.0;
         telemetry->publishFreeSpaceMap(wire::freeSpaceMapMessage(
             fusedMapGrid(d.fusedMap(), d.pose().x_m, d.pose().y_m, 160, 0.05, d.pose(),

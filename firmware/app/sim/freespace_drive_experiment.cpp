@@ -185,7 +185,7 @@ int freespaceDriveExperiment(const ExperimentSetup& setup) {
       mean_f += l.f;
       ++models;
     }
-  char notes[1200];
+  char notes[2048];
   std::snprintf(
       notes, sizeof notes,
       "%s, seeds 1..%zu, %zu routes: the tour in parts of about %d legs (%.0f m of route in "
@@ -196,7 +196,9 @@ int freespaceDriveExperiment(const ExperimentSetup& setup) {
       "protocol, each omni frame classified and fused into a 4 cm grid. laser: the same planner on "
       "the laser's occupancy grid. blind: straight at each waypoint by odometry, backed off and "
       "turned by bumps. A route is completed when every waypoint is reached (within 0.3 m, by "
-      "the robot's own odometry) before its time budget runs out; a collision is a contact begun "
+      "the robot's own odometry, or within 0.6 m where its own map says the body does not fit "
+      "there: the number in brackets) before its time budget runs out. Visited is the truth: "
+      "the true path passed within 0.5 m of the waypoint. A collision is a contact begun "
       "(the body stopped by a wall or crate). Clearance is the body's edge to the nearest wall or "
       "crate, from the simulator's truth, sampled every 50 ms. Time is robot time per route.%s\n",
       world.value().name().c_str(), seeds, routes.value().size(), kLegsPerRoute,

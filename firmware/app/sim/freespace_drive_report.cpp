@@ -34,6 +34,7 @@ std::string driveTrialJson(const DriveTrial& t, const std::string& model_source)
   j.field("reached", t.run.reached);
   j.field("given_up", t.run.given_up);
   j.field("reached_where_the_body_did_not_fit", t.run.reached_blocked);
+  j.field("visited_truth", t.visited);
   j.field("completed", t.run.completed);
   j.field("collisions", static_cast<long long>(t.collisions));
   j.field("contact_s", t.contact_s);
@@ -100,6 +101,9 @@ DriveSummary summarise(freespace::drive::Sensing sensing,
     if (t->run.completed && t->collisions == 0) ++s.completed_without_collision;
     s.waypoints += static_cast<int>(t->run.waypoints);
     s.reached += static_cast<int>(t->run.reached);
+    s.reached_blocked += static_cast<int>(t->run.reached_blocked);
+    s.visited += static_cast<int>(t->visited);
+    if (t->visited == t->run.waypoints) ++s.routes_visited;
     s.collisions += static_cast<int>(t->collisions);
     if (t->collisions > 0) ++s.trials_with_collision;
     s.min_clearance_m = std::min(s.min_clearance_m, t->min_clearance_m);
@@ -123,30 +127,34 @@ DriveTables driveTables(const std::vector<DriveSummary>& summaries,
   std::string& md = out.markdown;
   md += "# Free-space drive (issue 28, item 5)\n\n";
   md +=
-      "| robot | routes | completed | completed, no collision | waypoints reached | collisions "
-      "(routes with any) | clearance min (median of routes' min) | clearance median | time per "
-      "route | wall per route |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|\n";
+      "| robot | routes | completed | completed, no collision | waypoints reached (of them, as "
+      "near as its map allowed) | truth: waypoints visited (routes) | collisions (routes with "
+      "any) | clearance min (median of routes' min) | clearance median | time per route | wall "
+      "per route |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   out.summary_csv =
-      "robot,routes,completed,completed_without_collision,waypoints,reached,collisions,"
-      "routes_with_collision,min_clearance_m,median_min_clearance_m,median_clearance_m,"
-      "mean_time_s,mean_wall_s\n";
+      "robot,routes,completed,completed_without_collision,waypoints,reached,reached_blocked,"
+      "visited,routes_visited,collisions,routes_with_collision,min_clearance_m,"
+      "median_min_clearance_m,median_clearance_m,mean_time_s,mean_wall_s\n";
   for (const DriveSummary& s : summaries) {
-    char row[600];
+    char row[700];
     std::snprintf(
         row, sizeof row,
-        "| %s | %d | %s | %s | %s | %d (%d) | %.2f m (%.2f m) | %.2f m | %.0f s | %.1f s |\n",
+        "| %s | %d | %s | %s | %s (%d) | %s (%s) | %d (%d) | %.2f m (%.2f m) | %.2f m | "
+        "%.0f s | %.1f s |\n",
         freespace::drive::toString(s.sensing), s.trials, percent(s.completed, s.trials).c_str(),
         percent(s.completed_without_collision, s.trials).c_str(),
-        percent(s.reached, s.waypoints).c_str(), s.collisions, s.trials_with_collision,
-        s.min_clearance_m, s.median_min_clearance_m, s.median_clearance_m, s.mean_time_s,
-        s.mean_wall_s);
+        percent(s.reached, s.waypoints).c_str(), s.reached_blocked,
+        percent(s.visited, s.waypoints).c_str(), percent(s.routes_visited, s.trials).c_str(),
+        s.collisions, s.trials_with_collision, s.min_clearance_m, s.median_min_clearance_m,
+        s.median_clearance_m, s.mean_time_s, s.mean_wall_s);
     md += row;
-    std::snprintf(row, sizeof row, "%s,%d,%d,%d,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.2f,%.2f\n",
+    std::snprintf(row, sizeof row, "%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.2f,%.2f\n",
                   freespace::drive::toString(s.sensing), s.trials, s.completed,
-                  s.completed_without_collision, s.waypoints, s.reached, s.collisions,
-                  s.trials_with_collision, s.min_clearance_m, s.median_min_clearance_m,
-                  s.median_clearance_m, s.mean_time_s, s.mean_wall_s);
+                  s.completed_without_collision, s.waypoints, s.reached, s.reached_blocked,
+                  s.visited, s.routes_visited, s.collisions, s.trials_with_collision,
+                  s.min_clearance_m, s.median_min_clearance_m, s.median_clearance_m, s.mean_time_s,
+                  s.mean_wall_s);
     out.summary_csv += row;
   }
   md += "\n" + notes;
@@ -157,12 +165,13 @@ DriveTables driveTables(const std::vector<DriveSummary>& summaries,
   for (const DriveTrial& t : trials) {
     char row[400];
     std::snprintf(row, sizeof row,
-                  "%s,%s,%llu,%d,%zu,%zu,%zu,%zu,%d,%u,%.2f,%.4f,%.4f,%.2f,%.2f,%.2f,%d,%d\n",
+                  "%s,%s,%llu,%d,%zu,%zu,%zu,%zu,%zu,%d,%u,%.2f,%.4f,%.4f,%.2f,%.2f,%.2f,%d,%d\n",
                   t.world.c_str(), freespace::drive::toString(t.sensing),
                   static_cast<unsigned long long>(t.seed), t.route, t.run.waypoints, t.run.reached,
-                  t.run.reached_blocked, t.run.given_up, t.run.completed ? 1 : 0, t.collisions,
-                  t.contact_s, t.min_clearance_m, t.median_clearance_m, t.run.time_s, t.travelled_m,
-                  t.run.wall_time_s, t.run.stats.views_fused, t.run.stats.cycles_turning);
+                  t.run.reached_blocked, t.visited, t.run.given_up, t.run.completed ? 1 : 0,
+                  t.collisions, t.contact_s, t.min_clearance_m, t.median_clearance_m, t.run.time_s,
+                  t.travelled_m, t.run.wall_time_s, t.run.stats.views_fused,
+                  t.run.stats.cycles_turning);
     out.trials_csv += row;
   }
   return out;

@@ -25,6 +25,9 @@ struct DriveSummary {
   int completed_without_collision = 0;
   int waypoints = 0;
   int reached = 0;
+  int reached_blocked = 0;  // of reached: as near as the robot's map allowed
+  int visited = 0;          // truth: waypoints the true path passed within 0.5 m
+  int routes_visited = 0;   // routes with every waypoint visited
   int collisions = 0;
   int trials_with_collision = 0;
   double min_clearance_m = 0.0;         // the least over all trials

@@ -96,6 +96,13 @@ base::Expected<DriveTrial> runDriveTrial(const world::World& world, const DriveT
   if (!run) return base::Error{run.error()};
   trial.run = std::move(run).value();
   trial.collisions = robot.robot().contacts();
+  for (const hal::Pose2D& w : spec.route.waypoints) {
+    const bool seen =
+        std::any_of(trial.true_path.begin(), trial.true_path.end(), [&](const hal::Pose2D& at) {
+          return std::hypot(at.x_m - w.x_m, at.y_m - w.y_m) < kVisitedM;
+        });
+    if (seen) ++trial.visited;
+  }
   if (!clearance.empty()) {
     trial.min_clearance_m = *std::min_element(clearance.begin(), clearance.end());
     std::nth_element(clearance.begin(),

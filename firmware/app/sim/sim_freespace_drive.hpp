@@ -38,6 +38,9 @@ base::Expected<std::vector<MazeRoute>> mazeRoutes(const world::World& world, int
 std::vector<hal::Pose2D> inRobotFrame(const hal::Pose2D& start,
                                       const std::vector<hal::Pose2D>& waypoints);
 
+// How near the true path must pass a waypoint for it to count as visited.
+inline constexpr double kVisitedM = 0.5;
+
 struct DriveTrialSpec {
   freespace::drive::Sensing sensing = freespace::drive::Sensing::kCamera;
   uint64_t seed = 1;
@@ -62,6 +65,9 @@ struct DriveTrial {
   double min_clearance_m = 0.0;  // body edge to the nearest wall, truth
   double median_clearance_m = 0.0;
   double travelled_m = 0.0;  // truth
+  // Truth: the waypoints the true path came within kVisitedM of, as an
+  // observer would judge the drive whatever the robot believed.
+  size_t visited = 0;
   std::vector<hal::Pose2D> true_path;
   std::vector<hal::Pose2D> collision_poses;  // true poses where contacts began
   hal::Pose2D start;                         // world frame: where the robot's frame sits

@@ -14,6 +14,8 @@ void RouteFollower::startLeg(const hal::Pose2D& from, double now_s) {
   if (done()) return;
   const double d = std::hypot(goal().x_m - from.x_m, goal().y_m - from.y_m);
   deadline_s_ = now_s + params_.budget_factor * d / params_.cruise_mps + params_.budget_extra_s;
+  nearest_m_ = d;
+  nearer_at_s_ = now_s;
 }
 
 void RouteFollower::update(const hal::Pose2D& pose, double now_s, const Fits& fits) {
@@ -23,8 +25,15 @@ void RouteFollower::update(const hal::Pose2D& pose, double now_s, const Fits& fi
   }
   while (!done()) {
     const double d = std::hypot(goal().x_m - pose.x_m, goal().y_m - pose.y_m);
-    const bool blocked_near =
-        d < params_.blocked_tolerance_m && fits && !fits(goal().x_m, goal().y_m);
+    if (d < nearest_m_ - params_.progress_m) {
+      nearest_m_ = d;
+      nearer_at_s_ = now_s;
+    }
+    // As near as the map allows: near, the body does not fit there, and the
+    // robot has come no nearer for a while.
+    const bool blocked_near = d < params_.blocked_tolerance_m &&
+                              now_s - nearer_at_s_ >= params_.stalled_s && fits &&
+                              !fits(goal().x_m, goal().y_m);
     if (d < params_.tolerance_m || blocked_near) {
       ++reached_;
       if (d >= params_.tolerance_m) ++reached_blocked_;

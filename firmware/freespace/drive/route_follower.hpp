@@ -1,9 +1,9 @@
 // A route as the robot holds it: waypoints in its own dead-reckoning frame,
 // taken in order. A waypoint is reached when the robot's pose (odometry) comes
 // within the tolerance, or, when the robot's own map says the body does not
-// fit at the waypoint (drift has put it against a wall), within a wider
-// tolerance: as near as the map allows. One not reached within its time
-// budget (the straight line's time at cruising speed, times a factor, plus a
+// fit at the waypoint (drift has put it against a wall) and the robot has
+// stopped getting nearer, within a wider tolerance: as near as the map allows. One not reached
+// within its time budget (the straight line's time at cruising speed, times a factor, plus a
 // constant) is given up and the next one taken. Nothing here knows the true
 // pose.
 #pragma once
@@ -19,7 +19,9 @@ namespace autochroma::freespace::drive {
 
 struct RouteParams {
   double tolerance_m = 0.3;
-  double blocked_tolerance_m = 0.6;  // for a waypoint where the body does not fit
+  double blocked_tolerance_m = 0.6;  // for a waypoint where the body does not fit...
+  double stalled_s = 3.0;            // ...once the robot has come no nearer for this long
+  double progress_m = 0.02;          // (by this much)
   double cruise_mps = 0.35;
   double budget_factor = 4.0;
   double budget_extra_s = 25.0;
@@ -56,6 +58,8 @@ class RouteFollower {
   size_t reached_blocked_ = 0;
   bool started_ = false;
   double deadline_s_ = 0.0;
+  double nearest_m_ = 0.0;    // to the goal, this leg
+  double nearer_at_s_ = 0.0;  // when it last came nearer
 };
 
 }  // namespace autochroma::freespace::drive
