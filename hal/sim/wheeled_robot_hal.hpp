@@ -6,7 +6,7 @@
 // the body spent blocked) is here for the observers that judge a run; the
 // firmware sees the RobotHal part alone. A setup without the laser is a
 // camera-only robot: the same base and camera, no range sensor. The world's lighting schedule
-// relights every frame at the clock's time (lamps and ambient light).
+// relights every frame at the clock's time (lamps, ambient light and its colour).
 #pragma once
 
 #include <cstdint>
