@@ -38,15 +38,18 @@ const char* toString(Sensing sensing);
 base::Expected<Sensing> parseSensing(const std::string& text);
 
 // The laser robot's grid: 20 m round its frame's origin at 2 cm, as
-// learning's, so that a wall's thin end keeps its cells against the beams
-// that graze past it (the raster takes the 4 cm cell occupied if any of its
-// 2 cm cells is).
+// learning's, and a beam through a cell lowers it by 0.15 rather than 0.4.
+// Both keep an obstacle's faces against the beams that graze past them to hit
+// the face further on (a wall's thin end, a crate's side seen along it): with
+// learning's settings those faces cleared and the robot drove into them. The
+// raster takes a 4 cm cell occupied if any of its 2 cm cells is.
 inline OccupancyGridParams driveLaserGrid() {
   OccupancyGridParams p;
   p.x_min_m = -10.0;
   p.y_min_m = -10.0;
   p.size_m = 20.0;
   p.cell_m = 0.02;
+  p.log_odds_free = -0.15;
   return p;
 }
 
