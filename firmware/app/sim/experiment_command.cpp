@@ -21,8 +21,8 @@
 #include "app/data_path.hpp"
 #include "app/sim/experiment_runs.hpp"
 #include "app/sim/experiment_tables.hpp"
-#include "app/sim/freespace_drive_commands.hpp"
 #include "app/sim/freespace_constancy.hpp"
+#include "app/sim/freespace_drive_commands.hpp"
 #include "app/sim/freespace_experiment.hpp"
 
 namespace autochroma::app {
@@ -182,9 +182,9 @@ int experimentCommand(int argc, char** argv) {
     return 2;
   }
   const std::string table = args.positional[0];
-  const std::string known[] = {"table1",          "table2",          "freespace",
-                               "camera-ablation", "generalisation",  "illumination",
-                               "freespace-drive", "freespace-constancy"};
+  const std::string known[] = {
+      "table1",         "table2",       "freespace",       "camera-ablation",
+      "generalisation", "illumination", "freespace-drive", "freespace-constancy"};
   if (std::find(std::begin(known), std::end(known), table) == std::end(known)) {
     std::fprintf(stderr,
                  "autochroma-lab experiment: '%s' is not table1, table2, freespace, "

@@ -88,8 +88,7 @@ cv::Mat drivePicture(const sim::Scene& scene, const DriveTrial& trial, const Maz
   // The route, as the robot was given it (world frame).
   const auto& follower = trial.run.driver->route();
   for (size_t i = 0; i < route.waypoints.size(); ++i) {
-    const bool reached =
-        follower.outcome(i) == freespace::drive::RouteFollower::Outcome::kReached;
+    const bool reached = follower.outcome(i) == freespace::drive::RouteFollower::Outcome::kReached;
     const cv::Point p = mv.at(route.waypoints[i].x_m, route.waypoints[i].y_m);
     cv::circle(map_area, p, 5, reached ? cv::Scalar(40, 170, 40) : cv::Scalar(200, 40, 40), 2,
                cv::LINE_AA);
