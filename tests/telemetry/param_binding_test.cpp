@@ -90,7 +90,7 @@ TEST(ParamBinding, FreeSpaceParametersSetTheTrainerSettings) {
   app::RobotTunables t;
   ParamTable table = app::robotParamTable(t);
   ASSERT_TRUE(table.set("FS_HIST_BINS", 20).ok());
-  ASSERT_TRUE(table.set("FS_GMM_COMP", 0).ok());  // 0: chosen by BIC
+  ASSERT_TRUE(table.set("FS_GMM_COMP", 0).ok());  // 0: chosen by cross-validation
   ASSERT_TRUE(table.set("FS_THETA", 0.25).ok());
   freespace::TrainerSettings run;
   run.kind = freespace::ClassifierKind::kHistogram;  // not a parameter: must survive
@@ -100,7 +100,7 @@ TEST(ParamBinding, FreeSpaceParametersSetTheTrainerSettings) {
   EXPECT_EQ(run.theta, 0.25);
   EXPECT_EQ(run.kind, freespace::ClassifierKind::kHistogram);
   // The command line's ranges: --bins 1..256, --components 0..16.
-  EXPECT_FALSE(table.set("FS_HIST_BINS", 0).ok());
+  EXPECT_FALSE(table.set("FS_HIST_BINS", 257).ok());
   EXPECT_FALSE(table.set("FS_GMM_COMP", 17).ok());
   EXPECT_FALSE(table.set("FS_THETA", 1.5).ok());
 }
