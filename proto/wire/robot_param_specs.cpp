@@ -42,8 +42,9 @@ std::vector<ParamSpec> makeSpecs() {
       // Free space (seed 001): histogram bins (eq. 4), GMM components (eq. 6)
       // and the threshold Theta of eqs. 5 and 7, with the ranges and defaults
       // of `freespace --bins/--components/--theta`.
-      {"FS_HIST_BINS", "bins", kInt32, 0, 256, 0, "free-space histogram bins a channel, 0: chosen"},
-      {"FS_GMM_COMP", "", kInt32, 0, 16, 0, "free-space GMM components, 0: chosen"},
+      {"FS_HIST_BINS", "bins", kInt32, 0, 256, 12,
+       "free-space histogram bins a channel, 0: chosen"},
+      {"FS_GMM_COMP", "", kInt32, 0, 16, 1, "free-space GMM components, 0: chosen"},
       {"FS_THETA", "", kReal32, 0, 1, 0, "free-space Theta, 0: chosen"},
   };
 }
