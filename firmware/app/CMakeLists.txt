@@ -73,11 +73,18 @@ add_library(autochroma_freespace_run STATIC freespace_run.cpp)
 target_link_libraries(autochroma_freespace_run
   PUBLIC autochroma_app_support autochroma_free_space_robot autochroma_proto
   PRIVATE autochroma_options)
-add_library(autochroma_freespace_telemetry STATIC freespace_telemetry.cpp)
+add_library(autochroma_freespace_telemetry STATIC freespace_telemetry.cpp fused_map_message.cpp)
 target_link_libraries(autochroma_freespace_telemetry
   PUBLIC autochroma_freespace_run autochroma_telemetry autochroma_robot_params autochroma_wire
          autochroma_hal_linux
   PRIVATE autochroma_options)
+
+# Issue 28: the drive loop on any RobotHal (freespace/drive), and the signed
+# MAVLink protocol that hands the free-space model to a camera-only robot.
+add_library(autochroma_freespace_drive_run STATIC freespace_drive_run.cpp model_link.cpp)
+target_link_libraries(autochroma_freespace_drive_run
+  PUBLIC autochroma_freespace_drive autochroma_link autochroma_proto autochroma_hal
+  PRIVATE autochroma_wire autochroma_options)
 
 # The firmware as a systemd service (Type=notify, WatchdogSec): sd_notify
 # from libsystemd, which is a no-op when no service manager started us.
