@@ -140,8 +140,9 @@ void applyGains(const cv::Mat& view, const ChannelGains& gains, cv::Mat& out) {
   }
   // RGB = A (Y, Cb - 128, Cr - 128) is linear, so "to RGB, scale, back" is one
   // 3 x 3 matrix on the YCbCr bytes, T diag(g) T^-1, which cv::transform runs
-  // in fixed point (within one level of the float round trip, about 8 times
-  // faster). Channels the gains push past 255 stay past it in YCbCr: the
+  // in fixed point: within one level of a per-pixel float round trip, and an
+  // order of magnitude faster (colour_constancy_bench: 0.06 ms a 500 x 500
+  // view). Channels the gains push past 255 stay past it in YCbCr: the
   // classifiers clamp when they read RGB (ycbcrPixelToRgb, the lookup
   // tables' cells), which is where a clamp here would have put them.
   const cv::Matx33d to_ycc(0.299, 0.587, 0.114, -0.168736, -0.331264, 0.5, 0.5, -0.418688,
