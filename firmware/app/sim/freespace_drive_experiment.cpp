@@ -97,6 +97,7 @@ int freespaceDriveExperiment(const ExperimentSetup& setup) {
   std::vector<Learnt> learnt(seeds);
   parallelFor(seeds, setup.jobs, [&](size_t i) {
     FreeSpaceRunOptions options;
+    options.trainer = automaticTrainerSettings();
     options.seed = i + 1;
     auto run = runFreeSpace(world.value(), options);
     Learnt& l = learnt[i];

@@ -13,6 +13,7 @@
 #include "app/model_link.hpp"
 #include "app/sim/freespace_drive_commands.hpp"
 #include "app/sim/model_wait.hpp"
+#include "app/sim/sim_freespace_drive.hpp"
 #include "app/sim/sim_freespace_run.hpp"
 #include "app/stop_signal.hpp"
 #include "freespace/model_file.hpp"
@@ -26,9 +27,10 @@ constexpr const char* kHelp =
                             [--load-model FILE] [--seed N] [--serve-for S] [--serve-count N]
                             [--out DIR]
 
-Issue 28: the robot with the laser learns free space in the maze (as
-`autochroma freespace` does, with its default choices) and hands the model to
-camera-only robots over MAVLink v2, every frame signed with the shared key.
+Issue 28: the robot with the laser learns free space in the maze as
+`autochroma freespace` does by default (every setting chosen by
+cross-validation over its training views), and hands the model to camera-only
+robots over MAVLink v2, every frame signed with the shared key.
 A robot asks with COMMAND_LONG MAV_CMD_REQUEST_MESSAGE (512, param1 385);
 it is answered COMMAND_ACK and the FreeSpaceModel as a telemetry Envelope in
 TUNNEL chunks. Unsigned requests are DENIED; requests before the model is
@@ -107,6 +109,7 @@ int freespaceShareCommand(int argc, char** argv) {
     const auto out_dir = cli.outDir(args, "out/freespace-share");
     if (!out_dir) return cli.fail(out_dir.error());
     FreeSpaceRunOptions options;
+    options.trainer = automaticTrainerSettings();
     options.seed = static_cast<uint64_t>(seed.value());
     ServingHook hook(server);
     options.hook = &hook;
