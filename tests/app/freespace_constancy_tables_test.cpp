@@ -93,11 +93,5 @@ TEST(FreeSpaceConstancyTables, MeansBestCellsAndDifferencesAreTheRunsArithmetic)
   EXPECT_THAT(tables.csv, HasSubstr("maze-normal-lamp-colour,gmm,nrgb,2,0.3000,0.1414,0.3100"));
 }
 
-TEST(FreeSpaceConstancyTables, MeanSdOfNoneOrOneValue) {
-  EXPECT_EQ(meanSd({}).mean, 0.0);
-  EXPECT_EQ(meanSd({0.7}).mean, 0.7);
-  EXPECT_EQ(meanSd({0.7}).sd, 0.0);
-}
-
 }  // namespace
 }  // namespace autochroma::app

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <regex>
 
 #include "child_process.hpp"
 #include "hal/ycbcr.hpp"
@@ -21,20 +20,14 @@ TEST(Dashboard, TheFreeSpacePaneDrawsTheFusedMapALaserRobotSends) {
   if (!Tmux::available()) GTEST_SKIP() << "tmux is not installed";
   const std::string dir = tempDir("fs_ui");
   Tmux tmux;
-  const std::string command = "env TERM=tmux-256color LANG=C.UTF-8 COLORTERM=truecolor " +
-                              std::string(AUTOCHROMA_GS_BINARY) +
-                              " udp-listen://127.0.0.1:0 --exit-after 180 --export " + dir +
-                              "/export";
-  ASSERT_EQ(tmux.run("new-session -d -s gs -x 100 -y 30 '" + command + "'"), 0);
-  std::string screen =
-      tmux.waitFor([](const std::string& s) { return has(s, "udp-listen://127.0.0.1:"); }, 30);
-  std::smatch port;
-  ASSERT_TRUE(std::regex_search(screen, port, std::regex("udp-listen://127\\.0\\.0\\.1:(\\d+)")))
-      << screen;
+  std::string screen;
+  const std::string port = startListeningGroundStation(
+      tmux, AUTOCHROMA_GS_BINARY, "--exit-after 180 --export " + dir + "/export", true, screen);
+  ASSERT_FALSE(port.empty()) << screen;
 
   ChildProcess fw(
       {AUTOCHROMA_BINARY, "freespace", "--world", AUTOCHROMA_WORLDS_DIR "/maze-normal.textproto",
-       "--out", dir + "/out", "--telemetry", "udp://127.0.0.1:" + port[1].str()},
+       "--out", dir + "/out", "--telemetry", "udp://127.0.0.1:" + port},
       dir + "/fw.err");
   screen = tmux.waitFor([](const std::string& s) { return has(s, "vehicle 1"); }, 60);
   ASSERT_TRUE(has(screen, "(no map)")) << "a map before any was learnt:\n" << screen;

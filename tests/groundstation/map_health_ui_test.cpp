@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
 
 #include "groundstation/source.hpp"
 #include "linux/link_url.hpp"
@@ -72,16 +71,11 @@ class FakeRobot {
 TEST(Dashboard, TheMapHealthPaneRaisesAnAlarmAndLRelearnsWhatTheLightBroke) {
   if (!Tmux::available()) GTEST_SKIP() << "tmux is not installed";
   Tmux tmux("map_health");
-  const std::string command = "env TERM=tmux-256color LANG=C.UTF-8 " +
-                              std::string(AUTOCHROMA_GS_BINARY) +
-                              " udp-listen://127.0.0.1:0 --exit-after 60";
-  ASSERT_EQ(tmux.run("new-session -d -s gs -x 100 -y 30 '" + command + "'"), 0);
-  std::string screen =
-      tmux.waitFor([](const std::string& s) { return has(s, "udp-listen://127.0.0.1:"); }, 30);
-  std::smatch port;
-  ASSERT_TRUE(std::regex_search(screen, port, std::regex("udp-listen://127\\.0\\.0\\.1:(\\d+)")))
-      << screen;
-  auto link = hal::linux_links::openByteLink("udp://127.0.0.1:" + port[1].str());
+  std::string screen;
+  const std::string port =
+      startListeningGroundStation(tmux, AUTOCHROMA_GS_BINARY, "--exit-after 60", false, screen);
+  ASSERT_FALSE(port.empty()) << screen;
+  auto link = hal::linux_links::openByteLink("udp://127.0.0.1:" + port);
   ASSERT_TRUE(link.ok()) << link.error();
   FakeRobot robot(std::move(link).value());
   *robot.health.add_colors() = color("pink", MapHealth::HEALTHY, 0.93f, 0.95f, 0.41f);

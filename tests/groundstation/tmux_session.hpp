@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <regex>
 #include <string>
 
 namespace autochroma::groundstation::testing {
@@ -73,6 +74,23 @@ class Tmux {
 
 inline bool has(const std::string& s, const std::string& what) {
   return s.find(what) != std::string::npos;
+}
+
+// Starts the ground station `binary` in a 100x30 pane, listening on a free
+// loopback UDP port, with `args` after the link. Returns the port it printed,
+// or "" when it printed none within 30 s; `screen` is the last screen.
+inline std::string startListeningGroundStation(Tmux& tmux, const std::string& binary,
+                                               const std::string& args, bool truecolor,
+                                               std::string& screen) {
+  const std::string command = std::string("env TERM=tmux-256color LANG=C.UTF-8 ") +
+                              (truecolor ? "COLORTERM=truecolor " : "") + binary +
+                              " udp-listen://127.0.0.1:0 " + args;
+  if (tmux.run("new-session -d -s gs -x 100 -y 30 '" + command + "'") != 0) return "";
+  screen = tmux.waitFor([](const std::string& s) { return has(s, "udp-listen://127.0.0.1:"); }, 30);
+  std::smatch port;
+  if (!std::regex_search(screen, port, std::regex("udp-listen://127\\.0\\.0\\.1:(\\d+)")))
+    return "";
+  return port[1].str();
 }
 
 }  // namespace autochroma::groundstation::testing

@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
-#include <regex>
 
 #include "child_process.hpp"
 #include "process_test_support.hpp"
@@ -22,21 +21,16 @@ TEST(Dashboard, ShowsStateAndColoursAndAPauseKeyIsAcknowledged) {
   if (!Tmux::available()) GTEST_SKIP() << "tmux is not installed";
   const std::string dir = tempDir("ui");
   Tmux tmux;
-  const std::string command = "env TERM=tmux-256color LANG=C.UTF-8 COLORTERM=truecolor " +
-                              std::string(AUTOCHROMA_GS_BINARY) +
-                              " udp-listen://127.0.0.1:0 --exit-after 180";
-  ASSERT_EQ(tmux.run("new-session -d -s gs -x 100 -y 30 '" + command + "'"), 0);
-  std::string screen =
-      tmux.waitFor([](const std::string& s) { return has(s, "udp-listen://127.0.0.1:"); }, 30);
-  std::smatch port;
-  ASSERT_TRUE(std::regex_search(screen, port, std::regex("udp-listen://127\\.0\\.0\\.1:(\\d+)")))
-      << screen;
+  std::string screen;
+  const std::string port =
+      startListeningGroundStation(tmux, AUTOCHROMA_GS_BINARY, "--exit-after 180", true, screen);
+  ASSERT_FALSE(port.empty()) << screen;
   EXPECT_TRUE(has(screen, "waiting for a vehicle")) << screen;
 
   // The lab world: long enough a run that it is still learning when the key comes.
   ChildProcess fw({AUTOCHROMA_BINARY, "run", "--world", AUTOCHROMA_WORLDS_DIR "/lab.textproto",
                    "--max-time", "60", "--skip-localization", "--out", dir + "/out", "--telemetry",
-                   "udp://127.0.0.1:" + port[1].str()},
+                   "udp://127.0.0.1:" + port},
                   dir + "/fw.err");
   screen = tmux.waitFor(
       [](const std::string& s) {

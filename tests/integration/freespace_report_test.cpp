@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/sim/freespace_automatic_tables.hpp"
+#include "freespace/colour_constancy.hpp"
 #include "freespace/model_selection.hpp"
 #include "support/two_region_views.hpp"
 
@@ -62,6 +63,27 @@ TEST(FreeSpaceReport, SaysWhatWasChosenAndHowItCrossValidated) {
   EXPECT_EQ(freeSpaceReportJson(run, options, false).find("\"selection\""), std::string::npos);
   EXPECT_EQ(freeSpaceReportMarkdown(run, options, false).find("cross-validation"),
             std::string::npos);
+}
+
+// A model with a colour constancy is named by its whole space: a report
+// that said "nrgb" for gray-world nRGB would send a user to the wrong flag.
+TEST(FreeSpaceReport, NamesTheConstancyWithTheSpace) {
+  FreeSpaceRunOptions options;
+  options.trainer.kind = freespace::ClassifierKind::kHistogram;
+  options.trainer.space = freespace::FeatureSpace::kNormalizedRgb;
+  options.trainer.constancy = freespace::ColourConstancy::kGrayWorld;
+  options.trainer.bins = 12;
+  options.trainer.theta = 0.01;
+  FreeSpaceRun run;
+  run.world = "synthetic";
+  run.train = views(4);
+  run.valid = testing::allValid();
+  ASSERT_TRUE(run.classifier.train(run.train, {}, run.valid, options.trainer).ok());
+
+  const std::string json = freeSpaceReportJson(run, options, false);
+  EXPECT_NE(json.find("\"space\":\"grayworld-nrgb\""), std::string::npos) << json;
+  const std::string md = freeSpaceReportMarkdown(run, options, false);
+  EXPECT_NE(md.find("Model: hist in grayworld-nrgb,"), std::string::npos) << md;
 }
 
 TEST(AutomaticTables, PutEachChoiceBesideTheBestWithTheGap) {

@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "app/memory_link.hpp"
 #include "hal/byte_link.hpp"
 #include "link/frame.hpp"
 #include "link/parser.hpp"
@@ -20,45 +21,14 @@
 
 namespace autochroma::telemetry::testing {
 
-// Two ends of an in-memory byte stream; each end reads what the other wrote.
-// `capacity` bounds the bytes in flight one way (0: unbounded), so a full
-// peer refuses writes like a full kernel buffer.
-class LoopbackPair {
+// The robot's end and the ground station's end of one in-memory link
+// (app::MemoryLinkPair); `capacity` bounds the bytes in flight one way, so a
+// full peer refuses writes like a full kernel buffer.
+class LoopbackPair : public app::MemoryLinkPair {
  public:
-  class End final : public hal::ByteLink {
-   public:
-    End(std::deque<uint8_t>& in, std::deque<uint8_t>& out, size_t capacity)
-        : in_(in), out_(out), capacity_(capacity) {}
-    size_t write(std::span<const uint8_t> bytes) override {
-      size_t n = bytes.size();
-      if (capacity_ > 0) n = std::min(n, capacity_ - std::min(capacity_, out_.size()));
-      out_.insert(out_.end(), bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
-      return n;
-    }
-    size_t read(std::span<uint8_t> buffer) override {
-      const size_t n = std::min(buffer.size(), in_.size());
-      std::copy_n(in_.begin(), n, buffer.begin());
-      in_.erase(in_.begin(), in_.begin() + static_cast<std::ptrdiff_t>(n));
-      return n;
-    }
-    bool isOpen() const override { return true; }
-
-   private:
-    std::deque<uint8_t>& in_;
-    std::deque<uint8_t>& out_;
-    size_t capacity_;
-  };
-
-  explicit LoopbackPair(size_t capacity = 0)
-      : robot_(b_to_a_, a_to_b_, capacity), station_(a_to_b_, b_to_a_, capacity) {}
-  End& robot() { return robot_; }
-  End& station() { return station_; }
-
- private:
-  std::deque<uint8_t> a_to_b_;
-  std::deque<uint8_t> b_to_a_;
-  End robot_;
-  End station_;
+  using app::MemoryLinkPair::MemoryLinkPair;
+  End& robot() { return a(); }
+  End& station() { return b(); }
 };
 
 // A write-only sink that keeps everything (for the scheduler tests).

@@ -19,7 +19,7 @@ add_library(autochroma_sim_freespace STATIC sim_freespace_run.cpp freespace_repo
 target_link_libraries(autochroma_sim_freespace
   PUBLIC autochroma_freespace_run autochroma_sim autochroma_world_file autochroma_image_io
          autochroma_run autochroma_hal_hil
-  PRIVATE OpenCV::imgproc autochroma_options)
+  PRIVATE OpenCV::imgproc autochroma_experiment_tables autochroma_options)
 
 add_library(autochroma_backends_sim STATIC sim_backends.cpp freespace_command.cpp
                                            hil_run_backend.cpp)

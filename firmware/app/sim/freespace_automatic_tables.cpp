@@ -5,28 +5,10 @@
 #include <cstdio>
 #include <map>
 
+#include "app/sim/experiment_tables.hpp"
+
 namespace autochroma::app {
 namespace {
-
-struct MeanSd {
-  double mean = 0.0;
-  double sd = 0.0;
-  size_t count = 0;
-};
-
-MeanSd meanSd(const std::vector<double>& v) {
-  MeanSd m;
-  m.count = v.size();
-  if (v.empty()) return m;
-  for (double x : v)
-    m.mean += x;
-  m.mean /= static_cast<double>(v.size());
-  double ss = 0.0;
-  for (double x : v)
-    ss += (x - m.mean) * (x - m.mean);
-  m.sd = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0;
-  return m;
-}
 
 std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
   char s[160];
@@ -112,7 +94,7 @@ AutomaticTables automaticTables(const std::vector<AutomaticRun>& runs,
         chosen.push_back(r.choices->per_setting[s]);
         f.push_back(r.choices->per_setting[s].f);
       }
-      const MeanSd a = meanSd(f);
+      const Stat a = stat(f);
       const OracleCell& o = oracle[m][s];
       const double gap = a.mean - o.mean;
       const std::string kind = freespace::name(settings[s].kind);
@@ -157,9 +139,9 @@ AutomaticTables automaticTables(const std::vector<AutomaticRun>& runs,
     size_t best = 0;
     for (size_t s = 1; s < settings.size(); ++s)
       if (oracle[m][s].mean > oracle[m][best].mean) best = s;
-    const MeanSd a = meanSd(f);
-    const MeanSd l = meanSd(lut);
-    const MeanSd c = meanSd(cpu);
+    const Stat a = stat(f);
+    const Stat l = stat(lut);
+    const Stat c = stat(cpu);
     const OracleCell& o = oracle[m][best];
     md += "| " + maze_names[m] + " | " + overallText(chosen) + " | " +
           fmt("%.3f ± %.3f | %.3f ± %.3f | ", a.mean, a.sd, l.mean, l.sd) +
@@ -190,8 +172,8 @@ AutomaticTables automaticTables(const std::vector<AutomaticRun>& runs,
           before.push_back(r.choices->before[i].f);
           after.push_back(r.choices->after[i].f);
         }
-        const MeanSd b = meanSd(before);
-        const MeanSd a = meanSd(after);
+        const Stat b = stat(before);
+        const Stat a = stat(after);
         md += fmt(" %.3f ± %.3f | %.3f ± %.3f |", b.mean, b.sd, a.mean, a.sd);
       }
       md += "\n";

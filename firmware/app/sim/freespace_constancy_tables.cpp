@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/sim/experiment_tables.hpp"
+
 namespace autochroma::app {
 namespace {
 
@@ -38,20 +40,6 @@ std::string oracleCell(const ConstancySummary& s, bool histogram) {
 
 }  // namespace
 
-MeanSd meanSd(const std::vector<double>& values) {
-  MeanSd m;
-  if (values.empty()) return m;
-  for (double v : values)
-    m.mean += v;
-  m.mean /= static_cast<double>(values.size());
-  if (values.size() < 2) return m;
-  double ss = 0;
-  for (double v : values)
-    ss += (v - m.mean) * (v - m.mean);
-  m.sd = std::sqrt(ss / static_cast<double>(values.size() - 1));
-  return m;
-}
-
 ConstancySummary summarise(const std::vector<const SettingResult*>& results) {
   ConstancySummary s;
   s.runs = static_cast<int>(results.size());
@@ -61,7 +49,7 @@ ConstancySummary summarise(const std::vector<const SettingResult*>& results) {
     laser.push_back(r->auto_f_laser);
     truth.push_back(r->auto_f_truth);
   }
-  const MeanSd l = meanSd(laser), t = meanSd(truth);
+  const Stat l = stat(laser), t = stat(truth);
   s.auto_laser = l.mean, s.auto_laser_sd = l.sd;
   s.auto_truth = t.mean, s.auto_truth_sd = t.sd;
   const SettingResult& first = *results.front();
@@ -72,11 +60,11 @@ ConstancySummary summarise(const std::vector<const SettingResult*>& results) {
         fl.push_back(r->f_laser[i][j]);
         ft.push_back(r->f_truth[i][j]);
       }
-      const MeanSd cell = meanSd(fl);
+      const Stat cell = stat(fl);
       if (cell.mean > s.oracle_laser) {  // the first (smallest n, Θ) on ties
         s.oracle_laser = cell.mean;
         s.oracle_laser_sd = cell.sd;
-        s.oracle_truth = meanSd(ft).mean;
+        s.oracle_truth = stat(ft).mean;
         s.oracle_n = first.ns[i];
         s.oracle_theta = first.thetas[j];
       }
@@ -171,7 +159,7 @@ ConstancyTables constancyTables(const std::vector<ConstancySetting>& settings,
       dl.push_back(t.changed.settings[s].auto_f_laser - t.changed.settings[base].auto_f_laser);
       dt.push_back(t.changed.settings[s].auto_f_truth - t.changed.settings[base].auto_f_truth);
     }
-    const MeanSd l = meanSd(dl), t = meanSd(dt);
+    const Stat l = stat(dl), t = stat(dt);
     md += "| " + std::string(freespace::name(settings[s].kind)) + " | " +
           freespace::spaceChoiceName(settings[s].choice) + " | " +
           fmt("%+.3f ± %.3f | ", l.mean, l.sd) + fmt("%+.3f ± %.3f | ", t.mean, t.sd) +
@@ -182,7 +170,7 @@ ConstancyTables constancyTables(const std::vector<ConstancySetting>& settings,
                             : "no") +
           " |\n";
   }
-  const MeanSd lc = meanSd(label_changed), ln = meanSd(label_control);
+  const Stat lc = stat(label_changed), ln = stat(label_control);
   md += "\nThe change splits the views as the world file says: " + std::to_string(train_same) +
         " of " + std::to_string(train_total) +
         " training views are bit for bit the control's (the same seed under the same light), " +

@@ -29,12 +29,6 @@ struct ConstancySummary {
 
 ConstancySummary summarise(const std::vector<const SettingResult*>& results);
 
-// Mean and sample sd of `values` (sd 0 for fewer than two).
-struct MeanSd {
-  double mean = 0.0, sd = 0.0;
-};
-MeanSd meanSd(const std::vector<double>& values);
-
 struct ConstancyTables {
   std::string md;
   std::string csv;

@@ -8,6 +8,7 @@
 
 #include "app/json_writer.hpp"
 #include "base/atomic_file.hpp"
+#include "freespace/colour_constancy.hpp"
 #include "freespace/model_selection.hpp"
 
 namespace autochroma::app {
@@ -134,7 +135,7 @@ std::string freeSpaceReportJson(const FreeSpaceRun& run, const FreeSpaceRunOptio
   j.endObject();
   j.key("model").beginObject();
   j.field("classifier", freespace::name(s.kind));
-  j.field("space", std::string(freespace::name(s.space)));
+  j.field("space", freespace::spaceChoiceName({s.constancy, s.space}));
   if (s.kind == freespace::ClassifierKind::kHistogram)
     j.field("bins_per_channel", s.bins);
   else
@@ -191,7 +192,7 @@ std::string freeSpaceReportMarkdown(const FreeSpaceRun& run, const FreeSpaceRunO
   md += line;
   std::snprintf(line, sizeof line,
                 "Model: %s in %s, %s %d, theta %.3g, %zu parameters, %zu training pixels%s.\n\n",
-                freespace::name(s.kind), std::string(freespace::name(s.space)).c_str(),
+                freespace::name(s.kind), freespace::spaceChoiceName({s.constancy, s.space}).c_str(),
                 s.kind == freespace::ClassifierKind::kHistogram ? "bins" : "components",
                 s.kind == freespace::ClassifierKind::kHistogram ? s.bins : c.components(),
                 c.theta(), c.parameterCount(), c.trainingPixels(),
