@@ -12,6 +12,9 @@ set(AUTOCHROMA_DEB_VERSION "${PROJECT_VERSION}-${AUTOCHROMA_DEB_RELEASE}")
 
 option(AUTOCHROMA_WERROR "Treat warnings as errors" ON)
 option(AUTOCHROMA_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The sanitizer build runs the unit tests only (make test-asan), so it need
+# not build the binaries that only integration tests use.
+option(AUTOCHROMA_BUILD_INTEGRATION_TESTS "Build the integration-only test binaries" ON)
 option(AUTOCHROMA_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(AUTOCHROMA_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 set(AUTOCHROMA_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")

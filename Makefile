@@ -66,6 +66,8 @@ experiments: build
 	build/release/firmware/app/autochroma-lab experiment camera-ablation --trials 3 --jobs $(JOBS) --out $(OUT)/experiments
 	build/release/firmware/app/autochroma-lab experiment generalisation --trials 3 --jobs $(JOBS) --out $(OUT)/experiments
 	build/release/firmware/app/autochroma-lab experiment illumination --trials 3 --jobs $(JOBS) --out $(OUT)/experiments
+	build/release/firmware/app/autochroma-lab experiment freespace-drive --trials 5 --jobs $(JOBS) --out $(OUT)/experiments
+	build/release/firmware/app/autochroma-lab experiment freespace-constancy --trials 10 --jobs $(JOBS) --out $(OUT)/experiments
 
 # Regenerates the state diagrams in docs/ from the machines themselves, and
 # the target graph in docs/architecture.md from `cmake --graphviz`.

@@ -7,7 +7,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "bench_support.hpp"
@@ -22,22 +21,10 @@ namespace {
 using freespace::testing::castScan;
 using freespace::testing::roomWithCorners;
 
-// A drive through the room: along y = 1, a turn on the spot, down x = -0.2.
-std::vector<hal::Pose2D> drive() {
-  std::vector<hal::Pose2D> path;
-  for (int i = 0; i <= 40; ++i)
-    path.push_back({-2.2 + 0.05 * i, 1.0, 0.0});
-  for (int i = 1; i <= 18; ++i)
-    path.push_back({-0.2, 1.0, -i * 5.0 * std::numbers::pi / 180});
-  for (int i = 1; i <= 30; ++i)
-    path.push_back({-0.2, 1.0 - 0.05 * i, -std::numbers::pi / 2});
-  return path;
-}
-
 // The points of 48 key scans along the drive, with 1 cm range noise.
 std::vector<freespace::ScanPoint> localMap() {
   const auto walls = roomWithCorners();
-  const std::vector<hal::Pose2D> path = drive();
+  const std::vector<hal::Pose2D> path = freespace::testing::driveThroughRoom();
   std::vector<hal::Pose2D> keys;
   for (size_t i = 0; i < path.size() && keys.size() < 48; i += 2)
     keys.push_back(path[i]);
@@ -78,7 +65,7 @@ BENCHMARK(BM_LikelihoodFieldBuild)->Unit(benchmark::kMillisecond);
 // long: the mean cost of one correct().
 void BM_LocalScanMapCorrect(benchmark::State& state) {
   const auto walls = roomWithCorners();
-  const std::vector<hal::Pose2D> path = drive();
+  const std::vector<hal::Pose2D> path = freespace::testing::driveThroughRoom();
   std::vector<hal::RangeScan> scans;
   for (size_t i = 0; i < path.size(); ++i)
     scans.push_back(castScan(walls, path[i], 0.01, i + 1));

@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 find_package(OpenCVModules REQUIRED COMPONENTS core imgcodecs)
 include(GoogleTest)
+include(${PROJECT_SOURCE_DIR}/cmake/precompiled_headers.cmake)
 
 # The ARM subset (docs/cross.md), declared here and nowhere else: the test
 # binaries that run under qemu in CI (`make test-cross`). Their tests carry
@@ -48,6 +49,7 @@ function(autochroma_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest GTest::gtest_main
                         autochroma_options)
+  autochroma_use_test_pch(${name})
   if(AUTOCHROMA_TEST_PER_BINARY)
     add_test(NAME ${name} COMMAND ${name})
   else()
@@ -242,7 +244,9 @@ add_subdirectory(sim)
 add_subdirectory(integration)
 add_subdirectory(state)
 add_subdirectory(link)
-add_subdirectory(packaging)
+if(AUTOCHROMA_BUILD_INTEGRATION_TESTS)
+  add_subdirectory(packaging)
+endif()
 add_subdirectory(hal_linux)
 add_subdirectory(emulators)
 add_subdirectory(calibration)

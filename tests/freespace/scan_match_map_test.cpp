@@ -26,15 +26,7 @@ hal::Odometry stepBetween(const hal::Pose2D& a, const hal::Pose2D& b) {
 
 TEST(LocalScanMap, CorrectsBiasedOdometryAlongADrive) {
   const auto walls = roomWithCorners();
-  // Along y = 1 past the inner wall's end, a right turn on the spot, and
-  // down along x = -0.2.
-  std::vector<hal::Pose2D> path;
-  for (int i = 0; i <= 40; ++i)
-    path.push_back({-2.2 + 0.05 * i, 1.0, 0.0});
-  for (int i = 1; i <= 18; ++i)
-    path.push_back({-0.2, 1.0, -i * 5.0 * std::numbers::pi / 180});
-  for (int i = 1; i <= 30; ++i)
-    path.push_back({-0.2, 1.0 - 0.05 * i, -std::numbers::pi / 2});
+  const std::vector<hal::Pose2D> path = testing::driveThroughRoom();
 
   LocalScanMap map;
   hal::Pose2D estimate = path.front(), dead_reckoning = path.front();

@@ -97,4 +97,17 @@ inline std::vector<ScanPoint> mapFromPoses(const std::vector<Segment>& walls,
   return out;
 }
 
+// A drive through roomWithCorners(): along y = 1 past the inner wall's end in
+// 5 cm steps, a right turn on the spot in 5° steps, down along x = -0.2.
+inline std::vector<hal::Pose2D> driveThroughRoom() {
+  std::vector<hal::Pose2D> path;
+  for (int i = 0; i <= 40; ++i)
+    path.push_back({-2.2 + 0.05 * i, 1.0, 0.0});
+  for (int i = 1; i <= 18; ++i)
+    path.push_back({-0.2, 1.0, -i * 5.0 * std::numbers::pi / 180});
+  for (int i = 1; i <= 30; ++i)
+    path.push_back({-0.2, 1.0 - 0.05 * i, -std::numbers::pi / 2});
+  return path;
+}
+
 }  // namespace autochroma::freespace::testing

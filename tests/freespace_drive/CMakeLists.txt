@@ -8,6 +8,7 @@ autochroma_test(freespace_drive_tests
        autochroma_world_file)
 
 add_executable(freespace_drive_process_tests two_robots_test.cpp)
+autochroma_use_test_pch(freespace_drive_process_tests)
 target_include_directories(freespace_drive_process_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(freespace_drive_process_tests PRIVATE autochroma_link GTest::gtest
                       GTest::gtest_main autochroma_options)

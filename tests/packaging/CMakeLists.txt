@@ -10,6 +10,7 @@ set_tests_properties(packages_built PROPERTIES FIXTURES_SETUP debs LABELS integr
                      TIMEOUT 300)
 
 add_executable(packaging_tests packaging_test.cpp)
+autochroma_use_test_pch(packaging_tests)
 target_include_directories(packaging_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(packaging_tests PRIVATE GTest::gtest GTest::gtest_main autochroma_options)
 target_compile_definitions(packaging_tests PRIVATE

@@ -9,6 +9,7 @@ add_executable(perception_tests
   candidate_search_test.cpp neighbour_anchor_test.cpp valid_check_test.cpp
   refinement_targets_test.cpp relocalisation_test.cpp candidate_tracker_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp)
+autochroma_use_test_pch(perception_tests)
 target_include_directories(perception_tests
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(perception_tests PRIVATE autochroma_perception autochroma_candidate_tracking
@@ -22,6 +23,7 @@ gtest_discover_tests(perception_tests TEST_PREFIX "perception."
 # corridor 1, against the renderer's ground truth; and the monitor on it with
 # the lab's ground-truth map (app/sim/evaluation.hpp, hence autochroma_sim_run).
 add_executable(expected_pixels_tests expected_pixels_test.cpp map_health_render_test.cpp)
+autochroma_use_test_pch(expected_pixels_tests)
 target_include_directories(expected_pixels_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(expected_pixels_tests PRIVATE autochroma_candidate_tracking autochroma_sim
                       autochroma_world_file autochroma_vision autochroma_learning
