@@ -27,18 +27,30 @@ std::vector<freespace::LabelledView> views(int count) {
   return out;
 }
 
-TEST(FreeSpaceReport, SaysWhatWasChosenAndHowItCrossValidated) {
+// A histogram in `space`; each test sets what else it needs.
+FreeSpaceRunOptions histogramIn(freespace::FeatureSpace space) {
   FreeSpaceRunOptions options;
   options.trainer.kind = freespace::ClassifierKind::kHistogram;
-  options.trainer.space = freespace::FeatureSpace::kRgb;
+  options.trainer.space = space;
+  return options;
+}
+
+// `count` synthetic training views, every pixel valid.
+FreeSpaceRun syntheticRun(int count) {
+  FreeSpaceRun run;
+  run.world = "synthetic";
+  run.train = views(count);
+  run.valid = testing::allValid();
+  return run;
+}
+
+TEST(FreeSpaceReport, SaysWhatWasChosenAndHowItCrossValidated) {
+  FreeSpaceRunOptions options = histogramIn(freespace::FeatureSpace::kRgb);
   options.trainer.bins = 0;  // chosen, with Θ; the classifier and space given
   options.trainer.theta = 0.0;
   options.trainer.folds = 3;
   options.trainer.max_samples = 4000;
-  FreeSpaceRun run;
-  run.world = "synthetic";
-  run.train = views(6);
-  run.valid = testing::allValid();
+  FreeSpaceRun run = syntheticRun(6);
   ASSERT_TRUE(run.classifier.train(run.train, {}, run.valid, options.trainer).ok());
   ASSERT_NE(run.classifier.selection(), nullptr);
   const int bins = run.classifier.settings().bins;
@@ -68,16 +80,11 @@ TEST(FreeSpaceReport, SaysWhatWasChosenAndHowItCrossValidated) {
 // A model with a colour constancy is named by its whole space: a report
 // that said "nrgb" for gray-world nRGB would send a user to the wrong flag.
 TEST(FreeSpaceReport, NamesTheConstancyWithTheSpace) {
-  FreeSpaceRunOptions options;
-  options.trainer.kind = freespace::ClassifierKind::kHistogram;
-  options.trainer.space = freespace::FeatureSpace::kNormalizedRgb;
+  FreeSpaceRunOptions options = histogramIn(freespace::FeatureSpace::kNormalizedRgb);
   options.trainer.constancy = freespace::ColourConstancy::kGrayWorld;
   options.trainer.bins = 12;
   options.trainer.theta = 0.01;
-  FreeSpaceRun run;
-  run.world = "synthetic";
-  run.train = views(4);
-  run.valid = testing::allValid();
+  FreeSpaceRun run = syntheticRun(4);
   ASSERT_TRUE(run.classifier.train(run.train, {}, run.valid, options.trainer).ok());
 
   const std::string json = freeSpaceReportJson(run, options, false);
