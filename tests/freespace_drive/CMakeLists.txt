@@ -3,9 +3,9 @@
 # signed model protocol; and two real processes on 127.0.0.1: the laser robot
 # learns and serves the model, the camera-only robot receives it and drives.
 autochroma_test(freespace_drive_tests
-  SOURCES planner_test.cpp route_and_bumps_test.cpp model_link_test.cpp
+  SOURCES planner_test.cpp route_and_bumps_test.cpp model_link_test.cpp drive_report_test.cpp
   LIBS autochroma_freespace_drive autochroma_freespace_drive_run autochroma_sim
-       autochroma_world_file)
+       autochroma_world_file autochroma_sim_freespace_drive)
 
 add_executable(freespace_drive_process_tests two_robots_test.cpp)
 autochroma_use_test_pch(freespace_drive_process_tests)

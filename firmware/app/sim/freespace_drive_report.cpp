@@ -159,7 +159,8 @@ DriveTables driveTables(const std::vector<DriveSummary>& summaries,
   }
   md += "\n" + notes;
   out.trials_csv =
-      "world,robot,seed,route,waypoints,reached,reached_blocked,given_up,completed,collisions,"
+      "world,robot,seed,route,waypoints,reached,reached_blocked,visited,given_up,completed,"
+      "collisions,"
       "contact_s,"
       "min_clearance_m,median_clearance_m,time_s,travelled_m,wall_s,views_fused,cycles_turning\n";
   for (const DriveTrial& t : trials) {
