@@ -23,15 +23,16 @@ endif()
 
 # Test target `name` reuses the tests' precompiled header. The headers'
 # directories come too, for a compiler that finds the header stale and reads
-# its text instead. GCC 12 reports its -Warray-bounds false positives of
-# libstdc++'s inlined string code (as PR 105329 for -Wrestrict) when the
-# header comes precompiled, where it keeps them quiet in a system header
-# read as text; the test sources go without that warning, and ASan checks
-# their bounds at run time.
+# its text instead. GCC 12 reports its -Warray-bounds and
+# -Wstringop-overread false positives of libstdc++'s inlined string code (as
+# PR 105329 for -Wrestrict) when the header comes precompiled, where it keeps
+# them quiet in a system header read as text; the test sources go without
+# those two warnings, and ASan checks their bounds at run time.
 function(autochroma_use_test_pch name)
   if(TARGET autochroma_pch_tests)
     target_precompile_headers(${name} REUSE_FROM autochroma_pch_tests)
-    target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+    target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>
+                           $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overread>)
     foreach(lib GTest::gmock OpenCV::core)
       target_include_directories(${name} SYSTEM PRIVATE
                                  $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
