@@ -1,7 +1,6 @@
 #include "app/sim/freespace_automatic_tables.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <map>
 

@@ -1,7 +1,6 @@
 #include "app/sim/freespace_constancy_tables.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 #include "app/sim/experiment_tables.hpp"
