@@ -11,7 +11,8 @@ add_library(autochroma_link STATIC
   sha256.cpp
   signing.cpp
   tunnel_chunks.cpp
-  tlog.cpp)
+  tlog.cpp
+  router.cpp)
 # Users write #include "link/frame.hpp".
 target_include_directories(autochroma_link PUBLIC ${PROJECT_SOURCE_DIR}/proto)
 # base/expected.hpp appears in our public headers.

@@ -4,7 +4,9 @@
 //  - a decoded message encodes to the same bytes after a second decode,
 //  - any chunking gives the same frames as one feed of the whole input,
 //  - every byte is accounted for, and the pending partial frame stays bounded,
-//  - with a Verifier, every signed frame that comes out is authenticated.
+//  - with a Verifier, every signed frame that comes out is authenticated,
+//  - a Router never sends a frame back where it came from, nor to an
+//    endpoint it does not have, and a repeat of a frame goes nowhere.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -18,6 +20,7 @@
 #include "link/frame.hpp"
 #include "link/messages.hpp"
 #include "link/parser.hpp"
+#include "link/router.hpp"
 #include "link/signing.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
@@ -117,8 +120,28 @@ std::vector<std::vector<uint8_t>> parseChunked(std::span<const uint8_t> input, u
   return frames;
 }
 
+void checkRouting(const std::vector<std::vector<uint8_t>>& frames) {
+  constexpr EndpointId kEndpoints = 3;
+  Router router;
+  for (EndpointId id = 0; id < kEndpoints; ++id)
+    router.addEndpoint(id);
+  int64_t now_us = 0;
+  for (const std::vector<uint8_t>& bytes : frames) {
+    const FrameView frame(bytes);
+    const EndpointId from = frame.seq() % kEndpoints;
+    now_us += 1000;
+    const Router::Decision d = router.route(frame, from, now_us);
+    if (!std::is_sorted(d.forward_to.begin(), d.forward_to.end())) fail("route not sorted");
+    for (EndpointId to : d.forward_to)
+      if (to == from || to >= kEndpoints) fail("routed back or to no endpoint");
+    const Router::Decision again = router.route(frame, (from + 1) % kEndpoints, now_us);
+    if (!again.forward_to.empty() || again.deliver_locally) fail("a repeat was routed");
+  }
+}
+
 void check(std::span<const uint8_t> input) {
   const auto whole = parseChunked(input, 0, nullptr);
+  checkRouting(whole);
   const uint64_t seed = 1 + autochroma::base::crc32(input);
   if (parseChunked(input, seed, nullptr) != whole) fail("chunking changed the frames");
   SecretKey key{};

@@ -11,4 +11,5 @@ autochroma_test(link_tests
     tunnel_chunks_test.cpp
     status_text_chunks_test.cpp
     tlog_test.cpp
+    router_test.cpp
   LIBS autochroma_link OpenSSL::Crypto)
