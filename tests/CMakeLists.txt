@@ -258,6 +258,10 @@ add_subdirectory(freespace_drive)
 add_subdirectory(record)
 add_subdirectory(flash)
 add_subdirectory(portability)
+# node-mavlink against our MAVLink (issue 29): integration only, host only.
+if(AUTOCHROMA_BUILD_INTEGRATION_TESTS AND NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(interop)
+endif()
 
 # Dependencies point one way (app -> statemachine -> firmware -> hal/proto ->
 # base) and includes match links: read off a fresh configure's
