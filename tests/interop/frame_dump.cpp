@@ -114,7 +114,10 @@ std::string fieldsOf(const FrameView& frame) {
     case StatusText::kId: {
       StatusText m;
       decode(frame.payload(), m);
-      f.num("severity", m.severity).str("text", m.text).num("id", m.id).num("chunk_seq", m.chunk_seq);
+      f.num("severity", m.severity)
+          .str("text", m.text)
+          .num("id", m.id)
+          .num("chunk_seq", m.chunk_seq);
       break;
     }
     case ParamRequestRead::kId: {
@@ -288,7 +291,8 @@ int main(int argc, char** argv) {
   }
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
-  if (failed) return fail(path + ": read error at byte offset " + std::to_string(parser.stats().bytes_in));
+  if (failed)
+    return fail(path + ": read error at byte offset " + std::to_string(parser.stats().bytes_in));
   std::printf("%s\n", summaryLine(parser.stats(), frames, 0).c_str());
   return 0;
 }

@@ -60,7 +60,13 @@ class GroundStation {
     this.seq = 0;
     this.lastSignMs = 0;
     this.waiters = [];
-    this.decoder = new frames.LiveDecoder(key, (packet, rec) => this.onRecord(rec));
+    this.tlog = [];  // the frames node-mavlink found, as .tlog records (receive time)
+    this.decoder = new frames.LiveDecoder(key, (packet, rec) => {
+      const stamp = Buffer.alloc(8);
+      stamp.writeBigUInt64BE(BigInt(Date.now()) * 1000n, 0);
+      this.tlog.push(stamp, packet.buffer);
+      this.onRecord(rec);
+    });
     socket.on('message', (msg, rinfo) => {
       if (this.peer === null) this.peer = rinfo;
       this.rx.push(Buffer.from(msg));
@@ -282,6 +288,7 @@ async function compareCapture(label, bytes, nodeRecords, args, keyFile, work) {
   fs.writeFileSync(file, bytes);
   const dump = await runOk(`dump-${label}`, args.dump, ['--key-file', keyFile, file], work, 60000);
   const ours = frames.parseDump(dump.stdout, `interop_frame_dump ${file}`);
+  frames.checkTheCheckBites(ours.records);
   const diffs = frames.compareRecords(ours.records, nodeRecords);
   const signed = nodeRecords.filter((r) => r.signed);
   const result = {
@@ -357,8 +364,34 @@ async function main() {
   const rx = await compareCapture('received', Buffer.concat(gs.rx), gs.decoder.records, args, keyFile, work);
   const tx = await compareCapture('sent', Buffer.concat(gs.tx), await decodeOwn(gs.tx, key), args, keyFile, work);
 
+  // The same frames as a .tlog with signed frames in it, read by both tlog
+  // readers (the run's own .tlog has none: it signs only what answers a
+  // ground station).
+  const tlogFile = path.join(work, 'received.tlog');
+  fs.writeFileSync(tlogFile, Buffer.concat(gs.tlog));
+  const tlogDump = await runOk('dump-tlog', args.dump, ['--key-file', keyFile, tlogFile], work, 60000);
+  const tlogOurs = frames.parseDump(tlogDump.stdout, `interop_frame_dump ${tlogFile}`);
+  const tlogTheirs = await frames.decodeTlog(fs.readFileSync(tlogFile), key);
+  const tlog = {
+    label: 'received.tlog',
+    ours: tlogOurs.records.length,
+    theirs: tlogTheirs.records.length,
+    signed: tlogTheirs.records.filter((r) => r.signed).length,
+    nodeBadSignatures: tlogTheirs.records.filter((r) => r.signed && !r.sig_ok).length,
+    oursUnverified: tlogOurs.records.filter((r) => r.signed && !r.sig_ok).length,
+    diffs: frames.compareRecords(tlogOurs.records, tlogTheirs.records),
+    summary: tlogOurs.summary,
+  };
+  tlog.disagreements = frames.disagreements(tlog.diffs);
+  console.log(`${tlog.label}: frames ours ${tlog.ours}, node-mavlink ${tlog.theirs}, signed ` +
+              `${tlog.signed}, disagreements ${tlog.disagreements}`);
+
   const problems = [];
-  for (const r of [rx, tx]) {
+  if (tlogTheirs.stats.crc_errors > 0 || tlogTheirs.stats.unknown > 0) {
+    problems.push(`node-mavlink tlog: ${JSON.stringify(tlogTheirs.stats)}`);
+  }
+  if (tlog.ours !== rx.ours) problems.push(`received.tlog holds ${tlog.ours} frames, the stream ${rx.ours}`);
+  for (const r of [rx, tx, tlog]) {
     if (r.ours === 0) problems.push(`${r.label}: our parser found no frame`);
     if (r.ours !== r.theirs) problems.push(`${r.label}: frame counts differ`);
     if (r.disagreements > 0) problems.push(`${r.label}: ${r.disagreements} frame(s) disagree:\n${frames.describeDiffs(r.diffs)}`);

@@ -38,6 +38,7 @@ async function main() {
   const ours = frames.parseDump(dump.stdout, 'interop_frame_dump');
   const theirs = await frames.decodeTlog(fs.readFileSync(tlog), key);
 
+  frames.checkTheCheckBites(ours.records);
   const diffs = frames.compareRecords(ours.records, theirs.records);
   const bad = frames.disagreements(diffs);
   const signed = theirs.records.filter((r) => r.signed);

@@ -11,15 +11,24 @@ const path = require('path');
 // node-mavlink is a test dependency that scripts/setup-deps installs
 // (npm ci in tests/interop). Without it the test fails, loudly.
 function loadNodeMavlink() {
+  const dir = path.resolve(__dirname, '..');
+  const install = `install it with scripts/setup-deps, or: npm ci --prefix ${dir}`;
+  let lib;
+  let installed;
   try {
-    return require('node-mavlink');
+    lib = require('node-mavlink');
+    installed = require('node-mavlink/package.json').version;
   } catch (e) {
-    const dir = path.resolve(__dirname, '..');
-    console.error(
-      `interop: cannot load node-mavlink (${e.code || e.message}) from ${dir}/node_modules.\n` +
-        `interop: install it with scripts/setup-deps, or: npm ci --prefix ${dir}`);
+    console.error(`interop: cannot load node-mavlink (${e.code || e.message}) from ` +
+                  `${dir}/node_modules.\ninterop: ${install}`);
     process.exit(2);
   }
+  const pinned = require('../package-lock.json').packages['node_modules/node-mavlink'].version;
+  if (installed !== pinned) {
+    console.error(`interop: node-mavlink ${installed} is installed, the lockfile pins ${pinned}; ${install}`);
+    process.exit(2);
+  }
+  return lib;
 }
 
 const mav = loadNodeMavlink();
@@ -199,6 +208,21 @@ function describeDiffs(diffs, limit = 10) {
     .join('\n');
 }
 
+// The comparison must bite: one field changed in a copy of `ours` is one
+// disagreement, and a frame left out is a difference too. Throws if not.
+function checkTheCheckBites(ours) {
+  if (ours.length < 2) return;
+  const copy = JSON.parse(JSON.stringify(ours));
+  const i = Math.floor(copy.length / 2);
+  copy[i].crc ^= 1;
+  if (disagreements(compareRecords(ours, copy)) !== 1) {
+    throw new Error('the comparison missed a changed CRC');
+  }
+  if (compareRecords(ours, ours.slice(1)).length === 0) {
+    throw new Error('the comparison missed a missing frame');
+  }
+}
+
 function countBy(records, key) {
   const out = {};
   for (const r of records) out[r[key]] = (out[r[key]] || 0) + 1;
@@ -216,5 +240,6 @@ module.exports = {
   compareRecords,
   disagreements,
   describeDiffs,
+  checkTheCheckBites,
   countBy,
 };
