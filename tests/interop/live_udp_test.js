@@ -178,26 +178,25 @@ const isValue = (id, bits) => (r) =>
 const isAck = (cmd) => (r) => r.name === 'COMMAND_ACK' && r.fields.command === cmd;
 const isHeartbeat = (pred) => (r) => r.name === 'HEARTBEAT' && r.sysid !== GCS_SYSID && pred(r.fields);
 
-async function conversation(gs, work, out) {
+async function conversation(gs, out) {
   const first = await gs.expect('a HEARTBEAT from the firmware', isHeartbeat(() => true), 60000);
   const target = { sysid: first.sysid, compid: first.compid };
   const steps = [];
   const step = (text) => { steps.push(text); console.log(`ok: ${text}`); };
 
   gs.send(heartbeat());
-  const firstValue = gs.expect('PARAM_VALUE after PARAM_REQUEST_LIST', (r) => r.name === 'PARAM_VALUE');
+  // One collector from before the request: several PARAM_VALUEs may arrive
+  // in one datagram, handed over in one go.
+  const seen = new Map();
+  let count = 0;
+  const all = gs.expect('every PARAM_VALUE after PARAM_REQUEST_LIST', (r) => {
+    if (r.name !== 'PARAM_VALUE') return false;
+    count = r.fields.param_count;
+    seen.set(r.fields.param_index, r.fields);
+    return count > 0 && seen.size >= count;
+  });
   gs.send(addressed(new mav.common.ParamRequestList(), target));
-  const v0 = (await firstValue).fields;
-  const count = v0.param_count;
-  if (!(count > 0)) throw new Error(`PARAM_VALUE says param_count ${count}`);
-  const seen = new Map([[v0.param_index, v0]]);
-  if (seen.size < count) {
-    await gs.expect(`all ${count} PARAM_VALUEs`, (r) => {
-      if (r.name !== 'PARAM_VALUE') return false;
-      seen.set(r.fields.param_index, r.fields);
-      return seen.size >= count;
-    });
-  }
+  await all;
   const byName = new Map([...seen.values()].map((v) => [v.param_id, v]));
   for (const name of ['PLAN_W_DIST', 'FIT_TRIALS']) {
     if (!byName.has(name)) throw new Error(`no ${name} among the ${count} parameters`);
@@ -345,7 +344,7 @@ async function main() {
   const started = Date.now();
   let steps;
   try {
-    steps = await conversation(gs, work, out);
+    steps = await conversation(gs, out);
   } catch (e) {
     fw.kill();
     await fw.exited;
