@@ -9,6 +9,9 @@ add_library(autochroma_vision
   regions.cpp
   lens_rectifier.cpp
   visualize.cpp
+  picture_text.cpp
+  picture_labels.cpp
+  color_map_picture.cpp
   label_classes.cpp
   label_scoring.cpp)
 target_include_directories(autochroma_vision PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
