@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 
 #include "groundstation/param_client.hpp"
+#include "vision/color_map_picture.hpp"
 #include "vision/image_io.hpp"
+#include "vision/picture_labels.hpp"
 #include "vision/wire/model_messages.hpp"
 #include "wire/image_messages.hpp"
 
@@ -127,28 +130,161 @@ std::optional<bool> mapMatchesRobot(const VehicleState& state, const vision::Col
   return vision::colorMapDigest(map, 0).crc32() == state.digest->crc32();
 }
 
+namespace {
+
+std::string vehicleName(const VehicleState& state) {
+  return state.sysid ? "vehicle " + std::to_string(*state.sysid) : std::string("vehicle ?");
+}
+
+std::string stateName(const VehicleState& state) {
+  if (!state.state_path.empty()) return state.state_path;
+  return "state " + std::to_string(state.state_id);
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// The factor that makes `width` at least `target` wide, in whole pixels.
+int enlargement(int width, int target) {
+  return width <= 0 ? 1 : std::max(1, (target + width - 1) / width);
+}
+
+// Evenly spaced round values (1, 2 or 5 times a power of ten) over [lo, hi].
+std::vector<double> roundTicks(double lo, double hi, int* decimals) {
+  const double span = hi - lo;
+  *decimals = 0;
+  if (!(span > 0.0)) return {lo};
+  const double raw = span / 5.0;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = power;
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    step = m * power;
+    if (step >= raw) break;
+  }
+  *decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  std::vector<double> ticks;
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * span; v += step)
+    ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+  return ticks;
+}
+
+}  // namespace
+
+std::string utcStamp(std::chrono::system_clock::time_point t) {
+  const std::time_t s = std::chrono::system_clock::to_time_t(t);
+  std::tm tm{};
+  gmtime_r(&s, &tm);
+  char buf[40];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", &tm);
+  return buf;
+}
+
+std::optional<vision::RgbImage> thumbnailPicture(const VehicleState& state,
+                                                 const std::string& exported_at) {
+  const std::optional<vision::RgbImage> raw = thumbnailImage(state);
+  if (!raw) return std::nullopt;
+  const int factor = enlargement(raw->width, kThumbnailExportWidth);
+  vision::PictureLabels labels;
+  labels.title = vehicleName(state) + ": " + stateName(state);
+  const std::vector<std::string> names = colorNames(state);
+  for (size_t c = 0; c < names.size(); ++c) {
+    const auto label = static_cast<vision::Label>(c);
+    labels.legend.push_back({vision::displayColor(names[c], label),
+                             names[c].empty() ? "colour " + std::to_string(c) : names[c]});
+  }
+  labels.legend.push_back({vision::kUnlabeledDisplay, "unlabelled"});
+  std::string what = "segmented camera frame, " + std::to_string(raw->width) + " x " +
+                     std::to_string(raw->height) + " px shown x" + std::to_string(factor);
+  labels.notes.push_back(what);
+  if (state.thumbnail_time_us)
+    labels.notes.push_back("robot time " + fixed(*state.thumbnail_time_us / 1e6, 1) + " s");
+  labels.notes.push_back("exported " + exported_at);
+  return vision::labelPicture(vision::scaleUp(*raw, factor), labels).image;
+}
+
+std::optional<vision::RgbImage> freeSpacePicture(const VehicleState& state,
+                                                 const std::string& exported_at) {
+  const std::optional<vision::RgbImage> raw = freeSpaceImage(state);
+  if (!raw) return std::nullopt;
+  const telemetry::FreeSpaceMap& m = *state.free_space;
+  const int factor = enlargement(raw->width, kFreeSpaceExportWidth);
+  const bool odometry = m.frame() == telemetry::FreeSpaceMap::ODOMETRY;
+  vision::PictureLabels labels;
+  labels.title = vehicleName(state) + " free space: " +
+                 (odometry ? "fused map, " + std::to_string(m.views_fused()) + " views"
+                           : std::string("one classified view"));
+  const double x0 = m.origin_x_m();
+  const double y0 = m.origin_y_m();
+  const double x1 = x0 + m.width() * static_cast<double>(m.resolution_m());
+  const double y1 = y0 + m.height() * static_cast<double>(m.resolution_m());
+  int dx = 0;
+  int dy = 0;
+  const std::vector<double> xt = roundTicks(x0, x1, &dx);
+  const std::vector<double> yt = roundTicks(y0, y1, &dy);
+  const std::string frame = odometry ? " (m, odometry)" : " (m)";
+  labels.x_axis = vision::PictureAxis{"x" + frame, x0, x1, xt, dx};
+  labels.y_axis = vision::PictureAxis{"y" + frame, y0, y1, yt, dy};
+  uint8_t px[3];
+  const auto swatch = [&](float free, float occupied) {
+    paintCell(free, occupied, px);
+    return vision::Color3{{px[0], px[1], px[2]}};
+  };
+  const float none = std::nanf("");
+  labels.legend = {{swatch(1.0f, 0.0f), "free"},
+                   {swatch(0.0f, 1.0f), "obstacle"},
+                   {swatch(0.5f, 0.5f), "uncertain"},
+                   {swatch(none, none), "unknown"}};
+  if (odometry) labels.legend.push_back({vision::Color3{{255, 220, 0}}, "robot"});
+  labels.notes.push_back("cell " + fixed(m.resolution_m(), 2) + " m, " + std::to_string(m.width()) +
+                         " x " + std::to_string(m.height()) + " cells");
+  labels.notes.push_back("exported " + exported_at);
+  return vision::labelPicture(vision::scaleUp(*raw, factor), labels).image;
+}
+
+std::optional<vision::RgbImage> colorMapPicture(const VehicleState& state,
+                                                const std::string& exported_at) {
+  const std::optional<vision::ColorMap> map = rebuildColorMap(state);
+  if (!map) return std::nullopt;
+  vision::ColorMapPictureOptions options;
+  options.title = vehicleName(state) + " colour map";
+  const std::optional<bool> same = mapMatchesRobot(state, *map);
+  options.notes.push_back(std::string("rebuilt from the streamed models; ") +
+                          (!same   ? "no digest from the robot yet"
+                           : *same ? "its digest equals the robot's"
+                                   : "its digest DIFFERS from the robot's"));
+  options.notes.push_back("state " + stateName(state) + "; exported " + exported_at);
+  return vision::colorMapPicture(*map, options);
+}
+
 base::Expected<std::vector<std::string>> exportPictures(const VehicleState& state,
                                                         const std::string& dir) {
+  return exportPictures(state, dir, utcStamp(std::chrono::system_clock::now()));
+}
+
+base::Expected<std::vector<std::string>> exportPictures(const VehicleState& state,
+                                                        const std::string& dir,
+                                                        const std::string& exported_at) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return base::Error{"--export: " + dir + ": " + ec.message()};
   std::vector<std::string> written;
-  auto write = [&](const vision::RgbImage& image, const std::string& name) -> base::Status {
+  auto write = [&](const std::optional<vision::RgbImage>& image,
+                   const std::string& name) -> base::Status {
+    if (!image) return base::Ok{};
     const std::string path = dir + "/" + name;
-    if (auto ok = vision::writePng(image, path); !ok) return ok;
+    if (auto ok = vision::writePng(*image, path); !ok) return ok;
     written.push_back(path);
     return base::Ok{};
   };
-  if (auto image = thumbnailImage(state)) {
-    if (auto ok = write(*image, "thumbnail.png"); !ok) return base::Error{ok.error()};
-  }
-  if (auto map = rebuildColorMap(state)) {
-    if (auto ok = write(vision::colorMapSlices(*map), "colormap-slices.png"); !ok)
-      return base::Error{ok.error()};
-  }
-  if (auto image = freeSpaceImage(state)) {
-    if (auto ok = write(*image, "freespace.png"); !ok) return base::Error{ok.error()};
-  }
+  if (auto ok = write(thumbnailPicture(state, exported_at), "thumbnail.png"); !ok)
+    return base::Error{ok.error()};
+  if (auto ok = write(colorMapPicture(state, exported_at), "colormap-slices.png"); !ok)
+    return base::Error{ok.error()};
+  if (auto ok = write(freeSpacePicture(state, exported_at), "freespace.png"); !ok)
+    return base::Error{ok.error()};
   return written;
 }
 

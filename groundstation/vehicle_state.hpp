@@ -87,6 +87,9 @@ struct VehicleState {
   std::optional<telemetry::Pose> pose;
   std::optional<telemetry::ColorMapDigest> digest;
   std::optional<vision::LabelImage> thumbnail;
+  // The robot's clock (Envelope.time_us) when the thumbnail was made, for
+  // the exported picture's title; unset until the decoder keeps it.
+  std::optional<int64_t> thumbnail_time_us;
   std::optional<telemetry::FreeSpaceMap> free_space;
   std::optional<models::FreeSpaceModel> free_space_model;
   // The robot's map-health monitor after learning (issue 27): the last one.

@@ -126,6 +126,8 @@ autochroma_test(vision_tests
     vision/segmentation_test.cpp
     vision/regions_test.cpp
     vision/visualize_test.cpp
+    vision/picture_labels_test.cpp
+    vision/color_map_picture_test.cpp
     vision/image_io_test.cpp
     vision/lens_rectifier_test.cpp
     vision/png_encoder_test.cpp

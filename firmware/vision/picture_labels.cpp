@@ -133,6 +133,8 @@ LabelledPicture labelPicture(const RgbImage& data, const PictureLabels& labels) 
   out.text_scale = s;
   out.data_x = left;
   out.data_y = data_y;
+  out.title_x = margin;
+  out.title_y = title_y;
   RgbImage& page = out.image;
   page = RgbImage(width, height);
   std::fill(page.rgb.begin(), page.rgb.end(), 255);

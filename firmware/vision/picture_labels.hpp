@@ -42,6 +42,8 @@ struct LabelledPicture {
   RgbImage image;
   int data_x = 0;  // where the data's top-left pixel went
   int data_y = 0;
+  int title_x = 0;  // the first title line's top-left corner
+  int title_y = 0;
   int text_scale = 1;
 };
 
