@@ -189,13 +189,7 @@ std::optional<vision::RgbImage> thumbnailPicture(const VehicleState& state,
   const int factor = enlargement(raw->width, kThumbnailExportWidth);
   vision::PictureLabels labels;
   labels.title = vehicleName(state) + ": " + stateName(state);
-  const std::vector<std::string> names = colorNames(state);
-  for (size_t c = 0; c < names.size(); ++c) {
-    const auto label = static_cast<vision::Label>(c);
-    labels.legend.push_back({vision::displayColor(names[c], label),
-                             names[c].empty() ? "colour " + std::to_string(c) : names[c]});
-  }
-  labels.legend.push_back({vision::kUnlabeledDisplay, "unlabelled"});
+  labels.legend = vision::colorLegend(colorNames(state));
   std::string what = "segmented camera frame, " + std::to_string(raw->width) + " x " +
                      std::to_string(raw->height) + " px shown x" + std::to_string(factor);
   labels.notes.push_back(what);

@@ -7,6 +7,7 @@
 #include "app/json_writer.hpp"
 #include "base/atomic_file.hpp"
 #include "vision/color_map_file.hpp"
+#include "vision/color_map_picture.hpp"
 #include "vision/image_io.hpp"
 #include "vision/visualize.hpp"
 #include "vision/wire/model_messages.hpp"
@@ -42,8 +43,11 @@ base::Expected<std::vector<std::string>> writeRunOutputs(const std::string& out_
   printer.PrintToString(modelsMessage(world, policy, seed, run), &models_text);
   if (const auto st = writeText(out_dir + "/models.textproto", models_text); !st)
     return base::Error{st.error()};
-  if (const auto st =
-          vision::writePng(vision::colorMapSlices(*run.map), out_dir + "/colormap-slices.png");
+  vision::ColorMapPictureOptions picture;
+  picture.title =
+      "Colour map learnt in " + world + " (" + policy + ", seed " + std::to_string(seed) + ")";
+  if (const auto st = vision::writePng(vision::colorMapPicture(*run.map, picture),
+                                       out_dir + "/colormap-slices.png");
       !st)
     return base::Error{st.error()};
   return std::vector<std::string>{"colormap.bin", "models.textproto", "colormap-slices.png"};

@@ -13,6 +13,7 @@
 #include "app/labelled_report.hpp"
 #include "base/atomic_file.hpp"
 #include "vision/color_map_file.hpp"
+#include "vision/color_map_picture.hpp"
 #include "vision/image_io.hpp"
 #include "vision/label_classes.hpp"
 #include "vision/labelled_frames.hpp"
@@ -110,7 +111,13 @@ int segmentCommand(int argc, char** argv) {
     const vision::RgbImage original = vision::frameToRgb(frame.value().view());
     const vision::RgbImage segmented = vision::labelsToRgb(labels, map.value());
     const std::string png = out + "/" + stem + "-segmented.png";
-    if (const auto st = vision::writePng(vision::sideBySide({&original, &segmented}), png); !st) {
+    vision::PictureLabels caption;
+    caption.title = std::filesystem::path(path).filename().string() + " segmented with " +
+                    std::filesystem::path(args.get("map")).filename().string();
+    caption.legend = vision::colorLegend(map.value().colorNames());
+    const vision::RgbImage row =
+        vision::captionedRow({{&original, "input"}, {&segmented, "segmented"}});
+    if (const auto st = vision::writePng(vision::labelled(row, caption), png); !st) {
       return cli.fail(st.error());
     }
     const double pixels = static_cast<double>(labels.data().size());
@@ -152,9 +159,17 @@ int segmentCommand(int argc, char** argv) {
         md += "| " + name + " | " + countsRow(counts[c]) + " |\n";
         if (name == negatives) continue;
         const std::string overlay = out + "/" + stem + "-" + name + "-overlay.png";
-        const auto st = vision::writePng(vision::scoreOverlay(original, labels, truth.value(),
-                                                              class_of_label, static_cast<int>(c)),
-                                         overlay);
+        vision::PictureLabels overlay_caption;
+        overlay_caption.title = stem + ": " + name + " against the hand-labelled mask";
+        overlay_caption.legend = {{vision::kTruePositiveDisplay, "true positive"},
+                                  {vision::kFalsePositiveDisplay, "false positive"},
+                                  {vision::kFalseNegativeDisplay, "false negative"}};
+        overlay_caption.notes = {"elsewhere the frame, dimmed"};
+        const auto st = vision::writePng(
+            vision::labelled(vision::scoreOverlay(original, labels, truth.value(), class_of_label,
+                                                  static_cast<int>(c)),
+                             overlay_caption),
+            overlay);
         if (!st) return cli.fail(st.error());
         md += "\n![" + name + " overlay](" + stem + "-" + name + "-overlay.png)\n";
       }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
@@ -9,6 +10,7 @@
 
 #include "base/atomic_file.hpp"
 #include "opencv_io/opencv_io.hpp"
+#include "vision/picture_labels.hpp"
 #include "vision/png_encoder.hpp"
 
 namespace autochroma::calibration {
@@ -125,9 +127,16 @@ base::Status writeCornersPicture(const ViewDetection& view, const BoardSpec& boa
   } catch (const cv::Exception& e) {
     return base::Error{path + ": cannot draw the corners: " + e.what()};
   }
-  const auto png = vision::encodePng(
-      rgb.cols, rgb.rows, vision::PngColor::kRgb,
-      std::span<const uint8_t>(rgb.data, static_cast<size_t>(rgb.cols) * rgb.rows * 3));
+  vision::RgbImage data(rgb.cols, rgb.rows);
+  for (int y = 0; y < rgb.rows; ++y)
+    std::copy_n(rgb.ptr<uint8_t>(y), static_cast<size_t>(rgb.cols) * 3, data.at(0, y));
+  vision::PictureLabels labels;
+  labels.title = std::filesystem::path(view.file).filename().string() + ": " +
+                 (view.found ? "the " + board.text() + " inner corners found"
+                             : "board " + board.text() + " not found");
+  labels.notes = {"corners drawn row by row from the board's first, in OpenCV's colours"};
+  const vision::RgbImage page = vision::labelled(data, labels);
+  const auto png = vision::encodePng(page.width, page.height, vision::PngColor::kRgb, page.rgb);
   if (!png) return base::Error{path + ": " + png.error()};
   return base::writeFileAtomically(path, png.value());
 }

@@ -43,6 +43,17 @@ std::string sliceTitle(const ColorMap& map, int slice, int slices) {
   return name + " " + std::to_string(lo) + "-" + std::to_string(hi);
 }
 
+std::vector<LegendEntry> colorLegend(const std::vector<std::string>& names) {
+  std::vector<LegendEntry> legend;
+  for (size_t c = 0; c < names.size(); ++c) {
+    const auto label = static_cast<Label>(c);
+    legend.push_back({displayColor(names[c], label),
+                      names[c].empty() ? "colour " + std::to_string(c) : names[c]});
+  }
+  legend.push_back({kUnlabeledDisplay, "unlabelled"});
+  return legend;
+}
+
 RgbImage colorMapPicture(const ColorMap& map, const ColorMapPictureOptions& options) {
   const Quantizer& q = map.quantizer();
   const int slices = std::max(1, options.slices);

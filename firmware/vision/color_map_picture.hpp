@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "vision/color_map.hpp"
+#include "vision/picture_labels.hpp"
 #include "vision/visualize.hpp"
 
 namespace autochroma::vision {
@@ -26,6 +27,10 @@ struct ColorMapPictureOptions {
 std::array<std::string, 3> channelNames(ColorSpace space);
 // The channel-0 values slice `slice` of `slices` shows, as "Y 116-117".
 std::string sliceTitle(const ColorMap& map, int slice, int slices);
+
+// A swatch and name for each colour, in displayColor's colours, then
+// "unlabelled" in kUnlabeledDisplay: the legend of every segmented picture.
+std::vector<LegendEntry> colorLegend(const std::vector<std::string>& names);
 
 RgbImage colorMapPicture(const ColorMap& map, const ColorMapPictureOptions& options = {});
 

@@ -200,6 +200,20 @@ LabelledPicture labelPicture(const RgbImage& data, const PictureLabels& labels) 
   return out;
 }
 
+RgbImage labelled(const RgbImage& data, const PictureLabels& labels) {
+  return labelPicture(data, labels).image;
+}
+
+RgbImage captionedRow(const std::vector<CaptionedPanel>& panels, int gap_px) {
+  std::vector<RgbImage> pages;
+  for (const CaptionedPanel& p : panels) {
+    PictureLabels l;
+    l.title = p.caption;
+    pages.push_back(labelPicture(*p.image, l).image);
+  }
+  return gridOf(pages, std::max<int>(1, static_cast<int>(pages.size())), gap_px);
+}
+
 RgbImage scaleUp(const RgbImage& image, int factor) {
   factor = std::max(1, factor);
   RgbImage out(image.width * factor, image.height * factor);

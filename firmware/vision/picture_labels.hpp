@@ -62,6 +62,17 @@ RgbImage scaleUp(const RgbImage& image, int factor);
 // with `gap_px` of white between; images sit top-left in their cells.
 RgbImage gridOf(const std::vector<RgbImage>& images, int columns, int gap_px);
 
+// labelPicture's page alone.
+RgbImage labelled(const RgbImage& data, const PictureLabels& labels);
+
+// Panels side by side, `gap_px` apart, each under its caption (at the text
+// scale of its own width) and framed: "camera view" | "segmented".
+struct CaptionedPanel {
+  const RgbImage* image = nullptr;
+  std::string caption;
+};
+RgbImage captionedRow(const std::vector<CaptionedPanel>& panels, int gap_px = 6);
+
 // The ink labels are drawn in.
 inline constexpr Color3 kLabelInk{{20, 20, 20}};
 

@@ -190,10 +190,11 @@ TEST_F(AutochromaCli, VisionDemoReportsThenSegmentReadsItsPicture) {
   EXPECT_EQ(countOf(json, "\"kind\":\"gaussian\"") + countOf(json, "\"kind\":\"histogram\""), 9U);
   EXPECT_THAT(readText(out / "report.md"), HasSubstr("| green | histogram |"));
 
-  // The picture is the unseen view beside its segmentation: 208 x 160 each, 4 px apart.
+  // The picture is the unseen view beside its segmentation, 208 x 160 each,
+  // captioned, under a title and over a legend.
   const auto [demo_w, demo_h] = pngSize(out / "segmented.png");
-  EXPECT_EQ(demo_w, 2U * 208U + 4U);
-  EXPECT_EQ(demo_h, 160U);
+  EXPECT_GT(demo_w, 2U * 208U + 4U);
+  EXPECT_GT(demo_h, 160U + 40U);
 
   // segment reads the map and any PNG; the demo's own picture will do.
   const fs::path out2 = path("seg");
@@ -204,8 +205,8 @@ TEST_F(AutochromaCli, VisionDemoReportsThenSegmentReadsItsPicture) {
   EXPECT_TRUE(fs::is_regular_file(out2 / "report.md"));
   ASSERT_TRUE(fs::is_regular_file(out2 / "segmented-segmented.png"));
   const auto [seg_w, seg_h] = pngSize(out2 / "segmented-segmented.png");
-  EXPECT_EQ(seg_w, 2 * demo_w + 4);
-  EXPECT_EQ(seg_h, demo_h);
+  EXPECT_GT(seg_w, 2 * demo_w + 4);  // the picture beside its segmentation, labelled
+  EXPECT_GT(seg_h, demo_h);
   const std::string seg_json = readText(out2 / "report.json");
   EXPECT_THAT(seg_json, HasSubstr("\"command\":\"segment\""));
   EXPECT_THAT(

@@ -154,7 +154,7 @@ TEST_F(LabelledCli, LearnThenSegmentScoresExactly) {
   EXPECT_THAT(readText(dir_ / "seg" / "report.md"), HasSubstr("| ball | 7 | 1 | 1 | 0.875 |"));
   const auto overlay = vision::readImageAsFrame(path("seg/c-ball-overlay.png"));
   ASSERT_TRUE(overlay) << overlay.error();
-  EXPECT_EQ(overlay.value().width_px, 8);
+  EXPECT_GT(overlay.value().width_px, 8);  // the 8-px frame, labelled
 }
 
 TEST_F(LabelledCli, LeaveOneOutOfCleanFramesIsPerfect) {

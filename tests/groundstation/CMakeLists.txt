@@ -14,6 +14,7 @@ autochroma_test(groundstation_tests
     ui_test.cpp
     map_health_ui_test.cpp
     pictures_test.cpp
+    export_pictures_test.cpp
     freespace_ui_test.cpp
   LIBS autochroma_gs_core autochroma_telemetry autochroma_robot_params)
 target_include_directories(groundstation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/telemetry)

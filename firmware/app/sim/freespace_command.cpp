@@ -19,6 +19,7 @@
 #include "freespace/model_file.hpp"
 #include "robot/robot_file.hpp"
 #include "vision/image_io.hpp"
+#include "vision/picture_labels.hpp"
 #include "world/world_file.hpp"
 
 namespace autochroma::app {
@@ -193,10 +194,27 @@ int freespaceCommand(int argc, char** argv) {
     auto saved = freespace::saveModel(message, out + "/freespace_model.bin");
     if (!saved) return fail(saved.error());
   }
-  if (auto s = vision::writePng(vision::frameToRgb(r.last_omni.view()), out + "/omni.png"); !s)
+  vision::PictureLabels omni_labels;
+  omni_labels.title = r.world + ": the omnidirectional camera's last frame";
+  if (auto s = vision::writePng(
+          vision::labelled(vision::frameToRgb(r.last_omni.view()), omni_labels), out + "/omni.png");
+      !s)
     return fail(s.error());
-  if (auto s =
-          vision::writePng(testViewsPicture(r.test, r.classifier, r.valid, 3), out + "/views.png");
+  vision::PictureLabels views_labels;
+  views_labels.title = r.world + ": test views";
+  views_labels.notes = {
+      "each row: bird-eye view | laser labels | classified | ground truth | laser errors",
+      "laser errors: red = labelled free on an obstacle, blue = labelled obstacle on the floor"};
+  views_labels.legend = {{{{255, 255, 255}}, "free"},
+                         {{{0, 0, 0}}, "obstacle"},
+                         {{{128, 128, 128}}, "unknown"},
+                         {{{230, 200, 0}}, "the robot's own pixels"},
+                         {{{60, 200, 60}}, "classified free (green tint)"},
+                         {{{200, 60, 60}}, "classified obstacle (red tint)"}};
+  views_labels.frame = false;
+  if (auto s = vision::writePng(
+          vision::labelled(testViewsPicture(r.test, r.classifier, r.valid, 3), views_labels),
+          out + "/views.png");
       !s)
     return fail(s.error());
   if (auto s = writeFreeSpaceReport(r, options, loaded.has_value(), out); !s)

@@ -195,8 +195,12 @@ int freespaceDriveCommand(int argc, char** argv) {
     return cli.fail(s.error());
   const auto scene = sim::buildScene(world.value());
   if (!scene) return cli.fail(scene.error());
-  if (auto s = vision::writePng(toRgbImage(drivePicture(scene.value(), t, spec.route)),
-                                out + "/drive.png");
+  vision::PictureLabels drive_labels;
+  drive_labels.title = "Drive trial in the world frame (north up), 60 px a metre";
+  drive_labels.legend = driveLegend();
+  if (auto s = vision::writePng(
+          vision::labelled(toRgbImage(drivePicture(scene.value(), t, spec.route)), drive_labels),
+          out + "/drive.png");
       !s)
     return cli.fail(s.error());
   if (telemetry) {

@@ -120,6 +120,14 @@ cv::Mat drivePicture(const sim::Scene& scene, const DriveTrial& trial, const Maz
   return img;
 }
 
+std::vector<vision::LegendEntry> driveLegend() {
+  return {{{{255, 255, 255}}, "map: free"},       {{{255, 135, 135}}, "map: obstacle"},
+          {{{236, 236, 236}}, "outside the map"}, {{{70, 70, 70}}, "walls, crates (truth)"},
+          {{{30, 80, 220}}, "true path, start"},  {{{240, 150, 30}}, "believed path"},
+          {{{40, 170, 40}}, "waypoint reached"},  {{{200, 40, 40}}, "waypoint given up"},
+          {{{220, 0, 0}}, "collision (ring)"}};
+}
+
 cv::Mat tilePictures(const std::vector<std::vector<cv::Mat>>& rows, int gap) {
   int width = 0, height = 0;
   for (const auto& row : rows) {

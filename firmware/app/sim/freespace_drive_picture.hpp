@@ -12,12 +12,16 @@
 
 #include "app/sim/sim_freespace_drive.hpp"
 #include "sim/scene.hpp"
+#include "vision/picture_labels.hpp"
 
 namespace autochroma::app {
 
 // One trial at `px_per_m` over the scene's room, RGB (CV_8UC3).
 cv::Mat drivePicture(const sim::Scene& scene, const DriveTrial& trial, const MazeRoute& route,
                      double px_per_m = 60.0);
+
+// What drivePicture's colours mean, for the picture's legend.
+std::vector<vision::LegendEntry> driveLegend();
 
 // Panels side by side and rows under each other, with a gap.
 cv::Mat tilePictures(const std::vector<std::vector<cv::Mat>>& rows, int gap = 6);

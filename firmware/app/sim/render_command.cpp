@@ -11,6 +11,7 @@
 #include "app/commands.hpp"
 #include "app/data_path.hpp"
 #include "sim/renderer.hpp"
+#include "vision/color_map_picture.hpp"
 #include "vision/image_io.hpp"
 #include "vision/visualize.hpp"
 #include "world/world_file.hpp"
@@ -94,7 +95,17 @@ int renderCommand(int argc, char** argv) {
     const vision::RgbImage frame = vision::frameToRgb(view.frame.view());
     const vision::RgbImage truth = truthImage(view, scene.value().colors);
     const std::string path = out + "/view-" + std::to_string(i) + ".png";
-    if (const auto written = vision::writePng(vision::sideBySide({&frame, &truth}), path); !written)
+    char pose[96];
+    std::snprintf(pose, sizeof pose, "pose (%.2f m, %.2f m, %.0f deg), tilt %.0f deg", poses[i].x_m,
+                  poses[i].y_m, poses[i].theta_rad / kDeg, tilt_deg);
+    vision::PictureLabels caption;
+    caption.title = world.value().name() + " view " + std::to_string(i) + ": " + pose;
+    caption.legend = vision::colorLegend(scene.value().colors);
+    caption.legend.back().name = "background";
+    caption.notes = {"ground truth dimmed where a pixel is not scored"};
+    const vision::RgbImage row =
+        vision::captionedRow({{&frame, "rendered camera view"}, {&truth, "ground truth"}});
+    if (const auto written = vision::writePng(vision::labelled(row, caption), path); !written)
       return cli.fail(written.error());
     std::printf("%s  pose (%.2f, %.2f, %.0f deg)\n", path.c_str(), poses[i].x_m, poses[i].y_m,
                 poses[i].theta_rad / kDeg);

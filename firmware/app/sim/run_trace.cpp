@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "vision/color_map_picture.hpp"
 #include "vision/image_io.hpp"
 #include "vision/visualize.hpp"
 
@@ -123,7 +124,16 @@ void RunTrace::snapshot(const SimFrame& sf, const std::string& why) {
   const vision::RgbImage labels = vision::labelsToRgb(c.labels(), f.map);
   char name[128];
   std::snprintf(name, sizeof name, "/%04d-%07.1fs-%s.png", snapshots_++, f.sim_time_s, why.c_str());
-  (void)vision::writePng(vision::sideBySide({&frame, &labels}), dir_ + name);
+  char when[64];
+  std::snprintf(when, sizeof when, "t = %.1f s: ", f.sim_time_s);
+  vision::PictureLabels caption;
+  caption.title = when + why + " (" + f.path + ")";
+  caption.legend = {{{{255, 255, 0}}, "predicted box"}, {{{0, 255, 255}}, "sample box"}};
+  const std::vector<vision::LegendEntry> colors = vision::colorLegend(f.map.colorNames());
+  caption.legend.insert(caption.legend.end(), colors.begin(), colors.end());
+  const vision::RgbImage row =
+      vision::captionedRow({{&frame, "camera view"}, {&labels, "segmented with the map"}});
+  (void)vision::writePng(vision::labelled(row, caption), dir_ + name);
 }
 
 }  // namespace autochroma::app

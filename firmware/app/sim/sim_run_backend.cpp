@@ -12,6 +12,7 @@
 #include "app/sim/run_trace.hpp"
 #include "app/sim/sim_learning_run.hpp"
 #include "linux/monotonic_clock.hpp"
+#include "vision/color_map_picture.hpp"
 #include "vision/image_io.hpp"
 #include "vision/segmentation.hpp"
 #include "vision/visualize.hpp"
@@ -148,7 +149,13 @@ base::Expected<std::vector<std::string>> SimRunSession::finish(const RunResult& 
   }
 
   const std::string& out = request_.out_dir;
-  const vision::RgbImage segmented = segmentedViews(*run.map, renderer, views, lens, 4);
+  vision::PictureLabels caption;
+  caption.title = "Test views of " + world.name() + " segmented with the learnt map (" +
+                  request_.model_name + ", seed " + std::to_string(seed) + ")";
+  caption.legend = vision::colorLegend(run.map->colorNames());
+  caption.notes = {"each row: the rendered camera view, then its segmentation"};
+  const vision::RgbImage segmented =
+      vision::labelled(segmentedViews(*run.map, renderer, views, lens, 4), caption);
   if (const auto st = vision::writePng(segmented, out + "/segmented.png"); !st)
     return base::Error{st.error()};
   report.wall_time_s =

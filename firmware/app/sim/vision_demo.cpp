@@ -19,6 +19,7 @@
 #include "learning/color_learner.hpp"
 #include "sim/synthetic_field.hpp"
 #include "vision/color_map_file.hpp"
+#include "vision/color_map_picture.hpp"
 #include "vision/image_io.hpp"
 #include "vision/regions.hpp"
 #include "vision/segmentation.hpp"
@@ -188,9 +189,16 @@ int visionDemoCommand(int argc, char** argv) {
 
   const vision::RgbImage original = vision::frameToRgb(test.frame.view());
   const vision::RgbImage segmented = vision::labelsToRgb(labels, loaded.value());
+  vision::PictureLabels caption;
+  caption.title = "vision-demo: an unseen view segmented with the learnt map";
+  caption.legend = vision::colorLegend(loaded.value().colorNames());
+  vision::ColorMapPictureOptions map_picture;
+  map_picture.title = "vision-demo colour map";
+  const vision::RgbImage row =
+      vision::captionedRow({{&original, "unseen view"}, {&segmented, "segmented"}});
   for (const auto& [image, name] :
-       {std::pair{vision::sideBySide({&original, &segmented}), "segmented.png"},
-        std::pair{vision::colorMapSlices(loaded.value()), "colormap-slices.png"}}) {
+       {std::pair{vision::labelled(row, caption), "segmented.png"},
+        std::pair{vision::colorMapPicture(loaded.value(), map_picture), "colormap-slices.png"}}) {
     if (const auto st = vision::writePng(image, out + "/" + name); !st) {
       std::fprintf(stderr, "autochroma-lab vision-demo: %s\n", st.error().c_str());
       return 1;
