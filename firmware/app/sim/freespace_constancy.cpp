@@ -7,7 +7,6 @@
 #include "app/sim/freespace_constancy_tables.hpp"
 #include "app/sim/freespace_constancy_trial.hpp"
 #include "vision/image_io.hpp"
-#include "vision/picture_labels.hpp"
 #include "world/world_file.hpp"
 
 namespace autochroma::app {
@@ -61,17 +60,7 @@ int freeSpaceConstancyExperiment(const ExperimentSetup& setup) {
   if (!writeAll({{base + ".md", tables.md}, {base + ".csv", tables.csv}})) return 1;
   for (const ConstancyTrial& t : trials) {
     if (!t.picture) continue;
-    vision::PictureLabels labels;
-    labels.title = "Free space under a change of light: a view of the trial's world";
-    labels.legend = {{{{255, 255, 255}}, "truth: free"},
-                     {{{0, 0, 0}}, "truth: obstacle"},
-                     {{{128, 128, 128}}, "truth: unknown"},
-                     {{{230, 200, 0}}, "the robot's own pixels"},
-                     {{{60, 200, 60}}, "classified free (green tint)"},
-                     {{{200, 60, 60}}, "classified obstacle (red tint)"}};
-    labels.notes = {"top: the views; bottom: truth and each GMM's verdict on the new-light view"};
-    labels.frame = false;
-    if (auto s = vision::writePng(vision::labelled(*t.picture, labels), base + ".png"); !s) {
+    if (auto s = vision::writePng(*t.picture, base + ".png"); !s) {
       std::fprintf(stderr, "autochroma-lab experiment freespace-constancy: %s\n",
                    s.error().c_str());
       return 1;

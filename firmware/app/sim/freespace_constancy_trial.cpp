@@ -10,6 +10,7 @@
 #include "freespace/classifier/pixel_classifier.hpp"
 #include "freespace/classifier/threshold_sweep.hpp"
 #include "freespace/laser_labeler.hpp"
+#include "vision/picture_labels.hpp"
 
 namespace autochroma::app {
 namespace {
@@ -165,7 +166,17 @@ vision::RgbImage picture(const FreeSpaceRun& run, const PictureModels& m) {
   cv::hconcat(top, a);
   cv::hconcat(bottom, b);
   cv::vconcat(a, b, both);
-  return toRgbImage(both);
+  vision::PictureLabels labels;
+  labels.title = "Free space under a change of light (" + run.world + ")";
+  labels.legend = {{{{255, 255, 255}}, "truth: free"},
+                   {{{0, 0, 0}}, "truth: obstacle"},
+                   {{{128, 128, 128}}, "truth: unknown"},
+                   {{{230, 200, 0}}, "the robot's own pixels"},
+                   {{{60, 200, 60}}, "classified free (green tint)"},
+                   {{{200, 60, 60}}, "classified obstacle (red tint)"}};
+  labels.notes = {"top: the views; bottom: truth and each GMM's verdict on the new-light view"};
+  labels.frame = false;
+  return vision::labelled(toRgbImage(both), labels);
 }
 
 WorldResult evaluate(const FreeSpaceRun& run, uint64_t seed, std::optional<vision::RgbImage>* out) {

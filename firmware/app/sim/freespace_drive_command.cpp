@@ -195,12 +195,9 @@ int freespaceDriveCommand(int argc, char** argv) {
     return cli.fail(s.error());
   const auto scene = sim::buildScene(world.value());
   if (!scene) return cli.fail(scene.error());
-  vision::PictureLabels drive_labels;
-  drive_labels.title = "Drive trial in the world frame (north up), 60 px a metre";
-  drive_labels.legend = driveLegend();
-  if (auto s = vision::writePng(
-          vision::labelled(toRgbImage(drivePicture(scene.value(), t, spec.route)), drive_labels),
-          out + "/drive.png");
+  if (auto s = vision::writePng(drivePage(drivePicture(scene.value(), t, spec.route),
+                                          "Drive trial in the world frame, 60 px a metre"),
+                                out + "/drive.png");
       !s)
     return cli.fail(s.error());
   if (telemetry) {

@@ -219,11 +219,7 @@ int freespaceDriveExperiment(const ExperimentSetup& setup) {
       if (t.seed == 1 && t.run.driver)
         rows[static_cast<size_t>(t.route)].push_back(
             drivePicture(scene.value(), t, routes.value()[static_cast<size_t>(t.route)], 50.0));
-    vision::PictureLabels labels;
-    labels.title = "Seed 1's drive trials: a row a route, a column a robot; 50 px a metre";
-    labels.legend = driveLegend();
-    labels.frame = false;
-    if (auto s = vision::writePng(vision::labelled(toRgbImage(tilePictures(rows)), labels),
+    if (auto s = vision::writePng(drivePage(tilePictures(rows), kSeedPictureTitle),
                                   setup.out + "/freespace-drive-seed1.png");
         !s)
       std::fprintf(stderr, "%s\n", s.error().c_str());

@@ -128,6 +128,14 @@ std::vector<vision::LegendEntry> driveLegend() {
           {{{220, 0, 0}}, "collision (ring)"}};
 }
 
+vision::RgbImage drivePage(const cv::Mat& pictures, const std::string& title) {
+  vision::PictureLabels labels;
+  labels.title = title;
+  labels.legend = driveLegend();
+  labels.frame = false;
+  return vision::labelled(toRgbImage(pictures), labels);
+}
+
 cv::Mat tilePictures(const std::vector<std::vector<cv::Mat>>& rows, int gap) {
   int width = 0, height = 0;
   for (const auto& row : rows) {

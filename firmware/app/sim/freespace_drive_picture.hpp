@@ -22,6 +22,10 @@ cv::Mat drivePicture(const sim::Scene& scene, const DriveTrial& trial, const Maz
 
 // What drivePicture's colours mean, for the picture's legend.
 std::vector<vision::LegendEntry> driveLegend();
+// Drive pictures (one, or tiled) under `title`, over driveLegend().
+vision::RgbImage drivePage(const cv::Mat& pictures, const std::string& title);
+inline constexpr const char* kSeedPictureTitle =
+    "Seed 1's drive trials: a row a route, a column a robot; 50 px a metre";
 
 // Panels side by side and rows under each other, with a gap.
 cv::Mat tilePictures(const std::vector<std::vector<cv::Mat>>& rows, int gap = 6);
