@@ -178,7 +178,7 @@ std::string utcStamp(std::chrono::system_clock::time_point t) {
   std::tm tm{};
   gmtime_r(&s, &tm);
   char buf[40];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", &tm);
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
 }
 
@@ -190,9 +190,8 @@ std::optional<vision::RgbImage> thumbnailPicture(const VehicleState& state,
   vision::PictureLabels labels;
   labels.title = vehicleName(state) + ": " + stateName(state);
   labels.legend = vision::colorLegend(colorNames(state));
-  std::string what = "segmented camera frame, " + std::to_string(raw->width) + " x " +
-                     std::to_string(raw->height) + " px shown x" + std::to_string(factor);
-  labels.notes.push_back(what);
+  labels.notes.push_back("segmented frame " + std::to_string(raw->width) + " x " +
+                         std::to_string(raw->height) + ", shown x" + std::to_string(factor));
   if (state.thumbnail_time_us)
     labels.notes.push_back("robot time " + fixed(*state.thumbnail_time_us / 1e6, 1) + " s");
   labels.notes.push_back("exported " + exported_at);
@@ -218,7 +217,7 @@ std::optional<vision::RgbImage> freeSpacePicture(const VehicleState& state,
   int dy = 0;
   const std::vector<double> xt = roundTicks(x0, x1, &dx);
   const std::vector<double> yt = roundTicks(y0, y1, &dy);
-  const std::string frame = odometry ? " (m, odometry)" : " (m)";
+  const std::string frame = odometry ? " (m, odometry)" : " (m, about the robot)";
   labels.x_axis = vision::PictureAxis{"x" + frame, x0, x1, xt, dx};
   labels.y_axis = vision::PictureAxis{"y" + frame, y0, y1, yt, dy};
   uint8_t px[3];

@@ -40,7 +40,7 @@ std::optional<vision::RgbImage> freeSpacePicture(const VehicleState& state,
                                                  const std::string& exported_at);
 std::optional<vision::RgbImage> colorMapPicture(const VehicleState& state,
                                                 const std::string& exported_at);
-// "2026-12-24 23:10:05 UTC".
+// ISO 8601 in UTC, "2026-12-24T23:10:05Z": short enough for the thumbnail's line.
 std::string utcStamp(std::chrono::system_clock::time_point t);
 
 // Writes DIR/thumbnail.png, DIR/colormap-slices.png and DIR/freespace.png for

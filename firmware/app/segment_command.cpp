@@ -112,6 +112,7 @@ int segmentCommand(int argc, char** argv) {
     const vision::RgbImage segmented = vision::labelsToRgb(labels, map.value());
     const std::string png = out + "/" + stem + "-segmented.png";
     vision::PictureLabels caption;
+    caption.frame = false;  // the panels have theirs
     caption.title = std::filesystem::path(path).filename().string() + " segmented with " +
                     std::filesystem::path(args.get("map")).filename().string();
     caption.legend = vision::colorLegend(map.value().colorNames());

@@ -86,7 +86,7 @@ LabelledPicture labelPicture(const RgbImage& data, const PictureLabels& labels) 
   if (labels.y_axis) {
     for (double v : labels.y_axis->ticks)
       y_label_w = std::max(y_label_w, textWidth(tickText(v, labels.y_axis->decimals), s));
-    if (!labels.y_axis->name.empty()) left += kGlyphHeight * s + 3 * s;
+    if (!labels.y_axis->name.empty()) left += kGlyphHeight * s + 5 * s;
     left += y_label_w + 2 * s + tick;
   }
   // Right: room for the last x tick label's overhang.

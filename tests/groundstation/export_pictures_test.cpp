@@ -20,7 +20,7 @@ namespace {
 using autochroma::testing::countColor;
 using autochroma::testing::countText;
 
-constexpr const char* kStamp = "2026-12-24 23:10:05 UTC";
+constexpr const char* kStamp = "2026-12-24T23:10:05Z";
 
 VehicleState learningVehicle() {
   VehicleState state;
@@ -54,7 +54,7 @@ TEST(ExportPictures, TheThumbnailIsEnlargedTitledAndHasALegend) {
   EXPECT_GE(picture->height, 54 * 5);
   const int s = vision::textScaleForWidth(70 * 5);
   for (const char* text : {"vehicle 3: Learning > Moving", "pink", "yellow", "unlabelled",
-                           "robot time 12.3 s", "23:10:05 UTC"})
+                           "robot time 12.3 s", "exported 2026-12-24T23:10:05Z"})
     EXPECT_EQ(countText(*picture, text, s), 1) << text;
   // x5 nearest neighbour: each label pixel is 25, plus its legend swatch.
   const int swatch = (vision::kGlyphHeight * s - 2) * (vision::kGlyphHeight * s - 2);
@@ -85,7 +85,7 @@ TEST(ExportPictures, FreeSpaceHasMetreAxesAndALegend) {
   EXPECT_GE(picture->width, kFreeSpaceExportWidth);
   const int s = vision::textScaleForWidth(40 * 10);
   for (const char* text : {"x (m, odometry)", "free", "obstacle", "unknown", "robot", "-1.0", "0.5",
-                           "-0.4", "0.4", "cell 0.05 m, 40 x 20 cells"})
+                           "-0.5", "0.0", "cell 0.05 m, 40 x 20 cells"})
     EXPECT_GE(countText(*picture, text, s), 1) << text;
 }
 
@@ -109,6 +109,11 @@ TEST(ExportPictures, WritesTheLabelledPicturesAtTheirSizes) {
   ASSERT_TRUE(slices.ok()) << slices.error();
   EXPECT_EQ(slices.value().width_px, map->width);
   std::filesystem::remove_all(dir);
+}
+
+TEST(ExportPictures, TheExportTimeIsIso8601InUtc) {
+  EXPECT_EQ(utcStamp(std::chrono::system_clock::time_point(std::chrono::seconds(1'798'153'805))),
+            "2026-12-24T23:10:05Z");
 }
 
 }  // namespace

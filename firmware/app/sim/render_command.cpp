@@ -99,6 +99,7 @@ int renderCommand(int argc, char** argv) {
     std::snprintf(pose, sizeof pose, "pose (%.2f m, %.2f m, %.0f deg), tilt %.0f deg", poses[i].x_m,
                   poses[i].y_m, poses[i].theta_rad / kDeg, tilt_deg);
     vision::PictureLabels caption;
+    caption.frame = false;  // the panels have theirs
     caption.title = world.value().name() + " view " + std::to_string(i) + ": " + pose;
     caption.legend = vision::colorLegend(scene.value().colors);
     caption.legend.back().name = "background";

@@ -127,6 +127,7 @@ void RunTrace::snapshot(const SimFrame& sf, const std::string& why) {
   char when[64];
   std::snprintf(when, sizeof when, "t = %.1f s: ", f.sim_time_s);
   vision::PictureLabels caption;
+  caption.frame = false;  // the panels have theirs
   caption.title = when + why + " (" + f.path + ")";
   caption.legend = {{{{255, 255, 0}}, "predicted box"}, {{{0, 255, 255}}, "sample box"}};
   const std::vector<vision::LegendEntry> colors = vision::colorLegend(f.map.colorNames());

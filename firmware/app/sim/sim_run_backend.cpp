@@ -45,6 +45,7 @@ vision::RgbImage segmentedViews(const vision::ColorMap& map, sim::Renderer& rend
   if (rows.empty()) return {};
   constexpr int kGap = 4;
   vision::RgbImage out(rows[0].width, static_cast<int>(rows.size()) * (rows[0].height + kGap));
+  std::fill(out.rgb.begin(), out.rgb.end(), 255);  // white gaps, as sideBySide's
   for (size_t r = 0; r < rows.size(); ++r) {
     const int y0 = static_cast<int>(r) * (rows[0].height + kGap);
     for (int y = 0; y < rows[r].height; ++y)

@@ -190,6 +190,7 @@ int visionDemoCommand(int argc, char** argv) {
   const vision::RgbImage original = vision::frameToRgb(test.frame.view());
   const vision::RgbImage segmented = vision::labelsToRgb(labels, loaded.value());
   vision::PictureLabels caption;
+  caption.frame = false;  // the panels have theirs
   caption.title = "vision-demo: an unseen view segmented with the learnt map";
   caption.legend = vision::colorLegend(loaded.value().colorNames());
   vision::ColorMapPictureOptions map_picture;
