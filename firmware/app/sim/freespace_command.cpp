@@ -203,7 +203,6 @@ int freespaceCommand(int argc, char** argv) {
   vision::PictureLabels views_labels;
   views_labels.title = r.world + ": test views";
   views_labels.notes = {
-      "each row: bird-eye view | laser labels | classified | ground truth | laser errors",
       "laser errors: red = labelled free on an obstacle, blue = labelled obstacle on the floor"};
   views_labels.legend = {{{{255, 255, 255}}, "free"},
                          {{{0, 0, 0}}, "obstacle"},

@@ -1,9 +1,12 @@
 #include "app/sim/freespace_pictures.hpp"
 
 #include <algorithm>
+#include <string>
 
 #include "freespace/laser_labeler.hpp"
 #include "hal/frame.hpp"
+#include "vision/picture_labels.hpp"
+#include "vision/picture_text.hpp"
 
 namespace autochroma::app {
 
@@ -58,6 +61,7 @@ vision::RgbImage stackRows(const std::vector<vision::RgbImage>& rows, int gap) {
     height += r.height + gap;
   }
   vision::RgbImage out(width, height - gap);
+  std::fill(out.rgb.begin(), out.rgb.end(), 255);  // white gaps
   int y0 = 0;
   for (const auto& r : rows) {
     for (int y = 0; y < r.height; ++y)
@@ -102,6 +106,21 @@ vision::RgbImage testViewsPicture(const std::vector<freespace::LabelledView>& vi
     }
     rows.push_back(vision::sideBySide({&a, &b, &c, &d, &e}));
   }
+  if (rows.empty()) return {};
+  // A heading over each column, in the one font of every picture.
+  const int column_w = views[0].view.cols + 4;                 // sideBySide's gap
+  const int scale = vision::textScaleForWidth(rows[0].width);  // as the page's
+  vision::RgbImage heading(rows[0].width, vision::kLineAdvance * scale);
+  std::fill(heading.rgb.begin(), heading.rgb.end(), 255);
+  const bool truth = !views[0].truth.empty();
+  const std::vector<std::string> names =
+      truth ? std::vector<std::string>{"bird-eye view", "laser labels", "classified",
+                                       "ground truth", "laser errors"}
+            : std::vector<std::string>{"bird-eye view", "laser labels", "classified"};
+  for (size_t i = 0; i < names.size(); ++i)
+    vision::drawText(heading, static_cast<int>(i) * column_w + scale, scale, names[i],
+                     vision::kLabelInk, scale);
+  rows.insert(rows.begin(), std::move(heading));
   return stackRows(rows);
 }
 
