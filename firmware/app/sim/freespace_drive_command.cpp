@@ -195,7 +195,8 @@ int freespaceDriveCommand(int argc, char** argv) {
     return cli.fail(s.error());
   const auto scene = sim::buildScene(world.value());
   if (!scene) return cli.fail(scene.error());
-  if (auto s = vision::writePng(toRgbImage(drivePicture(scene.value(), t, spec.route)),
+  if (auto s = vision::writePng(drivePage(drivePicture(scene.value(), t, spec.route),
+                                          "Drive trial in the world frame, 60 px a metre"),
                                 out + "/drive.png");
       !s)
     return cli.fail(s.error());

@@ -219,7 +219,7 @@ int freespaceDriveExperiment(const ExperimentSetup& setup) {
       if (t.seed == 1 && t.run.driver)
         rows[static_cast<size_t>(t.route)].push_back(
             drivePicture(scene.value(), t, routes.value()[static_cast<size_t>(t.route)], 50.0));
-    if (auto s = vision::writePng(toRgbImage(tilePictures(rows)),
+    if (auto s = vision::writePng(drivePage(tilePictures(rows), kSeedPictureTitle),
                                   setup.out + "/freespace-drive-seed1.png");
         !s)
       std::fprintf(stderr, "%s\n", s.error().c_str());

@@ -12,6 +12,7 @@
 #include "app/sim/run_trace.hpp"
 #include "app/sim/sim_learning_run.hpp"
 #include "linux/monotonic_clock.hpp"
+#include "vision/color_map_picture.hpp"
 #include "vision/image_io.hpp"
 #include "vision/segmentation.hpp"
 #include "vision/visualize.hpp"
@@ -44,6 +45,7 @@ vision::RgbImage segmentedViews(const vision::ColorMap& map, sim::Renderer& rend
   if (rows.empty()) return {};
   constexpr int kGap = 4;
   vision::RgbImage out(rows[0].width, static_cast<int>(rows.size()) * (rows[0].height + kGap));
+  std::fill(out.rgb.begin(), out.rgb.end(), 255);  // white gaps, as sideBySide's
   for (size_t r = 0; r < rows.size(); ++r) {
     const int y0 = static_cast<int>(r) * (rows[0].height + kGap);
     for (int y = 0; y < rows[r].height; ++y)
@@ -148,7 +150,13 @@ base::Expected<std::vector<std::string>> SimRunSession::finish(const RunResult& 
   }
 
   const std::string& out = request_.out_dir;
-  const vision::RgbImage segmented = segmentedViews(*run.map, renderer, views, lens, 4);
+  vision::PictureLabels caption;
+  caption.title = "Test views of " + world.name() + " segmented with the learnt map (" +
+                  request_.model_name + ", seed " + std::to_string(seed) + ")";
+  caption.legend = vision::colorLegend(run.map->colorNames());
+  caption.notes = {"each row: the rendered camera view, then its segmentation"};
+  const vision::RgbImage segmented =
+      vision::labelled(segmentedViews(*run.map, renderer, views, lens, 4), caption);
   if (const auto st = vision::writePng(segmented, out + "/segmented.png"); !st)
     return base::Error{st.error()};
   report.wall_time_s =
