@@ -6,11 +6,17 @@ find_program(NM nm REQUIRED)
 set(pattern "autochroma::sim::|autochroma::app::segmentationAccuracy|autochroma::app::localizationTest")
 
 function(sim_symbols binary out)
-  execute_process(COMMAND ${NM} -C ${binary} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "nm ${binary} failed (${rc})")
+  # grep, not string(REGEX) over nm's whole output: that took CMake two
+  # minutes on the firmware's 60 MB of symbols.
+  find_program(GREP grep REQUIRED)
+  execute_process(COMMAND ${NM} -C ${binary} COMMAND ${GREP} -E "${pattern}"
+                  OUTPUT_VARIABLE symbols RESULTS_VARIABLE rcs)
+  list(GET rcs 0 nm_rc)
+  list(GET rcs 1 grep_rc)
+  if(NOT nm_rc EQUAL 0 OR grep_rc GREATER 1)
+    message(FATAL_ERROR "nm ${binary} | grep failed (${rcs})")
   endif()
-  string(REGEX MATCHALL "[^\n]*(${pattern})[^\n]*" found "${symbols}")
+  string(REGEX MATCHALL "[^\n]+" found "${symbols}")
   set(${out} "${found}" PARENT_SCOPE)
 endfunction()
 
