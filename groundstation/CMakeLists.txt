@@ -21,6 +21,9 @@ add_library(autochroma_gs_core STATIC
   json_output.cpp
   pictures.cpp
   options.cpp
+  fleet.cpp
+  links.cpp
+  text_commands.cpp
   session.cpp
   half_block.cpp
   text_layout.cpp

@@ -132,6 +132,8 @@ void CommandSender::tick(int64_t now_us) {
 void CommandSender::onDecoded(const Decoded& decoded) {
   const auto* ack = std::get_if<link::CommandAck>(&decoded.message);
   if (ack == nullptr) return;
+  // An ACK for another ground station (seen while forwarding) is not ours.
+  if (ack->target_system != 0 && ack->target_system != sender_.sysid()) return;
   // Oldest pending of that id first: acks come back in order.
   for (CommandRecord& r : history_) {
     if (r.id == ack->command && r.phase == CommandRecord::Phase::kPending) {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <vector>
 
 #include "groundstation/canvas.hpp"
 #include "groundstation/dashboard_panes.hpp"
@@ -30,6 +31,7 @@ enum class Mode { kMain, kParams, kHelp };
 
 const char* const kHelpLines[] = {
     "Keys",
+    "  Tab  next vehicle   1..9  vehicle by its place in the list: the rest address it",
     "  s  start a run (only in Idle)      p  pause          r  resume",
     "  a  abort                           l  relearn the selected colour (up/down select)",
     "  L  relearn what the light broke: the colours map health finds failed, or all",
@@ -68,8 +70,12 @@ void drawMain(Canvas& c, Session& s, int selected, const std::string& notice) {
   }
   drawTransitions(c, v, {trans_y, 0, std::max(1, pose_y - trans_y), left_w});
   drawPose(c, v, {pose_y, 0, 1, left_w});
-  drawLinkHealth(c, v, now, {3, right_x, 4, right_w});
-  drawPictures(c, v, {8, right_x, pose_y - 7, right_w});
+  // The fleet's list first; it gives way to the pictures past a few vehicles.
+  const int list_h = std::min(vehicleListLines(s), std::max(2, (pose_y - 8) / 2));
+  drawVehicles(c, s, {3, right_x, list_h, right_w});
+  const int link_y = 3 + list_h;
+  drawLinkHealth(c, v, now, {link_y, right_x, 4, right_w});
+  drawPictures(c, v, {link_y + 5, right_x, pose_y - link_y - 4, right_w});
   drawLog(c, v, {log_y, 0, log_h, w});
   drawCommandLine(c, s, notice, {h - 1, 0, 1, w});
 }
@@ -89,9 +95,11 @@ int runDashboard(Session& session, const Options& options, const hal::Clock& wal
   int64_t next_frame = 0;
   bool quit = false;
   while (!quit && g_stop == 0) {
-    pollfd fds[2] = {{STDIN_FILENO, POLLIN, 0}, {session.source().pollFd(), POLLIN, 0}};
+    std::vector<pollfd> fds{{STDIN_FILENO, POLLIN, 0}};
+    for (const int fd : session.pollFds())
+      fds.push_back({fd, POLLIN, 0});
     const int64_t wait_us = std::max<int64_t>(0, next_frame - wall.nowUs());
-    ::poll(fds, fds[1].fd >= 0 ? 2 : 1, static_cast<int>(std::min<int64_t>(wait_us / 1000, 20)));
+    ::poll(fds.data(), fds.size(), static_cast<int>(std::min<int64_t>(wait_us / 1000, 20)));
     session.pump();
     const int64_t now = wall.nowUs();
     if (options.exit_after_s && now - started >= static_cast<int64_t>(*options.exit_after_s * 1e6))
@@ -130,6 +138,25 @@ int runDashboard(Session& session, const Options& options, const hal::Clock& wal
           params.open(session);
           canvas.invalidate();
           break;
+        case '\t':
+          session.selectNext();
+          selected = 0;
+          break;
+        case '1':
+        case '2':
+        case '3':
+        case '4':
+        case '5':
+        case '6':
+        case '7':
+        case '8':
+        case '9':
+          if (session.selectIndex(static_cast<size_t>(k - '1'))) {
+            selected = 0;
+          } else {
+            say(format("no vehicle %c in the list", k));
+          }
+          break;
         case KEY_UP:
           if (ncolors > 0) selected = (selected + ncolors - 1) % ncolors;
           break;
@@ -161,7 +188,10 @@ int runDashboard(Session& session, const Options& options, const hal::Clock& wal
           const int color =
               ncolors > 0 ? session.state().colors[static_cast<size_t>(selected % ncolors)].index
                           : 0;
-          session.send(cmd, color);
+          if (!session.send(cmd, color)) {
+            say("no vehicle to command yet");
+            break;
+          }
           if (k == 'w' && !options.export_dir.empty()) {
             auto written = exportPictures(session.state(), options.export_dir);
             say(written ? format("exported %zu pictures to %s", written.value().size(),

@@ -20,7 +20,9 @@ void drawHeader(Canvas& c, Session& s, Rect r) {
   std::string head = " autochroma-gs  ";
   head += v.sysid ? format("vehicle %u (comp %u)", *v.sysid, v.compid.value_or(0))
                   : std::string("waiting for a vehicle");
-  head += "  " + s.source().describe();
+  if (s.fleet().vehicles().size() > 1)
+    head += format(" [%d of %zu]", s.selectedIndex() + 1, s.fleet().vehicles().size());
+  head += "  " + s.describe();
   if (s.signing()) head += "  [signed]";
   c.text(r.y, r.x, head, r.w, Tone::kHeader);
   if (v.link.lost) {
@@ -164,6 +166,37 @@ void drawLinkHealth(Canvas& c, const VehicleState& v, int64_t now_us, Rect r) {
       r.w, l.bad_signatures + l.dropped_chunks > 0 ? Tone::kWarn : Tone::kNormal);
 }
 
+int vehicleListLines(const Session& s) {
+  return 1 + std::max<int>(1, static_cast<int>(s.fleet().vehicles().size()));
+}
+
+void drawVehicles(Canvas& c, Session& s, Rect r) {
+  const auto& all = s.fleet().vehicles();
+  c.text(r.y, r.x, all.size() > 1 ? "Vehicles (Tab or 1-9 selects)" : "Vehicles", r.w, Tone::kBold);
+  if (all.empty()) {
+    c.text(r.y + 1, r.x, "  (none heard yet)", r.w, Tone::kDim);
+    return;
+  }
+  const int chosen = s.selectedIndex();
+  const int64_t now = s.nowUs();
+  for (int i = 0; i < static_cast<int>(all.size()) && i + 1 < r.h; ++i) {
+    const VehicleState& v = all[static_cast<size_t>(i)]->state();
+    const std::string path = v.state_path.empty() ? "-" : v.state_path;
+    const std::string leaf =
+        path.substr(path.rfind('>') == std::string::npos ? 0 : path.rfind('>') + 2);
+    const double since = secondsSince(v, now);
+    const std::string health =
+        v.link.lost ? format("LOST %.0fs", since)
+                    : format("%.1fs %.0f%%", std::max(0.0, since), v.link.loss_percent);
+    const std::string line =
+        format("%s%d sys %-3u %-14s %u/%u  %s", i == chosen ? ">" : " ", i + 1,
+               all[static_cast<size_t>(i)]->sysid(), fitWidth(leaf, 14).c_str(),
+               v.status.colors_learnt(), v.status.color_count(), health.c_str());
+    const Tone tone = i == chosen ? Tone::kSelected : v.link.lost ? Tone::kBad : Tone::kNormal;
+    c.text(r.y + 1 + i, r.x, line, r.w, tone);
+  }
+}
+
 void drawPictures(Canvas& c, const VehicleState& v, Rect r) {
   if (r.h < 3 || r.w < 10) return;
   const int half = (r.w - 1) / 2;
@@ -198,8 +231,8 @@ void drawLog(Canvas& c, const VehicleState& v, Rect r) {
 void drawCommandLine(Canvas& c, Session& s, const std::string& notice, Rect r) {
   std::string line;
   Tone tone = Tone::kDim;
-  if (!s.commands().history().empty()) {
-    const CommandRecord& cmd = s.commands().history().back();
+  if (s.commands() != nullptr && !s.commands()->history().empty()) {
+    const CommandRecord& cmd = s.commands()->history().back();
     switch (cmd.phase) {
       case CommandRecord::Phase::kPending:
         line = format("%s: sent (try %d), waiting for ACK", cmd.label.c_str(), cmd.attempts);
@@ -221,7 +254,8 @@ void drawCommandLine(Canvas& c, Session& s, const std::string& notice, Rect r) {
   }
   const std::string keys =
       s.replay() ? "space pause  +/- speed  </> seek  P params  h help  q quit"
-                 : "s start p pause r resume a abort l/L relearn w save P params h help q quit";
+                 : "Tab vehicle s start p pause r resume a abort l/L relearn w save P params "
+                   "h help q quit";
   c.text(r.y, r.x, line, r.w, tone);
   const int kx = std::max(displayWidth(line) + 2, r.w - displayWidth(keys));
   c.text(r.y, r.x + kx, keys, r.w - kx, Tone::kDim);

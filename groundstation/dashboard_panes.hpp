@@ -21,6 +21,10 @@ void drawColors(Canvas& c, const VehicleState& v, int selected, Rect r);
 void drawMapHealth(Canvas& c, const VehicleState& v, Rect r);
 void drawTransitions(Canvas& c, const VehicleState& v, Rect r);
 void drawPose(Canvas& c, const VehicleState& v, Rect r);
+// The fleet: one row per vehicle (sysid, state, colours learnt, link), the
+// selected one marked; its height is vehicleListLines().
+int vehicleListLines(const Session& s);
+void drawVehicles(Canvas& c, Session& s, Rect r);
 void drawLinkHealth(Canvas& c, const VehicleState& v, int64_t now_us, Rect r);
 void drawPictures(Canvas& c, const VehicleState& v, Rect r);
 void drawLog(Canvas& c, const VehicleState& v, Rect r);

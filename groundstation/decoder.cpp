@@ -68,11 +68,48 @@ void TelemetryDecoder::feed(std::span<const uint8_t> bytes, int64_t now_us) {
   tick(now_us);
 }
 
+void TelemetryDecoder::take(const link::FrameView& frame, int64_t now_us) {
+  taking_ = true;
+  monitor_.onBytes(frame.bytes().size(), now_us);
+  count(frame);
+  monitor_.onFrame(now_us);
+  decode(frame, now_us);
+  tick(now_us);
+}
+
+// Sequence accounting per component, as FrameParser does per stream.
+void TelemetryDecoder::count(const link::FrameView& frame) {
+  taken_.bytes_in += frame.bytes().size();
+  taken_.bytes_in_frames += frame.bytes().size();
+  ++taken_.frames_ok;
+  auto s = std::find_if(streams_.begin(), streams_.end(),
+                        [&](const link::StreamStats& x) { return x.compid == frame.compid(); });
+  if (s == streams_.end()) {
+    if (streams_.size() >= link::FrameParser::kMaxStreams) return;
+    streams_.push_back({frame.sysid(), frame.compid(), frame.seq(), 1, 0, 0});
+    return;
+  }
+  const auto gap = static_cast<uint8_t>(frame.seq() - s->last_seq - 1);
+  if (gap != 0) {
+    ++s->gaps;
+    s->lost += gap;
+    ++taken_.sequence_gaps;
+    taken_.frames_lost += gap;
+  }
+  s->last_seq = frame.seq();
+  ++s->frames;
+}
+
+void TelemetryDecoder::setLinkErrors(uint64_t crc_errors, uint64_t bad_signatures) {
+  taken_.crc_errors = crc_errors;
+  taken_.signature_failures = bad_signatures;
+}
+
 void TelemetryDecoder::tick(int64_t now_us) {
   reassembler_.expire(now_us);
   for (const link::StatusTextAssembler::Text& t : texts_.expire(now_us))
     addLog(now_us, t.severity, t.text);
-  monitor_.update(parser_.stats(), reassembler_.stats(), now_us, state_.link);
+  monitor_.update(taking_ ? taken_ : parser_.stats(), reassembler_.stats(), now_us, state_.link);
 }
 
 void TelemetryDecoder::emit(const link::FrameView& frame, int64_t now_us,
@@ -95,6 +132,10 @@ void TelemetryDecoder::onFrame(const link::FrameView& frame, int64_t now_us) {
     l->onFrame(frame, now_us);
   // Our own traffic echoed back (a shared bus or a router) is not the vehicle.
   if (frame.sysid() == 255) return;
+  decode(frame, now_us);
+}
+
+void TelemetryDecoder::decode(const link::FrameView& frame, int64_t now_us) {
   switch (frame.msgid()) {
     case link::Heartbeat::kId: {
       const auto hb = link::decodeMessage<link::Heartbeat>(frame).value();
@@ -103,6 +144,7 @@ void TelemetryDecoder::onFrame(const link::FrameView& frame, int64_t now_us) {
       state_.state_id = hb.custom_mode;
       state_.system_status = hb.system_status;
       ++state_.heartbeats;
+      state_.noteUpdate(now_us);
       emit(frame, now_us, hb);
       break;
     }
@@ -153,6 +195,7 @@ void TelemetryDecoder::onEnvelope(const telemetry::Envelope& e, int64_t now_us) 
       state_.state_path = e.status().state_path();
       state_.time_in_state_s = e.status().time_in_state_s();
       state_.status_received_us = now_us;
+      state_.noteUpdate(now_us);
       break;
     case telemetry::Envelope::kTransition: {
       const telemetry::Transition& t = e.transition();

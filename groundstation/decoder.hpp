@@ -1,10 +1,13 @@
-// The decoding core: bytes from any link -> FrameParser -> MAVLink messages
-// (HEARTBEAT, STATUSTEXT, PARAM_VALUE, COMMAND_ACK) and TUNNEL chunks ->
-// Reassembler -> protobuf Envelopes, all folded into one VehicleState. No UI
-// and no I/O: bytes and the time they arrived are passed in.
+// The decoding core of one vehicle: MAVLink messages (HEARTBEAT, STATUSTEXT,
+// PARAM_VALUE, COMMAND_ACK) and TUNNEL chunks -> Reassembler -> protobuf
+// Envelopes, folded into one VehicleState. No UI and no I/O: what arrived and
+// when is passed in, either as bytes (feed(): its own FrameParser, so all of
+// a link's systems fold into the one state, as a test wants) or as frames a
+// link's parser has already accepted (take(): the fleet, fleet.hpp, gives
+// each system its own decoder).
 //
-// Listeners see every decoded message (headless JSON) and every accepted
-// frame (the tlog recorder), in arrival order.
+// Listeners see every decoded message (headless JSON) and, when fed bytes,
+// every accepted frame (the tlog recorder), in arrival order.
 #pragma once
 
 #include <cstdint>
@@ -47,7 +50,16 @@ struct DecoderOptions {
   int64_t lost_after_us = LinkMonitor::kDefaultLostAfterUs;
 };
 
-class TelemetryDecoder {
+// Where a source hands what it receives: bytes and the time they came, or
+// the time passing with none.
+class ByteSink {
+ public:
+  virtual ~ByteSink() = default;
+  virtual void feed(std::span<const uint8_t> bytes, int64_t now_us) = 0;
+  virtual void tick(int64_t now_us) = 0;
+};
+
+class TelemetryDecoder final : public ByteSink {
  public:
   // `state` must outlive the decoder.
   explicit TelemetryDecoder(VehicleState& state, DecoderOptions options = {});
@@ -55,15 +67,22 @@ class TelemetryDecoder {
   void addListener(DecodeListener* listener) { listeners_.push_back(listener); }
 
   // Bytes received at now_us, cut anywhere.
-  void feed(std::span<const uint8_t> bytes, int64_t now_us);
+  void feed(std::span<const uint8_t> bytes, int64_t now_us) override;
+  // A frame a link's parser accepted at now_us (listeners' onFrame is the
+  // caller's business then). Link health counts these frames only.
+  void take(const link::FrameView& frame, int64_t now_us);
+  // Errors of the links this vehicle is heard on, which no frame carries.
+  void setLinkErrors(uint64_t crc_errors, uint64_t bad_signatures);
   // Time passes without bytes: link health, lost link, reassembly timeouts.
-  void tick(int64_t now_us);
+  void tick(int64_t now_us) override;
 
   const link::FrameParser& parser() const { return parser_; }
   const link::Reassembler& reassembler() const { return reassembler_; }
 
  private:
   void onFrame(const link::FrameView& frame, int64_t now_us);
+  void decode(const link::FrameView& frame, int64_t now_us);
+  void count(const link::FrameView& frame);
   void onEnvelope(const telemetry::Envelope& envelope, int64_t now_us);
   void emit(const link::FrameView& frame, int64_t now_us, decltype(Decoded::message) message);
   void addLog(int64_t now_us, uint8_t severity, std::string text);
@@ -75,6 +94,9 @@ class TelemetryDecoder {
   link::StatusTextAssembler texts_;  // long STATUSTEXTs, chunked
   LinkMonitor monitor_;
   std::vector<DecodeListener*> listeners_;
+  bool taking_ = false;      // fed frames, not bytes: taken_ is the link's count
+  link::ParserStats taken_;  // what take() saw, as a parser would count it
+  std::vector<link::StreamStats> streams_;
 };
 
 // MAV_SEVERITY for an EventLog severity, so both logs share one pane.

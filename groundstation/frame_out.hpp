@@ -1,6 +1,7 @@
 // Where outgoing frames go: the live link, a test's loopback, or nowhere (a
-// replay cannot command a vehicle). One Sender (sysid 255, compid 190: the
-// usual ground-station identity) numbers and optionally signs them all.
+// replay cannot command a vehicle). One Sender (sysid 255 unless --sysid says,
+// compid 190: the usual ground-station identity) numbers and optionally signs
+// them all.
 #pragma once
 
 #include <memory>
@@ -41,8 +42,9 @@ class LinkFrameOut final : public FrameOut {
 class GroundIdentity {
  public:
   explicit GroundIdentity(std::optional<link::SecretKey> key,
-                          link::UnixClockUs clock = link::systemClockUnixUs)
-      : sender_(kGroundSysid, kGroundCompid) {
+                          link::UnixClockUs clock = link::systemClockUnixUs,
+                          uint8_t sysid = kGroundSysid)
+      : sender_(sysid, kGroundCompid) {
     if (key) {
       signer_ = std::make_unique<link::Signer>(*key, 0, std::move(clock));
       sender_.setSigner(signer_.get());

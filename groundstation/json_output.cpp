@@ -196,8 +196,11 @@ std::string linkJson(const LinkHealth& l) {
 }
 
 std::string finalStateJson(const VehicleState& state) {
-  return "{\"msg\":\"FINAL_STATE\",\"vehicle\":" + vehicleJson(state) +
-         ",\"link\":" + linkJson(state.link) + "}";
+  return "{\"msg\":\"FINAL_STATE\",\"sysid\":" +
+         (state.sysid ? std::to_string(*state.sysid) : std::string("null")) +
+         ",\"vehicle\":" + vehicleJson(state) + ",\"link\":" + linkJson(state.link) +
+         ",\"max_update_gap_s\":" + number(static_cast<double>(state.max_update_gap_us) * 1e-6) +
+         "}";
 }
 
 void JsonLinesWriter::writeLine(const std::string& json) {

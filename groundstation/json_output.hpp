@@ -22,7 +22,9 @@ std::string vehicleJson(const VehicleState& state);
 std::string linkJson(const LinkHealth& link);
 // The last MapHealth: states by name ("FAILED"), NaN figures as null.
 std::string mapHealthJson(const telemetry::MapHealth& health);
-// {"msg":"FINAL_STATE","vehicle":{...},"link":{...}}
+// {"msg":"FINAL_STATE","sysid":N,"vehicle":{...},"link":{...},"max_update_gap_s":X},
+// one per vehicle; max_update_gap_s is the longest wait between two
+// HEARTBEATs or Status messages (how current the state was kept).
 std::string finalStateJson(const VehicleState& state);
 
 class JsonLinesWriter final : public DecodeListener {

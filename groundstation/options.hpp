@@ -1,11 +1,14 @@
-// The command line of autochroma-gs (docs/architecture.md):
-//   autochroma-gs [URL] [--headless] [--record FILE.tlog] [--export DIR] [--key-file F]
+// The command line of autochroma-gs (docs/groundstation.md):
+//   autochroma-gs [URL...] [--forward URL]... [--sysid N] [--headless [--stdin]]
+//                 [--record FILE.tlog] [--export DIR] [--key-file F]
 //                 [--speed X] [--lost-after S] [--exit-after S] [--exit-idle S]
 // URL defaults to udp-listen://:14550; replay:FILE.tlog replays a capture.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "base/expected.hpp"
 
@@ -13,8 +16,12 @@ namespace autochroma::groundstation {
 
 struct Options {
   static constexpr const char* kDefaultUrl = "udp-listen://:14550";
-  std::string url = kDefaultUrl;
+  static constexpr uint8_t kDefaultSysid = 255;
+  std::vector<std::string> urls{kDefaultUrl};  // the robots' links
+  std::vector<std::string> forwards;           // --forward: other tools, relayed both ways
+  uint8_t sysid = kDefaultSysid;               // ours on the links
   bool headless = false;
+  bool stdin_commands = false;  // headless: operator commands on standard input
   bool help = false;
   std::string record_path;
   std::string export_dir;
@@ -23,8 +30,8 @@ struct Options {
   double lost_after_s = 3.0;
   std::optional<double> exit_after_s;  // wall seconds, then quit (scripts, tests)
   std::optional<double> exit_idle_s;   // quit after this much silence once heard from
-  bool replay() const { return url.rfind("replay:", 0) == 0; }
-  std::string replayPath() const { return url.substr(7); }
+  bool replay() const { return urls.size() == 1 && urls[0].rfind("replay:", 0) == 0; }
+  std::string replayPath() const { return urls[0].substr(7); }
 };
 
 // Errors are one line naming the argument.

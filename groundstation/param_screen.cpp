@@ -15,7 +15,11 @@ void ParamScreen::open(Session& session) {
   editing_ = false;
   input_.clear();
   message_ = session.replay() ? "replay: parameters are read-only" : "";
-  session.params().requestList();
+  if (ParamClient* params = session.params()) {
+    params->requestList();
+  } else {
+    message_ = "no vehicle yet";
+  }
 }
 
 bool ParamScreen::key(int k, Session& session) {
@@ -31,7 +35,9 @@ bool ParamScreen::key(int k, Session& session) {
       const std::string& name = specs[static_cast<size_t>(selected_)].name;
       if (input_.empty() || *end != '\0') {
         message_ = "'" + input_ + "' is not a number";
-      } else if (auto ok = session.params().set(name, value, session.nowUs()); !ok) {
+      } else if (session.params() == nullptr) {
+        message_ = "no vehicle yet";
+      } else if (auto ok = session.params()->set(name, value, session.nowUs()); !ok) {
         message_ = "refused here: " + ok.error();
       } else {
         message_ = "PARAM_SET " + name + " sent";
@@ -55,7 +61,8 @@ bool ParamScreen::key(int k, Session& session) {
       selected_ = (selected_ + 1) % n;
       break;
     case 'R':
-      session.params().requestList();
+      if (session.params() == nullptr) break;
+      session.params()->requestList();
       message_ = "PARAM_REQUEST_LIST sent";
       break;
     case '\n':
@@ -75,7 +82,11 @@ void ParamScreen::draw(Canvas& c, Session& session) {
   const VehicleState& v = session.state();
   const int w = c.width();
   c.fill(0, 0, w, Tone::kHeader);
-  c.text(0, 0, " Parameters  (up/down select, Enter edit, R reload, Esc back)", w, Tone::kHeader);
+  const std::string of = session.selected() != nullptr
+                             ? format(" of vehicle %u", session.selected()->sysid())
+                             : std::string();
+  c.text(0, 0, " Parameters" + of + "  (up/down select, Enter edit, R reload, Esc back)", w,
+         Tone::kHeader);
   c.text(1, 0, format("  %-16s %12s  %-7s %-21s %s", "name", "value", "unit", "range", "about"), w,
          Tone::kBold);
   const auto& specs = firmwareParamSpecs();
@@ -105,7 +116,8 @@ void ParamScreen::draw(Canvas& c, Session& session) {
   } else {
     c.text(y, 0, message_, w, Tone::kWarn);
   }
-  if (const auto& set = session.params().lastSet()) {
+  if (const ParamClient* client = session.params(); client != nullptr && client->lastSet()) {
+    const ParamSetRecord* set = &*client->lastSet();
     const Tone tone = set->phase == ParamSetRecord::Phase::kAccepted  ? Tone::kGood
                       : set->phase == ParamSetRecord::Phase::kPending ? Tone::kWarn
                                                                       : Tone::kBad;

@@ -39,7 +39,7 @@ void ReplaySource::advanceClock() {
   position_us_ = std::min(position_us_, duration_us_);
 }
 
-size_t ReplaySource::pump(TelemetryDecoder& decoder) {
+size_t ReplaySource::pump(ByteSink& decoder) {
   advanceClock();
   size_t fed = 0;
   while (next_ < contents_.records.size()) {

@@ -30,7 +30,7 @@ class ReplaySource final : public Source {
                                                             const hal::Clock& wall);
   ReplaySource(link::TlogContents contents, std::string path, const hal::Clock& wall);
 
-  size_t pump(TelemetryDecoder& decoder) override;
+  size_t pump(ByteSink& sink) override;
   int64_t nowUs() const override { return start_unix_us_ + position_us_; }
   int64_t unixUs() const override { return nowUs(); }
   FrameOut& out() override { return null_out_; }

@@ -1,6 +1,11 @@
-// One ground-station session: a source, the decoder and the vehicle state it
-// fills, and the outgoing side (commands, parameters), wired together. The
-// headless loop and the dashboard both drive it; neither knows the pieces.
+// One ground-station session: the links (or a replay), the fleet of vehicles
+// decoded from them, and the outgoing side (each vehicle's commands and
+// parameters), wired together. The headless loop and the dashboard both
+// drive it; neither knows the pieces.
+//
+// One vehicle at a time is selected: the dashboard shows it, and commands and
+// parameters from the keys go to it. Until a key picks another, it is the
+// first vehicle heard from.
 #pragma once
 
 #include <memory>
@@ -9,12 +14,12 @@
 #include <vector>
 
 #include "groundstation/command_sender.hpp"
-#include "groundstation/decoder.hpp"
+#include "groundstation/fleet.hpp"
+#include "groundstation/links.hpp"
 #include "groundstation/options.hpp"
 #include "groundstation/param_client.hpp"
 #include "groundstation/recorder.hpp"
 #include "groundstation/replay_source.hpp"
-#include "groundstation/source.hpp"
 #include "hal/clock.hpp"
 
 namespace autochroma::groundstation {
@@ -24,53 +29,84 @@ class Session {
   // `wall` must outlive the session.
   static base::Expected<std::unique_ptr<Session>> open(const Options& options,
                                                        const hal::Clock& wall);
+  ~Session();
 
-  // Reads the source, advances retries and link health. Returns bytes or
-  // records taken in.
+  // Reads every link (or the replay), advances retries and link health.
+  // Returns bytes or records taken in.
   size_t pump();
 
-  Source& source() { return *source_; }
-  ReplaySource* replay() { return replay_; }
-  LiveSource* live() { return live_; }
-  VehicleState& state() { return *state_; }
-  const VehicleState& state() const { return *state_; }
-  CommandSender& commands() { return commands_; }
-  ParamClient& params() { return params_; }
+  ReplaySource* replay() { return replay_.get(); }
+  // nullptr for a replay.
+  LinkSet* links() { return links_.get(); }
+  Fleet& fleet() { return *fleet_; }
+  const Fleet& fleet() const { return *fleet_; }
+
+  // The selected vehicle; nullptr before any is heard.
+  Vehicle* selected();
+  const Vehicle* selected() const;
+  // Its place in fleet().vehicles(), or -1.
+  int selectedIndex() const;
+  void selectNext();
+  // By place in the list (0-based); false when there is none there.
+  bool selectIndex(size_t index);
+  bool selectSysid(uint8_t sysid);
+
+  // The selected vehicle's state, or an empty one.
+  const VehicleState& state() const;
+  // The selected vehicle's; nullptr before any is heard.
+  CommandSender* commands();
+  ParamClient* params();
+  // Sends to the selected vehicle; false when there is none.
+  bool send(Command command, int color = 0);
+
   TlogRecorder* recorder() { return recorder_.get(); }
   bool signing() const { return identity_.signing(); }
-  int64_t nowUs() const { return source_->nowUs(); }
+  uint8_t sysid() const { return options_.sysid; }
+  int64_t nowUs() const;
+  // For the header: the replay's position, or the links.
+  std::string describe() const;
+  std::vector<int> pollFds() const;
+  // A replay at its end; live links never finish.
+  bool finished() const;
 
   // Listeners that must survive a replay's restart (headless JSON).
   void addListener(DecodeListener* listener);
-  void send(Command command, int color = 0);
   base::Status finish();
 
  private:
-  Session(const Options& options, std::optional<link::SecretKey> key);
-  void startDecoder();
+  Session(const Options& options, std::optional<link::SecretKey> key, const hal::Clock& wall);
+  void startFleet();
+  // A frame accepted on endpoint `from` at now_us.
+  void onFrame(const link::FrameView& frame, EndpointId from, int64_t now_us);
+  bool sendToSystem(uint8_t sysid, const link::FrameBytes& frame);
+  void refreshLinkErrors();
 
-  // Commands and parameters are built before the source is open.
-  class SourceOut final : public FrameOut {
+  // Replayed bytes: one parser, as one link.
+  class ReplayFeed final : public ByteSink {
    public:
-    bool send(const link::FrameBytes& frame) override {
-      return source != nullptr && source->out().send(frame);
-    }
-    Source* source = nullptr;
+    explicit ReplayFeed(Session& session) : session_(session) {}
+    void feed(std::span<const uint8_t> bytes, int64_t now_us) override;
+    void tick(int64_t now_us) override;
+    link::FrameParser parser;
+
+   private:
+    Session& session_;
   };
 
   Options options_;
   std::optional<link::SecretKey> key_;
-  SourceOut out_;
-  std::unique_ptr<Source> source_;
-  ReplaySource* replay_ = nullptr;
-  LiveSource* live_ = nullptr;
+  const hal::Clock& wall_;
+  std::unique_ptr<link::Verifier> verifier_;
   GroundIdentity identity_;
-  std::unique_ptr<VehicleState> state_;
-  std::unique_ptr<TelemetryDecoder> decoder_;
-  CommandSender commands_;
-  ParamClient params_;
+  std::unique_ptr<LinkSet> links_;
+  std::unique_ptr<ReplaySource> replay_;
+  std::unique_ptr<ReplayFeed> replay_feed_;
+  std::unique_ptr<Fleet> fleet_;
   std::unique_ptr<TlogRecorder> recorder_;
+  bool recording_ = true;  // off while a restarted replay goes over old ground
   std::vector<DecodeListener*> extra_listeners_;
+  std::optional<uint8_t> selected_sysid_;
+  VehicleState empty_;
 };
 
 }  // namespace autochroma::groundstation

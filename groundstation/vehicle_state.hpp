@@ -3,6 +3,7 @@
 // the dashboard, the JSON output and the exporter read. No UI, no I/O here.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -97,6 +98,14 @@ struct VehicleState {
   LinkHealth link;
   uint64_t envelopes = 0;
   uint64_t heartbeats = 0;
+  // How current the state is: when a HEARTBEAT or Status last came, and the
+  // longest wait between two of them (the fleet target: under 1 s).
+  std::optional<int64_t> updated_us;
+  int64_t max_update_gap_us = 0;
+  void noteUpdate(int64_t now_us) {
+    if (updated_us) max_update_gap_us = std::max(max_update_gap_us, now_us - *updated_us);
+    updated_us = now_us;
+  }
 };
 
 // Colour names by index, from the models received (and the digest, which

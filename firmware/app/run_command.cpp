@@ -33,7 +33,8 @@ constexpr const char* kHelp =
     R"(usage: autochroma run --world FILE [--robot FILE] [--hal NAME]
                       [--model gausshist|allgauss|allhist] [--seed N] [--out DIR]
                       [--max-time S] [--realtime] [--operate] [backend options]
-                      [--telemetry URL [--telemetry-baud N] [--key-file F] [--params F]]
+                      [--telemetry URL [--telemetry-baud N] [--key-file F] [--params F]
+                       [--sysid N]]
                       [--state-dir DIR [--fresh]]
                       [--record FILE [--record-compress]]
 
@@ -73,6 +74,8 @@ segmented.png (test views, original beside segmented).
                 parameters persist in DIR/params.txt
   --telemetry-baud N  fit the stream to N baud (default 921600 for serial and pty,
                 unthrottled for UDP and files); prints the link utilisation at the end
+  --sysid N     the robot's MAVLink system id, 1..254 (default: the description's
+                system_id, else 1); each robot on one ground station needs its own
   --key-file F  32-byte MAVLink signing key: commands and PARAM_SET must be signed
   --params F    the operator's parameter defaults (NAME=VALUE lines; the package's
                 /etc/autochroma/params.txt), read first; DIR/params.txt, where each
@@ -139,7 +142,7 @@ void reportServiceWatchdog(const ServiceNotifier& service, const robot::Robot* d
 int runCommand(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   ArgSpec spec{{"world", "robot", "hal", "model", "seed", "out", "max-time", "telemetry",
-                "telemetry-baud", "key-file", "params", "state-dir", "record"},
+                "telemetry-baud", "key-file", "params", "state-dir", "record", "sysid"},
                {"realtime", "fresh", "record-compress", "operate"}};
   for (const RunBackend* b : builtInBackends()) {
     const ArgSpec own = b->options();
@@ -236,11 +239,17 @@ int runCommand(int argc, char** argv) {
   const std::string url = args.get("telemetry", from_robot.url());
   if (!args.get("params").empty() && url.empty())
     return fail("--params: the parameters are the telemetry's; needs --telemetry URL", 2);
+  // 255 is the ground station's by convention; 0 is broadcast.
+  const auto sysid =
+      cli.intIn(args, "sysid", description ? robot_file::systemId(*description) : 1, 1, 254);
+  if (!sysid) return fail(sysid.error(), 2);
+  if (!args.get("sysid").empty() && url.empty())
+    return fail("--sysid: the system id is the telemetry's; needs --telemetry URL", 2);
   if (!url.empty()) {
     const std::string baud = from_robot.baud() > 0 ? std::to_string(from_robot.baud()) : "";
     auto opened = RunTelemetry::open(
         url, args.get("telemetry-baud", baud), args.get("key-file", from_robot.key_file()), out,
-        description ? robot_file::systemId(*description) : 1,
+        static_cast<uint8_t>(sysid.value()),
         args.get("params").empty() ? "" : findDataFile(args.get("params")));
     if (!opened) return fail(opened.error(), 2);
     telemetry = std::move(opened).value();

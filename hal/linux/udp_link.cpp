@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstddef>
 #include <cstring>
 #include <utility>
 
@@ -148,6 +149,101 @@ size_t UdpLink::read(std::span<uint8_t> buffer) {
     filled += n;
   }
   return filled;
+}
+
+base::Expected<std::unique_ptr<UdpListener>> UdpListener::listenOn(const std::string& host,
+                                                                   uint16_t port) {
+  auto local = resolve(host, port);
+  if (!local) return base::Error{local.error()};
+  auto fd = boundSocket(local.value(), endpoint(host.empty() ? "*" : host, port));
+  if (!fd) return base::Error{fd.error()};
+  return std::unique_ptr<UdpListener>(new UdpListener(std::move(fd).value()));
+}
+
+uint16_t UdpListener::localPort() const {
+  sockaddr_in local{};
+  socklen_t length = sizeof local;
+  if (::getsockname(fd_.get(), reinterpret_cast<sockaddr*>(&local), &length) != 0) return 0;
+  return ntohs(local.sin_port);
+}
+
+size_t UdpListener::receive() {
+  size_t fresh = 0;
+  while (fd_.valid()) {
+    sockaddr_in sender{};
+    socklen_t length = sizeof sender;
+    const ssize_t received = ::recvfrom(fd_.get(), receive_buffer_.data(), receive_buffer_.size(),
+                                        0, reinterpret_cast<sockaddr*>(&sender), &length);
+    if (received < 0) {
+      if (errno == EINTR) continue;
+      if (errno != EAGAIN && errno != EWOULDBLOCK) {
+        last_error_ =
+            osErrorMessage("cannot receive on UDP port", std::to_string(localPort()), errno);
+      }
+      break;
+    }
+    auto peer = std::find_if(peers_.begin(), peers_.end(), [&](const auto& p) {
+      return p->address_.sin_addr.s_addr == sender.sin_addr.s_addr &&
+             p->address_.sin_port == sender.sin_port;
+    });
+    if (peer == peers_.end()) {
+      if (peers_.size() >= kMaxPeers) {
+        ++too_many_peers_;
+        continue;
+      }
+      peers_.push_back(std::unique_ptr<UdpPeerLink>(new UdpPeerLink(*this, sender)));
+      peer = peers_.end() - 1;
+      ++fresh;
+    }
+    (*peer)->queue(std::span<const uint8_t>(receive_buffer_.data(), static_cast<size_t>(received)));
+  }
+  return fresh;
+}
+
+void UdpPeerLink::queue(std::span<const uint8_t> datagram) {
+  if (queued_begin_ == queued_.size()) {
+    queued_.clear();
+    queued_begin_ = 0;
+  }
+  // Full: the oldest bytes give way (the parser resyncs on the next frame).
+  const size_t waiting = queued_.size() - queued_begin_;
+  if (waiting + datagram.size() > kMaxQueuedBytes) {
+    const size_t drop = std::min(waiting, waiting + datagram.size() - kMaxQueuedBytes);
+    queued_begin_ += drop;
+    bytes_dropped_ += drop;
+  }
+  if (queued_begin_ > 0 && queued_begin_ * 2 >= queued_.size()) {
+    queued_.erase(queued_.begin(), queued_.begin() + static_cast<std::ptrdiff_t>(queued_begin_));
+    queued_begin_ = 0;
+  }
+  queued_.insert(queued_.end(), datagram.begin(), datagram.end());
+}
+
+size_t UdpPeerLink::read(std::span<uint8_t> buffer) {
+  const size_t n = std::min(buffer.size(), queued_.size() - queued_begin_);
+  std::memcpy(buffer.data(), queued_.data() + queued_begin_, n);
+  queued_begin_ += n;
+  return n;
+}
+
+bool UdpPeerLink::isOpen() const {
+  return listener_.isOpen();
+}
+
+size_t UdpPeerLink::write(std::span<const uint8_t> bytes) {
+  if (!listener_.isOpen() || bytes.empty()) return 0;
+  if (bytes.size() > UdpLink::kMaxDatagramBytes) {
+    ++datagrams_refused_;
+    return 0;
+  }
+  for (;;) {
+    const ssize_t sent = ::sendto(listener_.fd(), bytes.data(), bytes.size(), MSG_NOSIGNAL,
+                                  reinterpret_cast<const sockaddr*>(&address_), sizeof address_);
+    if (sent >= 0) return static_cast<size_t>(sent);
+    if (errno == EINTR) continue;
+    ++datagrams_refused_;
+    return 0;
+  }
 }
 
 }  // namespace autochroma::hal::linux_links

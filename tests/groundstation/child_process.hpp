@@ -19,11 +19,20 @@ namespace autochroma::groundstation::testing {
 
 class ChildProcess {
  public:
-  ChildProcess(const std::vector<std::string>& argv, const std::string& stderr_path) {
+  // With `pipe_stdin`, writeLine() feeds the child's standard input.
+  ChildProcess(const std::vector<std::string>& argv, const std::string& stderr_path,
+               bool pipe_stdin = false) {
     int fds[2];
     if (::pipe(fds) != 0) return;
+    int in[2] = {-1, -1};
+    if (pipe_stdin && ::pipe(in) != 0) return;
     pid_ = ::fork();
     if (pid_ == 0) {
+      if (pipe_stdin) {
+        ::dup2(in[0], STDIN_FILENO);
+        ::close(in[0]);
+        ::close(in[1]);
+      }
       ::dup2(fds[1], STDOUT_FILENO);
       const int err = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (err >= 0) ::dup2(err, STDERR_FILENO);
@@ -38,6 +47,10 @@ class ChildProcess {
     }
     ::close(fds[1]);
     out_fd_ = fds[0];
+    if (pipe_stdin) {
+      ::close(in[0]);
+      in_fd_ = in[1];
+    }
   }
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -47,9 +60,19 @@ class ChildProcess {
       ::waitpid(pid_, nullptr, 0);
     }
     if (out_fd_ >= 0) ::close(out_fd_);
+    if (in_fd_ >= 0) ::close(in_fd_);
   }
 
   bool started() const { return pid_ > 0; }
+  // Stdout has ended (the child closed it or exited).
+  bool atEof() const { return eof_ && buffer_.find('\n') == std::string::npos; }
+
+  // A line to the child's standard input (pipe_stdin); false if it would not take it.
+  bool writeLine(const std::string& line) {
+    if (in_fd_ < 0) return false;
+    const std::string text = line + "\n";
+    return ::write(in_fd_, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  }
 
   // The next line of stdout, or nullopt at end of file or after `timeout_s`.
   std::optional<std::string> readLine(double timeout_s) {
@@ -70,7 +93,10 @@ class ChildProcess {
       if (::poll(&p, 1, static_cast<int>(left)) <= 0) continue;
       char chunk[65536];
       const ssize_t n = ::read(out_fd_, chunk, sizeof chunk);
-      if (n <= 0) return std::nullopt;
+      if (n <= 0) {
+        eof_ = true;
+        return std::nullopt;
+      }
       buffer_.append(chunk, static_cast<size_t>(n));
     }
   }
@@ -112,6 +138,8 @@ class ChildProcess {
  private:
   pid_t pid_ = -1;
   int out_fd_ = -1;
+  int in_fd_ = -1;
+  bool eof_ = false;
   std::string buffer_;
   std::optional<int> exit_code_;
 };
