@@ -189,8 +189,8 @@ void drawVehicles(Canvas& c, Session& s, Rect r) {
         v.link.lost ? format("LOST %.0fs", since)
                     : format("%.1fs %.0f%%", std::max(0.0, since), v.link.loss_percent);
     const std::string line =
-        format("%s%d sys %-3u %-14s %u/%u  %s", i == chosen ? ">" : " ", i + 1,
-               all[static_cast<size_t>(i)]->sysid(), fitWidth(leaf, 14).c_str(),
+        format("%s%d sys %-3u %-11s %u/%u %s", i == chosen ? ">" : " ", i + 1,
+               all[static_cast<size_t>(i)]->sysid(), fitWidth(leaf, 11).c_str(),
                v.status.colors_learnt(), v.status.color_count(), health.c_str());
     const Tone tone = i == chosen ? Tone::kSelected : v.link.lost ? Tone::kBad : Tone::kNormal;
     c.text(r.y + 1 + i, r.x, line, r.w, tone);
