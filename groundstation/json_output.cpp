@@ -203,6 +203,24 @@ std::string finalStateJson(const VehicleState& state) {
          "}";
 }
 
+std::string routerJson(const link::RouterCounters& c,
+                       const std::vector<std::unique_ptr<Endpoint>>& endpoints) {
+  std::string out = "{\"msg\":\"ROUTER\",\"routed\":" + std::to_string(c.routed) +
+                    ",\"forwarded\":" + std::to_string(c.forwarded) +
+                    ",\"duplicates\":" + std::to_string(c.duplicates) +
+                    ",\"unknown_target\":" + std::to_string(c.unknown_target) + ",\"endpoints\":[";
+  for (size_t i = 0; i < endpoints.size(); ++i) {
+    const Endpoint& e = *endpoints[i];
+    if (i > 0) out += ",";
+    out += "{\"id\":" + std::to_string(e.id) + ",\"source\":" + jsonString(e.description) +
+           ",\"forward\":" + (e.forward ? "true" : "false") +
+           ",\"frames_in\":" + std::to_string(e.frames_in) +
+           ",\"frames_out\":" + std::to_string(e.frames_out) +
+           ",\"frames_refused\":" + std::to_string(e.frames_refused) + "}";
+  }
+  return out + "]}";
+}
+
 void JsonLinesWriter::writeLine(const std::string& json) {
   std::fputs(json.c_str(), out_);
   std::fputc('\n', out_);

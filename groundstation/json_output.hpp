@@ -12,7 +12,9 @@
 #include <string>
 
 #include "groundstation/decoder.hpp"
+#include "groundstation/links.hpp"
 #include "groundstation/vehicle_state.hpp"
+#include "link/router.hpp"
 
 namespace autochroma::groundstation {
 
@@ -26,6 +28,11 @@ std::string mapHealthJson(const telemetry::MapHealth& health);
 // one per vehicle; max_update_gap_s is the longest wait between two
 // HEARTBEATs or Status messages (how current the state was kept).
 std::string finalStateJson(const VehicleState& state);
+
+// {"msg":"ROUTER","routed":..,"forwarded":..,"duplicates":..,"unknown_target":..,
+//  "endpoints":[{"id":0,"source":"...","forward":false,"frames_in":..,"frames_out":..}]}
+std::string routerJson(const link::RouterCounters& counters,
+                       const std::vector<std::unique_ptr<Endpoint>>& endpoints);
 
 class JsonLinesWriter final : public DecodeListener {
  public:

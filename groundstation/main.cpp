@@ -129,6 +129,8 @@ int runHeadless(gs::Session& session, const gs::Options& options,
         session.nowUs() - *heard >= static_cast<int64_t>(*options.exit_idle_s * 1e6))
       break;
   }
+  if (gs::LinkSet* links = session.links())
+    writer.writeLine(gs::routerJson(session.router().counters(), links->endpoints()));
   if (session.fleet().vehicles().empty()) writer.writeLine(gs::finalStateJson(session.state()));
   for (const auto& v : session.fleet().vehicles())
     writer.writeLine(gs::finalStateJson(v->state()));

@@ -8,7 +8,8 @@ Session::Session(const Options& options, std::optional<link::SecretKey> key, con
     : options_(options),
       key_(key),
       wall_(wall),
-      identity_(key, link::systemClockUnixUs, options.sysid) {
+      identity_(key, link::systemClockUnixUs, options.sysid),
+      router_(link::Router::Options{.own_sysid = options.sysid}) {
   if (key_) verifier_ = std::make_unique<link::Verifier>(*key_);
 }
 
@@ -32,6 +33,8 @@ base::Expected<std::unique_ptr<Session>> Session::open(const Options& options,
     s->replay_feed_->parser = link::FrameParser(s->verifier_.get());
   } else {
     s->links_ = std::make_unique<LinkSet>(s->verifier_.get());
+    Session* session = s.get();
+    s->links_->onNewEndpoint([session](Endpoint& e) { session->router_.addEndpoint(e.id); });
     for (const std::string& url : options.urls)
       if (auto ok = s->links_->open(url, false); !ok) return base::Error{ok.error()};
     for (const std::string& url : options.forwards)
@@ -67,15 +70,25 @@ void Session::addListener(DecodeListener* listener) {
 
 void Session::onFrame(const link::FrameView& frame, EndpointId from, int64_t now_us) {
   if (recorder_ && recording_) recorder_->onFrame(frame, now_us);
+  if (links_) {
+    const uint64_t duplicates = router_.counters().duplicates;
+    const link::Router::Decision d = router_.route(frame, from, now_us);
+    for (const EndpointId to : d.forward_to)
+      links_->send(to, frame.bytes());
+    // A frame come round a cycle, or down a second path, was decoded already.
+    if (router_.counters().duplicates != duplicates) return;
+  }
+  // What is ours or broadcast, and what robots say to others (an ACK to
+  // another ground station is still the vehicle's state): the fleet keeps
+  // only vehicles' frames.
   fleet_->take(frame, from, now_us);
 }
 
-bool Session::sendToSystem(uint8_t sysid, const link::FrameBytes& frame) {
+bool Session::sendToSystem(uint8_t /*sysid*/, const link::FrameBytes& frame) {
   if (!links_) return false;  // a replay commands nothing
-  const Vehicle* v = fleet_->find(sysid);
-  if (v == nullptr) return false;
+  // The frame names its target: the router knows where that system is.
   bool sent = false;
-  for (const EndpointId e : v->heardOn())
+  for (const EndpointId e : router_.routeOwn(link::FrameView(frame.bytes())))
     sent = links_->send(e, frame.bytes()) || sent;
   return sent;
 }

@@ -3,6 +3,12 @@
 // parameters), wired together. The headless loop and the dashboard both
 // drive it; neither knows the pieces.
 //
+// Every link (each robot's, each --forward endpoint) is an endpoint of one
+// link::Router: each frame a link accepts is routed (forwarded byte for byte
+// where MAVLink routing says, never back where it came from, never twice), and
+// what is not a duplicate feeds the fleet. Our own commands go where the
+// router has heard their target.
+//
 // One vehicle at a time is selected: the dashboard shows it, and commands and
 // parameters from the keys go to it. Until a key picks another, it is the
 // first vehicle heard from.
@@ -21,6 +27,7 @@
 #include "groundstation/recorder.hpp"
 #include "groundstation/replay_source.hpp"
 #include "hal/clock.hpp"
+#include "link/router.hpp"
 
 namespace autochroma::groundstation {
 
@@ -59,6 +66,7 @@ class Session {
   // Sends to the selected vehicle; false when there is none.
   bool send(Command command, int color = 0);
 
+  const link::Router& router() const { return router_; }
   TlogRecorder* recorder() { return recorder_.get(); }
   bool signing() const { return identity_.signing(); }
   uint8_t sysid() const { return options_.sysid; }
@@ -98,6 +106,7 @@ class Session {
   const hal::Clock& wall_;
   std::unique_ptr<link::Verifier> verifier_;
   GroundIdentity identity_;
+  link::Router router_;
   std::unique_ptr<LinkSet> links_;
   std::unique_ptr<ReplaySource> replay_;
   std::unique_ptr<ReplayFeed> replay_feed_;

@@ -18,6 +18,7 @@ autochroma_test(groundstation_tests
     fleet_test.cpp
     fleet_unit_test.cpp
     fleet_ui_test.cpp
+    forward_test.cpp
   LIBS autochroma_gs_core autochroma_telemetry autochroma_robot_params)
 target_include_directories(groundstation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/telemetry)
 target_compile_definitions(groundstation_tests PRIVATE
