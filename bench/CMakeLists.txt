@@ -84,3 +84,10 @@ add_executable(scan_match_bench scan_match_bench.cpp)
 target_include_directories(scan_match_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(scan_match_bench PRIVATE autochroma_bench_support autochroma_freespace
                       benchmark::benchmark autochroma_options)
+
+# Forwarding latency on loopback: a frame through the ground station's
+# forwarding path against the same socket pair direct (issue 29: <= 1 ms added).
+add_executable(forward_bench forward_bench.cpp)
+target_include_directories(forward_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(forward_bench PRIVATE autochroma_bench_support autochroma_gs_core
+                      benchmark::benchmark autochroma_options)
