@@ -157,3 +157,27 @@ TEST(Fleet, ThreeRobotsAt57600BaudEachKeepTheirOwnStateAndACommandReachesOnlyIts
 
 }  // namespace
 }  // namespace autochroma::groundstation::testing
+
+namespace autochroma::groundstation::testing {
+namespace {
+
+TEST(Fleet, ASystemIdOutside1To254IsRefusedWithOneLine) {
+  const std::string dir = tempDir("sysid_args");
+  const std::string world = writeSmallWorld(dir);
+  for (const char* id : {"0", "255", "x"}) {
+    ChildProcess p({AUTOCHROMA_BINARY, "run", "--world", world, "--sysid", id, "--telemetry",
+                    "udp://127.0.0.1:9"},
+                   dir + "/err");
+    EXPECT_EQ(p.wait(30), std::optional<int>(2)) << id;
+    const std::string err = readFile(dir + "/err");
+    EXPECT_TRUE(has(err, "--sysid")) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  }
+  ChildProcess gs({AUTOCHROMA_GS_BINARY, "--sysid", "300"}, dir + "/err");
+  EXPECT_EQ(gs.wait(30), std::optional<int>(2));
+  EXPECT_TRUE(has(readFile(dir + "/err"), "--sysid: '300' is not a system id in 1..255"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace autochroma::groundstation::testing
