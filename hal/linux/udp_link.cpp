@@ -221,6 +221,7 @@ void UdpPeerLink::queue(std::span<const uint8_t> datagram) {
 
 size_t UdpPeerLink::read(std::span<uint8_t> buffer) {
   const size_t n = std::min(buffer.size(), queued_.size() - queued_begin_);
+  if (n == 0) return 0;  // and no memcpy from an empty vector's null data()
   std::memcpy(buffer.data(), queued_.data() + queued_begin_, n);
   queued_begin_ += n;
   return n;
