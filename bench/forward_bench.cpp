@@ -122,7 +122,12 @@ BENCHMARK(BM_ThroughGroundStation)
 
 int main(int argc, char** argv) {
   using namespace autochroma::bench;
-  return runWithSummary(argc, argv, {}, [](std::ostream& out) {
+  // The ratio of the two; the target is on their difference (the footer).
+  const Comparison comparisons[] = {
+      {"BM_ThroughGroundStation/iterations:2000/manual_time",
+       "BM_Direct/iterations:2000/manual_time", 0},
+  };
+  return runWithSummary(argc, argv, comparisons, [](std::ostream& out) {
     const double direct = median(g_direct_us);
     const double forwarded = median(g_forwarded_us);
     const double added_ms = (forwarded - direct) * 1e-3;
