@@ -220,6 +220,7 @@ void TelemetryDecoder::onEnvelope(const telemetry::Envelope& e, int64_t now_us) 
     case telemetry::Envelope::kThumbnail:
       if (auto labels = vision::labelsFromThumbnail(e.thumbnail())) {
         state_.thumbnail = std::move(labels).value();
+        state_.thumbnail_time_us = e.time_us();  // the robot's clock, for the export's caption
       } else {
         addLog(now_us, wire::mav::kSeverityWarning, "bad thumbnail: " + labels.error());
       }

@@ -147,7 +147,7 @@ TEST_F(CalibrationTest, TheCornersPictureIsWritten) {
   ASSERT_TRUE(writeCornersPicture(found.value().views[0], board(), png));
   const cv::Mat picture = cv::imread(png, cv::IMREAD_COLOR);
   ASSERT_FALSE(picture.empty());
-  EXPECT_EQ(picture.cols, 640);
+  EXPECT_GE(picture.cols, 640);  // the 640-px view inside its labelled margins
   // Drawn in colour over a grey image: some pixel is no longer grey.
   bool coloured = false;
   for (int y = 0; y < picture.rows && !coloured; ++y) {

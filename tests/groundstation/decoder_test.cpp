@@ -97,6 +97,7 @@ TEST(Decoder, ReassembledEnvelopesFillStatusColoursTransitionsPoseAndThumbnail) 
       labels.at(x, y) = static_cast<vision::Label>((x * 7 + y * 13) % 3);
   telemetry::Envelope thumb;
   *thumb.mutable_thumbnail() = vision::segmentedThumbnail(labels, 80);
+  thumb.set_time_us(41'500'000);
   ASSERT_GT(robot.envelope(thumb).size(), 1u);
   send(thumb);
 
@@ -111,6 +112,7 @@ TEST(Decoder, ReassembledEnvelopesFillStatusColoursTransitionsPoseAndThumbnail) 
   EXPECT_EQ(state.pose->x_m(), 1.25);
   ASSERT_TRUE(state.thumbnail);
   EXPECT_EQ(state.thumbnail->width(), 80);
+  EXPECT_EQ(state.thumbnail_time_us, 41'500'000);  // the robot's time, for the export
   EXPECT_EQ(state.link.dropped_chunks, 0u);
 }
 
