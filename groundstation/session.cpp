@@ -71,12 +71,11 @@ void Session::addListener(DecodeListener* listener) {
 void Session::onFrame(const link::FrameView& frame, EndpointId from, int64_t now_us) {
   if (recorder_ && recording_) recorder_->onFrame(frame, now_us);
   if (links_) {
-    const uint64_t duplicates = router_.counters().duplicates;
     const link::Router::Decision d = router_.route(frame, from, now_us);
     for (const EndpointId to : d.forward_to)
       links_->send(to, frame.bytes());
     // A frame come round a cycle, or down a second path, was decoded already.
-    if (router_.counters().duplicates != duplicates) return;
+    if (d.duplicate) return;
   }
   // What is ours or broadcast, and what robots say to others (an ACK to
   // another ground station is still the vehicle's state): the fleet keeps

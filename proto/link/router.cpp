@@ -155,6 +155,7 @@ Router::Decision Router::route(const FrameView& frame, EndpointId from, int64_t 
   // neither learnt from, nor forwarded, nor delivered twice.
   if (seenRecently(frame, now_us)) {
     ++counters_.duplicates;
+    decision.duplicate = true;
     return decision;
   }
   learn(frame, from, now_us);

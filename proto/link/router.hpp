@@ -69,6 +69,7 @@ class Router {
   struct Decision {
     std::vector<EndpointId> forward_to;  // in increasing EndpointId order
     bool deliver_locally = false;        // addressed to us, or broadcast
+    bool duplicate = false;              // routed already: neither forwarded nor delivered
   };
 
   Router();

@@ -151,6 +151,7 @@ TEST(Router, AFrameComingRoundACycleIsDroppedAndNotLearnt) {
   const Router::Decision again = router.route(frame.view(), kForwardB, 1000);
   EXPECT_TRUE(again.forward_to.empty());
   EXPECT_FALSE(again.deliver_locally);
+  EXPECT_TRUE(again.duplicate);
   EXPECT_EQ(router.counters().duplicates, 1U);
   EXPECT_EQ(router.endpointsOf(1), std::vector<EndpointId>{kRobots});
 }
