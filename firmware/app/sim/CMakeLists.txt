@@ -43,9 +43,11 @@ target_link_libraries(autochroma_backends_sim PRIVATE autochroma_sim_freespace_d
 # The experiments' tables, apart so that tests check their arithmetic.
 add_library(autochroma_experiment_tables STATIC experiment_tables.cpp camera_ablation_tables.cpp
                                                 generalisation_tables.cpp test_lighting.cpp
-                                                experiment_filters.cpp illumination_tables.cpp)
+                                                experiment_filters.cpp illumination_tables.cpp
+                                                experiment_record.cpp experiment_shard.cpp
+                                                experiment_row_record.cpp experiment_row_plan.cpp)
 target_link_libraries(autochroma_experiment_tables PUBLIC autochroma_sim_run
-                      PRIVATE autochroma_options)
+                      PRIVATE autochroma_world_file autochroma_options)
 
 # One trial of `experiment illumination` (issue 27): learning, then work
 # under a lighting schedule, as a time series; apart so that a test runs one.
@@ -58,7 +60,7 @@ add_executable(autochroma-lab lab_main.cpp experiment_command.cpp experiment_run
                               camera_ablation_experiment.cpp generalisation_experiment.cpp
                               illumination_experiment.cpp illumination_plot.cpp
                               render_command.cpp vision_demo.cpp emulate_command.cpp
-                              freespace_constancy.cpp)
+                              freespace_constancy.cpp experiment_shard_command.cpp)
 target_link_libraries(autochroma-lab PRIVATE autochroma_app_support autochroma_sim_run
                       autochroma_illumination_trial
                       autochroma_experiment_tables autochroma_sim_freespace

@@ -95,15 +95,15 @@ ExperimentTables cameraAblationTables(const std::vector<std::string>& variants,
 std::string cameraAblationRunsCsv(const std::vector<ExperimentRow>& rows) {
   std::string csv =
       "world,variant,model,seed,ok,finished,planning_success,colors_learnt,colors_total,"
-      "accuracy,gt_accuracy,sim_time_s,wall_time_s,error\n";
+      "accuracy,gt_accuracy,sim_time_s,error\n";
   for (const ExperimentRow& r : rows) {
     csv += r.job.label + "," + r.job.variant + "," +
            std::string(learning::modelPolicyName(r.job.policy)) + "," + std::to_string(r.job.seed) +
            "," + (r.ok ? "1" : "0") + "," + (r.finished ? "1" : "0") + "," +
            (r.planning_success ? "1" : "0") + "," + std::to_string(r.colors_learnt) + "," +
            std::to_string(r.colors_total) + "," +
-           fmt("%.5f,%.5f,%.1f,%.1f", r.accuracy, r.gt_accuracy, r.sim_time_s, r.wall_time_s) +
-           ",\"" + r.error + "\"\n";
+           fmt("%.5f,%.5f,%.1f", r.accuracy, r.gt_accuracy, r.sim_time_s) + ",\"" + r.error +
+           "\"\n";
   }
   return csv;
 }

@@ -9,10 +9,12 @@
 //           generalisation_experiment.cpp.
 // Runs are independent, so --jobs runs them on that many threads; each writes
 // its own row, and the tables are put together at the end in a fixed order.
+// --shard I/N runs one shard of the trials, and `experiment merge` builds the
+// tables from the shards (experiment_shard.hpp, docs/experiments.md).
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,8 @@ constexpr const char* kHelp =
                                   illumination|freespace-drive|freespace-constancy
            [--out DIR] [--trials N] [--jobs N] [--worlds DIR] [--only-worlds A,B]
            [--variants A,B] [--models A,B] [--max-time S] [--watch S] [--constant-watch S]
+           [--shard I/N]
+       autochroma-lab experiment merge DIR|FILE... [--out DIR]
 
 table1  AllGauss, AllHist and GaussHist in lab, corridor1 and corridor2:
         accuracy as mean ± sd over N seeds (default 5), and storage.
@@ -77,7 +81,13 @@ freespace-*.png) and <experiment>-runs.csv with one row per run.
 --only-worlds, --variants (all_off, chroma_422, noise, shading, blur,
 distortion, exposure, all_on) and --models (allgauss, allhist, gausshist)
 keep only those; --max-time stops each learning run after S robot seconds
-(default 900). Both are for cheaper runs, such as tests.
+(default 900). Both are for cheaper runs, such as tests. --only-worlds also
+filters table1's worlds and table2's configurations, --models table1's models.
+--shard I/N (table1, table2, camera-ablation, generalisation): run only the
+trials whose index modulo N is I - 1, and write DIR/<experiment>.shard-I-of-N.txt
+instead of the tables. `merge` reads every shard file in the DIRs (or the FILEs),
+checks that they are the N shards of one run, and writes the tables, byte for
+byte those of the unsharded run; wall-clock times go to <experiment>-timings.csv.
 )";
 
 // "a,b,c" as {"a", "b", "c"}; "" as none.
@@ -92,79 +102,6 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-int table1(const ExperimentSetup& setup) {
-  const std::string& worlds = setup.worlds;
-  const std::string& out = setup.out;
-  const int trials = setup.trials;
-  std::vector<ExperimentJob> list;
-  const char* names[] = {"lab", "corridor1", "corridor2"};
-  const learning::ModelPolicy policies[] = {learning::ModelPolicy::kAllGauss,
-                                            learning::ModelPolicy::kAllHist,
-                                            learning::ModelPolicy::kGaussHist};
-  for (const char* w : names) {
-    for (learning::ModelPolicy p : policies) {
-      for (int s = 1; s <= trials; ++s)
-        list.push_back({.world_path = worlds + "/" + w + ".textproto",
-                        .label = w,
-                        .policy = p,
-                        .seed = static_cast<uint64_t>(s),
-                        .max_sim_time_s = setup.max_sim_time_s});
-    }
-  }
-  const std::vector<ExperimentRow> rows = runAll(list, setup.jobs);
-  const size_t failed = reportFailures(rows);
-  if (failed == rows.size()) return 1;
-  const auto [md, csv] = table1Tables({std::begin(names), std::end(names)},
-                                      {std::begin(policies), std::end(policies)}, rows, trials);
-  if (!writeAll({{out + "/table1.md", md},
-                 {out + "/table1.csv", csv},
-                 {out + "/table1-runs.csv", runsCsv(rows)}}))
-    return 1;
-  std::fputs(md.c_str(), stdout);
-  return failed > 0 ? 1 : 0;
-}
-
-int table2(const ExperimentSetup& setup) {
-  const std::string& worlds = setup.worlds;
-  const std::string& out = setup.out;
-  const int trials = setup.trials;
-  std::vector<std::string> configs;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(worlds + "/configs", ec)) {
-    if (e.path().extension() == ".textproto") configs.push_back(e.path().string());
-  }
-  if (ec || configs.empty()) {
-    std::fprintf(stderr, "autochroma-lab experiment: %s/configs: no configurations found\n",
-                 worlds.c_str());
-    return 1;
-  }
-  std::sort(configs.begin(), configs.end());
-  std::vector<ExperimentJob> list;
-  for (const std::string& c : configs) {
-    for (int s = 1; s <= trials; ++s) {
-      list.push_back({.world_path = c,
-                      .label = std::filesystem::path(c).stem().string(),
-                      .policy = learning::ModelPolicy::kGaussHist,
-                      .seed = static_cast<uint64_t>(s),
-                      .localize = true,
-                      .max_sim_time_s = setup.max_sim_time_s});
-    }
-  }
-  const std::vector<ExperimentRow> rows = runAll(list, setup.jobs);
-  const size_t failed = reportFailures(rows);
-  if (failed == rows.size()) return 1;
-  std::vector<std::string> names;
-  for (const std::string& c : configs)
-    names.push_back(std::filesystem::path(c).stem().string());
-  const auto [md, csv] = table2Tables(names, rows, trials);
-  if (!writeAll({{out + "/table2.md", md},
-                 {out + "/table2.csv", csv},
-                 {out + "/table2-runs.csv", runsCsv(rows)}}))
-    return 1;
-  std::fputs(md.c_str(), stdout);
-  return failed > 0 ? 1 : 0;
-}
-
 }  // namespace
 
 int experimentCommand(int argc, char** argv) {
@@ -172,7 +109,7 @@ int experimentCommand(int argc, char** argv) {
   int exit_code = 0;
   const auto parsed = cli.parse(argc, argv,
                                 {{"out", "trials", "jobs", "worlds", "only-worlds", "variants",
-                                  "models", "max-time", "watch", "constant-watch"},
+                                  "models", "max-time", "watch", "constant-watch", "shard"},
                                  {}},
                                 &exit_code);
   if (!parsed) return exit_code;
@@ -182,6 +119,28 @@ int experimentCommand(int argc, char** argv) {
     return 2;
   }
   const std::string table = args.positional[0];
+  if (table == "merge") {
+    for (const auto& [option, value] : args.options) {
+      if (option == "out") continue;
+      std::fprintf(stderr,
+                   "autochroma-lab experiment merge: --%s: merge takes --out only (the shards "
+                   "carry the rest)\n",
+                   option.c_str());
+      return 2;
+    }
+    if (args.positional.size() < 2) {
+      std::fputs("autochroma-lab experiment merge: name the shard directories or files\n", stderr);
+      return 2;
+    }
+    const auto out_dir = cli.outDir(args, "out/experiments");
+    if (!out_dir) return cli.fail(out_dir.error());
+    return mergeExperiment({args.positional.begin() + 1, args.positional.end()}, out_dir.value());
+  }
+  if (args.positional.size() > 1) {
+    std::fprintf(stderr, "autochroma-lab experiment: one experiment at a time, not '%s'\n",
+                 args.positional[1].c_str());
+    return 2;
+  }
   const std::string known[] = {
       "table1",         "table2",       "freespace",       "camera-ablation",
       "generalisation", "illumination", "freespace-drive", "freespace-constancy"};
@@ -216,9 +175,28 @@ int experimentCommand(int argc, char** argv) {
     std::fprintf(stderr, "autochroma-lab experiment: --max-time must be a positive integer\n");
     return 2;
   }
+  std::optional<ShardSpec> shard;
+  if (args.options.count("shard") != 0) {
+    const auto spec = parseShardSpec(args.get("shard"));
+    if (!spec) {
+      std::fprintf(stderr, "autochroma-lab experiment: --shard: %s\n", spec.error().c_str());
+      return 2;
+    }
+    // Never silently the whole experiment on every machine.
+    if (table != "table1" && table != "table2" && table != "camera-ablation" &&
+        table != "generalisation") {
+      std::fprintf(stderr,
+                   "autochroma-lab experiment %s: --shard: this experiment cannot be sharded "
+                   "yet (table1, table2, camera-ablation and generalisation can)\n",
+                   table.c_str());
+      return 2;
+    }
+    shard = spec.value();
+  }
   const auto out_dir = cli.outDir(args, "out/experiments");
   if (!out_dir) return cli.fail(out_dir.error());
   ExperimentSetup setup;
+  setup.shard = shard;
   setup.out = out_dir.value();
   setup.worlds = findDataFile(args.get("worlds", "worlds"));
   setup.trials = static_cast<int>(trials.value());
@@ -236,7 +214,7 @@ int experimentCommand(int argc, char** argv) {
     return freeSpaceExperiment(setup.worlds, setup.out, setup.trials, setup.jobs);
   if (table == "camera-ablation") return cameraAblationExperiment(setup);
   if (table == "generalisation") return generalisationExperiment(setup);
-  return table == "table1" ? table1(setup) : table2(setup);
+  return rowExperiment(table, setup);
 }
 
 }  // namespace autochroma::app

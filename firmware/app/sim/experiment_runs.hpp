@@ -8,25 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "app/sim/experiment_setup.hpp"
 #include "app/sim/experiment_tables.hpp"
 
 namespace autochroma::app {
-
-// Every experiment's command-line settings.
-struct ExperimentSetup {
-  std::string worlds;  // the worlds directory
-  std::string out;
-  int trials = 1;
-  int jobs = 1;
-  // Filters for a cheaper run (tests): world names, camera variants, models.
-  // Empty: all.
-  std::vector<std::string> only_worlds, variants, models;
-  double max_sim_time_s = 900.0;
-  // illumination: robot seconds of work after the change, and under
-  // constant light after learning; 0 keeps the experiment's defaults.
-  double watch_s = 0.0;
-  double constant_watch_s = 0.0;
-};
 
 ExperimentRow runJob(const ExperimentJob& job);
 // work(0) .. work(count - 1) on that many threads, each index once.
@@ -40,6 +25,11 @@ size_t reportFailures(const std::vector<ExperimentRow>& rows);
 
 // Writes each (path, text); prints the first error and returns false on one.
 bool writeAll(const std::vector<std::pair<std::string, std::string>>& files);
+
+// table1, table2, camera-ablation and generalisation, whole or one shard
+// (experiment_shard_command.cpp); and `experiment merge PATH... --out DIR`.
+int rowExperiment(const std::string& name, const ExperimentSetup& setup);
+int mergeExperiment(const std::vector<std::string>& paths, const std::string& out);
 
 int cameraAblationExperiment(const ExperimentSetup& setup);
 int generalisationExperiment(const ExperimentSetup& setup);

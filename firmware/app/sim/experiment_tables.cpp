@@ -24,15 +24,13 @@ Stat stat(const std::vector<double>& v) {
 std::string runsCsv(const std::vector<ExperimentRow>& rows) {
   std::string csv =
       "world,model,seed,ok,finished,planning_success,accuracy,storage_bytes,sim_time_s,"
-      "wall_time_s,loc_x_cm,loc_y_cm,loc_theta_deg,gt_loc_x_cm,gt_loc_y_cm,gt_loc_theta_deg,"
+      "loc_x_cm,loc_y_cm,loc_theta_deg,gt_loc_x_cm,gt_loc_y_cm,gt_loc_theta_deg,"
       "error\n";
   for (const ExperimentRow& r : rows) {
     csv += r.job.label + "," + std::string(learning::modelPolicyName(r.job.policy)) + "," +
            std::to_string(r.job.seed) + "," + (r.ok ? "1" : "0") + "," + (r.finished ? "1" : "0") +
            "," + (r.planning_success ? "1" : "0") + "," +
-           fmt("%.5f,%.0f,%.1f,%.1f", r.accuracy, static_cast<double>(r.storage), r.sim_time_s,
-               r.wall_time_s) +
-           "," +
+           fmt("%.5f,%.0f,%.1f", r.accuracy, static_cast<double>(r.storage), r.sim_time_s) + "," +
            (r.loc.ran ? fmt("%.2f,%.2f,%.2f", r.loc.x_cm, r.loc.y_cm, r.loc.theta_deg) : ",,") +
            "," +
            (r.baseline_loc.ran ? fmt("%.2f,%.2f,%.2f", r.baseline_loc.x_cm, r.baseline_loc.y_cm,

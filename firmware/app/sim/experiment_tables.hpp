@@ -70,7 +70,8 @@ struct ExperimentTables {
   std::string csv;
 };
 
-// One row per run, every field.
+// One row per run, every field but the wall-clock time (it differs between
+// any two runs: rowOutputs writes it to <experiment>-timings.csv instead).
 std::string runsCsv(const std::vector<ExperimentRow>& rows);
 
 // Accuracy (mean ± sd over the trials) and storage per world and model, in

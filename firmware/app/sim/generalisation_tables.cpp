@@ -93,7 +93,7 @@ std::string generalisationRunsCsv(const std::vector<TestLight>& lights,
     const std::string name(testLightName(light));
     csv += ",accuracy_" + name + ",gt_accuracy_" + name;
   }
-  csv += ",sim_time_s,wall_time_s,error\n";
+  csv += ",sim_time_s,error\n";
   for (const ExperimentRow& r : rows) {
     csv += r.job.label + "," + std::string(learning::modelPolicyName(r.job.policy)) + "," +
            std::to_string(r.job.seed) + "," + (r.ok ? "1" : "0") + "," + (r.finished ? "1" : "0") +
@@ -103,7 +103,7 @@ std::string generalisationRunsCsv(const std::vector<TestLight>& lights,
       const LitAccuracy* l = under(r, light);
       csv += l != nullptr ? fmt(",%.5f,%.5f", l->accuracy, l->gt_accuracy) : ",,";
     }
-    csv += fmt(",%.1f,%.1f", r.sim_time_s, r.wall_time_s) + ",\"" + r.error + "\"\n";
+    csv += fmt(",%.1f", r.sim_time_s) + ",\"" + r.error + "\"\n";
   }
   return csv;
 }
