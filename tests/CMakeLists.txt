@@ -189,7 +189,7 @@ autochroma_test(app_tests
 # The experiment tables' arithmetic, on made-up runs.
 autochroma_test(experiment_tables_tests
   SOURCES app/experiment_tables_test.cpp app/ablation_generalisation_tables_test.cpp
-          app/illumination_tables_test.cpp
+          app/illumination_tables_test.cpp app/experiment_shard_test.cpp
   LIBS autochroma_experiment_tables)
 autochroma_test(freespace_constancy_tables_tests
   SOURCES app/freespace_constancy_tables_test.cpp

@@ -57,7 +57,7 @@ TEST(CameraAblationTables, GivesEachVariantItsMeansAndItsDifferenceToAllOff) {
       << t.csv;
   const std::string runs = cameraAblationRunsCsv(rows);
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 6) << runs;
-  EXPECT_TRUE(contains(runs, "lab,noise,gausshist,1,0,0,1,0,9,0.00000,0.00000,0.0,0.0,\"boom\"\n"))
+  EXPECT_TRUE(contains(runs, "lab,noise,gausshist,1,0,0,1,0,9,0.00000,0.00000,0.0,\"boom\"\n"))
       << runs;
 }
 
@@ -98,7 +98,7 @@ TEST(GeneralisationTables, GivesEachLightItsMeanAndItsDropFromTheLearningLight) 
   EXPECT_TRUE(contains(runs, "accuracy_same,gt_accuracy_same,accuracy_warmer,gt_accuracy_warmer"))
       << runs;
   // No warmer score in the row: empty cells, not zeros.
-  EXPECT_TRUE(contains(runs, ",0.96000,0.99000,,,0.0,0.0,\"\"\n")) << runs;
+  EXPECT_TRUE(contains(runs, ",0.96000,0.99000,,,0.0,\"\"\n")) << runs;
 }
 
 TEST(GeneralisationTables, AFailedRunIsCountedAndLeftOutOfTheMeans) {

@@ -71,14 +71,20 @@ class ExperimentCli : public ::testing::Test {
     fs::remove_all(dir_, ec);
   }
 
-  // `autochroma-lab experiment ARGS --out DIR/out`; returns the exit code.
-  int experiment(const std::vector<std::string>& args) {
+  // `autochroma-lab experiment ARGS --worlds ... --out DIR/OUT_NAME`; returns
+  // the exit code.
+  int experiment(const std::vector<std::string>& args, const std::string& out_name = "out") {
+    std::vector<std::string> all = args;
+    all.insert(all.end(), {"--worlds", std::string(AUTOCHROMA_SOURCE_DIR) + "/worlds", "--out",
+                           (dir_ / out_name).string()});
+    return lab(all);
+  }
+  // `autochroma-lab experiment ARGS`.
+  int lab(const std::vector<std::string>& args) {
     std::string command = std::string("'") + AUTOCHROMA_LAB_BINARY + "' experiment";
     for (const std::string& a : args)
       command += " '" + a + "'";
-    command += " --worlds '" + std::string(AUTOCHROMA_SOURCE_DIR) + "/worlds' --out '" +
-               out().string() + "' >'" + (dir_ / "stdout").string() + "' 2>'" +
-               (dir_ / "stderr").string() + "'";
+    command += " >'" + (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "'";
     const int status = std::system(command.c_str());
     err_ = readText(dir_ / "stderr");
     return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -148,6 +154,50 @@ TEST_F(ExperimentCli, GeneralisationScoresUnderEveryLightAndDimmerLightCostsTheH
   const std::string runs = readText(out() / "generalisation-runs.csv");
   EXPECT_EQ(lines(runs), 2u);
   EXPECT_THAT(runs, HasSubstr("accuracy_dimmer+warmer,gt_accuracy_dimmer+warmer"));
+}
+
+// Issue 29: the same plan run whole, and as three shards in three
+// directories (three machines) merged, gives the same tables byte for byte.
+TEST_F(ExperimentCli, Table1InThreeShardsMergesToTheUnshardedTablesByteForByte) {
+  const std::vector<std::string> plan = {"table1",   "--only-worlds", "lab",
+                                         "--models", "allgauss",      "--trials",
+                                         "3",        "--max-time",    "20"};
+  ASSERT_EQ(experiment(plan, "whole"), 0) << err_;
+  std::vector<std::string> merge = {"merge"};
+  for (int i = 1; i <= 3; ++i) {
+    std::vector<std::string> shard = plan;
+    shard.insert(shard.end(), {"--shard", std::to_string(i) + "/3", "--jobs", "1"});
+    const std::string dir = "shard" + std::to_string(i);
+    ASSERT_EQ(experiment(shard, dir), 0) << err_;
+    EXPECT_TRUE(fs::exists(dir_ / dir / ("table1.shard-" + std::to_string(i) + "-of-3.txt")));
+    EXPECT_FALSE(fs::exists(dir_ / dir / "table1.md")) << "a shard writes no tables";
+    merge.push_back((dir_ / dir).string());
+  }
+  // Two of the three: refused, naming the missing one.
+  std::vector<std::string> two(merge.begin(), merge.end() - 1);
+  two.insert(two.end(), {"--out", (dir_ / "partial").string()});
+  EXPECT_EQ(lab(two), 1);
+  EXPECT_THAT(err_, HasSubstr("shard 3/3 of table1 is missing"));
+  EXPECT_FALSE(fs::exists(dir_ / "partial" / "table1.md"));
+
+  merge.insert(merge.end(), {"--out", (dir_ / "merged").string()});
+  ASSERT_EQ(lab(merge), 0) << err_;
+  for (const char* name : {"table1.md", "table1.csv", "table1-runs.csv"}) {
+    const std::string whole = readText(dir_ / "whole" / name);
+    EXPECT_FALSE(whole.empty()) << name;
+    EXPECT_EQ(readText(dir_ / "merged" / name), whole) << name;
+  }
+  EXPECT_EQ(lines(readText(dir_ / "whole" / "table1-runs.csv")), 4u);
+  // The wall-clock times are apart: one line a trial in each.
+  EXPECT_EQ(lines(readText(dir_ / "merged" / "table1-timings.csv")), 4u);
+  EXPECT_EQ(lines(readText(dir_ / "whole" / "table1-timings.csv")), 4u);
+}
+
+TEST_F(ExperimentCli, AnExperimentWithoutShardsRefusesShardRatherThanRunItAll) {
+  EXPECT_EQ(experiment({"illumination", "--shard", "1/2", "--trials", "1"}), 2);
+  EXPECT_THAT(err_, HasSubstr("illumination: --shard: this experiment cannot be sharded"));
+  EXPECT_EQ(experiment({"table1", "--shard", "4/3"}), 2);
+  EXPECT_THAT(err_, HasSubstr("--shard: '4/3' is not I/N"));
 }
 
 }  // namespace

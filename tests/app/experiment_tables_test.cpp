@@ -85,11 +85,13 @@ TEST(ExperimentTables, RunsCsvHasOneLineAPerRunWithBothMapsErrors) {
   const std::string csv = runsCsv({trial("easy", 1, true, error(4, 6, 8), error(3, 5, 7))});
   EXPECT_TRUE(contains(csv, "loc_theta_deg,gt_loc_x_cm,gt_loc_y_cm,gt_loc_theta_deg,error\n"));
   EXPECT_TRUE(contains(csv,
-                       "easy,gausshist,1,1,1,1,0.95000,0,0.0,0.0,4.00,6.00,8.00,3.00,5.00,"
+                       "easy,gausshist,1,1,1,1,0.95000,0,0.0,4.00,6.00,8.00,3.00,5.00,"
                        "7.00,\"\"\n"))
       << csv;
   ExperimentRow no_test = trial("easy", 2, false, {}, {});
-  EXPECT_TRUE(contains(runsCsv({no_test}), "0.0,0.0,,,,,,,\"\"\n")) << runsCsv({no_test});
+  EXPECT_TRUE(contains(runsCsv({no_test}), ",0,0.0,,,,,,,\"\"\n")) << runsCsv({no_test});
+  // The wall-clock time is no column: it goes to the timings file.
+  EXPECT_FALSE(contains(csv, "wall"));
 }
 
 TEST(ExperimentTables, Table1GivesMeanAndSpreadPerWorldAndModel) {
