@@ -159,9 +159,9 @@ TEST_F(ExperimentCli, GeneralisationScoresUnderEveryLightAndDimmerLightCostsTheH
 // Issue 29: the same plan run whole, and as three shards in three
 // directories (three machines) merged, gives the same tables byte for byte.
 TEST_F(ExperimentCli, Table1InThreeShardsMergesToTheUnshardedTablesByteForByte) {
-  const std::vector<std::string> plan = {"table1",   "--only-worlds", "lab",
-                                         "--models", "allgauss",      "--trials",
-                                         "3",        "--max-time",    "20"};
+  // 8 robot seconds: one colour learnt, a cheap but not an empty table.
+  const std::vector<std::string> plan = {
+      "table1", "--only-worlds", "lab", "--models", "allgauss", "--trials", "3", "--max-time", "8"};
   ASSERT_EQ(experiment(plan, "whole"), 0) << err_;
   std::vector<std::string> merge = {"merge"};
   for (int i = 1; i <= 3; ++i) {
