@@ -45,7 +45,8 @@ add_library(autochroma_experiment_tables STATIC experiment_tables.cpp camera_abl
                                                 generalisation_tables.cpp test_lighting.cpp
                                                 experiment_filters.cpp illumination_tables.cpp
                                                 experiment_record.cpp experiment_shard.cpp
-                                                experiment_row_record.cpp experiment_row_plan.cpp)
+                                                experiment_row_record.cpp experiment_row_plan.cpp
+                                                illumination_shard.cpp)
 target_link_libraries(autochroma_experiment_tables PUBLIC autochroma_sim_run
                       PRIVATE autochroma_world_file autochroma_options)
 

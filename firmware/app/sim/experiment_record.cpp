@@ -105,6 +105,24 @@ RecordWriter& RecordWriter::flag(std::string_view name, bool value) {
   return *this;
 }
 
+RecordWriter& RecordWriter::numbers(std::string_view name, const std::vector<double>& values) {
+  begin(name);
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) line_ += ',';
+    line_ += exactNumber(values[i]);
+  }
+  return *this;
+}
+
+RecordWriter& RecordWriter::integers(std::string_view name, const std::vector<int>& values) {
+  begin(name);
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) line_ += ',';
+    line_ += std::to_string(values[i]);
+  }
+  return *this;
+}
+
 base::Expected<std::string_view> RecordReader::raw(std::string_view name) {
   const std::string want(name);
   if (rest_.empty() && started_)
@@ -155,6 +173,47 @@ base::Expected<bool> RecordReader::flag(std::string_view name) {
     return base::Error{"field '" + std::string(name) + "': '" + std::string(r.value()) +
                        "' is not 0 or 1"};
   return r.value() == "1";
+}
+
+base::Expected<std::vector<double>> RecordReader::numbers(std::string_view name) {
+  const auto r = raw(name);
+  if (!r) return base::Error{r.error()};
+  std::vector<double> values;
+  std::string_view rest = r.value();
+  while (!rest.empty()) {
+    const size_t comma = rest.find(',');
+    const auto v = parseExactNumber(rest.substr(0, comma));
+    if (!v)
+      return base::Error{"field '" + std::string(name) + "', item " +
+                         std::to_string(values.size() + 1) + ": " + v.error()};
+    values.push_back(v.value());
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+    if (rest.empty()) return base::Error{"field '" + std::string(name) + "': a comma at the end"};
+  }
+  return values;
+}
+
+base::Expected<std::vector<int>> RecordReader::integers(std::string_view name) {
+  const auto r = raw(name);
+  if (!r) return base::Error{r.error()};
+  std::vector<int> values;
+  std::string_view rest = r.value();
+  while (!rest.empty()) {
+    const size_t comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    int value = 0;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), value);
+    if (item.empty() || ec != std::errc() || end != item.data() + item.size())
+      return base::Error{"field '" + std::string(name) + "', item " +
+                         std::to_string(values.size() + 1) + ": '" + std::string(item) +
+                         "' is not an integer"};
+    values.push_back(value);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+    if (rest.empty()) return base::Error{"field '" + std::string(name) + "': a comma at the end"};
+  }
+  return values;
 }
 
 base::Status RecordReader::finish() const {

@@ -8,6 +8,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "base/expected.hpp"
 
@@ -19,6 +20,9 @@ class RecordWriter {
   RecordWriter& number(std::string_view name, double value);
   RecordWriter& integer(std::string_view name, long long value);
   RecordWriter& flag(std::string_view name, bool value);
+  // Comma-separated; none is an empty value.
+  RecordWriter& numbers(std::string_view name, const std::vector<double>& values);
+  RecordWriter& integers(std::string_view name, const std::vector<int>& values);
   const std::string& line() const { return line_; }
 
  private:
@@ -35,6 +39,8 @@ class RecordReader {
   base::Expected<double> number(std::string_view name);
   base::Expected<long long> integer(std::string_view name);
   base::Expected<bool> flag(std::string_view name);
+  base::Expected<std::vector<double>> numbers(std::string_view name);
+  base::Expected<std::vector<int>> integers(std::string_view name);
   // An error if any field is left.
   base::Status finish() const;
 

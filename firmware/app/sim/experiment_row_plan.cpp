@@ -70,7 +70,9 @@ std::vector<std::string> policyNames(const std::vector<learning::ModelPolicy>& p
   return names;
 }
 
-std::string digest(const std::string& path) {
+}  // namespace
+
+std::string worldDigest(const std::string& path) {
   const auto world = planning::loadWorldOrConfig(path);
   if (!world) return "unloadable";
   const std::string bytes = world.value().SerializeAsString();
@@ -80,6 +82,8 @@ std::string digest(const std::string& path) {
                     reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()))));
   return std::string("crc32 ") + hex;
 }
+
+namespace {
 
 base::Expected<std::vector<std::string>> configNames(const std::string& worlds_dir) {
   std::vector<std::string> names;
@@ -139,7 +143,7 @@ base::Expected<RowPlan> rowPlan(const std::string& experiment, const ExperimentS
     plan.lights.assign(kAllTestLights.begin(), kAllTestLights.end());
   if (digests)
     for (const std::string& w : plan.worlds)
-      plan.world_digests.push_back(digest(worldPath(plan, setup.worlds, w)));
+      plan.world_digests.push_back(worldDigest(worldPath(plan, setup.worlds, w)));
   return plan;
 }
 

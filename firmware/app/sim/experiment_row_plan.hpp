@@ -35,6 +35,10 @@ struct RowPlan {
 
 bool isRowExperiment(const std::string& experiment);
 
+// "crc32 XXXXXXXX" of the world or configuration at `path` as loaded (a
+// configuration with its base), or "unloadable".
+std::string worldDigest(const std::string& path);
+
 // The plan the command line asks for; an error names the bad option.
 // `digests`: also read every world for its digest.
 base::Expected<RowPlan> rowPlan(const std::string& experiment, const ExperimentSetup& setup,

@@ -34,5 +34,7 @@ int mergeExperiment(const std::vector<std::string>& paths, const std::string& ou
 int cameraAblationExperiment(const ExperimentSetup& setup);
 int generalisationExperiment(const ExperimentSetup& setup);
 int illuminationExperiment(const ExperimentSetup& setup);
+// The tables and illumination.png from illumination's shards.
+int illuminationMerge(const MergedShards& merged, const std::string& out);
 
 }  // namespace autochroma::app

@@ -70,10 +70,11 @@ int mergeExperiment(const std::vector<std::string>& paths, const std::string& ou
   const auto merged = mergeShards(files.value());
   if (!merged) return fail(merged.error());
   const MergedShards& m = merged.value();
+  if (m.experiment == "illumination") return illuminationMerge(m, out);
   if (!isRowExperiment(m.experiment))
     return fail(files.value().front().path + ":2: experiment '" + m.experiment +
-                "' has no shards in this build (table1, table2, camera-ablation and "
-                "generalisation do)");
+                "' has no shards in this build (table1, table2, camera-ablation, "
+                "generalisation and illumination do)");
   const auto plan = rowPlanFromSettings(m.experiment, m.settings);
   if (!plan) return fail(plan.error());
   // The paths are for messages only: the trials ran elsewhere.

@@ -11,18 +11,13 @@
 
 #include "app/sim/experiment_runs.hpp"
 #include "app/sim/illumination_plot.hpp"
+#include "app/sim/illumination_shard.hpp"
 #include "app/sim/illumination_tables.hpp"
 #include "app/sim/run_report.hpp"
 #include "vision/image_io.hpp"
 
 namespace autochroma::app {
 namespace {
-
-// worlds/*.textproto with a lighting schedule, and the worlds whose constant
-// light the false alarms are counted under.
-const std::vector<std::string> kChanging = {"lab-lamp-off", "lab-dusk", "lab-warm",
-                                            "lab-dim-slight", "corridor1-lamp-off"};
-const std::vector<std::string> kConstant = {"lab", "corridor1", "corridor2"};
 
 std::string describe(const IlluminationTrial& t) {
   if (!t.ok) return "error: " + t.error;
@@ -41,68 +36,14 @@ std::string describe(const IlluminationTrial& t) {
   return s + fmt(" (%.0f s wall)", t.wall_s);
 }
 
-}  // namespace
-
-int illuminationExperiment(const ExperimentSetup& setup) {
-  std::vector<std::string> constant_filter;
-  for (const std::string& w : setup.only_worlds) {
-    if (std::find(kConstant.begin(), kConstant.end(), w) != kConstant.end())
-      constant_filter.push_back(w);
-  }
-  std::vector<std::string> changing_filter;
-  for (const std::string& w : setup.only_worlds) {
-    if (std::find(kChanging.begin(), kChanging.end(), w) != kChanging.end())
-      changing_filter.push_back(w);
-    else if (std::find(kConstant.begin(), kConstant.end(), w) == kConstant.end()) {
-      std::fprintf(stderr,
-                   "autochroma-lab experiment illumination: --only-worlds: '%s' is none "
-                   "of the schedules or constant worlds\n",
-                   w.c_str());
-      return 2;
-    }
-  }
-  if (!setup.variants.empty() || !setup.models.empty()) {
-    std::fprintf(stderr,
-                 "autochroma-lab experiment illumination: --variants and --models do "
-                 "not apply (GaussHist learns)\n");
-    return 2;
-  }
-  const bool filtered = !setup.only_worlds.empty();
-  const std::vector<std::string> schedules = filtered ? changing_filter : kChanging;
-  const std::vector<std::string> constants = filtered ? constant_filter : kConstant;
-  std::vector<IlluminationJob> jobs;
-  for (const std::string& w : schedules) {
-    for (int s = 1; s <= setup.trials; ++s) {
-      IlluminationJob j;
-      j.world_path = setup.worlds + "/" + w + ".textproto";
-      j.label = w;
-      j.seed = static_cast<uint64_t>(s);
-      j.max_learning_s = setup.max_sim_time_s;
-      if (setup.watch_s > 0) j.watch_s = setup.watch_s;
-      jobs.push_back(j);
-    }
-  }
-  for (const std::string& w : constants) {
-    for (int s = 1; s <= setup.trials; ++s) {
-      IlluminationJob j;
-      j.world_path = setup.worlds + "/" + w + ".textproto";
-      j.label = w;
-      j.seed = static_cast<uint64_t>(s);
-      j.changing = false;
-      j.max_learning_s = setup.max_sim_time_s;
-      if (setup.constant_watch_s > 0) j.constant_watch_s = setup.constant_watch_s;
-      jobs.push_back(j);
-    }
-  }
-  std::vector<IlluminationTrial> trials(jobs.size());
-  std::mutex print;
-  parallelFor(jobs.size(), setup.jobs, [&](size_t i) {
-    trials[i] = runIlluminationTrial(jobs[i]);
-    const std::lock_guard<std::mutex> lock(print);
-    std::printf("[%zu/%zu] %-20s seed %-3llu %s\n", i + 1, jobs.size(), jobs[i].label.c_str(),
-                static_cast<unsigned long long>(jobs[i].seed), describe(trials[i]).c_str());
-    std::fflush(stdout);
-  });
+// The tables and the picture from every trial of the plan, in order: the
+// unsharded run and the merge both end here.
+int illuminationOutputs(const std::vector<IlluminationTrial>& trials, const std::string& out) {
+  std::vector<std::string> schedules;
+  for (const IlluminationTrial& t : trials)
+    if (t.job.changing &&
+        std::find(schedules.begin(), schedules.end(), t.job.label) == schedules.end())
+      schedules.push_back(t.job.label);
   std::vector<IlluminationTrial> changed, constant;
   std::vector<const IlluminationTrial*> plotted;
   size_t failed = 0;
@@ -129,11 +70,12 @@ int illuminationExperiment(const ExperimentSetup& setup) {
     if (failed == trials.size()) return 1;
   }
   const auto [md, csv] = illuminationTables(changed, constant);
-  if (!writeAll({{setup.out + "/illumination.md", md}, {setup.out + "/illumination.csv", csv}}))
+  if (!writeAll({{out + "/illumination.md", md},
+                 {out + "/illumination.csv", csv},
+                 {out + "/illumination-timings.csv", illuminationTimingsCsv(trials)}}))
     return 1;
   if (!plotted.empty()) {
-    if (const auto st =
-            vision::writePng(drawAccuracyOverTime(plotted), setup.out + "/illumination.png");
+    if (const auto st = vision::writePng(drawAccuracyOverTime(plotted), out + "/illumination.png");
         !st) {
       std::fprintf(stderr, "autochroma-lab experiment: %s\n", st.error().c_str());
       return 1;
@@ -141,6 +83,78 @@ int illuminationExperiment(const ExperimentSetup& setup) {
   }
   std::fputs(md.c_str(), stdout);
   return failed > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+int illuminationExperiment(const ExperimentSetup& setup) {
+  const auto plan = illuminationPlan(setup, setup.shard.has_value());
+  if (!plan) {
+    std::fprintf(stderr, "autochroma-lab experiment illumination: %s\n", plan.error().c_str());
+    return 2;
+  }
+  const std::vector<IlluminationJob> all = illuminationJobs(plan.value(), setup.worlds);
+  std::vector<size_t> chosen;
+  for (size_t i = 0; i < all.size(); ++i)
+    if (!setup.shard || inShard(i, *setup.shard)) chosen.push_back(i);
+  std::vector<IlluminationTrial> trials(chosen.size());
+  std::mutex print;
+  parallelFor(chosen.size(), setup.jobs, [&](size_t k) {
+    const IlluminationJob& job = all[chosen[k]];
+    trials[k] = runIlluminationTrial(job);
+    const std::lock_guard<std::mutex> lock(print);
+    std::printf("[%zu/%zu] %-20s seed %-3llu %s\n", k + 1, chosen.size(), job.label.c_str(),
+                static_cast<unsigned long long>(job.seed), describe(trials[k]).c_str());
+    std::fflush(stdout);
+  });
+  if (setup.shard) {
+    std::vector<std::pair<size_t, std::string>> records;
+    size_t failed = 0;
+    for (size_t k = 0; k < trials.size(); ++k) {
+      records.emplace_back(chosen[k], illuminationRecord(trials[k]));
+      failed += trials[k].ok ? 0 : 1;
+    }
+    const std::string path = setup.out + "/" + shardFileName("illumination", *setup.shard);
+    if (!writeAll({{path, shardFileText("illumination", illuminationSettings(plan.value()),
+                                        *setup.shard, all.size(), records)}}))
+      return 1;
+    std::printf("wrote %s: %zu of the plan's %zu trials (shard %d/%d)\n", path.c_str(),
+                trials.size(), all.size(), setup.shard->index, setup.shard->count);
+    if (failed > 0)
+      std::fprintf(stderr, "autochroma-lab experiment: %zu of %zu trials failed\n", failed,
+                   trials.size());
+    return failed > 0 ? 1 : 0;
+  }
+  return illuminationOutputs(trials, setup.out);
+}
+
+int illuminationMerge(const MergedShards& merged, const std::string& out) {
+  const auto fail = [](const std::string& message) {
+    std::fprintf(stderr, "autochroma-lab experiment merge: %s\n", message.c_str());
+    return 1;
+  };
+  const auto plan = illuminationPlanFromSettings(merged.settings);
+  if (!plan) return fail(plan.error());
+  const std::vector<IlluminationJob> jobs = illuminationJobs(plan.value(), "worlds");
+  if (jobs.size() != merged.trials)
+    return fail("the settings plan " + std::to_string(jobs.size()) +
+                " trials, the shards' header says " + std::to_string(merged.trials));
+  std::vector<IlluminationTrial> trials;
+  for (const ShardRecord& r : merged.records) {
+    const std::string where = r.path + ":" + std::to_string(r.line) + ": ";
+    auto trial = parseIlluminationRecord(r.fields);
+    if (!trial) return fail(where + trial.error());
+    const IlluminationJob& job = jobs[r.trial];
+    const IlluminationJob& got = trial.value().job;
+    if (got.label != job.label || got.seed != job.seed || got.changing != job.changing)
+      return fail(where + "trial " + std::to_string(r.trial) + " is " + job.label + " seed " +
+                  std::to_string(job.seed) + " in the plan, but the record is " + got.label +
+                  " seed " + std::to_string(got.seed));
+    trial.value().job = job;
+    trials.push_back(std::move(trial).value());
+  }
+  std::printf("merged the shards of illumination: %zu trials\n", trials.size());
+  return illuminationOutputs(trials, out);
 }
 
 }  // namespace autochroma::app

@@ -143,8 +143,7 @@ ExperimentTables illuminationTables(const std::vector<IlluminationTrial>& changi
   std::string csv =
       "kind,label,seed,ok,learning_done_s,change_s,change_end_s,end_s,drop_points,triggered,"
       "below90_s,detection_s,before,just_after,recovered,gt_after,recover_s,relearnt,needed,"
-      "loc_before_m,loc_after_m,loc_ratio,false_alarms_before,operating_s,alarms,relearnings,"
-      "wall_s\n";
+      "loc_before_m,loc_after_m,loc_ratio,false_alarms_before,operating_s,alarms,relearnings\n";
   std::vector<std::string> labels;
   for (const IlluminationTrial& t : changing) {
     if (std::find(labels.begin(), labels.end(), t.job.label) == labels.end())
@@ -166,7 +165,7 @@ ExperimentTables illuminationTables(const std::vector<IlluminationTrial>& changi
              fmt("%.4f,%.4f,%.1f", f.recovered, f.gt_after, f.recover_s) + "," +
              names(f.relearnt, t.colors) + "," + names(f.needed, t.colors) + "," +
              fmt("%.4f,%.4f,%.3f", f.loc_before_m, f.loc_after_m, f.loc_ratio) + "," +
-             std::to_string(f.false_alarms_before) + ",,,," + fmt("%.1f", t.wall_s) + "\n";
+             std::to_string(f.false_alarms_before) + ",,,\n";
       if (!f.ok) continue;
       ++ok;
       triggered += f.triggered ? 1 : 0;
@@ -224,7 +223,7 @@ ExperimentTables illuminationTables(const std::vector<IlluminationTrial>& changi
       csv += "constant," + w + "," + std::to_string(t.job.seed) + "," + (f.ok ? "1" : "0") + "," +
              fmt("%.1f", t.learning_done_s) + ",,," + fmt("%.1f", t.end_s) + ",,,,,,,,,,,,,,,," +
              fmt("%.1f", f.operating_s) + "," + std::to_string(f.alarms) + "," +
-             std::to_string(f.relearnings) + "," + fmt("%.1f", t.wall_s) + "\n";
+             std::to_string(f.relearnings) + "\n";
       if (!f.ok) continue;
       ++n;
       s += f.operating_s;
