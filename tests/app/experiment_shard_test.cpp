@@ -16,6 +16,8 @@
 #include "app/sim/experiment_record.hpp"
 #include "app/sim/experiment_row_plan.hpp"
 #include "app/sim/experiment_row_record.hpp"
+#include "app/sim/illumination_shard.hpp"
+#include "app/sim/illumination_tables.hpp"
 
 namespace autochroma::app {
 namespace {
@@ -260,6 +262,93 @@ TEST(ExperimentShard, ShardsThatDoNotBelongTogetherAreRefused) {
   fewer.settings.pop_back();
   EXPECT_THAT(error({a, fewer}), HasSubstr("a:4: setting 'max-time-s' is not in b"));
   EXPECT_EQ(error({a, b}), "merged");
+}
+
+IlluminationTrial oddIlluminationTrial(bool changing) {
+  IlluminationTrial t;
+  t.job.label = changing ? "lab-dusk" : "lab";
+  t.job.seed = 2;
+  t.job.changing = changing;
+  t.ok = true;
+  t.colors = {"orange", "pale blue"};
+  t.learning_done_s = 123.456789;
+  t.change_s = changing ? 153.456789 : -1.0;
+  t.change_end_s = changing ? 273.456789 : -1.0;
+  t.end_s = 500.1;
+  for (int i = 0; i < 50; ++i)
+    t.accuracy.push_back({124.0 + 2 * i, 0.99 - i / 97.0, 0.98 - i / 31.0});
+  t.gt_before = 1.0 / 3.0;
+  t.gt_after = 0.1 + 0.2;
+  t.recall_before = {0.9, 1.0 / 7.0};
+  t.recall_after = {0.5, 2.0 / 9.0};
+  t.failures = {{160.5, 1}, {170.25, 0}};
+  t.global_changes = {158.0};
+  t.relearnings = {{175.0, {0, 1}, true, false}, {300.0, {}, false, true}};
+  for (int i = 0; i < 30; ++i)
+    t.pose_error.push_back({124.0 + i, 0.01 * i + 1e-17});
+  t.wall_s = 31.4159;
+  return t;
+}
+
+TEST(IlluminationRecord, ATrialReadsBackBitForBitAndTheTablesMatch) {
+  std::vector<IlluminationTrial> changing, constant, changing_back, constant_back;
+  for (const bool c : {true, false}) {
+    const IlluminationTrial t = oddIlluminationTrial(c);
+    const std::string line = illuminationRecord(t);
+    const auto back = parseIlluminationRecord(line);
+    ASSERT_TRUE(back) << back.error();
+    EXPECT_EQ(illuminationRecord(back.value()), line);
+    const IlluminationTrial& b = back.value();
+    ASSERT_EQ(b.accuracy.size(), t.accuracy.size());
+    EXPECT_TRUE(sameBits(b.accuracy[17].frozen, t.accuracy[17].frozen));
+    EXPECT_EQ(b.colors, t.colors);
+    ASSERT_EQ(b.relearnings.size(), 2u);
+    EXPECT_EQ(b.relearnings[0].colors, (std::vector<int>{0, 1}));
+    EXPECT_TRUE(b.relearnings[1].colors.empty());
+    EXPECT_TRUE(b.relearnings[1].retry);
+    EXPECT_TRUE(sameBits(b.pose_error[29].error_m, t.pose_error[29].error_m));
+    (c ? changing : constant).push_back(t);
+    (c ? changing_back : constant_back).push_back(back.value());
+  }
+  const ExperimentTables a = illuminationTables(changing, constant);
+  const ExperimentTables b = illuminationTables(changing_back, constant_back);
+  EXPECT_EQ(a.markdown, b.markdown);
+  EXPECT_EQ(a.csv, b.csv);
+  std::string bad = illuminationRecord(oddIlluminationTrial(true));
+  bad.replace(bad.find("accuracy_frozen=") + 16, 0, "x");
+  EXPECT_THAT(parseIlluminationRecord(bad).error(), HasSubstr("field 'accuracy_frozen', item 1"));
+}
+
+TEST(IlluminationRecord, ThePlanReadsBackFromTheSettings) {
+  ExperimentSetup setup;
+  setup.trials = 2;
+  setup.only_worlds = {"lab", "lab-warm"};
+  setup.watch_s = 20;
+  const auto plan = illuminationPlan(setup, false);
+  ASSERT_TRUE(plan) << plan.error();
+  std::vector<ShardSetting> settings;
+  for (const auto& [k, v] : illuminationSettings(plan.value()))
+    settings.push_back({k, v, "i.txt", 3 + static_cast<int>(settings.size())});
+  const auto back = illuminationPlanFromSettings(settings);
+  ASSERT_TRUE(back) << back.error();
+  const std::vector<IlluminationJob> jobs = illuminationJobs(back.value(), "w");
+  ASSERT_EQ(jobs.size(), 4u);
+  EXPECT_EQ(jobs[0].label, "lab-warm");
+  EXPECT_TRUE(jobs[1].changing);
+  EXPECT_EQ(jobs[2].label, "lab");
+  EXPECT_FALSE(jobs[3].changing);
+  EXPECT_EQ(jobs[0].watch_s, 20.0);
+  EXPECT_EQ(jobs[3].constant_watch_s, IlluminationJob{}.constant_watch_s);
+  settings[1].value = "lab-warm,lab-foggy";
+  EXPECT_THAT(illuminationPlanFromSettings(settings).error(),
+              HasSubstr("i.txt:4: schedules: 'lab-foggy' is no schedule"));
+  EXPECT_FALSE(illuminationPlan(
+      [] {
+        ExperimentSetup s;
+        s.only_worlds = {"mars"};
+        return s;
+      }(),
+      false));
 }
 
 }  // namespace

@@ -130,11 +130,11 @@ base::Expected<IlluminationPlan> illuminationPlanFromSettings(
   const auto schedules = take("schedules");
   if (!schedules) return base::Error{schedules.error()};
   plan.schedules = split(schedules.value());
+  for (const std::string& w : plan.schedules)
+    if (!among(kChanging, w)) return fail("schedules: '" + w + "' is no schedule");
   const auto constants = take("constants");
   if (!constants) return base::Error{constants.error()};
   plan.constants = split(constants.value());
-  for (const std::string& w : plan.schedules)
-    if (!among(kChanging, w)) return fail("schedules: '" + w + "' is no schedule");
   for (const std::string& w : plan.constants)
     if (!among(kConstant, w)) return fail("constants: '" + w + "' is no constant-light world");
   for (auto [key, to] : {std::pair{"max-learning-s", &plan.job.max_learning_s},
