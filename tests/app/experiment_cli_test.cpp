@@ -194,8 +194,8 @@ TEST_F(ExperimentCli, Table1InThreeShardsMergesToTheUnshardedTablesByteForByte) 
 }
 
 TEST_F(ExperimentCli, AnExperimentWithoutShardsRefusesShardRatherThanRunItAll) {
-  EXPECT_EQ(experiment({"freespace", "--shard", "1/2", "--trials", "1"}), 2);
-  EXPECT_THAT(err_, HasSubstr("freespace: --shard: this experiment cannot be sharded"));
+  EXPECT_EQ(experiment({"freespace-drive", "--shard", "1/2", "--trials", "1"}), 2);
+  EXPECT_THAT(err_, HasSubstr("freespace-drive: --shard: this experiment cannot be sharded"));
   EXPECT_EQ(experiment({"table1", "--shard", "4/3"}), 2);
   EXPECT_THAT(err_, HasSubstr("--shard: '4/3' is not I/N"));
 }

@@ -83,7 +83,7 @@ distortion, exposure, all_on) and --models (allgauss, allhist, gausshist)
 keep only those; --max-time stops each learning run after S robot seconds
 (default 900). Both are for cheaper runs, such as tests. --only-worlds also
 filters table1's worlds and table2's configurations, --models table1's models.
---shard I/N (table1, table2, camera-ablation, generalisation, illumination): run the
+--shard I/N (all but freespace-drive and freespace-constancy): run the
 trials whose index modulo N is I - 1, and write DIR/<experiment>.shard-I-of-N.txt
 instead of the tables. `merge` reads every shard file in the DIRs (or the FILEs),
 checks that they are the N shards of one run, and writes the tables, byte for
@@ -184,10 +184,11 @@ int experimentCommand(int argc, char** argv) {
     }
     // Never silently the whole experiment on every machine.
     if (table != "table1" && table != "table2" && table != "camera-ablation" &&
-        table != "generalisation" && table != "illumination") {
+        table != "generalisation" && table != "illumination" && table != "freespace") {
       std::fprintf(stderr,
                    "autochroma-lab experiment %s: --shard: this experiment cannot be sharded "
-                   "yet (table1, table2, camera-ablation, generalisation and illumination can)\n",
+                   "yet (table1, table2, camera-ablation, generalisation, illumination and "
+                   "freespace can)\n",
                    table.c_str());
       return 2;
     }
@@ -211,7 +212,7 @@ int experimentCommand(int argc, char** argv) {
   if (table == "freespace-drive") return freespaceDriveExperiment(setup);
   if (table == "freespace-constancy") return freeSpaceConstancyExperiment(setup);
   if (table == "freespace")
-    return freeSpaceExperiment(setup.worlds, setup.out, setup.trials, setup.jobs);
+    return freeSpaceExperiment(setup.worlds, setup.out, setup.trials, setup.jobs, setup.shard);
   if (table == "camera-ablation") return cameraAblationExperiment(setup);
   if (table == "generalisation") return generalisationExperiment(setup);
   return rowExperiment(table, setup);

@@ -66,13 +66,14 @@ std::string overallText(const std::vector<ChosenSetting>& chosen) {
 
 AutomaticTables automaticTables(const std::vector<AutomaticRun>& runs,
                                 const std::vector<std::vector<OracleCell>>& oracle,
-                                const std::vector<std::string>& maze_names) {
+                                const std::vector<std::string>& maze_names, bool with_cpu) {
   const std::vector<SweepSetting> settings = sweepSettings();
   AutomaticTables t;
   std::string& md = t.markdown;
   t.csv =
       "maze,classifier,space,auto_mean_f,auto_sd,auto_n,auto_theta_median,oracle_mean_f,oracle_sd,"
-      "oracle_n,oracle_theta,gap,auto_lut_mean_f,auto_lut_sd,selection_cpu_s\n";
+      "oracle_n,oracle_theta,gap,auto_lut_mean_f,auto_lut_sd" +
+      std::string(with_cpu ? ",selection_cpu_s\n" : "\n");
   md += "## Automatic choices beside the best setting on the test views\n\n";
   md +=
       "Each run chooses n and Θ by 7-fold cross-validation over its 14 training views, the "
@@ -113,7 +114,7 @@ AutomaticTables automaticTables(const std::vector<AutomaticRun>& runs,
                (ns.empty() ? "" : std::to_string(ns[ns.size() / 2])) + "," +
                (thetas.empty() ? "" : fmt("%.3g", thetas[thetas.size() / 2])) + "," +
                fmt("%.4f,%.4f,", o.mean, o.sd) + std::to_string(o.n) + "," +
-               fmt("%.3g,%.4f,,,\n", o.theta, gap);
+               fmt("%.3g,%.4f,,", o.theta, gap) + (with_cpu ? ",\n" : "\n");
     }
   }
   md += "\n## Everything chosen (what `autochroma freespace` does by default)\n\n";
@@ -121,10 +122,13 @@ AutomaticTables automaticTables(const std::vector<AutomaticRun>& runs,
       "The classifier and colour space are chosen too, by the same cross-validation: the "
       "setting of highest mean F over the folds. F is measured as above, and also through the "
       "robot's lookup table (7 bits a channel; the trainer's own score). Best: the highest "
-      "mean F of any fixed setting on the test views. CPU: the selection's own, per run.\n\n";
+      "mean F of any fixed setting on the test views." +
+      std::string(with_cpu ? " CPU: the selection's own, per run.\n\n" : "\n\n");
   md +=
       "| maze | chosen (×runs) | F | F through the lookup table | best on the test views | "
-      "gap | selection CPU s |\n|---|---|---|---|---|---|---|\n";
+      "gap |" +
+      std::string(with_cpu ? " selection CPU s |\n|---|---|---|---|---|---|---|\n"
+                           : "\n|---|---|---|---|---|---|\n");
   for (size_t m = 0; m < maze_names.size(); ++m) {
     std::vector<ChosenSetting> chosen;
     std::vector<double> f, lut, cpu;
@@ -146,11 +150,12 @@ AutomaticTables automaticTables(const std::vector<AutomaticRun>& runs,
           fmt("%.3f ± %.3f | %.3f ± %.3f | ", a.mean, a.sd, l.mean, l.sd) +
           std::string(freespace::name(settings[best].kind)) + " " +
           std::string(freespace::name(settings[best].space)) + " " + oracleText(o, settings[best]) +
-          " | " + fmt("%+.3f | %.1f |\n", a.mean - o.mean, c.mean);
+          " | " + fmt("%+.3f |", a.mean - o.mean) +
+          (with_cpu ? fmt(" %.1f |\n", c.mean) : std::string("\n"));
     t.csv += maze_names[m] + ",auto,auto," + fmt("%.4f,%.4f,,,", a.mean, a.sd) +
              fmt("%.4f,%.4f,", o.mean, o.sd) + std::to_string(o.n) + "," +
-             fmt("%.3g,%.4f,", o.theta, a.mean - o.mean) +
-             fmt("%.4f,%.4f,%.2f\n", l.mean, l.sd, c.mean);
+             fmt("%.3g,%.4f,", o.theta, a.mean - o.mean) + fmt("%.4f,%.4f", l.mean, l.sd) +
+             (with_cpu ? fmt(",%.2f\n", c.mean) : "\n");
   }
   md += "\n## Before and after cross-validation\n\n";
   md +=

@@ -29,9 +29,12 @@ struct AutomaticTables {
   std::string csv;  // maze,classifier,space,... one row per maze x setting and per maze overall
 };
 
-// `oracle[m][s]`: maze m, sweepSettings() entry s.
+// `oracle[m][s]`: maze m, sweepSettings() entry s. `with_cpu`: a column of
+// the selection's CPU time, which differs between any two runs (`experiment
+// freespace` leaves it out and writes it to freespace-timings.csv, so that
+// merged shards give the tables of one run byte for byte).
 AutomaticTables automaticTables(const std::vector<AutomaticRun>& runs,
                                 const std::vector<std::vector<OracleCell>>& oracle,
-                                const std::vector<std::string>& maze_names);
+                                const std::vector<std::string>& maze_names, bool with_cpu = true);
 
 }  // namespace autochroma::app

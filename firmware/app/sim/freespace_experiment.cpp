@@ -8,9 +8,11 @@
 #include <thread>
 #include <vector>
 
+#include "app/sim/experiment_row_plan.hpp"
 #include "app/sim/freespace_automatic.hpp"
 #include "app/sim/freespace_automatic_tables.hpp"
 #include "app/sim/freespace_plots.hpp"
+#include "app/sim/freespace_shard.hpp"
 #include "app/sim/freespace_sweep.hpp"
 #include "app/sim/sim_freespace_run.hpp"
 #include "base/atomic_file.hpp"
@@ -28,16 +30,7 @@ constexpr const char* kMazes[] = {"maze-normal", "maze-colored"};
 // mazes; the runs reported here start well clear of them.
 constexpr uint64_t kFirstReportedSeed = 101;
 
-struct TrialResult {
-  int maze = 0;
-  uint64_t seed = 0;
-  bool ok = false;
-  std::string error;
-  double wall_s = 0.0;
-  std::vector<SweepGrid> grids;  // one per sweepSettings()
-  AutomaticChoices choices;
-  double label_f = 0.0;  // the laser's labels against ground truth
-};
+using TrialResult = FreeSpaceTrialResult;
 
 std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char s[128];
@@ -146,10 +139,14 @@ base::Status writeText(const std::string& path, const std::string& text) {
       path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
+// The tables and heat maps from every trial of the plan, in order: the
+// unsharded run and the merge both end here.
+int freeSpaceOutputs(const std::vector<TrialResult>& results, int trials, const std::string& out);
+
 }  // namespace
 
-int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, int trials,
-                        int jobs) {
+int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, int trials, int jobs,
+                        const std::optional<ShardSpec>& shard) {
   std::vector<world::World> worlds;
   for (const char* maze : kMazes) {
     auto w = planning::loadWorld(worlds_dir + "/" + maze + ".textproto");
@@ -167,6 +164,15 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
   for (int m = 0; m < 2; ++m)
     for (int t = 0; t < trials; ++t)
       list.push_back({m, kFirstReportedSeed + static_cast<uint64_t>(t)});
+  // A shard runs the plan's trials of its index modulo N.
+  const size_t planned = list.size();
+  std::vector<size_t> chosen;
+  for (size_t i = 0; i < planned; ++i)
+    if (!shard || inShard(i, *shard)) chosen.push_back(i);
+  std::vector<Job> subset;
+  for (size_t i : chosen)
+    subset.push_back(list[i]);
+  list = subset;
   std::vector<TrialResult> results(list.size());
   std::atomic<size_t> next{0};
   std::mutex print;
@@ -190,6 +196,68 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
   for (std::thread& t : pool)
     t.join();
 
+  if (shard) {
+    std::vector<std::pair<size_t, std::string>> records;
+    size_t failed = 0;
+    for (size_t k = 0; k < results.size(); ++k) {
+      records.emplace_back(chosen[k], freeSpaceRecord(results[k]));
+      failed += results[k].ok ? 0 : 1;
+    }
+    std::vector<std::string> names, digests;
+    for (const char* maze : kMazes) {
+      names.emplace_back(maze);
+      digests.push_back(worldDigest(worlds_dir + "/" + maze + ".textproto"));
+    }
+    const std::string path = out + "/" + shardFileName("freespace", *shard);
+    const std::string text =
+        shardFileText("freespace", freeSpaceSettings(trials, kFirstReportedSeed, names, digests),
+                      *shard, planned, records);
+    if (auto st = writeText(path, text); !st) {
+      std::fprintf(stderr, "autochroma-lab experiment: %s\n", st.error().c_str());
+      return 1;
+    }
+    std::printf("wrote %s: %zu of the plan's %zu trials (shard %d/%d)\n", path.c_str(),
+                results.size(), planned, shard->index, shard->count);
+    return failed > 0 ? 1 : 0;
+  }
+  return freeSpaceOutputs(results, trials, out);
+}
+
+int freeSpaceMerge(const MergedShards& merged, const std::string& out) {
+  const auto fail = [](const std::string& message) {
+    std::fprintf(stderr, "autochroma-lab experiment merge: %s\n", message.c_str());
+    return 1;
+  };
+  const std::vector<std::string> names(std::begin(kMazes), std::end(kMazes));
+  const auto trials = freeSpaceTrialsFromSettings(merged.settings, kFirstReportedSeed, names);
+  if (!trials) return fail(trials.error());
+  if (merged.trials != 2 * static_cast<size_t>(trials.value()))
+    return fail("the settings plan " + std::to_string(2 * trials.value()) +
+                " trials, the shards' header says " + std::to_string(merged.trials));
+  std::vector<TrialResult> results;
+  for (const ShardRecord& r : merged.records) {
+    const std::string where = r.path + ":" + std::to_string(r.line) + ": ";
+    auto trial = parseFreeSpaceRecord(r.fields);
+    if (!trial) return fail(where + trial.error());
+    const int maze = static_cast<int>(r.trial / static_cast<size_t>(trials.value()));
+    const uint64_t seed = kFirstReportedSeed + r.trial % static_cast<size_t>(trials.value());
+    if (trial.value().maze != maze || trial.value().seed != seed)
+      return fail(where + "trial " + std::to_string(r.trial) + " is " + kMazes[maze] + " seed " +
+                  std::to_string(seed) + " in the plan, but the record is maze " +
+                  std::to_string(trial.value().maze) + " seed " +
+                  std::to_string(trial.value().seed));
+    if (trial.value().ok && trial.value().grids.size() != sweepSettings().size())
+      return fail(where + std::to_string(trial.value().grids.size()) + " grids, not " +
+                  std::to_string(sweepSettings().size()));
+    results.push_back(std::move(trial).value());
+  }
+  std::printf("merged the shards of freespace: %zu trials\n", results.size());
+  return freeSpaceOutputs(results, trials.value(), out);
+}
+
+namespace {
+
+int freeSpaceOutputs(const std::vector<TrialResult>& results, int trials, const std::string& out) {
   // No trial ran: there is no result to tabulate, only the reason.
   const auto first_failure =
       std::find_if(results.begin(), results.end(), [](const TrialResult& r) { return !r.ok; });
@@ -247,7 +315,7 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
   for (const TrialResult& r : results)
     if (r.ok) automatic_runs.push_back({r.maze, &r.choices});
   const AutomaticTables automatic =
-      automaticTables(automatic_runs, oracle, {"Map 1 normal", "Map 2 coloured"});
+      automaticTables(automatic_runs, oracle, {"Map 1 normal", "Map 2 coloured"}, false);
   md += automatic.markdown;
   double label_f[2] = {0, 0};
   int label_n[2] = {0, 0};
@@ -290,7 +358,9 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
   }
   for (const auto& [path, text] :
        {std::pair{out + "/freespace.md", md}, std::pair{out + "/freespace.csv", csv},
-        std::pair{out + "/freespace-automatic.csv", automatic.csv}}) {
+        std::pair{out + "/freespace-automatic.csv", automatic.csv},
+        std::pair{out + "/freespace-timings.csv",
+                  freeSpaceTimingsCsv(results, {std::begin(kMazes), std::end(kMazes)})}}) {
     if (auto s = writeText(path, text); !s) {
       std::fprintf(stderr, "autochroma-lab experiment: %s\n", s.error().c_str());
       return 1;
@@ -304,5 +374,7 @@ int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, i
                  failed, results.size(), first_failure->error.c_str());
   return failed == 0 ? 0 : 1;
 }
+
+}  // namespace
 
 }  // namespace autochroma::app

@@ -7,11 +7,18 @@
 // obstacle model) beside them.
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include "app/sim/experiment_shard.hpp"
 
 namespace autochroma::app {
 
-int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, int trials,
-                        int jobs);
+// `shard`: run only that shard's trials and write its shard file instead of
+// the tables (experiment_shard.hpp).
+int freeSpaceExperiment(const std::string& worlds_dir, const std::string& out, int trials, int jobs,
+                        const std::optional<ShardSpec>& shard = std::nullopt);
+// The tables and heat maps from freespace's shards.
+int freeSpaceMerge(const MergedShards& merged, const std::string& out);
 
 }  // namespace autochroma::app
