@@ -192,7 +192,7 @@ autochroma_test(experiment_tables_tests
           app/illumination_tables_test.cpp app/experiment_shard_test.cpp
   LIBS autochroma_experiment_tables)
 autochroma_test(freespace_constancy_tables_tests
-  SOURCES app/freespace_constancy_tables_test.cpp
+  SOURCES app/freespace_constancy_tables_test.cpp app/experiment_freespace_shard_test.cpp
   LIBS autochroma_sim_freespace)
 
 # Runs the real `autochroma` and `autochroma-lab` executables (and the

@@ -114,6 +114,21 @@ TEST(ExperimentRecord, ABadFieldIsNamed) {
   EXPECT_THAT(parseRowRecord(bad).error(), HasSubstr("field 'model'"));
 }
 
+TEST(ExperimentRecord, ListsReadBackAndABadItemIsNamed) {
+  RecordWriter w;
+  w.numbers("none", {}).numbers("xs", {0.1, -2.5e-300}).integers("ns", {3, -4});
+  RecordReader r(w.line());
+  EXPECT_TRUE(r.numbers("none").value().empty());
+  const std::vector<double> xs = r.numbers("xs").value();
+  ASSERT_EQ(xs.size(), 2u);
+  EXPECT_TRUE(sameBits(xs[1], -2.5e-300));
+  EXPECT_EQ(r.integers("ns").value(), (std::vector<int>{3, -4}));
+  EXPECT_TRUE(r.finish());
+  EXPECT_THAT(RecordReader("xs=1,,2").numbers("xs").error(), HasSubstr("field 'xs', item 2"));
+  EXPECT_THAT(RecordReader("xs=1,").numbers("xs").error(), HasSubstr("a comma at the end"));
+  EXPECT_THAT(RecordReader("ns=1,2.5").integers("ns").error(), HasSubstr("item 2: '2.5'"));
+}
+
 // The tables from the rows in memory and from their records read back.
 TEST(ExperimentRecord, TablesFromReadBackRecordsAreByteIdentical) {
   ExperimentSetup setup;
