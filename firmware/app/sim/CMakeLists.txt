@@ -15,7 +15,8 @@ add_library(autochroma_sim_freespace STATIC sim_freespace_run.cpp freespace_repo
                                             freespace_plots.cpp freespace_experiment.cpp
                                             freespace_automatic.cpp freespace_automatic_tables.cpp
                                             plot_canvas.cpp freespace_constancy_trial.cpp
-                                            freespace_constancy_tables.cpp freespace_shard.cpp)
+                                            freespace_constancy_tables.cpp freespace_shard.cpp
+                                            freespace_constancy_shard.cpp)
 target_link_libraries(autochroma_sim_freespace
   PUBLIC autochroma_freespace_run autochroma_sim autochroma_world_file autochroma_image_io
          autochroma_run autochroma_hal_hil

@@ -9,6 +9,7 @@
 #include "app/sim/experiment_row_record.hpp"
 #include "app/sim/experiment_runs.hpp"
 #include "app/sim/experiment_shard.hpp"
+#include "app/sim/freespace_constancy.hpp"
 #include "app/sim/freespace_experiment.hpp"
 
 namespace autochroma::app {
@@ -73,10 +74,11 @@ int mergeExperiment(const std::vector<std::string>& paths, const std::string& ou
   const MergedShards& m = merged.value();
   if (m.experiment == "illumination") return illuminationMerge(m, out);
   if (m.experiment == "freespace") return freeSpaceMerge(m, out);
+  if (m.experiment == "freespace-constancy") return freeSpaceConstancyMerge(m, out);
   if (!isRowExperiment(m.experiment))
     return fail(files.value().front().path + ":2: experiment '" + m.experiment +
                 "' has no shards in this build (table1, table2, camera-ablation, "
-                "generalisation, illumination and freespace do)");
+                "generalisation, illumination, freespace and freespace-constancy do)");
   const auto plan = rowPlanFromSettings(m.experiment, m.settings);
   if (!plan) return fail(plan.error());
   // The paths are for messages only: the trials ran elsewhere.
