@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
+#include "app/sim/freespace_constancy_shard.hpp"
 #include "app/sim/freespace_shard.hpp"
 
 namespace autochroma::app {
@@ -79,6 +82,71 @@ TEST(FreeSpaceRecord, TheSettingsNameTheFileAndLine) {
   settings[1].value = "7";
   EXPECT_THAT(freeSpaceTrialsFromSettings(settings, 101, mazes).error(),
               HasSubstr("f.txt:4: first-seed: 7"));
+}
+
+ConstancyTrial oddConstancyTrial() {
+  ConstancyTrial t;
+  t.seed = 103;
+  for (WorldResult* w : {&t.changed, &t.control}) {
+    w->ok = true;
+    w->label_f = 0.1 + 0.2;
+    for (int i = 0; i < 3; ++i) {
+      SettingResult s;
+      s.ok = i != 1;
+      s.error = s.ok ? "" : "no\tfit";
+      s.auto_f_laser = 1.0 / (3 + i);
+      s.auto_f_truth = 2.0 / 7.0;
+      s.auto_theta = 1e-4;
+      s.ns = {1, 2};
+      s.thetas = {0.01, 0.1, 1.0 / 3.0};
+      s.f_laser = {{0.1, 0.2, 0.3}, {0.4, 0.5, 2.0 / 3.0}};
+      s.f_truth = {{0.6, 0.7, 0.8}, {0.9, 1.0, 1.0 / 9.0}};
+      w->settings.push_back(s);
+    }
+  }
+  t.train_same = 14;
+  t.train_total = 14;
+  t.test_changed = 13;
+  t.test_total = 14;
+  return t;
+}
+
+TEST(ConstancyRecord, ATrialReadsBackBitForBit) {
+  const ConstancyTrial t = oddConstancyTrial();
+  const std::string line = constancyRecord(t, "p.png 3 crc32 00000000");
+  const auto back = parseConstancyRecord(line);
+  ASSERT_TRUE(back) << back.error();
+  EXPECT_EQ(constancyRecord(back.value().trial, back.value().picture), line);
+  EXPECT_EQ(back.value().picture, "p.png 3 crc32 00000000");
+  const SettingResult& s = back.value().trial.control.settings[2];
+  ASSERT_EQ(s.f_truth.size(), 2u);
+  const double want = 1.0 / 9.0;
+  EXPECT_EQ(std::memcmp(&s.f_truth[1][2], &want, sizeof want), 0);
+  EXPECT_EQ(back.value().trial.changed.settings[1].error, "no\tfit");
+  std::string bad = line;
+  bad.replace(bad.find("\tf_laser=") + 9, 0, "0.5,");
+  EXPECT_THAT(parseConstancyRecord(bad).error(), HasSubstr("field 'f_laser': 7 values"));
+}
+
+// The picture travels beside the shard file; merge takes it only when its
+// size and CRC are the record's.
+TEST(ConstancyRecord, ASideFileIsCheckedBySizeAndCrc) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "side_file_test";
+  std::filesystem::create_directories(dir);
+  const std::string bytes("\x89PNG\r\n\x1a\n-a-picture", 19);
+  std::ofstream(dir / "p.png", std::ios::binary) << bytes;
+  const std::string description = sideFileDescription("p.png", bytes);
+  EXPECT_THAT(description, HasSubstr("p.png 19 crc32 "));
+  const auto read = readSideFile(dir.string(), description);
+  ASSERT_TRUE(read) << read.error();
+  EXPECT_EQ(read.value(), bytes);
+  std::ofstream(dir / "p.png", std::ios::binary) << bytes.substr(0, 18) << "X";
+  EXPECT_THAT(readSideFile(dir.string(), description).error(),
+              HasSubstr("not the file this shard wrote"));
+  EXPECT_THAT(readSideFile(dir.string(), "../p.png 19 crc32 0").error(),
+              HasSubstr("is not 'NAME SIZE crc32 XXXXXXXX'"));
+  EXPECT_THAT(readSideFile(dir.string(), "q.png 19 crc32 0").error(), HasSubstr("q.png"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
