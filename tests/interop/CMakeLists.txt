@@ -1,7 +1,8 @@
 # node-mavlink, an independent MAVLink implementation, against ours (issue 29,
 # docs/telemetry.md "Interoperability"): a sim run's .tlog and a live UDP run
-# decoded by both, frame by frame, and node-mavlink's encoding of a ground
-# station's messages acted on by the firmware. node-mavlink is pinned by
+# decoded by both, frame by frame, node-mavlink's encoding of a ground
+# station's messages acted on by the firmware, and node-mavlink behind the
+# ground station's --forward. node-mavlink is pinned by
 # package-lock.json here and installed by scripts/setup-deps (npm ci).
 #
 # interop_frame_dump writes every frame our parser accepts as JSON lines; the
@@ -28,5 +29,12 @@ add_test(NAME interop_node_mavlink_decodes_the_tlog
 add_test(NAME interop_node_mavlink_ground_station_live_udp
   COMMAND ${interop_node} ${CMAKE_CURRENT_SOURCE_DIR}/live_udp_test.js ${interop_args}
           --work ${interop_work}/live)
+# node-mavlink as a third-party tool (system 240) behind autochroma-gs --forward:
+# the robot's frames byte for byte, and its commands and parameter requests
+# routed to the robot and answered back (about 3 s).
+add_test(NAME interop_node_mavlink_through_the_ground_station_forward
+  COMMAND ${interop_node} ${CMAKE_CURRENT_SOURCE_DIR}/forward_test.js ${interop_args}
+          --gs $<TARGET_FILE:autochroma-gs> --work ${interop_work}/forward)
 set_tests_properties(interop_node_mavlink_decodes_the_tlog
-  interop_node_mavlink_ground_station_live_udp PROPERTIES LABELS "integration;interop" TIMEOUT 180)
+  interop_node_mavlink_ground_station_live_udp
+  interop_node_mavlink_through_the_ground_station_forward PROPERTIES LABELS "integration;interop" TIMEOUT 180)

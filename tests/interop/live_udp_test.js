@@ -23,160 +23,16 @@
 //        --world worlds/lab.textproto --work DIR
 'use strict';
 
-const dgram = require('dgram');
 const fs = require('fs');
 const path = require('path');
 const frames = require('./lib/frames');
 const { fail, parseArgs, freshDir, writeKey, Child, runOk } = require('./lib/harness');
-
-const { mav } = frames;
-const GCS_SYSID = 255;
-const GCS_COMPID = 190;  // MAV_COMP_ID_MISSIONPLANNER
-const LINK_ID = 1;
-// Colour-learning state ids (statemachine/color_learning/color_learning_machine.hpp,
-// append-only so HEARTBEAT.custom_mode keeps its meaning).
-const STATE_PAUSED = 16;
-const STATE_ABORTED = 19;
-// proto/wire/commands.hpp.
-const CMD_PAUSE_RESUME = 31011;
-const CMD_ABORT = 31012;
-const CMD_SAVE_MAP = 31014;
-const MAV_RESULT_ACCEPTED = 0;
-const MAV_RESULT_DENIED = 2;
-const MAV_PARAM_TYPE_INT32 = 6;
-const MAV_PARAM_TYPE_REAL32 = 9;
-const MAV_STATE_ACTIVE = 4;
-const STEP_TIMEOUT_MS = 8000;
-
-// The ground-station end: sends what node-mavlink encodes, keeps every byte
-// in both directions, and resolves expectations as frames arrive.
-class GroundStation {
-  constructor(socket, key) {
-    this.socket = socket;
-    this.key = key;
-    this.peer = null;
-    this.rx = [];  // datagrams from the firmware, in order
-    this.tx = [];  // frames sent that our parser must accept
-    this.seq = 0;
-    this.lastSignMs = 0;
-    this.waiters = [];
-    this.tlog = [];  // the frames node-mavlink found, as .tlog records (receive time)
-    this.decoder = new frames.LiveDecoder(key, (packet, rec) => {
-      const stamp = Buffer.alloc(8);
-      stamp.writeBigUInt64BE(BigInt(Date.now()) * 1000n, 0);
-      this.tlog.push(stamp, packet.buffer);
-      this.onRecord(rec);
-    });
-    socket.on('message', (msg, rinfo) => {
-      if (this.peer === null) this.peer = rinfo;
-      this.rx.push(Buffer.from(msg));
-      this.decoder.feed(msg);
-    });
-  }
-
-  onRecord(rec) {
-    for (const w of [...this.waiters]) {
-      if (w.pred(rec)) {
-        this.waiters.splice(this.waiters.indexOf(w), 1);
-        clearTimeout(w.timer);
-        w.resolve(rec);
-      }
-    }
-  }
-
-  // Registers now (before the request goes out, so no answer is missed) and
-  // resolves with the first frame from here on that `pred` accepts.
-  expect(what, pred, timeoutMs = STEP_TIMEOUT_MS) {
-    return new Promise((resolve, reject) => {
-      const w = { pred, resolve, reject, what };
-      w.timer = setTimeout(() => {
-        this.waiters.splice(this.waiters.indexOf(w), 1);
-        reject(new Error(`timed out after ${timeoutMs} ms waiting for ${what}`));
-      }, timeoutMs);
-      this.waiters.push(w);
-    });
-  }
-
-  abandon(reason) {
-    for (const w of this.waiters.splice(0)) {
-      clearTimeout(w.timer);
-      w.reject(new Error(`${reason} while waiting for ${w.what}`));
-    }
-  }
-
-  // node-mavlink's encoder (MavLinkProtocolV2.serialize), and its signer
-  // (sign) for `signWith` a key. A signer must not repeat a timestamp on a
-  // stream, and node-mavlink's is in whole milliseconds: each frame gets the
-  // clock or one more than the last, whichever is later.
-  encode(message, signWith = null) {
-    const flags = signWith ? mav.MavLinkProtocolV2.IFLAG_SIGNED : 0;
-    const protocol = new mav.MavLinkProtocolV2(GCS_SYSID, GCS_COMPID, flags);
-    const bytes = protocol.serialize(message, this.seq);
-    this.seq = (this.seq + 1) & 255;
-    if (!signWith) return bytes;
-    this.lastSignMs = Math.max(Date.now(), this.lastSignMs + 1);
-    return protocol.sign(bytes, LINK_ID, signWith, this.lastSignMs);
-  }
-
-  send(message, { signed = false, key = null, ours = true } = {}) {
-    if (this.peer === null) throw new Error('no peer yet: the firmware has sent nothing');
-    const bytes = this.encode(message, signed ? (key || this.key) : null);
-    if (ours) this.tx.push(bytes);
-    this.socket.send(bytes, this.peer.port, this.peer.address);
-  }
-}
-
-function heartbeat() {
-  const m = new mav.minimal.Heartbeat();
-  m.type = 6;  // MAV_TYPE_GCS
-  m.autopilot = 8;  // MAV_AUTOPILOT_INVALID
-  m.baseMode = 0;
-  m.customMode = 0;
-  m.systemStatus = MAV_STATE_ACTIVE;
-  m.mavlinkVersion = 3;
-  return m;
-}
-
-function addressed(m, target) {
-  m.targetSystem = target.sysid;
-  m.targetComponent = target.compid;
-  return m;
-}
-
-function paramSet(target, id, value, type) {
-  const m = addressed(new mav.common.ParamSet(), target);
-  m.paramId = id;
-  m.paramValue = value;
-  m.paramType = type;
-  return m;
-}
-
-function paramRead(target, id, index) {
-  const m = addressed(new mav.common.ParamRequestRead(), target);
-  m.paramId = id;
-  m.paramIndex = index;
-  return m;
-}
-
-function command(target, cmd, param1 = 0) {
-  const m = addressed(new mav.common.CommandLong(), target);
-  m.command = cmd;
-  m.confirmation = 0;
-  m._param1 = param1;
-  return m;
-}
-
-// MAV_PARAM_TYPE_INT32 travels bytewise in the float (docs/telemetry.md).
-function int32AsFloat(v) {
-  const b = Buffer.alloc(4);
-  b.writeInt32LE(v, 0);
-  return b.readFloatLE(0);
-}
-
-const isValue = (id, bits) => (r) =>
-  r.name === 'PARAM_VALUE' && r.fields.param_id === id && (bits === undefined || r.fields.param_value === bits);
-const isAck = (cmd) => (r) => r.name === 'COMMAND_ACK' && r.fields.command === cmd;
-const isHeartbeat = (pred) => (r) => r.name === 'HEARTBEAT' && r.sysid !== GCS_SYSID && pred(r.fields);
+const {
+  STATE_PAUSED, STATE_ABORTED, CMD_PAUSE_RESUME, CMD_ABORT, CMD_SAVE_MAP, MAV_RESULT_ACCEPTED,
+  MAV_RESULT_DENIED, MAV_PARAM_TYPE_INT32, MAV_PARAM_TYPE_REAL32, MAV_STATE_ACTIVE, bindUdp,
+  GroundStation, heartbeat, paramSet, paramRead, command, int32AsFloat, isValue, isAck,
+  isHeartbeat, requestAllParams, compareCapture, captureProblems, decodeOwn,
+} = require('./lib/ground_station');
 
 async function conversation(gs, out) {
   const first = await gs.expect('a HEARTBEAT from the firmware', isHeartbeat(() => true), 60000);
@@ -185,19 +41,8 @@ async function conversation(gs, out) {
   const step = (text) => { steps.push(text); console.log(`ok: ${text}`); };
 
   gs.send(heartbeat());
-  // One collector from before the request: several PARAM_VALUEs may arrive
-  // in one datagram, handed over in one go.
-  const seen = new Map();
-  let count = 0;
-  const all = gs.expect('every PARAM_VALUE after PARAM_REQUEST_LIST', (r) => {
-    if (r.name !== 'PARAM_VALUE') return false;
-    count = r.fields.param_count;
-    seen.set(r.fields.param_index, r.fields);
-    return count > 0 && seen.size >= count;
-  });
-  gs.send(addressed(new mav.common.ParamRequestList(), target));
-  await all;
-  const byName = new Map([...seen.values()].map((v) => [v.param_id, v]));
+  const byName = await requestAllParams(gs, target);
+  const count = byName.size;
   for (const name of ['PLAN_W_DIST', 'FIT_TRIALS']) {
     if (!byName.has(name)) throw new Error(`no ${name} among the ${count} parameters`);
   }
@@ -282,45 +127,6 @@ async function conversation(gs, out) {
   return steps;
 }
 
-async function compareCapture(label, bytes, nodeRecords, args, keyFile, work) {
-  const file = path.join(work, `${label}.raw`);
-  fs.writeFileSync(file, bytes);
-  const dump = await runOk(`dump-${label}`, args.dump, ['--key-file', keyFile, file], work, 60000);
-  const ours = frames.parseDump(dump.stdout, `interop_frame_dump ${file}`);
-  frames.checkTheCheckBites(ours.records);
-  const diffs = frames.compareRecords(ours.records, nodeRecords);
-  const signed = nodeRecords.filter((r) => r.signed);
-  const result = {
-    label,
-    ours: ours.records.length,
-    theirs: nodeRecords.length,
-    signed: signed.length,
-    nodeBadSignatures: signed.filter((r) => !r.sig_ok).length,
-    oursUnverified: ours.records.filter((r) => r.signed && !r.sig_ok).length,
-    disagreements: frames.disagreements(diffs),
-    diffs,
-    summary: ours.summary,
-    byName: frames.countBy(nodeRecords, 'name'),
-  };
-  console.log(`${label}: frames ours ${result.ours}, node-mavlink ${result.theirs}, signed ` +
-              `${result.signed} (bad signatures: node-mavlink ${result.nodeBadSignatures}, ours ` +
-              `${result.oursUnverified}), disagreements ${result.disagreements}`);
-  console.log(`${label}: by message ${JSON.stringify(result.byName)}; ours ${JSON.stringify(ours.summary)}`);
-  return result;
-}
-
-// node-mavlink's own reading of the bytes it encoded.
-function decodeOwn(buffers, key) {
-  return new Promise((resolve) => {
-    const records = [];
-    const splitter = new mav.MavLinkPacketSplitter();
-    const parser = splitter.pipe(new mav.MavLinkPacketParser());
-    parser.on('data', (p) => records.push(frames.packetRecord(p, key)));
-    parser.on('end', () => resolve(records));
-    splitter.end(Buffer.concat(buffers));
-  });
-}
-
 async function main() {
   const args = parseArgs(process.argv.slice(2), ['firmware', 'dump', 'world', 'work']);
   const work = freshDir(args.work);
@@ -328,11 +134,7 @@ async function main() {
   const keyFile = path.join(work, 'key.bin');
   const key = writeKey(keyFile);
 
-  const socket = dgram.createSocket('udp4');
-  await new Promise((resolve, reject) => {
-    socket.once('error', reject);
-    socket.bind(0, '127.0.0.1', resolve);
-  });
+  const socket = await bindUdp();
   const port = socket.address().port;
   const gs = new GroundStation(socket, key);
 
@@ -390,16 +192,7 @@ async function main() {
     problems.push(`node-mavlink tlog: ${JSON.stringify(tlogTheirs.stats)}`);
   }
   if (tlog.ours !== rx.ours) problems.push(`received.tlog holds ${tlog.ours} frames, the stream ${rx.ours}`);
-  for (const r of [rx, tx, tlog]) {
-    if (r.ours === 0) problems.push(`${r.label}: our parser found no frame`);
-    if (r.ours !== r.theirs) problems.push(`${r.label}: frame counts differ`);
-    if (r.disagreements > 0) problems.push(`${r.label}: ${r.disagreements} frame(s) disagree:\n${frames.describeDiffs(r.diffs)}`);
-    if (r.nodeBadSignatures > 0 || r.oursUnverified > 0) problems.push(`${r.label}: bad signatures`);
-    if (r.signed === 0) problems.push(`${r.label}: no signed frame to check`);
-    if (r.summary.crc_errors > 0 || r.summary.signature_failures > 0) {
-      problems.push(`${r.label}: our parser refused frames: ${JSON.stringify(r.summary)}`);
-    }
-  }
+  for (const r of [rx, tx, tlog]) problems.push(...captureProblems(r));
   const live = gs.decoder.stats();
   if (live.crc_errors > 0 || live.unknown > 0) problems.push(`node-mavlink live: ${JSON.stringify(live)}`);
   if (!/commands refused unsigned 1, param sets refused unsigned 1, bad signatures 1$/.test(summary)) {

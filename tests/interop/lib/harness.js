@@ -50,7 +50,12 @@ class Child {
     this.proc = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'pipe'] });
     const out = fs.createWriteStream(path.join(logDir, `${name}.out`));
     const err = fs.createWriteStream(path.join(logDir, `${name}.err`));
-    this.proc.stdout.on('data', (d) => { this.stdout += d; out.write(d); });
+    this.outputWaiters = [];
+    this.proc.stdout.on('data', (d) => {
+      this.stdout += d;
+      out.write(d);
+      for (const w of [...this.outputWaiters]) w.check();
+    });
     this.proc.stderr.on('data', (d) => { this.stderr += d; err.write(d); });
     this.exited = new Promise((resolve) => {
       this.proc.on('error', (e) => resolve({ code: null, signal: null, error: e }));
@@ -80,6 +85,41 @@ class Child {
 
   kill() {
     if (!this.done) this.proc.kill('SIGKILL');
+  }
+
+  // Asks the child to end (SIGTERM: a ground station writes its last lines).
+  stop(signal = 'SIGTERM') {
+    if (!this.done) this.proc.kill(signal);
+  }
+
+  // Resolves with what `find(stdout)` returns once it is not null: now, or
+  // after more output. Rejects at timeoutMs or when the child exits first.
+  waitForOutput(what, find, timeoutMs) {
+    return new Promise((resolve, reject) => {
+      const w = {};
+      const finish = (f, v) => {
+        clearTimeout(w.timer);
+        this.outputWaiters.splice(this.outputWaiters.indexOf(w), 1);
+        f(v);
+      };
+      w.check = () => {
+        const found = find(this.stdout);
+        if (found !== null && found !== undefined) finish(resolve, found);
+      };
+      w.timer = setTimeout(() => finish(reject, new Error(
+        `${this.name}: no ${what} within ${timeoutMs} ms; stderr: ${this.stderr.trim().slice(-400)}`)), timeoutMs);
+      this.outputWaiters.push(w);
+      this.exited.then((e) => {
+        if (this.outputWaiters.includes(w)) {
+          w.check();
+          if (this.outputWaiters.includes(w)) {
+            finish(reject, new Error(`${this.name} exited (${e.code ?? e.signal}) before ${what}; ` +
+                                     `stderr: ${this.stderr.trim().slice(-400)}`));
+          }
+        }
+      });
+      w.check();
+    });
   }
 }
 
