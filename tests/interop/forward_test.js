@@ -22,7 +22,7 @@
 //        --dump interop_frame_dump --world worlds/lab.textproto --work DIR
 'use strict';
 
-const fs = require('fs');
+const EventEmitter = require('events');
 const path = require('path');
 const frames = require('./lib/frames');
 const { fail, parseArgs, freshDir, writeKey, Child } = require('./lib/harness');
@@ -43,25 +43,70 @@ function jsonLines(text) {
 }
 
 // Copies datagrams both ways between the robot (who sends to `port` first)
-// and the ground station at gsPort, keeping each direction's bytes.
-async function startTap(gsPort) {
-  const robotSide = await bindUdp();
-  const gsSide = await bindUdp();
-  const tap = { port: robotSide.address().port, up: [], down: [], robot: null };
-  robotSide.on('message', (msg, rinfo) => {
-    tap.robot = rinfo;
-    tap.up.push(Buffer.from(msg));
-    gsSide.send(msg, gsPort, '127.0.0.1');
-  });
-  gsSide.on('message', (msg) => {
-    tap.down.push(Buffer.from(msg));
-    if (tap.robot) robotSide.send(msg, tap.robot.port, tap.robot.address);
-  });
-  tap.close = () => { robotSide.close(); gsSide.close(); };
-  return tap;
+// and the ground station at gsPort, keeping each direction's bytes; except
+// the ground station's own COMMAND_LONGs, which it holds back (`held`): the
+// ground station's command then stays unanswered and is tried again, until
+// it takes some ACK for its answer or gives up.
+const MSG_COMMAND_LONG = 76;
+const GS_TRIES = 4;  // groundstation/command_sender.hpp: CommandConfig.max_attempts
+
+class Tap extends EventEmitter {
+  static async start(gsPort) {
+    const tap = new Tap();
+    tap.robotSide = await bindUdp();
+    tap.gsSide = await bindUdp();
+    tap.port = tap.robotSide.address().port;
+    tap.robotSide.on('message', (msg, rinfo) => {
+      tap.robot = rinfo;
+      tap.up.push(Buffer.from(msg));
+      tap.gsSide.send(msg, gsPort, '127.0.0.1');
+    });
+    tap.gsSide.on('message', (msg) => {
+      // The ground station sends one frame a datagram (MAVLink 2: sysid at 5, msgid at 7..9).
+      if (msg[0] === 0xfd && msg[5] === GS_SYSID && msg.readUIntLE(7, 3) === MSG_COMMAND_LONG) {
+        tap.held.push(Buffer.from(msg));
+        tap.emit('held');
+        return;
+      }
+      tap.down.push(Buffer.from(msg));
+      if (tap.robot) tap.robotSide.send(msg, tap.robot.port, tap.robot.address);
+    });
+    return tap;
+  }
+
+  constructor() {
+    super();
+    this.up = [];
+    this.down = [];
+    this.held = [];
+    this.robot = null;
+  }
+
+  // Resolves once cond() holds: now, or after a held frame.
+  until(what, cond, timeoutMs) {
+    return new Promise((resolve, reject) => {
+      const check = () => {
+        if (!cond()) return;
+        clearTimeout(timer);
+        this.off('held', check);
+        resolve();
+      };
+      const timer = setTimeout(() => {
+        this.off('held', check);
+        reject(new Error(`timed out after ${timeoutMs} ms waiting for ${what}`));
+      }, timeoutMs);
+      this.on('held', check);
+      check();
+    });
+  }
+
+  close() {
+    this.robotSide.close();
+    this.gsSide.close();
+  }
 }
 
-async function conversation(tool) {
+async function conversation(tool, gs, tap) {
   const steps = [];
   const step = (text) => { steps.push(text); console.log(`ok: ${text}`); };
   const first = await tool.expect('a HEARTBEAT of the robot through the forward',
@@ -74,6 +119,12 @@ async function conversation(tool) {
   const params = await requestAllParams(tool, target);
   if (!params.has('PLAN_W_DIST')) throw new Error(`no PLAN_W_DIST among the ${params.size} parameters`);
   step(`PARAM_REQUEST_LIST through the ground station: all ${params.size} PARAM_VALUEs came back`);
+
+  // The ground station's own pause, held back by the tap: pending while the
+  // robot ACKs node-mavlink's pause and resume (the same command id).
+  gs.writeLine(`${ROBOT_SYSID} pause`);
+  await gs.waitForOutput('ORDER_SENT', (s) => (/"msg":"ORDER_SENT"/.test(s) ? true : null), 5000);
+  await tap.until('the ground station\'s own pause', () => tap.held.length >= 1, 5000);
 
   const acked = async (what, cmd, param1, state) => {
     const ack = tool.expect(`COMMAND_ACK for ${what}`, (r) => isAck(cmd)(r) && r.sysid === ROBOT_SYSID);
@@ -92,6 +143,12 @@ async function conversation(tool) {
   await acked('pause', CMD_PAUSE_RESUME, 0, (f) => f.custom_mode === STATE_PAUSED);
   await acked('resume', CMD_PAUSE_RESUME, 1, (f) => f.custom_mode !== STATE_PAUSED);
   await acked('abort', CMD_ABORT, 0, (f) => f.custom_mode === STATE_ABORTED);
+  // Had it taken an ACK to 240 for its own, it would stop trying.
+  await tap.until(`all ${GS_TRIES} tries of the ground station's own pause`,
+                  () => tap.held.length >= GS_TRIES, 5000)
+    .catch((e) => { throw new Error(`${e.message} (${tap.held.length} came): it took an ACK to ${TOOL_SYSID} for its own`); });
+  step(`the ground station's own pause, unanswered, was tried ${tap.held.length} times: ` +
+       `the ACKs to ${TOOL_SYSID} were not taken for its own`);
   return steps;
 }
 
@@ -116,8 +173,7 @@ async function main() {
   const toolSocket = await bindUdp();
   const tool = new GroundStation(toolSocket, key, { sysid: TOOL_SYSID, compid: TOOL_COMPID });
   const children = [];
-  const tap = { close() {} };
-  let tapped = tap;
+  let tapped = { close() {} };
   const stopAll = async () => {
     for (const c of children) c.kill();
     await Promise.all(children.map((c) => c.exited));
@@ -130,13 +186,14 @@ async function main() {
   let fw;
   try {
     gs = new Child('gs', args.gs, ['udp-listen://127.0.0.1:0', '--forward',
-                                   `udp://127.0.0.1:${toolSocket.address().port}`, '--headless'], work);
+                                   `udp://127.0.0.1:${toolSocket.address().port}`, '--headless', '--stdin'],
+                   work, { stdin: true });
     children.push(gs);
     const gsPort = await gs.waitForOutput('LINK line of the robots\' port', (s) => {
       const m = /^\{"msg":"LINK"[^\n]*"port":(\d+)/m.exec(s);
       return m ? Number(m[1]) : null;
     }, 10000);
-    tapped = await startTap(gsPort);
+    tapped = await Tap.start(gsPort);
     fw = new Child('firmware', args.firmware,
                    ['run', '--world', args.world, '--seed', '1', '--skip-localization', '--realtime',
                     '--max-time', '60', '--out', out, '--sysid', String(ROBOT_SYSID),
@@ -144,7 +201,7 @@ async function main() {
     children.push(fw);
     fw.exited.then((e) => tool.abandon(`the firmware exited (${e.code ?? e.signal})`));
     gs.exited.then((e) => tool.abandon(`the ground station exited (${e.code ?? e.signal})`));
-    steps = await conversation(tool);
+    steps = await conversation(tool, gs, tapped);
     // Aborted: the run ends by itself.
     const exit = await fw.wait(20000);
     if (exit.code !== 0) throw new Error(`the firmware exited with ${exit.code ?? exit.signal}`);
@@ -186,7 +243,13 @@ async function main() {
     problems.push(`node-mavlink's frames reached the robot changed or not at all at frame ${d2} ` +
                   `(${toRobot.length} of ${sentByTool.length})`);
   }
-  if (others.some((p) => p.header.sysid === TOOL_SYSID)) problems.push('node-mavlink got its own frames back');
+  if (others.length > 0) {
+    problems.push(`node-mavlink got ${others.length} frames not the robot's (its own back, or the ground ` +
+                  'station\'s commands to the robot)');
+  }
+  if (tapped.held.length !== GS_TRIES) {
+    problems.push(`the ground station tried its own pause ${tapped.held.length} times, not ${GS_TRIES}`);
+  }
 
   // Our parser and node-mavlink on the bytes received through the forward.
   const rx = await compareCapture('forwarded', Buffer.concat(tool.rx), tool.decoder.records, args, keyFile, work);
@@ -207,7 +270,10 @@ async function main() {
   if (gsAcks.length !== 3 || gsAcks.some((a) => a.sysid !== ROBOT_SYSID)) {
     problems.push(`the ground station should show the robot's 3 ACKs: ${JSON.stringify(gsAcks)}`);
   }
-  if (lines.some((l) => /^ORDER_/.test(l.msg))) problems.push('the ground station acted on an order');
+  const orders = lines.filter((l) => /^ORDER_/.test(l.msg));
+  if (orders.length !== 1 || orders[0].msg !== 'ORDER_SENT') {
+    problems.push(`the ground station should have sent one order: ${JSON.stringify(orders)}`);
+  }
   let figures = '';
   if (router) {
     const fwd = router.endpoints.find((e) => e.forward);
@@ -223,6 +289,10 @@ async function main() {
     }
     if (!fwd || fwd.frames_in !== sentByTool.length) {
       problems.push(`the forward endpoint took ${fwd && fwd.frames_in} frames, node-mavlink sent ${sentByTool.length}`);
+    }
+    if (!robotSide || robotSide.frames_out !== tapped.down.length + tapped.held.length) {
+      problems.push(`the robot endpoint sent ${robotSide && robotSide.frames_out} frames, the tap got ` +
+                    `${tapped.down.length + tapped.held.length}`);
     }
     if (!robotSide || robotSide.frames_in !== robotSent.length) {
       problems.push(`the robot endpoint took ${robotSide && robotSide.frames_in} frames, the robot sent ${robotSent.length}`);

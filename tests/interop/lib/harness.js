@@ -41,13 +41,15 @@ function writeKey(file, passphrase = 'autochroma interop test key') {
 }
 
 // A child whose stdout and stderr are kept (and copied to files in `logDir`
-// as `name`.out / .err). `exited` resolves with { code, signal }.
+// as `name`.out / .err). `exited` resolves with { code, signal }. With
+// { stdin: true } its standard input is a pipe: writeLine() writes to it.
 class Child {
-  constructor(name, cmd, args, logDir) {
+  constructor(name, cmd, args, logDir, { stdin = false } = {}) {
     this.name = name;
     this.stdout = '';
     this.stderr = '';
-    this.proc = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+    this.proc = spawn(cmd, args, { stdio: [stdin ? 'pipe' : 'ignore', 'pipe', 'pipe'] });
+    if (stdin) this.proc.stdin.on('error', () => {});  // a child gone: its exit says why
     const out = fs.createWriteStream(path.join(logDir, `${name}.out`));
     const err = fs.createWriteStream(path.join(logDir, `${name}.err`));
     this.outputWaiters = [];
@@ -85,6 +87,10 @@ class Child {
 
   kill() {
     if (!this.done) this.proc.kill('SIGKILL');
+  }
+
+  writeLine(text) {
+    this.proc.stdin.write(`${text}\n`);
   }
 
   // Asks the child to end (SIGTERM: a ground station writes its last lines).
