@@ -4,7 +4,7 @@
 //
 //   robot (autochroma run --sysid 1 --realtime, signing with --key-file)
 //     -> tap (this script: two UDP sockets copying both directions)
-//     -> autochroma-gs udp-listen://127.0.0.1:0 --forward udp://127.0.0.1:P2 --headless
+//     -> autochroma-gs udp-listen://127.0.0.1:0 --forward udp://127.0.0.1:P2 --headless --stdin
 //     -> node-mavlink on P2, system 240
 //
 // node-mavlink must receive the robot's frames through the forward byte for
@@ -16,7 +16,11 @@
 // (signed) and acted on (HEARTBEAT custom_mode); what it sent reaches the
 // robot unchanged. The ground station keeps one vehicle (node-mavlink is not
 // one), sees the ACKs as that vehicle's state, and ends with a ROUTER line
-// whose counts must match what crossed the tap and the forward.
+// whose counts must match what crossed the tap and the forward. Its headless
+// output does not say which ACKs it takes for its own, so it is given a pause
+// of its own (on --stdin) that the tap holds back: that command must stay
+// unanswered, tried to the end, while the robot ACKs node-mavlink's pause and
+// resume (the same command id) to 240.
 //
 //   node forward_test.js --firmware autochroma --gs autochroma-gs
 //        --dump interop_frame_dump --world worlds/lab.textproto --work DIR
