@@ -33,11 +33,12 @@ target_link_libraries(autochroma_backends_sim
 # truth, reports, pictures), and the commands freespace-share and
 # freespace-drive (registered in sim_backends.cpp).
 add_library(autochroma_sim_freespace_drive STATIC sim_freespace_drive.cpp freespace_drive_report.cpp
-                                                  freespace_drive_picture.cpp model_wait.cpp)
+                                                  freespace_drive_picture.cpp model_wait.cpp
+                                                  freespace_drive_shard.cpp)
 target_link_libraries(autochroma_sim_freespace_drive
   PUBLIC autochroma_freespace_drive_run autochroma_sim autochroma_world_file
   PRIVATE autochroma_sim_freespace autochroma_hal_linux autochroma_run OpenCV::imgproc
-          autochroma_options)
+          autochroma_experiment_tables autochroma_options)
 target_sources(autochroma_backends_sim PRIVATE freespace_drive_command.cpp freespace_share_command.cpp)
 target_link_libraries(autochroma_backends_sim PRIVATE autochroma_sim_freespace_drive)
 

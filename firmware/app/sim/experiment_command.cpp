@@ -83,9 +83,10 @@ distortion, exposure, all_on) and --models (allgauss, allhist, gausshist)
 keep only those; --max-time stops each learning run after S robot seconds
 (default 900). Both are for cheaper runs, such as tests. --only-worlds also
 filters table1's worlds and table2's configurations, --models table1's models.
---shard I/N (every experiment but freespace-drive): run the
-trials whose index modulo N is I - 1, and write DIR/<experiment>.shard-I-of-N.txt
-instead of the tables. `merge` reads every shard file in the DIRs (or the FILEs),
+--shard I/N (every experiment): run the trials whose index modulo N is
+I - 1, and write DIR/<experiment>.shard-I-of-N.txt instead of the tables
+(freespace-constancy and freespace-drive also write their pictures' parts
+beside it: keep them with the shard file). `merge` reads every shard file in the DIRs (or the FILEs),
 checks that they are the N shards of one run, and writes the tables, byte for
 byte those of the unsharded run; wall-clock times go to <experiment>-timings.csv.
 )";
@@ -185,10 +186,10 @@ int experimentCommand(int argc, char** argv) {
     // Never silently the whole experiment on every machine.
     if (table != "table1" && table != "table2" && table != "camera-ablation" &&
         table != "generalisation" && table != "illumination" && table != "freespace" &&
-        table != "freespace-constancy") {
+        table != "freespace-constancy" && table != "freespace-drive") {
       std::fprintf(stderr,
                    "autochroma-lab experiment %s: --shard: this experiment cannot be sharded "
-                   "yet (every experiment but freespace-drive can)\n",
+                   "yet\n",
                    table.c_str());
       return 2;
     }

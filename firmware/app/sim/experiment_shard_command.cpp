@@ -10,6 +10,7 @@
 #include "app/sim/experiment_runs.hpp"
 #include "app/sim/experiment_shard.hpp"
 #include "app/sim/freespace_constancy.hpp"
+#include "app/sim/freespace_drive_shard.hpp"
 #include "app/sim/freespace_experiment.hpp"
 
 namespace autochroma::app {
@@ -75,10 +76,12 @@ int mergeExperiment(const std::vector<std::string>& paths, const std::string& ou
   if (m.experiment == "illumination") return illuminationMerge(m, out);
   if (m.experiment == "freespace") return freeSpaceMerge(m, out);
   if (m.experiment == "freespace-constancy") return freeSpaceConstancyMerge(m, out);
+  if (m.experiment == "freespace-drive") return freespaceDriveMerge(m, out);
   if (!isRowExperiment(m.experiment))
     return fail(files.value().front().path + ":2: experiment '" + m.experiment +
                 "' has no shards in this build (table1, table2, camera-ablation, "
-                "generalisation, illumination, freespace and freespace-constancy do)");
+                "generalisation, illumination, freespace, freespace-constancy and "
+                "freespace-drive do)");
   const auto plan = rowPlanFromSettings(m.experiment, m.settings);
   if (!plan) return fail(plan.error());
   // The paths are for messages only: the trials ran elsewhere.

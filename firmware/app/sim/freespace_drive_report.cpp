@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/json_writer.hpp"
+#include "app/sim/experiment_record.hpp"
 
 namespace autochroma::app {
 namespace {
@@ -93,7 +94,7 @@ DriveSummary summarise(freespace::drive::Sensing sensing,
   DriveSummary s;
   s.sensing = sensing;
   std::vector<double> mins, medians;
-  double time = 0, wall = 0;
+  double time = 0;
   s.min_clearance_m = trials.empty() ? 0.0 : 1e9;
   for (const DriveTrial* t : trials) {
     ++s.trials;
@@ -110,13 +111,11 @@ DriveSummary summarise(freespace::drive::Sensing sensing,
     mins.push_back(t->min_clearance_m);
     medians.push_back(t->median_clearance_m);
     time += t->run.time_s;
-    wall += t->run.wall_time_s;
   }
   s.median_min_clearance_m = median(mins);
   s.median_clearance_m = median(medians);
   if (s.trials > 0) {
     s.mean_time_s = time / s.trials;
-    s.mean_wall_s = wall / s.trials;
   }
   return s;
 }
@@ -129,32 +128,30 @@ DriveTables driveTables(const std::vector<DriveSummary>& summaries,
   md +=
       "| robot | routes | completed | completed, no collision | waypoints reached (of them, as "
       "near as its map allowed) | truth: waypoints visited (routes) | collisions (routes with "
-      "any) | clearance min (median of routes' min) | clearance median | time per route | wall "
-      "per route |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "any) | clearance min (median of routes' min) | clearance median | time per route |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|\n";
   out.summary_csv =
       "robot,routes,completed,completed_without_collision,waypoints,reached,reached_blocked,"
       "visited,routes_visited,collisions,routes_with_collision,min_clearance_m,"
-      "median_min_clearance_m,median_clearance_m,mean_time_s,mean_wall_s\n";
+      "median_min_clearance_m,median_clearance_m,mean_time_s\n";
   for (const DriveSummary& s : summaries) {
     char row[700];
     std::snprintf(
         row, sizeof row,
         "| %s | %d | %s | %s | %s (%d) | %s (%s) | %d (%d) | %.2f m (%.2f m) | %.2f m | "
-        "%.0f s | %.1f s |\n",
+        "%.0f s |\n",
         freespace::drive::toString(s.sensing), s.trials, percent(s.completed, s.trials).c_str(),
         percent(s.completed_without_collision, s.trials).c_str(),
         percent(s.reached, s.waypoints).c_str(), s.reached_blocked,
         percent(s.visited, s.waypoints).c_str(), percent(s.routes_visited, s.trials).c_str(),
         s.collisions, s.trials_with_collision, s.min_clearance_m, s.median_min_clearance_m,
-        s.median_clearance_m, s.mean_time_s, s.mean_wall_s);
+        s.median_clearance_m, s.mean_time_s);
     md += row;
-    std::snprintf(row, sizeof row, "%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.2f,%.2f\n",
+    std::snprintf(row, sizeof row, "%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.2f\n",
                   freespace::drive::toString(s.sensing), s.trials, s.completed,
                   s.completed_without_collision, s.waypoints, s.reached, s.reached_blocked,
                   s.visited, s.routes_visited, s.collisions, s.trials_with_collision,
-                  s.min_clearance_m, s.median_min_clearance_m, s.median_clearance_m, s.mean_time_s,
-                  s.mean_wall_s);
+                  s.min_clearance_m, s.median_min_clearance_m, s.median_clearance_m, s.mean_time_s);
     out.summary_csv += row;
   }
   md += "\n" + notes;
@@ -162,20 +159,27 @@ DriveTables driveTables(const std::vector<DriveSummary>& summaries,
       "world,robot,seed,route,waypoints,reached,reached_blocked,visited,given_up,completed,"
       "collisions,"
       "contact_s,"
-      "min_clearance_m,median_clearance_m,time_s,travelled_m,wall_s,views_fused,cycles_turning\n";
+      "min_clearance_m,median_clearance_m,time_s,travelled_m,views_fused,cycles_turning\n";
   for (const DriveTrial& t : trials) {
     char row[400];
     std::snprintf(row, sizeof row,
-                  "%s,%s,%llu,%d,%zu,%zu,%zu,%zu,%zu,%d,%u,%.2f,%.4f,%.4f,%.2f,%.2f,%.2f,%d,%d\n",
+                  "%s,%s,%llu,%d,%zu,%zu,%zu,%zu,%zu,%d,%u,%.2f,%.4f,%.4f,%.2f,%.2f,%d,%d\n",
                   t.world.c_str(), freespace::drive::toString(t.sensing),
                   static_cast<unsigned long long>(t.seed), t.route, t.run.waypoints, t.run.reached,
                   t.run.reached_blocked, t.visited, t.run.given_up, t.run.completed ? 1 : 0,
                   t.collisions, t.contact_s, t.min_clearance_m, t.median_clearance_m, t.run.time_s,
-                  t.travelled_m, t.run.wall_time_s, t.run.stats.views_fused,
-                  t.run.stats.cycles_turning);
+                  t.travelled_m, t.run.stats.views_fused, t.run.stats.cycles_turning);
     out.trials_csv += row;
   }
   return out;
+}
+
+std::string driveTimingsCsv(const std::vector<DriveTrial>& trials) {
+  std::string csv = "world,robot,seed,route,wall_s\n";
+  for (const DriveTrial& t : trials)
+    csv += t.world + "," + freespace::drive::toString(t.sensing) + "," + std::to_string(t.seed) +
+           "," + std::to_string(t.route) + "," + exactNumber(t.run.wall_time_s) + "\n";
+  return csv;
 }
 
 }  // namespace autochroma::app

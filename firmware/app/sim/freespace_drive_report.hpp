@@ -1,6 +1,7 @@
 // What a drive trial and the drive experiment report: one trial's
 // report.json and report.md (`autochroma freespace-drive`), and the
-// experiment's table per robot with a CSV row per trial.
+// experiment's table per robot with a CSV row per trial, and apart from
+// them the trials' wall-clock times.
 #pragma once
 
 #include <string>
@@ -34,7 +35,6 @@ struct DriveSummary {
   double median_min_clearance_m = 0.0;  // the median of the trials' least
   double median_clearance_m = 0.0;      // the median of the trials' medians
   double mean_time_s = 0.0;             // robot time per route
-  double mean_wall_s = 0.0;
 };
 DriveSummary summarise(freespace::drive::Sensing sensing,
                        const std::vector<const DriveTrial*>& trials);
@@ -48,5 +48,8 @@ struct DriveTables {
 };
 DriveTables driveTables(const std::vector<DriveSummary>& summaries,
                         const std::vector<DriveTrial>& trials, const std::string& notes);
+// The trials' wall-clock times, one line a trial: kept out of the tables,
+// which are then the same for the same seeds on any machine, sharded or not.
+std::string driveTimingsCsv(const std::vector<DriveTrial>& trials);
 
 }  // namespace autochroma::app
