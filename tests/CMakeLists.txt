@@ -195,7 +195,8 @@ autochroma_test(experiment_tables_tests
   LIBS autochroma_experiment_tables)
 autochroma_test(freespace_constancy_tables_tests
   SOURCES app/freespace_constancy_tables_test.cpp app/experiment_freespace_shard_test.cpp
-  LIBS autochroma_sim_freespace)
+          app/experiment_drive_shard_test.cpp
+  LIBS autochroma_sim_freespace autochroma_sim_freespace_drive)
 
 # Runs the real `autochroma` and `autochroma-lab` executables (and the
 # firmware built without the simulator); autochroma_vision writes the small
@@ -219,6 +220,22 @@ target_compile_definitions(experiment_cli_tests PRIVATE
   AUTOCHROMA_LAB_BINARY="$<TARGET_FILE:autochroma-lab>"
   AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(experiment_cli_tests autochroma-lab)
+
+# `experiment freespace-drive` in three shards merged against one run: about
+# 20 s of CPU (the learning), so integration only: the sanitizer build
+# (AUTOCHROMA_BUILD_INTEGRATION_TESTS OFF) neither builds nor runs it.
+if(AUTOCHROMA_BUILD_INTEGRATION_TESTS)
+  add_executable(experiment_drive_cli_tests app/experiment_drive_cli_test.cpp)
+  autochroma_use_test_pch(experiment_drive_cli_tests)
+  target_link_libraries(experiment_drive_cli_tests PRIVATE GTest::gmock GTest::gtest
+                        GTest::gtest_main autochroma_options)
+  target_compile_definitions(experiment_drive_cli_tests PRIVATE
+    AUTOCHROMA_LAB_BINARY="$<TARGET_FILE:autochroma-lab>"
+    AUTOCHROMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(experiment_drive_cli_tests autochroma-lab)
+  gtest_discover_tests(experiment_drive_cli_tests PROPERTIES LABELS integration TIMEOUT 300
+                       DISCOVERY_TIMEOUT 120)
+endif()
 
 # The firmware built without the simulator links no simulator code: no symbol
 # of namespace autochroma::sim, and none of the renderer's or the evaluation's.

@@ -193,9 +193,9 @@ TEST_F(ExperimentCli, Table1InThreeShardsMergesToTheUnshardedTablesByteForByte) 
   EXPECT_EQ(lines(readText(dir_ / "whole" / "table1-timings.csv")), 4u);
 }
 
-TEST_F(ExperimentCli, AnExperimentWithoutShardsRefusesShardRatherThanRunItAll) {
-  EXPECT_EQ(experiment({"freespace-drive", "--shard", "1/2", "--trials", "1"}), 2);
-  EXPECT_THAT(err_, HasSubstr("freespace-drive: --shard: this experiment cannot be sharded"));
+// Every experiment has shards now (freespace-drive's are
+// experiment_drive_cli_test.cpp's); a bad spec is still refused.
+TEST_F(ExperimentCli, ABadShardSpecIsRefused) {
   EXPECT_EQ(experiment({"table1", "--shard", "4/3"}), 2);
   EXPECT_THAT(err_, HasSubstr("--shard: '4/3' is not I/N"));
 }
