@@ -70,7 +70,8 @@ freespace-drive  issue 28: the laser robot learns free space in maze-normal
         link; every route of the tour is then driven by that robot, by the
         same robot with the laser, and blind (bumps only) x N seeds (default
         5): collisions, route completion, clearance from the walls, time.
-        Also writes freespace-drive-seed1.png (paths and maps).
+        Also writes freespace-drive-seed1.png (paths and maps). A shard
+        learns the seeds of its camera trials itself.
 freespace-constancy  issue 28: maze-normal-lamp-colour (the lamps turn warmer
         half way round) and maze-normal x N seeds (101 on, default 5); trained
         on the first half, scored on the second: RGB, nRGB, HS, gray-world and
@@ -80,15 +81,16 @@ Writes DIR (default out/experiments)/<experiment>.{md,csv} (freespace also
 freespace-*.png) and <experiment>-runs.csv with one row per run.
 --only-worlds, --variants (all_off, chroma_422, noise, shading, blur,
 distortion, exposure, all_on) and --models (allgauss, allhist, gausshist)
-keep only those; --max-time stops each learning run after S robot seconds
-(default 900). Both are for cheaper runs, such as tests. --only-worlds also
+keep only those; --max-time stops each learning run (freespace-drive: each
+route's drive) after S robot seconds (default 900). Both are for cheaper runs, such as tests. --only-worlds also
 filters table1's worlds and table2's configurations, --models table1's models.
 --shard I/N (every experiment): run the trials whose index modulo N is
 I - 1, and write DIR/<experiment>.shard-I-of-N.txt instead of the tables
 (freespace-constancy and freespace-drive also write their pictures' parts
-beside it: keep them with the shard file). `merge` reads every shard file in the DIRs (or the FILEs),
-checks that they are the N shards of one run, and writes the tables, byte for
-byte those of the unsharded run; wall-clock times go to <experiment>-timings.csv.
+beside it: keep them with the shard file). `merge` reads every shard file in
+the DIRs (or the FILEs), checks that they are the N shards of one run, and
+writes the tables and pictures, byte for byte those of the unsharded run;
+wall-clock times go to <experiment>-timings.csv.
 )";
 
 // "a,b,c" as {"a", "b", "c"}; "" as none.
