@@ -82,8 +82,9 @@ freespace-*.png) and <experiment>-runs.csv with one row per run.
 --only-worlds, --variants (all_off, chroma_422, noise, shading, blur,
 distortion, exposure, all_on) and --models (allgauss, allhist, gausshist)
 keep only those; --max-time stops each learning run (freespace-drive: each
-route's drive) after S robot seconds (default 900). Both are for cheaper runs, such as tests. --only-worlds also
-filters table1's worlds and table2's configurations, --models table1's models.
+route's drive) after S robot seconds (default 900). Both are for cheaper
+runs, such as tests. --only-worlds also filters table1's worlds and table2's
+configurations, --models table1's models.
 --shard I/N (every experiment): run the trials whose index modulo N is
 I - 1, and write DIR/<experiment>.shard-I-of-N.txt instead of the tables
 (freespace-constancy and freespace-drive also write their pictures' parts
