@@ -8,6 +8,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "base/expected.hpp"
@@ -49,6 +50,16 @@ class RecordReader {
   std::string_view rest_;
   bool started_ = false;
 };
+
+// Reads the next field with `r.call` (a RecordReader named r in scope) into
+// `to`, or returns its error from the enclosing function, which returns a
+// base::Status or base::Expected.
+#define AUTOCHROMA_READ(call, to)            \
+  do {                                       \
+    auto v_ = r.call;                        \
+    if (!v_) return base::Error{v_.error()}; \
+    to = std::move(v_).value();              \
+  } while (false)
 
 // Shortest round-trip text of a double, and its reading (the whole text).
 std::string exactNumber(double value);

@@ -10,13 +10,6 @@
 namespace autochroma::app {
 namespace {
 
-#define AUTOCHROMA_READ(call, to)            \
-  do {                                       \
-    auto v_ = r.call;                        \
-    if (!v_) return base::Error{v_.error()}; \
-    to = std::move(v_).value();              \
-  } while (false)
-
 std::vector<double> flat(const std::vector<std::vector<double>>& grid) {
   std::vector<double> out;
   for (const std::vector<double>& row : grid)
@@ -121,8 +114,6 @@ base::Expected<ConstancyRecord> parseConstancyRecord(const std::string& fields) 
   if (auto s = r.finish(); !s) return base::Error{s.error()};
   return out;
 }
-
-#undef AUTOCHROMA_READ
 
 std::string sideFileDescription(const std::string& name, const std::string& bytes) {
   char hex[16];

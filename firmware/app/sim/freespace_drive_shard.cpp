@@ -8,13 +8,6 @@
 namespace autochroma::app {
 namespace {
 
-#define AUTOCHROMA_READ(call, to)            \
-  do {                                       \
-    auto v_ = r.call;                        \
-    if (!v_) return base::Error{v_.error()}; \
-    to = std::move(v_).value();              \
-  } while (false)
-
 // A count read into `to`, within 0..max.
 template <typename T>
 base::Status readCount(RecordReader& r, const char* name, long long max, T* to) {
@@ -106,8 +99,6 @@ base::Expected<DriveRecord> parseDriveRecord(const std::string& fields) {
                        std::to_string(t.run.waypoints) + " waypoints"};
   return d;
 }
-
-#undef AUTOCHROMA_READ
 
 std::vector<std::pair<std::string, std::string>> drivePlanSettings(const DrivePlan& p) {
   return {{"seeds", std::to_string(p.seeds)},

@@ -6,13 +6,6 @@
 namespace autochroma::app {
 namespace {
 
-#define AUTOCHROMA_READ(call, to)            \
-  do {                                       \
-    auto v_ = r.call;                        \
-    if (!v_) return base::Error{v_.error()}; \
-    to = std::move(v_).value();              \
-  } while (false)
-
 void writeSetting(RecordWriter& w, freespace::ClassifierKind kind, freespace::FeatureSpace space) {
   w.text("kind", freespace::name(kind)).text("space", freespace::name(space));
 }
@@ -185,8 +178,6 @@ base::Expected<FreeSpaceTrialResult> parseFreeSpaceRecord(const std::string& fie
   if (auto s = r.finish(); !s) return base::Error{s.error()};
   return t;
 }
-
-#undef AUTOCHROMA_READ
 
 std::vector<std::pair<std::string, std::string>> freeSpaceSettings(
     int trials, uint64_t first_seed, const std::vector<std::string>& maze_names,

@@ -36,13 +36,6 @@ std::vector<std::string> split(const std::string& text) {
   return items;
 }
 
-#define AUTOCHROMA_READ(call, to)            \
-  do {                                       \
-    auto v_ = r.call;                        \
-    if (!v_) return base::Error{v_.error()}; \
-    to = std::move(v_).value();              \
-  } while (false)
-
 }  // namespace
 
 base::Expected<IlluminationPlan> illuminationPlan(const ExperimentSetup& setup, bool digests) {
@@ -276,8 +269,6 @@ base::Expected<IlluminationTrial> parseIlluminationRecord(const std::string& fie
   if (auto s = r.finish(); !s) return base::Error{s.error()};
   return t;
 }
-
-#undef AUTOCHROMA_READ
 
 std::string illuminationTimingsCsv(const std::vector<IlluminationTrial>& trials) {
   std::string csv = "kind,label,seed,wall_s\n";
