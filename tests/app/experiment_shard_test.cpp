@@ -98,6 +98,15 @@ TEST(ExperimentRecord, ARowReadsBackBitForBitAndWritesTheSameLine) {
   }
 }
 
+TEST(ExperimentRecord, NameListsReadBackWithEmptyItemsKept) {
+  EXPECT_TRUE(splitCommas("").empty());
+  EXPECT_EQ(splitCommas("lab"), std::vector<std::string>{"lab"});
+  const std::vector<std::string> names{"lab", "", "corridor1"};
+  EXPECT_EQ(joinCommas(names), "lab,,corridor1");
+  EXPECT_EQ(splitCommas(joinCommas(names)), names);
+  EXPECT_EQ(joinCommas({}), "");
+}
+
 TEST(ExperimentRecord, ABadFieldIsNamed) {
   const std::string line = rowRecord(oddRow(1));
   std::string bad = line;

@@ -61,6 +61,10 @@ class RecordReader {
     to = std::move(v_).value();              \
   } while (false)
 
+// A setting's list of names, "a,b,c", and back ("" is the empty list).
+std::string joinCommas(const std::vector<std::string>& items);
+std::vector<std::string> splitCommas(const std::string& text);
+
 // Shortest round-trip text of a double, and its reading (the whole text).
 std::string exactNumber(double value);
 base::Expected<double> parseExactNumber(std::string_view text);

@@ -45,24 +45,6 @@ std::string worldPath(const RowPlan& plan, const std::string& worlds_dir,
   return worlds_dir + (plan.experiment == "table2" ? "/configs/" : "/") + world + ".textproto";
 }
 
-std::string join(const std::vector<std::string>& items) {
-  std::string s;
-  for (const std::string& i : items)
-    s += (s.empty() ? "" : ",") + i;
-  return s;
-}
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> items;
-  size_t at = 0;
-  while (!text.empty() && at <= text.size()) {
-    const size_t comma = std::min(text.find(',', at), text.size());
-    items.push_back(text.substr(at, comma - at));
-    at = comma + 1;
-  }
-  return items;
-}
-
 std::vector<std::string> policyNames(const std::vector<learning::ModelPolicy>& policies) {
   std::vector<std::string> names;
   for (learning::ModelPolicy p : policies)
@@ -179,8 +161,8 @@ std::vector<std::pair<std::string, std::string>> rowPlanSettings(const RowPlan& 
     lights.emplace_back(testLightName(l));
   std::vector<std::pair<std::string, std::string>> settings{
       {"trials", std::to_string(plan.trials)}, {"max-time-s", exactNumber(plan.max_sim_time_s)},
-      {"worlds", join(plan.worlds)},           {"models", join(policyNames(plan.policies))},
-      {"variants", join(plan.variants)},       {"lights", join(lights)}};
+      {"worlds", joinCommas(plan.worlds)},     {"models", joinCommas(policyNames(plan.policies))},
+      {"variants", joinCommas(plan.variants)}, {"lights", joinCommas(lights)}};
   for (size_t i = 0; i < plan.world_digests.size() && i < plan.worlds.size(); ++i)
     settings.emplace_back("world:" + plan.worlds[i], plan.world_digests[i]);
   return settings;
@@ -216,11 +198,11 @@ base::Expected<RowPlan> rowPlanFromSettings(const std::string& experiment,
   plan.max_sim_time_s = max_time_s.value();
   const auto worlds = take("worlds");
   if (!worlds) return base::Error{worlds.error()};
-  plan.worlds = split(worlds.value());
+  plan.worlds = splitCommas(worlds.value());
   if (plan.worlds.empty()) return fail("worlds: none");
   const auto models = take("models");
   if (!models) return base::Error{models.error()};
-  for (const std::string& m : split(models.value())) {
+  for (const std::string& m : splitCommas(models.value())) {
     const auto p = learning::parseModelPolicy(m);
     if (!p) return fail("models: " + p.error());
     plan.policies.push_back(p.value());
@@ -228,14 +210,14 @@ base::Expected<RowPlan> rowPlanFromSettings(const std::string& experiment,
   if (plan.policies.empty()) return fail("models: none");
   const auto variants = take("variants");
   if (!variants) return base::Error{variants.error()};
-  plan.variants = split(variants.value());
+  plan.variants = splitCommas(variants.value());
   for (const std::string& v : plan.variants)
     if (!variantWorld(v)) return fail("variants: '" + v + "' is no camera variant");
   if ((experiment == "camera-ablation") == plan.variants.empty())
     return fail("variants: camera-ablation has some, the others none");
   const auto lights = take("lights");
   if (!lights) return base::Error{lights.error()};
-  for (const std::string& name : split(lights.value())) {
+  for (const std::string& name : splitCommas(lights.value())) {
     const auto it = std::find_if(kAllTestLights.begin(), kAllTestLights.end(),
                                  [&](TestLight l) { return testLightName(l) == name; });
     if (it == kAllTestLights.end()) return fail("lights: '" + name + "' is no test light");

@@ -18,24 +18,6 @@ bool among(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-std::string join(const std::vector<std::string>& items) {
-  std::string s;
-  for (const std::string& i : items)
-    s += (s.empty() ? "" : ",") + i;
-  return s;
-}
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> items;
-  size_t at = 0;
-  while (!text.empty() && at <= text.size()) {
-    const size_t comma = std::min(text.find(',', at), text.size());
-    items.push_back(text.substr(at, comma - at));
-    at = comma + 1;
-  }
-  return items;
-}
-
 }  // namespace
 
 base::Expected<IlluminationPlan> illuminationPlan(const ExperimentSetup& setup, bool digests) {
@@ -85,8 +67,8 @@ std::vector<std::pair<std::string, std::string>> illuminationSettings(
     const IlluminationPlan& plan) {
   std::vector<std::pair<std::string, std::string>> s{
       {"trials", std::to_string(plan.trials)},
-      {"schedules", join(plan.schedules)},
-      {"constants", join(plan.constants)},
+      {"schedules", joinCommas(plan.schedules)},
+      {"constants", joinCommas(plan.constants)},
       {"max-learning-s", exactNumber(plan.job.max_learning_s)},
       {"change-after-s", exactNumber(plan.job.change_after_s)},
       {"watch-s", exactNumber(plan.job.watch_s)},
@@ -122,12 +104,12 @@ base::Expected<IlluminationPlan> illuminationPlanFromSettings(
     return fail("trials: '" + trials.value() + "' is not a positive integer");
   const auto schedules = take("schedules");
   if (!schedules) return base::Error{schedules.error()};
-  plan.schedules = split(schedules.value());
+  plan.schedules = splitCommas(schedules.value());
   for (const std::string& w : plan.schedules)
     if (!among(kChanging, w)) return fail("schedules: '" + w + "' is no schedule");
   const auto constants = take("constants");
   if (!constants) return base::Error{constants.error()};
-  plan.constants = split(constants.value());
+  plan.constants = splitCommas(constants.value());
   for (const std::string& w : plan.constants)
     if (!among(kConstant, w)) return fail("constants: '" + w + "' is no constant-light world");
   for (auto [key, to] : {std::pair{"max-learning-s", &plan.job.max_learning_s},
