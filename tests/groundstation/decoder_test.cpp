@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fake_robot.hpp"
 #include "link/sender.hpp"
 #include "link/tunnel_chunks.hpp"
 #include "vision/wire/thumbnail.hpp"
@@ -14,27 +15,7 @@
 namespace autochroma::groundstation {
 namespace {
 
-class Robot {
- public:
-  template <typename M>
-  link::FrameBytes frame(const M& m) {
-    return sender_.encode(m);
-  }
-  std::vector<link::FrameBytes> envelope(const telemetry::Envelope& e) {
-    std::string bytes;
-    e.SerializeToString(&bytes);
-    auto chunks = splitter_.split(
-        std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
-    std::vector<link::FrameBytes> frames;
-    for (const link::Tunnel& t : chunks.value())
-      frames.push_back(sender_.encode(t));
-    return frames;
-  }
-
- private:
-  link::Sender sender_{1, 1};
-  link::ChunkSplitter splitter_{0, 0};
-};
+using Robot = testing::FakeRobot;
 
 void feed(TelemetryDecoder& d, const link::FrameBytes& f, int64_t now_us) {
   d.feed(f.bytes(), now_us);

@@ -9,6 +9,7 @@
 #include <array>
 #include <map>
 
+#include "fake_robot.hpp"
 #include "groundstation/fleet.hpp"
 #include "groundstation/links.hpp"
 #include "groundstation/text_commands.hpp"
@@ -21,28 +22,7 @@
 namespace autochroma::groundstation {
 namespace {
 
-class Robot {
- public:
-  explicit Robot(uint8_t sysid) : sender_(sysid, 1), splitter_(0, 0) {}
-  template <typename M>
-  link::FrameBytes frame(const M& m) {
-    return sender_.encode(m);
-  }
-  std::vector<link::FrameBytes> envelope(const telemetry::Envelope& e) {
-    std::string bytes;
-    e.SerializeToString(&bytes);
-    auto chunks = splitter_.split(
-        std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
-    std::vector<link::FrameBytes> frames;
-    for (const link::Tunnel& t : chunks.value())
-      frames.push_back(sender_.encode(t));
-    return frames;
-  }
-
- private:
-  link::Sender sender_;
-  link::ChunkSplitter splitter_;
-};
+using Robot = testing::FakeRobot;
 
 telemetry::Envelope bigStatus(const std::string& path) {
   telemetry::Envelope e;
