@@ -225,6 +225,17 @@ Scores labelAgreement(const std::vector<LabelledView>& views) {
   return s;
 }
 
+TrainerSettings everythingChosen(uint64_t seed) {
+  TrainerSettings s;
+  s.choose_kind = true;
+  s.choose_space = true;
+  s.bins = 0;
+  s.components = 0;
+  s.theta = 0.0;
+  s.seed = seed;
+  return s;
+}
+
 bool choosesSettings(const TrainerSettings& s) {
   return s.choose_kind || s.choose_space || s.theta == 0.0 ||
          (s.kind == ClassifierKind::kHistogram && s.bins == 0) ||

@@ -66,6 +66,11 @@ struct Scores {
 // A bird-eye pixel's YCbCr bytes as the RGB the classifiers see.
 Rgb ycbcrPixelToRgb(const uint8_t* ycbcr);
 
+// What `autochroma freespace` does by default, and what the lab's
+// "everything chosen" rows and a drive robot's learning use: the classifier,
+// the colour space, the bins or K and Θ all chosen by cross-validation.
+TrainerSettings everythingChosen(uint64_t seed = 1);
+
 // Whether training `settings` leaves anything to cross-validation.
 bool choosesSettings(const TrainerSettings& settings);
 

@@ -88,6 +88,20 @@ INSTANTIATE_TEST_SUITE_P(BothKinds, TrainerOnSeparableColours,
                            return std::string(name(param_info.param));
                          });
 
+TEST(Trainer, EverythingChosenLeavesEverySettingToCrossValidation) {
+  const TrainerSettings s = everythingChosen(42);
+  EXPECT_TRUE(s.choose_kind);
+  EXPECT_TRUE(s.choose_space);
+  EXPECT_EQ(s.bins, 0);
+  EXPECT_EQ(s.components, 0);
+  EXPECT_EQ(s.theta, 0.0);
+  EXPECT_EQ(s.seed, 42U);
+  EXPECT_TRUE(choosesSettings(s));
+  TrainerSettings fixed;  // a GMM of 1 component, nRGB
+  fixed.theta = 0.5;
+  EXPECT_FALSE(choosesSettings(fixed));
+}
+
 TEST(Trainer, AFixedThetaIsKeptAndNeedsNoHeldOutViews) {
   FreeSpaceClassifier c;
   TrainerSettings s = settings(ClassifierKind::kHistogram);

@@ -101,11 +101,8 @@ base::Expected<AutomaticChoices> automaticChoices(const FreeSpaceRun& run,
                                                   uint64_t seed) {
   AutomaticChoices out;
   // What `autochroma freespace` does by default: everything chosen.
-  TrainerSettings everything =
-      explicitSettings(ClassifierKind::kGmm, FeatureSpace::kRgb, 0, 0.0, seed);
-  everything.choose_kind = true;
-  everything.choose_space = true;
-  auto selection = freespace::selectModel(allTraining(run), run.valid, everything);
+  auto selection =
+      freespace::selectModel(allTraining(run), run.valid, freespace::everythingChosen(seed));
   if (!selection) return base::Error{"cross-validation: " + selection.error()};
   const freespace::ModelSelection& sel = selection.value();
   out.selection_cpu_s = sel.cpu_s;

@@ -75,7 +75,8 @@ views: bird-eye | laser labels | classified | ground truth).
 )";
 
 base::Expected<freespace::TrainerSettings> trainerSettings(const Args& args) {
-  freespace::TrainerSettings s;
+  // Everything chosen unless the command line fixes it.
+  freespace::TrainerSettings s = freespace::everythingChosen();
   const std::string kind = args.get("classifier", "auto");
   s.choose_kind = kind == "auto";
   if (!s.choose_kind) {

@@ -225,7 +225,7 @@ int freespaceDriveExperiment(const ExperimentSetup& setup) {
   parallelFor(to_learn.size(), setup.jobs, [&](size_t k) {
     const size_t i = to_learn[k];
     FreeSpaceRunOptions options;
-    options.trainer = automaticTrainerSettings();
+    options.trainer = freespace::everythingChosen();
     options.seed = i + 1;
     auto run = runFreeSpace(world.value(), options);
     Learnt& l = learnt[i];

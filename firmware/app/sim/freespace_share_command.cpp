@@ -109,7 +109,7 @@ int freespaceShareCommand(int argc, char** argv) {
     const auto out_dir = cli.outDir(args, "out/freespace-share");
     if (!out_dir) return cli.fail(out_dir.error());
     FreeSpaceRunOptions options;
-    options.trainer = automaticTrainerSettings();
+    options.trainer = freespace::everythingChosen();
     options.seed = static_cast<uint64_t>(seed.value());
     ServingHook hook(server);
     options.hook = &hook;

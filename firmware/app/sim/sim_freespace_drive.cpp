@@ -38,16 +38,6 @@ base::Expected<std::vector<MazeRoute>> mazeRoutes(const world::World& world, int
   return routes;
 }
 
-freespace::TrainerSettings automaticTrainerSettings() {
-  freespace::TrainerSettings s;
-  s.choose_kind = true;
-  s.choose_space = true;
-  s.bins = 0;
-  s.components = 0;
-  s.theta = 0.0;
-  return s;
-}
-
 std::vector<hal::Pose2D> inRobotFrame(const hal::Pose2D& start,
                                       const std::vector<hal::Pose2D>& waypoints) {
   const double c = std::cos(start.theta_rad);

@@ -38,10 +38,6 @@ base::Expected<std::vector<MazeRoute>> mazeRoutes(const world::World& world, int
 std::vector<hal::Pose2D> inRobotFrame(const hal::Pose2D& start,
                                       const std::vector<hal::Pose2D>& waypoints);
 
-// What the laser robot learns with: `autochroma freespace`'s defaults, every
-// setting chosen by cross-validation over its training views.
-freespace::TrainerSettings automaticTrainerSettings();
-
 // How near the true path must pass a waypoint for it to count as visited.
 inline constexpr double kVisitedM = 0.5;
 
