@@ -11,7 +11,7 @@ target_sources(autochroma_freespace PRIVATE fused_map.cpp)
 
 # Training and scoring the classifiers on labelled views, choosing their settings by
 # cross-validation, colour constancy, and their model message.
-add_library(autochroma_freespace_trainer trainer.cpp model_file.cpp model_selection.cpp
+add_library(autochroma_freespace_trainer trainer.cpp classifier_message.cpp model_file.cpp model_selection.cpp
             model_selection_folds.cpp colour_constancy.cpp)
 target_link_libraries(autochroma_freespace_trainer
   PUBLIC autochroma_freespace autochroma_freespace_classifier autochroma_proto OpenCV::core
