@@ -172,25 +172,12 @@ base::Expected<RowPlan> rowPlanFromSettings(const std::string& experiment,
                                             const std::vector<ShardSetting>& settings) {
   RowPlan plan;
   plan.experiment = experiment;
-  size_t next = 0;
-  const ShardSetting* last = nullptr;
-  const auto fail = [&](const std::string& message) {
-    const std::string where =
-        last != nullptr ? last->path + ":" + std::to_string(last->line) + ": " : "";
-    return base::Error{where + message};
-  };
-  // The next setting, which must be `key`.
-  const auto take = [&](const std::string& key) -> base::Expected<std::string> {
-    if (next >= settings.size()) return fail("setting '" + key + "' missing");
-    last = &settings[next++];
-    if (last->key != key) return fail("setting '" + key + "' expected, found '" + last->key + "'");
-    return last->value;
-  };
-  const auto trials = take("trials");
+  SettingsReader reader(settings);
+  const auto take = [&reader](const std::string& key) { return reader.take(key); };
+  const auto fail = [&reader](const std::string& message) { return reader.fail(message); };
+  const auto trials = reader.trials();
   if (!trials) return base::Error{trials.error()};
-  plan.trials = std::atoi(trials.value().c_str());
-  if (plan.trials < 1 || std::to_string(plan.trials) != trials.value())
-    return fail("trials: '" + trials.value() + "' is not a positive integer");
+  plan.trials = trials.value();
   const auto max_time = take("max-time-s");
   if (!max_time) return base::Error{max_time.error()};
   const auto max_time_s = parseExactNumber(max_time.value());
@@ -223,14 +210,9 @@ base::Expected<RowPlan> rowPlanFromSettings(const std::string& experiment,
     if (it == kAllTestLights.end()) return fail("lights: '" + name + "' is no test light");
     plan.lights.push_back(*it);
   }
-  for (; next < settings.size(); ++next) {
-    last = &settings[next];
-    const std::string key = "world:" + (plan.world_digests.size() < plan.worlds.size()
-                                            ? plan.worlds[plan.world_digests.size()]
-                                            : std::string("?"));
-    if (last->key != key) return fail("setting '" + key + "' expected, found '" + last->key + "'");
-    plan.world_digests.push_back(last->value);
-  }
+  auto digests = reader.worldDigests(plan.worlds);
+  if (!digests) return base::Error{digests.error()};
+  plan.world_digests = std::move(digests).value();
   return plan;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -326,6 +327,42 @@ base::Expected<std::vector<ShardFile>> readShardFiles(const std::vector<std::str
     files.push_back(std::move(file).value());
   }
   return files;
+}
+
+base::Error SettingsReader::fail(const std::string& message) const {
+  const std::string where =
+      last_ != nullptr ? last_->path + ":" + std::to_string(last_->line) + ": " : "";
+  return base::Error{where + message};
+}
+
+base::Expected<std::string> SettingsReader::take(const std::string& key) {
+  if (next_ >= settings_.size()) return fail("setting '" + key + "' missing");
+  last_ = &settings_[next_++];
+  if (last_->key != key) return fail("setting '" + key + "' expected, found '" + last_->key + "'");
+  return last_->value;
+}
+
+base::Expected<int> SettingsReader::trials() {
+  const auto text = take("trials");
+  if (!text) return base::Error{text.error()};
+  const int trials = std::atoi(text.value().c_str());
+  if (trials < 1 || std::to_string(trials) != text.value())
+    return fail("trials: '" + text.value() + "' is not a positive integer");
+  return trials;
+}
+
+base::Expected<std::vector<std::string>> SettingsReader::worldDigests(
+    const std::vector<std::string>& worlds) {
+  std::vector<std::string> digests;
+  for (; next_ < settings_.size(); ++next_) {
+    last_ = &settings_[next_];
+    const std::string key =
+        "world:" + (digests.size() < worlds.size() ? worlds[digests.size()] : std::string("?"));
+    if (last_->key != key)
+      return fail("setting '" + key + "' expected, found '" + last_->key + "'");
+    digests.push_back(last_->value);
+  }
+  return digests;
 }
 
 }  // namespace autochroma::app

@@ -50,6 +50,27 @@ struct ShardSetting {
   int line = 0;
 };
 
+// Reads an experiment's settings back in the order it wrote them. Errors name
+// the file and line of the setting last taken.
+class SettingsReader {
+ public:
+  // `settings` must outlive the reader.
+  explicit SettingsReader(const std::vector<ShardSetting>& settings) : settings_(settings) {}
+  // The next setting's value, which must be `key`.
+  base::Expected<std::string> take(const std::string& key);
+  // The `trials` setting: a positive integer.
+  base::Expected<int> trials();
+  // The remaining settings: "world:NAME" for each of `worlds` in order, with
+  // the world's digest as the value.
+  base::Expected<std::vector<std::string>> worldDigests(const std::vector<std::string>& worlds);
+  base::Error fail(const std::string& message) const;
+
+ private:
+  const std::vector<ShardSetting>& settings_;
+  size_t next_ = 0;
+  const ShardSetting* last_ = nullptr;
+};
+
 // A trial's record: its index and the fields after `trial=INDEX`.
 struct ShardRecord {
   size_t trial = 0;

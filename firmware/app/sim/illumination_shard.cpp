@@ -84,24 +84,12 @@ std::vector<std::pair<std::string, std::string>> illuminationSettings(
 base::Expected<IlluminationPlan> illuminationPlanFromSettings(
     const std::vector<ShardSetting>& settings) {
   IlluminationPlan plan;
-  size_t next = 0;
-  const ShardSetting* last = nullptr;
-  const auto fail = [&](const std::string& message) {
-    return base::Error{
-        (last != nullptr ? last->path + ":" + std::to_string(last->line) + ": " : std::string()) +
-        message};
-  };
-  const auto take = [&](const std::string& key) -> base::Expected<std::string> {
-    if (next >= settings.size()) return fail("setting '" + key + "' missing");
-    last = &settings[next++];
-    if (last->key != key) return fail("setting '" + key + "' expected, found '" + last->key + "'");
-    return last->value;
-  };
-  const auto trials = take("trials");
+  SettingsReader reader(settings);
+  const auto take = [&reader](const std::string& key) { return reader.take(key); };
+  const auto fail = [&reader](const std::string& message) { return reader.fail(message); };
+  const auto trials = reader.trials();
   if (!trials) return base::Error{trials.error()};
-  plan.trials = std::atoi(trials.value().c_str());
-  if (plan.trials < 1 || std::to_string(plan.trials) != trials.value())
-    return fail("trials: '" + trials.value() + "' is not a positive integer");
+  plan.trials = trials.value();
   const auto schedules = take("schedules");
   if (!schedules) return base::Error{schedules.error()};
   plan.schedules = splitCommas(schedules.value());
@@ -125,14 +113,9 @@ base::Expected<IlluminationPlan> illuminationPlanFromSettings(
   }
   std::vector<std::string> worlds = plan.schedules;
   worlds.insert(worlds.end(), plan.constants.begin(), plan.constants.end());
-  for (; next < settings.size(); ++next) {
-    last = &settings[next];
-    const std::string key =
-        "world:" + (plan.world_digests.size() < worlds.size() ? worlds[plan.world_digests.size()]
-                                                              : std::string("?"));
-    if (last->key != key) return fail("setting '" + key + "' expected, found '" + last->key + "'");
-    plan.world_digests.push_back(last->value);
-  }
+  auto digests = reader.worldDigests(worlds);
+  if (!digests) return base::Error{digests.error()};
+  plan.world_digests = std::move(digests).value();
   return plan;
 }
 
